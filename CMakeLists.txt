@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+# C is required: Debian's VTK config looks for MPI C.
+project(Follicle VERSION 0.1.0 DESCRIPTION "Hair modelling with texture maps" LANGUAGES C CXX)
+
+option(FOLLICLE_BUILD_VTK "Build vtk_widgets and the command-line tool (needs VTK 9.1)" ON)
+option(FOLLICLE_BUILD_TESTS "Build the GoogleTest and ctest suites" ON)
+option(FOLLICLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FOLLICLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(FOLLICLE_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz"
+  CACHE FILEPATH "libcgal-demo's data archive holding the test meshes")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings for the project's own targets only.
+add_library(follicle_warnings INTERFACE)
+target_compile_options(follicle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+if(FOLLICLE_WARNINGS_AS_ERRORS)
+  target_compile_options(follicle_warnings INTERFACE -Werror)
+endif()
+
+# The real test meshes ship in Debian's libcgal-demo; they are unpacked, never committed.
+set(FOLLICLE_MESH_DIR "${CMAKE_BINARY_DIR}/meshes")
+if(EXISTS "${FOLLICLE_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${FOLLICLE_MESH_DIR}/head.off")
+  file(ARCHIVE_EXTRACT INPUT "${FOLLICLE_CGAL_DATA_ARCHIVE}" DESTINATION "${CMAKE_BINARY_DIR}/cgal-data"
+    PATTERNS data/meshes/head.off data/meshes/bunny00.off data/meshes/torus_quad.off
+             data/meshes/nefertiti.off)
+  file(GLOB _meshes "${CMAKE_BINARY_DIR}/cgal-data/data/meshes/*.off")
+  file(COPY ${_meshes} DESTINATION "${FOLLICLE_MESH_DIR}")
+endif()
+if(NOT EXISTS "${FOLLICLE_MESH_DIR}/head.off")
+  message(WARNING "Test meshes not found: install libcgal-demo (scripts/install-deps.sh)")
+endif()
+
+add_subdirectory(libhair)
+if(FOLLICLE_BUILD_VTK)
+  add_subdirectory(vtk_widgets)
+  add_subdirectory(app)
+endif()
+if(FOLLICLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

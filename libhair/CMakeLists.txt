@@ -1,0 +1,38 @@
+# libhair: surfaces, mappings, style maps and their I/O, pores, strand growth, collision,
+# statistics. Depends on GLM, CGAL and OpenImageIO only: no Qt, no VTK.
+find_package(glm REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIO CMake config insists on openimageio-tools; pkg-config does not.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+
+file(GLOB HAIR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB HAIR_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/hair/*.h)
+
+# The few translation units that use CGAL compile apart: CGAL's flags (-frounding-math) must not
+# reach the growth kernels, and CGAL headers are slow, so they stay in as few files as possible.
+set(HAIR_CGAL_SOURCES)
+foreach(name MeshPreparation BoundingVolume)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
+    list(APPEND HAIR_CGAL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
+  endif()
+endforeach()
+list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})
+add_library(hair_cgal OBJECT ${HAIR_CGAL_SOURCES})
+target_include_directories(hair_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hair_cgal PRIVATE CGAL::CGAL glm::glm follicle_warnings)
+target_compile_definitions(hair_cgal PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+set_target_properties(hair_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(hair ${HAIR_SOURCES} ${HAIR_HEADERS})
+add_library(Follicle::hair ALIAS hair)
+target_include_directories(hair PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hair PUBLIC glm::glm Threads::Threads
+  PRIVATE PkgConfig::OIIO follicle_warnings)
+# Linking the object library adds its objects and CGAL's libraries (GMP, MPFR), link-only.
+target_link_libraries(hair PRIVATE hair_cgal)
+target_compile_definitions(hair PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+set_target_properties(hair PROPERTIES POSITION_INDEPENDENT_CODE ON)

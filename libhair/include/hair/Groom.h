@@ -1,0 +1,76 @@
+#pragma once
+/**
+ * @file Groom.h
+ * @brief The grown strands, bucketed by tiles of placement-map texels.
+ *
+ * The texel is the unit of work: a tile holds every strand whose pore lies in its texels, in a
+ * canonical order, so regrowing a tile alone gives exactly what a full regrow gives.
+ */
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hair
+{
+/// Strands of one tile, structure of arrays. Every strand has Groom::nodesPerStrand() nodes.
+struct StrandTile
+{
+  std::vector<glm::vec3> nodes;        ///< (#strands × nodesPerStrand), root first
+  std::vector<glm::vec3> colours;      ///< #strands, linear RGB
+  std::vector<std::uint32_t> texels;   ///< #strands, placement texel y * width + x
+  std::vector<float> lengths;          ///< #strands, object-space length
+  std::uint64_t revision = 0;          ///< bumped whenever the tile is regrown
+
+  std::size_t strandCount() const { return colours.size(); }
+  void clear()
+  {
+    nodes.clear();
+    colours.clear();
+    texels.clear();
+    lengths.clear();
+  }
+};
+
+/**
+ * @class Groom
+ * @brief All strands: tiles of tileSize × tileSize placement texels, then one tile of single
+ * strands (texel index kSingleStrandTexel).
+ */
+class Groom
+{
+public:
+  static constexpr std::uint32_t kSingleStrandTexel = 0xffffffffu;
+
+  Groom() = default;
+  Groom(int nodesPerStrand, int tilesX, int tilesY, int tileSize);
+
+  int nodesPerStrand() const { return nodesPerStrand_; }
+  int tilesX() const { return tilesX_; }
+  int tilesY() const { return tilesY_; }
+  int tileSize() const { return tileSize_; }
+  /// Map tiles plus the single-strand tile (the last one).
+  std::size_t tileCount() const { return tiles_.size(); }
+  std::size_t singleStrandTileIndex() const { return tiles_.size() - 1; }
+  const StrandTile& tile(std::size_t i) const { return tiles_[i]; }
+  StrandTile& tile(std::size_t i) { return tiles_[i]; }
+  std::span<const StrandTile> tiles() const { return tiles_; }
+
+  std::size_t strandCount() const;
+  std::size_t nodeCount() const { return strandCount() * static_cast<std::size_t>(nodesPerStrand_); }
+  /// Bytes held by strand data (capacity, not size).
+  std::size_t memoryBytes() const;
+
+  /// Same strands, same order, bit for bit (revisions ignored).
+  bool identical(const Groom& other) const;
+
+private:
+  int nodesPerStrand_ = 0;
+  int tilesX_ = 0;
+  int tilesY_ = 0;
+  int tileSize_ = 16;
+  std::vector<StrandTile> tiles_;
+};
+} // namespace hair

@@ -1,0 +1,48 @@
+#pragma once
+/**
+ * @file MeshPreparation.h
+ * @brief Turns a polygon soup from a file into a TriangleMesh hair can grow on (CGAL PMP).
+ */
+#include "hair/PolygonSoup.h"
+#include "hair/TriangleMesh.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace hair
+{
+struct MeshPreparationOptions
+{
+  /// Holes with at most this many border edges are filled (eyes); larger ones (a neck) stay.
+  std::size_t maxHoleEdges = 64;
+  /// Isotropic remeshing to this edge length when > 0 (meshes without UVs only).
+  double remeshEdgeLength = 0.0;
+  /// Make faces wind outward (the head in libcgal-demo is wound inward).
+  bool orientOutward = true;
+};
+
+/// What preparation did, for the user to read.
+struct MeshPreparationReport
+{
+  std::size_t triangulatedPolygons = 0;
+  std::size_t degenerateFacesDropped = 0;
+  std::size_t holesFilled = 0;
+  std::size_t holesLeftOpen = 0;
+  std::size_t components = 0;
+  bool flipped = false;
+  bool remeshed = false;
+  std::vector<std::string> warnings;
+};
+
+/**
+ * Validates, triangulates, drops degenerate faces (with a warning), orients outward, fills
+ * small holes, optionally remeshes, and computes vertex normals where the soup has none.
+ * Throws hair::Error naming soup.source for what cannot be used: no faces, NaN/Inf
+ * coordinates, indices out of range.
+ * Per-vertex UVs survive every step (hole filling adds no vertices; remeshing is skipped, with
+ * a warning, when the soup has UVs).
+ */
+TriangleMesh prepareMesh(const PolygonSoup& soup, const MeshPreparationOptions& options = {},
+  MeshPreparationReport* report = nullptr);
+} // namespace hair

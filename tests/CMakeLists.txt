@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+
+set(FOLLICLE_TEST_DEFINITIONS
+  FOLLICLE_MESH_DIR="${FOLLICLE_MESH_DIR}"
+  FOLLICLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  FOLLICLE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  FOLLICLE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
+
+# libhair unit tests: one executable, one ctest entry per test.
+file(GLOB HAIR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(hair_tests ${HAIR_TEST_SOURCES})
+target_link_libraries(hair_tests PRIVATE Follicle::hair GTest::gtest_main follicle_warnings)
+target_compile_definitions(hair_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+include(GoogleTest)
+gtest_discover_tests(hair_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+if(FOLLICLE_BUILD_VTK)
+  add_subdirectory(vtk)
+endif()
+if(FOLLICLE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
