@@ -36,3 +36,7 @@ target_link_libraries(hair PUBLIC glm::glm Threads::Threads
 target_link_libraries(hair PRIVATE hair_cgal)
 target_compile_definitions(hair PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 set_target_properties(hair PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The strand kernels vectorise only when sqrt needs no errno and comparisons may be evaluated
+# speculatively; libhair reads neither errno nor floating-point exception flags. Results stay
+# IEEE (no -ffast-math), so they are the same for any thread count.
+target_compile_options(hair PRIVATE -fno-math-errno -fno-trapping-math)

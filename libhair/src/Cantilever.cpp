@@ -25,28 +25,6 @@ inline void sinCos0ToPi(float x, float& s, float& c)
   c = -sinY;
 }
 
-/// Rotates unit @p d towards unit gravity @p g by angle k·sinφ (φ = angle(d, g)), not past g.
-inline glm::vec3 bendTowards(const glm::vec3& d, const glm::vec3& g, float k)
-{
-  const float cosPhi = std::clamp(glm::dot(d, g), -1.0f, 1.0f);
-  const float sinPhi = std::sqrt(std::max(0.0f, 1.0f - cosPhi * cosPhi));
-  if (sinPhi < 1e-7f)
-  {
-    return d; // along or against gravity: no moment
-  }
-  const float angle = std::min(k * sinPhi, 3.14159265f);
-  float s = 0.0f;
-  float c = 0.0f;
-  sinCos0ToPi(angle, s, c);
-  if (c <= cosPhi)
-  {
-    return g; // the bend would overshoot gravity: the strand hangs straight down
-  }
-  // e = unit vector ⟂ d in the plane of d and g, pointing towards g.
-  const glm::vec3 e = (g - cosPhi * d) * (1.0f / sinPhi);
-  return glm::normalize(c * d + s * e);
-}
-
 /// ∫ₐᵇ (L − s)² / 2 ds, the moment integral over [a, b] per unit w sinφ.
 inline float momentIntegral(float length, float a, float b)
 {
@@ -74,15 +52,74 @@ float collisionLevel(const BoundingVolume& volume, const glm::vec3& root)
   return std::min(1.0f, volume.level(root));
 }
 
-void growCantileverStrands(
+namespace
+{
+/// Strands grown side by side: the recurrence is sequential along a strand, so one strand at a
+/// time is bound by the latency of its chain; kLanes independent strands in structure-of-arrays
+/// form let the compiler vectorise across them and the CPU overlap their chains.
+constexpr int kLanes = 8;
+
+struct Lanes
+{
+  alignas(32) float x[kLanes], y[kLanes], z[kLanes];
+};
+
+// Branch-free min/max (std::clamp and std::min take references and block vectorisation).
+inline float minf(float a, float b)
+{
+  return a < b ? a : b;
+}
+inline float maxf(float a, float b)
+{
+  return a > b ? a : b;
+}
+
+/// Rotates each lane's unit direction towards unit gravity @p g by angle k·sinφ (φ = the angle
+/// between them), not past g: branch-free, selects instead of early returns.
+inline void bendLanes(const Lanes& d, const glm::vec3& g, const float* k, Lanes& out)
+{
+  for (int l = 0; l < kLanes; ++l)
+  {
+    const float cosPhi = minf(1.0f, maxf(-1.0f, d.x[l] * g.x + d.y[l] * g.y + d.z[l] * g.z));
+    const float sinPhi = std::sqrt(maxf(0.0f, 1.0f - cosPhi * cosPhi));
+    // 1 where there is a moment (not along gravity) and where the bend stops short of gravity.
+    const float moment = sinPhi >= 1e-7f ? 1.0f : 0.0f;
+    const float angle = minf(k[l] * sinPhi, 3.14159265f);
+    float s = 0.0f;
+    float c = 0.0f;
+    sinCos0ToPi(angle, s, c);
+    const float shortOfGravity = c > cosPhi ? 1.0f : 0.0f;
+    const float inverseSin = 1.0f / maxf(sinPhi, 1e-7f);
+    const float bx = c * d.x[l] + s * (g.x - cosPhi * d.x[l]) * inverseSin;
+    const float by = c * d.y[l] + s * (g.y - cosPhi * d.y[l]) * inverseSin;
+    const float bz = c * d.z[l] + s * (g.z - cosPhi * d.z[l]) * inverseSin;
+    // Blend: bent, or straight to gravity on overshoot, or unchanged without a moment.
+    const float wBent = moment * shortOfGravity;
+    const float wGravity = moment * (1.0f - shortOfGravity);
+    const float wSame = 1.0f - moment;
+    const float rx = wBent * bx + wGravity * g.x + wSame * d.x[l];
+    const float ry = wBent * by + wGravity * g.y + wSame * d.y[l];
+    const float rz = wBent * bz + wGravity * g.z + wSame * d.z[l];
+    const float inverseLength = 1.0f / std::sqrt(rx * rx + ry * ry + rz * rz);
+    out.x[l] = rx * inverseLength;
+    out.y[l] = ry * inverseLength;
+    out.z[l] = rz * inverseLength;
+  }
+}
+} // namespace
+
+// One clone per instruction set, picked at load time: 8 lanes fill one AVX register. Neither
+// clone contracts to FMA (ISO C++ mode), so both give the same bits.
+__attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   std::span<const StrandSeed> seeds, const CantileverParameters& parameters, glm::vec3* nodes)
 {
   const int segments = std::max(1, parameters.segments);
-  const float k = parameters.gravity / parameters.stiffness;
+  const std::size_t nodesPerStrand = static_cast<std::size_t>(segments) + 1;
+  const float bendScale = parameters.stiffness > 0.0f ? parameters.gravity / parameters.stiffness : 0.0f;
   const glm::vec3 g = glm::length(parameters.gravityDirection) > 0.0f
     ? glm::normalize(parameters.gravityDirection)
     : glm::vec3(0.0f);
-  const bool bends = k > 0.0f && glm::length(g) > 0.0f;
+  const bool bends = bendScale > 0.0f && glm::length(g) > 0.0f;
 
   Collider collider{};
   if (parameters.volume != nullptr)
@@ -92,47 +129,97 @@ void growCantileverStrands(
     collider = { inverseRadii * glm::transpose(v.axes), v.centre, &v };
   }
 
-  for (std::size_t strand = 0; strand < seeds.size(); ++strand)
+  for (std::size_t first = 0; first < seeds.size(); first += kLanes)
   {
-    const StrandSeed& seed = seeds[strand];
-    glm::vec3* out = nodes + strand * static_cast<std::size_t>(segments + 1);
-    const float length = seed.length;
-    const float step = length / static_cast<float>(segments);
-    const float target = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
+    const int used = static_cast<int>(std::min<std::size_t>(kLanes, seeds.size() - first));
+    Lanes p{};
+    Lanes d{};
+    Lanes along{};
+    alignas(32) float length[kLanes];
+    alignas(32) float step[kLanes];
+    alignas(32) float target[kLanes];
+    alignas(32) float kHalf[kLanes];
+    alignas(32) float kFull[kLanes];
+    for (int l = 0; l < kLanes; ++l)
+    {
+      // Unused lanes repeat the last strand and are never written out.
+      const StrandSeed& seed = seeds[first + static_cast<std::size_t>(std::min(l, used - 1))];
+      p.x[l] = seed.root.x;
+      p.y[l] = seed.root.y;
+      p.z[l] = seed.root.z;
+      d.x[l] = seed.direction.x;
+      d.y[l] = seed.direction.y;
+      d.z[l] = seed.direction.z;
+      length[l] = seed.length;
+      step[l] = seed.length / static_cast<float>(segments);
+      target[l] = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
+    }
+    for (int l = 0; l < used; ++l)
+    {
+      nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] = seeds[first + static_cast<std::size_t>(l)].root;
+    }
 
-    glm::vec3 p = seed.root;
-    glm::vec3 d = seed.direction;
-    out[0] = p;
     for (int i = 0; i < segments; ++i)
     {
-      const float a = static_cast<float>(i) * step;
-      const float mid = a + 0.5f * step;
-      glm::vec3 along = d;
       if (bends)
       {
-        // Half a segment of bend gives the segment's own direction (midpoint rule), the
-        // second half, from the midpoint's angle, the direction at the next node.
-        along = bendTowards(d, g, k * momentIntegral(length, a, mid));
-        d = bendTowards(along, g, k * momentIntegral(length, mid, a + step));
+        // Half a segment of bend gives the segment's own direction (midpoint rule); the second
+        // half, from the midpoint's angle, the direction at the next node.
+        for (int l = 0; l < kLanes; ++l)
+        {
+          const float a = static_cast<float>(i) * step[l];
+          kHalf[l] = bendScale * momentIntegral(length[l], a, a + 0.5f * step[l]);
+          kFull[l] = bendScale * momentIntegral(length[l], a + 0.5f * step[l], a + step[l]);
+        }
+        bendLanes(d, g, kHalf, along);
+        bendLanes(along, g, kFull, d);
       }
-      glm::vec3 next = p + step * along;
-      if (collider.volume && collider.level(next) < target)
+      else
       {
-        // Pushed out along the volume's normal, then back to the segment's length; a few
-        // rounds settle it, and a final push guarantees no node stays inside.
-        for (int round = 0; round < 3 && collider.level(next) < target; ++round)
-        {
-          next = collider.volume->pushOut(next, target * 1.00001f);
-          next = p + step * glm::normalize(next - p);
-        }
-        if (collider.level(next) < target)
-        {
-          next = collider.volume->pushOut(next, target * 1.00001f);
-        }
-        d = glm::normalize(next - p);
+        along = d;
       }
-      out[i + 1] = next;
-      p = next;
+      for (int l = 0; l < kLanes; ++l)
+      {
+        p.x[l] += step[l] * along.x[l];
+        p.y[l] += step[l] * along.y[l];
+        p.z[l] += step[l] * along.z[l];
+      }
+      if (collider.volume)
+      {
+        for (int l = 0; l < used; ++l)
+        {
+          const glm::vec3 next(p.x[l], p.y[l], p.z[l]);
+          if (collider.level(next) >= target[l])
+          {
+            continue;
+          }
+          // Pushed out along the volume's normal, then back to the segment's length; a few
+          // rounds settle it, and a final push guarantees no node stays inside.
+          const glm::vec3 previous = nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i)];
+          glm::vec3 q = next;
+          for (int round = 0; round < 3 && collider.level(q) < target[l]; ++round)
+          {
+            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+            q = previous + step[l] * glm::normalize(q - previous);
+          }
+          if (collider.level(q) < target[l])
+          {
+            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+          }
+          const glm::vec3 direction = glm::normalize(q - previous);
+          p.x[l] = q.x;
+          p.y[l] = q.y;
+          p.z[l] = q.z;
+          d.x[l] = direction.x;
+          d.y[l] = direction.y;
+          d.z[l] = direction.z;
+        }
+      }
+      for (int l = 0; l < used; ++l)
+      {
+        nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i) + 1] =
+          glm::vec3(p.x[l], p.y[l], p.z[l]);
+      }
     }
   }
 }

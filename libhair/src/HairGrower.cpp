@@ -42,40 +42,42 @@ std::uint32_t stochasticCount(float expected, KeyedRandom& rng)
   return static_cast<std::uint32_t>(whole) + (rng.uniform() < expected - whole ? 1u : 0u);
 }
 
-/// Area of triangle @p t clipped to the unit square at (x, y) (Sutherland–Hodgman).
+/// Area of triangle @p t clipped to the unit square at (x, y) (Sutherland–Hodgman, no heap).
 double clippedArea(const std::array<glm::vec2, 3>& t, double x, double y)
 {
-  std::vector<glm::dvec2> poly{ glm::dvec2(t[0]), glm::dvec2(t[1]), glm::dvec2(t[2]) };
-  const auto clip = [&poly](int axis, double bound, bool keepBelow)
+  std::array<glm::dvec2, 8> poly{ glm::dvec2(t[0]), glm::dvec2(t[1]), glm::dvec2(t[2]) };
+  std::size_t count = 3;
+  const auto clip = [&](int axis, double bound, bool keepBelow)
   {
-    std::vector<glm::dvec2> out;
-    for (std::size_t i = 0; i < poly.size(); ++i)
+    std::array<glm::dvec2, 8> out;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < count; ++i)
     {
       const glm::dvec2 a = poly[i];
-      const glm::dvec2 b = poly[(i + 1) % poly.size()];
+      const glm::dvec2 b = poly[(i + 1) % count];
       const bool aIn = keepBelow ? a[axis] <= bound : a[axis] >= bound;
       const bool bIn = keepBelow ? b[axis] <= bound : b[axis] >= bound;
       if (aIn)
       {
-        out.push_back(a);
+        out[n++] = a;
       }
       if (aIn != bIn)
       {
-        const double s = (bound - a[axis]) / (b[axis] - a[axis]);
-        out.push_back(a + s * (b - a));
+        out[n++] = a + (bound - a[axis]) / (b[axis] - a[axis]) * (b - a);
       }
     }
-    poly = std::move(out);
+    poly = out;
+    count = n; // a triangle clipped by 4 half-planes has at most 7 corners
   };
   clip(0, x, false);
   clip(0, x + 1.0, true);
   clip(1, y, false);
   clip(1, y + 1.0, true);
   double twice = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i)
+  for (std::size_t i = 0; i < count; ++i)
   {
     const glm::dvec2 a = poly[i];
-    const glm::dvec2 b = poly[(i + 1) % poly.size()];
+    const glm::dvec2 b = poly[(i + 1) % count];
     twice += a.x * b.y - b.x * a.y;
   }
   return std::abs(twice) * 0.5;
@@ -300,6 +302,16 @@ void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles
     return;
   }
   parallelFor(tiles.size(), threads, [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i])); });
+}
+
+void HairGrower::regrowAll(Groom& groom, int threads) const
+{
+  std::vector<std::size_t> all(groom.tileCount());
+  for (std::size_t i = 0; i < all.size(); ++i)
+  {
+    all[i] = i;
+  }
+  regrowTiles(groom, all, threads);
 }
 
 std::vector<std::size_t> HairGrower::regrow(Groom& groom, const TexelRect& rect, int threads) const

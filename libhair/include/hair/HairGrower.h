@@ -60,6 +60,9 @@ public:
 
   /// Grows every tile and the single strands. @p threads 0 = all cores.
   Groom grow(int threads = 0) const;
+  /// Regrows every tile of @p groom in place, reusing its memory (what an interactive session
+  /// does after a global change); same strands as grow().
+  void regrowAll(Groom& groom, int threads = 0) const;
   /// Regrows the tiles covering @p rect (and nothing else); returns their indices, ascending.
   std::vector<std::size_t> regrow(Groom& groom, const TexelRect& rect, int threads = 0) const;
   /// Regrows the given tiles (indices from tilesCovering; the single-strand tile allowed).

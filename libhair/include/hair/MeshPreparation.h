@@ -15,7 +15,8 @@ namespace hair
 struct MeshPreparationOptions
 {
   /// Holes with at most this many border edges are filled (eyes); larger ones (a neck) stay.
-  std::size_t maxHoleEdges = 64;
+  /// libcgal-demo's head.off has eye holes of 10 edges and a neck of 38.
+  std::size_t maxHoleEdges = 24;
   /// Isotropic remeshing to this edge length when > 0 (meshes without UVs only).
   double remeshEdgeLength = 0.0;
   /// Make faces wind outward (the head in libcgal-demo is wound inward).
