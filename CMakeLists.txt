@@ -39,6 +39,7 @@ if(NOT EXISTS "${FOLLICLE_MESH_DIR}/head.off")
 endif()
 
 add_subdirectory(libhair)
+add_subdirectory(data)
 if(FOLLICLE_BUILD_VTK)
   add_subdirectory(vtk_widgets)
   add_subdirectory(app)

@@ -1,0 +1,39 @@
+#pragma once
+/**
+ * @file SurfaceSource.h
+ * @brief The surface hair grows on, from `--mesh FILE` or `--surface NAME`.
+ */
+#include "hair/HairGrower.h"
+#include "hair/MeshPreparation.h"
+#include "hair/ParametricSurface.h"
+#include "hair/Style.h"
+#include "hair/TriangleMesh.h"
+
+#include <memory>
+#include <string>
+
+namespace follicle::cli
+{
+/**
+ * @class SurfaceSource
+ * @brief A prepared mesh read from a file, or a parametric surface.
+ */
+class SurfaceSource
+{
+public:
+  /// Reads and prepares a mesh file (warnings go to stderr unless @p quiet).
+  static SurfaceSource fromMeshFile(
+    const std::string& path, const hair::MeshPreparationOptions& options, bool quiet);
+  /// One of the parametric surfaces by name.
+  static SurfaceSource fromParametric(const std::string& name);
+
+  /// A grower for @p style on this surface; both must outlive it.
+  hair::HairGrower makeGrower(const hair::Style& style) const;
+  std::string description() const { return description_; }
+
+private:
+  std::unique_ptr<hair::ParametricSurface> parametric_;
+  hair::TriangleMesh mesh_;
+  std::string description_;
+};
+} // namespace follicle::cli

@@ -1,0 +1,63 @@
+// follicle-cli: grow hair from texture maps without a window.
+#include "Arguments.h"
+#include "GrowCommand.h"
+
+#include "hair/Error.h"
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* const kUsage = R"(usage: follicle-cli COMMAND [options]
+commands:
+  grow     grow a style on a mesh or parametric surface; write strands, statistics, a render
+  help     this text, or 'follicle-cli help COMMAND'
+)";
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::vector<std::string> all(argv + 1, argv + argc);
+  if (all.empty() || all[0] == "help" || all[0] == "--help" || all[0] == "-h")
+  {
+    if (all.size() > 1 && all[1] == "grow")
+    {
+      std::cout << follicle::cli::growUsage();
+    }
+    else
+    {
+      std::cout << kUsage;
+    }
+    return all.empty() ? 2 : 0;
+  }
+  const std::string command = all[0];
+  const std::vector<std::string> args(all.begin() + 1, all.end());
+  try
+  {
+    if (command == "grow")
+    {
+      return follicle::cli::runGrow(args);
+    }
+    std::cerr << "follicle-cli: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  }
+  catch (const follicle::cli::UsageError& e)
+  {
+    std::cerr << "follicle-cli " << command << ": " << e.message << "\n"
+              << "(see 'follicle-cli help " << command << "')\n";
+    return 2;
+  }
+  catch (const hair::Error& e)
+  {
+    std::cerr << "follicle-cli: " << e.what() << '\n';
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "follicle-cli: unexpected error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,4 @@
+# The example styles in data/styles are made by this program from regions defined on the
+# prepared head (libcgal-demo's head.off): `follicle-make-styles HEAD.off OUTPUT_DIR`.
+add_executable(follicle-make-styles generator/make_example_styles.cpp)
+target_link_libraries(follicle-make-styles PRIVATE Follicle::hair follicle_warnings)

@@ -1,0 +1,154 @@
+// Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block.
+// Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
+//      --benchmark_report_aggregates_only=true   (quote the medians)
+#include "hair/HairGrower.h"
+#include "hair/MeshIO.h"
+#include "hair/MeshPreparation.h"
+#include "hair/Style.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace
+{
+/// A style that grows about @p strands strands on @p mesh: image-driven density and length,
+/// comb, cantilever bend and collision with the fitted ellipsoid (all of the work a real
+/// groom does).
+hair::Style benchmarkStyle(const hair::TriangleMesh& mesh, double strands)
+{
+  hair::Style style;
+  const int size = 256;
+  style.placement.image = hair::Image(size, size, 3, 0.0f);
+  style.colour.image = hair::Image(size, size, 3, 0.3f);
+  style.comb.image = hair::Image(size, size, 3, 0.0f, hair::PixelEncoding::Float);
+  for (int y = 0; y < size; ++y)
+  {
+    for (int x = 0; x < size; ++x)
+    {
+      style.placement.image.at(x, y, 0) = 0.5f + 0.5f * std::sin(0.1f * static_cast<float>(x + y));
+      style.placement.image.at(x, y, 1) = 0.5f + 0.25f * std::cos(0.07f * static_cast<float>(x));
+      style.comb.image.at(x, y, 1) = -0.3f;
+      style.comb.image.at(x, y, 0) = 0.2f * std::sin(0.05f * static_cast<float>(y));
+    }
+  }
+  style.growth.segments = 15; // 16 nodes
+  style.growth.maxLength = 2.0f;
+  style.growth.gravity = 1.0f;
+  style.growth.stiffness = 4.0f;
+  style.volume.kind = hair::VolumeKind::Fitted;
+  style.volume.fitScale = 0.85f;
+  style.growth.maxDensity = 1.0f;
+  const hair::HairGrower probe(mesh, style);
+  style.growth.maxDensity = static_cast<float>(strands / probe.expectedStrandCount());
+  return style;
+}
+
+const hair::TriangleMesh& mesh(const std::string& name)
+{
+  static std::map<std::string, hair::TriangleMesh> cache;
+  auto it = cache.find(name);
+  if (it == cache.end())
+  {
+    const hair::PolygonSoup soup = hair::readOff(std::string(FOLLICLE_MESH_DIR) + "/" + name);
+    it = cache.emplace(name, hair::prepareMesh(soup)).first;
+  }
+  return it->second;
+}
+
+void fullGrow(benchmark::State& state, const std::string& meshName, double strands)
+{
+  const hair::TriangleMesh& m = mesh(meshName);
+  const hair::Style style = benchmarkStyle(m, strands);
+  const hair::HairGrower grower(m, style);
+  const int threads = static_cast<int>(state.range(0));
+  std::size_t grown = 0;
+  std::size_t bytes = 0;
+  for (auto _ : state)
+  {
+    hair::Groom groom = grower.grow(threads);
+    grown = groom.strandCount();
+    bytes = groom.memoryBytes();
+    benchmark::DoNotOptimize(groom);
+  }
+  state.counters["strands"] = static_cast<double>(grown);
+  state.counters["bytes_per_strand"] = static_cast<double>(bytes) / static_cast<double>(grown);
+  state.counters["strands_per_s"] = benchmark::Counter(
+    static_cast<double>(grown), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+/// A full regrow of an existing groom (memory reused), as after a global change in a session.
+void fullRegrow(benchmark::State& state, const std::string& meshName, double strands)
+{
+  const hair::TriangleMesh& m = mesh(meshName);
+  const hair::Style style = benchmarkStyle(m, strands);
+  const hair::HairGrower grower(m, style);
+  const int threads = static_cast<int>(state.range(0));
+  hair::Groom groom = grower.grow(threads);
+  for (auto _ : state)
+  {
+    grower.regrowAll(groom, threads);
+    benchmark::DoNotOptimize(groom);
+  }
+  state.counters["strands"] = static_cast<double>(groom.strandCount());
+  state.counters["strands_per_s"] = benchmark::Counter(
+    static_cast<double>(groom.strandCount()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void regrowBlock(benchmark::State& state, const std::string& meshName)
+{
+  const hair::TriangleMesh& m = mesh(meshName);
+  const hair::Style style = benchmarkStyle(m, 100000);
+  const hair::HairGrower grower(m, style);
+  hair::Groom groom = grower.grow();
+  // A 16×16 block not aligned with the tiles (the worst case: it touches four tiles).
+  int i = 0;
+  std::size_t regrown = 0;
+  for (auto _ : state)
+  {
+    const int x = 120 + 8 * (i % 4);
+    const int y = 100 + 8 * (i++ % 3);
+    const auto tiles = grower.regrow(groom, { x, y, x + 16, y + 16 }, 1);
+    regrown = 0;
+    for (const std::size_t t : tiles)
+    {
+      regrown += groom.tile(t).strandCount();
+    }
+  }
+  state.counters["strands_regrown"] = static_cast<double>(regrown);
+}
+
+void registerAll()
+{
+  for (const std::string name : { "bunny00.off", "head.off" })
+  {
+    benchmark::RegisterBenchmark(("FullGrow100k/" + name).c_str(),
+      [name](benchmark::State& s) { fullGrow(s, name, 100000); })
+      ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("FullRegrow100k/" + name).c_str(),
+      [name](benchmark::State& s) { fullRegrow(s, name, 100000); })
+      ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("Regrow16x16/" + name).c_str(),
+      [name](benchmark::State& s) { regrowBlock(s, name); })
+      ->Unit(benchmark::kMicrosecond)->UseRealTime();
+  }
+  for (const double strands : { 250000.0, 500000.0, 1000000.0 })
+  {
+    benchmark::RegisterBenchmark(("FullGrowScaling/bunny00.off/" + std::to_string(static_cast<int>(strands))).c_str(),
+      [strands](benchmark::State& s) { fullRegrow(s, "bunny00.off", strands); })
+      ->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
