@@ -17,6 +17,7 @@ gtest_discover_tests(hair_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 if(FOLLICLE_BUILD_VTK)
   add_subdirectory(vtk)
+  add_subdirectory(cli)
 endif()
 if(FOLLICLE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

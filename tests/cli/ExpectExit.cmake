@@ -1,0 +1,27 @@
+# Runs a command and checks its exit status and what it printed on stderr.
+#   cmake -DEXPECT_EXIT=N -DEXPECT_STDERR=REGEX [-DFORBID_STDERR=REGEX] -P ExpectExit.cmake -- CMD ARGS...
+# A crash (signal) never matches an expected status: CMake reports it as a string.
+set(args)
+set(found FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE 0 ${last})
+  if(found)
+    list(APPEND args "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(found TRUE)
+  endif()
+endforeach()
+execute_process(COMMAND ${args} RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_VARIABLE out)
+message(STATUS "exit: ${status}\nstderr: ${err}")
+if(NOT "${status}" STREQUAL "${EXPECT_EXIT}")
+  message(FATAL_ERROR "expected exit status ${EXPECT_EXIT}, got '${status}'")
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'")
+endif()
+# One clear line: no stack traces, no VTK error windows.
+string(REGEX MATCHALL "\n" lines "${err}")
+list(LENGTH lines count)
+if(EXPECT_EXIT STREQUAL "1" AND count GREATER 1)
+  message(FATAL_ERROR "expected one line on stderr, got ${count}")
+endif()
