@@ -19,7 +19,7 @@ namespace hair
 struct StrandTile
 {
   std::vector<glm::vec3> nodes;        ///< (#strands × nodesPerStrand), root first
-  std::vector<glm::vec3> colours;      ///< #strands, linear RGB
+  std::vector<glm::vec3> colours;      ///< #strands, display RGB (sRGB) in [0, 1]
   std::vector<std::uint32_t> texels;   ///< #strands, placement texel y * width + x
   std::vector<float> lengths;          ///< #strands, object-space length
   std::uint64_t revision = 0;          ///< bumped whenever the tile is regrown

@@ -35,7 +35,7 @@ struct PlacementMap
 
 /**
  * @class ColourMap
- * @brief Linear RGB in [0, 1] per texel: every strand of a texel takes its colour.
+ * @brief Display RGB (sRGB, as painted) in [0, 1] per texel: every strand of a texel takes it.
  */
 struct ColourMap
 {

@@ -1,0 +1,168 @@
+#include "vtkHairRenderer.h"
+#include "TestScenes.h"
+
+#include "hair/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
+#include <vtkSmartPointer.h>
+
+#include <filesystem>
+
+// These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24" (see
+// tests/vtk/CMakeLists.txt). Without a display renderToImage throws and they fail saying so.
+namespace
+{
+std::filesystem::path outputPath(const std::string& name)
+{
+  const std::filesystem::path dir = FOLLICLE_TEST_OUTPUT_DIR;
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+glm::ivec3 pixel(vtkImageData* image, int x, int y)
+{
+  const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer(x, y, 0));
+  return { p[0], p[1], p[2] };
+}
+
+glm::ivec3 toBytes(const std::array<double, 3>& colour)
+{
+  return { static_cast<int>(colour[0] * 255.0 + 0.5),
+    static_cast<int>(colour[1] * 255.0 + 0.5),
+    static_cast<int>(colour[2] * 255.0 + 0.5) };
+}
+
+bool near(glm::ivec3 a, glm::ivec3 b, int tolerance = 2)
+{
+  return std::abs(a.x - b.x) <= tolerance && std::abs(a.y - b.y) <= tolerance &&
+    std::abs(a.z - b.z) <= tolerance;
+}
+} // namespace
+
+TEST(VtkHairRenderer, WritesPngOfTheRequestedSize)
+{
+  const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 16, 32);
+  const hair::Groom groom = follicle::test::makeSphereGroom(1.0f, 8, 3, 12);
+  follicle::RenderOptions options;
+  options.width = 320;
+  options.height = 240;
+  options.background = { 0.0, 0.0, 1.0 };
+  const std::filesystem::path png = outputPath("renderer_size.png");
+  std::filesystem::remove(png);
+  follicle::renderToPng(sphere, groom, options, png.string());
+  ASSERT_TRUE(std::filesystem::exists(png));
+
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  reader->SetFileName(png.string().c_str());
+  reader->Update();
+  int size[3];
+  reader->GetOutput()->GetDimensions(size);
+  EXPECT_EQ(size[0], 320);
+  EXPECT_EQ(size[1], 240);
+  // The sphere fills the centre; the corner shows the background.
+  vtkImageData* image = reader->GetOutput();
+  EXPECT_FALSE(near(pixel(image, 160, 120), toBytes(options.background)));
+  EXPECT_TRUE(near(pixel(image, 2, 2), toBytes(options.background)));
+  // No temporary left behind.
+  for (const auto& entry : std::filesystem::directory_iterator(png.parent_path()))
+  {
+    EXPECT_EQ(entry.path().filename().string().find("renderer_size.tmp"), std::string::npos);
+  }
+}
+
+TEST(VtkHairRenderer, SurfaceIsShadedSkinAndStrandsKeepTheirColour)
+{
+  const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 16, 32);
+  hair::Groom groom(2, 1, 1, 16);
+  // One wide strand, pure green, across the middle of the front view and in front of the
+  // sphere (the camera is on the −X side).
+  follicle::test::addStraightStrand(
+    groom.tile(0), 2, { -1.5f, 0.0f, -0.8f }, { 0, 0, 1 }, 1.6f, { 0, 1, 0 }, 0);
+  follicle::RenderOptions options;
+  options.width = 200;
+  options.height = 200;
+  options.lineWidth = 5.0;
+  options.background = { 0.0, 0.0, 0.0 };
+  vtkSmartPointer<vtkImageData> image = follicle::renderToImage(sphere, groom, options);
+  int size[3];
+  image->GetDimensions(size);
+  ASSERT_EQ(size[0], 200);
+  ASSERT_EQ(size[1], 200);
+  // The strand is unlit: exactly its colour.
+  EXPECT_EQ(pixel(image, 100, 100), glm::ivec3(0, 255, 0));
+  // Just above it: lit skin, reddish like the skin colour and brighter than black.
+  const glm::ivec3 skin = pixel(image, 100, 130);
+  EXPECT_GT(skin.x, skin.z);
+  EXPECT_GT(skin.x, 60);
+
+  options.showSurface = false;
+  image = follicle::renderToImage(sphere, groom, options);
+  EXPECT_EQ(pixel(image, 100, 130), glm::ivec3(0, 0, 0)) << "surface hidden";
+}
+
+TEST(VtkHairRenderer, EveryViewSeesTheSphere)
+{
+  const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 12, 24);
+  const hair::Groom groom;
+  for (const char* view : { "front", "back", "left", "right", "top" })
+  {
+    follicle::RenderOptions options;
+    options.width = 64;
+    options.height = 64;
+    options.view = view;
+    options.zoom = 3.0;
+    options.background = { 1.0, 1.0, 1.0 };
+    vtkSmartPointer<vtkImageData> image = follicle::renderToImage(sphere, groom, options);
+    EXPECT_FALSE(near(pixel(image, 32, 32), glm::ivec3(255, 255, 255))) << view;
+    // Zoomed in three times, the sphere covers the corners too; unzoomed it does not reach the
+    // middle of the left edge.
+    EXPECT_FALSE(near(pixel(image, 4, 4), glm::ivec3(255, 255, 255))) << view;
+    options.zoom = 1.0;
+    image = follicle::renderToImage(sphere, groom, options);
+    EXPECT_TRUE(near(pixel(image, 2, 32), glm::ivec3(255, 255, 255))) << view;
+  }
+}
+
+TEST(VtkHairRenderer, EmptySceneIsBackground)
+{
+  follicle::RenderOptions options;
+  options.width = 16;
+  options.height = 16;
+  options.background = { 0.0, 1.0, 0.0 };
+  vtkSmartPointer<vtkImageData> image =
+    follicle::renderToImage(hair::TriangleMesh{}, hair::Groom{}, options);
+  EXPECT_EQ(pixel(image, 8, 8), glm::ivec3(0, 255, 0));
+}
+
+TEST(VtkHairRenderer, BadOptionsThrow)
+{
+  const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 4, 8);
+  const hair::Groom groom;
+  const auto renderWith = [&](auto change)
+  {
+    follicle::RenderOptions options;
+    options.width = 16;
+    options.height = 16;
+    change(options);
+    follicle::renderToImage(sphere, groom, options);
+  };
+  EXPECT_THROW(renderWith([](follicle::RenderOptions& o) { o.width = 0; }), hair::Error);
+  EXPECT_THROW(renderWith([](follicle::RenderOptions& o) { o.height = -3; }), hair::Error);
+  EXPECT_THROW(renderWith([](follicle::RenderOptions& o) { o.view = "sideways"; }), hair::Error);
+  EXPECT_THROW(renderWith([](follicle::RenderOptions& o) { o.zoom = 0.0; }), hair::Error);
+  EXPECT_THROW(renderWith([](follicle::RenderOptions& o) { o.lineWidth = -1.0; }), hair::Error);
+}
+
+TEST(VtkHairRenderer, UnwritablePathThrows)
+{
+  const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 4, 8);
+  follicle::RenderOptions options;
+  options.width = 16;
+  options.height = 16;
+  EXPECT_THROW(follicle::renderToPng(
+                 sphere, hair::Groom{}, options, outputPath("no_such_folder/out.png").string()),
+    hair::Error);
+}

@@ -1,0 +1,34 @@
+#pragma once
+/**
+ * @file vtkHairMeshConversion.h
+ * @brief Conversions between libhair's meshes and vtkPolyData.
+ *
+ * libhair knows nothing of VTK; these are the only places where its meshes cross over.
+ */
+#include "hair/PolygonSoup.h"
+#include "hair/TriangleMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+
+namespace follicle
+{
+/**
+ * A new vtkPolyData holding @p mesh: float points, one triangle cell per face, and, where the
+ * mesh has them, point normals ("Normals", set as the active normals) and UVs ("UV", set as the
+ * active texture coordinates). Face indices are not checked: validate the mesh first.
+ */
+vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh);
+
+/**
+ * A polygon soup from @p polyData: its points, its polygons, and its triangle strips split into
+ * triangles (keeping their orientation; degenerate strip triangles dropped). Vertices and lines
+ * are ignored. Active point normals (3 components) and texture coordinates (first 2
+ * components) are copied if present. @p source names the soup in later error messages.
+ * @throws hair::Error for a null input or one with more points than 32-bit indices address.
+ */
+hair::PolygonSoup toPolygonSoup(vtkPolyData* polyData, const std::string& source = {});
+} // namespace follicle

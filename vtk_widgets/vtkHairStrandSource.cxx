@@ -1,0 +1,309 @@
+#include "vtkHairStrandSource.h"
+
+#include "hair/Groom.h"
+#include "hair/Parallel.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+vtkStandardNewMacro(vtkHairStrandSource);
+
+namespace
+{
+// The node arrays are copied into VTK's point array with one memcpy per tile.
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "glm::vec3 must be three packed floats");
+
+/// A display colour in [0, 1] → 8 bits; out-of-range and NaN inputs are clamped, not wrapped.
+unsigned char toByte(float value)
+{
+  const float c = std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
+  return static_cast<unsigned char>(std::lround(c * 255.0f));
+}
+
+/**
+ * Unit tangents of one strand: central differences inside, one-sided at the ends. A node whose
+ * neighbours coincide has no direction of its own; it borrows its neighbour's so that shaders
+ * never normalise a zero vector. Only a strand collapsed to a point gets zero tangents.
+ */
+void strandTangents(const glm::vec3* p, vtkIdType n, glm::vec3* t)
+{
+  if (n < 2)
+  {
+    std::fill(t, t + n, glm::vec3(0.0f));
+    return;
+  }
+  vtkIdType firstValid = -1;
+  for (vtkIdType j = 0; j < n; ++j)
+  {
+    const glm::vec3 d = p[std::min(j + 1, n - 1)] - p[std::max<vtkIdType>(j - 1, 0)];
+    const float length = glm::length(d);
+    if (length > 1e-20f && std::isfinite(length))
+    {
+      t[j] = d / length;
+      if (firstValid < 0)
+      {
+        firstValid = j;
+      }
+    }
+    else
+    {
+      t[j] = j > 0 ? t[j - 1] : glm::vec3(0.0f);
+    }
+  }
+  if (firstValid > 0)
+  {
+    std::fill(t, t + firstValid, t[firstValid]);
+  }
+}
+
+/// Normalised arc length; a strand of zero length falls back to the node index.
+void strandParameters(const glm::vec3* p, vtkIdType n, float* s)
+{
+  if (n < 2)
+  {
+    std::fill(s, s + n, 0.0f);
+    return;
+  }
+  s[0] = 0.0f;
+  double total = 0.0;
+  for (vtkIdType j = 1; j < n; ++j)
+  {
+    total += glm::length(p[j] - p[j - 1]);
+    s[j] = static_cast<float>(total);
+  }
+  for (vtkIdType j = 1; j < n; ++j)
+  {
+    s[j] = total > 0.0 && std::isfinite(total) ? static_cast<float>(s[j] / total)
+                                               : static_cast<float>(j) / static_cast<float>(n - 1);
+  }
+  // Exactly 1 at the tip, whatever the rounding of the running sum.
+  s[n - 1] = 1.0f;
+}
+/**
+ * @p previous if only this source still holds it (so rewriting it in place cannot change data
+ * anyone else kept), else a new array; sized to @p tuples × @p components either way. Reusing
+ * the buffers matters: for 100k strands, page-faulting ~80 MB of fresh memory is about a third
+ * of the build time on the test machines.
+ */
+template<typename Array>
+vtkSmartPointer<Array> reuseOrNew(vtkSmartPointer<Array>& previous,
+  vtkIdType tuples,
+  int components,
+  const char* name)
+{
+  if (!previous || previous->GetReferenceCount() != 1) // 1: held by the source alone
+  {
+    previous = vtkSmartPointer<Array>::New();
+  }
+  vtkSmartPointer<Array> array = previous;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+} // namespace
+
+/// The arrays of the last output, kept for reuse (see reuseOrNew).
+struct vtkHairStrandSource::BufferCache
+{
+  vtkSmartPointer<vtkFloatArray> Points;
+  vtkSmartPointer<vtkUnsignedCharArray> Colours;
+  vtkSmartPointer<vtkFloatArray> Tangents;
+  vtkSmartPointer<vtkFloatArray> Parameters;
+  vtkSmartPointer<vtkIdTypeArray> StrandIds;
+  vtkSmartPointer<vtkCellArray> Lines;
+  vtkIdType NodesPerStrand = 0;
+};
+
+vtkHairStrandSource::~vtkHairStrandSource() = default;
+
+vtkHairStrandSource::vtkHairStrandSource()
+  : Buffers(std::make_unique<BufferCache>())
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+void vtkHairStrandSource::SetGroom(const hair::Groom* groom)
+{
+  if (this->Groom != groom)
+  {
+    this->Groom = groom;
+    this->Modified();
+  }
+}
+
+void vtkHairStrandSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Groom: " << static_cast<const void*>(this->Groom) << "\n";
+  if (this->Groom)
+  {
+    os << indent << "Strands: " << this->Groom->strandCount() << "\n";
+    os << indent << "NodesPerStrand: " << this->Groom->nodesPerStrand() << "\n";
+    os << indent << "Tiles: " << this->Groom->tileCount() << "\n";
+  }
+}
+
+int vtkHairStrandSource::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!output)
+  {
+    vtkErrorMacro("No output poly data.");
+    return 0;
+  }
+  // The pipeline has emptied the output before calling us; the last run's arrays survive in
+  // this->Buffers, and reuseOrNew() takes those that nobody else holds any more.
+  output->Initialize();
+  const hair::Groom* groom = this->Groom;
+  if (!groom || groom->nodesPerStrand() <= 0)
+  {
+    return 1;
+  }
+
+  const vtkIdType nodes = groom->nodesPerStrand();
+  vtkIdType strandCount = 0;
+  for (const hair::StrandTile& tile : groom->tiles())
+  {
+    // A tile whose node array does not match its strand count would make us read past its end.
+    if (tile.nodes.size() != tile.strandCount() * static_cast<std::size_t>(nodes))
+    {
+      vtkErrorMacro("Groom tile holds " << tile.nodes.size() << " nodes for " << tile.strandCount()
+                                        << " strands of " << nodes << " nodes.");
+      return 0;
+    }
+    strandCount += static_cast<vtkIdType>(tile.strandCount());
+  }
+  const vtkIdType pointCount = strandCount * nodes;
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkFloatArray> pointArray =
+    reuseOrNew(this->Buffers->Points, pointCount, 3, "Points");
+  points->SetData(pointArray);
+  auto* xyz = reinterpret_cast<glm::vec3*>(pointArray->GetPointer(0));
+
+  // Per-strand linear colours, gathered so that the parallel loop below need not know tiles.
+  std::vector<glm::vec3> linearColours(static_cast<std::size_t>(strandCount));
+  {
+    vtkIdType strand = 0;
+    for (const hair::StrandTile& tile : groom->tiles())
+    {
+      if (tile.strandCount() == 0)
+      {
+        continue;
+      }
+      std::memcpy(xyz + strand * nodes, tile.nodes.data(), tile.nodes.size() * sizeof(glm::vec3));
+      std::copy(tile.colours.begin(), tile.colours.end(), linearColours.begin() + strand);
+      strand += static_cast<vtkIdType>(tile.strandCount());
+    }
+  }
+
+  auto colours = reuseOrNew(this->Buffers->Colours, pointCount, 3, "Colour");
+  auto tangents = reuseOrNew(this->Buffers->Tangents, pointCount, 3, "Tangent");
+  auto parameters = reuseOrNew(this->Buffers->Parameters, pointCount, 1, "StrandParameter");
+  auto strandIds = reuseOrNew(this->Buffers->StrandIds, strandCount, 1, "StrandId");
+
+  // Same strand and node counts as last time: the cells are the same, keep them as they are.
+  vtkSmartPointer<vtkCellArray>& oldLines = this->Buffers->Lines;
+  const bool keepCells = oldLines && oldLines->GetReferenceCount() == 1 &&
+    oldLines->GetNumberOfCells() == strandCount &&
+    oldLines->GetNumberOfConnectivityIds() == pointCount && this->Buffers->NodesPerStrand == nodes;
+  if (!keepCells)
+  {
+    oldLines = vtkSmartPointer<vtkCellArray>::New();
+  }
+  vtkSmartPointer<vtkCellArray> lines = oldLines;
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  if (!keepCells)
+  {
+    connectivity->SetNumberOfTuples(pointCount);
+    offsets->SetNumberOfTuples(strandCount + 1);
+  }
+
+  unsigned char* rgb = colours->GetPointer(0);
+  auto* tangent = reinterpret_cast<glm::vec3*>(tangents->GetPointer(0));
+  float* parameter = parameters->GetPointer(0);
+  vtkIdType* connectivityIds = keepCells ? nullptr : connectivity->GetPointer(0);
+  vtkIdType* offsetIds = keepCells ? nullptr : offsets->GetPointer(0);
+  vtkIdType* ids = strandIds->GetPointer(0);
+  if (!keepCells)
+  {
+    offsetIds[strandCount] = pointCount;
+  }
+
+  // Strands are independent: each thread fills whole chunks of strands. (libhair's loop, not
+  // vtkSMPTools: VTK 9.1's vtkSMPTools.h does not compile as C++20.)
+  constexpr vtkIdType chunk = 2048;
+  const auto chunks = static_cast<std::size_t>((strandCount + chunk - 1) / chunk);
+  hair::parallelFor(chunks,
+    0,
+    [&](std::size_t chunkIndex)
+    {
+      const vtkIdType begin = static_cast<vtkIdType>(chunkIndex) * chunk;
+      const vtkIdType end = std::min(begin + chunk, strandCount);
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        const vtkIdType first = s * nodes;
+        const glm::vec3& c = linearColours[static_cast<std::size_t>(s)];
+        const unsigned char encoded[3] = { toByte(c.x), toByte(c.y), toByte(c.z) };
+        for (vtkIdType j = first; j < first + nodes; ++j)
+        {
+          std::memcpy(rgb + 3 * j, encoded, 3);
+        }
+        if (connectivityIds)
+        {
+          for (vtkIdType j = first; j < first + nodes; ++j)
+          {
+            connectivityIds[j] = j;
+          }
+          offsetIds[s] = first;
+        }
+        strandTangents(xyz + first, nodes, tangent + first);
+        strandParameters(xyz + first, nodes, parameter + first);
+        ids[s] = s;
+      }
+    });
+
+  if (!keepCells)
+  {
+    lines->SetData(offsets, connectivity);
+  }
+  this->Buffers->NodesPerStrand = nodes;
+  // Reused arrays changed in place: mappers compare modification times before re-uploading.
+  pointArray->Modified();
+  colours->Modified();
+  tangents->Modified();
+  parameters->Modified();
+  strandIds->Modified();
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(colours);
+  output->GetPointData()->SetScalars(colours);
+  output->GetPointData()->AddArray(tangents);
+  output->GetPointData()->AddArray(parameters);
+  output->GetCellData()->AddArray(strandIds);
+  return 1;
+}

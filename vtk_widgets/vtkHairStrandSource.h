@@ -1,0 +1,65 @@
+#pragma once
+/**
+ * @class vtkHairStrandSource
+ * @brief Turns a hair::Groom into polylines, one cell per strand.
+ *
+ * The output holds every strand of every tile, in tile order (map tiles first, then the
+ * single-strand tile), root first. Arrays:
+ * - point data "Colour": unsigned char RGB, the strand's display colour (colour maps hold
+ *   colours as painted, sRGB), so a mapper in direct-scalars mode shows it as the user picked it;
+ * - point data "Tangent": float unit tangent (central differences, one-sided at the ends); a
+ *   Kajiya-Kay shader reads it as a vertex attribute;
+ * - point data "StrandParameter": float, normalised arc length, 0 at the root and 1 at the tip;
+ * - cell data "StrandId": vtkIdType, the strand's index in that order.
+ *
+ * The source keeps a pointer, not a copy: the groom must outlive the source's updates. The
+ * source cannot see edits to the groom, so call GroomChanged() after regrowing (or Modified()).
+ *
+ * Cells are built with vtkCellArray::SetData(offsets, connectivity) rather than cell by cell,
+ * in parallel over strands. The source keeps the arrays of its last output and, on the next
+ * update, rewrites in place those that nobody else references any more (and keeps the cells
+ * if the strand and node counts are unchanged); arrays still referenced elsewhere, e.g. by a
+ * shallow copy, are replaced by fresh ones, so kept copies never change.
+ */
+#include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
+
+namespace hair
+{
+class Groom;
+}
+
+class vtkHairStrandSource : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkHairStrandSource* New();
+  // No semicolon: the macro ends in a member definition and -Wpedantic rejects an extra one.
+  // clang-format off
+  vtkTypeMacro(vtkHairStrandSource, vtkPolyDataAlgorithm)
+  // clang-format on
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The groom to convert, or nullptr for an empty output. Not owned.
+  void SetGroom(const hair::Groom* groom);
+  const hair::Groom* GetGroom() const { return this->Groom; }
+
+  /// Tells the pipeline that the groom's strands changed in place.
+  void GroomChanged() { this->Modified(); }
+
+protected:
+  vtkHairStrandSource();
+  ~vtkHairStrandSource() override;
+
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+private:
+  vtkHairStrandSource(const vtkHairStrandSource&) = delete;
+  void operator=(const vtkHairStrandSource&) = delete;
+
+  const hair::Groom* Groom = nullptr;
+  struct BufferCache;
+  std::unique_ptr<BufferCache> Buffers;
+};
