@@ -25,12 +25,13 @@ inline void sinCos0ToPi(float x, float& s, float& c)
   c = -sinY;
 }
 
-/// ∫ₐᵇ (L − s)² / 2 ds, the moment integral over [a, b] per unit w sinφ.
-inline float momentIntegral(float length, float a, float b)
+/// ∫ₐᵇ (1 − s)² / 2 ds over a unit strand: the moment integral per unit w sinφ. For a strand of
+/// length L the integral over [aL, bL] is L³ times this, so one value serves every strand.
+inline float unitMomentIntegral(double a, double b)
 {
-  const float ra = length - a;
-  const float rb = length - b;
-  return (ra * ra * ra - rb * rb * rb) * (1.0f / 6.0f);
+  const double ra = 1.0 - a;
+  const double rb = 1.0 - b;
+  return static_cast<float>((ra * ra * ra - rb * rb * rb) / 6.0);
 }
 
 struct Collider
@@ -135,7 +136,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     Lanes p{};
     Lanes d{};
     Lanes along{};
-    alignas(32) float length[kLanes];
+    alignas(32) float bendCube[kLanes]; // w / EI × L³
     alignas(32) float step[kLanes];
     alignas(32) float target[kLanes];
     alignas(32) float kHalf[kLanes];
@@ -150,7 +151,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       d.x[l] = seed.direction.x;
       d.y[l] = seed.direction.y;
       d.z[l] = seed.direction.z;
-      length[l] = seed.length;
+      bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       target[l] = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
     }
@@ -165,11 +166,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       {
         // Half a segment of bend gives the segment's own direction (midpoint rule); the second
         // half, from the midpoint's angle, the direction at the next node.
+        const double n = static_cast<double>(segments);
+        const float firstHalf = unitMomentIntegral(i / n, (i + 0.5) / n);
+        const float secondHalf = unitMomentIntegral((i + 0.5) / n, (i + 1) / n);
         for (int l = 0; l < kLanes; ++l)
         {
-          const float a = static_cast<float>(i) * step[l];
-          kHalf[l] = bendScale * momentIntegral(length[l], a, a + 0.5f * step[l]);
-          kFull[l] = bendScale * momentIntegral(length[l], a + 0.5f * step[l], a + step[l]);
+          kHalf[l] = bendCube[l] * firstHalf;
+          kFull[l] = bendCube[l] * secondHalf;
         }
         bendLanes(d, g, kHalf, along);
         bendLanes(along, g, kFull, d);
@@ -186,8 +189,25 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       }
       if (collider.volume)
       {
+        // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
+        alignas(32) float inside[kLanes];
+        const glm::mat3& m = collider.toUnit;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          const float rx = p.x[l] - collider.centre.x;
+          const float ry = p.y[l] - collider.centre.y;
+          const float rz = p.z[l] - collider.centre.z;
+          const float qx = m[0][0] * rx + m[1][0] * ry + m[2][0] * rz;
+          const float qy = m[0][1] * rx + m[1][1] * ry + m[2][1] * rz;
+          const float qz = m[0][2] * rx + m[1][2] * ry + m[2][2] * rz;
+          inside[l] = qx * qx + qy * qy + qz * qz < target[l] ? 1.0f : 0.0f;
+        }
         for (int l = 0; l < used; ++l)
         {
+          if (inside[l] == 0.0f)
+          {
+            continue;
+          }
           const glm::vec3 next(p.x[l], p.y[l], p.z[l]);
           if (collider.level(next) >= target[l])
           {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace hair
 {
@@ -31,6 +32,10 @@ constexpr float kMaxCandidatesPerTexel = 4096.0f; // bounds work on degenerate t
 
 int wrapIndex(int x, int size)
 {
+  if (x >= 0 && x < size)
+  {
+    return x; // the common case, without a division
+  }
   const int m = x % size;
   return m < 0 ? m + size : m;
 }
@@ -83,17 +88,61 @@ double clippedArea(const std::array<glm::vec2, 3>& t, double x, double y)
   return std::abs(twice) * 0.5;
 }
 
+/// The x-extent of triangle @p t within the strip y0 ≤ v ≤ y1 (with a small margin, so that
+/// rounding never hides a texel the barycentric test would accept); false when they miss.
+bool rowSpan(const std::array<glm::vec2, 3>& t, float y0, float y1, float& xMin, float& xMax)
+{
+  xMin = std::numeric_limits<float>::max();
+  xMax = -xMin;
+  for (int i = 0; i < 3; ++i)
+  {
+    const glm::vec2 a = t[i];
+    const glm::vec2 b = t[(i + 1) % 3];
+    if (a.y >= y0 && a.y <= y1)
+    {
+      xMin = std::min(xMin, a.x);
+      xMax = std::max(xMax, a.x);
+    }
+    for (const float bound : { y0, y1 })
+    {
+      if ((a.y - bound) * (b.y - bound) < 0.0f)
+      {
+        const float x = a.x + (bound - a.y) / (b.y - a.y) * (b.x - a.x);
+        xMin = std::min(xMin, x);
+        xMax = std::max(xMax, x);
+      }
+    }
+  }
+  xMin -= 1e-3f;
+  xMax += 1e-3f;
+  return xMin <= xMax;
+}
+
+/// A pore candidate of a texel: its position in the texel and the key of its random stream.
+struct Candidate
+{
+  glm::vec2 offset;
+  std::uint64_t key;
+};
+
 /// Per-tile scratch, reused across tiles of one thread.
 struct TileScratch
 {
   std::vector<StrandSeed> seeds;
   std::vector<glm::vec3> colours;
   std::vector<std::uint32_t> texels;
+  // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
+  std::vector<Candidate> candidates;
+  std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
+  std::vector<std::uint32_t> candidateCount;
   void clear()
   {
     seeds.clear();
     colours.clear();
     texels.clear();
+    candidates.clear();
+    candidateStart.assign(static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
+    candidateCount.assign(candidateStart.size(), 0);
   }
 };
 thread_local TileScratch tScratch;
@@ -127,15 +176,16 @@ struct StrandFactory
     std::uint32_t texel, KeyedRandom& rng, TileScratch& out) const
   {
     const GrowthParameters& g = style.growth;
-    uv.x -= std::floor(uv.x);
-    const glm::vec3 jitter(rng.symmetric(), rng.symmetric(), rng.symmetric());
+    uv.x -= static_cast<float>(floorToInt(uv.x));
+    // Braces: list-initialisation evaluates left to right, so the draws have a fixed order.
+    const glm::vec3 jitter{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
     glm::vec3 direction =
       normal + g.directionJitter * jitter + g.combScale * style.comb.sample(uv.x, uv.y);
     const float dirLength = glm::length(direction);
     direction = dirLength > 1e-6f ? direction / dirLength : normal;
     const float strandLength = length * std::max(0.0f, 1.0f + g.lengthJitter * rng.symmetric());
     const float shade = 1.0f + g.colourJitter * rng.symmetric();
-    const glm::vec3 tint(rng.symmetric(), rng.symmetric(), rng.symmetric());
+    const glm::vec3 tint{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
     const glm::vec3 colour = glm::clamp(
       style.colour.sample(uv.x, uv.y) * shade * (glm::vec3(1.0f) + 0.3f * g.colourJitter * tint),
       0.0f, 1.0f);
@@ -439,9 +489,26 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
     const FaceRecord& r = faces_[f];
     const int y0 = std::max(r.y0, ty0);
     const int y1 = std::min(r.y1, ty1);
+    const glm::vec2 e1 = r.uv[1] - r.uv[0];
+    const glm::vec2 e2 = r.uv[2] - r.uv[0];
     for (int y = y0; y <= y1; ++y)
     {
-      for (int x = r.x0; x <= r.x1; ++x)
+      // Only the texels of this row that the triangle reaches: faces stretched by a mapping
+      // (near a cylinder's axis) have wide boxes but thin rows.
+      int xBegin = r.x0;
+      int xEnd = r.x1;
+      if (xEnd - xBegin > 2)
+      {
+        float spanMin = 0.0f;
+        float spanMax = 0.0f;
+        if (!rowSpan(r.uv, static_cast<float>(y), static_cast<float>(y + 1), spanMin, spanMax))
+        {
+          continue;
+        }
+        xBegin = std::max(xBegin, floorToInt(spanMin));
+        xEnd = std::min(xEnd, floorToInt(spanMax));
+      }
+      for (int x = xBegin; x <= xEnd; ++x)
       {
         const int wx = wrapIndex(x, width_);
         if (wx / kTileSize != tileX)
@@ -455,19 +522,51 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
           continue;
         }
         const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + wx);
-        const std::uint64_t texelKey = hashKey(g.seed, texel);
-        // Per texel: the texel's pores are shared by every face over it, and each face keeps
-        // the ones inside it. Per area: each face draws its own, in proportion to its area.
-        const std::uint64_t key = perArea ? hashKey(texelKey, 0x100000000ull + f) : texelKey;
-        KeyedRandom countRng(key);
-        const float expected = g.maxDensity * density * (perArea ? r.areaRatio : 1.0f);
-        const std::uint32_t count = stochasticCount(expected, countRng);
+        const Candidate* candidates = nullptr;
+        std::uint32_t count = 0;
+        if (perArea)
+        {
+          // Each face draws its own pores, in proportion to its object-space area.
+          const std::uint64_t key = hashKey(hashKey(g.seed, texel), 0x100000000ull + f);
+          KeyedRandom countRng(key);
+          count = stochasticCount(g.maxDensity * density * r.areaRatio, countRng);
+          scratch.candidates.resize(count);
+          for (std::uint32_t k = 0; k < count; ++k)
+          {
+            const std::uint64_t poreKey = hashKey(key, k + 1);
+            KeyedRandom rng(poreKey);
+            const float u = rng.uniform();
+            scratch.candidates[k] = { glm::vec2(u, rng.uniform()), poreKey };
+          }
+          candidates = scratch.candidates.data();
+        }
+        else
+        {
+          // The texel's pores are shared by every face over it; each face keeps those inside
+          // it. Drawn once per tile and texel, not once per face.
+          const std::size_t local =
+            static_cast<std::size_t>(y - ty0) * kTileSize + static_cast<std::size_t>(wx - tileX * kTileSize);
+          if (scratch.candidateStart[local] < 0)
+          {
+            const std::uint64_t texelKey = hashKey(g.seed, texel);
+            KeyedRandom countRng(texelKey);
+            const std::uint32_t n = stochasticCount(g.maxDensity * density, countRng);
+            scratch.candidateStart[local] = static_cast<std::int32_t>(scratch.candidates.size());
+            scratch.candidateCount[local] = n;
+            for (std::uint32_t k = 0; k < n; ++k)
+            {
+              const std::uint64_t poreKey = hashKey(texelKey, k + 1);
+              KeyedRandom rng(poreKey);
+              const float u = rng.uniform();
+              scratch.candidates.push_back({ glm::vec2(u, rng.uniform()), poreKey });
+            }
+          }
+          candidates = scratch.candidates.data() + scratch.candidateStart[local];
+          count = scratch.candidateCount[local];
+        }
         for (std::uint32_t k = 0; k < count; ++k)
         {
-          KeyedRandom rng(hashKey(key, k + 1));
-          const glm::vec2 q(static_cast<float>(x) + rng.uniform(), static_cast<float>(y) + rng.uniform());
-          const glm::vec2 e1 = r.uv[1] - r.uv[0];
-          const glm::vec2 e2 = r.uv[2] - r.uv[0];
+          const glm::vec2 q = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
           const glm::vec2 e = q - r.uv[0];
           const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
           const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
@@ -480,6 +579,8 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
           glm::vec3 normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
           const float normalLength = glm::length(normal);
           normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+          // The strand's own draws continue the pore's stream after its two position draws.
+          KeyedRandom rng(candidates[k].key, 2);
           factory.make(root, normal, q * inverseSize, length, texel, rng, scratch);
         }
       }
@@ -518,8 +619,9 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
       for (std::uint32_t k = 0; k < count; ++k)
       {
         KeyedRandom rng(hashKey(key, k + 1));
-        const glm::vec2 uv((static_cast<float>(x) + rng.uniform()) * du,
-          (static_cast<float>(y) + rng.uniform()) * dv);
+        const float ru = rng.uniform(); // two statements: argument order is unspecified
+        const float rv = rng.uniform();
+        const glm::vec2 uv((static_cast<float>(x) + ru) * du, (static_cast<float>(y) + rv) * dv);
         const SurfacePoint p = parametric_->evaluate(uv.x, uv.y);
         factory.make(p.position, p.normal, uv, length, texel, rng, scratch);
       }

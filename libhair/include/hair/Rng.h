@@ -32,7 +32,10 @@ constexpr std::uint64_t hashKey(std::uint64_t a, std::uint64_t b)
 class KeyedRandom
 {
 public:
-  constexpr explicit KeyedRandom(std::uint64_t key) : key_(key) {}
+  constexpr explicit KeyedRandom(std::uint64_t key, std::uint64_t counter = 0)
+    : key_(key), counter_(counter)
+  {
+  }
 
   constexpr std::uint64_t nextBits() { return mix64(key_ + (counter_++) * 0x9e3779b97f4a7c15ull); }
   /// Uniform in [0, 1) with 24 bits, exactly representable as float.

@@ -12,10 +12,17 @@
 
 namespace hair
 {
+/// floor() for floats in int range, without the libm call that SSE2 code makes of std::floor.
+inline int floorToInt(float x)
+{
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i) ? 1 : 0);
+}
+
 /// Nearest texel index of texture coordinate @p t in [0, 1) over @p size texels, clamped.
 inline int texelIndex(float t, int size)
 {
-  return std::clamp(static_cast<int>(std::floor(t * static_cast<float>(size))), 0, size - 1);
+  return std::clamp(floorToInt(t * static_cast<float>(size)), 0, size - 1);
 }
 
 /**
