@@ -111,7 +111,7 @@ void regrowBlock(benchmark::State& state, const std::string& meshName)
   {
     const int x = 120 + 8 * (i % 4);
     const int y = 100 + 8 * (i++ % 3);
-    const auto tiles = grower.regrow(groom, { x, y, x + 16, y + 16 }, 1);
+    const auto tiles = grower.regrow(groom, { x, y, x + 16, y + 16 }, static_cast<int>(state.range(0)));
     regrown = 0;
     for (const std::size_t t : tiles)
     {
@@ -133,7 +133,7 @@ void registerAll()
       ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark(("Regrow16x16/" + name).c_str(),
       [name](benchmark::State& s) { regrowBlock(s, name); })
-      ->Unit(benchmark::kMicrosecond)->UseRealTime();
+      ->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
   }
   for (const double strands : { 250000.0, 500000.0, 1000000.0 })
   {

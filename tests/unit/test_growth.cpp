@@ -292,3 +292,42 @@ TEST(Growth, CombVectorTurnsInitialDirection)
   EXPECT_GT(upCombed / count, 0.9);
 }
 } // namespace
+
+namespace
+{
+TEST(Growth, GrowthRateTimesTimeLengthensStrands)
+{
+  hair::Style style = uniformStyle(32, 1.0f, 0.25f, 2.0f);
+  style.growth.lengthJitter = 0.0f;
+  style.growth.maxGrowthRate = 0.5f;
+  for (int y = 0; y < 32; ++y)
+  {
+    for (int x = 0; x < 32; ++x)
+    {
+      style.placement.image.at(x, y, 2) = 1.0f;
+    }
+  }
+  const hair::TriangleMesh mesh = cylinderMesh();
+  for (const float time : { 0.0f, 1.0f, 3.0f })
+  {
+    style.growth.time = time;
+    const hair::Groom groom = hair::HairGrower(mesh, style).grow();
+    ASSERT_GT(groom.strandCount(), 0u);
+    for (const float length : groom.tile(0).lengths)
+    {
+      EXPECT_NEAR(length, 0.25f + 0.5f * time, 1e-5f);
+    }
+  }
+}
+
+TEST(Growth, PerAreaModeOnAMeshGrowsDensityTimesArea)
+{
+  hair::Style style = uniformStyle(64, 1.0f, 0.3f, 5.0f);
+  style.growth.densityMode = hair::DensityMode::PerArea;
+  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::HairGrower grower(mesh, style);
+  const double area = hair::surfaceArea(mesh);
+  EXPECT_NEAR(grower.expectedStrandCount(), 5.0 * area, 0.01 * 5.0 * area);
+  EXPECT_NEAR(static_cast<double>(grower.grow().strandCount()), 5.0 * area, 5.0 * std::sqrt(5.0 * area));
+}
+} // namespace

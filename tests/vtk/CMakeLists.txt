@@ -38,3 +38,34 @@ endforeach()
 follicle_add_image_test(NAME vtk_image_test_detects_difference
   COMMAND follicle_render_test_scene @OUTPUT@ top THRESHOLD 0.15
   BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/vtk_render_sphere_front.png LABELS vtk WILL_FAIL)
+
+# vtkHairStrandActor's modes on the same scene (issue 3). Flat, asked for explicitly, must still
+# match the front baseline drawn before shading existed.
+follicle_add_image_test(NAME vtk_render_sphere_flat
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading flat THRESHOLD 0.15
+  BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/vtk_render_sphere_front.png LABELS vtk)
+follicle_add_image_test(NAME vtk_render_sphere_kajiya_kay
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay THRESHOLD 0.15
+  LABELS vtk)
+# Kajiya-Kay must differ from flat: the Kajiya-Kay image against the flat baseline fails.
+follicle_add_image_test(NAME vtk_kajiya_kay_differs_from_flat
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay THRESHOLD 0.15
+  BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/vtk_render_sphere_front.png LABELS vtk WILL_FAIL)
+# Wide lines on a driver whose widest line is 1 pixel: VTK's geometry shader path.
+follicle_add_image_test(NAME vtk_render_sphere_kajiya_kay_wide
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay --line-width 6
+    --small-line-driver THRESHOLD 0.15 LABELS vtk)
+follicle_add_image_test(NAME vtk_render_sphere_root_to_tip
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay --root-to-tip 0.8
+  THRESHOLD 0.15 LABELS vtk)
+# World width: the same strands at zoom 1 and 0.5 (half the pixels per world unit).
+follicle_add_image_test(NAME vtk_render_sphere_world_width_near
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay --world-width 0.03
+  THRESHOLD 0.15 LABELS vtk)
+follicle_add_image_test(NAME vtk_render_sphere_world_width_far
+  COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay --world-width 0.03
+    --zoom 0.5 THRESHOLD 0.15 LABELS vtk)
+follicle_add_image_test(NAME vtk_render_sphere_volume
+  COMMAND follicle_render_test_scene @OUTPUT@ front --show-volume THRESHOLD 0.15 LABELS vtk)
+follicle_add_image_test(NAME vtk_render_sphere_texture
+  COMMAND follicle_render_test_scene @OUTPUT@ front --texture-surface THRESHOLD 0.15 LABELS vtk)
