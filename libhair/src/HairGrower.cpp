@@ -593,7 +593,6 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
   TileScratch& scratch = tScratch;
   const GrowthParameters& g = style_->growth;
   const StrandFactory factory{ *style_, width_, height_ };
-  const bool perArea = g.densityMode == DensityMode::PerArea;
   const float du = 1.0f / static_cast<float>(width_);
   const float dv = 1.0f / static_cast<float>(height_);
   for (int y = tileY * kTileSize; y < std::min(height_, (tileY + 1) * kTileSize); ++y)
@@ -608,14 +607,8 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
       }
       const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + x);
       const std::uint64_t key = hashKey(g.seed, texel);
-      float expected = g.maxDensity * density;
-      if (perArea)
-      {
-        const SurfacePoint centre = parametric_->evaluate((x + 0.5f) * du, (y + 0.5f) * dv);
-        expected *= glm::length(glm::cross(centre.dPdu, centre.dPdv)) * du * dv;
-      }
       KeyedRandom countRng(key);
-      const std::uint32_t count = stochasticCount(expected, countRng);
+      const std::uint32_t count = stochasticCount(parametricTexelRate(x, y), countRng);
       for (std::uint32_t k = 0; k < count; ++k)
       {
         KeyedRandom rng(hashKey(key, k + 1));
@@ -629,6 +622,22 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
   }
 }
 
+float HairGrower::parametricTexelRate(int x, int y) const
+{
+  const GrowthParameters& g = style_->growth;
+  float rate = g.maxDensity * style_->placement.density(x, y);
+  if (g.densityMode == DensityMode::PerArea)
+  {
+    // Strands per unit area × the texel's patch area, |∂P/∂u × ∂P/∂v| du dv at its centre.
+    const float du = 1.0f / static_cast<float>(width_);
+    const float dv = 1.0f / static_cast<float>(height_);
+    const SurfacePoint c = parametric_->evaluate((static_cast<float>(x) + 0.5f) * du,
+      (static_cast<float>(y) + 0.5f) * dv);
+    rate *= glm::length(glm::cross(c.dPdu, c.dPdv)) * du * dv;
+  }
+  return rate;
+}
+
 double HairGrower::expectedStrandCount() const
 {
   const GrowthParameters& g = style_->growth;
@@ -637,23 +646,14 @@ double HairGrower::expectedStrandCount() const
   double total = 0.0;
   if (isAnalytic())
   {
-    const float du = 1.0f / static_cast<float>(width_);
-    const float dv = 1.0f / static_cast<float>(height_);
     for (int y = 0; y < height_; ++y)
     {
       for (int x = 0; x < width_; ++x)
       {
-        if (factory.baseLength(x, y) <= 0.0f)
+        if (factory.baseLength(x, y) > 0.0f)
         {
-          continue;
+          total += parametricTexelRate(x, y);
         }
-        double rate = g.maxDensity * style_->placement.density(x, y);
-        if (perArea)
-        {
-          const SurfacePoint c = parametric_->evaluate((x + 0.5f) * du, (y + 0.5f) * dv);
-          rate *= glm::length(glm::cross(c.dPdu, c.dPdv)) * du * dv;
-        }
-        total += rate;
       }
     }
     return total;

@@ -92,7 +92,8 @@ private:
   void growTile(std::size_t tile, StrandTile& out) const;
   void growMeshTile(int tileX, int tileY) const;
   void growParametricTile(int tileX, int tileY) const;
-  void growSingleStrands(StrandTile& out) const;
+  /// Expected strands of texel (x, y) of a parametric surface grown on its own parameters.
+  float parametricTexelRate(int x, int y) const;
 
   const Style* style_ = nullptr;
   const ParametricSurface* parametric_ = nullptr;

@@ -41,21 +41,28 @@ struct PlacementMap
 };
 
 /**
- * @class ColourMap
- * @brief Display RGB (sRGB, as painted) in [0, 1] per texel: every strand of a texel takes it.
+ * @class Vector3Map
+ * @brief Three channels per texel read as a vector, sampled at the nearest texel: the shape
+ * shared by the colour and comb maps.
  */
-struct ColourMap
+struct Vector3Map
 {
   Image image;
 
-  glm::vec3 colour(int x, int y) const
-  {
-    return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) };
-  }
+  glm::vec3 at(int x, int y) const { return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) }; }
   glm::vec3 sample(float u, float v) const
   {
-    return colour(texelIndex(u, image.width()), texelIndex(v, image.height()));
+    return at(texelIndex(u, image.width()), texelIndex(v, image.height()));
   }
+};
+
+/**
+ * @class ColourMap
+ * @brief Display RGB (sRGB, as painted) in [0, 1] per texel: every strand of a texel takes it.
+ */
+struct ColourMap : Vector3Map
+{
+  glm::vec3 colour(int x, int y) const { return at(x, y); }
 };
 
 /**
@@ -64,17 +71,8 @@ struct ColourMap
  *
  * Held decoded: 8/16-bit files use the normal-map encoding (v = 2c - 1), float files raw values.
  */
-struct CombMap
+struct CombMap : Vector3Map
 {
-  Image image;
-
-  glm::vec3 vector(int x, int y) const
-  {
-    return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) };
-  }
-  glm::vec3 sample(float u, float v) const
-  {
-    return vector(texelIndex(u, image.width()), texelIndex(v, image.height()));
-  }
+  glm::vec3 vector(int x, int y) const { return at(x, y); }
 };
 } // namespace hair
