@@ -13,9 +13,21 @@ set(VTK_LIBRARIES ${VTK_LIBRARIES} PARENT_SCOPE)
 file(GLOB FOLLICLE_VTK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
 file(GLOB FOLLICLE_VTK_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
-add_library(follicle_vtk ${FOLLICLE_VTK_SOURCES} ${FOLLICLE_VTK_HEADERS})
+# The strand shaders live in shaders/*.glsl and are embedded into a generated header at build
+# time (EmbedShaders.cmake), so the library carries them and editing one rebuilds it.
+file(GLOB FOLLICLE_SHADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+set(FOLLICLE_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/FollicleShaders.h)
+add_custom_command(OUTPUT ${FOLLICLE_SHADER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${FOLLICLE_SHADER_HEADER} "-DSOURCES=${FOLLICLE_SHADER_SOURCES}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/shaders/EmbedShaders.cmake
+  DEPENDS ${FOLLICLE_SHADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/EmbedShaders.cmake
+  COMMENT "Embedding the strand shaders"
+  VERBATIM)
+
+add_library(follicle_vtk ${FOLLICLE_VTK_SOURCES} ${FOLLICLE_VTK_HEADERS} ${FOLLICLE_SHADER_HEADER})
 add_library(Follicle::vtk_widgets ALIAS follicle_vtk)
-target_include_directories(follicle_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(follicle_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # VTK's headers do not build cleanly with our warning set. The VTK:: targets are imported, so
 # their include directories reach this target and its consumers as SYSTEM (-isystem) and
 # -Werror judges only our code; NO_SYSTEM_FROM_IMPORTED OFF states that we rely on it.

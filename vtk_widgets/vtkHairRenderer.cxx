@@ -1,28 +1,43 @@
 #include "vtkHairRenderer.h"
 
 #include "vtkHairMeshConversion.h"
+#include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
 #include "hair/AtomicFile.h"
 #include "hair/Error.h"
 #include "hair/Groom.h"
+#include "hair/Image.h"
+#include "hair/Mapping.h"
 #include "hair/TriangleMesh.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTexture.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -77,6 +92,19 @@ void checkOptions(const RenderOptions& options)
   {
     throw hair::Error("line width must be positive, got " + std::to_string(options.lineWidth));
   }
+  if (!(options.worldWidth >= 0.0) || !std::isfinite(options.worldWidth))
+  {
+    throw hair::Error(
+      "world width must be 0 or positive, got " + std::to_string(options.worldWidth));
+  }
+  if (!(options.rootToTip >= 0.0 && options.rootToTip <= 1.0))
+  {
+    throw hair::Error("root-to-tip must be in [0, 1], got " + std::to_string(options.rootToTip));
+  }
+  if (!std::isfinite(options.lightAzimuth) || !(std::abs(options.lightElevation) <= 90.0))
+  {
+    throw hair::Error("light azimuth must be finite and elevation in [-90, 90] degrees");
+  }
   viewDirection(options.view);
   // VTK aborts the process when it cannot open a display; fail politely instead.
   const char* display = std::getenv("DISPLAY");
@@ -85,6 +113,57 @@ void checkOptions(const RenderOptions& options)
     throw hair::Error("rendering needs an X display (VTK 9.1 on Debian has no EGL/OSMesa): "
                       "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
   }
+}
+
+/// @p image (display values in [0, 1]) as an 8-bit RGB vtkImageData; rows are bottom-up in
+/// both, so texture v = 0 is row 0 as in libhair.
+vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image)
+{
+  auto data = vtkSmartPointer<vtkImageData>::New();
+  data->SetDimensions(image.width(), image.height(), 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(data->GetScalarPointer());
+  const int channels = image.channels();
+  for (int y = 0; y < image.height(); ++y)
+  {
+    for (int x = 0; x < image.width(); ++x)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const float value = image.at(x, y, channels >= 3 ? c : 0);
+        const float clamped = std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
+        *out++ = static_cast<unsigned char>(std::lround(clamped * 255.0f));
+      }
+    }
+  }
+  return data;
+}
+
+/// The unit sphere mapped onto @p volume: x → centre + axes · (radii ∘ x).
+vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume)
+{
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(16);
+  auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int column = 0; column < 3; ++column)
+    {
+      // glm is column-major: axes[column] is the unit axis that radii[column] scales.
+      matrix->SetElement(row, column, volume.axes[column][row] * volume.radii[column]);
+    }
+    matrix->SetElement(row, 3, volume.centre[row]);
+  }
+  auto transform = vtkSmartPointer<vtkTransform>::New();
+  transform->SetMatrix(matrix);
+  auto filter = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+  filter->SetInputConnection(sphere->GetOutputPort());
+  filter->SetTransform(transform);
+  filter->Update();
+  vtkSmartPointer<vtkPolyData> output = filter->GetOutput();
+  return output;
 }
 
 /// Grows @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) to hold @p data's points.
@@ -105,11 +184,50 @@ void addBounds(vtkPolyData* data, double bounds[6], bool& any)
 }
 } // namespace
 
+std::optional<StrandShading> parseStrandShading(const std::string& name)
+{
+  if (name == "flat")
+  {
+    return StrandShading::Flat;
+  }
+  if (name == "kajiya-kay")
+  {
+    return StrandShading::KajiyaKay;
+  }
+  return std::nullopt;
+}
+
+std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
+  const hair::ResolvedMapping& mapping)
+{
+  if (mapping.kind == hair::MappingKind::ExplicitUV ||
+    mapping.kind == hair::MappingKind::Parametric)
+  {
+    return mesh.hasUVs() ? mesh.uvs : std::vector<glm::vec2>{};
+  }
+  std::vector<glm::vec2> uvs;
+  uvs.reserve(mesh.positions.size());
+  for (const glm::vec3& p : mesh.positions)
+  {
+    uvs.push_back(mapping.map(p));
+  }
+  return uvs;
+}
+
 vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
-  const RenderOptions& options)
+  const RenderOptions& options,
+  const RenderExtras& extras)
 {
   checkOptions(options);
+  const bool texture = options.textureSurface && extras.surfaceTexture &&
+    !extras.surfaceTexture->empty() && extras.surfaceTexture->channels() > 0;
+  if (texture && extras.surfaceUVs.size() != surface.positions.size())
+  {
+    throw hair::Error("surface texture needs one UV per vertex: got " +
+      std::to_string(extras.surfaceUVs.size()) + " for " +
+      std::to_string(surface.positions.size()) + " vertices");
+  }
 
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(options.background.data());
@@ -119,6 +237,18 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   if (options.showSurface && !surface.positions.empty() && !surface.faces.empty())
   {
     vtkSmartPointer<vtkPolyData> surfaceData = toPolyData(surface);
+    if (texture)
+    {
+      auto uvs = vtkSmartPointer<vtkFloatArray>::New();
+      uvs->SetName("TextureUV");
+      uvs->SetNumberOfComponents(2);
+      uvs->SetNumberOfTuples(static_cast<vtkIdType>(extras.surfaceUVs.size()));
+      for (std::size_t i = 0; i < extras.surfaceUVs.size(); ++i)
+      {
+        uvs->SetTypedTuple(static_cast<vtkIdType>(i), &extras.surfaceUVs[i].x);
+      }
+      surfaceData->GetPointData()->SetTCoords(uvs);
+    }
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     if (surface.hasNormals())
     {
@@ -142,9 +272,36 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(
       options.skinColour[0], options.skinColour[1], options.skinColour[2]);
+    if (texture)
+    {
+      // White, so that the lit texture shows the map as painted rather than tinted by skin.
+      actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+      auto map = vtkSmartPointer<vtkTexture>::New();
+      map->SetInputData(toVtkImage(*extras.surfaceTexture));
+      map->InterpolateOn();
+      map->RepeatOn(); // wrapping mappings give u slightly past 1 at the seam
+      actor->SetTexture(map);
+    }
     actor->GetProperty()->SetInterpolationToGouraud();
     renderer->AddActor(actor);
     addBounds(surfaceData, bounds, anyBounds);
+  }
+
+  if (options.showVolume && extras.volume)
+  {
+    vtkSmartPointer<vtkPolyData> volumeData = volumeWireframe(*extras.volume);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(volumeData);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    property->SetRepresentationToWireframe();
+    property->LightingOff();
+    property->SetColor(0.55, 0.8, 1.0);
+    property->SetOpacity(0.35);
+    renderer->AddActor(actor);
+    addBounds(volumeData, bounds, anyBounds);
   }
 
   auto strands = vtkSmartPointer<vtkHairStrandSource>::New();
@@ -155,19 +312,17 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper->SetInputData(strandData);
-    mapper->ScalarVisibilityOn();
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray("Colour");
-    // The bytes are already display colours: no lookup table, no lighting.
-    mapper->SetColorModeToDirectScalars();
-    auto actor = vtkSmartPointer<vtkActor>::New();
+    // The actor sets up the mapper: colours as direct scalars, shading attributes if needed.
+    auto actor = vtkSmartPointer<vtkHairStrandActor>::New();
     actor->SetMapper(mapper);
-    vtkProperty* property = actor->GetProperty();
-    property->LightingOff();
-    property->SetAmbient(1.0);
-    property->SetDiffuse(0.0);
-    property->SetSpecular(0.0);
-    property->SetLineWidth(static_cast<float>(options.lineWidth));
+    actor->SetShadingMode(options.shading == StrandShading::KajiyaKay
+        ? vtkHairStrandActor::KajiyaKay
+        : vtkHairStrandActor::Flat);
+    actor->SetRootToTip(options.rootToTip);
+    actor->SetLineWidth(options.lineWidth);
+    actor->SetWorldWidth(options.worldWidth);
+    actor->SetKeyLightAzimuth(options.lightAzimuth);
+    actor->SetKeyLightElevation(options.lightElevation);
     renderer->AddActor(actor);
     addBounds(strandData, bounds, anyBounds);
   }
@@ -211,9 +366,10 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
 void renderToPng(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
-  const std::string& pngPath)
+  const std::string& pngPath,
+  const RenderExtras& extras)
 {
-  vtkSmartPointer<vtkImageData> image = renderToImage(surface, groom, options);
+  vtkSmartPointer<vtkImageData> image = renderToImage(surface, groom, options, extras);
 
   // Same atomic-replace rule as libhair's writers: a unique sibling, then a rename.
   const std::filesystem::path temporary = hair::temporarySiblingPath(pngPath);

@@ -7,16 +7,24 @@
  * under `xvfb-run -a -s "-screen 0 1280x1024x24"` where there is no display. Without DISPLAY
  * these functions throw instead of letting VTK abort.
  */
+#include "hair/BoundingVolume.h"
+
 #include <vtkSmartPointer.h>
 
+#include <glm/vec2.hpp>
+
 #include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 class vtkImageData;
 
 namespace hair
 {
 class Groom;
+class Image;
+struct ResolvedMapping;
 struct TriangleMesh;
 } // namespace hair
 
@@ -34,6 +42,15 @@ namespace follicle
  * Y is up in every view but "top". The camera frames the bounding box of everything drawn,
  * centred on its centre; zoom > 1 then moves in (VTK's vtkCamera::Zoom).
  */
+enum class StrandShading
+{
+  Flat,     ///< unlit, each strand in its colour (VTK's own lines)
+  KajiyaKay ///< Kajiya-Kay lit by a headlight and a key light (vtkHairStrandActor)
+};
+
+/// "flat" or "kajiya-kay"; nothing for anything else.
+std::optional<StrandShading> parseStrandShading(const std::string& name);
+
 struct RenderOptions
 {
   int width = 800;
@@ -44,20 +61,56 @@ struct RenderOptions
   std::array<double, 3> skinColour{ 0.87, 0.72, 0.63 }; ///< RGB in [0, 1]
   double lineWidth = 1.0;                               ///< strand width in pixels
   bool showSurface = true;                              ///< draw the surface under the strands
+  StrandShading shading = StrandShading::Flat;
+  double rootToTip = 0.0;       ///< 0..1: darker roots, lighter tips (vtkHairStrandActor)
+  double worldWidth = 0.0;      ///< > 0: strand width in world units, replaces lineWidth
+  double lightAzimuth = 40.0;   ///< key light, degrees right of the camera (Kajiya-Kay)
+  double lightElevation = 35.0; ///< key light, degrees above the camera (Kajiya-Kay)
+  bool showVolume = false;      ///< draw RenderExtras::volume as a translucent wireframe
+  bool textureSurface = false;  ///< draw RenderExtras::surfaceTexture on the surface
 };
 
 /**
- * Renders @p surface (smooth shaded, skin coloured) and @p groom (lines in their own colours,
- * unlit) off-screen and returns the RGB image, options.width × options.height, rows bottom-up
- * as VTK stores them. Colours in the options are display values, written to the image as they
- * are, and so are strand colours (see vtkHairStrandSource). An empty
+ * @brief What a render may show besides the surface and the strands.
+ *
+ * The texture is drawn only with RenderOptions::textureSurface, the volume only with
+ * RenderOptions::showVolume; either missing then draws nothing extra.
+ */
+struct RenderExtras
+{
+  std::optional<hair::BoundingVolume> volume; ///< the style's collision ellipsoid
+  /// A map to paint on the surface (the colour map: display RGB in [0, 1], row 0 at v = 0).
+  /// Not owned; must outlive the call.
+  const hair::Image* surfaceTexture = nullptr;
+  /// Its texture coordinates, one per surface vertex (see surfaceTextureCoordinates()).
+  std::vector<glm::vec2> surfaceUVs;
+};
+
+/**
+ * Per-vertex texture coordinates of @p mesh under @p mapping, to show a map on the surface:
+ * the mesh's own UVs for explicit-UV and parametric mappings (empty if it has none), the
+ * mapping's (u, v) for cylindrical and spherical ones. Per vertex, not per face: faces across
+ * the u = 0/1 seam of a wrapping mapping interpolate u backwards across the whole map and show
+ * a smeared strip there. Acceptable for a preview; growth uses the per-face, unwrapped UVs.
+ */
+std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
+  const hair::ResolvedMapping& mapping);
+
+/**
+ * Renders @p surface (smooth shaded, skin coloured, or textured) and @p groom (lines in their
+ * own colours, flat or Kajiya-Kay: vtkHairStrandActor) off-screen and returns the RGB image,
+ * options.width × options.height, rows bottom-up as VTK stores them. Colours in the options are
+ * display values, written to the image as they are, and so are flat strand colours (see
+ * vtkHairStrandSource). The camera frames everything drawn, the volume included. An empty
  * scene gives a background-only image.
- * @throws hair::Error for bad options (size ≤ 0, unknown view, zoom ≤ 0, line width ≤ 0) or
- * no X display.
+ * @throws hair::Error for bad options (size ≤ 0, unknown view, zoom ≤ 0, line width ≤ 0,
+ * world width < 0, root-to-tip outside [0, 1], surface UVs not one per vertex) or no X
+ * display.
  */
 vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
-  const RenderOptions& options);
+  const RenderOptions& options,
+  const RenderExtras& extras = {});
 
 /**
  * renderToImage(), written to @p pngPath as an 8-bit RGB PNG. The image goes to a temporary
@@ -68,5 +121,6 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
 void renderToPng(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
-  const std::string& pngPath);
+  const std::string& pngPath,
+  const RenderExtras& extras = {});
 } // namespace follicle

@@ -16,13 +16,19 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <glm/geometric.hpp>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkHairStrandSource);
@@ -99,10 +105,41 @@ void strandParameters(const glm::vec3* p, vtkIdType n, float* s)
   s[n - 1] = 1.0f;
 }
 /**
+ * Gives @p array @p values uninitialised values. Large buffers are 2 MiB aligned and advised
+ * as transparent huge pages: the first build writes ~60 MB of fresh memory for 100k strands,
+ * and on the test machines a 4 KiB page fault costs ~15 µs (80 MB: ~350 ms), a 2 MiB one about
+ * as much as 512 of them together cost zeroing alone (80 MB: ~10 ms). VTK frees the buffer
+ * with free(), which aligned_alloc memory allows. Small arrays take VTK's own allocation.
+ */
+template<typename Array>
+void allocateValues(Array* array, vtkIdType values)
+{
+  using Value = typename Array::ValueType;
+  constexpr std::size_t hugePage = std::size_t(2) << 20;
+  const std::size_t bytes = static_cast<std::size_t>(values) * sizeof(Value);
+  if (bytes < 2 * hugePage)
+  {
+    array->SetNumberOfValues(values);
+    return;
+  }
+  const std::size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage;
+  void* memory = std::aligned_alloc(hugePage, rounded);
+  if (!memory)
+  {
+    array->SetNumberOfValues(values); // let VTK report the failure its own way
+    return;
+  }
+#ifdef MADV_HUGEPAGE
+  // Advice only: where THP is off this changes nothing and the pages are 4 KiB.
+  madvise(memory, rounded, MADV_HUGEPAGE);
+#endif
+  array->SetArray(static_cast<Value*>(memory), values, 0, Array::VTK_DATA_ARRAY_FREE);
+}
+
+/**
  * @p previous if only this source still holds it (so rewriting it in place cannot change data
  * anyone else kept), else a new array; sized to @p tuples × @p components either way. Reusing
- * the buffers matters: for 100k strands, page-faulting ~80 MB of fresh memory is about a third
- * of the build time on the test machines.
+ * the buffers matters: page-faulting fresh memory is most of a first build (allocateValues).
  */
 template<typename Array>
 vtkSmartPointer<Array> reuseOrNew(vtkSmartPointer<Array>& previous,
@@ -110,15 +147,51 @@ vtkSmartPointer<Array> reuseOrNew(vtkSmartPointer<Array>& previous,
   int components,
   const char* name)
 {
-  if (!previous || previous->GetReferenceCount() != 1) // 1: held by the source alone
+  const bool reusable = previous && previous->GetReferenceCount() == 1; // held by us alone
+  if (!reusable)
   {
     previous = vtkSmartPointer<Array>::New();
   }
   vtkSmartPointer<Array> array = previous;
   array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
+  if (!reusable || array->GetNumberOfComponents() != components ||
+    array->GetNumberOfTuples() != tuples)
+  {
+    array->SetNumberOfComponents(components);
+    allocateValues(array.Get(), tuples * components);
+  }
   return array;
+}
+
+/// Cells of @p strands strands of @p nodes consecutive points each, as offsets + connectivity.
+template<typename IdArray>
+void setStrandCells(vtkCellArray* lines, vtkIdType strands, vtkIdType nodes)
+{
+  using Id = typename IdArray::ValueType;
+  auto connectivity = vtkSmartPointer<IdArray>::New();
+  auto offsets = vtkSmartPointer<IdArray>::New();
+  allocateValues(connectivity.Get(), strands * nodes);
+  allocateValues(offsets.Get(), strands + 1);
+  Id* connectivityIds = connectivity->GetPointer(0);
+  Id* offsetIds = offsets->GetPointer(0);
+  offsetIds[strands] = static_cast<Id>(strands * nodes);
+  constexpr vtkIdType chunk = 4096;
+  hair::parallelFor(static_cast<std::size_t>((strands + chunk - 1) / chunk),
+    0,
+    [&](std::size_t chunkIndex)
+    {
+      const vtkIdType begin = static_cast<vtkIdType>(chunkIndex) * chunk;
+      const vtkIdType end = std::min(begin + chunk, strands);
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        offsetIds[s] = static_cast<Id>(s * nodes);
+      }
+      for (vtkIdType j = begin * nodes; j < end * nodes; ++j)
+      {
+        connectivityIds[j] = static_cast<Id>(j);
+      }
+    });
+  lines->SetData(offsets, connectivity);
 }
 } // namespace
 
@@ -203,20 +276,29 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   points->SetData(pointArray);
   auto* xyz = reinterpret_cast<glm::vec3*>(pointArray->GetPointer(0));
 
-  // Per-strand linear colours, gathered so that the parallel loop below need not know tiles.
+  // Per-strand colours, gathered so that the strand loop below need not know tiles; tiles are
+  // copied in parallel, so that the fresh point buffer is also faulted in by every thread.
   std::vector<glm::vec3> linearColours(static_cast<std::size_t>(strandCount));
   {
-    vtkIdType strand = 0;
-    for (const hair::StrandTile& tile : groom->tiles())
+    const auto tiles = groom->tiles();
+    std::vector<vtkIdType> firstStrand(tiles.size() + 1, 0);
+    for (std::size_t t = 0; t < tiles.size(); ++t)
     {
-      if (tile.strandCount() == 0)
-      {
-        continue;
-      }
-      std::memcpy(xyz + strand * nodes, tile.nodes.data(), tile.nodes.size() * sizeof(glm::vec3));
-      std::copy(tile.colours.begin(), tile.colours.end(), linearColours.begin() + strand);
-      strand += static_cast<vtkIdType>(tile.strandCount());
+      firstStrand[t + 1] = firstStrand[t] + static_cast<vtkIdType>(tiles[t].strandCount());
     }
+    hair::parallelFor(tiles.size(),
+      0,
+      [&](std::size_t t)
+      {
+        const hair::StrandTile& tile = tiles[t];
+        if (tile.strandCount() == 0)
+        {
+          return;
+        }
+        std::memcpy(
+          xyz + firstStrand[t] * nodes, tile.nodes.data(), tile.nodes.size() * sizeof(glm::vec3));
+        std::copy(tile.colours.begin(), tile.colours.end(), linearColours.begin() + firstStrand[t]);
+      });
   }
 
   auto colours = reuseOrNew(this->Buffers->Colours, pointCount, 3, "Colour");
@@ -234,24 +316,10 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
     oldLines = vtkSmartPointer<vtkCellArray>::New();
   }
   vtkSmartPointer<vtkCellArray> lines = oldLines;
-  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
-  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
-  if (!keepCells)
-  {
-    connectivity->SetNumberOfTuples(pointCount);
-    offsets->SetNumberOfTuples(strandCount + 1);
-  }
-
   unsigned char* rgb = colours->GetPointer(0);
   auto* tangent = reinterpret_cast<glm::vec3*>(tangents->GetPointer(0));
   float* parameter = parameters->GetPointer(0);
-  vtkIdType* connectivityIds = keepCells ? nullptr : connectivity->GetPointer(0);
-  vtkIdType* offsetIds = keepCells ? nullptr : offsets->GetPointer(0);
   vtkIdType* ids = strandIds->GetPointer(0);
-  if (!keepCells)
-  {
-    offsetIds[strandCount] = pointCount;
-  }
 
   // Strands are independent: each thread fills whole chunks of strands. (libhair's loop, not
   // vtkSMPTools: VTK 9.1's vtkSMPTools.h does not compile as C++20.)
@@ -272,14 +340,6 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
         {
           std::memcpy(rgb + 3 * j, encoded, 3);
         }
-        if (connectivityIds)
-        {
-          for (vtkIdType j = first; j < first + nodes; ++j)
-          {
-            connectivityIds[j] = j;
-          }
-          offsetIds[s] = first;
-        }
         strandTangents(xyz + first, nodes, tangent + first);
         strandParameters(xyz + first, nodes, parameter + first);
         ids[s] = s;
@@ -288,7 +348,15 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
 
   if (!keepCells)
   {
-    lines->SetData(offsets, connectivity);
+    // 32-bit cells where the ids fit: half the memory to fault in and to read at upload.
+    if (pointCount <= std::numeric_limits<std::int32_t>::max())
+    {
+      setStrandCells<vtkTypeInt32Array>(lines, strandCount, nodes);
+    }
+    else
+    {
+      setStrandCells<vtkTypeInt64Array>(lines, strandCount, nodes);
+    }
   }
   this->Buffers->NodesPerStrand = nodes;
   // Reused arrays changed in place: mappers compare modification times before re-uploading.

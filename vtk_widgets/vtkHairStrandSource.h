@@ -16,7 +16,9 @@
  * source cannot see edits to the groom, so call GroomChanged() after regrowing (or Modified()).
  *
  * Cells are built with vtkCellArray::SetData(offsets, connectivity) rather than cell by cell,
- * in parallel over strands. The source keeps the arrays of its last output and, on the next
+ * in parallel over strands, with 32-bit ids while the point count allows. Large arrays are
+ * allocated 2 MiB aligned and advised as transparent huge pages: a first build of 100k strands
+ * writes ~60 MB of fresh memory, and 4 KiB page faults were most of its time. The source keeps the arrays of its last output and, on the next
  * update, rewrites in place those that nobody else references any more (and keeps the cells
  * if the strand and node counts are unchanged); arrays still referenced elsewhere, e.g. by a
  * shallow copy, are replaced by fresh ones, so kept copies never change.

@@ -14,7 +14,10 @@
 #include <vtkNew.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -36,6 +39,14 @@ std::string growUsage()
   --view V            front|back|left|right|top (default front)
   --zoom Z            camera zoom (default 1)
   --line-width W      strand width in pixels (default 1)
+  --world-width W     strand width in world units instead (thinner as the camera moves away)
+  --shading S         flat|kajiya-kay (default flat: unlit strand colours)
+  --root-to-tip F     0..1: darker roots, lighter tips (default 0)
+  --light-azimuth A   Kajiya-Kay key light, degrees right of the camera (default 40)
+  --light-elevation E Kajiya-Kay key light, degrees above the camera (default 35)
+  --background R,G,B  background colour, each in [0, 1] (default 0.1,0.1,0.12)
+  --show-volume       draw the style's bounding volume as a translucent wireframe
+  --texture-surface   paint the colour map on the surface (a preview: seams may smear)
   --quiet             no progress on stderr
 )";
 }
@@ -82,24 +93,25 @@ void writeStrands(const hair::Groom& groom, const std::string& path)
   hair::replaceWithTemporary(temporary, path);
 }
 
-double millisecondsSince(std::chrono::steady_clock::time_point start)
+std::array<double, 3> parseBackground(const std::string& text)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-} // namespace
-
-int runGrow(const std::vector<std::string>& args)
-{
-  const Arguments a(args,
-    { "--mesh", "--surface", "--style", "--seed", "--time", "--threads", "--remesh", "--out",
-      "--stats", "--render", "--size", "--view", "--zoom", "--line-width" },
-    { "--quiet" });
-  const bool quiet = a.has("--quiet");
-  if (a.has("--mesh") == a.has("--surface"))
+  std::array<double, 3> rgb{};
+  std::istringstream in(text);
+  char comma1 = 0;
+  char comma2 = 0;
+  in >> rgb[0] >> comma1 >> rgb[1] >> comma2 >> rgb[2];
+  const bool ok = in && comma1 == ',' && comma2 == ',' && (in >> std::ws).eof() &&
+    std::all_of(rgb.begin(), rgb.end(), [](double c) { return c >= 0.0 && c <= 1.0; });
+  if (!ok)
   {
-    throw UsageError{ "give exactly one of --mesh FILE and --surface NAME" };
+    throw UsageError{ "--background expects R,G,B with each in [0, 1], got '" + text + "'" };
   }
-  const int threads = a.integer("--threads", 0, 0, 1024);
+  return rgb;
+}
+
+/// The render options of the command line; checked here so that a bad one fails before growth.
+RenderOptions parseRenderOptions(const Arguments& a)
+{
   RenderOptions renderOptions;
   if (const auto size = a.value("--size"))
   {
@@ -117,6 +129,61 @@ int runGrow(const std::vector<std::string>& args)
   {
     throw UsageError{ "--zoom and --line-width must be positive" };
   }
+  renderOptions.worldWidth = a.number("--world-width", 0.0);
+  if (a.has("--world-width") && !(renderOptions.worldWidth > 0.0))
+  {
+    throw UsageError{ "--world-width must be positive" };
+  }
+  if (const auto shading = a.value("--shading"))
+  {
+    const auto parsed = parseStrandShading(*shading);
+    if (!parsed)
+    {
+      throw UsageError{ "--shading expects flat|kajiya-kay, got '" + *shading + "'" };
+    }
+    renderOptions.shading = *parsed;
+  }
+  renderOptions.rootToTip = a.number("--root-to-tip", 0.0);
+  if (!(renderOptions.rootToTip >= 0.0 && renderOptions.rootToTip <= 1.0))
+  {
+    throw UsageError{ "--root-to-tip must be in [0, 1]" };
+  }
+  renderOptions.lightAzimuth = a.number("--light-azimuth", renderOptions.lightAzimuth);
+  renderOptions.lightElevation = a.number("--light-elevation", renderOptions.lightElevation);
+  if (!std::isfinite(renderOptions.lightAzimuth) ||
+    !(std::abs(renderOptions.lightElevation) <= 90.0))
+  {
+    throw UsageError{ "--light-azimuth must be finite, --light-elevation in [-90, 90] degrees" };
+  }
+  if (const auto background = a.value("--background"))
+  {
+    renderOptions.background = parseBackground(*background);
+  }
+  renderOptions.showVolume = a.has("--show-volume");
+  renderOptions.textureSurface = a.has("--texture-surface");
+  return renderOptions;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+} // namespace
+
+int runGrow(const std::vector<std::string>& args)
+{
+  const Arguments a(args,
+    { "--mesh", "--surface", "--style", "--seed", "--time", "--threads", "--remesh", "--out",
+      "--stats", "--render", "--size", "--view", "--zoom", "--line-width", "--world-width",
+      "--shading", "--root-to-tip", "--light-azimuth", "--light-elevation", "--background" },
+    { "--quiet", "--show-volume", "--texture-surface" });
+  const bool quiet = a.has("--quiet");
+  if (a.has("--mesh") == a.has("--surface"))
+  {
+    throw UsageError{ "give exactly one of --mesh FILE and --surface NAME" };
+  }
+  const int threads = a.integer("--threads", 0, 0, 1024);
+  const RenderOptions renderOptions = parseRenderOptions(a);
 
   const auto progress = [quiet](const std::string& line)
   {
@@ -167,7 +234,23 @@ int runGrow(const std::vector<std::string>& args)
   if (const auto render = a.value("--render"))
   {
     const auto renderStart = std::chrono::steady_clock::now();
-    renderToPng(grower.displayMesh(), groom, renderOptions, *render);
+    RenderExtras extras;
+    extras.volume = grower.volume();
+    if (renderOptions.showVolume && !extras.volume)
+    {
+      progress("the style has no bounding volume: --show-volume draws nothing");
+    }
+    if (renderOptions.textureSurface)
+    {
+      extras.surfaceTexture = &grower.style().colour.image;
+      extras.surfaceUVs = surfaceTextureCoordinates(grower.displayMesh(), grower.mapping());
+      if (extras.surfaceUVs.empty())
+      {
+        progress("the surface has no texture coordinates: --texture-surface draws skin");
+        extras.surfaceTexture = nullptr;
+      }
+    }
+    renderToPng(grower.displayMesh(), groom, renderOptions, *render, extras);
     progress("rendered " + *render + " in " +
       std::to_string(static_cast<int>(millisecondsSince(renderStart))) + " ms");
   }

@@ -32,6 +32,7 @@ expect_exit(unknown_surface 1 "sphere" grow --surface teapot --style ${DEFAULT_S
 expect_exit(unknown_option 2 "--frobnicate" grow --frobnicate)
 expect_exit(missing_style 2 "--style" grow --mesh ${HEAD})
 expect_exit(bad_threads 2 "--threads" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --threads many)
+expect_exit(bad_shading 2 "--shading" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --shading phong)
 expect_exit(unknown_command 2 "unknown command" braid)
 
 # The default groom on the default head, rendered, against its baseline.

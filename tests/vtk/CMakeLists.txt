@@ -66,6 +66,6 @@ follicle_add_image_test(NAME vtk_render_sphere_world_width_far
   COMMAND follicle_render_test_scene @OUTPUT@ front --shading kajiya-kay --world-width 0.03
     --zoom 0.5 THRESHOLD 0.15 LABELS vtk)
 follicle_add_image_test(NAME vtk_render_sphere_volume
-  COMMAND follicle_render_test_scene @OUTPUT@ front --show-volume THRESHOLD 0.15 LABELS vtk)
+  COMMAND follicle_render_test_scene @OUTPUT@ left --show-volume THRESHOLD 0.15 LABELS vtk)
 follicle_add_image_test(NAME vtk_render_sphere_texture
   COMMAND follicle_render_test_scene @OUTPUT@ front --texture-surface THRESHOLD 0.15 LABELS vtk)

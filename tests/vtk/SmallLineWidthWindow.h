@@ -34,8 +34,11 @@ public:
   }
   // clang-format off
   vtkTypeMacro(vtkFollicleSmallLineWidthWindow, vtkXOpenGLRenderWindow)
-  // clang-format on
-  float GetMaximumHardwareLineWidth() override { return 1.0f; }
+    // clang-format on
+    float GetMaximumHardwareLineWidth() override
+  {
+    return 1.0f;
+  }
 
 protected:
   vtkFollicleSmallLineWidthWindow() = default;
@@ -56,8 +59,11 @@ public:
   }
   // clang-format off
   vtkTypeMacro(SmallLineWidthFactory, vtkObjectFactory)
-  // clang-format on
-  const char* GetVTKSourceVersion() override { return VTK_SOURCE_VERSION; }
+    // clang-format on
+    const char* GetVTKSourceVersion() override
+  {
+    return VTK_SOURCE_VERSION;
+  }
   const char* GetDescription() override { return "Follicle tests: 1-pixel line width driver"; }
 
 protected:

@@ -1,9 +1,9 @@
 // vtkHairStrandActor: flat and Kajiya-Kay strands, the wide-line (geometry shader) path, world
 // widths. These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24".
+#include "vtkHairStrandActor.h"
 #include "SmallLineWidthWindow.h"
 #include "TestScenes.h"
 #include "vtkHairRenderer.h"
-#include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
 #include <gtest/gtest.h>
@@ -185,10 +185,8 @@ TEST(VtkHairStrandActor, WideLinesGoThroughTheGeometryShaderAndStayLit)
   // llvmpipe draws 20-pixel lines itself; a driver whose maximum is 1 pixel makes VTK insert
   // its geometry shader, which must carry our varyings (SmallLineWidthWindow.h).
   const Rendered hardware = renderStrands(groom, vtkHairStrandActor::KajiyaKay, 20.0);
-  const Rendered narrow =
-    renderStrands(groom, vtkHairStrandActor::KajiyaKay, 1.0, 0.0, 4.0, true);
-  const Rendered quads =
-    renderStrands(groom, vtkHairStrandActor::KajiyaKay, 20.0, 0.0, 4.0, true);
+  const Rendered narrow = renderStrands(groom, vtkHairStrandActor::KajiyaKay, 1.0, 0.0, 4.0, true);
+  const Rendered quads = renderStrands(groom, vtkHairStrandActor::KajiyaKay, 20.0, 0.0, 4.0, true);
   std::cout << "llvmpipe maximum hardware line width: " << hardware.maximumHardwareLineWidth
             << "\n";
   EXPECT_EQ(quads.maximumHardwareLineWidth, 1.0f);

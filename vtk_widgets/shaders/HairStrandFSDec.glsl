@@ -1,0 +1,3 @@
+//VTK::Light::Dec
+// Follicle strands (vtkHairStrandActor): the colour the vertex shader shaded.
+in vec3 hairColourVSOutput;

@@ -1,0 +1,2 @@
+//VTK::Picking::Impl
+    hairColourGSOutput = hairColourVSOutput[i];

@@ -1,0 +1,195 @@
+#include "vtkHairStrandActor.h"
+
+#include "FollicleShaders.h" // generated from shaders/*.glsl
+
+#include <vtkCamera.h>
+#include <vtkDataObject.h>
+#include <vtkMath.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
+#include <vtkUniforms.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+vtkStandardNewMacro(vtkHairStrandActor);
+
+vtkHairStrandActor::vtkHairStrandActor()
+{
+  // Strand colours are display colours: VTK's own lighting must never touch them. The shaders
+  // replace the lighting block, and in plain flat mode this is VTK's unlit path.
+  vtkProperty* property = this->GetProperty();
+  property->LightingOff();
+  property->SetAmbient(1.0);
+  property->SetDiffuse(0.0);
+  property->SetSpecular(0.0);
+}
+
+vtkHairStrandActor::~vtkHairStrandActor() = default;
+
+void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShadingMode: " << (this->ShadingMode == KajiyaKay ? "KajiyaKay" : "Flat")
+     << "\n";
+  os << indent << "RootToTip: " << this->RootToTip << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n";
+  os << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "Shininess: " << this->Shininess << "\n";
+  os << indent << "HeadlightIntensity: " << this->HeadlightIntensity << "\n";
+  os << indent << "KeyLightIntensity: " << this->KeyLightIntensity << "\n";
+  os << indent << "KeyLightAzimuth: " << this->KeyLightAzimuth << "\n";
+  os << indent << "KeyLightElevation: " << this->KeyLightElevation << "\n";
+  os << indent << "LineWidth: " << this->LineWidth << "\n";
+  os << indent << "WorldWidth: " << this->WorldWidth << "\n";
+  os << indent << "MinimumLineWidth: " << this->MinimumLineWidth << "\n";
+  os << indent << "RenderedLineWidth: " << this->RenderedLineWidth << "\n";
+}
+
+double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double depth)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const int* size = renderer->GetSize();
+  const double height = std::max(1, size[1]);
+  if (camera->GetParallelProjection())
+  {
+    return height / (2.0 * std::max(camera->GetParallelScale(), 1e-30));
+  }
+  const double halfAngle = vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle());
+  return height / (2.0 * std::max(depth, 1e-30) * std::tan(halfAngle));
+}
+
+void vtkHairStrandActor::UpdateLineWidth(vtkRenderer* renderer)
+{
+  double width = this->LineWidth;
+  if (this->WorldWidth > 0.0)
+  {
+    // The view-space depth of the strands' centre: what perspective divides by.
+    vtkCamera* camera = renderer->GetActiveCamera();
+    double bounds[6];
+    this->GetBounds(bounds);
+    double position[3];
+    double direction[3];
+    camera->GetPosition(position);
+    camera->GetDirectionOfProjection(direction);
+    const double centre[3] = {
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+    };
+    const double toCentre[3] = {
+      centre[0] - position[0], centre[1] - position[1], centre[2] - position[2]
+    };
+    double depth = vtkMath::Dot(toCentre, direction);
+    if (!(depth > 0.0) || !vtkMath::AreBoundsInitialized(bounds))
+    {
+      depth = camera->GetDistance();
+    }
+    width = this->WorldWidth * PixelsPerWorldUnit(renderer, depth);
+    width = std::max(width, this->MinimumLineWidth);
+  }
+  // Eighths of a pixel: a property change rebuilds the shader, so do not change it needlessly.
+  width = std::max(0.125, std::round(width * 8.0) / 8.0);
+  this->RenderedLineWidth = width;
+  this->GetProperty()->SetLineWidth(static_cast<float>(width));
+}
+
+void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
+{
+  // The colours are the strands' own; setters that change nothing do not modify the mapper.
+  mapper->ScalarVisibilityOn();
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Colour");
+  mapper->SetColorModeToDirectScalars();
+
+  const ShaderState wanted =
+    this->ShadingMode == Flat && this->RootToTip <= 0.0 ? ShaderState::Plain : ShaderState::Custom;
+  if (wanted == this->AppliedState && mapper == this->AppliedMapper)
+  {
+    return;
+  }
+  vtkShaderProperty* shaders = this->GetShaderProperty();
+  shaders->ClearAllShaderReplacements();
+  mapper->RemoveAllVertexAttributeMappings();
+  if (wanted == ShaderState::Custom)
+  {
+    mapper->MapDataArrayToVertexAttribute(
+      "hairTangentMC", "Tangent", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    mapper->MapDataArrayToVertexAttribute(
+      "hairParameterMC", "StrandParameter", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    // replaceFirst: ours go in before VTK's own; each keeps the tag it replaces (except the
+    // lighting block, which is ours alone) so that VTK still fills it in.
+    namespace glsl = follicle::shaders;
+    shaders->AddVertexShaderReplacement(
+      "//VTK::PositionVC::Dec", true, glsl::HairStrandVSDec, false);
+    shaders->AddVertexShaderReplacement(
+      "//VTK::PositionVC::Impl", true, glsl::HairStrandVSImpl, false);
+    shaders->AddGeometryShaderReplacement("//VTK::Output::Dec", true, glsl::HairStrandGSDec, false);
+    shaders->AddGeometryShaderReplacement(
+      "//VTK::Picking::Impl", true, glsl::HairStrandGSImpl, false);
+    shaders->AddFragmentShaderReplacement("//VTK::Light::Dec", true, glsl::HairStrandFSDec, false);
+    shaders->AddFragmentShaderReplacement(
+      "//VTK::Light::Impl", true, glsl::HairStrandFSLight, false);
+  }
+  this->AppliedState = wanted;
+  this->AppliedMapper = mapper;
+  this->UniformsSet = false;
+}
+
+void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
+{
+  if (this->AppliedState != ShaderState::Custom)
+  {
+    return;
+  }
+  const double azimuth = vtkMath::RadiansFromDegrees(this->KeyLightAzimuth);
+  const double elevation = vtkMath::RadiansFromDegrees(this->KeyLightElevation);
+  // View coordinates: x right, y up, z towards the viewer; (0, 0, 1) is the headlight.
+  const double key[3] = { std::sin(azimuth) * std::cos(elevation),
+    std::sin(elevation),
+    std::cos(azimuth) * std::cos(elevation) };
+  const double parallel = renderer->GetActiveCamera()->GetParallelProjection() ? 1.0 : 0.0;
+  const double values[12] = { static_cast<double>(this->ShadingMode),
+    this->RootToTip,
+    this->Ambient,
+    this->Diffuse,
+    this->Specular,
+    this->Shininess,
+    this->HeadlightIntensity,
+    this->KeyLightIntensity,
+    key[0],
+    key[1],
+    key[2],
+    parallel };
+  if (this->UniformsSet && std::equal(std::begin(values), std::end(values), this->AppliedUniforms))
+  {
+    return;
+  }
+  vtkUniforms* uniforms = this->GetShaderProperty()->GetVertexCustomUniforms();
+  uniforms->SetUniformi("hairMode", this->ShadingMode);
+  uniforms->SetUniformf("hairRootToTip", static_cast<float>(this->RootToTip));
+  uniforms->SetUniformf("hairAmbient", static_cast<float>(this->Ambient));
+  uniforms->SetUniformf("hairDiffuse", static_cast<float>(this->Diffuse));
+  uniforms->SetUniformf("hairSpecular", static_cast<float>(this->Specular));
+  uniforms->SetUniformf("hairShininess", static_cast<float>(this->Shininess));
+  uniforms->SetUniformf("hairHeadlight", static_cast<float>(this->HeadlightIntensity));
+  uniforms->SetUniformf("hairKeyIntensity", static_cast<float>(this->KeyLightIntensity));
+  uniforms->SetUniform3f("hairKeyLight", key);
+  uniforms->SetUniformi("hairParallel", static_cast<int>(parallel));
+  std::copy(std::begin(values), std::end(values), this->AppliedUniforms);
+  this->UniformsSet = true;
+}
+
+void vtkHairStrandActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
+{
+  if (auto* polyDataMapper = vtkPolyDataMapper::SafeDownCast(mapper))
+  {
+    this->UpdateShaders(polyDataMapper);
+  }
+  this->UpdateLineWidth(renderer);
+  this->UpdateUniforms(renderer);
+  this->Superclass::Render(renderer, mapper);
+}

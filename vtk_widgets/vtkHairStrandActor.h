@@ -1,0 +1,161 @@
+#pragma once
+/**
+ * @class vtkHairStrandActor
+ * @brief An actor that draws vtkHairStrandSource's polylines flat or with Kajiya-Kay shading.
+ *
+ * Give it a vtkPolyDataMapper (the OpenGL one the factory makes) fed by a vtkHairStrandSource;
+ * on each render the actor configures the mapper itself: the "Colour" point array as direct
+ * scalars, and, when shading, the "Tangent" and "StrandParameter" point arrays as the vertex
+ * attributes of its shaders.
+ *
+ * Modes:
+ * - Flat: unlit, each strand in its own colour. With RootToTip 0 no shader is replaced at all,
+ *   so the image is exactly VTK's own unlit lines.
+ * - KajiyaKay: ambient + Σ over two directional lights of intensity × (diffuse · sin(T, L) ·
+ *   colour + specular · sin(T, H)^shininess · (white + colour) / 2), T the view-space tangent
+ *   and H the half vector
+ *   between L and the view direction. The lights: a headlight at the camera, and a key light
+ *   turned from it by KeyLightAzimuth (to the right, about the view-up) and KeyLightElevation
+ *   (upwards), in degrees. Both follow the camera, like VTK's headlight. The headlight's
+ *   specular is weighted 0.25: every strand seen side on meets it, so it only brightens.
+ *   Shading is per vertex (Gouraud along the strand): a segment spans a few pixels and the
+ *   tangent is per vertex anyway, and it keeps the cost within 1.3 × VTK's plain lines on
+ *   llvmpipe, which shades far fewer vertices than line fragments.
+ * RootToTip (0..1, either mode) darkens roots (× 1 − 0.6 f) and lightens tips (towards white
+ * by 0.3 f) along the StrandParameter arc length.
+ *
+ * Width: LineWidth in pixels, or, when WorldWidth > 0, a width in world units converted to
+ * pixels at each render from the camera (view angle or parallel scale, distance to the centre
+ * of the actor's bounds, viewport height), so strands get thinner as the camera moves away;
+ * never below MinimumLineWidth pixels (a line is at least one pixel; coverage below that is
+ * not modelled). The width is rounded to 1/8 pixel so that a slow dolly does not modify the
+ * property (and rebuild the shader) at every frame.
+ *
+ * When the width exceeds the driver's maximum line width VTK 9.1 draws quads from a geometry
+ * shader; the actor's shaders pass their varyings through it (the .glsl files of
+ * vtk_widgets/shaders, compiled into the library).
+ *
+ * Colours are display values and are shaded as they are (like VTK's own lighting).
+ */
+#include <vtkOpenGLActor.h>
+#include <vtkWeakPointer.h> // for AppliedMapper
+
+class vtkPolyDataMapper;
+
+class vtkHairStrandActor : public vtkOpenGLActor
+{
+public:
+  static vtkHairStrandActor* New();
+  // No semicolon: the macro ends in a member definition and -Wpedantic rejects an extra one.
+  // clang-format off
+  vtkTypeMacro(vtkHairStrandActor, vtkOpenGLActor)
+    // clang-format on
+    void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ShadingModes
+  {
+    Flat = 0,
+    KajiyaKay = 1
+  };
+
+  ///@{
+  /// Flat (default) or KajiyaKay.
+  vtkSetClampMacro(ShadingMode, int, Flat, KajiyaKay);
+  vtkGetMacro(ShadingMode, int);
+  void SetShadingModeToFlat() { this->SetShadingMode(Flat); }
+  void SetShadingModeToKajiyaKay() { this->SetShadingMode(KajiyaKay); }
+  ///@}
+
+  ///@{
+  /// Root-to-tip variation, 0 (off, the default) to 1.
+  vtkSetClampMacro(RootToTip, double, 0.0, 1.0);
+  vtkGetMacro(RootToTip, double);
+  ///@}
+
+  ///@{
+  /// Kajiya-Kay terms: ambient and diffuse weights of the colour, specular weight (of a
+  /// highlight half white, half the colour), the specular exponent, the lights' intensities.
+  vtkSetClampMacro(Ambient, double, 0.0, 1.0);
+  vtkGetMacro(Ambient, double);
+  vtkSetClampMacro(Diffuse, double, 0.0, 2.0);
+  vtkGetMacro(Diffuse, double);
+  vtkSetClampMacro(Specular, double, 0.0, 4.0);
+  vtkGetMacro(Specular, double);
+  vtkSetClampMacro(Shininess, double, 1.0, 1024.0);
+  vtkGetMacro(Shininess, double);
+  vtkSetClampMacro(HeadlightIntensity, double, 0.0, 4.0);
+  vtkGetMacro(HeadlightIntensity, double);
+  vtkSetClampMacro(KeyLightIntensity, double, 0.0, 4.0);
+  vtkGetMacro(KeyLightIntensity, double);
+  ///@}
+
+  ///@{
+  /// The key light's direction from the camera's, in degrees (see the class description).
+  vtkSetMacro(KeyLightAzimuth, double);
+  vtkGetMacro(KeyLightAzimuth, double);
+  vtkSetClampMacro(KeyLightElevation, double, -90.0, 90.0);
+  vtkGetMacro(KeyLightElevation, double);
+  ///@}
+
+  ///@{
+  /// Strand width in pixels, used when WorldWidth is 0 (the default).
+  vtkSetClampMacro(LineWidth, double, 0.01, 1024.0);
+  vtkGetMacro(LineWidth, double);
+  /// Strand width in world units; 0 to use LineWidth.
+  vtkSetClampMacro(WorldWidth, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(WorldWidth, double);
+  /// The narrowest a world-width strand is drawn, in pixels (default 1).
+  vtkSetClampMacro(MinimumLineWidth, double, 0.01, 1024.0);
+  vtkGetMacro(MinimumLineWidth, double);
+  ///@}
+
+  /// The width in pixels of the last render (LineWidth or WorldWidth converted).
+  double GetRenderedLineWidth() const { return this->RenderedLineWidth; }
+
+  /// Pixels per world unit at view-space @p depth in front of @p renderer's active camera:
+  /// what WorldWidth is multiplied by.
+  static double PixelsPerWorldUnit(vtkRenderer* renderer, double depth);
+
+  void Render(vtkRenderer* renderer, vtkMapper* mapper) override;
+
+protected:
+  vtkHairStrandActor();
+  ~vtkHairStrandActor() override;
+
+private:
+  vtkHairStrandActor(const vtkHairStrandActor&) = delete;
+  void operator=(const vtkHairStrandActor&) = delete;
+
+  void UpdateLineWidth(vtkRenderer* renderer);
+  void UpdateShaders(vtkPolyDataMapper* mapper);
+  void UpdateUniforms(vtkRenderer* renderer);
+
+  int ShadingMode = Flat;
+  double RootToTip = 0.0;
+  double Ambient = 0.3;
+  double Diffuse = 0.7;
+  double Specular = 0.35;
+  double Shininess = 80.0;
+  double HeadlightIntensity = 0.5;
+  double KeyLightIntensity = 0.8;
+  double KeyLightAzimuth = 40.0;
+  double KeyLightElevation = 35.0;
+  double LineWidth = 1.0;
+  double WorldWidth = 0.0;
+  double MinimumLineWidth = 1.0;
+  double RenderedLineWidth = 1.0;
+
+  // What the shader property and the mapper were last set up for: they are only touched when
+  // this changes, because every change makes VTK rebuild the shader (and remapping attributes
+  // re-uploads the buffers).
+  enum class ShaderState
+  {
+    Unset,
+    Plain,
+    Custom
+  };
+  ShaderState AppliedState = ShaderState::Unset;
+  vtkWeakPointer<vtkPolyDataMapper> AppliedMapper;
+  double AppliedUniforms[12] = {};
+  bool UniformsSet = false;
+};
