@@ -40,8 +40,8 @@ std::string growUsage()
   --zoom Z            camera zoom (default 1)
   --line-width W      strand width in pixels (default 1)
   --world-width W     strand width in world units instead (thinner as the camera moves away)
-  --shading S         flat|kajiya-kay (default flat: unlit strand colours)
-  --root-to-tip F     0..1: darker roots, lighter tips (default 0)
+  --shading S         flat|kajiya-kay (default: the style's appearance, else flat)
+  --root-to-tip F     0..1: darker roots, lighter tips (default: the style's, else 0)
   --light-azimuth A   Kajiya-Kay key light, degrees right of the camera (default 40)
   --light-elevation E Kajiya-Kay key light, degrees above the camera (default 35)
   --background R,G,B  background colour, each in [0, 1] (default 0.1,0.1,0.12)
@@ -110,7 +110,8 @@ std::array<double, 3> parseBackground(const std::string& text)
 }
 
 /// The render options of the command line; checked here so that a bad one fails before growth.
-RenderOptions parseRenderOptions(const Arguments& a)
+/// Render options from the command line; the style's appearance gives the defaults.
+RenderOptions parseRenderOptions(const Arguments& a, const hair::AppearanceParameters& appearance)
 {
   RenderOptions renderOptions;
   if (const auto size = a.value("--size"))
@@ -134,6 +135,7 @@ RenderOptions parseRenderOptions(const Arguments& a)
   {
     throw UsageError{ "--world-width must be positive" };
   }
+  renderOptions.shading = appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat;
   if (const auto shading = a.value("--shading"))
   {
     const auto parsed = parseStrandShading(*shading);
@@ -143,7 +145,7 @@ RenderOptions parseRenderOptions(const Arguments& a)
     }
     renderOptions.shading = *parsed;
   }
-  renderOptions.rootToTip = a.number("--root-to-tip", 0.0);
+  renderOptions.rootToTip = a.number("--root-to-tip", appearance.rootToTip);
   if (!(renderOptions.rootToTip >= 0.0 && renderOptions.rootToTip <= 1.0))
   {
     throw UsageError{ "--root-to-tip must be in [0, 1]" };
@@ -183,7 +185,6 @@ int runGrow(const std::vector<std::string>& args)
     throw UsageError{ "give exactly one of --mesh FILE and --surface NAME" };
   }
   const int threads = a.integer("--threads", 0, 0, 1024);
-  const RenderOptions renderOptions = parseRenderOptions(a);
 
   const auto progress = [quiet](const std::string& line)
   {
@@ -200,6 +201,7 @@ int runGrow(const std::vector<std::string>& args)
     style.growth.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, 2147483647));
   }
   style.growth.time = static_cast<float>(a.number("--time", style.growth.time));
+  const RenderOptions renderOptions = parseRenderOptions(a, style.appearance);
 
   const auto loadStart = std::chrono::steady_clock::now();
   hair::MeshPreparationOptions preparation;

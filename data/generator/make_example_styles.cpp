@@ -616,7 +616,12 @@ int main(int argc, char** argv)
       save(style, name);
     };
     const auto none = [](hair::Style&) {};
-    make("full-beard", "Full beard with moustache", fullBeard, none);
+    // The default style shows itself lit, with darker roots.
+    make("full-beard", "Full beard with moustache", fullBeard, [](hair::Style& s)
+      {
+        s.appearance.kajiyaKay = true;
+        s.appearance.rootToTip = 0.25f;
+      });
     make("simple-beard", "Simple beard (placement and colour maps only)", simpleBeard, none);
     make("uncombed-beard", "Long beard, not combed", uncombedBeard, none);
     make("swept-beard", "Long beard, swirled and swept to one side by its comb map", sweptBeard, none);

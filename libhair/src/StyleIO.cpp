@@ -372,6 +372,27 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
   r.number(*o, "comb_scale", w, g.combScale);
 }
 
+void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
+{
+  const Value* o = r.object(doc, "appearance", "");
+  if (o == nullptr)
+  {
+    return;
+  }
+  const std::string w = "appearance";
+  if (const Value* shading = Reader::member(*o, "shading"))
+  {
+    r.expect(*shading, json::Type::String, w + ".shading");
+    const std::string& name = shading->asString();
+    if (name != "flat" && name != "kajiya-kay")
+    {
+      r.fail(w + ".shading", "expected \"flat\" or \"kajiya-kay\", got \"" + name + "\"");
+    }
+    a.kajiyaKay = name == "kajiya-kay";
+  }
+  r.bounded(*o, "root_to_tip", w, a.rootToTip, 0.0f, 1.0f);
+}
+
 void readVolume(const Reader& r, const Value& doc, VolumeParameters& v)
 {
   const Value* o = r.object(doc, "bounding_volume", "");
@@ -495,6 +516,7 @@ Style readParameters(const Reader& r, const Value& doc)
   }
   readMapping(r, doc, style.mapping);
   readGrowth(r, doc, style.growth);
+  readAppearance(r, doc, style.appearance);
   readVolume(r, doc, style.volume);
   readStrands(r, doc, style.singleStrands);
   return style;
@@ -674,6 +696,11 @@ Value toJson(const Reader& r, const Style& s)
   growth.set("colour_jitter", w.num(g.colourJitter, "growth.colour_jitter"));
   growth.set("comb_scale", w.num(g.combScale, "growth.comb_scale"));
   doc.set("growth", std::move(growth));
+
+  Value appearance;
+  appearance.set("shading", Value(std::string(s.appearance.kajiyaKay ? "kajiya-kay" : "flat")));
+  appearance.set("root_to_tip", w.num(s.appearance.rootToTip, "appearance.root_to_tip"));
+  doc.set("appearance", std::move(appearance));
 
   const VolumeParameters& v = s.volume;
   const BoundingVolume& b = v.volume;

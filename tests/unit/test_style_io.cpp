@@ -75,6 +75,8 @@ hair::Style fullStyle(int w, int h, hair::PixelEncoding encoding)
   s.mapping.heightMax = 7.25f;
   s.growth.seed = 18446744073709551557ULL; // needs all 64 bits
   s.growth.densityMode = hair::DensityMode::PerArea;
+  s.appearance.kajiyaKay = true;
+  s.appearance.rootToTip = 0.35f;
   s.growth.maxDensity = 123.456f;
   s.growth.maxLength = 0.1f;
   s.growth.maxGrowthRate = 2.5f;
@@ -151,6 +153,8 @@ void expectSameParameters(const hair::Style& a, const hair::Style& b)
   EXPECT_EQ(a.volume.volume.centre, b.volume.volume.centre);
   EXPECT_EQ(a.volume.volume.radii, b.volume.volume.radii);
   EXPECT_EQ(a.volume.volume.axes, b.volume.volume.axes);
+  EXPECT_EQ(a.appearance.kajiyaKay, b.appearance.kajiyaKay);
+  EXPECT_EQ(a.appearance.rootToTip, b.appearance.rootToTip);
   EXPECT_EQ(a.singleStrands, b.singleStrands);
   EXPECT_EQ(a.placementFile, b.placementFile);
   EXPECT_EQ(a.colourFile, b.colourFile);
@@ -371,6 +375,9 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
     { R"("growth": {"density_mode": "lots"})",
       "growth.density_mode: unknown value \"lots\"; expected one of \"per_texel\", \"per_area\"" },
     { R"("growth": 3)", "growth: expected an object, got a number" },
+    { R"("appearance": {"shading": "phong"})",
+      "appearance.shading: expected \"flat\" or \"kajiya-kay\", got \"phong\"" },
+    { R"("appearance": {"root_to_tip": 1.5})", "appearance.root_to_tip: 1.5 is above the maximum 1" },
     { R"("mapping": {"axis": [0, 0, 0]})", "mapping.axis: must not be the zero vector" },
     { R"("mapping": {"axis": [0, 1]})",
       "mapping.axis: expected an array of 3 numbers, got 2 elements" },

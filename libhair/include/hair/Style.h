@@ -83,6 +83,13 @@ struct VolumeParameters
   BoundingVolume volume;
 };
 
+/// How the style asks to be shown; renderers use these as defaults the user may override.
+struct AppearanceParameters
+{
+  bool kajiyaKay = false; ///< lit with Kajiya-Kay rather than flat
+  float rootToTip = 0.0f; ///< 0..1: darker roots and lighter tips
+};
+
 /// A strand placed at an exact object-space point (eyelashes), kept beside the maps.
 struct SingleStrand
 {
@@ -101,6 +108,7 @@ struct Style
   GrowthParameters growth;
   MappingParameters mapping;
   VolumeParameters volume;
+  AppearanceParameters appearance;
   PlacementMap placement;
   ColourMap colour;
   CombMap comb;
