@@ -202,7 +202,12 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           const float qz = m[0][2] * rx + m[1][2] * ry + m[2][2] * rz;
           inside[l] = qx * qx + qy * qy + qz * qz < target[l] ? 1.0f : 0.0f;
         }
-        for (int l = 0; l < used; ++l)
+        float anyInside = 0.0f;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          anyInside += inside[l];
+        }
+        for (int l = 0; anyInside > 0.0f && l < used; ++l)
         {
           if (inside[l] == 0.0f)
           {

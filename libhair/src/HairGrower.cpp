@@ -135,6 +135,7 @@ struct TileScratch
   std::vector<Candidate> candidates;
   std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
   std::vector<std::uint32_t> candidateCount;
+  std::vector<float> candidateLength;
   void clear()
   {
     seeds.clear();
@@ -143,6 +144,7 @@ struct TileScratch
     candidates.clear();
     candidateStart.assign(static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
     candidateCount.assign(candidateStart.size(), 0);
+    candidateLength.assign(candidateStart.size(), 0.0f);
   }
 };
 thread_local TileScratch tScratch;
@@ -515,17 +517,18 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
         {
           continue;
         }
-        const float density = style_->placement.density(wx, y);
-        const float length = factory.baseLength(wx, y);
-        if (density <= 0.0f || length <= 0.0f)
-        {
-          continue;
-        }
         const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + wx);
         const Candidate* candidates = nullptr;
         std::uint32_t count = 0;
+        float length = 0.0f;
         if (perArea)
         {
+          const float density = style_->placement.density(wx, y);
+          length = factory.baseLength(wx, y);
+          if (density <= 0.0f || length <= 0.0f)
+          {
+            continue;
+          }
           // Each face draws its own pores, in proportion to its object-space area.
           const std::uint64_t key = hashKey(hashKey(g.seed, texel), 0x100000000ull + f);
           KeyedRandom countRng(key);
@@ -543,26 +546,38 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
         else
         {
           // The texel's pores are shared by every face over it; each face keeps those inside
-          // it. Drawn once per tile and texel, not once per face.
+          // it. Drawn (with the texel's length) once per tile and texel, not once per face.
           const std::size_t local =
             static_cast<std::size_t>(y - ty0) * kTileSize + static_cast<std::size_t>(wx - tileX * kTileSize);
           if (scratch.candidateStart[local] < 0)
           {
-            const std::uint64_t texelKey = hashKey(g.seed, texel);
-            KeyedRandom countRng(texelKey);
-            const std::uint32_t n = stochasticCount(g.maxDensity * density, countRng);
+            const float density = style_->placement.density(wx, y);
+            const float texelLength = factory.baseLength(wx, y);
+            std::uint32_t n = 0;
             scratch.candidateStart[local] = static_cast<std::int32_t>(scratch.candidates.size());
-            scratch.candidateCount[local] = n;
-            for (std::uint32_t k = 0; k < n; ++k)
+            if (density > 0.0f && texelLength > 0.0f)
             {
-              const std::uint64_t poreKey = hashKey(texelKey, k + 1);
-              KeyedRandom rng(poreKey);
-              const float u = rng.uniform();
-              scratch.candidates.push_back({ glm::vec2(u, rng.uniform()), poreKey });
+              const std::uint64_t texelKey = hashKey(g.seed, texel);
+              KeyedRandom countRng(texelKey);
+              n = stochasticCount(g.maxDensity * density, countRng);
+              for (std::uint32_t k = 0; k < n; ++k)
+              {
+                const std::uint64_t poreKey = hashKey(texelKey, k + 1);
+                KeyedRandom rng(poreKey);
+                const float u = rng.uniform();
+                scratch.candidates.push_back({ glm::vec2(u, rng.uniform()), poreKey });
+              }
             }
+            scratch.candidateCount[local] = n;
+            scratch.candidateLength[local] = texelLength;
+          }
+          count = scratch.candidateCount[local];
+          if (count == 0)
+          {
+            continue;
           }
           candidates = scratch.candidates.data() + scratch.candidateStart[local];
-          count = scratch.candidateCount[local];
+          length = scratch.candidateLength[local];
         }
         for (std::uint32_t k = 0; k < count; ++k)
         {
