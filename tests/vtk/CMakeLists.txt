@@ -23,7 +23,9 @@ target_compile_definitions(vtk_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
 add_dependencies(vtk_tests follicle_image_compare)
 vtk_module_autoinit(TARGETS vtk_tests MODULES ${VTK_LIBRARIES})
 include(GoogleTest)
-gtest_discover_tests(vtk_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vtk)
+# One render at a time on the shared Xvfb: under load, concurrent clients were seen to fail to
+# connect ("bad X server connection").
+gtest_discover_tests(vtk_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vtk RESOURCE_LOCK x_display)
 
 # Image tests of the renderer itself, on a procedural sphere scene.
 add_executable(follicle_render_test_scene render_test_scene.cxx)

@@ -69,7 +69,9 @@ set(COMPARE [==[$<TARGET_FILE:follicle_image_compare>]==])
 include([==[${runner}]==])
 ")
   add_test(NAME ${ARG_NAME} COMMAND ${CMAKE_COMMAND} -P "${script}")
-  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "image;${ARG_LABELS}" TIMEOUT 300)
+  # One render at a time on the shared Xvfb (see tests/vtk/CMakeLists.txt).
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "image;${ARG_LABELS}" TIMEOUT 300
+    RESOURCE_LOCK x_display)
   if(ARG_WILL_FAIL)
     set_tests_properties(${ARG_NAME} PROPERTIES WILL_FAIL TRUE)
   endif()
