@@ -35,6 +35,21 @@ expect_exit(bad_threads 2 "--threads" grow --mesh ${HEAD} --style ${DEFAULT_STYL
 expect_exit(bad_shading 2 "--shading" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --shading phong)
 expect_exit(unknown_command 2 "unknown command" braid)
 
+# Styles that lie: a corrupt map, a map outside the style's folder, a map that is not there.
+file(MAKE_DIRECTORY ${TMP}/corrupt_map)
+file(WRITE ${TMP}/corrupt_map/placement.png "PNG? this is not an image")
+file(WRITE ${TMP}/corrupt_map/style.json
+  "{ \"follicle_style\": 1, \"maps\": { \"placement\": \"placement.png\" } }")
+file(WRITE ${TMP}/escaping.json
+  "{ \"follicle_style\": 1, \"maps\": { \"placement\": \"../../etc/passwd.png\" } }")
+file(WRITE ${TMP}/missing_map.json
+  "{ \"follicle_style\": 1, \"maps\": { \"colour\": \"nowhere.png\" } }")
+expect_exit(corrupt_map 1 "placement\\.png" grow --mesh ${HEAD} --style ${TMP}/corrupt_map/style.json)
+expect_exit(map_escapes_style_folder 1 "escaping\\.json" grow --mesh ${HEAD} --style ${TMP}/escaping.json)
+expect_exit(missing_map 1 "nowhere\\.png" grow --mesh ${HEAD} --style ${TMP}/missing_map.json)
+expect_exit(unwritable_output 1 "no_such_dir" grow --mesh ${HEAD} --style ${DEFAULT_STYLE}
+  --stats ${TMP}/no_such_dir/stats.json --quiet)
+
 # The default groom on the default head, rendered, against its baseline.
 follicle_add_image_test(NAME cli_head_full_beard
   COMMAND follicle-cli grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --render @OUTPUT@ --size 400x400
