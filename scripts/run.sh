@@ -12,6 +12,6 @@ cmd=(build/release/app/follicle-cli grow --mesh build/release/meshes/head.off
 if [ -n "${DISPLAY:-}" ]; then
   "${cmd[@]}"
 else
-  xvfb-run -a -s "-screen 0 1280x1024x24" "${cmd[@]}"
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${cmd[@]}"
 fi
 echo "Rendered $out (statistics in follicle-stats.json)"

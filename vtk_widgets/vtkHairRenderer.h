@@ -4,7 +4,7 @@
  * @brief Off-screen rendering of a groom on its surface, for the command-line tool and tests.
  *
  * Debian's VTK 9.1 is built for X only: even off-screen rendering needs an X server, so run
- * under `xvfb-run -a -s "-screen 0 1280x1024x24"` where there is no display. Without DISPLAY
+ * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without DISPLAY
  * these functions throw instead of letting VTK abort.
  */
 #include "hair/BoundingVolume.h"

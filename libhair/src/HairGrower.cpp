@@ -313,6 +313,45 @@ void HairGrower::prepareMesh()
       }
     }
   }
+
+  // Every (face, texel) pair that may hold a pore of the face, per tile, in the canonical order
+  // (face, row, column): growth walks these and nothing else.
+  tileFragments_.assign(tileFaces_.size(), {});
+  for (std::size_t tile = 0; tile < tileFaces_.size(); ++tile)
+  {
+    const int tileX = static_cast<int>(tile % static_cast<std::size_t>(tilesX_));
+    const int ty0 = static_cast<int>(tile / static_cast<std::size_t>(tilesX_)) * kTileSize;
+    const int ty1 = std::min(height_, ty0 + kTileSize) - 1;
+    for (const std::uint32_t f : tileFaces_[tile])
+    {
+      const FaceRecord& r = faces_[f];
+      for (int y = std::max(r.y0, ty0); y <= std::min(r.y1, ty1); ++y)
+      {
+        // Only the texels of this row that the triangle reaches: faces stretched by a mapping
+        // (near a cylinder's axis) have wide boxes but thin rows.
+        int xBegin = r.x0;
+        int xEnd = r.x1;
+        if (xEnd - xBegin > 2)
+        {
+          float spanMin = 0.0f;
+          float spanMax = 0.0f;
+          if (!rowSpan(r.uv, static_cast<float>(y), static_cast<float>(y + 1), spanMin, spanMax))
+          {
+            continue;
+          }
+          xBegin = std::max(xBegin, floorToInt(spanMin));
+          xEnd = std::min(xEnd, floorToInt(spanMax));
+        }
+        for (int x = xBegin; x <= xEnd; ++x)
+        {
+          if (wrapIndex(x, width_) / kTileSize == tileX)
+          {
+            tileFragments_[tile].push_back({ f, x, y });
+          }
+        }
+      }
+    }
+  }
 }
 
 void HairGrower::resolveVolume()
@@ -482,123 +521,98 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
   const StrandFactory factory{ *style_, width_, height_ };
   const bool perArea = g.densityMode == DensityMode::PerArea;
   const int ty0 = tileY * kTileSize;
-  const int ty1 = std::min(height_, ty0 + kTileSize) - 1;
   const std::size_t tile = static_cast<std::size_t>(tileY) * tilesX_ + tileX;
   const glm::vec2 inverseSize(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_));
 
-  for (const std::uint32_t f : tileFaces_[tile])
+  for (const Fragment& fragment : tileFragments_[tile])
   {
+    const std::uint32_t f = fragment.face;
     const FaceRecord& r = faces_[f];
-    const int y0 = std::max(r.y0, ty0);
-    const int y1 = std::min(r.y1, ty1);
     const glm::vec2 e1 = r.uv[1] - r.uv[0];
     const glm::vec2 e2 = r.uv[2] - r.uv[0];
-    for (int y = y0; y <= y1; ++y)
+    const int x = fragment.x;
+    const int y = fragment.y;
+    const int wx = wrapIndex(x, width_);
+    const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + wx);
+    const Candidate* candidates = nullptr;
+    std::uint32_t count = 0;
+    float length = 0.0f;
+    if (perArea)
     {
-      // Only the texels of this row that the triangle reaches: faces stretched by a mapping
-      // (near a cylinder's axis) have wide boxes but thin rows.
-      int xBegin = r.x0;
-      int xEnd = r.x1;
-      if (xEnd - xBegin > 2)
+      const float density = style_->placement.density(wx, y);
+      length = factory.baseLength(wx, y);
+      if (density <= 0.0f || length <= 0.0f)
       {
-        float spanMin = 0.0f;
-        float spanMax = 0.0f;
-        if (!rowSpan(r.uv, static_cast<float>(y), static_cast<float>(y + 1), spanMin, spanMax))
-        {
-          continue;
-        }
-        xBegin = std::max(xBegin, floorToInt(spanMin));
-        xEnd = std::min(xEnd, floorToInt(spanMax));
+        continue;
       }
-      for (int x = xBegin; x <= xEnd; ++x)
+      // Each face draws its own pores, in proportion to its object-space area.
+      const std::uint64_t key = hashKey(hashKey(g.seed, texel), 0x100000000ull + f);
+      KeyedRandom countRng(key);
+      count = stochasticCount(g.maxDensity * density * r.areaRatio, countRng);
+      scratch.candidates.resize(count);
+      for (std::uint32_t k = 0; k < count; ++k)
       {
-        const int wx = wrapIndex(x, width_);
-        if (wx / kTileSize != tileX)
+        const std::uint64_t poreKey = hashKey(key, k + 1);
+        KeyedRandom rng(poreKey);
+        const float u = rng.uniform();
+        scratch.candidates[k] = { glm::vec2(u, rng.uniform()), poreKey };
+      }
+      candidates = scratch.candidates.data();
+    }
+    else
+    {
+      // The texel's pores are shared by every face over it; each face keeps those inside
+      // it. Drawn (with the texel's length) once per tile and texel, not once per face.
+      const std::size_t local =
+        static_cast<std::size_t>(y - ty0) * kTileSize + static_cast<std::size_t>(wx - tileX * kTileSize);
+      if (scratch.candidateStart[local] < 0)
+      {
+        const float density = style_->placement.density(wx, y);
+        const float texelLength = factory.baseLength(wx, y);
+        std::uint32_t n = 0;
+        scratch.candidateStart[local] = static_cast<std::int32_t>(scratch.candidates.size());
+        if (density > 0.0f && texelLength > 0.0f)
         {
-          continue;
-        }
-        const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + wx);
-        const Candidate* candidates = nullptr;
-        std::uint32_t count = 0;
-        float length = 0.0f;
-        if (perArea)
-        {
-          const float density = style_->placement.density(wx, y);
-          length = factory.baseLength(wx, y);
-          if (density <= 0.0f || length <= 0.0f)
+          const std::uint64_t texelKey = hashKey(g.seed, texel);
+          KeyedRandom countRng(texelKey);
+          n = stochasticCount(g.maxDensity * density, countRng);
+          for (std::uint32_t k = 0; k < n; ++k)
           {
-            continue;
-          }
-          // Each face draws its own pores, in proportion to its object-space area.
-          const std::uint64_t key = hashKey(hashKey(g.seed, texel), 0x100000000ull + f);
-          KeyedRandom countRng(key);
-          count = stochasticCount(g.maxDensity * density * r.areaRatio, countRng);
-          scratch.candidates.resize(count);
-          for (std::uint32_t k = 0; k < count; ++k)
-          {
-            const std::uint64_t poreKey = hashKey(key, k + 1);
+            const std::uint64_t poreKey = hashKey(texelKey, k + 1);
             KeyedRandom rng(poreKey);
             const float u = rng.uniform();
-            scratch.candidates[k] = { glm::vec2(u, rng.uniform()), poreKey };
+            scratch.candidates.push_back({ glm::vec2(u, rng.uniform()), poreKey });
           }
-          candidates = scratch.candidates.data();
         }
-        else
-        {
-          // The texel's pores are shared by every face over it; each face keeps those inside
-          // it. Drawn (with the texel's length) once per tile and texel, not once per face.
-          const std::size_t local =
-            static_cast<std::size_t>(y - ty0) * kTileSize + static_cast<std::size_t>(wx - tileX * kTileSize);
-          if (scratch.candidateStart[local] < 0)
-          {
-            const float density = style_->placement.density(wx, y);
-            const float texelLength = factory.baseLength(wx, y);
-            std::uint32_t n = 0;
-            scratch.candidateStart[local] = static_cast<std::int32_t>(scratch.candidates.size());
-            if (density > 0.0f && texelLength > 0.0f)
-            {
-              const std::uint64_t texelKey = hashKey(g.seed, texel);
-              KeyedRandom countRng(texelKey);
-              n = stochasticCount(g.maxDensity * density, countRng);
-              for (std::uint32_t k = 0; k < n; ++k)
-              {
-                const std::uint64_t poreKey = hashKey(texelKey, k + 1);
-                KeyedRandom rng(poreKey);
-                const float u = rng.uniform();
-                scratch.candidates.push_back({ glm::vec2(u, rng.uniform()), poreKey });
-              }
-            }
-            scratch.candidateCount[local] = n;
-            scratch.candidateLength[local] = texelLength;
-          }
-          count = scratch.candidateCount[local];
-          if (count == 0)
-          {
-            continue;
-          }
-          candidates = scratch.candidates.data() + scratch.candidateStart[local];
-          length = scratch.candidateLength[local];
-        }
-        for (std::uint32_t k = 0; k < count; ++k)
-        {
-          const glm::vec2 q = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
-          const glm::vec2 e = q - r.uv[0];
-          const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
-          const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
-          const float b0 = 1.0f - b1 - b2;
-          if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
-          {
-            continue;
-          }
-          const glm::vec3 root = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
-          glm::vec3 normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
-          const float normalLength = glm::length(normal);
-          normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
-          // The strand's own draws continue the pore's stream after its two position draws.
-          KeyedRandom rng(candidates[k].key, 2);
-          factory.make(root, normal, q * inverseSize, length, texel, rng, scratch);
-        }
+        scratch.candidateCount[local] = n;
+        scratch.candidateLength[local] = texelLength;
       }
+      count = scratch.candidateCount[local];
+      if (count == 0)
+      {
+        continue;
+      }
+      candidates = scratch.candidates.data() + scratch.candidateStart[local];
+      length = scratch.candidateLength[local];
+    }
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      const glm::vec2 q = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
+      const glm::vec2 e = q - r.uv[0];
+      const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
+      const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
+      const float b0 = 1.0f - b1 - b2;
+      if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+      {
+        continue;
+      }
+      const glm::vec3 root = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
+      glm::vec3 normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
+      const float normalLength = glm::length(normal);
+      normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+      // The strand's own draws continue the pore's stream after its two position draws.
+      KeyedRandom rng(candidates[k].key, 2);
+      factory.make(root, normal, q * inverseSize, length, texel, rng, scratch);
     }
   }
 }

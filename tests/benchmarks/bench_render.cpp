@@ -3,7 +3,7 @@
 // the first frame after loading, and frames per second at 100k and 1M strands.
 //
 // It renders, so it needs an X display (Debian's VTK 9.1 has no EGL/OSMesa):
-//   xvfb-run -a -s "-screen 0 1280x1024x24" build/tests/benchmarks/bench_render
+//   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/tests/benchmarks/bench_render
 //     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true   (one line; medians)
 // The machine's other load changes these numbers (llvmpipe renders on every core): note it.
 #include "vtkHairStrandActor.h"
@@ -102,7 +102,7 @@ bool haveDisplay(benchmark::State& state)
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
-    state.SkipWithError("needs an X display: run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
+    state.SkipWithError("needs an X display: run under xvfb-run -a -s \"-screen 0 1280x1024x24 -noreset\"");
     return false;
   }
   return true;

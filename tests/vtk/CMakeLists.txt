@@ -2,7 +2,7 @@
 #
 # These tests render: they need an X server even off-screen (Debian's VTK 9.1 has no EGL or
 # OSMesa). Run the whole ctest under one Xvfb, which is more robust than one per test:
-#   xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir <build> --output-on-failure
+#   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir <build> --output-on-failure
 
 # VTK's targets and VTK_LIBRARIES come from vtk_widgets/CMakeLists.txt (found GLOBAL).
 
@@ -23,9 +23,7 @@ target_compile_definitions(vtk_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
 add_dependencies(vtk_tests follicle_image_compare)
 vtk_module_autoinit(TARGETS vtk_tests MODULES ${VTK_LIBRARIES})
 include(GoogleTest)
-# One render at a time on the shared Xvfb: under load, concurrent clients were seen to fail to
-# connect ("bad X server connection").
-gtest_discover_tests(vtk_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vtk RESOURCE_LOCK x_display)
+gtest_discover_tests(vtk_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vtk)
 
 # Image tests of the renderer itself, on a procedural sphere scene.
 add_executable(follicle_render_test_scene render_test_scene.cxx)

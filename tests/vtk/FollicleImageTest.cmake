@@ -14,7 +14,7 @@
 # COMMAND may start with an executable target (like add_test) and may use generator
 # expressions. The two steps are chained by a generated cmake -P script, one per test, so the
 # command line needs no quoting or list escaping. Rendering needs an X server: run ctest under
-# xvfb-run -a -s "-screen 0 1280x1024x24".
+# xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".
 include_guard(GLOBAL)
 
 
@@ -69,9 +69,7 @@ set(COMPARE [==[$<TARGET_FILE:follicle_image_compare>]==])
 include([==[${runner}]==])
 ")
   add_test(NAME ${ARG_NAME} COMMAND ${CMAKE_COMMAND} -P "${script}")
-  # One render at a time on the shared Xvfb (see tests/vtk/CMakeLists.txt).
-  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "image;${ARG_LABELS}" TIMEOUT 300
-    RESOURCE_LOCK x_display)
+  set_tests_properties(${ARG_NAME} PROPERTIES LABELS "image;${ARG_LABELS}" TIMEOUT 300)
   if(ARG_WILL_FAIL)
     set_tests_properties(${ARG_NAME} PROPERTIES WILL_FAIL TRUE)
   endif()

@@ -11,7 +11,7 @@
 
 #include <filesystem>
 
-// These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24" (see
+// These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" (see
 // tests/vtk/CMakeLists.txt). Without a display renderToImage throws and they fail saying so.
 namespace
 {

@@ -1,5 +1,5 @@
 // vtkHairStrandActor: flat and Kajiya-Kay strands, the wide-line (geometry shader) path, world
-// widths. These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24".
+// widths. These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".
 #include "vtkHairStrandActor.h"
 #include "SmallLineWidthWindow.h"
 #include "TestScenes.h"

@@ -107,5 +107,13 @@ private:
   int tilesY_ = 0;
   std::vector<FaceRecord> faces_;
   std::vector<std::vector<std::uint32_t>> tileFaces_; ///< per tile: faces whose texels meet it
+  /// A face and one texel (x unwrapped) of it that may hold its pores.
+  struct Fragment
+  {
+    std::uint32_t face;
+    std::int32_t x;
+    std::int32_t y;
+  };
+  std::vector<std::vector<Fragment>> tileFragments_; ///< per tile, in canonical order
 };
 } // namespace hair
