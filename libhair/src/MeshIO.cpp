@@ -13,6 +13,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -343,35 +344,28 @@ void writeObj(const TriangleMesh& mesh, const std::filesystem::path& file)
   std::string out;
   out.reserve(mesh.positions.size() * 80 + mesh.faces.size() * 40);
   out += "# Follicle\n";
+  // One "tag x y [z]" line per vertex attribute.
+  const auto line = [&out](const char* tag, std::initializer_list<float> values)
+  {
+    out += tag;
+    for (const float v : values)
+    {
+      out += ' ';
+      appendFloat(out, v);
+    }
+    out += '\n';
+  };
   for (const glm::vec3& p : mesh.positions)
   {
-    out += "v ";
-    appendFloat(out, p.x);
-    out += ' ';
-    appendFloat(out, p.y);
-    out += ' ';
-    appendFloat(out, p.z);
-    out += '\n';
+    line("v", { p.x, p.y, p.z });
   }
   for (std::size_t i = 0; uvs && i < mesh.uvs.size(); ++i)
   {
-    const glm::vec2& t = mesh.uvs[i];
-    out += "vt ";
-    appendFloat(out, t.x);
-    out += ' ';
-    appendFloat(out, t.y);
-    out += '\n';
+    line("vt", { mesh.uvs[i].x, mesh.uvs[i].y });
   }
   for (std::size_t i = 0; normals && i < mesh.normals.size(); ++i)
   {
-    const glm::vec3& n = mesh.normals[i];
-    out += "vn ";
-    appendFloat(out, n.x);
-    out += ' ';
-    appendFloat(out, n.y);
-    out += ' ';
-    appendFloat(out, n.z);
-    out += '\n';
+    line("vn", { mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z });
   }
   for (const auto& f : mesh.faces)
   {
