@@ -12,20 +12,14 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wcast-align"
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#pragma GCC diagnostic ignored "-Woverloaded-virtual"
-#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
+// clang-format off: the warning guards must stay around the CGAL headers.
+#include "CgalHeadersBegin.h"
 #include <CGAL/Approximate_min_ellipsoid_d.h>
 #include <CGAL/Approximate_min_ellipsoid_d_traits_3.h>
 #include <CGAL/Cartesian.h>
 #include <CGAL/MP_Float.h>
-#pragma GCC diagnostic pop
+#include "CgalHeadersEnd.h"
+// clang-format on
 
 #include <algorithm>
 #include <cmath>
