@@ -351,8 +351,12 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   window->SetMultiSamples(0);
   window->SetSize(options.width, options.height);
   window->AddRenderer(renderer);
-  window->Render();
+  return captureImage(window);
+}
 
+vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window)
+{
+  window->Render();
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();

@@ -19,6 +19,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkRenderWindow;
 
 namespace hair
 {
@@ -95,6 +96,12 @@ struct RenderExtras
  */
 std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
   const hair::ResolvedMapping& mapping);
+
+/**
+ * Renders @p window once and returns a copy of its back buffer as RGB, rows bottom-up.
+ * @p window should be off-screen with multisampling off, so pixels are stable for tests.
+ */
+vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
 
 /**
  * Renders @p surface (smooth shaded, skin coloured, or textured) and @p groom (lines in their

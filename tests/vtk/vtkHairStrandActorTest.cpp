@@ -19,7 +19,6 @@
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
 #include <vtkSmartPointer.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -100,15 +99,7 @@ Rendered renderStrands(const hair::Groom& groom,
   window->SetMultiSamples(0);
   window->SetSize(300, 300);
   window->AddRenderer(renderer);
-  window->Render();
-
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  result.image = vtkSmartPointer<vtkImageData>::New();
-  result.image->DeepCopy(grab->GetOutput());
+  result.image = follicle::captureImage(window);
   result.renderedWidth = actor->GetRenderedLineWidth();
   if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window))
   {
