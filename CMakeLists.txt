@@ -3,9 +3,11 @@ cmake_minimum_required(VERSION 3.25)
 project(Follicle VERSION 0.1.0 DESCRIPTION "Hair modelling with texture maps" LANGUAGES C CXX)
 
 option(FOLLICLE_BUILD_VTK "Build vtk_widgets and the command-line tool (needs VTK 9.1)" ON)
+option(FOLLICLE_BUILD_APP "Build the Qt styling app (needs Qt 5.15 and VTK's Qt support)" ON)
 option(FOLLICLE_BUILD_TESTS "Build the GoogleTest and ctest suites" ON)
 option(FOLLICLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FOLLICLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(FOLLICLE_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; instruments every target)" OFF)
 set(FOLLICLE_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz"
   CACHE FILEPATH "libcgal-demo's data archive holding the test meshes")
 
@@ -15,6 +17,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# libFuzzer needs clang; every target is instrumented (coverage, ASan, UBSan) so the fuzzers
+# see into libhair. See doc/FUZZING.md.
+if(FOLLICLE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FOLLICLE_BUILD_FUZZERS needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang (or the fuzz preset)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Warnings for the project's own targets only.

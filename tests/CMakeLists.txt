@@ -15,9 +15,16 @@ target_compile_definitions(hair_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 include(GoogleTest)
 gtest_discover_tests(hair_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# Fuzz targets (with FOLLICLE_BUILD_FUZZERS) and the replay of their corpora (always).
+add_subdirectory(fuzz)
+
 if(FOLLICLE_BUILD_VTK)
   add_subdirectory(vtk)
   add_subdirectory(cli)
+  add_subdirectory(bad_inputs)
+  if(FOLLICLE_BUILD_APP)
+    add_subdirectory(gui)
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/figures/CMakeLists.txt)
     add_subdirectory(figures)
   endif()

@@ -5,6 +5,7 @@
 
 #include "hair/AtomicFile.h"
 #include "hair/Error.h"
+#include "hair/GrowthBudget.h"
 #include "hair/Statistics.h"
 #include "hair/Style.h"
 
@@ -26,12 +27,17 @@ namespace follicle::cli
 {
 std::string growUsage()
 {
-  return R"(usage: follicle-cli grow (--mesh FILE | --surface sphere|ellipsoid|cylinder|torus)
-                        --style STYLE.json [options]
+  return R"(usage: follicle-cli grow (--mesh FILE | --surface sphere|ellipsoid|cylinder|torus
+                         | --volume FILE --iso VALUE) --style STYLE.json [options]
+  --volume FILE       grow on the isosurface of a volume (.vti, .mha/.mhd, .vts) ...
+  --iso VALUE         ... at this value (values at or above it are inside)
   --seed N            random seed (overrides the style's)
   --time T            growth time (length += growth rate x time)
   --threads N         threads for growth (0 = all cores, the default)
   --remesh L          isotropic remeshing of the mesh to edge length L first
+  --max-strands N     cap on map strands (default and most 10000000): denser maps are thinned
+  --max-memory GIB    refuse up front a growth estimated above GIB GiB (default 24, and never
+                      more than the machine has)
   --out FILE.vtp      write the strands as VTK polylines
   --stats FILE.json   write strand statistics
   --render FILE.png   render the groom on the surface
@@ -175,16 +181,31 @@ double millisecondsSince(std::chrono::steady_clock::time_point start)
 int runGrow(const std::vector<std::string>& args)
 {
   const Arguments a(args,
-    { "--mesh", "--surface", "--style", "--seed", "--time", "--threads", "--remesh", "--out",
+    { "--mesh", "--surface", "--volume", "--iso", "--style", "--seed", "--time", "--threads",
+      "--remesh", "--out", "--max-strands", "--max-memory",
       "--stats", "--render", "--size", "--view", "--zoom", "--line-width", "--world-width",
       "--shading", "--root-to-tip", "--light-azimuth", "--light-elevation", "--background" },
     { "--quiet", "--show-volume", "--texture-surface" });
   const bool quiet = a.has("--quiet");
-  if (a.has("--mesh") == a.has("--surface"))
+  const int sources =
+    (a.has("--mesh") ? 1 : 0) + (a.has("--surface") ? 1 : 0) + (a.has("--volume") ? 1 : 0);
+  if (sources != 1)
   {
-    throw UsageError{ "give exactly one of --mesh FILE and --surface NAME" };
+    throw UsageError{ "give exactly one of --mesh FILE, --surface NAME and --volume FILE" };
+  }
+  if (a.has("--volume") != a.has("--iso"))
+  {
+    throw UsageError{ "--volume FILE and --iso VALUE go together" };
   }
   const int threads = a.integer("--threads", 0, 0, 1024);
+  const double maxStrands = a.integer("--max-strands", static_cast<int>(hair::kMaxStrandsPerStyle),
+    0, static_cast<int>(hair::kMaxStrandsPerStyle));
+  const double maxMemoryGiB = a.number("--max-memory",
+    static_cast<double>(hair::kDefaultGrowthMemoryLimit) / (1024.0 * 1024.0 * 1024.0));
+  if (!(maxMemoryGiB > 0.0) || maxMemoryGiB > 1e6)
+  {
+    throw UsageError{ "--max-memory expects a positive number of GiB" };
+  }
 
   const auto progress = [quiet](const std::string& line)
   {
@@ -208,10 +229,22 @@ int runGrow(const std::vector<std::string>& args)
   preparation.remeshEdgeLength = a.number("--remesh", 0.0);
   const SurfaceSource surface = a.has("--mesh")
     ? SurfaceSource::fromMeshFile(*a.value("--mesh"), preparation, quiet)
+    : a.has("--volume")
+    ? SurfaceSource::fromVolumeFile(*a.value("--volume"),
+        static_cast<float>(a.number("--iso", 0.0)), preparation, quiet)
     : SurfaceSource::fromParametric(*a.value("--surface"));
   const hair::HairGrower grower = surface.makeGrower(style);
   progress("prepared " + surface.description() + " in " +
     std::to_string(static_cast<int>(millisecondsSince(loadStart))) + " ms");
+
+  // The strand cap and the memory estimate, before anything is grown (doc/LIMITS.md).
+  const hair::GrowthBudgetResult budget = hair::checkGrowthBudget(grower, style, stylePath,
+    a.has("--out"), a.has("--render"),
+    static_cast<std::uint64_t>(maxMemoryGiB * 1024.0 * 1024.0 * 1024.0), maxStrands);
+  if (budget.capped)
+  {
+    std::cerr << "follicle-cli: warning: " << budget.warning << '\n';
+  }
 
   const auto growStart = std::chrono::steady_clock::now();
   const hair::Groom groom = grower.grow(threads);

@@ -12,7 +12,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-// clang-format off: the warning guards must stay around the CGAL headers.
+// The warning guards must stay around the CGAL headers (clang-format 14 would sort them in).
+// clang-format off
 #include "CgalHeadersBegin.h"
 #include <CGAL/Approximate_min_ellipsoid_d.h>
 #include <CGAL/Approximate_min_ellipsoid_d_traits_3.h>

@@ -10,7 +10,8 @@
 
 #include <glm/geometric.hpp>
 
-// clang-format off: the warning guards must stay around the CGAL headers.
+// The warning guards must stay around the CGAL headers (clang-format 14 would sort them in).
+// clang-format off
 #include "CgalHeadersBegin.h"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -121,6 +122,14 @@ bool isDegenerate(const PolygonSoup& soup, const Triangle& t)
   return glm::length(glm::cross(b - a, c - a)) <= 1e-12 * longest;
 }
 
+void tell(const MeshPreparationOptions& options, const std::string& step)
+{
+  if (options.progress)
+  {
+    options.progress(step);
+  }
+}
+
 glm::dvec3 toGlm(const Point& p)
 {
   return { p.x(), p.y(), p.z() };
@@ -155,6 +164,7 @@ glm::dvec3 doubledAreaVector(const Mesh& mesh, FaceIndex f, glm::dvec3* centroid
 void buildMesh(const PolygonSoup& soup,
   const std::string& source,
   const std::vector<Triangle>& triangles,
+  const MeshPreparationOptions& options,
   Mesh& mesh,
   MeshPreparationReport& report)
 {
@@ -209,12 +219,14 @@ void buildMesh(const PolygonSoup& soup,
   }
 
   const std::size_t facesBefore = polygons.size();
+  tell(options, "repairing " + plural(facesBefore, "triangle"));
   PMP::repair_polygon_soup(points, polygons);
   if (polygons.size() != facesBefore)
   {
     report.warnings.push_back(
       "removed " + plural(facesBefore - polygons.size(), "duplicate or invalid face"));
   }
+  tell(options, "orienting " + plural(polygons.size(), "triangle"));
   if (!PMP::orient_polygon_soup(points, polygons))
   {
     report.warnings.push_back(
@@ -258,6 +270,7 @@ bool isSeam(const Mesh& mesh, HalfedgeIndex h, const std::map<std::array<double,
 
 void fillSmallHoles(Mesh& mesh,
   const MeshPreparationOptions& options,
+  bool hasUVs,
   MeshPreparationReport& report)
 {
   std::vector<HalfedgeIndex> cycles;
@@ -271,13 +284,40 @@ void fillSmallHoles(Mesh& mesh,
       ++borderPositions[{ p.x(), p.y(), p.z() }];
     }
   }
+  // A component with a single border may be a sheet (a mask, a patch, an open square) whose
+  // border is its outline: filling it would close the sheet on itself, two layers of faces. It
+  // is a hole only when the surface it cuts is large against it (a closed bunny with a hole at
+  // its base): more faces than the square of the border's edge count, which a disc bounded by n
+  // edges of comparable length does not reach. Extra borders of a component (the eyes of a
+  // head open at the neck) are holes whatever their size against it.
+  auto componentMap = mesh.add_property_map<FaceIndex, std::size_t>("f:hole_component", 0).first;
+  PMP::connected_components(mesh, componentMap);
+  const auto componentOf = [&](HalfedgeIndex border)
+  { return componentMap[mesh.face(mesh.opposite(border))]; };
+  std::map<std::size_t, std::size_t> bordersPerComponent;
+  std::map<std::size_t, std::size_t> facesPerComponent;
+  for (const HalfedgeIndex h : cycles)
+  {
+    ++bordersPerComponent[componentOf(h)];
+  }
+  for (const FaceIndex f : mesh.faces())
+  {
+    ++facesPerComponent[componentMap[f]];
+  }
   std::size_t seams = 0;
   for (const HalfedgeIndex h : cycles)
   {
     const std::size_t edges = CGAL::halfedges_around_face(h, mesh).size();
-    if (isSeam(mesh, h, borderPositions))
+    // Without UVs, coincident border vertices come only from orienting a non-manifold soup.
+    if (hasUVs && isSeam(mesh, h, borderPositions))
     {
       ++seams;
+      continue;
+    }
+    const std::size_t component = componentOf(h);
+    if (bordersPerComponent[component] == 1 && facesPerComponent[component] <= edges * edges)
+    {
+      ++report.holesLeftOpen;
       continue;
     }
     if (edges > options.maxHoleEdges)
@@ -299,6 +339,7 @@ void fillSmallHoles(Mesh& mesh,
       ++report.holesFilled;
     }
   }
+  mesh.remove_property_map(componentMap);
   if (seams > 0)
   {
     report.warnings.push_back(
@@ -370,6 +411,9 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
   MeshPreparationReport* reportOut)
 {
   const std::string source = soup.source.empty() ? std::string("mesh") : soup.source;
+  tell(options,
+    "checking " + std::to_string(soup.positions.size()) + " vertices" + " and " +
+      plural(soup.polygons.size(), "polygon"));
   validateSoup(soup, source);
   MeshPreparationReport report;
   const bool hasUVs = !soup.uvs.empty();
@@ -415,10 +459,12 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
   }
 
   Mesh mesh;
-  buildMesh(soup, source, triangles, mesh, report);
-  fillSmallHoles(mesh, options, report);
+  buildMesh(soup, source, triangles, options, mesh, report);
+  tell(options, "filling holes");
+  fillSmallHoles(mesh, options, hasUVs, report);
   if (options.orientOutward)
   {
+    tell(options, "orienting faces outward");
     orientOutward(mesh, report);
   }
   else
@@ -437,6 +483,7 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
     }
     else
     {
+      tell(options, "remeshing to edge length " + std::to_string(options.remeshEdgeLength));
       PMP::isotropic_remeshing(
         faces(mesh), options.remeshEdgeLength, mesh, PMP::parameters::number_of_iterations(3));
       mesh.collect_garbage();
@@ -481,6 +528,7 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
   }
 
   // Keep the file's normals only if they are unit-izable and agree with the outward faces.
+  tell(options, "computing normals of " + plural(out.faces.size(), "face"));
   out.normals = computeVertexNormals(out);
   if (soupNormalsUsable)
   {

@@ -4,6 +4,7 @@
 #include "hair/ImageIO.h"
 #include "hair/Style.h"
 
+#include "ImageIOInternal.h"
 #include "Json.h"
 
 #include <glm/geometric.hpp>
@@ -19,6 +20,7 @@
 #include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 namespace hair
 {
@@ -27,7 +29,7 @@ namespace
 using json::Value;
 
 /// Style files are a few kilobytes; anything this large is not one.
-constexpr std::uintmax_t kMaxStyleFileBytes = 16u * 1024u * 1024u;
+constexpr std::uintmax_t kMaxStyleFileBytes = std::uintmax_t{ 16 } * 1024 * 1024;
 /// More single strands than this is not a hand-placed set (eyelashes are hundreds).
 constexpr std::size_t kMaxSingleStrands = 1000000;
 constexpr float kMaxDensity = 10000.0f;
@@ -895,8 +897,21 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   checkMap(r, "maps.colour", style.colour.image);
   checkMap(r, "maps.comb", style.comb.image);
 
+  // Every file is written to a temporary sibling and flushed first; only when all are on disk
+  // are they renamed over their targets, maps first and the JSON last. A failure (or a kill)
+  // while writing leaves the previous style untouched; a reader never finds a style naming maps
+  // not yet written.
   const std::filesystem::path folder = path.parent_path();
-  const auto save = [&](const Image& image, const std::string& name, const char* where)
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> written; // temp, target
+  const auto discardFrom = [&written](std::size_t first)
+  {
+    for (std::size_t i = first; i < written.size(); ++i)
+    {
+      std::error_code ignored;
+      std::filesystem::remove(written[i].first, ignored);
+    }
+  };
+  const auto stage = [&](const Image& image, const std::string& name, const char* where)
   {
     const std::filesystem::path file = folder / name;
     std::error_code ec;
@@ -904,19 +919,42 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     {
       std::filesystem::create_directories(file.parent_path(), ec);
     }
+    const std::filesystem::path temporary = temporarySiblingPath(file);
     try
     {
-      writeImage(image, file, image.encoding());
+      writeImageFile(image, temporary, file, image.encoding());
     }
     catch (const Error& e)
     {
       r.fail(where, e.what());
     }
+    written.emplace_back(temporary, file);
   };
-  // Maps first, JSON last: a reader never finds a style naming maps not yet written.
-  save(style.placement.image, style.placementFile, "maps.placement");
-  save(style.colour.image, style.colourFile, "maps.colour");
-  save(encodeComb(style.comb.image), style.combFile, "maps.comb");
-  writeFileAtomically(path, json::write(doc));
+  try
+  {
+    stage(style.placement.image, style.placementFile, "maps.placement");
+    stage(style.colour.image, style.colourFile, "maps.colour");
+    stage(encodeComb(style.comb.image), style.combFile, "maps.comb");
+    const std::filesystem::path temporary = temporarySiblingPath(path);
+    writeTemporaryFile(temporary, json::write(doc), path);
+    written.emplace_back(temporary, path);
+  }
+  catch (...)
+  {
+    discardFrom(0);
+    throw;
+  }
+  for (std::size_t i = 0; i < written.size(); ++i)
+  {
+    try
+    {
+      replaceWithTemporary(written[i].first, written[i].second);
+    }
+    catch (...)
+    {
+      discardFrom(i + 1);
+      throw;
+    }
+  }
 }
 } // namespace hair

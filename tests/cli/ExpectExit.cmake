@@ -1,6 +1,8 @@
 # Runs a command and checks its exit status and what it printed on stderr.
-#   cmake -DEXPECT_EXIT=N -DEXPECT_STDERR=REGEX [-DFORBID_STDERR=REGEX] -P ExpectExit.cmake -- CMD ARGS...
+#   cmake -DEXPECT_EXIT=N -DEXPECT_STDERR=REGEX [-DFORBID_STDERR=REGEX] [-DEXPECT_FILE=PATH]
+#     -P ExpectExit.cmake -- CMD ARGS...
 # A crash (signal) never matches an expected status: CMake reports it as a string.
+# EXPECT_FILE: the one error line must name this file (literally, not as a regex).
 set(args)
 set(found FALSE)
 math(EXPR last "${CMAKE_ARGC} - 1")
@@ -13,6 +15,9 @@ foreach(i RANGE 0 ${last})
 endforeach()
 execute_process(COMMAND ${args} RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_VARIABLE out)
 message(STATUS "exit: ${status}\nstderr: ${err}")
+if(NOT "${status}" MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "the program did not exit but died: '${status}'")
+endif()
 if(NOT "${status}" STREQUAL "${EXPECT_EXIT}")
   message(FATAL_ERROR "expected exit status ${EXPECT_EXIT}, got '${status}'")
 endif()
@@ -24,4 +29,13 @@ string(REGEX MATCHALL "\n" lines "${err}")
 list(LENGTH lines count)
 if(EXPECT_EXIT STREQUAL "1" AND count GREATER 1)
   message(FATAL_ERROR "expected one line on stderr, got ${count}")
+endif()
+if(DEFINED FORBID_STDERR AND err MATCHES "${FORBID_STDERR}")
+  message(FATAL_ERROR "stderr matches the forbidden '${FORBID_STDERR}'")
+endif()
+if(DEFINED EXPECT_FILE)
+  string(FIND "${err}" "${EXPECT_FILE}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "stderr does not name '${EXPECT_FILE}'")
+  endif()
 endif()

@@ -21,14 +21,21 @@ inline constexpr int kMaxImageDimension = 16384;
 inline constexpr std::int64_t kMaxImagePixels = std::int64_t{ 64 } * 1024 * 1024;
 /// Largest channel count readImage accepts.
 inline constexpr int kMaxImageChannels = 16;
+/// Most uncompressed pixel bytes readImage believes one byte of file can hold (deflate's limit
+/// is about 1032); a header claiming more than this times the file size (+ 64 KiB) is refused as
+/// truncated or corrupt before the pixels are allocated.
+inline constexpr double kMaxImageCompression = 2048.0;
 
 /**
  * @brief Reads every channel of the first subimage of @p path as floats.
  *
  * The result's encoding() records the file's storage: UInt8 for 8-bit files, UInt16 for other
- * integer files, Float for half/float/double files. Throws hair::Error "<path>: <problem>" for a
- * missing, unreadable, truncated or corrupt file, a zero-size image, or a header exceeding
- * kMaxImageDimension, kMaxImagePixels or kMaxImageChannels.
+ * integer files, Float for half/float/double files. The decoder is the one the extension names
+ * (.png, .tif, .exr, ...): a file that is not what its name says is refused, not handed to every
+ * decoder OpenImageIO has. Throws hair::Error "<path>: <problem>" for a missing, unreadable,
+ * truncated or corrupt file (PNG chunk structure and checksums are checked before decoding), a
+ * zero-size image, or a header exceeding kMaxImageDimension, kMaxImagePixels,
+ * kMaxImageChannels or kMaxImageCompression times the file size.
  */
 Image readImage(const std::filesystem::path& path);
 

@@ -7,6 +7,7 @@
 #include "hair/TriangleMesh.h"
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct MeshPreparationOptions
   double remeshEdgeLength = 0.0;
   /// Make faces wind outward (the head in libcgal-demo is wound inward).
   bool orientOutward = true;
+  /// Told what preparation is doing before each step ("repairing 2000000 triangles", ...), so a
+  /// caller can show progress on meshes of millions of faces. Optional.
+  std::function<void(const std::string&)> progress;
 };
 
 /// What preparation did, for the user to read.
@@ -44,6 +48,7 @@ struct MeshPreparationReport
  * Per-vertex UVs survive every step (hole filling adds no vertices; remeshing is skipped, with
  * a warning, when the soup has UVs).
  */
-TriangleMesh prepareMesh(const PolygonSoup& soup, const MeshPreparationOptions& options = {},
+TriangleMesh prepareMesh(const PolygonSoup& soup,
+  const MeshPreparationOptions& options = {},
   MeshPreparationReport* report = nullptr);
 } // namespace hair
