@@ -1,6 +1,9 @@
 #include "SurfaceSource.h"
 
 #include "vtkHairMeshReader.h"
+#include "vtkHairVolumeReader.h"
+
+#include "hair/Isosurface.h"
 
 #include <iostream>
 
@@ -12,7 +15,18 @@ SurfaceSource SurfaceSource::fromMeshFile(
   SurfaceSource source;
   const hair::PolygonSoup soup = follicle::readMeshFile(path);
   hair::MeshPreparationReport report;
-  source.mesh_ = hair::prepareMesh(soup, options, &report);
+  // Preparing a mesh of millions of faces takes a while: say what is happening. Small meshes
+  // stay silent, so an error on them is the only line printed.
+  constexpr std::size_t kLargeMesh = 100000;
+  hair::MeshPreparationOptions prepareOptions = options;
+  if (!quiet && soup.polygons.size() >= kLargeMesh && !prepareOptions.progress)
+  {
+    std::cerr << "follicle-cli: " << path << ": read " << soup.positions.size() << " vertices and "
+              << soup.polygons.size() << " polygons\n";
+    prepareOptions.progress = [&path](const std::string& step)
+    { std::cerr << "follicle-cli: " << path << ": " << step << "...\n"; };
+  }
+  source.mesh_ = hair::prepareMesh(soup, prepareOptions, &report);
   if (!quiet)
   {
     for (const std::string& warning : report.warnings)
@@ -22,6 +36,29 @@ SurfaceSource SurfaceSource::fromMeshFile(
   }
   source.description_ = path + " (" + std::to_string(source.mesh_.positions.size()) +
     " vertices, " + std::to_string(source.mesh_.faces.size()) + " faces)";
+  return source;
+}
+
+SurfaceSource SurfaceSource::fromVolumeFile(
+  const std::string& path, float iso, const hair::MeshPreparationOptions& options, bool quiet)
+{
+  // The isosurface has no UVs: the style's cylindrical or spherical mapping applies, as for an
+  // OFF mesh. It goes through the same preparation as a mesh file.
+  const hair::TriangleMesh surface = hair::extractIsosurface(follicle::readVolumeFile(path), iso);
+  const hair::PolygonSoup soup = hair::toPolygonSoup(surface, path);
+  SurfaceSource source;
+  hair::MeshPreparationReport report;
+  source.mesh_ = hair::prepareMesh(soup, options, &report);
+  if (!quiet)
+  {
+    for (const std::string& warning : report.warnings)
+    {
+      std::cerr << "follicle-cli: " << path << ": warning: " << warning << '\n';
+    }
+  }
+  source.description_ = "isosurface " + std::to_string(iso) + " of " + path + " (" +
+    std::to_string(source.mesh_.positions.size()) + " vertices, " +
+    std::to_string(source.mesh_.faces.size()) + " faces)";
   return source;
 }
 

@@ -24,6 +24,9 @@ public:
   /// Reads and prepares a mesh file (warnings go to stderr unless @p quiet).
   static SurfaceSource fromMeshFile(
     const std::string& path, const hair::MeshPreparationOptions& options, bool quiet);
+  /// The isosurface at @p iso of a volume file (.vti, .mha, .vts), prepared like a mesh file.
+  static SurfaceSource fromVolumeFile(const std::string& path, float iso,
+    const hair::MeshPreparationOptions& options, bool quiet);
   /// One of the parametric surfaces by name.
   static SurfaceSource fromParametric(const std::string& name);
 

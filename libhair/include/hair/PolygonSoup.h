@@ -25,4 +25,10 @@ struct PolygonSoup
   std::vector<glm::vec3> normals;
   std::vector<std::vector<std::uint32_t>> polygons;
 };
+
+struct TriangleMesh;
+
+/// @p mesh as a soup named @p source (positions, normals, UVs, one polygon per face), so that a
+/// mesh made in memory (an isosurface) goes through the same preparation as a file.
+PolygonSoup toPolygonSoup(const TriangleMesh& mesh, const std::string& source);
 } // namespace hair

@@ -1,0 +1,340 @@
+#include "vtkHairVolumeReader.h"
+
+#include "hair/AtomicFile.h"
+#include "hair/Error.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMetaImageReader.h>
+#include <vtkMetaImageWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStructuredGrid.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLStructuredGridReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <system_error>
+
+namespace follicle
+{
+namespace
+{
+/// Keeps the first error message reported by the objects it observes (and keeps VTK quiet).
+class ErrorCollector
+{
+public:
+  void observe(vtkObject* object)
+  {
+    auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
+    callback->SetClientData(this);
+    callback->SetCallback(&ErrorCollector::onError);
+    object->AddObserver(vtkCommand::ErrorEvent, callback);
+  }
+  bool failed() const { return failed_; }
+  const std::string& message() const { return message_; }
+
+private:
+  static void onError(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorCollector*>(clientData);
+    if (self->failed_)
+    {
+      return;
+    }
+    self->failed_ = true;
+    const char* text = static_cast<const char*>(callData);
+    self->message_ = text != nullptr ? text : "unknown VTK error";
+    while (!self->message_.empty() &&
+      std::isspace(static_cast<unsigned char>(self->message_.back())) != 0)
+    {
+      self->message_.pop_back();
+    }
+    std::replace(self->message_.begin(), self->message_.end(), '\n', ' ');
+  }
+
+  bool failed_ = false;
+  std::string message_;
+};
+
+std::string lowerExtension(const std::string& path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(),
+    extension.end(),
+    extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+vtkDataArray* fieldArray(vtkDataSet* data, const std::string& source)
+{
+  vtkPointData* points = data->GetPointData();
+  vtkDataArray* array = points->GetScalars();
+  if (array == nullptr)
+  {
+    vtkDataArray* only = nullptr;
+    int candidates = 0;
+    for (int a = 0; a < points->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* candidate = points->GetArray(a);
+      if (candidate != nullptr && candidate->GetNumberOfComponents() == 1)
+      {
+        only = candidate;
+        ++candidates;
+      }
+    }
+    array = candidates == 1 ? only : nullptr;
+    if (array == nullptr)
+    {
+      if (candidates > 1)
+      {
+        throw hair::Error(source + ": " + std::to_string(candidates) +
+          " point arrays and none marked as the scalars: cannot tell which field to use");
+      }
+      throw hair::Error(source +
+        (data->GetCellData()->GetNumberOfArrays() > 0
+            ? ": has cell data only; Follicle needs a scalar field on the points"
+            : ": has no point scalars (no field to extract an isosurface from)"));
+    }
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    throw hair::Error(source + ": the point field '" +
+      std::string(array->GetName() != nullptr ? array->GetName() : "") + "' has " +
+      std::to_string(array->GetNumberOfComponents()) + " components; an isosurface needs one");
+  }
+  return array;
+}
+
+std::vector<float> readValues(vtkDataArray* array)
+{
+  std::vector<float> values(static_cast<std::size_t>(array->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    values[static_cast<std::size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
+  }
+  return values;
+}
+
+void checkDims(const int dims[3], const std::string& source)
+{
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    throw hair::Error(source + ": is " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+      " x " + std::to_string(dims[2]) +
+      " points, not a 3D volume (an isosurface needs at least 2 points along each axis)");
+  }
+}
+
+hair::HexMesh hexesOf(const int dims[3], std::vector<glm::dvec3> points, std::vector<float> values)
+{
+  hair::HexMesh mesh = hair::structuredGridToHexMesh(
+    { dims[0], dims[1], dims[2] }, std::move(points), std::move(values));
+  glm::dvec3 lo(std::numeric_limits<double>::infinity());
+  glm::dvec3 hi(-std::numeric_limits<double>::infinity());
+  for (const glm::dvec3& p : mesh.nodes)
+  {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  hair::mergeCoincidentNodes(mesh, 1e-9 * std::max(1e-300, glm::length(hi - lo)));
+  return mesh;
+}
+} // namespace
+
+hair::Volume toVolume(vtkDataSet* data, const std::string& source)
+{
+  hair::Volume volume;
+  volume.source = source;
+  if (auto* image = vtkImageData::SafeDownCast(data))
+  {
+    int dims[3];
+    image->GetDimensions(dims);
+    checkDims(dims, source);
+    std::vector<float> values = readValues(fieldArray(image, source));
+    vtkMatrix3x3* direction = image->GetDirectionMatrix();
+    bool identity = true;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        identity = identity && direction->GetElement(r, c) == (r == c ? 1.0 : 0.0);
+      }
+    }
+    if (identity)
+    {
+      hair::RegularGrid grid;
+      grid.dims = { dims[0], dims[1], dims[2] };
+      double origin[3];
+      double spacing[3];
+      int extent[6];
+      image->GetOrigin(origin);
+      image->GetSpacing(spacing);
+      image->GetExtent(extent);
+      for (int a = 0; a < 3; ++a)
+      {
+        grid.spacing[a] = spacing[a];
+        grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
+      }
+      grid.values = std::move(values);
+      hair::validateField(grid, source);
+      volume.grid = std::move(grid);
+      return volume;
+    }
+    std::vector<glm::dvec3> points(static_cast<std::size_t>(image->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      image->GetPoint(i, p);
+      points[static_cast<std::size_t>(i)] = glm::dvec3(p[0], p[1], p[2]);
+    }
+    volume.hexes = hexesOf(dims, std::move(points), std::move(values));
+  }
+  else if (auto* structured = vtkStructuredGrid::SafeDownCast(data))
+  {
+    int dims[3];
+    structured->GetDimensions(dims);
+    checkDims(dims, source);
+    std::vector<float> values = readValues(fieldArray(structured, source));
+    std::vector<glm::dvec3> points(static_cast<std::size_t>(structured->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < structured->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      structured->GetPoint(i, p);
+      points[static_cast<std::size_t>(i)] = glm::dvec3(p[0], p[1], p[2]);
+    }
+    volume.hexes = hexesOf(dims, std::move(points), std::move(values));
+  }
+  else
+  {
+    throw hair::Error(source + ": is neither image data nor a structured grid");
+  }
+  hair::validateField(*volume.hexes, source);
+  return volume;
+}
+
+hair::Volume readVolumeFile(const std::string& path)
+{
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+  {
+    throw hair::Error(path + ": no such file");
+  }
+  const std::string extension = lowerExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (extension == ".vti")
+  {
+    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
+  else if (extension == ".mha" || extension == ".mhd")
+  {
+    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
+    meta->SetFileName(path.c_str());
+    if (meta->CanReadFile(path.c_str()) == 0)
+    {
+      throw hair::Error(path + ": not a MetaImage file");
+    }
+    reader = meta;
+  }
+  else if (extension == ".vts")
+  {
+    auto xml = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
+  else
+  {
+    throw hair::Error(path + ": unknown volume format '" + extension +
+      "' (Follicle reads .vti, .mha, .mhd and .vts)");
+  }
+  ErrorCollector errors;
+  errors.observe(reader);
+  errors.observe(reader->GetExecutive());
+  reader->Update();
+  if (errors.failed())
+  {
+    throw hair::Error(path + ": cannot read: " + errors.message());
+  }
+  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (data == nullptr || data->GetNumberOfPoints() == 0)
+  {
+    throw hair::Error(path + ": the file holds no points");
+  }
+  return toVolume(data, path);
+}
+
+vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid)
+{
+  hair::validateField(grid, "regular grid");
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(grid.dims[0], grid.dims[1], grid.dims[2]);
+  image->SetOrigin(grid.origin.x, grid.origin.y, grid.origin.z);
+  image->SetSpacing(grid.spacing.x, grid.spacing.y, grid.spacing.z);
+  auto values = vtkSmartPointer<vtkFloatArray>::New();
+  values->SetName("values");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(grid.values.size()));
+  std::copy(grid.values.begin(), grid.values.end(), values->GetPointer(0));
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path)
+{
+  const std::string extension = lowerExtension(path);
+  const vtkSmartPointer<vtkImageData> image = toImageData(grid);
+  if (extension == ".vti")
+  {
+    const std::filesystem::path temporary = hair::temporarySiblingPath(path);
+    auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+    writer->SetFileName(temporary.string().c_str());
+    writer->SetInputData(image);
+    writer->SetDataModeToBinary();
+    ErrorCollector errors;
+    errors.observe(writer);
+    if (writer->Write() == 0 || errors.failed())
+    {
+      std::filesystem::remove(temporary);
+      throw hair::Error(path + ": cannot write the volume");
+    }
+    hair::replaceWithTemporary(temporary, path);
+  }
+  else if (extension == ".mha")
+  {
+    // MetaImage writes beside the file name it is given; no temporary name keeps the extension
+    // that picks the single-file format, so it is written in place.
+    auto writer = vtkSmartPointer<vtkMetaImageWriter>::New();
+    writer->SetFileName(path.c_str());
+    writer->SetCompression(false);
+    writer->SetInputData(image);
+    ErrorCollector errors;
+    errors.observe(writer);
+    writer->Write();
+    if (errors.failed() || !std::filesystem::exists(path))
+    {
+      throw hair::Error(path + ": cannot write the volume");
+    }
+  }
+  else
+  {
+    throw hair::Error(path + ": unknown volume format '" + extension + "' (write .vti or .mha)");
+  }
+}
+} // namespace follicle

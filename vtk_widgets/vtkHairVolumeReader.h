@@ -1,0 +1,43 @@
+#pragma once
+/**
+ * @file vtkHairVolumeReader.h
+ * @brief Reads and writes the scalar volumes Follicle extracts isosurfaces from.
+ */
+#include "hair/ScalarField.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkDataSet;
+class vtkImageData;
+class vtkStructuredGrid;
+
+namespace follicle
+{
+/**
+ * Reads @p path, choosing the reader by its extension (case-insensitive):
+ * - .vti: vtkXMLImageDataReader, and .mha / .mhd: vtkMetaImageReader → a regular grid (an image
+ *   whose direction matrix is not the identity becomes hexahedra, so it keeps its placement);
+ * - .vts: vtkXMLStructuredGridReader → a curvilinear grid as hexahedra; nodes closer than 1e-9
+ *   of the grid's size are merged (the seam of a periodic grid).
+ *
+ * The field is the point scalars, else the only one-component point array; it is read as float.
+ * Any error event of the reader counts as a failure.
+ * @throws hair::Error "<path>: <problem>" for a missing file, an unknown extension, a reader
+ * error, no point scalars (or only cell data, or several arrays and no scalars), a field with
+ * more than one component, fewer than 2 points along an axis (not a 3D volume), or non-finite
+ * values.
+ */
+hair::Volume readVolumeFile(const std::string& path);
+
+/// The same as readVolumeFile, for a data set already in memory; @p source names it in errors.
+hair::Volume toVolume(vtkDataSet* data, const std::string& source);
+
+/// The regular grid as VTK image data with its values as the point scalars "values".
+vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid);
+
+/// Writes @p grid as .vti (binary XML) or .mha (MetaImage), by the extension, atomically.
+/// @throws hair::Error naming @p path when it cannot be written or the extension is unknown.
+void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path);
+} // namespace follicle
