@@ -13,7 +13,7 @@ file(GLOB HAIR_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/hai
 # The few translation units that use CGAL compile apart: CGAL's flags (-frounding-math) must not
 # reach the growth kernels, and CGAL headers are slow, so they stay in as few files as possible.
 set(HAIR_CGAL_SOURCES)
-foreach(name MeshPreparation BoundingVolume)
+foreach(name MeshPreparation BoundingVolume AutoUv)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
     list(APPEND HAIR_CGAL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
   endif()
@@ -22,7 +22,10 @@ list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})
 add_library(hair_cgal OBJECT ${HAIR_CGAL_SOURCES})
 target_include_directories(hair_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hair_cgal PRIVATE CGAL::CGAL glm::glm follicle_warnings)
+# Parameterization (AutoUv.cpp) solves with Eigen: Eigen3 must be found before CGAL's support.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+target_link_libraries(hair_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support glm::glm follicle_warnings)
 target_compile_definitions(hair_cgal PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 set_target_properties(hair_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

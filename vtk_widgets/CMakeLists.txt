@@ -5,6 +5,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersSources FiltersGeneral
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle
   IOPLY IOGeometry IOImage IOXML IOLegacy ImagingCore TestingRendering
+  # Heat map legends and statistics plots (vtkHairHeatMap, vtkHairPlots).
+  RenderingAnnotation ChartsCore ViewsContext2D RenderingContextOpenGL2
   # Imported targets are otherwise local to this directory; app/ and tests/ link them too.
   GLOBAL)
 # For vtk_module_autoinit in the sibling directories (app/, tests/vtk/).

@@ -1,6 +1,9 @@
 // follicle-cli: grow hair from texture maps without a window.
 #include "Arguments.h"
+#include "DistortionCommand.h"
 #include "GrowCommand.h"
+#include "StatsCommand.h"
+#include "IsoCommand.h"
 
 #include "hair/Error.h"
 
@@ -14,6 +17,9 @@ namespace
 const char* const kUsage = R"(usage: follicle-cli COMMAND [options]
 commands:
   grow     grow a style on a mesh or parametric surface; write strands, statistics, a render
+  distortion  measure a mapping's distortion on a surface, or compare all mappings
+  stats    strand statistics (JSON, CSV, plots) of a grown style or a strand file; export
+  iso      the isosurface of a scalar volume (.vti, .mha, .vts), written as a mesh
   help     this text, or 'follicle-cli help COMMAND'
 )";
 } // namespace
@@ -27,19 +33,43 @@ int main(int argc, char** argv)
     {
       std::cout << follicle::cli::growUsage();
     }
+    else if (all.size() > 1 && all[1] == "iso")
+    {
+      std::cout << follicle::cli::isoUsage();
+    }
+    else if (all.size() > 1 && all[1] == "distortion")
+    {
+      std::cout << follicle::cli::distortionUsage();
+    }
+    else if (all.size() > 1 && all[1] == "stats")
+    {
+      std::cout << follicle::cli::statsUsage();
+    }
     else
     {
       std::cout << kUsage;
     }
     return all.empty() ? 2 : 0;
   }
-  const std::string command = all[0];
+  const std::string& command = all[0];
   const std::vector<std::string> args(all.begin() + 1, all.end());
   try
   {
     if (command == "grow")
     {
       return follicle::cli::runGrow(args);
+    }
+    if (command == "iso")
+    {
+      return follicle::cli::runIso(args);
+    }
+    if (command == "distortion")
+    {
+      return follicle::cli::runDistortion(args);
+    }
+    if (command == "stats")
+    {
+      return follicle::cli::runStats(args);
     }
     std::cerr << "follicle-cli: unknown command '" << command << "'\n" << kUsage;
     return 2;

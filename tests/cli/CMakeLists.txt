@@ -55,3 +55,85 @@ follicle_add_image_test(NAME cli_head_full_beard
   COMMAND follicle-cli grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --render @OUTPUT@ --size 400x400
     --quiet
   THRESHOLD 0.15 LABELS cli)
+
+# Isosurfaces (issue 7): volumes made at test time by follicle_make_volume, never committed.
+add_executable(follicle_make_volume make_volume.cxx)
+target_link_libraries(follicle_make_volume PRIVATE Follicle::vtk_widgets follicle_warnings)
+vtk_module_autoinit(TARGETS follicle_make_volume MODULES ${VTK_LIBRARIES})
+set(VOLUMES ${TMP}/volumes)
+file(MAKE_DIRECTORY ${VOLUMES})
+add_test(NAME cli.make_volumes COMMAND ${CMAKE_COMMAND} -E chdir ${VOLUMES} sh -c
+  "$<TARGET_FILE:follicle_make_volume> blobs blobs.vti && $<TARGET_FILE:follicle_make_volume> blobs blobs.mha && $<TARGET_FILE:follicle_make_volume> ventricle ventricle.vts && $<TARGET_FILE:follicle_make_volume> flat flat.vti")
+set_tests_properties(cli.make_volumes PROPERTIES FIXTURES_SETUP iso_volumes LABELS cli)
+function(expect_iso_exit name status regex)
+  expect_exit(${name} ${status} ${regex} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED iso_volumes)
+endfunction()
+expect_iso_exit(iso_blobs_mha_ply 0 "1 components, Euler characteristic 2, 0 boundary edges"
+  iso --volume ${VOLUMES}/blobs.mha --iso 0.5 --out ${TMP}/blobs_iso.ply)
+expect_iso_exit(iso_ventricle_vts 0 "1 components, Euler characteristic 2, 0 boundary edges"
+  iso --volume ${VOLUMES}/ventricle.vts --iso 0.5 --out ${TMP}/ventricle_iso.vtp)
+expect_iso_exit(iso_missing_volume 1 "no_such_volume\\.vti: no such file"
+  iso --volume ${TMP}/no_such_volume.vti --iso 0.5 --out ${TMP}/x.obj)
+expect_iso_exit(iso_outside_range 1 "blobs\\.vti: isovalue 7 is outside the field's range"
+  iso --volume ${VOLUMES}/blobs.vti --iso 7 --out ${TMP}/x.obj)
+expect_iso_exit(iso_flat_volume 1 "flat\\.vti: is 16 x 16 x 1 points, not a 3D volume"
+  iso --volume ${VOLUMES}/flat.vti --iso 0.5 --out ${TMP}/x.obj)
+expect_iso_exit(grow_volume_outside_range 1 "blobs\\.vti: isovalue -3 is outside"
+  grow --volume ${VOLUMES}/blobs.vti --iso -3 --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
+expect_iso_exit(grow_volume_without_iso 2 "--iso"
+  grow --volume ${VOLUMES}/blobs.vti --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
+
+# Fur grown on the isosurface of the metaballs, end to end, against its baseline.
+follicle_add_image_test(NAME cli_isosurface_blobs_fur
+  COMMAND follicle-cli grow --volume ${VOLUMES}/blobs.vti --iso 0.5
+    --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json --render @OUTPUT@
+    --size 400x400 --view front --quiet
+  THRESHOLD 0.15 LABELS cli)
+set_tests_properties(cli_isosurface_blobs_fur PROPERTIES FIXTURES_REQUIRED iso_volumes)
+
+# Mapping distortion (issue 5): the comparison table's invariants, and answers to bad input.
+set(BUNNY ${FOLLICLE_MESH_DIR}/bunny00.off)
+add_test(NAME cli.distortion_compare
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH_DIR=${FOLLICLE_MESH_DIR} -DOUT_DIR=${TMP}/distortion_compare
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckDistortionTable.cmake)
+set_tests_properties(cli.distortion_compare PROPERTIES LABELS cli TIMEOUT 300)
+expect_exit(distortion_unknown_mapping 1 "unknown mapping 'teapot'" distortion --surface torus --mapping teapot)
+expect_exit(distortion_missing_mesh 1 "no_such_mesh\\.off" distortion --mesh ${TMP}/no_such_mesh.off --mapping lscm)
+expect_exit(distortion_parametric_needs_surface 1 "needs --surface" distortion --mesh ${HEAD} --mapping parametric)
+expect_exit(distortion_uv_needs_uvs 1 "texture coordinates" distortion --mesh ${HEAD} --mapping uv)
+expect_exit(distortion_missing_mapping 2 "--mapping" distortion --surface torus)
+expect_exit(distortion_bad_metric 2 "--metric" distortion --surface torus --mapping parametric --heatmap ${TMP}/x.png --metric colour)
+expect_exit(distortion_unwritable_report 1 "no_such_dir" distortion --surface torus --mapping parametric
+  --report ${TMP}/no_such_dir/report.json --quiet)
+follicle_add_image_test(NAME cli_distortion_heatmap_torus
+  COMMAND follicle-cli distortion --surface torus --mapping cylindrical --heatmap @OUTPUT@ --size 400x300
+    --metric area --view top --quiet
+  THRESHOLD 0.15 LABELS cli)
+
+# Strand statistics and interchange: export, read back, compare; bad input.
+foreach(format hair vtp)
+  add_test(NAME cli.stats_roundtrip_${format}
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE} -DDIR=${TMP} -DFORMAT=${format}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckStrandRoundTrip.cmake)
+  set_tests_properties(cli.stats_roundtrip_${format} PROPERTIES LABELS cli)
+endforeach()
+expect_exit(stats_missing_strands 1 "no_such\\.hair" stats --strands ${TMP}/no_such.hair)
+expect_exit(stats_unknown_strand_format 1 "\\.abc" stats --strands ${TMP}/strands.abc)
+expect_exit(stats_unknown_export_format 1 "\\.abc" stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --export ${TMP}/strands.abc --quiet)
+expect_exit(stats_bad_density_mode 2 "--density-mode" stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --density-mode lots)
+expect_exit(stats_two_sources 2 "exactly one" stats --mesh ${HEAD} --strands ${TMP}/x.hair)
+add_test(NAME cli.stats_plots
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake --
+    ${CLI} stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --json ${TMP}/plots_stats.json --plots ${TMP} --quiet)
+set_tests_properties(cli.stats_plots PROPERTIES LABELS cli)
+
+# Automatic UVs saved with the mesh (OBJ) and grown on with the explicit-UV mapping.
+file(COPY ${PROJECT_SOURCE_DIR}/data/styles/full-beard/ DESTINATION ${TMP}/uv_style)
+file(READ ${DEFAULT_STYLE} _uv_style)
+string(REPLACE "\"kind\": \"cylindrical\"" "\"kind\": \"uv\"" _uv_style "${_uv_style}")
+file(WRITE ${TMP}/uv_style/style.json "${_uv_style}")
+add_test(NAME cli.auto_uv_saved_and_grown
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${TMP}/uv_style/style.json -DDIR=${TMP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckAutoUvGrowth.cmake)
+set_tests_properties(cli.auto_uv_saved_and_grown PROPERTIES LABELS cli)

@@ -1,9 +1,13 @@
 #include "hair/HairGrower.h"
+#include "hair/MeshIO.h"
+#include "hair/MeshPreparation.h"
 #include "hair/ParametricSurface.h"
 #include "hair/Statistics.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <numeric>
 
 namespace
@@ -43,7 +47,8 @@ TEST(Statistics, CountsLengthsAndHistogramAgreeWithTheGroom)
   EXPECT_EQ(s.nodes, groom.strandCount() * 16u);
   EXPECT_EQ(s.singleStrands, 1u);
   ASSERT_EQ(s.length.histogram.size(), 10u);
-  EXPECT_EQ(std::accumulate(s.length.histogram.begin(), s.length.histogram.end(), std::size_t{ 0 }), s.strands);
+  EXPECT_EQ(std::accumulate(s.length.histogram.begin(), s.length.histogram.end(), std::size_t{ 0 }),
+    s.strands);
   EXPECT_GT(s.length.max, s.length.min);
   EXPECT_GE(s.length.mean, s.length.min);
   EXPECT_LE(s.length.mean, s.length.max);
@@ -73,10 +78,113 @@ TEST(Statistics, JsonNamesTheFieldsTheCliPromises)
   s.length.histogram = { 4, 6 };
   s.growMilliseconds = 1.5;
   const std::string json = hair::statisticsToJson(s);
-  for (const char* key : { "\"strands\": 10", "\"nodes\": 160", "\"penetrating_nodes\"", "\"length\"",
-         "\"min\"", "\"mean\"", "\"max\"", "\"histogram\": [4, 6]", "\"grow_ms\": 1.5" })
+  for (const char* key : { "\"strands\": 10",
+         "\"nodes\": 160",
+         "\"penetrating_nodes\"",
+         "\"length\"",
+         "\"min\"",
+         "\"mean\"",
+         "\"max\"",
+         "\"histogram\": [4, 6]",
+         "\"grow_ms\": 1.5" })
   {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
 }
 } // namespace
+
+namespace
+{
+/// Uniform density and length everywhere, cylindrical mapping, short strands (fast).
+hair::Style uniformStyle(hair::DensityMode mode, float maxDensity)
+{
+  hair::Style style = hair::makeEmptyStyle(64);
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 64; ++x)
+    {
+      style.placement.image.at(x, y, 0) = 1.0f;
+      style.placement.image.at(x, y, 1) = 1.0f;
+    }
+  }
+  style.mapping.kind = hair::MappingKind::Cylindrical;
+  style.growth.densityMode = mode;
+  style.growth.maxDensity = maxDensity;
+  style.growth.maxLength = 0.02f;
+  style.growth.segments = 3;
+  return style;
+}
+} // namespace
+
+TEST(Statistics, RootAnglesAndCurvatureFollowTheStrands)
+{
+  hair::Style style = sphereStyle();
+  style.growth.directionJitter = 0.0f;
+  style.growth.gravity = 0.0f; // straight strands along the normal
+  const hair::SphereSurface sphere(8.0f);
+  const hair::HairGrower grower(sphere, style);
+  const hair::Groom groom = grower.grow();
+  const hair::GroomStatistics straight = hair::computeStatistics(groom, grower, 10);
+  EXPECT_LT(straight.rootAngle.max, 3.0f); // the tessellation's face normals, not the sphere's
+  EXPECT_LT(straight.curvature.max, 1e-3f);
+  EXPECT_EQ(
+    std::accumulate(
+      straight.rootAngle.histogram.begin(), straight.rootAngle.histogram.end(), std::size_t{ 0 }),
+    straight.strands);
+
+  style.growth.gravity = 5.0f;
+  style.growth.stiffness = 0.2f;
+  const hair::HairGrower bent(sphere, style);
+  const hair::GroomStatistics drooping = hair::computeStatistics(bent.grow(), bent, 10);
+  EXPECT_GT(drooping.curvature.mean, 10.0f * std::max(straight.curvature.mean, 1e-4f));
+}
+
+TEST(Statistics, PerAreaDensityMeetsTheRequestOnTheCylindricalBunny)
+{
+  const std::filesystem::path file = std::filesystem::path(FOLLICLE_MESH_DIR) / "bunny00.off";
+  if (!std::filesystem::exists(file))
+  {
+    GTEST_SKIP() << "no " << file << " (install libcgal-demo)";
+  }
+  const hair::TriangleMesh bunny = hair::prepareMesh(hair::readOff(file));
+  const double area = hair::surfaceArea(bunny);
+  double rmse[2] = { 0.0, 0.0 };
+  for (const hair::DensityMode mode : { hair::DensityMode::PerTexel, hair::DensityMode::PerArea })
+  {
+    // About 60,000 strands either way.
+    const bool perArea = mode == hair::DensityMode::PerArea;
+    const hair::Style style =
+      uniformStyle(mode, perArea ? static_cast<float>(60000.0 / area) : 15.0f);
+    const hair::HairGrower grower(bunny, style);
+    const hair::Groom groom = grower.grow();
+    hair::StatisticsOptions options;
+    options.faceDensity = true;
+    const hair::GroomStatistics s = hair::computeStatistics(groom, grower, options);
+    EXPECT_EQ(s.density.perAreaMode, perArea);
+    EXPECT_GT(s.density.blocks, 20u);
+    EXPECT_NEAR(s.density.achievedPerArea / s.density.requestedPerArea, 1.0, 0.05);
+    ASSERT_EQ(s.density.faceRatio.size(), bunny.faces.size());
+    rmse[perArea ? 1 : 0] = s.density.rmseRelative;
+  }
+  EXPECT_GT(rmse[0], 0.10) << "per texel";
+  EXPECT_LT(rmse[1], 0.10) << "per area";
+}
+
+TEST(Statistics, CsvAndJsonCarryTheNewQuantities)
+{
+  hair::GroomStatistics s;
+  s.strands = 3;
+  s.rootAngle.histogram = { 1, 2 };
+  s.density.rmseRelative = 0.25;
+  s.density.perAreaMode = true;
+  const std::string json = hair::statisticsToJson(s);
+  for (const char* key :
+    { "\"root_angle_deg\"", "\"curvature\"", "\"rmse_relative\": 0.25", "\"mode\": \"per_area\"" })
+  {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  const std::string csv = hair::statisticsToCsv(s);
+  EXPECT_EQ(csv.rfind("quantity,statistic,value\n", 0), 0u);
+  EXPECT_NE(csv.find("root_angle_deg,bin_1,2\n"), std::string::npos);
+  EXPECT_NE(csv.find("density,rmse_relative,0.25\n"), std::string::npos);
+}

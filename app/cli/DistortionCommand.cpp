@@ -1,0 +1,419 @@
+#include "DistortionCommand.h"
+
+#include "Arguments.h"
+
+#include "hair/AtomicFile.h"
+#include "hair/AutoUv.h"
+#include "hair/Distortion.h"
+#include "hair/Error.h"
+#include "hair/HairGrower.h"
+#include "hair/Mapping.h"
+#include "hair/MeshIO.h"
+#include "hair/MeshPreparation.h"
+#include "hair/ParametricSurface.h"
+#include "hair/Statistics.h"
+#include "hair/Style.h"
+
+#include "vtkHairHeatMap.h"
+#include "vtkHairMeshReader.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+namespace follicle::cli
+{
+std::string distortionUsage()
+{
+  return R"(usage: follicle-cli distortion (--mesh FILE | --surface sphere|ellipsoid|cylinder|torus)
+                              --mapping NAME [options]
+       follicle-cli distortion --compare --mesh-dir DIR --out-dir DIR
+  --mapping NAME      cylindrical|spherical|uv|parametric|lscm|arap
+                      (uv: the mesh's own texture coordinates; parametric: a --surface's own
+                      (u, v); lscm, arap: automatic UVs, closed meshes cut along a seam first)
+  --report FILE.json  write the summaries (area-weighted mean, 95th percentile, max)
+  --faces FILE.csv    write the per-face metrics
+  --heatmap FILE.png  render one per-face metric on the surface with a colour legend
+  --metric M          area|l2|linf|angle|folds for --heatmap (default area: log2 of the
+                      normalised texture area over surface area)
+  --size WxH          heat map size (default 800x800)
+  --view V            front|back|left|right|top (default front)
+  --save-mesh F.obj   write the mesh with the mapping's texture coordinates (lscm, arap, uv)
+  --compare           every mapping on bunny00.off, head.off, torus_quad.off (from --mesh-dir),
+                      the parametric torus and sphere: writes distortion.md and distortion.json
+                      into --out-dir, with the bunny's density RMSE per texel and per area
+  --arap-max-faces N  --compare: skip ARAP on meshes with more faces (it takes a while)
+  --quiet             no progress on stderr
+)";
+}
+
+namespace
+{
+/// A surface to measure: a prepared mesh, or a parametric surface's tessellation.
+struct Subject
+{
+  std::string name;
+  hair::TriangleMesh mesh; ///< uvs = the surface's parameters when parametric
+  bool parametric = false;
+};
+
+Subject loadMesh(const std::string& path, bool quiet)
+{
+  Subject s;
+  s.name = std::filesystem::path(path).filename().string();
+  hair::MeshPreparationReport report;
+  s.mesh = hair::prepareMesh(follicle::readMeshFile(path), {}, &report);
+  if (!quiet)
+  {
+    for (const std::string& warning : report.warnings)
+    {
+      std::cerr << "follicle-cli: " << path << ": warning: " << warning << '\n';
+    }
+  }
+  return s;
+}
+
+Subject loadParametric(const std::string& name)
+{
+  Subject s;
+  s.name = "parametric " + name;
+  s.mesh = hair::makeParametricSurface(name)->tessellate(96, 48);
+  s.parametric = true;
+  return s;
+}
+
+const char* const kMappingNames = "cylindrical|spherical|uv|parametric|lscm|arap";
+
+/// The mesh whose texture coordinates are measured (the subject's, or one with auto UVs) and
+/// the resolved mapping.
+struct Mapped
+{
+  hair::TriangleMesh mesh;
+  hair::ResolvedMapping mapping;
+  double milliseconds = 0.0; ///< computing automatic UVs
+};
+
+Mapped applyMapping(const Subject& subject, const std::string& name)
+{
+  Mapped m;
+  hair::MappingParameters parameters;
+  if (name == "cylindrical" || name == "spherical")
+  {
+    parameters.kind =
+      name == "cylindrical" ? hair::MappingKind::Cylindrical : hair::MappingKind::Spherical;
+    m.mesh = subject.mesh;
+  }
+  else if (name == "uv")
+  {
+    if (subject.parametric || !subject.mesh.hasUVs())
+    {
+      throw hair::Error(
+        subject.name + ": mapping 'uv' needs a mesh file with texture coordinates (OBJ)");
+    }
+    parameters.kind = hair::MappingKind::ExplicitUV;
+    m.mesh = subject.mesh;
+  }
+  else if (name == "parametric")
+  {
+    if (!subject.parametric)
+    {
+      throw hair::Error(subject.name + ": mapping 'parametric' needs --surface NAME, not a mesh");
+    }
+    parameters.kind = hair::MappingKind::Parametric;
+    m.mesh = subject.mesh;
+  }
+  else if (const auto method = hair::parseAutoUvMethod(name))
+  {
+    hair::AutoUvReport report;
+    m.mesh = hair::computeAutoUvs(subject.mesh, *method, &report);
+    m.milliseconds = report.milliseconds;
+    parameters.kind = hair::MappingKind::ExplicitUV;
+  }
+  else
+  {
+    throw hair::Error("unknown mapping '" + name + "'; expected " + kMappingNames);
+  }
+  m.mapping = hair::resolveMapping(parameters, m.mesh);
+  return m;
+}
+
+std::optional<HeatMapMetric> parseMetric(const std::string& name)
+{
+  if (name == "area")
+  {
+    return HeatMapMetric::AreaLog2;
+  }
+  if (name == "l2")
+  {
+    return HeatMapMetric::StretchL2;
+  }
+  if (name == "linf")
+  {
+    return HeatMapMetric::StretchLinf;
+  }
+  if (name == "angle")
+  {
+    return HeatMapMetric::Angle;
+  }
+  if (name == "folds")
+  {
+    return HeatMapMetric::Folds;
+  }
+  return std::nullopt;
+}
+
+std::string fixed(double v, int digits)
+{
+  if (!std::isfinite(v))
+  {
+    return "–";
+  }
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+/// Density RMSE (relative, per block of texels) of uniform fur on @p mesh under cylindrical
+/// mapping in @p mode, about 100,000 strands either way.
+hair::DensityStatistics uniformFurDensity(const hair::TriangleMesh& mesh, hair::DensityMode mode)
+{
+  hair::Style style = hair::makeEmptyStyle(256);
+  for (int y = 0; y < 256; ++y)
+  {
+    for (int x = 0; x < 256; ++x)
+    {
+      style.placement.image.at(x, y, 0) = 1.0f;
+      style.placement.image.at(x, y, 1) = 1.0f;
+    }
+  }
+  style.mapping.kind = hair::MappingKind::Cylindrical;
+  style.growth.maxLength = 0.01f;
+  style.growth.segments = 3;
+  style.growth.densityMode = mode;
+  style.growth.maxDensity = mode == hair::DensityMode::PerArea
+    ? static_cast<float>(100000.0 / hair::surfaceArea(mesh))
+    : 2.0f;
+  const hair::HairGrower grower(mesh, style);
+  const hair::Groom groom = grower.grow();
+  hair::StatisticsOptions options;
+  options.roots = false;
+  return hair::computeStatistics(groom, grower, options).density;
+}
+
+int runCompare(const Arguments& a, bool quiet)
+{
+  const int arapMaxFaces = a.integer("--arap-max-faces", 2147483647, 0, 2147483647);
+  const std::filesystem::path meshDir = a.required("--mesh-dir");
+  const std::filesystem::path outDir = a.required("--out-dir");
+  if (!std::filesystem::is_directory(outDir))
+  {
+    throw hair::Error(outDir.string() + ": no such folder");
+  }
+  std::vector<Subject> subjects;
+  for (const char* file : { "bunny00.off", "head.off", "torus_quad.off" })
+  {
+    subjects.push_back(loadMesh((meshDir / file).string(), true));
+  }
+  subjects.push_back(loadParametric("torus"));
+  subjects.push_back(loadParametric("sphere"));
+
+  std::ostringstream md;
+  std::ostringstream json;
+  md << "| surface | mapping | faces | mean \\|log2 area\\| | p95 \\|log2 area\\| | area max/min | "
+        "L2 stretch | p95 L2 | max L∞ | mean angle | p95 angle | coverage | flipped | overlapping "
+        "|\n"
+     << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+        "| ---: |\n";
+  json << "[\n";
+  bool first = true;
+  for (const Subject& subject : subjects)
+  {
+    std::vector<std::string> mappings = { "cylindrical", "spherical" };
+    if (subject.parametric)
+    {
+      mappings.push_back("parametric");
+    }
+    else if (subject.mesh.hasUVs())
+    {
+      mappings.push_back("uv");
+    }
+    mappings.push_back("lscm");
+    mappings.push_back("arap");
+    if (subject.mesh.faces.size() > static_cast<std::size_t>(arapMaxFaces))
+    {
+      mappings.pop_back();
+      md << "| " << subject.name << " | arap | " << subject.mesh.faces.size()
+         << " | skipped: more faces than --arap-max-faces ||||||||||||\n";
+    }
+    for (const std::string& name : mappings)
+    {
+      std::optional<Mapped> mapped;
+      std::string failure;
+      try
+      {
+        mapped = applyMapping(subject, name);
+      }
+      catch (const hair::Error& e)
+      {
+        failure = e.what();
+      }
+      if (!mapped)
+      {
+        if (!quiet)
+        {
+          std::cerr << "follicle-cli: " << subject.name << " / " << name << ": " << failure << '\n';
+        }
+        md << "| " << subject.name << " | " << name << " | " << subject.mesh.faces.size()
+           << " | n/a: " << failure << " ||||||||||||\n";
+        continue;
+      }
+      const hair::DistortionReport r = hair::computeDistortion(mapped->mesh, mapped->mapping);
+      md << "| " << subject.name << " | " << name << " | " << r.faces << " | "
+         << fixed(r.areaLog2Abs.mean, 3) << " | " << fixed(r.areaLog2Abs.p95, 3) << " | "
+         << fixed(r.areaRatioMaxOverMin, 3) << " | " << fixed(r.stretchL2Norm, 3) << " | "
+         << fixed(r.stretchL2Summary.p95, 3) << " | " << fixed(r.stretchLinfSummary.max, 2) << " | "
+         << fixed(r.angleSummary.mean, 3) << " | " << fixed(r.angleSummary.p95, 3) << " | "
+         << fixed(r.texelCoverage, 3) << " | " << r.flippedFaces << " | " << r.overlappingFaces
+         << " |\n";
+      json << (first ? "" : ",\n") << hair::distortionToJson(r, subject.name, name);
+      first = false;
+      if (!quiet)
+      {
+        std::cerr << "follicle-cli: " << subject.name << " / " << name << " done\n";
+      }
+    }
+  }
+  json << "]\n";
+
+  // The foundation's per-area density mode, measured: uniform fur on the cylindrical bunny.
+  const Subject& bunny = subjects.front();
+  md << "\n| density mode on " << bunny.name
+     << " (cylindrical) | strands | block (texels) | "
+        "relative RMSE of achieved vs requested density per unit area |\n| --- | ---: | ---: | "
+        "---: |\n";
+  std::ostringstream densityJson;
+  densityJson << "{\n";
+  for (const hair::DensityMode mode : { hair::DensityMode::PerTexel, hair::DensityMode::PerArea })
+  {
+    const hair::DensityStatistics d = uniformFurDensity(bunny.mesh, mode);
+    const char* name = mode == hair::DensityMode::PerArea ? "per_area" : "per_texel";
+    md << "| " << name << " | "
+       << static_cast<long>(std::lround(d.achievedPerArea * hair::surfaceArea(bunny.mesh))) << " | "
+       << d.blockTexels << " | " << fixed(d.rmseRelative, 3) << " |\n";
+    densityJson << "  \"" << name << "\": { \"rmse_relative\": " << d.rmseRelative
+                << ", \"block_texels\": " << d.blockTexels << ", \"blocks\": " << d.blocks << " }"
+                << (mode == hair::DensityMode::PerTexel ? ",\n" : "\n");
+  }
+  densityJson << "}\n";
+  hair::writeFileAtomically(outDir / "density.json", densityJson.str());
+  hair::writeFileAtomically(outDir / "distortion.md", md.str());
+  hair::writeFileAtomically(outDir / "distortion.json", json.str());
+  return 0;
+}
+} // namespace
+
+int runDistortion(const std::vector<std::string>& args)
+{
+  const Arguments a(args,
+    { "--mesh",
+      "--surface",
+      "--mapping",
+      "--report",
+      "--faces",
+      "--heatmap",
+      "--metric",
+      "--size",
+      "--view",
+      "--save-mesh",
+      "--mesh-dir",
+      "--out-dir",
+      "--arap-max-faces" },
+    { "--compare", "--quiet" });
+  const bool quiet = a.has("--quiet");
+  if (a.has("--compare"))
+  {
+    return runCompare(a, quiet);
+  }
+  if (a.has("--mesh") == a.has("--surface"))
+  {
+    throw UsageError{ "give exactly one of --mesh FILE and --surface NAME" };
+  }
+  const std::string mappingName = a.required("--mapping");
+  if (mappingName != "cylindrical" && mappingName != "spherical" && mappingName != "uv" &&
+    mappingName != "parametric" && !hair::parseAutoUvMethod(mappingName))
+  {
+    throw hair::Error("unknown mapping '" + mappingName + "'; expected " + kMappingNames);
+  }
+  HeatMapOptions heatOptions;
+  if (const auto metric = a.value("--metric"))
+  {
+    const auto parsed = parseMetric(*metric);
+    if (!parsed)
+    {
+      throw UsageError{ "--metric expects area|l2|linf|angle|folds, got '" + *metric + "'" };
+    }
+    heatOptions.metric = *parsed;
+  }
+  if (const auto size = a.value("--size"))
+  {
+    const auto x = size->find('x');
+    try
+    {
+      heatOptions.width = std::stoi(size->substr(0, x));
+      heatOptions.height = std::stoi(size->substr(x + 1));
+    }
+    catch (const std::exception&)
+    {
+      throw UsageError{ "--size expects WxH, got '" + *size + "'" };
+    }
+    if (x == std::string::npos || heatOptions.width < 16 || heatOptions.height < 16 ||
+      heatOptions.width > 8192 || heatOptions.height > 8192)
+    {
+      throw UsageError{ "--size expects WxH between 16x16 and 8192x8192, got '" + *size + "'" };
+    }
+  }
+  heatOptions.view = a.value("--view").value_or("front");
+
+  const Subject subject =
+    a.has("--mesh") ? loadMesh(*a.value("--mesh"), quiet) : loadParametric(*a.value("--surface"));
+  const Mapped mapped = applyMapping(subject, mappingName);
+  const auto start = std::chrono::steady_clock::now();
+  const hair::DistortionReport report = hair::computeDistortion(mapped.mesh, mapped.mapping);
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!quiet)
+  {
+    std::cerr << "follicle-cli: " << subject.name << " under " << mappingName
+              << ": mean |log2 area| " << report.areaLog2Abs.mean << ", L2 stretch "
+              << report.stretchL2Norm << ", mean angle distortion " << report.angleSummary.mean
+              << ", " << report.flippedFaces << " flipped and " << report.overlappingFaces
+              << " overlapping faces (" << ms << " ms)\n";
+  }
+  if (const auto path = a.value("--report"))
+  {
+    hair::writeFileAtomically(*path, hair::distortionToJson(report, subject.name, mappingName));
+  }
+  if (const auto path = a.value("--faces"))
+  {
+    hair::writeFileAtomically(*path, hair::distortionFacesToCsv(report));
+  }
+  if (const auto path = a.value("--save-mesh"))
+  {
+    if (!mapped.mesh.hasUVs())
+    {
+      throw hair::Error(*path + ": mapping '" + mappingName +
+        "' gives no per-vertex texture coordinates to save; use lscm, arap or uv");
+    }
+    hair::writeObj(mapped.mesh, *path);
+  }
+  if (const auto path = a.value("--heatmap"))
+  {
+    renderHeatMapToPng(mapped.mesh, report, heatOptions, *path);
+  }
+  return 0;
+}
+} // namespace follicle::cli

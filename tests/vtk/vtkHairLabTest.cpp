@@ -1,0 +1,194 @@
+// Tests of the lab tools in vtk_widgets: heat maps, histogram plots, .vtp strand round trips.
+// The rendering tests need an X server (run ctest under xvfb-run, see CMakeLists.txt).
+#include "vtkHairHeatMap.h"
+#include "vtkHairPlots.h"
+#include "vtkHairStrandIO.h"
+
+#include "hair/Distortion.h"
+#include "hair/Error.h"
+#include "hair/Mapping.h"
+#include "hair/ParametricSurface.h"
+#include "hair/Statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkActor.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkScalarBarActor.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+namespace
+{
+std::filesystem::path outputPath(const std::string& name)
+{
+  const std::filesystem::path dir = FOLLICLE_TEST_OUTPUT_DIR;
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+hair::DistortionReport torusCylindrical(hair::TriangleMesh& mesh)
+{
+  mesh = hair::TorusSurface(8.0f, 3.0f).tessellate(48, 24);
+  hair::MappingParameters p;
+  p.kind = hair::MappingKind::Cylindrical;
+  return hair::computeDistortion(mesh, hair::resolveMapping(p, mesh));
+}
+
+/// Distinct colours in @p image, quantised to 5 bits a channel.
+std::size_t distinctColours(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  std::set<int> colours;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = 0; x < dims[0]; ++x)
+    {
+      const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer(x, y, 0));
+      colours.insert(((p[0] >> 3) << 10) | ((p[1] >> 3) << 5) | (p[2] >> 3));
+    }
+  }
+  return colours.size();
+}
+
+hair::Groom sampleGroom()
+{
+  hair::Groom groom(3, 1, 1, 16);
+  for (hair::StrandTile* tile : { &groom.tile(0), &groom.tile(1) })
+  {
+    for (int s = 0; s < 3; ++s)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        tile->nodes.emplace_back(0.25f * s, 0.5f * i, tile == &groom.tile(0) ? 0.0f : 1.0f);
+      }
+      tile->colours.emplace_back(0.1f * s, 0.7f, 0.3f);
+      tile->texels.push_back(tile == &groom.tile(0) ? static_cast<std::uint32_t>(10 + s)
+                                                    : hair::Groom::kSingleStrandTexel);
+      tile->lengths.push_back(1.0f + 0.125f * s);
+    }
+  }
+  return groom;
+}
+} // namespace
+
+TEST(VtkHeatMap, SceneCarriesOneValuePerFaceAndALegend)
+{
+  hair::TriangleMesh mesh;
+  const hair::DistortionReport report = torusCylindrical(mesh);
+  const follicle::HeatMapScale scale =
+    follicle::heatMapScale(report, follicle::HeatMapMetric::AreaLog2);
+  EXPECT_TRUE(scale.diverging);
+  EXPECT_LT(scale.range[0], 0.0);
+  EXPECT_DOUBLE_EQ(scale.range[0], -scale.range[1]);
+  const follicle::HeatMapScene scene = follicle::makeHeatMapScene(
+    mesh, follicle::heatMapValues(report, follicle::HeatMapMetric::AreaLog2), scale);
+  auto* data = vtkPolyData::SafeDownCast(scene.surface->GetMapper()->GetInput());
+  ASSERT_NE(data, nullptr);
+  ASSERT_NE(data->GetCellData()->GetScalars(), nullptr);
+  EXPECT_EQ(data->GetCellData()->GetScalars()->GetNumberOfTuples(),
+    static_cast<vtkIdType>(mesh.faces.size()));
+  EXPECT_EQ(scene.legend->GetLookupTable(), scene.lookupTable.Get());
+  const std::vector<float> folds = follicle::heatMapValues(report, follicle::HeatMapMetric::Folds);
+  EXPECT_GT(
+    std::count(folds.begin(), folds.end(), 2.0f) + std::count(folds.begin(), folds.end(), 3.0f), 0);
+  EXPECT_THROW(follicle::makeHeatMapScene(mesh, std::vector<float>(3), scale), hair::Error);
+}
+
+TEST(VtkHeatMap, RendersTheScaleOnTheSurface)
+{
+  hair::TriangleMesh mesh;
+  const hair::DistortionReport report = torusCylindrical(mesh);
+  follicle::HeatMapOptions options;
+  options.width = 320;
+  options.height = 240;
+  options.view = "top";
+  const auto image = follicle::renderHeatMap(mesh,
+    follicle::heatMapValues(report, options.metric),
+    follicle::heatMapScale(report, options.metric),
+    options);
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 320);
+  EXPECT_EQ(dims[1], 240);
+  // Background, a shaded range of the diverging scale on the torus and in the legend, labels.
+  EXPECT_GT(distinctColours(image), 40u);
+  const auto path = outputPath("heatmap_torus.png");
+  follicle::renderHeatMapToPng(mesh, report, options, path.string());
+  EXPECT_GT(std::filesystem::file_size(path), 1000u);
+}
+
+TEST(VtkPlots, HistogramsOfTheStatisticsRender)
+{
+  hair::GroomStatistics s;
+  s.length = { 0.5f, 1.0f, 1.5f, { 1, 4, 9, 4, 1 } };
+  s.rootAngle = { 0.0f, 10.0f, 30.0f, { 5, 3, 1 } };
+  s.curvature = { 0.0f, 0.1f, 0.2f, { 2, 2 } };
+  const std::vector<follicle::Histogram> histograms = follicle::statisticsHistograms(s);
+  ASSERT_EQ(histograms.size(), 3u);
+  EXPECT_EQ(histograms[0].counts, s.length.histogram);
+  const auto image = follicle::renderHistogram(histograms[0], 320, 200);
+  EXPECT_GT(distinctColours(image), 3u); // white, bars, axes and text
+  const std::vector<std::string> written =
+    follicle::writeStatisticsPlots(s, outputPath("").string());
+  ASSERT_EQ(written.size(), 3u);
+  for (const std::string& file : written)
+  {
+    EXPECT_GT(std::filesystem::file_size(file), 1000u) << file;
+  }
+  EXPECT_THROW(
+    follicle::writeStatisticsPlots(s, outputPath("no_such_folder/deeper").string()), hair::Error);
+}
+
+TEST(VtkStrandIO, VtpRoundTripsWithEveryArray)
+{
+  const hair::Groom groom = sampleGroom();
+  const auto path = outputPath("strands_roundtrip.vtp");
+  follicle::writeStrandsVtp(groom, path.string());
+
+  // VTK's own reader sees the source's arrays and the extra ones.
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* data = reader->GetOutput();
+  EXPECT_EQ(data->GetNumberOfLines(), 6);
+  for (const char* name : { "Colour", "Tangent", "StrandParameter" })
+  {
+    EXPECT_NE(data->GetPointData()->GetArray(name), nullptr) << name;
+  }
+  for (const char* name : { "StrandId", "Length", "Texel", "StrandColour" })
+  {
+    EXPECT_NE(data->GetCellData()->GetArray(name), nullptr) << name;
+  }
+
+  const hair::Groom back = follicle::readStrandFile(path.string());
+  ASSERT_EQ(back.strandCount(), groom.strandCount());
+  EXPECT_EQ(back.nodesPerStrand(), 3);
+  std::vector<glm::vec3> nodes;
+  std::vector<float> lengths;
+  std::vector<std::uint32_t> texels;
+  std::vector<glm::vec3> colours;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    nodes.insert(nodes.end(), tile.nodes.begin(), tile.nodes.end());
+    lengths.insert(lengths.end(), tile.lengths.begin(), tile.lengths.end());
+    texels.insert(texels.end(), tile.texels.begin(), tile.texels.end());
+    colours.insert(colours.end(), tile.colours.begin(), tile.colours.end());
+  }
+  EXPECT_EQ(back.tile(0).nodes, nodes);
+  EXPECT_EQ(back.tile(0).lengths, lengths);
+  EXPECT_EQ(back.tile(0).texels, texels);
+  EXPECT_EQ(back.tile(0).colours, colours);
+  EXPECT_THROW(follicle::readStrandFile(outputPath("missing.vtp").string()), hair::Error);
+  EXPECT_THROW(follicle::writeStrandFile(groom, outputPath("strands.abc").string()), hair::Error);
+}

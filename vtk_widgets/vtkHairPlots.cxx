@@ -1,0 +1,122 @@
+#include "vtkHairPlots.h"
+
+#include "vtkHairHeatMap.h"
+#include "vtkHairRenderer.h"
+
+#include "hair/Error.h"
+#include "hair/Statistics.h"
+
+#include <vtkAxis.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPlot.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace follicle
+{
+std::vector<Histogram> statisticsHistograms(const hair::GroomStatistics& s)
+{
+  std::vector<Histogram> out;
+  out.push_back({ "length",
+    "Strand length",
+    "length (object units)",
+    s.length.min,
+    s.length.max,
+    s.length.histogram });
+  out.push_back({ "root_angle",
+    "Root direction to the surface normal",
+    "angle (degrees)",
+    s.rootAngle.min,
+    s.rootAngle.max,
+    s.rootAngle.histogram });
+  out.push_back({ "curvature",
+    "Mean curvature along strands",
+    "curvature (1 / object unit)",
+    s.curvature.min,
+    s.curvature.max,
+    s.curvature.histogram });
+  return out;
+}
+
+vtkSmartPointer<vtkChartXY> makeHistogramChart(const Histogram& h)
+{
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> x;
+  x->SetName(h.xLabel.c_str());
+  vtkNew<vtkDoubleArray> y;
+  y->SetName("strands");
+  table->AddColumn(x);
+  table->AddColumn(y);
+  const std::size_t bins = h.counts.size();
+  table->SetNumberOfRows(static_cast<vtkIdType>(bins));
+  const double width =
+    bins > 0 && h.max > h.min ? (h.max - h.min) / static_cast<double>(bins) : 1.0;
+  for (std::size_t i = 0; i < bins; ++i)
+  {
+    table->SetValue(static_cast<vtkIdType>(i), 0, h.min + (static_cast<double>(i) + 0.5) * width);
+    table->SetValue(static_cast<vtkIdType>(i), 1, static_cast<double>(h.counts[i]));
+  }
+  auto chart = vtkSmartPointer<vtkChartXY>::New();
+  chart->SetTitle(h.title);
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->SetBarWidthFraction(0.9f);
+  vtkPlot* bars = chart->AddPlot(vtkChart::BAR);
+  bars->SetInputData(table, 0, 1);
+  bars->SetColor(70, 110, 180, 255);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(h.xLabel);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("strands");
+  return chart;
+}
+
+vtkSmartPointer<vtkImageData> renderHistogram(const Histogram& histogram, int width, int height)
+{
+  if (width <= 0 || height <= 0)
+  {
+    throw hair::Error("plot size must be positive");
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    throw hair::Error("plotting needs an X display (VTK 9.1 on Debian has no EGL/OSMesa): "
+                      "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
+  }
+  vtkNew<vtkContextView> view;
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  view->GetScene()->AddItem(makeHistogramChart(histogram));
+  vtkRenderWindow* window = view->GetRenderWindow();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  return captureImage(window);
+}
+
+std::vector<std::string> writeStatisticsPlots(const hair::GroomStatistics& statistics,
+  const std::string& folder,
+  int width,
+  int height)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+  {
+    throw hair::Error(folder + ": no such folder for the plots");
+  }
+  std::vector<std::string> written;
+  for (const Histogram& h : statisticsHistograms(statistics))
+  {
+    const std::string path = (std::filesystem::path(folder) / (h.name + ".png")).string();
+    writePngAtomically(renderHistogram(h, width, height), path);
+    written.push_back(path);
+  }
+  return written;
+}
+} // namespace follicle

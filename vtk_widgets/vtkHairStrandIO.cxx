@@ -1,0 +1,214 @@
+#include "vtkHairStrandIO.h"
+
+#include "vtkHairStrandSource.h"
+
+#include "hair/AtomicFile.h"
+#include "hair/Error.h"
+#include "hair/StrandIO.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedIntArray.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+namespace follicle
+{
+namespace
+{
+std::string extensionOf(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(),
+    ext.end(),
+    ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+} // namespace
+
+void writeStrandsVtp(const hair::Groom& groom, const std::string& path)
+{
+  vtkNew<vtkHairStrandSource> source;
+  source->SetGroom(&groom);
+  source->Update();
+  vtkNew<vtkPolyData> data;
+  data->ShallowCopy(source->GetOutput());
+
+  const std::size_t strands = groom.strandCount();
+  vtkNew<vtkFloatArray> lengths;
+  lengths->SetName("Length");
+  lengths->SetNumberOfValues(static_cast<vtkIdType>(strands));
+  vtkNew<vtkUnsignedIntArray> texels;
+  texels->SetName("Texel");
+  texels->SetNumberOfValues(static_cast<vtkIdType>(strands));
+  vtkNew<vtkFloatArray> colours;
+  colours->SetName("StrandColour");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(static_cast<vtkIdType>(strands));
+  vtkIdType s = 0;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    for (std::size_t i = 0; i < tile.strandCount(); ++i, ++s)
+    {
+      lengths->SetValue(s, tile.lengths[i]);
+      texels->SetValue(s, tile.texels[i]);
+      colours->SetTuple3(s, tile.colours[i].x, tile.colours[i].y, tile.colours[i].z);
+    }
+  }
+  if (data->GetNumberOfCells() == static_cast<vtkIdType>(strands))
+  {
+    data->GetCellData()->AddArray(lengths);
+    data->GetCellData()->AddArray(texels);
+    data->GetCellData()->AddArray(colours);
+  }
+
+  const std::filesystem::path temporary = hair::temporarySiblingPath(path);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(temporary.string().c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToBinary();
+  if (writer->Write() == 0)
+  {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
+    throw hair::Error(path + ": cannot write the strands");
+  }
+  hair::replaceWithTemporary(temporary, path);
+}
+
+hair::Groom readStrandsVtp(const std::string& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    throw hair::Error(path + ": no such file");
+  }
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    throw hair::Error(path + ": not a VTK XML PolyData file");
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* data = reader->GetOutput();
+  vtkCellArray* lines = data ? data->GetLines() : nullptr;
+  if (!lines || lines->GetNumberOfCells() == 0)
+  {
+    throw hair::Error(path + ": the file holds no polylines");
+  }
+  const vtkIdType strands = lines->GetNumberOfCells();
+  const vtkIdType n = lines->GetCellSize(0);
+  if (n < 1)
+  {
+    throw hair::Error(path + ": empty polyline");
+  }
+  std::vector<glm::vec3> nodes;
+  nodes.reserve(static_cast<std::size_t>(strands * n));
+  std::vector<glm::vec3> colours(static_cast<std::size_t>(strands), glm::vec3(0.5f));
+  vtkDataArray* strandColours = data->GetCellData()->GetArray("StrandColour");
+  vtkDataArray* pointColours = data->GetPointData()->GetArray("Colour");
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (vtkIdType s = 0; s < strands; ++s)
+  {
+    lines->GetCellAtId(s, npts, pts);
+    if (npts != n)
+    {
+      throw hair::Error(path + ": polyline " + std::to_string(s) + " has " + std::to_string(npts) +
+        " points, polyline 0 has " + std::to_string(n) +
+        "; only strands of one node count can be read");
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      data->GetPoint(pts[i], p);
+      nodes.emplace_back(
+        static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+    }
+    if (strandColours && strandColours->GetNumberOfComponents() == 3)
+    {
+      const double* c = strandColours->GetTuple3(s);
+      colours[static_cast<std::size_t>(s)] = glm::vec3(c[0], c[1], c[2]);
+    }
+    else if (pointColours && pointColours->GetNumberOfComponents() >= 3)
+    {
+      const double* c = pointColours->GetTuple3(pts[0]);
+      const double scale = pointColours->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+      colours[static_cast<std::size_t>(s)] = glm::vec3(c[0] * scale, c[1] * scale, c[2] * scale);
+    }
+  }
+  hair::Groom groom =
+    hair::makeImportedGroom(static_cast<int>(n), std::move(nodes), std::move(colours));
+  hair::StrandTile& tile = groom.tile(0);
+  if (vtkDataArray* lengths = data->GetCellData()->GetArray("Length"))
+  {
+    for (vtkIdType s = 0; s < strands && s < lengths->GetNumberOfTuples(); ++s)
+    {
+      tile.lengths[static_cast<std::size_t>(s)] = static_cast<float>(lengths->GetTuple1(s));
+    }
+  }
+  if (vtkDataArray* texels = data->GetCellData()->GetArray("Texel"))
+  {
+    for (vtkIdType s = 0; s < strands && s < texels->GetNumberOfTuples(); ++s)
+    {
+      tile.texels[static_cast<std::size_t>(s)] = static_cast<std::uint32_t>(texels->GetTuple1(s));
+    }
+  }
+  return groom;
+}
+
+hair::Groom readStrandFile(const std::string& path)
+{
+  const std::string ext = extensionOf(path);
+  if (ext == ".vtp")
+  {
+    return readStrandsVtp(path);
+  }
+  if (ext == ".hair")
+  {
+    return hair::readCyHair(path);
+  }
+  throw hair::Error(path + ": unknown strand format '" + ext + "' (expected .vtp or .hair)");
+}
+
+void writeStrandFile(const hair::Groom& groom, const std::string& path, float width)
+{
+  const std::string ext = extensionOf(path);
+  hair::StrandWriteOptions options;
+  options.rootWidth = width;
+  options.tipWidth = width;
+  if (ext == ".vtp")
+  {
+    writeStrandsVtp(groom, path);
+  }
+  else if (ext == ".hair")
+  {
+    hair::writeCyHair(groom, path, options);
+  }
+  else if (ext == ".obj")
+  {
+    hair::writeObjPolylines(groom, path);
+  }
+  else if (ext == ".usda")
+  {
+    hair::writeUsda(groom, path, options);
+  }
+  else
+  {
+    throw hair::Error(
+      path + ": unknown strand format '" + ext + "' (expected .vtp, .hair, .obj or .usda)");
+  }
+}
+} // namespace follicle

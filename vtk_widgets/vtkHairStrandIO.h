@@ -1,0 +1,39 @@
+#pragma once
+/**
+ * @file vtkHairStrandIO.h
+ * @brief Strands as VTK XML PolyData (`.vtp`), written with every array and read back for
+ * statistics; and reading any strand file Follicle writes (`.vtp`, cyHair `.hair`).
+ */
+#include "hair/Groom.h"
+
+#include <string>
+
+namespace follicle
+{
+/**
+ * Writes @p groom as binary `.vtp` polylines, atomically: vtkHairStrandSource's arrays (point
+ * data Colour, Tangent, StrandParameter; cell data StrandId) plus cell data Length (float),
+ * Texel (unsigned int; 4294967295 for single strands) and StrandColour (float RGB, exact).
+ * @throws hair::Error naming @p path when it cannot be written.
+ */
+void writeStrandsVtp(const hair::Groom& groom, const std::string& path);
+
+/**
+ * Reads polylines from a `.vtp` file into a groom of one tile, every polyline one strand:
+ * colours from StrandColour, else the first point's Colour, else grey; lengths from Length,
+ * else measured; texels from Texel, else 0.
+ * @throws hair::Error "<path>: <problem>" for a missing or unreadable file, no polylines, or
+ * polylines of different point counts.
+ */
+hair::Groom readStrandsVtp(const std::string& path);
+
+/// readStrandsVtp() for `.vtp`, hair::readCyHair() for `.hair`; hair::Error for other extensions.
+hair::Groom readStrandFile(const std::string& path);
+
+/**
+ * Writes strands in the format the extension of @p path names: `.vtp`, `.hair` (cyHair), `.obj`
+ * (polylines) or `.usda` (USD BasisCurves), with strand width @p width (cyHair, USD).
+ * @throws hair::Error for another extension or a failed write.
+ */
+void writeStrandFile(const hair::Groom& groom, const std::string& path, float width = 0.01f);
+} // namespace follicle
