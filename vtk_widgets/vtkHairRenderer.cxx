@@ -115,8 +115,24 @@ void checkOptions(const RenderOptions& options)
   }
 }
 
-/// @p image (display values in [0, 1]) as an 8-bit RGB vtkImageData; rows are bottom-up in
-/// both, so texture v = 0 is row 0 as in libhair.
+/// Grows @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) to hold @p data's points.
+void addBounds(vtkPolyData* data, double bounds[6], bool& any)
+{
+  if (!data || data->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  double b[6];
+  data->GetBounds(b);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = any ? std::min(bounds[2 * axis], b[2 * axis]) : b[2 * axis];
+    bounds[2 * axis + 1] = any ? std::max(bounds[2 * axis + 1], b[2 * axis + 1]) : b[2 * axis + 1];
+  }
+  any = true;
+}
+} // namespace
+
 vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image)
 {
   auto data = vtkSmartPointer<vtkImageData>::New();
@@ -139,7 +155,6 @@ vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image)
   return data;
 }
 
-/// The unit sphere mapped onto @p volume: x → centre + axes · (radii ∘ x).
 vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume)
 {
   auto sphere = vtkSmartPointer<vtkSphereSource>::New();
@@ -166,23 +181,6 @@ vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume)
   return output;
 }
 
-/// Grows @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) to hold @p data's points.
-void addBounds(vtkPolyData* data, double bounds[6], bool& any)
-{
-  if (!data || data->GetNumberOfPoints() == 0)
-  {
-    return;
-  }
-  double b[6];
-  data->GetBounds(b);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    bounds[2 * axis] = any ? std::min(bounds[2 * axis], b[2 * axis]) : b[2 * axis];
-    bounds[2 * axis + 1] = any ? std::max(bounds[2 * axis + 1], b[2 * axis + 1]) : b[2 * axis + 1];
-  }
-  any = true;
-}
-} // namespace
 
 std::optional<StrandShading> parseStrandShading(const std::string& name)
 {

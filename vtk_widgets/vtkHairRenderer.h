@@ -19,6 +19,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkPolyData;
 class vtkRenderWindow;
 
 namespace hair
@@ -96,6 +97,13 @@ struct RenderExtras
  */
 std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
   const hair::ResolvedMapping& mapping);
+
+/// @p image (display values in [0, 1]; one channel is shown grey) as an 8-bit RGB
+/// vtkImageData; rows are bottom-up in both, so texture v = 0 is row 0 as in libhair.
+vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image);
+
+/// The unit sphere mapped onto @p volume (x → centre + axes · (radii ∘ x)), 32 × 16 facets.
+vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume);
 
 /**
  * Renders @p window once and returns a copy of its back buffer as RGB, rows bottom-up.

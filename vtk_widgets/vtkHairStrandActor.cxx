@@ -51,6 +51,27 @@ void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderedLineWidth: " << this->RenderedLineWidth << "\n";
 }
 
+void vtkHairStrandActor::CopyAppearance(vtkHairStrandActor* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->SetShadingMode(other->ShadingMode);
+  this->SetRootToTip(other->RootToTip);
+  this->SetAmbient(other->Ambient);
+  this->SetDiffuse(other->Diffuse);
+  this->SetSpecular(other->Specular);
+  this->SetShininess(other->Shininess);
+  this->SetHeadlightIntensity(other->HeadlightIntensity);
+  this->SetKeyLightIntensity(other->KeyLightIntensity);
+  this->SetKeyLightAzimuth(other->KeyLightAzimuth);
+  this->SetKeyLightElevation(other->KeyLightElevation);
+  this->SetLineWidth(other->LineWidth);
+  this->SetWorldWidth(other->WorldWidth);
+  this->SetMinimumLineWidth(other->MinimumLineWidth);
+}
+
 double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double depth)
 {
   vtkCamera* camera = renderer->GetActiveCamera();

@@ -116,6 +116,10 @@ public:
   /// what WorldWidth is multiplied by.
   static double PixelsPerWorldUnit(vtkRenderer* renderer, double depth);
 
+  /// Takes every shading and width setting of @p other (not its mapper, transform or
+  /// visibility): how a view made of many strand actors keeps them alike.
+  void CopyAppearance(vtkHairStrandActor* other);
+
   void Render(vtkRenderer* renderer, vtkMapper* mapper) override;
 
 protected:

@@ -29,6 +29,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkHairStrandSource);
@@ -224,6 +226,21 @@ void vtkHairStrandSource::SetGroom(const hair::Groom* groom)
   }
 }
 
+void vtkHairStrandSource::SetTiles(std::vector<std::size_t> tiles)
+{
+  this->Tiles = std::move(tiles);
+  this->Modified();
+}
+
+void vtkHairStrandSource::SetAllTiles()
+{
+  if (this->Tiles)
+  {
+    this->Tiles.reset();
+    this->Modified();
+  }
+}
+
 void vtkHairStrandSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -234,6 +251,9 @@ void vtkHairStrandSource::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "NodesPerStrand: " << this->Groom->nodesPerStrand() << "\n";
     os << indent << "Tiles: " << this->Groom->tileCount() << "\n";
   }
+  os << indent << "SelectedTiles: "
+     << (this->Tiles ? std::to_string(this->Tiles->size()) : std::string("all")) << "\n";
+  os << indent << "StrandStride: " << this->StrandStride << "\n";
 }
 
 int vtkHairStrandSource::RequestData(vtkInformation*,
@@ -256,17 +276,42 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   }
 
   const vtkIdType nodes = groom->nodesPerStrand();
+  const auto allTiles = groom->tiles();
+  std::vector<const hair::StrandTile*> tiles;
+  if (this->Tiles)
+  {
+    tiles.reserve(this->Tiles->size());
+    for (std::size_t t : *this->Tiles)
+    {
+      if (t < allTiles.size())
+      {
+        tiles.push_back(&allTiles[t]);
+      }
+    }
+  }
+  else
+  {
+    tiles.reserve(allTiles.size());
+    for (const hair::StrandTile& tile : allTiles)
+    {
+      tiles.push_back(&tile);
+    }
+  }
+  const auto stride = static_cast<std::size_t>(this->StrandStride);
+  // Strands kept of a tile of n strands: indices 0, stride, 2 stride, ... below n.
+  const auto kept = [stride](std::size_t n) { return (n + stride - 1) / stride; };
   vtkIdType strandCount = 0;
-  for (const hair::StrandTile& tile : groom->tiles())
+  for (const hair::StrandTile* tile : tiles)
   {
     // A tile whose node array does not match its strand count would make us read past its end.
-    if (tile.nodes.size() != tile.strandCount() * static_cast<std::size_t>(nodes))
+    if (tile->nodes.size() != tile->strandCount() * static_cast<std::size_t>(nodes))
     {
-      vtkErrorMacro("Groom tile holds " << tile.nodes.size() << " nodes for " << tile.strandCount()
-                                        << " strands of " << nodes << " nodes.");
+      vtkErrorMacro("Groom tile holds " << tile->nodes.size() << " nodes for "
+                                        << tile->strandCount() << " strands of " << nodes
+                                        << " nodes.");
       return 0;
     }
-    strandCount += static_cast<vtkIdType>(tile.strandCount());
+    strandCount += static_cast<vtkIdType>(kept(tile->strandCount()));
   }
   const vtkIdType pointCount = strandCount * nodes;
 
@@ -280,24 +325,37 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   // copied in parallel, so that the fresh point buffer is also faulted in by every thread.
   std::vector<glm::vec3> linearColours(static_cast<std::size_t>(strandCount));
   {
-    const auto tiles = groom->tiles();
     std::vector<vtkIdType> firstStrand(tiles.size() + 1, 0);
     for (std::size_t t = 0; t < tiles.size(); ++t)
     {
-      firstStrand[t + 1] = firstStrand[t] + static_cast<vtkIdType>(tiles[t].strandCount());
+      firstStrand[t + 1] = firstStrand[t] + static_cast<vtkIdType>(kept(tiles[t]->strandCount()));
     }
     hair::parallelFor(tiles.size(),
       0,
       [&](std::size_t t)
       {
-        const hair::StrandTile& tile = tiles[t];
+        const hair::StrandTile& tile = *tiles[t];
         if (tile.strandCount() == 0)
         {
           return;
         }
-        std::memcpy(
-          xyz + firstStrand[t] * nodes, tile.nodes.data(), tile.nodes.size() * sizeof(glm::vec3));
-        std::copy(tile.colours.begin(), tile.colours.end(), linearColours.begin() + firstStrand[t]);
+        if (stride == 1)
+        {
+          std::memcpy(xyz + firstStrand[t] * nodes,
+            tile.nodes.data(),
+            tile.nodes.size() * sizeof(glm::vec3));
+          std::copy(
+            tile.colours.begin(), tile.colours.end(), linearColours.begin() + firstStrand[t]);
+          return;
+        }
+        vtkIdType out = firstStrand[t];
+        for (std::size_t s = 0; s < tile.strandCount(); s += stride, ++out)
+        {
+          std::memcpy(xyz + out * nodes,
+            tile.nodes.data() + s * static_cast<std::size_t>(nodes),
+            static_cast<std::size_t>(nodes) * sizeof(glm::vec3));
+          linearColours[static_cast<std::size_t>(out)] = tile.colours[s];
+        }
       });
   }
 

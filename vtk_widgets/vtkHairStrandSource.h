@@ -4,13 +4,14 @@
  * @brief Turns a hair::Groom into polylines, one cell per strand.
  *
  * The output holds every strand of every tile, in tile order (map tiles first, then the
- * single-strand tile), root first. Arrays:
+ * single-strand tile), root first, or of the tiles chosen with SetTiles(), every
+ * StrandStride-th strand of each. Arrays:
  * - point data "Colour": unsigned char RGB, the strand's display colour (colour maps hold
  *   colours as painted, sRGB), so a mapper in direct-scalars mode shows it as the user picked it;
  * - point data "Tangent": float unit tangent (central differences, one-sided at the ends); a
  *   Kajiya-Kay shader reads it as a vertex attribute;
  * - point data "StrandParameter": float, normalised arc length, 0 at the root and 1 at the tip;
- * - cell data "StrandId": vtkIdType, the strand's index in that order.
+ * - cell data "StrandId": vtkIdType, the strand's index in this output.
  *
  * The source keeps a pointer, not a copy: the groom must outlive the source's updates. The
  * source cannot see edits to the groom, so call GroomChanged() after regrowing (or Modified()).
@@ -25,7 +26,10 @@
  */
 #include <vtkPolyDataAlgorithm.h>
 
+#include <cstddef>
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace hair
 {
@@ -49,6 +53,21 @@ public:
   /// Tells the pipeline that the groom's strands changed in place.
   void GroomChanged() { this->Modified(); }
 
+  /// Converts only these tiles (indices into the groom's tiles, in this order); tiles past the
+  /// groom's end are skipped. An interactive view splits a groom into chunks of tiles, so that
+  /// a brush stamp rebuilds and re-uploads only the chunks it touched.
+  void SetTiles(std::vector<std::size_t> tiles);
+  /// Converts every tile (the default).
+  void SetAllTiles();
+  bool GetConvertsAllTiles() const { return !this->Tiles.has_value(); }
+
+  ///@{
+  /// Keeps every n-th strand of each tile (1, the default, keeps all): a lighter preview of
+  /// the same groom to draw while the user paints.
+  vtkSetClampMacro(StrandStride, int, 1, 1 << 20);
+  vtkGetMacro(StrandStride, int);
+  ///@}
+
 protected:
   vtkHairStrandSource();
   ~vtkHairStrandSource() override;
@@ -62,6 +81,8 @@ private:
   void operator=(const vtkHairStrandSource&) = delete;
 
   const hair::Groom* Groom = nullptr;
+  std::optional<std::vector<std::size_t>> Tiles;
+  int StrandStride = 1;
   struct BufferCache;
   std::unique_ptr<BufferCache> Buffers;
 };

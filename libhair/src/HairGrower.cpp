@@ -384,6 +384,11 @@ Groom HairGrower::grow(int threads) const
   return groom;
 }
 
+Groom HairGrower::emptyGroom() const
+{
+  return Groom(style_->growth.segments + 1, tilesX_, tilesY_, kTileSize);
+}
+
 void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles, int threads) const
 {
   if (groom.nodesPerStrand() != style_->growth.segments + 1 || groom.tilesX() != tilesX_ ||

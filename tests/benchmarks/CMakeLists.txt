@@ -2,6 +2,10 @@ find_package(benchmark REQUIRED)
 add_executable(bench_growth bench_growth.cpp)
 target_link_libraries(bench_growth PRIVATE Follicle::hair benchmark::benchmark follicle_warnings)
 target_compile_definitions(bench_growth PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+# The lab (issue 5): distortion report, statistics of 1M strands, LSCM on the seamed bunny.
+add_executable(bench_lab bench_lab.cpp)
+target_link_libraries(bench_lab PRIVATE Follicle::hair benchmark::benchmark follicle_warnings)
+target_compile_definitions(bench_lab PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 
 # Rendering benchmarks: needs an X display (run under xvfb-run; see bench_render.cpp).
 if(FOLLICLE_BUILD_VTK)
@@ -9,4 +13,17 @@ if(FOLLICLE_BUILD_VTK)
   target_link_libraries(bench_render PRIVATE Follicle::vtk_widgets benchmark::benchmark
     follicle_warnings)
   vtk_module_autoinit(TARGETS bench_render MODULES ${VTK_LIBRARIES})
+  # Isosurfaces: Follicle against vtkMarchingCubes and vtkFlyingEdges3D (no display needed).
+  add_executable(bench_isosurface bench_isosurface.cpp)
+  target_link_libraries(bench_isosurface PRIVATE Follicle::vtk_widgets benchmark::benchmark
+    follicle_warnings)
+  vtk_module_autoinit(TARGETS bench_isosurface MODULES ${VTK_LIBRARIES})
+endif()
+
+# The styling app's stroke: pick + stamp + regrow + render-data update per stamp (X display).
+if(FOLLICLE_BUILD_VTK)
+  add_executable(bench_stroke bench_stroke.cpp)
+  target_link_libraries(bench_stroke PRIVATE follicle_core benchmark::benchmark follicle_warnings)
+  target_compile_definitions(bench_stroke PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+  vtk_module_autoinit(TARGETS bench_stroke MODULES ${VTK_LIBRARIES})
 endif()

@@ -60,6 +60,9 @@ public:
 
   /// Grows every tile and the single strands. @p threads 0 = all cores.
   Groom grow(int threads = 0) const;
+  /// A groom of the right shape with no strands: regrowTiles() over all its tiles, in any
+  /// batches, then equals grow() (how long growth reports progress and stops when cancelled).
+  Groom emptyGroom() const;
   /// Regrows every tile of @p groom in place, reusing its memory (what an interactive session
   /// does after a global change); same strands as grow().
   void regrowAll(Groom& groom, int threads = 0) const;

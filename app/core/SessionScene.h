@@ -1,0 +1,104 @@
+#pragma once
+/**
+ * @file SessionScene.h
+ * @brief The VTK side of a styling session: surface, strand chunks, collision volume and brush
+ * circle in one renderer, and picking. No Qt: the app's view and the benchmarks share it.
+ */
+#include "StylingSession.h"
+
+#include "vtkHairRenderer.h"
+
+#include <vtkSmartPointer.h>
+
+#include <optional>
+#include <vector>
+
+class vtkActor;
+class vtkHairBrushPicker;
+class vtkHairTiledStrands;
+class vtkPolyData;
+class vtkProp;
+class vtkRegularPolygonSource;
+class vtkRenderer;
+class vtkTexture;
+
+namespace follicle
+{
+/// What the surface shows.
+enum class SurfaceLayer
+{
+  Skin,              ///< plain skin colour
+  Placement,         ///< the placement map (density red, length green, growth rate blue)
+  Colour,            ///< the colour map
+  Comb,              ///< the comb map in normal-map colours
+  AreaDistortion,    ///< heat map: the mapping's area distortion (log2), with a legend
+  StretchDistortion, ///< heat map: Sander's L2 stretch
+  AngleDistortion,   ///< heat map: angle distortion σ1 / σ2
+  Hidden             ///< no surface
+};
+
+/**
+ * @class SessionScene
+ * @brief Builds and updates the actors of a StylingSession in a renderer.
+ */
+class SessionScene
+{
+public:
+  explicit SessionScene(vtkRenderer* renderer);
+  ~SessionScene();
+  SessionScene(const SessionScene&) = delete;
+  SessionScene& operator=(const SessionScene&) = delete;
+
+  /// The session's surface or grower changed: rebuild every actor (and the picker's locator).
+  void rebuild(const StylingSession& session);
+  /// The groom changed everywhere (same tiles): relayout the strand chunks.
+  void groomChanged();
+  /// These tiles were regrown: only their chunks are rebuilt.
+  void tilesChanged(const std::vector<std::size_t>& tiles);
+  /// A map changed: refresh the surface texture if it shows that map.
+  void mapsChanged(const StylingSession& session);
+
+  /// Where the ray through display pixel (x, y) (origin bottom left) meets the surface.
+  std::optional<SurfaceHit> pick(double x, double y) const;
+
+  /// The brush circle at @p hit of @p radius, or hidden.
+  void showBrush(const SurfaceHit& hit, float radius);
+  void hideBrush();
+
+  void setShading(StrandShading shading, double rootToTip);
+  void setSurfaceLayer(SurfaceLayer layer, const StylingSession& session);
+  SurfaceLayer surfaceLayer() const { return layer_; }
+  void setShowVolume(bool show);
+  void setShowStrands(bool show);
+  /// Draw a lighter preview (about 25,000 strands, chosen at rebuild()) while painting.
+  void setPreview(bool preview);
+  void resetCamera();
+
+  vtkRenderer* renderer() const { return renderer_; }
+  vtkHairTiledStrands* strands() const;
+  vtkActor* surfaceActor() const;
+
+private:
+  void updateTexture(const StylingSession& session);
+  void updateHeatMap(const StylingSession& session);
+
+  vtkRenderer* renderer_;
+  vtkSmartPointer<vtkHairTiledStrands> strands_;
+  vtkSmartPointer<vtkActor> surface_;
+  vtkSmartPointer<vtkPolyData> surfaceData_;
+  vtkSmartPointer<vtkTexture> texture_;
+  vtkSmartPointer<vtkActor> volume_;
+  vtkSmartPointer<vtkActor> heatMap_;
+  vtkSmartPointer<vtkProp> legend_;
+  vtkSmartPointer<vtkActor> brushCircle_;
+  vtkSmartPointer<vtkRegularPolygonSource> brushSource_;
+  vtkSmartPointer<vtkHairBrushPicker> picker_;
+  SurfaceLayer layer_ = SurfaceLayer::Skin;
+  bool showVolume_ = false;
+  bool hasVolume_ = false;
+};
+
+/// A map as an image to look at: placement as (density, length, growth) RGB, colour as it is,
+/// comb vectors in normal-map colours (0.5 + 0.5 v).
+hair::Image displayImage(const hair::Style& style, SurfaceLayer layer);
+} // namespace follicle

@@ -1,0 +1,165 @@
+#pragma once
+/**
+ * @file StylingSession.h
+ * @brief What the styling app edits: a surface, a style, the grower and the groom, the brush
+ * and the per-stroke edits that undo and redo — without Qt and without VTK, so that tests and
+ * benchmarks drive exactly what the app runs.
+ */
+#include "hair/BrushStroke.h"
+#include "hair/Groom.h"
+#include "hair/HairGrower.h"
+#include "hair/ParametricSurface.h"
+#include "hair/Style.h"
+#include "hair/SurfaceBrush.h"
+#include "hair/TriangleMesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace follicle
+{
+/// The surface a session grows on: a prepared mesh, or a parametric surface.
+struct SessionSurface
+{
+  std::unique_ptr<hair::ParametricSurface> parametric; ///< null for a mesh
+  hair::TriangleMesh mesh;                             ///< the prepared mesh (empty if parametric)
+  std::string description;                             ///< file path or surface name
+};
+
+/// A point where the ray through the cursor met the surface (object space).
+struct SurfaceHit
+{
+  std::size_t face = 0;
+  glm::vec3 position{ 0.0f };
+  glm::vec3 normal{ 0.0f, 0.0f, 1.0f };
+};
+
+/// One undoable change: a stroke's map texels, or the list of single strands.
+struct SessionEdit
+{
+  std::string label;
+  std::optional<hair::MapEdit> map;
+  std::optional<std::vector<hair::SingleStrand>> strandsBefore;
+  std::optional<std::vector<hair::SingleStrand>> strandsAfter;
+  bool empty() const { return !map && !strandsBefore; }
+};
+
+/// What one stamp did, for the status bar and the benchmark.
+struct StampResult
+{
+  std::vector<std::size_t> tiles; ///< tiles regrown (ascending)
+  std::size_t texels = 0;         ///< texels under the brush
+};
+
+/**
+ * @class StylingSession
+ * @brief Owns the surface, the style (at a stable address: the grower refers to it), the
+ * grower, the groom and the brush; paints, regrows only what changed, undoes and redoes.
+ */
+class StylingSession
+{
+public:
+  StylingSession();
+  ~StylingSession();
+  StylingSession(const StylingSession&) = delete;
+  StylingSession& operator=(const StylingSession&) = delete;
+
+  /// Replaces surface and style and grows everything (@p threads 0 = all cores).
+  void reset(SessionSurface surface, hair::Style style, int threads = 0);
+  /// Replaces the style on the same surface (a new mapping or map size rebuilds the grower).
+  void setStyle(hair::Style style);
+  /// Takes a grower and groom grown elsewhere (a worker thread) for this surface and style.
+  void adopt(SessionSurface surface,
+    std::unique_ptr<hair::Style> style,
+    std::unique_ptr<hair::HairGrower> grower,
+    hair::Groom groom);
+  /// Rebuilds grower and brush after a change of mapping or growth parameters, regrows all.
+  void rebuild();
+  /// Regrows every tile in place (after a global parameter such as the growth time changed).
+  void regrowAll();
+
+  bool ready() const { return grower_ != nullptr; }
+  const SessionSurface& surface() const { return surface_; }
+  const hair::Style& style() const { return *style_; }
+  /// Direct access for parameter edits; call rebuild() or regrowAll() afterwards.
+  hair::Style& mutableStyle() { return *style_; }
+  const hair::HairGrower& grower() const { return *grower_; }
+  const hair::Groom& groom() const { return groom_; }
+  const hair::SurfaceBrush& brush() const { return *brush_; }
+  hair::BrushSettings& brushSettings() { return settings_; }
+  const hair::BrushSettings& brushSettings() const { return settings_; }
+
+  /// Path the style was loaded from or saved to (empty for a new style).
+  const std::filesystem::path& stylePath() const { return stylePath_; }
+  void setStylePath(std::filesystem::path path) { stylePath_ = std::move(path); }
+  /// True when the style changed since it was loaded or saved.
+  bool modified() const { return modified_; }
+  void setModified(bool modified) { modified_ = modified; }
+  /// Bumped by every change of the style: what autosave compares.
+  std::uint64_t changeCount() const { return changeCount_; }
+
+  /// Starts a stroke with the current brush settings.
+  void beginStroke();
+  bool inStroke() const { return recorder_.active(); }
+  /**
+   * One stamp at @p hit at time @p seconds (any clock; only differences count): paints the
+   * brush's map, regrows the tiles of the changed texels. The comb brush takes its direction
+   * from the motion since the last stamp projected onto the tangent plane, and its amount from
+   * the speed of that motion.
+   */
+  StampResult stamp(const SurfaceHit& hit, double seconds);
+  /// Ends the stroke: its edit (empty if it changed nothing), to push on an undo stack.
+  SessionEdit endStroke();
+
+  /// Places a single strand at @p hit along the normal, of the brush's length and colour.
+  SessionEdit addSingleStrand(const SurfaceHit& hit);
+  /// Removes single strand @p index.
+  SessionEdit removeSingleStrand(std::size_t index);
+  /// The single strand whose root is nearest @p point within @p maxDistance, if any.
+  std::optional<std::size_t> nearestSingleStrand(const glm::vec3& point, float maxDistance) const;
+
+  /// Undoes (@p undo) or redoes @p edit; returns the tiles regrown.
+  std::vector<std::size_t> apply(const SessionEdit& edit, bool undo);
+
+  /// Sets the growth time and regrows every tile.
+  void setGrowthTime(float time);
+
+private:
+  std::vector<std::size_t> regrowForRects(hair::MapKind map,
+    const std::vector<hair::TexelRect>& rects);
+  void touch();
+
+  SessionSurface surface_;
+  std::unique_ptr<hair::Style> style_;
+  std::unique_ptr<hair::HairGrower> grower_;
+  std::unique_ptr<hair::SurfaceBrush> brush_;
+  hair::Groom groom_;
+  hair::BrushSettings settings_;
+  hair::BrushSettings strokeSettings_;
+  hair::StrokeRecorder recorder_;
+  std::optional<glm::vec3> lastStampPosition_;
+  double lastStampTime_ = 0.0;
+  glm::vec3 strokeDirection_{ 0.0f };
+  std::filesystem::path stylePath_;
+  bool modified_ = false;
+  std::uint64_t changeCount_ = 0;
+  int threads_ = 0;
+};
+
+/// A grower for @p style on @p surface (both must outlive it).
+std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
+  const hair::Style& style);
+/// Reads and prepares a mesh file (OBJ, PLY, STL, VTP, OFF).
+SessionSurface loadMeshSurface(const std::string& path);
+/// The isosurface at @p iso of the scalar volume in @p path (.vti, .mha, .vts), prepared as a
+/// mesh file is (the same path as `follicle-cli grow --volume`).
+SessionSurface loadVolumeSurface(const std::string& path, float iso);
+/// A parametric surface by name (sphere, ellipsoid, cylinder, torus).
+SessionSurface parametricSurface(const std::string& name);
+} // namespace follicle

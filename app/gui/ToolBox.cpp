@@ -1,0 +1,345 @@
+#include "ToolBox.h"
+
+#include "ColourWheel.h"
+#include "SessionScene.h"
+
+#include <QButtonGroup>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QImage>
+#include <QLabel>
+#include <QPixmap>
+#include <QPushButton>
+#include <QSlider>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace follicle::gui
+{
+namespace
+{
+constexpr int kSliderSteps = 1000;
+
+struct ToolEntry
+{
+  const char* label;
+  const char* key;
+  Tool tool;
+  hair::BrushKind brush;
+};
+constexpr ToolEntry kTools[] = {
+  { "Placement", "P", Tool::Brush, hair::BrushKind::Placement },
+  { "Colour", "C", Tool::Brush, hair::BrushKind::Colour },
+  { "Comb", "B", Tool::Brush, hair::BrushKind::Comb },
+  { "Eraser", "E", Tool::Brush, hair::BrushKind::Eraser },
+  { "Strand", "S", Tool::Strand, hair::BrushKind::Placement },
+  { "Navigate", "N", Tool::Navigate, hair::BrushKind::Placement },
+};
+
+QImage previewImage(const hair::Image& image)
+{
+  QImage out(image.width(), image.height(), QImage::Format_RGB888);
+  const int channels = image.channels();
+  for (int y = 0; y < image.height(); ++y)
+  {
+    // Map row 0 is v = 0, at the bottom; images run top-down.
+    uchar* row = out.scanLine(image.height() - 1 - y);
+    for (int x = 0; x < image.width(); ++x)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const float v = image.at(x, y, channels >= 3 ? c : 0);
+        row[3 * x + c] =
+          static_cast<uchar>(std::lround(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * 255));
+      }
+    }
+  }
+  return out;
+}
+} // namespace
+
+ToolBox::ToolBox(QWidget* parent)
+  : QWidget(parent)
+{
+  auto* layout = new QVBoxLayout(this);
+
+  auto* toolBox = new QGroupBox(tr("Tool"), this);
+  auto* toolGrid = new QGridLayout(toolBox);
+  tools_ = new QButtonGroup(this);
+  tools_->setExclusive(true);
+  for (int i = 0; i < static_cast<int>(std::size(kTools)); ++i)
+  {
+    auto* button = new QToolButton(toolBox);
+    button->setText(tr(kTools[i].label));
+    button->setToolTip(tr("%1 (%2)").arg(tr(kTools[i].label), kTools[i].key));
+    button->setCheckable(true);
+    button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    button->setObjectName(QString("tool-%1").arg(QString(kTools[i].label).toLower()));
+    tools_->addButton(button, i);
+    toolGrid->addWidget(button, i / 3, i % 3);
+  }
+  tools_->button(0)->setChecked(true);
+  connect(tools_,
+    &QButtonGroup::idClicked,
+    this,
+    [this](int id)
+    {
+      tool_ = kTools[id].tool;
+      if (tool_ == Tool::Brush)
+      {
+        settings_.kind = kTools[id].brush;
+      }
+      updateEnabled();
+      emit toolChanged();
+    });
+  layout->addWidget(toolBox);
+
+  auto* brushBox = new QGroupBox(tr("Brush"), this);
+  auto* brushForm = new QFormLayout(brushBox);
+  radius_ = new QDoubleSpinBox(brushBox);
+  radius_->setObjectName("radius");
+  radius_->setRange(0.01, 100.0);
+  radius_->setDecimals(2);
+  radius_->setSingleStep(0.1);
+  radius_->setValue(settings_.radius);
+  radius_->setToolTip(tr("Radius on the model ([ and ] to change)"));
+  connect(radius_,
+    qOverload<double>(&QDoubleSpinBox::valueChanged),
+    this,
+    [this](double v)
+    {
+      settings_.radius = static_cast<float>(v);
+      emit settingsChanged();
+    });
+  brushForm->addRow(tr("Radius"), radius_);
+  strength_ = addSlider(brushForm,
+    tr("Strength"),
+    settings_.strength,
+    [](hair::BrushSettings& s, float v) { s.strength = v; });
+  falloff_ = addSlider(brushForm,
+    tr("Falloff"),
+    settings_.falloff,
+    [](hair::BrushSettings& s, float v) { s.falloff = v; });
+  layout->addWidget(brushBox);
+
+  auto* placement = new QGroupBox(tr("Placement brush"), this);
+  placementBox_ = placement;
+  auto* placementForm = new QFormLayout(placement);
+  density_ = addSlider(placementForm,
+    tr("Density"),
+    settings_.density,
+    [](hair::BrushSettings& s, float v) { s.density = v; });
+  length_ = addSlider(placementForm,
+    tr("Length"),
+    settings_.length,
+    [](hair::BrushSettings& s, float v) { s.length = v; });
+  growthRate_ = addSlider(placementForm,
+    tr("Growth rate"),
+    settings_.growthRate,
+    [](hair::BrushSettings& s, float v) { s.growthRate = v; });
+  layout->addWidget(placement);
+
+  auto* colour = new QGroupBox(tr("Colour brush"), this);
+  colourBox_ = colour;
+  auto* colourLayout = new QVBoxLayout(colour);
+  wheel_ = new ColourWheel(colour);
+  colourLayout->addWidget(wheel_);
+  connect(wheel_,
+    &ColourWheel::colourChanged,
+    this,
+    [this](const QColor& c)
+    {
+      settings_.colour = glm::vec3(static_cast<float>(c.redF()),
+        static_cast<float>(c.greenF()),
+        static_cast<float>(c.blueF()));
+      emit settingsChanged();
+    });
+  layout->addWidget(colour);
+
+  auto* comb = new QGroupBox(tr("Comb brush"), this);
+  combBox_ = comb;
+  auto* combForm = new QFormLayout(comb);
+  combStrength_ = addSlider(combForm,
+    tr("Comb strength"),
+    settings_.combStrength,
+    [](hair::BrushSettings& s, float v) { s.combStrength = v; });
+  combForm->addRow(new QLabel(tr("Faster strokes comb more."), comb));
+  layout->addWidget(comb);
+
+  auto* growth = new QGroupBox(tr("Growth over time"), this);
+  auto* growthLayout = new QGridLayout(growth);
+  time_ = new QSlider(Qt::Horizontal, growth);
+  time_->setObjectName("time");
+  time_->setRange(0, kSliderSteps);
+  time_->setToolTip(tr("Growth time: length grows by the growth-rate map"));
+  play_ = new QPushButton(tr("Play"), growth);
+  play_->setCheckable(true);
+  playTimer_ = new QTimer(this);
+  playTimer_->setInterval(40);
+  connect(time_,
+    &QSlider::valueChanged,
+    this,
+    [this](int v) { emit growthTimeChanged(maxTime_ * static_cast<float>(v) / kSliderSteps); });
+  connect(play_,
+    &QPushButton::toggled,
+    this,
+    [this](bool on)
+    {
+      if (on && time_->value() >= time_->maximum())
+      {
+        time_->setValue(0);
+      }
+      on ? playTimer_->start() : playTimer_->stop();
+    });
+  connect(playTimer_,
+    &QTimer::timeout,
+    this,
+    [this]
+    {
+      const int next = time_->value() + kSliderSteps / 100;
+      time_->setValue(std::min(next, time_->maximum()));
+      if (next >= time_->maximum())
+      {
+        play_->setChecked(false);
+      }
+    });
+  growthLayout->addWidget(time_, 0, 0);
+  growthLayout->addWidget(play_, 0, 1);
+  layout->addWidget(growth);
+
+  auto* maps = new QWidget(this);
+  maps_ = maps;
+  auto* mapGrid = new QGridLayout(maps);
+  const char* names[3] = { "Placement", "Colour", "Comb" };
+  for (int i = 0; i < 3; ++i)
+  {
+    previews_[i] = new QLabel(maps);
+    previews_[i]->setFixedSize(104, 104);
+    previews_[i]->setScaledContents(true);
+    previews_[i]->setFrameShape(QFrame::Box);
+    previews_[i]->setObjectName(QString("preview-%1").arg(QString(names[i]).toLower()));
+    mapGrid->addWidget(previews_[i], 0, i);
+    mapGrid->addWidget(new QLabel(tr(names[i]), maps), 1, i, Qt::AlignHCenter);
+  }
+  layout->addStretch(1);
+  updateEnabled();
+}
+
+QSlider* ToolBox::addSlider(QFormLayout* form,
+  const QString& label,
+  float value,
+  void (*apply)(hair::BrushSettings&, float))
+{
+  auto* slider = new QSlider(Qt::Horizontal, this);
+  slider->setRange(0, kSliderSteps);
+  slider->setValue(static_cast<int>(std::lround(value * kSliderSteps)));
+  slider->setObjectName(label.toLower().replace(' ', '-'));
+  connect(slider,
+    &QSlider::valueChanged,
+    this,
+    [this, apply](int v)
+    {
+      apply(settings_, static_cast<float>(v) / kSliderSteps);
+      emit settingsChanged();
+    });
+  form->addRow(label, slider);
+  return slider;
+}
+
+void ToolBox::updateEnabled()
+{
+  const bool brush = tool_ == Tool::Brush;
+  placementBox_->setEnabled(
+    (brush && settings_.kind == hair::BrushKind::Placement) || tool_ == Tool::Strand);
+  colourBox_->setEnabled(
+    (brush && settings_.kind == hair::BrushKind::Colour) || tool_ == Tool::Strand);
+  combBox_->setEnabled(brush && settings_.kind == hair::BrushKind::Comb);
+}
+
+void ToolBox::setSettings(const hair::BrushSettings& settings)
+{
+  settings_ = settings;
+  radius_->setValue(settings.radius);
+  strength_->setValue(static_cast<int>(std::lround(settings.strength * kSliderSteps)));
+  falloff_->setValue(static_cast<int>(std::lround(settings.falloff * kSliderSteps)));
+  density_->setValue(static_cast<int>(std::lround(settings.density * kSliderSteps)));
+  length_->setValue(static_cast<int>(std::lround(settings.length * kSliderSteps)));
+  growthRate_->setValue(static_cast<int>(std::lround(settings.growthRate * kSliderSteps)));
+  combStrength_->setValue(static_cast<int>(std::lround(settings.combStrength * kSliderSteps)));
+  wheel_->setColour(QColor::fromRgbF(settings.colour.x, settings.colour.y, settings.colour.z));
+  // The sliders round to their steps: keep the exact values asked for.
+  settings_ = settings;
+  selectBrush(settings.kind);
+  emit settingsChanged();
+}
+
+void ToolBox::selectBrush(hair::BrushKind kind)
+{
+  for (int i = 0; i < static_cast<int>(std::size(kTools)); ++i)
+  {
+    if (kTools[i].tool == Tool::Brush && kTools[i].brush == kind)
+    {
+      tools_->button(i)->setChecked(true);
+    }
+  }
+  tool_ = Tool::Brush;
+  settings_.kind = kind;
+  updateEnabled();
+  emit toolChanged();
+}
+
+void ToolBox::selectTool(Tool tool)
+{
+  if (tool == Tool::Brush)
+  {
+    selectBrush(settings_.kind);
+    return;
+  }
+  for (int i = 0; i < static_cast<int>(std::size(kTools)); ++i)
+  {
+    if (kTools[i].tool == tool)
+    {
+      tools_->button(i)->setChecked(true);
+    }
+  }
+  tool_ = tool;
+  updateEnabled();
+  emit toolChanged();
+}
+
+void ToolBox::scaleRadius(double factor)
+{
+  radius_->setValue(std::clamp(radius_->value() * factor, radius_->minimum(), radius_->maximum()));
+}
+
+void ToolBox::setGrowthTime(float time, float maxTime)
+{
+  maxTime_ = std::max(maxTime, 1e-3f);
+  const QSignalBlocker block(time_);
+  time_->setValue(
+    static_cast<int>(std::lround(std::clamp(time / maxTime_, 0.0f, 1.0f) * kSliderSteps)));
+}
+
+void ToolBox::showMaps(const hair::Style& style)
+{
+  const SurfaceLayer layers[3] = {
+    SurfaceLayer::Placement, SurfaceLayer::Colour, SurfaceLayer::Comb
+  };
+  for (int i = 0; i < 3; ++i)
+  {
+    const hair::Image image = displayImage(style, layers[i]);
+    if (image.empty())
+    {
+      previews_[i]->clear();
+      continue;
+    }
+    previews_[i]->setPixmap(QPixmap::fromImage(previewImage(image)));
+  }
+}
+} // namespace follicle::gui

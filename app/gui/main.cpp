@@ -1,0 +1,128 @@
+// follicle: the styling app. Paint placement, colour and comb maps on the model; hair follows.
+#include "MainWindow.h"
+
+#include "hair/Error.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cstdlib>
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+  QElapsedTimer sinceStart;
+  sinceStart.start();
+  // Before the QApplication: the widget needs its OpenGL format as the default.
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+  {
+    std::cerr << "follicle: no display; run under xvfb-run -a -s \"-screen 0 1280x1024x24\" "
+                 "(for example with --screenshot out.png)\n";
+    return 1;
+  }
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("Follicle");
+  QApplication::setOrganizationName("Follicle");
+  QApplication::setApplicationVersion("0.1.0");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Style hair by painting texture maps on a 3D model.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption meshOption(
+    "mesh", "Mesh to open (OBJ, PLY, STL, OFF, VTP).", "file", FOLLICLE_DEFAULT_MESH);
+  const QCommandLineOption surfaceOption(
+    "surface", "Parametric surface instead of a mesh: sphere, ellipsoid, cylinder, torus.", "name");
+  const QCommandLineOption volumeOption(
+    "volume", "Grow on an isosurface of this scalar volume (.vti, .mha, .vts).", "file");
+  const QCommandLineOption isoOption("iso", "The isovalue for --volume.", "value", "0");
+  const QCommandLineOption styleOption(
+    "style", "Style to open (style.json).", "file", FOLLICLE_DEFAULT_STYLE);
+  const QCommandLineOption newStyleOption("new-style", "Start with an empty style.");
+  const QCommandLineOption screenshotOption(
+    "screenshot", "Open, render, save the main window's image to FILE and exit.", "file");
+  const QCommandLineOption sizeOption("size", "Window size WxH.", "WxH", "1280x860");
+  const QCommandLineOption recoveryOption(
+    "recovery-dir", "Folder of the autosave and crash recovery files.", "dir");
+  const QCommandLineOption recoverOption("recover", "Recover an autosaved session without asking.");
+  const QCommandLineOption threadsOption("threads", "Growth threads (0: all cores).", "n", "0");
+  parser.addOptions({ meshOption,
+    surfaceOption,
+    styleOption,
+    newStyleOption,
+    screenshotOption,
+    sizeOption,
+    recoveryOption,
+    recoverOption,
+    threadsOption });
+  parser.process(app);
+
+  const bool screenshot = parser.isSet(screenshotOption);
+  follicle::gui::WindowOptions options;
+  options.recoveryDir = parser.value(recoveryOption);
+  options.askToRecover = !parser.isSet(recoverOption);
+  options.noRecovery = screenshot;
+  options.threads = parser.value(threadsOption).toInt();
+  follicle::gui::MainWindow window(options);
+  window.setQuiet(screenshot);
+  window.setShowTimings(!screenshot);
+  const QStringList size = parser.value(sizeOption).split('x');
+  if (size.size() == 2 && size[0].toInt() > 0 && size[1].toInt() > 0)
+  {
+    window.resize(size[0].toInt(), size[1].toInt());
+  }
+  window.show();
+
+  follicle::gui::OpenRequest request;
+  if (parser.isSet(volumeOption))
+  {
+    request.volume = parser.value(volumeOption);
+    request.iso = parser.value(isoOption).toFloat();
+  }
+  else if (parser.isSet(surfaceOption))
+  {
+    request.surface = parser.value(surfaceOption);
+  }
+  else
+  {
+    request.mesh = parser.value(meshOption);
+  }
+  if (!parser.isSet(newStyleOption))
+  {
+    request.style = parser.value(styleOption);
+  }
+
+  if (screenshot)
+  {
+    if (!window.openAndWait(request))
+    {
+      std::cerr << "follicle: cannot open: " << window.lastError().toStdString() << '\n';
+      return 1;
+    }
+    window.view()->renderNow();
+    std::cerr << "follicle: first full frame after " << sinceStart.elapsed() << " ms\n";
+    if (!window.saveScreenshot(parser.value(screenshotOption)))
+    {
+      return 1;
+    }
+    std::cout << "follicle: wrote " << parser.value(screenshotOption).toStdString() << '\n';
+    return 0;
+  }
+  // Recovery first: if the last session crashed, its autosave replaces the default files.
+  QTimer::singleShot(0,
+    &window,
+    [&window, request]
+    {
+      if (!window.offerRecovery())
+      {
+        window.open(request);
+      }
+    });
+  return app.exec();
+}
