@@ -137,8 +137,18 @@ std::shared_ptr<LoadResult> loadAndGrow(OpenRequest request,
   auto result = std::make_shared<LoadResult>();
   try
   {
-    result->surface = request.mesh.isEmpty() ? parametricSurface(request.surface.toStdString())
-                                             : loadMeshSurface(request.mesh.toStdString());
+    if (!request.volume.isEmpty())
+    {
+      result->surface = loadVolumeSurface(request.volume.toStdString(), request.iso);
+    }
+    else if (!request.mesh.isEmpty())
+    {
+      result->surface = loadMeshSurface(request.mesh.toStdString());
+    }
+    else
+    {
+      result->surface = parametricSurface(request.surface.toStdString());
+    }
     progress->store(10);
     result->style = std::make_unique<hair::Style>(request.style.isEmpty()
         ? hair::makeEmptyStyle(256)

@@ -13,6 +13,8 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 int main(int argc, char** argv)
 {
@@ -26,7 +28,31 @@ int main(int argc, char** argv)
                  "(for example with --screenshot out.png)\n";
     return 1;
   }
-  QApplication app(argc, argv);
+  // Qt takes -style/--style for its widget style; Follicle's --style names a hair style. Qt gets
+  // the arguments without it, the parser below reads them all.
+  QStringList arguments;
+  std::vector<char*> qtArguments;
+  for (int i = 0; i < argc; ++i)
+  {
+    arguments << QString::fromLocal8Bit(argv[i]);
+    const std::string a = argv[i];
+    if (a == "--style" || a == "-style")
+    {
+      if (i + 1 < argc)
+      {
+        arguments << QString::fromLocal8Bit(argv[++i]);
+      }
+      continue;
+    }
+    if (a.rfind("--style=", 0) == 0 || a.rfind("-style=", 0) == 0)
+    {
+      continue;
+    }
+    qtArguments.push_back(argv[i]);
+  }
+  int qtArgc = static_cast<int>(qtArguments.size());
+  qtArguments.push_back(nullptr);
+  QApplication app(qtArgc, qtArguments.data());
   QApplication::setApplicationName("Follicle");
   QApplication::setOrganizationName("Follicle");
   QApplication::setApplicationVersion("0.1.0");
@@ -54,6 +80,8 @@ int main(int argc, char** argv)
   const QCommandLineOption threadsOption("threads", "Growth threads (0: all cores).", "n", "0");
   parser.addOptions({ meshOption,
     surfaceOption,
+    volumeOption,
+    isoOption,
     styleOption,
     newStyleOption,
     screenshotOption,
@@ -61,7 +89,7 @@ int main(int argc, char** argv)
     recoveryOption,
     recoverOption,
     threadsOption });
-  parser.process(app);
+  parser.process(arguments);
 
   const bool screenshot = parser.isSet(screenshotOption);
   follicle::gui::WindowOptions options;

@@ -19,3 +19,12 @@ follicle_add_image_test(NAME gui_main_window
   COMMAND follicle --screenshot @OUTPUT@ --size 1100x760
   THRESHOLD 1.0
   LABELS gui)
+
+# The app on an isosurface, with a style given by --style (which Qt would otherwise take for
+# its widget style): opens, renders, exits 0.
+add_test(NAME gui.screenshot_volume_with_style
+  COMMAND follicle --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/blobs.vti --iso 0.5
+    --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json
+    --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_volume.png --size 800x600)
+set_tests_properties(gui.screenshot_volume_with_style PROPERTIES LABELS gui TIMEOUT 120
+  FIXTURES_REQUIRED iso_volumes FAIL_REGULAR_EXPRESSION "invalid style override|cannot open")

@@ -8,7 +8,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -217,7 +216,7 @@ TEST(StrandIO, UsdaBasisCurvesRoundTrip)
   const std::string text = slurp(path);
   EXPECT_EQ(text.rfind("#usda 1.0", 0), 0u);
   EXPECT_NE(text.find("def BasisCurves"), std::string::npos);
-  EXPECT_TRUE(std::regex_search(text, std::regex("uniform token type = \"linear\"")));
+  EXPECT_NE(text.find("uniform token type = \"linear\""), std::string::npos);
   const std::vector<float> counts = usdArray(text, "int[] curveVertexCounts");
   ASSERT_EQ(counts.size(), groom.strandCount());
   EXPECT_EQ(counts[0], 4.0f);
