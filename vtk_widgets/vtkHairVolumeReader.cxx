@@ -1,4 +1,5 @@
 #include "vtkHairVolumeReader.h"
+#include "vtkHairReaderSupport.h"
 
 #include "hair/AtomicFile.h"
 #include "hair/Error.h"
@@ -35,52 +36,8 @@ namespace follicle
 {
 namespace
 {
-/// Keeps the first error message reported by the objects it observes (and keeps VTK quiet).
-class ErrorCollector
-{
-public:
-  void observe(vtkObject* object)
-  {
-    auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
-    callback->SetClientData(this);
-    callback->SetCallback(&ErrorCollector::onError);
-    object->AddObserver(vtkCommand::ErrorEvent, callback);
-  }
-  bool failed() const { return failed_; }
-  const std::string& message() const { return message_; }
-
-private:
-  static void onError(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ErrorCollector*>(clientData);
-    if (self->failed_)
-    {
-      return;
-    }
-    self->failed_ = true;
-    const char* text = static_cast<const char*>(callData);
-    self->message_ = text != nullptr ? text : "unknown VTK error";
-    while (!self->message_.empty() &&
-      std::isspace(static_cast<unsigned char>(self->message_.back())) != 0)
-    {
-      self->message_.pop_back();
-    }
-    std::replace(self->message_.begin(), self->message_.end(), '\n', ' ');
-  }
-
-  bool failed_ = false;
-  std::string message_;
-};
-
-std::string lowerExtension(const std::string& path)
-{
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(),
-    extension.end(),
-    extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
+using readers::ErrorCollector;
+using readers::lowerExtension;
 
 vtkDataArray* fieldArray(vtkDataSet* data, const std::string& source)
 {
