@@ -259,28 +259,6 @@ vtkSmartPointer<vtkImageData> renderHeatMap(const hair::TriangleMesh& mesh,
   return captureImage(window);
 }
 
-void writePngAtomically(vtkImageData* image, const std::string& pngPath)
-{
-  const std::filesystem::path temporary = hair::temporarySiblingPath(pngPath);
-  bool failed = false;
-  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
-  callback->SetClientData(&failed);
-  callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void*)
-    { *static_cast<bool*>(clientData) = true; });
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->AddObserver(vtkCommand::ErrorEvent, callback);
-  writer->SetInputData(image);
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  std::error_code ec;
-  if (failed || writer->GetErrorCode() != 0 || !std::filesystem::exists(temporary, ec))
-  {
-    std::filesystem::remove(temporary, ec);
-    throw hair::Error(pngPath + ": cannot write the PNG");
-  }
-  hair::replaceWithTemporary(temporary, pngPath);
-}
-
 void renderHeatMapToPng(const hair::TriangleMesh& mesh,
   const std::vector<float>& faceValues,
   const HeatMapScale& scale,

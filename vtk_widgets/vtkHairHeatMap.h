@@ -102,6 +102,4 @@ void renderHeatMapToPng(const hair::TriangleMesh& mesh,
   const HeatMapOptions& options,
   const std::string& pngPath);
 
-/// Writes @p image as an 8-bit PNG through a temporary sibling (hair/AtomicFile.h).
-void writePngAtomically(vtkImageData* image, const std::string& pngPath);
 } // namespace follicle

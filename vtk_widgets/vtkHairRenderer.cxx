@@ -181,7 +181,6 @@ vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume)
   return output;
 }
 
-
 std::optional<StrandShading> parseStrandShading(const std::string& name)
 {
   if (name == "flat")
@@ -365,15 +364,8 @@ vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window)
   return image;
 }
 
-void renderToPng(const hair::TriangleMesh& surface,
-  const hair::Groom& groom,
-  const RenderOptions& options,
-  const std::string& pngPath,
-  const RenderExtras& extras)
+void writePngAtomically(vtkImageData* image, const std::string& pngPath)
 {
-  vtkSmartPointer<vtkImageData> image = renderToImage(surface, groom, options, extras);
-
-  // Same atomic-replace rule as libhair's writers: a unique sibling, then a rename.
   const std::filesystem::path temporary = hair::temporarySiblingPath(pngPath);
   bool failed = false;
   auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -385,7 +377,6 @@ void renderToPng(const hair::TriangleMesh& surface,
   writer->SetInputData(image);
   writer->SetFileName(temporary.c_str());
   writer->Write();
-
   std::error_code ec;
   if (failed || writer->GetErrorCode() != 0 || !std::filesystem::exists(temporary, ec))
   {
@@ -393,5 +384,14 @@ void renderToPng(const hair::TriangleMesh& surface,
     throw hair::Error(pngPath + ": cannot write the PNG");
   }
   hair::replaceWithTemporary(temporary, pngPath);
+}
+
+void renderToPng(const hair::TriangleMesh& surface,
+  const hair::Groom& groom,
+  const RenderOptions& options,
+  const std::string& pngPath,
+  const RenderExtras& extras)
+{
+  writePngAtomically(renderToImage(surface, groom, options, extras), pngPath);
 }
 } // namespace follicle

@@ -4,8 +4,8 @@
  * @brief Off-screen rendering of a groom on its surface, for the command-line tool and tests.
  *
  * Debian's VTK 9.1 is built for X only: even off-screen rendering needs an X server, so run
- * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without DISPLAY
- * these functions throw instead of letting VTK abort.
+ * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without
+ * DISPLAY these functions throw instead of letting VTK abort.
  */
 #include "hair/BoundingVolume.h"
 
@@ -126,6 +126,10 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
   const RenderExtras& extras = {});
+
+/// Writes @p image as an 8-bit PNG through a temporary sibling renamed over @p pngPath
+/// (hair/AtomicFile.h). @throws hair::Error naming the file when it cannot be written.
+void writePngAtomically(vtkImageData* image, const std::string& pngPath);
 
 /**
  * renderToImage(), written to @p pngPath as an 8-bit RGB PNG. The image goes to a temporary
