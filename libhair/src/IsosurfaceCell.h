@@ -8,19 +8,14 @@
  * Corners, edges and parameters follow VTK's hexahedron: corner c at (r, s, t) = kCorner[c];
  * edge e joins kEdgeCorners[e][0] (lower parameters) to kEdgeCorners[e][1].
  */
+#include "hair/ScalarField.h"
+
 #include <array>
 #include <cstdint>
 
 namespace hair::detail
 {
-inline constexpr int kCorner[8][3] = { { 0, 0, 0 },
-  { 1, 0, 0 },
-  { 1, 1, 0 },
-  { 0, 1, 0 },
-  { 0, 0, 1 },
-  { 1, 0, 1 },
-  { 1, 1, 1 },
-  { 0, 1, 1 } };
+inline constexpr const auto& kCorner = kHexCorners; // corner offsets (ScalarField.h)
 inline constexpr int kEdgeCorners[12][2] = { { 0, 1 },
   { 1, 2 },
   { 3, 2 },

@@ -96,14 +96,7 @@ RegularGrid paddedCell(const std::array<float, 8>& cell)
   RegularGrid grid;
   grid.dims = { 4, 4, 4 };
   grid.values.assign(64, -1.0f);
-  const int corner[8][3] = { { 0, 0, 0 },
-    { 1, 0, 0 },
-    { 1, 1, 0 },
-    { 0, 1, 0 },
-    { 0, 0, 1 },
-    { 1, 0, 1 },
-    { 1, 1, 1 },
-    { 0, 1, 1 } };
+  const auto& corner = hair::kHexCorners;
   for (int c = 0; c < 8; ++c)
   {
     grid.values[grid.index(1 + corner[c][0], 1 + corner[c][1], 1 + corner[c][2])] =
@@ -120,14 +113,7 @@ std::pair<int, int> floodComponents(const std::array<float, 8>& d, int n)
   std::vector<int> label(side.size(), -1);
   const auto at = [n](int i, int j, int k)
   { return static_cast<std::size_t>(i + n * (j + n * k)); };
-  const int corner[8][3] = { { 0, 0, 0 },
-    { 1, 0, 0 },
-    { 1, 1, 0 },
-    { 0, 1, 0 },
-    { 0, 0, 1 },
-    { 1, 0, 1 },
-    { 1, 1, 1 },
-    { 0, 1, 1 } };
+  const auto& corner = hair::kHexCorners;
   for (int k = 0; k < n; ++k)
   {
     for (int j = 0; j < n; ++j)
@@ -196,14 +182,7 @@ RegularGrid singleCell(const std::array<float, 8>& d)
   RegularGrid grid;
   grid.dims = { 2, 2, 2 };
   grid.values.resize(8);
-  const int corner[8][3] = { { 0, 0, 0 },
-    { 1, 0, 0 },
-    { 1, 1, 0 },
-    { 0, 1, 0 },
-    { 0, 0, 1 },
-    { 1, 0, 1 },
-    { 1, 1, 1 },
-    { 0, 1, 1 } };
+  const auto& corner = hair::kHexCorners;
   for (int c = 0; c < 8; ++c)
   {
     grid.values[grid.index(corner[c][0], corner[c][1], corner[c][2])] =

@@ -6,6 +6,7 @@
 #include "hair/Error.h"
 #include "hair/Isosurface.h"
 #include "hair/MeshTopology.h"
+#include "hair/ScalarField.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -175,14 +176,7 @@ hair::RegularGrid paddedCell(const std::array<float, 8>& cell)
   hair::RegularGrid grid;
   grid.dims = { 4, 4, 4 };
   grid.values.assign(64, -1.0f);
-  const int corner[8][3] = { { 0, 0, 0 },
-    { 1, 0, 0 },
-    { 1, 1, 0 },
-    { 0, 1, 0 },
-    { 0, 0, 1 },
-    { 1, 0, 1 },
-    { 1, 1, 1 },
-    { 0, 1, 1 } };
+  const auto& corner = hair::kHexCorners;
   for (int c = 0; c < 8; ++c)
   {
     grid.values[grid.index(1 + corner[c][0], 1 + corner[c][1], 1 + corner[c][2])] =

@@ -40,6 +40,17 @@ struct RegularGrid
   glm::dvec3 point(int i, int j, int k) const { return origin + glm::dvec3(i, j, k) * spacing; }
 };
 
+/// Corner c of a hexahedron (VTK's order) at parameter (r, s, t) = kHexCorners[c]: the
+/// bottom face counter-clockwise, then the top face.
+inline constexpr int kHexCorners[8][3] = { { 0, 0, 0 },
+  { 1, 0, 0 },
+  { 1, 1, 0 },
+  { 0, 1, 0 },
+  { 0, 0, 1 },
+  { 1, 0, 1 },
+  { 1, 1, 1 },
+  { 0, 1, 1 } };
+
 /**
  * @class HexMesh
  * @brief Trilinear hexahedral elements: nodes, 8 node indices per element in VTK hexahedron
