@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hair
 {
@@ -16,11 +17,13 @@ inline void sinCos0ToPi(float x, float& s, float& c)
 {
   const float y = x - 1.57079632679f; // y in [-π/2, π/2]; sin x = cos y, cos x = -sin y
   const float y2 = y * y;
+  // clang-format off
   const float sinY =
     y * (1.0f + y2 * (-1.0f / 6 + y2 * (1.0f / 120 + y2 * (-1.0f / 5040 + y2 * (1.0f / 362880 +
-    y2 * (-1.0f / 39916800))))));
+    y2 * (-1.0f / 39916800.0f))))));
   const float cosY = 1.0f + y2 * (-0.5f + y2 * (1.0f / 24 + y2 * (-1.0f / 720 + y2 * (1.0f / 40320 +
-    y2 * (-1.0f / 3628800 + y2 * (1.0f / 479001600))))));
+    y2 * (-1.0f / 3628800 + y2 * (1.0f / 479001600.0f))))));
+  // clang-format on
   s = cosY;
   c = -sinY;
 }
@@ -75,36 +78,50 @@ inline float maxf(float a, float b)
   return a > b ? a : b;
 }
 
-/// Rotates each lane's unit direction towards unit gravity @p g by angle k·sinφ (φ = the angle
-/// between them), not past g: branch-free, selects instead of early returns.
-inline void bendLanes(const Lanes& d, const glm::vec3& g, const float* k, Lanes& out)
+/**
+ * Bending only turns a strand towards gravity, so between collisions it stays in the plane of
+ * its direction and gravity g: its direction is c·g + s·e, with e the unit vector of that plane
+ * perpendicular to g, c = cos φ, s = sin φ ≥ 0 and φ the angle to gravity. A bend by angle a is
+ * then a 2D rotation of (c, s), without the square roots and divisions of rotating a 3D vector.
+ */
+struct PlanarDirection
+{
+  float c, s;  // cos and sin of the angle to gravity
+  glm::vec3 e; // unit, ⟂ g; zero when the direction is along ±g
+};
+
+/// (c, s, e) of unit direction @p d against unit gravity @p g (g = 0: no bending, e = d).
+inline PlanarDirection decompose(const glm::vec3& d, const glm::vec3& g, bool bends)
+{
+  if (!bends)
+  {
+    return { 0.0f, 1.0f, d };
+  }
+  const float c = std::min(1.0f, std::max(-1.0f, glm::dot(d, g)));
+  const glm::vec3 r = d - c * g;
+  const float s = glm::length(r);
+  if (s < 1e-7f)
+  {
+    return { c < 0.0f ? -1.0f : 1.0f, 0.0f, glm::vec3(0.0f) }; // no moment along ±g
+  }
+  return { c, s, r / s };
+}
+
+/// Turns each lane's (c, s) towards gravity by angle k·s (k·sinφ), not past it: φ' = φ - a,
+/// and φ' = 0 where a would overshoot. Branch-free, selects instead of early returns.
+inline void bendLanes(const float* c, const float* s, const float* k, float* cOut, float* sOut)
 {
   for (int l = 0; l < kLanes; ++l)
   {
-    const float cosPhi = minf(1.0f, maxf(-1.0f, d.x[l] * g.x + d.y[l] * g.y + d.z[l] * g.z));
-    const float sinPhi = std::sqrt(maxf(0.0f, 1.0f - cosPhi * cosPhi));
-    // 1 where there is a moment (not along gravity) and where the bend stops short of gravity.
-    const float moment = sinPhi >= 1e-7f ? 1.0f : 0.0f;
-    const float angle = minf(k[l] * sinPhi, 3.14159265f);
-    float s = 0.0f;
-    float c = 0.0f;
-    sinCos0ToPi(angle, s, c);
-    const float shortOfGravity = c > cosPhi ? 1.0f : 0.0f;
-    const float inverseSin = 1.0f / maxf(sinPhi, 1e-7f);
-    const float bx = c * d.x[l] + s * (g.x - cosPhi * d.x[l]) * inverseSin;
-    const float by = c * d.y[l] + s * (g.y - cosPhi * d.y[l]) * inverseSin;
-    const float bz = c * d.z[l] + s * (g.z - cosPhi * d.z[l]) * inverseSin;
-    // Blend: bent, or straight to gravity on overshoot, or unchanged without a moment.
-    const float wBent = moment * shortOfGravity;
-    const float wGravity = moment * (1.0f - shortOfGravity);
-    const float wSame = 1.0f - moment;
-    const float rx = wBent * bx + wGravity * g.x + wSame * d.x[l];
-    const float ry = wBent * by + wGravity * g.y + wSame * d.y[l];
-    const float rz = wBent * bz + wGravity * g.z + wSame * d.z[l];
-    const float inverseLength = 1.0f / std::sqrt(rx * rx + ry * ry + rz * rz);
-    out.x[l] = rx * inverseLength;
-    out.y[l] = ry * inverseLength;
-    out.z[l] = rz * inverseLength;
+    const float angle = minf(k[l] * s[l], 3.14159265f);
+    float sinA = 0.0f;
+    float cosA = 0.0f;
+    sinCos0ToPi(angle, sinA, cosA);
+    const float bentC = c[l] * cosA + s[l] * sinA; // cos(φ - a)
+    const float bentS = s[l] * cosA - c[l] * sinA; // sin(φ - a): < 0 past gravity
+    const bool overshoot = bentS < 0.0f;
+    cOut[l] = overshoot ? 1.0f : bentC;
+    sOut[l] = overshoot ? 0.0f : bentS;
   }
 }
 } // namespace
@@ -130,17 +147,39 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     collider = { inverseRadii * glm::transpose(v.axes), v.centre, &v };
   }
 
+  // The moment integrals of each half segment are the same for every strand.
+  std::vector<float> halfMoments(2 * static_cast<std::size_t>(segments));
+  const double n = static_cast<double>(segments);
+  for (int i = 0; i < segments; ++i)
+  {
+    halfMoments[2 * static_cast<std::size_t>(i)] = unitMomentIntegral(i / n, (i + 0.5) / n);
+    halfMoments[2 * static_cast<std::size_t>(i) + 1] =
+      unitMomentIntegral((i + 0.5) / n, (i + 1) / n);
+  }
+
   for (std::size_t first = 0; first < seeds.size(); first += kLanes)
   {
     const int used = static_cast<int>(std::min<std::size_t>(kLanes, seeds.size() - first));
     Lanes p{};
-    Lanes d{};
-    Lanes along{};
+    Lanes e{};                   // each lane's bending plane (PlanarDirection::e)
+    alignas(32) float c[kLanes]; // cos and sin of each lane's angle to gravity at its node
+    alignas(32) float s[kLanes];
+    alignas(32) float cHalf[kLanes]; // ... at the segment's midpoint: its direction
+    alignas(32) float sHalf[kLanes];
     alignas(32) float bendCube[kLanes]; // w / EI × L³
     alignas(32) float step[kLanes];
     alignas(32) float target[kLanes];
     alignas(32) float kHalf[kLanes];
     alignas(32) float kFull[kLanes];
+    const auto setDirection = [&](int l, const glm::vec3& d)
+    {
+      const PlanarDirection planar = decompose(d, g, bends);
+      c[l] = planar.c;
+      s[l] = planar.s;
+      e.x[l] = planar.e.x;
+      e.y[l] = planar.e.y;
+      e.z[l] = planar.e.z;
+    };
     for (int l = 0; l < kLanes; ++l)
     {
       // Unused lanes repeat the last strand and are never written out.
@@ -148,9 +187,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       p.x[l] = seed.root.x;
       p.y[l] = seed.root.y;
       p.z[l] = seed.root.z;
-      d.x[l] = seed.direction.x;
-      d.y[l] = seed.direction.y;
-      d.z[l] = seed.direction.z;
+      setDirection(l, seed.direction);
       bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       target[l] = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
@@ -166,26 +203,29 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       {
         // Half a segment of bend gives the segment's own direction (midpoint rule); the second
         // half, from the midpoint's angle, the direction at the next node.
-        const double n = static_cast<double>(segments);
-        const float firstHalf = unitMomentIntegral(i / n, (i + 0.5) / n);
-        const float secondHalf = unitMomentIntegral((i + 0.5) / n, (i + 1) / n);
+        const float firstHalf = halfMoments[2 * static_cast<std::size_t>(i)];
+        const float secondHalf = halfMoments[2 * static_cast<std::size_t>(i) + 1];
         for (int l = 0; l < kLanes; ++l)
         {
           kHalf[l] = bendCube[l] * firstHalf;
           kFull[l] = bendCube[l] * secondHalf;
         }
-        bendLanes(d, g, kHalf, along);
-        bendLanes(along, g, kFull, d);
+        bendLanes(c, s, kHalf, cHalf, sHalf);
+        bendLanes(cHalf, sHalf, kFull, c, s);
       }
       else
       {
-        along = d;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          cHalf[l] = c[l];
+          sHalf[l] = s[l];
+        }
       }
       for (int l = 0; l < kLanes; ++l)
       {
-        p.x[l] += step[l] * along.x[l];
-        p.y[l] += step[l] * along.y[l];
-        p.z[l] += step[l] * along.z[l];
+        p.x[l] += step[l] * (cHalf[l] * g.x + sHalf[l] * e.x[l]);
+        p.y[l] += step[l] * (cHalf[l] * g.y + sHalf[l] * e.y[l]);
+        p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
       }
       if (collider.volume)
       {
@@ -231,13 +271,10 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           {
             q = collider.volume->pushOut(q, target[l] * 1.00001f);
           }
-          const glm::vec3 direction = glm::normalize(q - previous);
           p.x[l] = q.x;
           p.y[l] = q.y;
           p.z[l] = q.z;
-          d.x[l] = direction.x;
-          d.y[l] = direction.y;
-          d.z[l] = direction.z;
+          setDirection(l, glm::normalize(q - previous)); // a new bending plane from here on
         }
       }
       for (int l = 0; l < used; ++l)

@@ -14,21 +14,12 @@
 
 namespace hair
 {
-/// What the paper pre-generates per face, in placement-texel units (u·width, v·height).
-struct HairGrower::FaceRecord
-{
-  std::array<glm::vec2, 3> uv;  // unwrapped texture-space corners, in texels
-  std::array<glm::vec3, 3> position;
-  std::array<glm::vec3, 3> normal;
-  glm::vec3 faceNormal{ 0.0f };
-  float inverseDenominator = 0.0f; // 1 / (2 × signed texture-space area); 0 when degenerate
-  float areaRatio = 0.0f;          // object-space area per unit texel area
-  int x0 = 0, x1 = -1, y0 = 0, y1 = -1; // texel bounding box, inclusive (x unwrapped)
-};
-
 namespace
 {
 constexpr float kMaxCandidatesPerTexel = 4096.0f; // bounds work on degenerate texture faces
+/// How far (in texels) outside a face a texel may be and still be walked for its pores: far
+/// more than the rounding of the barycentric test, so culling never changes a strand.
+constexpr float kFragmentMargin = 0.01f;
 
 int wrapIndex(int x, int size)
 {
@@ -116,6 +107,33 @@ bool rowSpan(const std::array<glm::vec2, 3>& t, float y0, float y1, float& xMin,
   xMin -= 1e-3f;
   xMax += 1e-3f;
   return xMin <= xMax;
+}
+
+/// False when triangle @p t (in texels) and texel (x, y) are separated by one of the
+/// triangle's edges by more than @p margin texels: no point of the texel is inside the
+/// triangle, not even one the rounding of the barycentric test would let in. (The box's own
+/// axes are the caller's: its texels come from the triangle's bounding box.)
+bool triangleMeetsTexel(const std::array<glm::vec2, 3>& t, int x, int y, float margin)
+{
+  const glm::vec2 lo(static_cast<float>(x), static_cast<float>(y));
+  for (int i = 0; i < 3; ++i)
+  {
+    const glm::vec2 a = t[i];
+    const glm::vec2 edge = t[(i + 1) % 3] - a;
+    glm::vec2 inward(-edge.y, edge.x);
+    if (glm::dot(inward, t[(i + 2) % 3] - a) < 0.0f)
+    {
+      inward = -inward;
+    }
+    // The texel corner farthest inwards; the others are no closer to the triangle.
+    const glm::vec2 corner(
+      lo.x + (inward.x > 0.0f ? 1.0f : 0.0f), lo.y + (inward.y > 0.0f ? 1.0f : 0.0f));
+    if (glm::dot(inward, corner - a) < -margin * glm::length(inward))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 /// A pore candidate of a texel: its position in the texel and the key of its random stream.
@@ -256,13 +274,14 @@ void HairGrower::prepareMesh()
   const bool wraps = mapping_.wrapsU();
   const std::vector<FaceTexCoords> tex = computeFaceTexCoords(mesh_, mapping_);
   const std::vector<FaceGeometry> geometry = computeFaceGeometry(mesh_);
-  faces_.assign(mesh_.faces.size(), FaceRecord{});
-  tileFaces_.assign(static_cast<std::size_t>(tilesX_) * tilesY_, {});
+  std::vector<FaceRecord> faces(mesh_.faces.size());
+  std::vector<std::vector<std::uint32_t>> tileFaces(static_cast<std::size_t>(tilesX_) * tilesY_);
   const glm::vec2 scale(static_cast<float>(width_), static_cast<float>(height_));
-  std::vector<int> lastFaceInTile(tileFaces_.size(), -1);
+  std::vector<int> lastFaceInTile(tileFaces.size(), -1);
   for (std::size_t f = 0; f < mesh_.faces.size(); ++f)
   {
-    FaceRecord& r = faces_[f];
+    FaceRecord& r = faces[f];
+    r.id = static_cast<std::uint32_t>(f);
     for (int c = 0; c < 3; ++c)
     {
       r.uv[c] = tex[f].uv[c] * scale;
@@ -296,8 +315,7 @@ void HairGrower::prepareMesh()
     }
     if (r.x0 > r.x1 || r.y0 > r.y1)
     {
-      r.inverseDenominator = 0.0f; // entirely off the map
-      continue;
+      continue; // entirely off the map
     }
     for (int ty = r.y0 / kTileSize; ty <= r.y1 / kTileSize; ++ty)
     {
@@ -308,7 +326,7 @@ void HairGrower::prepareMesh()
         if (lastFaceInTile[tile] != static_cast<int>(f))
         {
           lastFaceInTile[tile] = static_cast<int>(f);
-          tileFaces_[tile].push_back(static_cast<std::uint32_t>(f));
+          tileFaces[tile].push_back(static_cast<std::uint32_t>(f));
         }
       }
     }
@@ -316,15 +334,18 @@ void HairGrower::prepareMesh()
 
   // Every (face, texel) pair that may hold a pore of the face, per tile, in the canonical order
   // (face, row, column): growth walks these and nothing else.
-  tileFragments_.assign(tileFaces_.size(), {});
-  for (std::size_t tile = 0; tile < tileFaces_.size(); ++tile)
+  tiles_.assign(tileFaces.size(), {});
+  for (std::size_t tile = 0; tile < tileFaces.size(); ++tile)
   {
     const int tileX = static_cast<int>(tile % static_cast<std::size_t>(tilesX_));
     const int ty0 = static_cast<int>(tile / static_cast<std::size_t>(tilesX_)) * kTileSize;
     const int ty1 = std::min(height_, ty0 + kTileSize) - 1;
-    for (const std::uint32_t f : tileFaces_[tile])
+    TileMesh& out = tiles_[tile];
+    for (const std::uint32_t f : tileFaces[tile])
     {
-      const FaceRecord& r = faces_[f];
+      const FaceRecord& r = faces[f];
+      const auto local = static_cast<std::uint32_t>(out.faces.size());
+      const std::size_t fragmentsBefore = out.fragments.size();
       for (int y = std::max(r.y0, ty0); y <= std::min(r.y1, ty1); ++y)
       {
         // Only the texels of this row that the triangle reaches: faces stretched by a mapping
@@ -344,13 +365,20 @@ void HairGrower::prepareMesh()
         }
         for (int x = xBegin; x <= xEnd; ++x)
         {
-          if (wrapIndex(x, width_) / kTileSize == tileX)
+          if (wrapIndex(x, width_) / kTileSize == tileX &&
+            triangleMeetsTexel(r.uv, x, y, kFragmentMargin))
           {
-            tileFragments_[tile].push_back({ f, x, y });
+            out.fragments.push_back({ local, x, y });
           }
         }
       }
+      if (out.fragments.size() > fragmentsBefore)
+      {
+        out.faces.push_back(r);
+      }
     }
+    out.faces.shrink_to_fit();
+    out.fragments.shrink_to_fit();
   }
 }
 
@@ -529,10 +557,11 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
   const std::size_t tile = static_cast<std::size_t>(tileY) * tilesX_ + tileX;
   const glm::vec2 inverseSize(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_));
 
-  for (const Fragment& fragment : tileFragments_[tile])
+  const TileMesh& tileMesh = tiles_[tile];
+  for (const Fragment& fragment : tileMesh.fragments)
   {
-    const std::uint32_t f = fragment.face;
-    const FaceRecord& r = faces_[f];
+    const FaceRecord& r = tileMesh.faces[fragment.face];
+    const std::uint32_t f = r.id;
     const glm::vec2 e1 = r.uv[1] - r.uv[0];
     const glm::vec2 e2 = r.uv[2] - r.uv[0];
     const int x = fragment.x;
@@ -692,25 +721,20 @@ double HairGrower::expectedStrandCount() const
     }
     return total;
   }
-  for (const FaceRecord& r : faces_)
+  // Each (face, texel) pair that can hold pores is one fragment of one tile.
+  for (const TileMesh& tileMesh : tiles_)
   {
-    if (r.inverseDenominator == 0.0f)
+    for (const Fragment& fragment : tileMesh.fragments)
     {
-      continue;
-    }
-    for (int y = r.y0; y <= r.y1; ++y)
-    {
-      for (int x = r.x0; x <= r.x1; ++x)
+      const FaceRecord& r = tileMesh.faces[fragment.face];
+      const int wx = wrapIndex(fragment.x, width_);
+      const float density = style_->placement.density(wx, fragment.y);
+      if (density <= 0.0f || factory.baseLength(wx, fragment.y) <= 0.0f)
       {
-        const int wx = wrapIndex(x, width_);
-        const float density = style_->placement.density(wx, y);
-        if (density <= 0.0f || factory.baseLength(wx, y) <= 0.0f)
-        {
-          continue;
-        }
-        const double rate = g.maxDensity * density * (perArea ? r.areaRatio : 1.0f);
-        total += rate * clippedArea(r.uv, x, y);
+        continue;
       }
+      const double rate = g.maxDensity * density * (perArea ? r.areaRatio : 1.0f);
+      total += rate * clippedArea(r.uv, fragment.x, fragment.y);
     }
   }
   return total;

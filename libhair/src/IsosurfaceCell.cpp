@@ -58,7 +58,7 @@ struct Tables
         }
       }
     }
-    loops.resize(256 * 64);
+    loops.resize(std::size_t{ 256 } * 64);
     for (int c = 0; c < 256; ++c)
     {
       for (int bits = 0; bits < 64; ++bits)
@@ -67,12 +67,12 @@ struct Tables
         {
           continue; // filled from the canonical entry below
         }
-        loops[static_cast<std::size_t>(c * 64 + bits)] = build(c, bits);
+        loops[static_cast<std::size_t>(c) * 64 + static_cast<std::size_t>(bits)] = build(c, bits);
       }
       for (int bits = 0; bits < 64; ++bits)
       {
-        loops[static_cast<std::size_t>(c * 64 + bits)] =
-          loops[static_cast<std::size_t>(c * 64 + (bits & ambiguous[c]))];
+        loops[static_cast<std::size_t>(c) * 64 + static_cast<std::size_t>(bits)] =
+          loops[static_cast<std::size_t>(c) * 64 + static_cast<std::size_t>(bits & ambiguous[c])];
       }
     }
   }
@@ -271,7 +271,8 @@ std::uint8_t ambiguousFaces(int caseIndex)
 
 const CellLoops& cellLoops(int caseIndex, int insideJoined)
 {
-  return tables().loops[static_cast<std::size_t>(caseIndex * 64 + (insideJoined & 63))];
+  return tables()
+    .loops[static_cast<std::size_t>(caseIndex) * 64 + static_cast<std::size_t>(insideJoined & 63)];
 }
 
 int decideFaces(const float d[8], int caseIndex)

@@ -11,7 +11,7 @@ namespace hair
 {
 int defaultThreadCount()
 {
-  return std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& body)

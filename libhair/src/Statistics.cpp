@@ -374,7 +374,6 @@ DensityStatistics densityStatistics(const Groom& groom,
     blockArea[b] += area[f];
     blockRequested[b] += requested[f] * scale;
   }
-  double mapStrands = 0.0;
   for (std::size_t t = 0; t + 1 < groom.tileCount(); ++t)
   {
     for (const std::uint32_t index : groom.tile(t).texels)
@@ -384,7 +383,6 @@ DensityStatistics densityStatistics(const Groom& groom,
       if (y < height)
       {
         blockAchieved[blockOf(x, y)] += 1.0;
-        mapStrands += 1.0;
       }
     }
   }

@@ -39,6 +39,27 @@ TEST(Cantilever, SegmentsAreEquidistant)
   }
 }
 
+TEST(Cantilever, SegmentsStayEquidistantAtTheMostSegmentsAStyleAllows)
+{
+  // Bends are 2D rotations of (cos, sin) of the angle to gravity, never renormalised: the
+  // rounding of 510 of them (two per segment) must not stretch or shrink the segments.
+  CantileverParameters p;
+  p.segments = 255;
+  p.gravity = 30.0f;
+  p.stiffness = 1.0f;
+  for (const glm::vec3 dir :
+    { glm::vec3(1, 0, 0), glm::vec3(0.3f, 0.9f, 0.3f), glm::vec3(0, 1, 0) })
+  {
+    const float length = 2.0f;
+    const auto nodes = grow({ glm::vec3(0), glm::normalize(dir), length }, p);
+    const float step = length / static_cast<float>(p.segments);
+    for (std::size_t i = 1; i < nodes.size(); ++i)
+    {
+      ASSERT_NEAR(glm::length(nodes[i] - nodes[i - 1]), step, 2e-4f * step) << "segment " << i;
+    }
+  }
+}
+
 TEST(Cantilever, ZeroGravityGivesStraightStrandAlongInitialDirection)
 {
   CantileverParameters p;

@@ -17,6 +17,10 @@
 #include "hair/Style.h"
 #include "hair/TriangleMesh.h"
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -89,7 +93,18 @@ public:
   const Style& style() const { return *style_; }
 
 private:
-  struct FaceRecord;
+  /// What the paper pre-generates per face, in placement-texel units (u·width, v·height).
+  struct FaceRecord
+  {
+    std::array<glm::vec2, 3> uv; ///< unwrapped texture-space corners, in texels
+    std::array<glm::vec3, 3> position;
+    std::array<glm::vec3, 3> normal;
+    glm::vec3 faceNormal{ 0.0f };
+    float inverseDenominator = 0.0f;      ///< 1 / (2 × signed texture-space area); 0: degenerate
+    float areaRatio = 0.0f;               ///< object-space area per unit texel area
+    int x0 = 0, x1 = -1, y0 = 0, y1 = -1; ///< texel bounding box, inclusive (x unwrapped)
+    std::uint32_t id = 0;                 ///< the face's index in the mesh
+  };
   void prepareMesh();
   void resolveVolume();
   void growTile(std::size_t tile, StrandTile& out) const;
@@ -108,15 +123,22 @@ private:
   int height_ = 0;
   int tilesX_ = 0;
   int tilesY_ = 0;
-  std::vector<FaceRecord> faces_;
-  std::vector<std::vector<std::uint32_t>> tileFaces_; ///< per tile: faces whose texels meet it
   /// A face and one texel (x unwrapped) of it that may hold its pores.
   struct Fragment
   {
-    std::uint32_t face;
+    std::uint32_t face; ///< index into its tile's faces
     std::int32_t x;
     std::int32_t y;
   };
-  std::vector<std::vector<Fragment>> tileFragments_; ///< per tile, in canonical order
+  /// What growing one tile reads, contiguous: copies of the records of the faces over it (in
+  /// face order) and its fragments in canonical order (face, row, column). Copies, not indices
+  /// into one array: a tile's faces are scattered through a fine mesh (75k faces on the bunny)
+  /// and every lookup would miss the cache.
+  struct TileMesh
+  {
+    std::vector<FaceRecord> faces;
+    std::vector<Fragment> fragments;
+  };
+  std::vector<TileMesh> tiles_;
 };
 } // namespace hair
