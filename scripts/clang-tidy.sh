@@ -3,11 +3,15 @@
 # app and data/generator, not tests or generated code. Exits non-zero if it reports anything.
 #   scripts/clang-tidy.sh [BUILD_DIR=build/release] [FILE_REGEX]
 # BUILD_DIR must hold compile_commands.json (every configure writes one). On 2 cores a full run
-# takes about 15 minutes (the CGAL translation units dominate); pass a regex to check fewer files.
+# takes about 3 minutes (55 files); pass a regex to check fewer files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build/release}"
 filter="${2:-.}"
+if ! command -v run-clang-tidy >/dev/null; then
+  echo "clang-tidy.sh: run-clang-tidy not found: run scripts/install-deps.sh as root" >&2
+  exit 2
+fi
 if [ ! -f "$build/compile_commands.json" ]; then
   echo "clang-tidy.sh: $build/compile_commands.json not found: configure first" >&2
   exit 2
@@ -30,12 +34,20 @@ PY
 echo "clang-tidy.sh: ${#files[@]} files" >&2
 log="$build/clang-tidy.log"
 # GCC-only warning flags in the database are not errors for clang-tidy.
+# Its status is non-zero on a compile error or a crash, not on warnings: both are checked.
+status=0
 run-clang-tidy -quiet -p "$build" -j "$(nproc)" -extra-arg=-Wno-unknown-warning-option \
-  "${files[@]/#/$PWD/}" 2>&1 | sed -e 's/\x1b\[[0-9;]*m//g' > "$log" || true
+  "${files[@]/#/$PWD/}" > "$log.raw" 2>&1 || status=$?
+sed -e 's/\x1b\[[0-9;]*m//g' "$log.raw" > "$log"
+rm -f "$log.raw"
 if grep -E "(warning|error): " "$log" | grep -v "clang-diagnostic-unused-command-line-argument" \
     | sort -u > "$log.findings" && [ -s "$log.findings" ]; then
   cat "$log.findings"
   echo "clang-tidy.sh: $(wc -l < "$log.findings") findings (full output: $log)" >&2
+  exit 1
+fi
+if [ "$status" -ne 0 ]; then
+  echo "clang-tidy.sh: run-clang-tidy failed (status $status) without a finding: see $log" >&2
   exit 1
 fi
 echo "clang-tidy.sh: clean" >&2

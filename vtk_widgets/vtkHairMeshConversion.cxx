@@ -44,7 +44,7 @@ vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh)
   points->SetData(floatArray<3>(mesh.positions, "Points"));
 
   auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(3 * mesh.faces.size()));
+  connectivity->SetNumberOfTuples(3 * static_cast<vtkIdType>(mesh.faces.size()));
   vtkIdType* ids = connectivity->GetPointer(0);
   for (const auto& face : mesh.faces)
   {

@@ -102,8 +102,8 @@ void vtkHairTiledStrands::Layout()
       strands += this->Groom->tile(t).strandCount();
     }
     // An empty tile weighs a quarter of the mean, so bare regions split into chunks too.
-    const double mean =
-      std::max(1.0, static_cast<double>(strands) / std::max<std::size_t>(1, mapTiles));
+    const double mean = std::max(
+      1.0, static_cast<double>(strands) / static_cast<double>(std::max<std::size_t>(1, mapTiles)));
     const double emptyWeight = 0.25 * mean;
     double total = 0.0;
     for (std::size_t t = 0; t < mapTiles; ++t)

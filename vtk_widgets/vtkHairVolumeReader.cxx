@@ -147,7 +147,7 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
       for (int a = 0; a < 3; ++a)
       {
         grid.spacing[a] = spacing[a];
-        grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
+        grid.origin[a] = origin[a] + extent[2 * static_cast<std::size_t>(a)] * spacing[a];
       }
       grid.values = std::move(values);
       hair::validateField(grid, source);

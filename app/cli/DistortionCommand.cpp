@@ -235,14 +235,14 @@ int runCompare(const Arguments& a, bool quiet)
     std::vector<std::string> mappings = { "cylindrical", "spherical" };
     if (subject.parametric)
     {
-      mappings.push_back("parametric");
+      mappings.emplace_back("parametric");
     }
     else if (subject.mesh.hasUVs())
     {
-      mappings.push_back("uv");
+      mappings.emplace_back("uv");
     }
-    mappings.push_back("lscm");
-    mappings.push_back("arap");
+    mappings.emplace_back("lscm");
+    mappings.emplace_back("arap");
     if (subject.mesh.faces.size() > static_cast<std::size_t>(arapMaxFaces))
     {
       mappings.pop_back();
@@ -304,8 +304,8 @@ int runCompare(const Arguments& a, bool quiet)
     md << "| " << name << " | "
        << static_cast<long>(std::lround(d.achievedPerArea * hair::surfaceArea(bunny.mesh))) << " | "
        << d.blockTexels << " | " << fixed(d.rmseRelative, 3) << " |\n";
-    densityJson << "  \"" << name << "\": { \"rmse_relative\": " << d.rmseRelative
-                << ", \"block_texels\": " << d.blockTexels << ", \"blocks\": " << d.blocks << " }"
+    densityJson << R"(  ")" << name << R"(": { "rmse_relative": )" << d.rmseRelative
+                << R"(, "block_texels": )" << d.blockTexels << R"(, "blocks": )" << d.blocks << " }"
                 << (mode == hair::DensityMode::PerTexel ? ",\n" : "\n");
   }
   densityJson << "}\n";

@@ -74,8 +74,8 @@ hair::HairGrower SurfaceSource::makeGrower(const hair::Style& style) const
 {
   if (parametric_)
   {
-    return hair::HairGrower(*parametric_, style);
+    return { *parametric_, style };
   }
-  return hair::HairGrower(mesh_, style);
+  return { mesh_, style };
 }
 } // namespace follicle::cli

@@ -129,9 +129,9 @@ struct LoadResult
 };
 
 /// Loads and grows off the GUI thread, tile batch by tile batch, so it reports and cancels.
-std::shared_ptr<LoadResult> loadAndGrow(OpenRequest request,
-  std::shared_ptr<std::atomic<int>> progress,
-  std::shared_ptr<std::atomic<bool>> cancel,
+std::shared_ptr<LoadResult> loadAndGrow(const OpenRequest& request,
+  const std::shared_ptr<std::atomic<int>>& progress,
+  const std::shared_ptr<std::atomic<bool>>& cancel,
   int threads)
 {
   auto result = std::make_shared<LoadResult>();
@@ -637,7 +637,7 @@ void MainWindow::afterTiles(const std::vector<std::size_t>& tiles)
   statisticsTimer_->start();
 }
 
-void MainWindow::open(const OpenRequest& request, std::function<void(bool)> done)
+void MainWindow::open(const OpenRequest& request, const std::function<void(bool)>& done)
 {
   if (busy_)
   {

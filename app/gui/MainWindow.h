@@ -60,7 +60,7 @@ public:
    * dialog that can cancel. @p done runs on the GUI thread afterwards with true on success;
    * on failure a message names the file and the problem and the current session stays.
    */
-  void open(const OpenRequest& request, std::function<void(bool)> done = {});
+  void open(const OpenRequest& request, const std::function<void(bool)>& done = {});
   /// open(), waiting for the result (tests, --screenshot). Returns success.
   bool openAndWait(const OpenRequest& request);
 

@@ -49,11 +49,15 @@ protected:
     }
     const std::size_t peak = std::max<std::size_t>(
       1, *std::max_element(histogram_.counts.begin(), histogram_.counts.end()));
-    const double barWidth = static_cast<double>(area.width()) / histogram_.counts.size();
+    const double barWidth =
+      static_cast<double>(area.width()) / static_cast<double>(histogram_.counts.size());
     for (std::size_t i = 0; i < histogram_.counts.size(); ++i)
     {
-      const double h = area.height() * static_cast<double>(histogram_.counts[i]) / peak;
-      painter.fillRect(QRectF(area.left() + i * barWidth + 1, area.bottom() - h, barWidth - 2, h),
+      const double h =
+        area.height() * static_cast<double>(histogram_.counts[i]) / static_cast<double>(peak);
+      painter.fillRect(
+        QRectF(
+          area.left() + static_cast<double>(i) * barWidth + 1, area.bottom() - h, barWidth - 2, h),
         QColor(200, 130, 70));
     }
   }

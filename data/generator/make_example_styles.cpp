@@ -103,8 +103,10 @@ float noise(const glm::vec3& p, float frequency, std::uint64_t seed)
   {
     const glm::ivec3 o(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
     const glm::ivec3 c = glm::ivec3(cell) + o;
-    const std::uint64_t key = hair::hashKey(hair::hashKey(hair::hashKey(seed, static_cast<std::uint64_t>(c.x + 4096)),
-      static_cast<std::uint64_t>(c.y + 4096)), static_cast<std::uint64_t>(c.z + 4096));
+    const std::uint64_t key =
+      hair::hashKey(hair::hashKey(hair::hashKey(seed, static_cast<std::uint64_t>(c.x) + 4096),
+                      static_cast<std::uint64_t>(c.y) + 4096),
+        static_cast<std::uint64_t>(c.z) + 4096);
     const float value = hair::KeyedRandom(key).uniform();
     const float weight = (o.x ? w.x : 1.0f - w.x) * (o.y ? w.y : 1.0f - w.y) * (o.z ? w.z : 1.0f - w.z);
     result += weight * value;

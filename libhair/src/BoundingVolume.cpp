@@ -78,7 +78,7 @@ float BoundingVolume::level(const glm::vec3& p) const
 
 glm::vec3 BoundingVolume::normal(const glm::vec3& p) const
 {
-  return glm::vec3(gradientDirection(*this, p));
+  return { gradientDirection(*this, p) };
 }
 
 glm::vec3 BoundingVolume::pushOut(const glm::vec3& p, float targetLevel) const
@@ -97,7 +97,7 @@ glm::vec3 BoundingVolume::pushOut(const glm::vec3& p, float targetLevel) const
   const double b = glm::dot(q0, m); // ≥ 0: n is the gradient direction
   // −c / (b + √(b² − ac)) is the positive root without the cancellation of (−b + √…) / a.
   const double t = -c / (b + std::sqrt(b * b - a * c));
-  return glm::vec3(glm::dvec3(p) + t * n);
+  return { glm::dvec3(p) + t * n };
 }
 
 BoundingVolume fitBoundingEllipsoid(std::span<const glm::vec3> points, float scale)

@@ -73,10 +73,6 @@ inline float minf(float a, float b)
 {
   return a < b ? a : b;
 }
-inline float maxf(float a, float b)
-{
-  return a > b ? a : b;
-}
 
 /**
  * Bending only turns a strand towards gravity, so between collisions it stays in the plane of
@@ -149,7 +145,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
 
   // The moment integrals of each half segment are the same for every strand.
   std::vector<float> halfMoments(2 * static_cast<std::size_t>(segments));
-  const double n = static_cast<double>(segments);
+  const auto n = static_cast<double>(segments);
   for (int i = 0; i < segments; ++i)
   {
     halfMoments[2 * static_cast<std::size_t>(i)] = unitMomentIntegral(i / n, (i + 0.5) / n);
@@ -243,9 +239,9 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           inside[l] = qx * qx + qy * qy + qz * qz < target[l] ? 1.0f : 0.0f;
         }
         float anyInside = 0.0f;
-        for (int l = 0; l < kLanes; ++l)
+        for (const float laneInside : inside)
         {
-          anyInside += inside[l];
+          anyInside += laneInside;
         }
         for (int l = 0; anyInside > 0.0f && l < used; ++l)
         {

@@ -447,7 +447,7 @@ std::string number(double v)
   }
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
+  return { buffer, result.ptr };
 }
 
 std::string quoted(const std::string& s)

@@ -414,7 +414,7 @@ Groom HairGrower::grow(int threads) const
 
 Groom HairGrower::emptyGroom() const
 {
-  return Groom(style_->growth.segments + 1, tilesX_, tilesY_, kTileSize);
+  return { style_->growth.segments + 1, tilesX_, tilesY_, kTileSize };
 }
 
 void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles, int threads) const
@@ -567,7 +567,7 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
     const int x = fragment.x;
     const int y = fragment.y;
     const int wx = wrapIndex(x, width_);
-    const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + wx);
+    const auto texel = static_cast<std::uint32_t>(y * width_ + wx);
     const Candidate* candidates = nullptr;
     std::uint32_t count = 0;
     float length = 0.0f;
@@ -668,7 +668,7 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
       {
         continue;
       }
-      const std::uint32_t texel = static_cast<std::uint32_t>(y * width_ + x);
+      const auto texel = static_cast<std::uint32_t>(y * width_ + x);
       const std::uint64_t key = hashKey(g.seed, texel);
       KeyedRandom countRng(key);
       const std::uint32_t count = stochasticCount(parametricTexelRate(x, y), countRng);
@@ -747,7 +747,7 @@ std::size_t HairGrower::countPenetratingNodes(const Groom& groom) const
     return 0;
   }
   std::size_t count = 0;
-  const std::size_t n = static_cast<std::size_t>(groom.nodesPerStrand());
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   for (const StrandTile& tile : groom.tiles())
   {
     for (std::size_t s = 0; s < tile.strandCount(); ++s)

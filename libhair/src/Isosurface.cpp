@@ -307,7 +307,7 @@ private:
         ? (static_cast<double>(value(hi[0], hi[1], hi[2])) - value(lo[0], lo[1], lo[2])) / span
         : 0.0;
     };
-    return glm::dvec3(diff(0), diff(1), diff(2));
+    return { diff(0), diff(1), diff(2) };
   }
 
   std::uint32_t edgeVertex(int i, int j, int k, int axis, Slab& slab) const
@@ -373,7 +373,7 @@ private:
     const std::vector<std::uint32_t>& vertical,
     Slab& slab) const
   {
-    const std::size_t nx = static_cast<std::size_t>(nx_);
+    const auto nx = static_cast<std::size_t>(nx_);
     for (int j = 0; j + 1 < ny_; ++j)
     {
       const float* r00 = &grid_.values[grid_.index(0, j, k)];
@@ -419,11 +419,11 @@ private:
         {
           const glm::dvec3 world = grid_.point(i, j, k) + p * grid_.spacing;
           glm::dvec3 g(0.0);
-          for (int c = 0; c < 8; ++c)
+          for (const auto& corner : kCorner)
           {
-            const double w = (kCorner[c][0] != 0 ? p.x : 1.0 - p.x) *
-              (kCorner[c][1] != 0 ? p.y : 1.0 - p.y) * (kCorner[c][2] != 0 ? p.z : 1.0 - p.z);
-            g += w * gradient(i + kCorner[c][0], j + kCorner[c][1], k + kCorner[c][2]);
+            const double w = (corner[0] != 0 ? p.x : 1.0 - p.x) *
+              (corner[1] != 0 ? p.y : 1.0 - p.y) * (corner[2] != 0 ? p.z : 1.0 - p.z);
+            g += w * gradient(i + corner[0], j + corner[1], k + corner[2]);
           }
           slab.positions.emplace_back(world);
           slab.normals.push_back(-unitOrZero(g));

@@ -310,11 +310,11 @@ int groupLoops(const float d[8],
   const auto inside = [&](int corner) { return ((caseIndex >> corner) & 1) != 0; };
   UnionFind regions;
   // On the boundary: cube edges of one sign, and saddle faces' joined diagonals.
-  for (int e = 0; e < 12; ++e)
+  for (const auto& edge : kEdgeCorners)
   {
-    if (inside(kEdgeCorners[e][0]) == inside(kEdgeCorners[e][1]))
+    if (inside(edge[0]) == inside(edge[1]))
     {
-      regions.join(kEdgeCorners[e][0], kEdgeCorners[e][1]);
+      regions.join(edge[0], edge[1]);
     }
   }
   const int ambiguous = tables().ambiguous[caseIndex];

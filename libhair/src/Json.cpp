@@ -417,16 +417,16 @@ private:
       case '[':
         return array(depth);
       case '"':
-        return Value(string());
+        return { string() };
       case 't':
         literal("true");
-        return Value(true);
+        return { true };
       case 'f':
         literal("false");
-        return Value(false);
+        return { false };
       case 'n':
         literal("null");
-        return Value();
+        return {};
       default:
         if (peek() == '-' || (peek() >= '0' && peek() <= '9'))
         {

@@ -229,7 +229,7 @@ void buildMesh(const PolygonSoup& soup,
   tell(options, "orienting " + plural(polygons.size(), "triangle"));
   if (!PMP::orient_polygon_soup(points, polygons))
   {
-    report.warnings.push_back(
+    report.warnings.emplace_back(
       "the mesh is not manifold: some vertices were duplicated to orient it consistently");
   }
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
@@ -479,7 +479,7 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
   {
     if (hasUVs)
     {
-      report.warnings.push_back("remeshing skipped: it would lose the mesh's UVs");
+      report.warnings.emplace_back("remeshing skipped: it would lose the mesh's UVs");
     }
     else
     {
@@ -550,8 +550,8 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
     }
     else
     {
-      report.warnings.push_back("the file's normals are unusable (zero, non-finite or against "
-                                "the outward faces): computed from the faces instead");
+      report.warnings.emplace_back("the file's normals are unusable (zero, non-finite or against "
+                                   "the outward faces): computed from the faces instead");
     }
   }
 

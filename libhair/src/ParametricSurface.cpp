@@ -25,7 +25,7 @@ constexpr double twoPi = 2.0 * std::numbers::pi;
 /// (CGAL merges exact duplicates only).
 double wrappedAngle(float t)
 {
-  const double f = static_cast<double>(t);
+  const auto f = static_cast<double>(t);
   return twoPi * (f - std::floor(f));
 }
 

@@ -244,7 +244,7 @@ void perStrandValues(const Groom& groom,
   std::vector<float>& curvatures,
   std::vector<float>& angles)
 {
-  const std::size_t n = static_cast<std::size_t>(groom.nodesPerStrand());
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   std::vector<std::size_t> offset(groom.tileCount() + 1, 0);
   for (std::size_t t = 0; t < groom.tileCount(); ++t)
   {
@@ -433,7 +433,7 @@ std::string number(double v)
   }
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
+  return { buffer, result.ptr };
 }
 
 std::string summaryJson(const LengthSummary& s)
@@ -524,8 +524,8 @@ std::string statisticsToJson(const GroomStatistics& s)
       << "  \"surface_area\": " << number(s.surfaceArea) << ",\n"
       << "  \"strands_per_area\": "
       << number(s.surfaceArea > 0 ? static_cast<double>(s.strands) / s.surfaceArea : 0.0) << ",\n"
-      << "  \"density\": { \"mode\": \"" << (d.perAreaMode ? "per_area" : "per_texel")
-      << "\", \"block_texels\": " << d.blockTexels << ", \"blocks\": " << d.blocks
+      << R"(  "density": { "mode": ")" << (d.perAreaMode ? "per_area" : "per_texel")
+      << R"(", "block_texels": )" << d.blockTexels << ", \"blocks\": " << d.blocks
       << ", \"requested_per_area\": " << number(d.requestedPerArea)
       << ", \"achieved_per_area\": " << number(d.achievedPerArea)
       << ", \"rmse_relative\": " << number(d.rmseRelative) << " },\n"

@@ -64,7 +64,7 @@ std::string number(float v)
 {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
+  return { buffer, result.ptr };
 }
 
 float widthAt(const StrandWriteOptions& options, std::size_t i, std::size_t n)

@@ -145,7 +145,7 @@ public:
   {
     std::array<char, 32> buffer{};
     const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), f);
-    return std::string(buffer.data(), result.ptr);
+    return { buffer.data(), result.ptr };
   }
 
   /// An integer within [low, high]: "2.5" or "1e300" segments are refused, not truncated.
@@ -388,7 +388,7 @@ void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
     const std::string& name = shading->asString();
     if (name != "flat" && name != "kajiya-kay")
     {
-      r.fail(w + ".shading", "expected \"flat\" or \"kajiya-kay\", got \"" + name + "\"");
+      r.fail(w + ".shading", R"(expected "flat" or "kajiya-kay", got ")" + name + "\"");
     }
     a.kajiyaKay = name == "kajiya-kay";
   }
@@ -644,7 +644,7 @@ public:
     {
       r_.fail(where, "cannot save a non-finite number");
     }
-    return Value(f);
+    return { f };
   }
 
   Value vec3(const glm::vec3& v, const std::string& where) const
