@@ -9,6 +9,7 @@ vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES} VTK::GUISupportQt
 foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTheDrag
     fasterDragCombsMore colourBrushRecoloursOnlyStrandsUnderIt undoRestoresAndRedoReapplies
     saveThenLoadGivesIdenticalStrands singleStrandIsPlacedAtTheHitPoint autosaveRecoversAfterACrash
+    appKilledAfterAStrokeIsRecovered
     statisticsPanelFollowsStrokes heatMapViewShowsDistortion badStyleKeepsTheSession)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120

@@ -8,7 +8,9 @@
 #include "hair/Style.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QMouseEvent>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -21,6 +23,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -93,15 +96,37 @@ class AppTest : public QObject
 {
   Q_OBJECT
 
+public:
+  /// The child of appKilledAfterAStrokeIsRecovered: one colour stroke, an autosave into
+  /// @p recoveryDir, "autosaved" on stdout, then the event loop until the parent kills it.
+  int strokeThenWaitToBeKilled(const QString& recoveryDir)
+  {
+    recoveryDir_ = recoveryDir;
+    open(kBeard);
+    paintTheCrashStroke();
+    window_->autosave();
+    std::fputs("autosaved\n", stdout);
+    std::fflush(stdout);
+    return QApplication::exec();
+  }
+
 private:
   std::unique_ptr<MainWindow> window_;
   QTemporaryDir recovery_;
+  QString recoveryDir_; ///< overrides recovery_ when set
   unsigned long clock_ = 1000;
+
+  void paintTheCrashStroke()
+  {
+    clock_ = 1000;
+    useBrush(hair::BrushKind::Colour, 0.9f, 1.0f);
+    drag(chinPath(8), 30);
+  }
 
   MainWindow& open(const QString& style)
   {
     follicle::gui::WindowOptions options;
-    options.recoveryDir = recovery_.path();
+    options.recoveryDir = recoveryDir_.isEmpty() ? recovery_.path() : recoveryDir_;
     options.askToRecover = false;
     window_ = std::make_unique<MainWindow>(options);
     window_->setQuiet(true);
@@ -361,6 +386,49 @@ private slots:
     QVERIFY(second.session().modified());
   }
 
+  void appKilledAfterAStrokeIsRecovered()
+  {
+    // A real crash: another process paints a stroke, autosaves and is killed with SIGKILL (no
+    // close event, no destructor); a new window on its recovery folder gets its maps back.
+    QTemporaryDir crashRecovery;
+    QProcess child;
+    child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    child.start(QCoreApplication::applicationFilePath(),
+      { QStringLiteral("--stroke-then-wait"), crashRecovery.path() });
+    QVERIFY(child.waitForStarted(30000));
+    QByteArray output;
+    QElapsedTimer waited;
+    waited.start();
+    while (!output.contains("autosaved") && child.state() == QProcess::Running &&
+      waited.elapsed() < 100000)
+    {
+      child.waitForReadyRead(1000);
+      output += child.readAllStandardOutput();
+    }
+    QVERIFY2(output.contains("autosaved"), output.constData());
+    child.kill();
+    QVERIFY(child.waitForFinished(30000));
+    QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+
+    // The same stroke here gives the maps the child had painted.
+    open(kBeard);
+    const hair::Image unpainted = window_->session().style().colour.image;
+    paintTheCrashStroke();
+    const hair::Image painted = window_->session().style().colour.image;
+    QVERIFY(!(painted == unpainted));
+    window_.reset();
+
+    follicle::gui::WindowOptions options;
+    options.recoveryDir = crashRecovery.path();
+    options.askToRecover = false;
+    MainWindow recovered(options);
+    recovered.setQuiet(true);
+    recovered.show();
+    QVERIFY(recovered.offerRecovery());
+    QVERIFY(recovered.session().style().colour.image == painted);
+    QVERIFY(recovered.session().modified());
+  }
+
   void statisticsPanelFollowsStrokes()
   {
     open(kBeard);
@@ -414,6 +482,12 @@ int main(int argc, char** argv)
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName("FollicleTests");
+  const QStringList arguments = QApplication::arguments();
+  if (arguments.size() == 3 && arguments[1] == QStringLiteral("--stroke-then-wait"))
+  {
+    AppTest child;
+    return child.strokeThenWaitToBeKilled(arguments[2]);
+  }
   AppTest test;
   return QTest::qExec(&test, argc, argv);
 }
