@@ -7,10 +7,15 @@ set(FOLLICLE_TEST_DEFINITIONS
   FOLLICLE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
 
+# Header-only helpers shared by the tests and benchmarks (tests/support).
+add_library(follicle_test_support INTERFACE)
+target_include_directories(follicle_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 # libhair unit tests: one executable, one ctest entry per test.
 file(GLOB HAIR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hair_tests ${HAIR_TEST_SOURCES})
-target_link_libraries(hair_tests PRIVATE Follicle::hair GTest::gtest_main follicle_warnings)
+target_link_libraries(hair_tests PRIVATE Follicle::hair GTest::gtest_main follicle_warnings
+  follicle_test_support)
 target_compile_definitions(hair_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 include(GoogleTest)
 gtest_discover_tests(hair_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -16,7 +16,7 @@ if(FOLLICLE_BUILD_VTK)
   # Isosurfaces: Follicle against vtkMarchingCubes and vtkFlyingEdges3D (no display needed).
   add_executable(bench_isosurface bench_isosurface.cpp)
   target_link_libraries(bench_isosurface PRIVATE Follicle::vtk_widgets benchmark::benchmark
-    follicle_warnings)
+    follicle_warnings follicle_test_support)
   vtk_module_autoinit(TARGETS bench_isosurface MODULES ${VTK_LIBRARIES})
 endif()
 

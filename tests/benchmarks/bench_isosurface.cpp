@@ -7,6 +7,8 @@
 
 #include "vtkHairVolumeReader.h"
 
+#include "ProlateShell.h"
+
 #include <benchmark/benchmark.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
@@ -96,40 +98,19 @@ void BM_VtkFlyingEdges3D(benchmark::State& state)
 }
 BENCHMARK(BM_VtkFlyingEdges3D)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// A left-ventricle-like shell of curved hexahedra (prolate spheroidal), state.range(0) elements
-/// through the wall, 8× as many around and 4× along, with a strain-like field.
+/// The tests' ventricle shell (tests/support/ProlateShell.h), @p nl elements through the wall,
+/// 8× as many around and 4× along, with a strain-like field.
 hair::HexMesh ventricle(int nl)
 {
-  const int nm = 4 * nl;
-  const int nt = 8 * nl;
-  hair::HexMesh mesh;
-  const auto id = [&](int i, int j, int k)
-  { return static_cast<std::uint32_t>(i + (nl + 1) * (j + (nm + 1) * (k % nt))); };
-  for (int k = 0; k < nt; ++k)
-    for (int j = 0; j <= nm; ++j)
-      for (int i = 0; i <= nl; ++i)
-      {
-        const double l = 0.6 + 0.4 * i / nl;
-        const double m = 0.25 + (0.65 * std::numbers::pi - 0.25) * j / nm;
-        const double t = 2.0 * std::numbers::pi * k / nt;
-        mesh.nodes.emplace_back(std::sinh(l) * std::sin(m) * std::cos(t),
-          std::sinh(l) * std::sin(m) * std::sin(t),
-          std::cosh(l) * std::cos(m));
-        mesh.values.push_back(
-          static_cast<float>(0.2 * (l - 0.6) / 0.4 + 0.05 * std::sin(3.0 * t) * std::cos(4.0 * m)));
-      }
-  for (int k = 0; k < nt; ++k)
-    for (int j = 0; j < nm; ++j)
-      for (int i = 0; i < nl; ++i)
-        mesh.elements.push_back({ id(i, j, k),
-          id(i + 1, j, k),
-          id(i + 1, j + 1, k),
-          id(i, j + 1, k),
-          id(i, j, k + 1),
-          id(i + 1, j, k + 1),
-          id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) });
-  return mesh;
+  return follicle::test::prolateShellHexMesh(nl,
+    4 * nl,
+    8 * nl,
+    [](const follicle::test::ShellNode& n)
+    {
+      using namespace follicle::test;
+      return 0.2 * (n.lambda - kShellLambdaMin) / (kShellLambdaMax - kShellLambdaMin) +
+        0.05 * std::sin(3.0 * n.theta) * std::cos(4.0 * n.mu);
+    });
 }
 
 void BM_FollicleCurvilinear(benchmark::State& state)

@@ -8,6 +8,8 @@
 
 #include "hair/Error.h"
 
+#include "ProlateShell.h"
+
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -39,12 +41,6 @@ double blobs(const glm::dvec3& p)
     f += std::exp(-glm::dot(d, d) / (radii[i] * radii[i]));
   }
   return f;
-}
-
-double bump(const glm::dvec3& p)
-{
-  const glm::dvec3 c(0.81, 0.0, 0.55);
-  return std::exp(-glm::dot(p - c, p - c) / 0.04);
 }
 } // namespace
 
@@ -87,14 +83,9 @@ int main(int argc, char** argv)
         for (int j = 0; j <= nm; ++j)
           for (int i = 0; i <= nl; ++i)
           {
-            const double l = 0.6 + 0.4 * i / nl;
-            const double m = 0.25 + (0.65 * std::numbers::pi - 0.25) * j / nm;
-            const double t = 2.0 * std::numbers::pi * k / nt;
-            const glm::dvec3 p(std::sinh(l) * std::sin(m) * std::cos(t),
-              std::sinh(l) * std::sin(m) * std::sin(t),
-              std::cosh(l) * std::cos(m));
+            const glm::dvec3 p = follicle::test::prolateShellNode(i, j, k, nl, nm, nt).position;
             points->InsertNextPoint(p.x, p.y, p.z);
-            values->InsertNextValue(static_cast<float>(bump(p)));
+            values->InsertNextValue(static_cast<float>(follicle::test::wallBump(p)));
           }
       grid->SetPoints(points);
       grid->GetPointData()->SetScalars(values);

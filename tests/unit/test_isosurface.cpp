@@ -5,6 +5,8 @@
 #include "hair/MeshTopology.h"
 #include "hair/ScalarField.h"
 
+#include "ProlateShell.h"
+
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
@@ -530,58 +532,19 @@ TEST(Isosurface, HexahedraOfAGridGiveTheGridsSurface)
 
 namespace
 {
-/// A thick ellipsoidal shell (a left ventricle) in prolate spheroidal coordinates (λ, μ, θ):
-/// x = a sinh λ sin μ cos θ, y = a sinh λ sin μ sin θ, z = a cosh λ cos μ; curved hexahedra,
-/// periodic in θ (the seam shares its nodes), open at the base (μ = μmax) and a small hole at
-/// the apex.
-hair::HexMesh ventricle(int nl, int nm, int nt, const std::function<double(glm::dvec3)>& field)
-{
-  const double a = 1.0;
-  const double l0 = 0.6;
-  const double l1 = 1.0;
-  const double m0 = 0.25;
-  const double m1 = 0.65 * std::numbers::pi;
-  hair::HexMesh mesh;
-  const auto id = [&](int i, int j, int k)
-  { return static_cast<std::uint32_t>(i + (nl + 1) * (j + (nm + 1) * (k % nt))); };
-  for (int k = 0; k < nt; ++k)
-    for (int j = 0; j <= nm; ++j)
-      for (int i = 0; i <= nl; ++i)
-      {
-        const double l = l0 + (l1 - l0) * i / nl;
-        const double m = m0 + (m1 - m0) * j / nm;
-        const double t = 2.0 * std::numbers::pi * k / nt;
-        const glm::dvec3 p(a * std::sinh(l) * std::sin(m) * std::cos(t),
-          a * std::sinh(l) * std::sin(m) * std::sin(t),
-          a * std::cosh(l) * std::cos(m));
-        mesh.nodes.push_back(p);
-        mesh.values.push_back(static_cast<float>(field(p)));
-      }
-  for (int k = 0; k < nt; ++k)
-    for (int j = 0; j < nm; ++j)
-      for (int i = 0; i < nl; ++i)
-        mesh.elements.push_back({ id(i, j, k),
-          id(i + 1, j, k),
-          id(i + 1, j + 1, k),
-          id(i, j + 1, k),
-          id(i, j, k + 1),
-          id(i + 1, j, k + 1),
-          id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) });
-  return mesh;
-}
+using follicle::test::wallBump;
 
-double blob(glm::dvec3 p)
+/// The shared shell (tests/support/ProlateShell.h) with the wall bump, periodic in θ.
+hair::HexMesh bumpedShell(int nl, int nm, int nt)
 {
-  // A smooth strain-like bump in the wall, across the θ = 0 seam.
-  const glm::dvec3 c(0.81, 0.0, 0.55);
-  return std::exp(-glm::dot(p - c, p - c) / 0.04);
+  return follicle::test::prolateShellHexMesh(
+    nl, nm, nt, [](const follicle::test::ShellNode& n) { return wallBump(n.position); });
 }
 } // namespace
 
 TEST(Isosurface, CurvilinearShellIsClosedAndOnTheSurface)
 {
-  const hair::HexMesh mesh = ventricle(6, 16, 32, blob);
+  const hair::HexMesh mesh = bumpedShell(6, 16, 32);
   hair::IsosurfaceReport report;
   const hair::TriangleMesh surface = hair::extractIsosurface(mesh, 0.5f, {}, &report);
   const hair::MeshTopology t = hair::computeMeshTopology(surface);
@@ -595,10 +558,11 @@ TEST(Isosurface, CurvilinearShellIsClosedAndOnTheSurface)
   {
     const glm::dvec3 p(surface.positions[v]);
     const double h = 1e-5;
-    const glm::dvec3 g((blob(p + glm::dvec3(h, 0, 0)) - blob(p - glm::dvec3(h, 0, 0))) / (2 * h),
-      (blob(p + glm::dvec3(0, h, 0)) - blob(p - glm::dvec3(0, h, 0))) / (2 * h),
-      (blob(p + glm::dvec3(0, 0, h)) - blob(p - glm::dvec3(0, 0, h))) / (2 * h));
-    worst = std::max(worst, std::abs(blob(p) - 0.5) / glm::length(g));
+    const glm::dvec3 g(
+      (wallBump(p + glm::dvec3(h, 0, 0)) - wallBump(p - glm::dvec3(h, 0, 0))) / (2 * h),
+      (wallBump(p + glm::dvec3(0, h, 0)) - wallBump(p - glm::dvec3(0, h, 0))) / (2 * h),
+      (wallBump(p + glm::dvec3(0, 0, h)) - wallBump(p - glm::dvec3(0, 0, h))) / (2 * h));
+    worst = std::max(worst, std::abs(wallBump(p) - 0.5) / glm::length(g));
     EXPECT_GT(glm::dot(glm::dvec3(surface.normals[v]), -glm::normalize(g)), 0.8) << v;
   }
   EXPECT_LT(worst, 0.04); // elements are 0.07–0.16 across

@@ -17,7 +17,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/FollicleImageTest.cmake)
 # GoogleTest suites (names start with Vtk).
 file(GLOB VTK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtk_tests ${VTK_TEST_SOURCES})
-target_link_libraries(vtk_tests PRIVATE Follicle::vtk_widgets GTest::gtest_main follicle_warnings)
+target_link_libraries(vtk_tests PRIVATE Follicle::vtk_widgets GTest::gtest_main follicle_warnings
+  follicle_test_support)
 target_compile_definitions(vtk_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
   FOLLICLE_IMAGE_COMPARE="$<TARGET_FILE:follicle_image_compare>")
 add_dependencies(vtk_tests follicle_image_compare)

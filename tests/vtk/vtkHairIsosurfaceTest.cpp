@@ -8,6 +8,8 @@
 #include "hair/MeshTopology.h"
 #include "hair/ScalarField.h"
 
+#include "ProlateShell.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <gtest/gtest.h>
@@ -338,11 +340,7 @@ TEST(VtkVolumeReader, RejectsWhatIsNoVolume)
 
 namespace
 {
-double bump(const glm::dvec3& p)
-{
-  const glm::dvec3 c(0.81, 0.0, 0.55);
-  return std::exp(-glm::dot(p - c, p - c) / 0.04);
-}
+using follicle::test::wallBump;
 
 double strainLike(const glm::dvec3& p)
 {
@@ -366,12 +364,7 @@ vtkSmartPointer<vtkStructuredGrid> ventricleGrid(int nl,
     for (int j = 0; j <= nm; ++j)
       for (int i = 0; i <= nl; ++i)
       {
-        const double l = 0.6 + 0.4 * i / nl;
-        const double m = 0.25 + (0.65 * std::numbers::pi - 0.25) * j / nm;
-        const double t = 2.0 * std::numbers::pi * k / nt;
-        const glm::dvec3 p(std::sinh(l) * std::sin(m) * std::cos(t),
-          std::sinh(l) * std::sin(m) * std::sin(t),
-          std::cosh(l) * std::cos(m));
+        const glm::dvec3 p = follicle::test::prolateShellNode(i, j, k, nl, nm, nt).position;
         points->InsertNextPoint(p.x, p.y, p.z);
         values->InsertNextValue(static_cast<float>(field(p)));
       }
@@ -417,8 +410,9 @@ hair::RegularGrid resampleElements(vtkStructuredGrid* grid,
       const double m = std::acos(std::clamp(0.5 * (d2 - d1), -1.0, 1.0));
       double t = std::atan2(x.y, x.x);
       t = t < 0.0 ? t + 2.0 * std::numbers::pi : t;
-      glm::dvec3 f((l - 0.6) / 0.4 * nl,
-        (m - 0.25) / (0.65 * std::numbers::pi - 0.25) * nm,
+      using namespace follicle::test;
+      glm::dvec3 f((l - kShellLambdaMin) / (kShellLambdaMax - kShellLambdaMin) * nl,
+        (m - kShellMuMin) / (kShellMuMax - kShellMuMin) * nm,
         t / (2.0 * std::numbers::pi) * nt);
       if (f.x < 0.0 || f.x > nl || f.y < 0.0 || f.y > nm)
       {
@@ -528,7 +522,8 @@ std::pair<double, double> distanceTo(const hair::TriangleMesh& mesh, vtkPolyData
 
 TEST(VtkVolumeReader, MergesTheSeamOfAPeriodicStructuredGrid)
 {
-  const hair::Volume volume = follicle::toVolume(ventricleGrid(6, 16, 32, bump), "ventricle.vts");
+  const hair::Volume volume =
+    follicle::toVolume(ventricleGrid(6, 16, 32, wallBump), "ventricle.vts");
   ASSERT_TRUE(volume.hexes.has_value());
   EXPECT_EQ(volume.hexes->nodes.size(), 7u * 17u * 32u); // the θ = 2π layer merged into θ = 0
   EXPECT_EQ(volume.hexes->elements.size(), 6u * 16u * 32u);
@@ -624,7 +619,7 @@ TEST(VtkIsosurface, CurvilinearShellAgainstFineGridAndVtkContour)
     glm::dvec3 hi;
   };
   const std::vector<Case> cases = {
-    { "bump in the wall", bump, 0.5f, glm::dvec3(0.45, -0.4, 0.2), glm::dvec3(1.2, 0.4, 0.9) },
+    { "bump in the wall", wallBump, 0.5f, glm::dvec3(0.45, -0.4, 0.2), glm::dvec3(1.2, 0.4, 0.9) },
     { "strain-like field",
       strainLike,
       0.25f,
