@@ -5,6 +5,7 @@
 #include "hair/MeshTopology.h"
 #include "hair/ScalarField.h"
 
+#include "PaddedCell.h"
 #include "ProlateShell.h"
 
 #include <glm/geometric.hpp>
@@ -92,20 +93,7 @@ void expectClosedManifold(const hair::MeshTopology& t)
   EXPECT_EQ(t.degenerateFaces, 0u);
 }
 
-/// Values of one cell (VTK corner order) in a 4×4×4 grid whose outer points are all outside (−1).
-RegularGrid paddedCell(const std::array<float, 8>& cell)
-{
-  RegularGrid grid;
-  grid.dims = { 4, 4, 4 };
-  grid.values.assign(64, -1.0f);
-  const auto& corner = hair::kHexCorners;
-  for (int c = 0; c < 8; ++c)
-  {
-    grid.values[grid.index(1 + corner[c][0], 1 + corner[c][1], 1 + corner[c][2])] =
-      cell[static_cast<std::size_t>(c)];
-  }
-  return grid;
-}
+using follicle::test::paddedCell;
 
 /// Connected components of {f ≥ 0} and {f < 0} of the trilinear cell, by flood fill of an n³
 /// sampling.

@@ -8,6 +8,7 @@
 #include "hair/MeshTopology.h"
 #include "hair/ScalarField.h"
 
+#include "PaddedCell.h"
 #include "ProlateShell.h"
 
 #include <glm/geometric.hpp>
@@ -173,19 +174,7 @@ struct Field
   float iso;
 };
 
-hair::RegularGrid paddedCell(const std::array<float, 8>& cell)
-{
-  hair::RegularGrid grid;
-  grid.dims = { 4, 4, 4 };
-  grid.values.assign(64, -1.0f);
-  const auto& corner = hair::kHexCorners;
-  for (int c = 0; c < 8; ++c)
-  {
-    grid.values[grid.index(1 + corner[c][0], 1 + corner[c][1], 1 + corner[c][2])] =
-      cell[static_cast<std::size_t>(c)];
-  }
-  return grid;
-}
+using follicle::test::paddedCell;
 
 std::vector<Field> testFields()
 {
