@@ -19,6 +19,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, where installed, makes rebuilds across worktrees and presets cheap; CI has none.
+find_program(FOLLICLE_CCACHE ccache)
+if(FOLLICLE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${FOLLICLE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FOLLICLE_CCACHE})
+endif()
+
 # libFuzzer needs clang; every target is instrumented (coverage, ASan, UBSan) so the fuzzers
 # see into libhair. See doc/FUZZING.md.
 if(FOLLICLE_BUILD_FUZZERS)

@@ -7,16 +7,16 @@ find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config insists on openimageio-tools; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 
-file(GLOB HAIR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB HAIR_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/hair/*.h)
+# One folder per concept (core, surface, style, mapping, growth, brush, analysis, io, iso), its
+# public headers mirrored under include/hair/; doc/ARCHITECTURE.md says what each holds.
+file(GLOB_RECURSE HAIR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE HAIR_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/hair/*.h)
 
 # The few translation units that use CGAL compile apart: CGAL's flags (-frounding-math) must not
 # reach the growth kernels, and CGAL headers are slow, so they stay in as few files as possible.
 set(HAIR_CGAL_SOURCES)
-foreach(name MeshPreparation BoundingVolume AutoUv)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
-    list(APPEND HAIR_CGAL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
-  endif()
+foreach(name surface/MeshPreparation surface/BoundingVolume mapping/AutoUv)
+  list(APPEND HAIR_CGAL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
 endforeach()
 list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})
 add_library(hair_cgal OBJECT ${HAIR_CGAL_SOURCES})

@@ -12,7 +12,8 @@ add_library(follicle_test_support INTERFACE)
 target_include_directories(follicle_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # libhair unit tests: one executable, one ctest entry per test.
-file(GLOB HAIR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+# unit/ mirrors libhair/src: one folder per concept.
+file(GLOB_RECURSE HAIR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hair_tests ${HAIR_TEST_SOURCES})
 target_link_libraries(hair_tests PRIVATE Follicle::hair GTest::gtest_main follicle_warnings
   follicle_test_support)

@@ -3,10 +3,10 @@
 #include "vtkHairMeshConversion.h"
 #include "vtkHairRenderer.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Distortion.h"
-#include "hair/Error.h"
-#include "hair/TriangleMesh.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/mapping/Distortion.h"
+#include "hair/core/Error.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>

@@ -1,6 +1,6 @@
 #include "vtkHairMeshConversion.h"
 
-#include "hair/Error.h"
+#include "hair/core/Error.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>

@@ -5,8 +5,8 @@
  *
  * libhair knows nothing of VTK; these are the only places where its meshes cross over.
  */
-#include "hair/PolygonSoup.h"
-#include "hair/TriangleMesh.h"
+#include "hair/surface/PolygonSoup.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <vtkSmartPointer.h>
 

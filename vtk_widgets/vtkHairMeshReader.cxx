@@ -3,8 +3,8 @@
 
 #include "vtkHairMeshConversion.h"
 
-#include "hair/Error.h"
-#include "hair/MeshIO.h"
+#include "hair/core/Error.h"
+#include "hair/io/MeshIO.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>

@@ -3,7 +3,7 @@
  * @file vtkHairMeshReader.h
  * @brief Reads a surface mesh file of any format Follicle accepts into a hair::PolygonSoup.
  */
-#include "hair/PolygonSoup.h"
+#include "hair/surface/PolygonSoup.h"
 
 #include <string>
 

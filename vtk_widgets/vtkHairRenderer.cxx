@@ -4,12 +4,12 @@
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
-#include "hair/Groom.h"
-#include "hair/Image.h"
-#include "hair/Mapping.h"
-#include "hair/TriangleMesh.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
+#include "hair/growth/Groom.h"
+#include "hair/style/Image.h"
+#include "hair/mapping/Mapping.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>

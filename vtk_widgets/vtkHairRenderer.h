@@ -7,7 +7,7 @@
  * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without
  * DISPLAY these functions throw instead of letting VTK abort.
  */
-#include "hair/BoundingVolume.h"
+#include "hair/surface/BoundingVolume.h"
 
 #include <vtkSmartPointer.h>
 

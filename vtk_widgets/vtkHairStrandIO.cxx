@@ -2,9 +2,9 @@
 
 #include "vtkHairStrandSource.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
-#include "hair/StrandIO.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
+#include "hair/io/StrandIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

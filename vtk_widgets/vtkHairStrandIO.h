@@ -4,7 +4,7 @@
  * @brief Strands as VTK XML PolyData (`.vtp`), written with every array and read back for
  * statistics; and reading any strand file Follicle writes (`.vtp`, cyHair `.hair`).
  */
-#include "hair/Groom.h"
+#include "hair/growth/Groom.h"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #include "vtkHairStrandSource.h"
 
-#include "hair/Groom.h"
-#include "hair/Parallel.h"
+#include "hair/growth/Groom.h"
+#include "hair/core/Parallel.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkCellArray.h>

@@ -3,7 +3,7 @@
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
-#include "hair/Groom.h"
+#include "hair/growth/Groom.h"
 
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>

@@ -1,8 +1,8 @@
 #include "vtkHairVolumeReader.h"
 #include "vtkHairReaderSupport.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>

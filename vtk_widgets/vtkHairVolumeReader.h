@@ -3,7 +3,7 @@
  * @file vtkHairVolumeReader.h
  * @brief Reads and writes the scalar volumes Follicle extracts isosurfaces from.
  */
-#include "hair/ScalarField.h"
+#include "hair/iso/ScalarField.h"
 
 #include <vtkSmartPointer.h>
 

@@ -3,11 +3,12 @@
 #include "Arguments.h"
 #include "SurfaceSource.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
-#include "hair/GrowthBudget.h"
-#include "hair/Statistics.h"
-#include "hair/Style.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
+#include "hair/growth/GrowthBudget.h"
+#include "hair/analysis/Statistics.h"
+#include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
 
 #include "vtkHairRenderer.h"
 #include "vtkHairStrandSource.h"

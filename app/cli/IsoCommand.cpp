@@ -2,11 +2,11 @@
 
 #include "Arguments.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
-#include "hair/Isosurface.h"
-#include "hair/MeshIO.h"
-#include "hair/MeshTopology.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
+#include "hair/iso/Isosurface.h"
+#include "hair/io/MeshIO.h"
+#include "hair/surface/MeshTopology.h"
 
 #include "vtkHairMeshConversion.h"
 #include "vtkHairVolumeReader.h"

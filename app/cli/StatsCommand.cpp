@@ -3,10 +3,11 @@
 #include "Arguments.h"
 #include "SurfaceSource.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
-#include "hair/Statistics.h"
-#include "hair/Style.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
+#include "hair/analysis/Statistics.h"
+#include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
 
 #include "vtkHairHeatMap.h"
 #include "vtkHairPlots.h"

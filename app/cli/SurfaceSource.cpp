@@ -3,7 +3,7 @@
 #include "vtkHairMeshReader.h"
 #include "vtkHairVolumeReader.h"
 
-#include "hair/Isosurface.h"
+#include "hair/iso/Isosurface.h"
 
 #include <iostream>
 

@@ -3,11 +3,11 @@
  * @file SurfaceSource.h
  * @brief The surface hair grows on, from `--mesh FILE` or `--surface NAME`.
  */
-#include "hair/HairGrower.h"
-#include "hair/MeshPreparation.h"
-#include "hair/ParametricSurface.h"
-#include "hair/Style.h"
-#include "hair/TriangleMesh.h"
+#include "hair/growth/HairGrower.h"
+#include "hair/surface/MeshPreparation.h"
+#include "hair/surface/ParametricSurface.h"
+#include "hair/style/Style.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <memory>
 #include <string>

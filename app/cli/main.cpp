@@ -5,7 +5,7 @@
 #include "StatsCommand.h"
 #include "IsoCommand.h"
 
-#include "hair/Error.h"
+#include "hair/core/Error.h"
 
 #include <exception>
 #include <iostream>

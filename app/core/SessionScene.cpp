@@ -18,7 +18,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTexture.h>
 
-#include "hair/Distortion.h"
+#include "hair/mapping/Distortion.h"
 
 #include <glm/geometric.hpp>
 

@@ -1,9 +1,9 @@
 #include "StylingSession.h"
 
-#include "hair/Error.h"
-#include "hair/MeshPreparation.h"
+#include "hair/core/Error.h"
+#include "hair/surface/MeshPreparation.h"
 
-#include "hair/Isosurface.h"
+#include "hair/iso/Isosurface.h"
 
 #include "vtkHairMeshReader.h"
 #include "vtkHairVolumeReader.h"

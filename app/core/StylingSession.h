@@ -5,13 +5,13 @@
  * and the per-stroke edits that undo and redo — without Qt and without VTK, so that tests and
  * benchmarks drive exactly what the app runs.
  */
-#include "hair/BrushStroke.h"
-#include "hair/Groom.h"
-#include "hair/HairGrower.h"
-#include "hair/ParametricSurface.h"
-#include "hair/Style.h"
-#include "hair/SurfaceBrush.h"
-#include "hair/TriangleMesh.h"
+#include "hair/brush/BrushStroke.h"
+#include "hair/growth/Groom.h"
+#include "hair/growth/HairGrower.h"
+#include "hair/surface/ParametricSurface.h"
+#include "hair/style/Style.h"
+#include "hair/brush/SurfaceBrush.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec3.hpp>
 

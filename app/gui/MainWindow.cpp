@@ -4,13 +4,14 @@
 #include "StatisticsPanel.h"
 #include "ToolBox.h"
 
-#include "hair/AtomicFile.h"
-#include "hair/Error.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/core/Error.h"
 
 #include "vtkHairStrandSource.h"
 #include "vtkHairVolumeReader.h"
 
-#include "hair/ScalarField.h"
+#include "hair/io/StyleIO.h"
+#include "hair/iso/ScalarField.h"
 
 #include <QAction>
 #include <QActionGroup>

@@ -6,7 +6,7 @@
  */
 #include "StylingSession.h"
 
-#include "hair/Statistics.h"
+#include "hair/analysis/Statistics.h"
 
 #include <QWidget>
 

@@ -6,8 +6,8 @@
  */
 #include "ModelView.h"
 
-#include "hair/BrushStroke.h"
-#include "hair/Style.h"
+#include "hair/brush/BrushStroke.h"
+#include "hair/style/Style.h"
 
 #include <QWidget>
 

@@ -1,7 +1,7 @@
 // follicle: the styling app. Paint placement, colour and comb maps on the model; hair follows.
 #include "MainWindow.h"
 
-#include "hair/Error.h"
+#include "hair/core/Error.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -9,13 +9,14 @@
 // The output is deterministic: the same inputs give the same files, byte for byte.
 // Head frame (libcgal-demo's head.off): Y up, the face towards -X, eyes at y ≈ 12.65,
 // z ≈ ±2.0, chin at y ≈ 6, nose tip at (-7.3, 10.9, 0).
-#include "hair/Error.h"
-#include "hair/Mapping.h"
-#include "hair/MeshIO.h"
-#include "hair/MeshPreparation.h"
-#include "hair/ParametricSurface.h"
-#include "hair/Rng.h"
-#include "hair/Style.h"
+#include "hair/core/Error.h"
+#include "hair/io/StyleIO.h"
+#include "hair/mapping/Mapping.h"
+#include "hair/io/MeshIO.h"
+#include "hair/surface/MeshPreparation.h"
+#include "hair/surface/ParametricSurface.h"
+#include "hair/core/Rng.h"
+#include "hair/style/Style.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>

@@ -1,6 +1,6 @@
 # The bad-input catalogue (README.md here) through follicle-cli: each refused input gives exit
 # status 1 and one line on stderr naming the file and the problem, never a signal; each
-# accepted one grows. The library side of the same files is tests/unit/test_bad_inputs.cpp.
+# accepted one grows. The library side of the same files is tests/unit/io/test_bad_inputs.cpp.
 set(CLI $<TARGET_FILE:follicle-cli>)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR})
 set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/ExpectExit.cmake)

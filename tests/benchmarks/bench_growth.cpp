@@ -1,10 +1,10 @@
 // Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block.
 // Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
 //      --benchmark_report_aggregates_only=true   (quote the medians)
-#include "hair/HairGrower.h"
-#include "hair/MeshIO.h"
-#include "hair/MeshPreparation.h"
-#include "hair/Style.h"
+#include "hair/growth/HairGrower.h"
+#include "hair/io/MeshIO.h"
+#include "hair/surface/MeshPreparation.h"
+#include "hair/style/Style.h"
 
 #include <benchmark/benchmark.h>
 

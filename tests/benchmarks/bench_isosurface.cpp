@@ -2,8 +2,8 @@
 // vtkMarchingCubes and vtkFlyingEdges3D on the same 256³ field and isovalue, in one run; and
 // Follicle on curvilinear hexahedra (triangles per second).
 //   bench_isosurface --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include "hair/Isosurface.h"
-#include "hair/ScalarField.h"
+#include "hair/iso/Isosurface.h"
+#include "hair/iso/ScalarField.h"
 
 #include "vtkHairVolumeReader.h"
 

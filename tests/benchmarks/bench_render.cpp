@@ -9,7 +9,7 @@
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
-#include "hair/Groom.h"
+#include "hair/growth/Groom.h"
 
 #include <benchmark/benchmark.h>
 

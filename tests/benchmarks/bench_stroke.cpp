@@ -13,7 +13,8 @@
 
 #include "vtkHairTiledStrands.h"
 
-#include "hair/Style.h"
+#include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
 
 #include <benchmark/benchmark.h>
 

@@ -6,7 +6,7 @@
 //   empty      a 3D image without point data
 #include "vtkHairVolumeReader.h"
 
-#include "hair/Error.h"
+#include "hair/core/Error.h"
 
 #include "ProlateShell.h"
 

@@ -7,8 +7,8 @@
 // width × height × channels values.
 #include "FuzzSupport.h"
 
-#include "hair/Error.h"
-#include "hair/ImageIO.h"
+#include "hair/core/Error.h"
+#include "hair/io/ImageIO.h"
 
 #include <array>
 #include <cstddef>

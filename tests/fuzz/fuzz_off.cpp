@@ -6,10 +6,10 @@
 // OFF that reads again with the same counts.
 #include "FuzzSupport.h"
 
-#include "hair/Error.h"
-#include "hair/MeshIO.h"
-#include "hair/MeshPreparation.h"
-#include "hair/TriangleMesh.h"
+#include "hair/core/Error.h"
+#include "hair/io/MeshIO.h"
+#include "hair/surface/MeshPreparation.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -6,10 +6,11 @@
 // are left out).
 #include "FuzzSupport.h"
 
-#include "../../libhair/src/Json.h"
-#include "hair/Error.h"
-#include "hair/ImageIO.h"
-#include "hair/Style.h"
+#include "../../libhair/src/io/Json.h"
+#include "hair/core/Error.h"
+#include "hair/io/ImageIO.h"
+#include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
 
 #include <cstddef>
 #include <cstdint>

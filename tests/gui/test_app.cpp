@@ -4,8 +4,9 @@
 #include "StatisticsPanel.h"
 #include "ToolBox.h"
 
-#include "hair/Groom.h"
-#include "hair/Style.h"
+#include "hair/growth/Groom.h"
+#include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -4,7 +4,7 @@
  * @brief One hexahedral cell's corner values as a 4×4×4 regular grid whose other points are all
  * outside (−1): the isosurface tests' way to extract a single marching-cubes case, closed.
  */
-#include "hair/ScalarField.h"
+#include "hair/iso/ScalarField.h"
 
 #include <array>
 #include <cstddef>

@@ -9,7 +9,7 @@
  * definition for the isosurface unit tests, the VTK tests, the test volumes of the CLI tests and
  * the isosurface benchmark, so that they all extract from the same shell.
  */
-#include "hair/ScalarField.h"
+#include "hair/iso/ScalarField.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>

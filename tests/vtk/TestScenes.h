@@ -3,8 +3,8 @@
  * @file TestScenes.h
  * @brief Small deterministic scenes shared by the VTK tests and the image-test program.
  */
-#include "hair/Groom.h"
-#include "hair/TriangleMesh.h"
+#include "hair/growth/Groom.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

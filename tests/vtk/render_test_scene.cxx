@@ -12,9 +12,9 @@
 #include "TestScenes.h"
 #include "vtkHairRenderer.h"
 
-#include "hair/BoundingVolume.h"
-#include "hair/Error.h"
-#include "hair/Image.h"
+#include "hair/surface/BoundingVolume.h"
+#include "hair/core/Error.h"
+#include "hair/style/Image.h"
 
 #include <cmath>
 #include <iostream>

@@ -3,10 +3,10 @@
 #include "vtkHairMeshConversion.h"
 #include "vtkHairVolumeReader.h"
 
-#include "hair/Error.h"
-#include "hair/Isosurface.h"
-#include "hair/MeshTopology.h"
-#include "hair/ScalarField.h"
+#include "hair/core/Error.h"
+#include "hair/iso/Isosurface.h"
+#include "hair/surface/MeshTopology.h"
+#include "hair/iso/ScalarField.h"
 
 #include "PaddedCell.h"
 #include "ProlateShell.h"

@@ -1,7 +1,7 @@
 #include "vtkHairMeshConversion.h"
 #include "TestScenes.h"
 
-#include "hair/Error.h"
+#include "hair/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "vtkHairMeshReader.h"
 
-#include "hair/Error.h"
+#include "hair/core/Error.h"
 
 #include <gtest/gtest.h>
 

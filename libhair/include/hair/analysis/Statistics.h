@@ -1,0 +1,99 @@
+#pragma once
+/**
+ * @file Statistics.h
+ * @brief What a groom holds, in numbers: counts, lengths, root angles, curvature, density
+ * achieved vs requested per unit area, nodes inside the bounding volume, memory.
+ */
+#include "hair/growth/Groom.h"
+#include "hair/growth/HairGrower.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace hair
+{
+/// Summary of one per-strand value (length, root angle, curvature).
+struct LengthSummary
+{
+  float min = 0.0f;
+  float mean = 0.0f;
+  float max = 0.0f;
+  /// Counts of strands in equal bins over [min, max]; shape: #bins.
+  std::vector<std::size_t> histogram;
+};
+
+/**
+ * @brief Achieved hair density per unit surface area against what the maps request.
+ *
+ * The request has the shape of the density map over the surface (the texel's density where a
+ * strand would grow, i.e. where its length is positive), scaled so it integrates to the
+ * expected strand count. Compared per block of blockTexels × blockTexels placement texels (big
+ * enough that counting noise stays small: a few hundred strands a block). The paper's per-texel
+ * density on a distorting mapping misses the request where texture space is squeezed or
+ * stretched; the per-area mode meets it.
+ */
+struct DensityStatistics
+{
+  bool perAreaMode = false;
+  int blockTexels = 0;           ///< side of a comparison block, in placement texels
+  std::size_t blocks = 0;        ///< blocks where hair is requested
+  double requestedPerArea = 0.0; ///< expected strands / area where hair is requested
+  double achievedPerArea = 0.0;  ///< map strands / the same area
+  double rmseRelative = 0.0;     ///< area-weighted RMSE of achieved − requested, / requested
+  /// Per face of the grower's display mesh: achieved / requested of its block (NaN where no hair
+  /// is requested). Filled only with StatisticsOptions::faceDensity; shape #F or empty.
+  std::vector<float> faceRatio;
+};
+
+/// What computeStatistics measures beyond counts and lengths.
+struct StatisticsOptions
+{
+  int bins = 20;            ///< histogram bins (≥ 1)
+  bool density = true;      ///< achieved vs requested density (DensityStatistics)
+  bool faceDensity = false; ///< also DensityStatistics::faceRatio, for a heat map
+  int densityBlock = 0;     ///< block side in texels (power of two); 0 = chosen for ~400 strands
+  bool roots = true;        ///< root angles to the surface normal (a face search per strand)
+  int threads = 0;          ///< 0 = all cores
+};
+
+struct GroomStatistics
+{
+  std::size_t strands = 0;
+  std::size_t nodes = 0;
+  std::size_t singleStrands = 0;
+  LengthSummary length;
+  std::size_t penetratingNodes = 0; ///< nodes inside their strand's collision level
+  double expectedStrands = 0.0;     ///< requested by the maps (integral of density)
+  double surfaceArea = 0.0;
+  /// Angle between each strand's first segment and the surface normal at its root, degrees.
+  LengthSummary rootAngle;
+  /// Mean discrete curvature along each strand (Menger curvature of consecutive nodes, 1/unit).
+  LengthSummary curvature;
+  DensityStatistics density;
+  std::size_t memoryBytes = 0;
+  double growMilliseconds = 0.0; ///< filled in by the caller that timed the growth
+};
+
+/// Computes the statistics of @p groom grown by @p grower. @p bins: histogram bins (≥ 1).
+GroomStatistics computeStatistics(const Groom& groom, const HairGrower& grower, int bins = 20);
+
+/// Computes what @p options ask for of @p groom grown by @p grower.
+GroomStatistics computeStatistics(const Groom& groom,
+  const HairGrower& grower,
+  const StatisticsOptions& options);
+
+/// Counts, lengths and curvature of strands read from a file (no surface, no maps): density,
+/// root angles and penetration stay zero.
+GroomStatistics computeStrandStatistics(const Groom& groom, int bins = 20);
+
+/// The statistics as a JSON object (keys: strands, nodes, single_strands, penetrating_nodes,
+/// length {min, mean, max, histogram}, root_angle_deg {…}, curvature {…}, expected_strands,
+/// achieved_over_expected, surface_area, strands_per_area, density {mode, block_texels, blocks,
+/// requested_per_area, achieved_per_area, rmse_relative}, memory_bytes, bytes_per_strand,
+/// grow_ms).
+std::string statisticsToJson(const GroomStatistics& statistics);
+
+/// The same numbers as CSV rows `quantity,statistic,value` (histogram bins as bin_0, bin_1, …).
+std::string statisticsToCsv(const GroomStatistics& statistics);
+} // namespace hair

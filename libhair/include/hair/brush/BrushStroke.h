@@ -1,0 +1,122 @@
+#pragma once
+/**
+ * @file BrushStroke.h
+ * @brief What the placement, colour, comb and eraser brushes write into a style's maps, and
+ * the per-stroke record that undoes and redoes it exactly.
+ */
+#include "hair/growth/HairGrower.h"
+#include "hair/style/Style.h"
+#include "hair/brush/SurfaceBrush.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace hair
+{
+enum class BrushKind
+{
+  Placement, ///< density, length and growth rate towards the brush's values
+  Colour,    ///< colour towards the brush's colour (strands are recoloured, not moved)
+  Comb,      ///< comb vector towards the stroke direction, by the cursor's speed
+  Eraser     ///< density towards zero
+};
+
+/// Which of a style's maps a brush writes.
+enum class MapKind
+{
+  Placement,
+  Colour,
+  Comb
+};
+
+MapKind paintedMap(BrushKind kind);
+const char* brushName(BrushKind kind);
+
+/// Everything a user sets in the toolbox.
+struct BrushSettings
+{
+  BrushKind kind = BrushKind::Placement;
+  float radius = 0.8f;   ///< object-space radius of the brush ball
+  float strength = 0.5f; ///< 0..1: how far one stamp moves a texel towards the brush's value
+  float falloff = 0.5f;  ///< 0 hard edge .. 1 soft from the centre (brushFalloff)
+  float density = 1.0f;  ///< placement brush values, 0..1 (scaled by the style's maxima)
+  float length = 0.5f;
+  float growthRate = 0.0f;
+  glm::vec3 colour{ 0.25f, 0.17f, 0.1f }; ///< colour brush, display RGB 0..1
+  float combStrength = 0.6f;              ///< comb brush: magnitude at the reference cursor speed
+  /// Cursor speed (object-space units per second) at which the comb writes combStrength;
+  /// slower strokes comb less, faster ones more (up to a comb vector of length 1).
+  float combReferenceSpeed = 10.0f;
+};
+
+/// A map's texel values before and after a stroke: what undo and redo write back.
+struct MapEdit
+{
+  MapKind map = MapKind::Placement;
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint32_t> texels; ///< ascending texel indices y * width + x
+  std::vector<float> before;         ///< 3 per texel
+  std::vector<float> after;          ///< 3 per texel
+  bool empty() const { return texels.empty(); }
+};
+
+/// The map of @p style that @p kind names.
+Image& mapImage(Style& style, MapKind kind);
+const Image& mapImage(const Style& style, MapKind kind);
+
+/**
+ * @class StrokeRecorder
+ * @brief Collects the first value of every texel a stroke touches, then the last.
+ */
+class StrokeRecorder
+{
+public:
+  /// Starts a stroke on @p map of @p style (which must stay alive and the same size).
+  void begin(const Style& style, MapKind map);
+  bool active() const { return active_; }
+  /// Remembers the current values of these texels unless the stroke already touched them.
+  void touch(const BrushFootprint& footprint);
+  /// The stroke's record (empty if it changed nothing), and the recorder is idle again.
+  MapEdit finish();
+
+private:
+  const Style* style_ = nullptr;
+  bool active_ = false;
+  MapEdit edit_;
+  std::vector<std::uint8_t> touched_; ///< one flag per texel of the map
+};
+
+/**
+ * @p value as a map of @p encoding stores it in its file and reads it back (8-bit: k / 255;
+ * @p signedVector: comb maps' (v + 1) / 2 encoding; float: unchanged). Brushes write only such
+ * values, so a painted style saved and loaded again grows exactly the same strands.
+ */
+float storableValue(float value, PixelEncoding encoding, bool signedVector);
+
+/**
+ * Applies one stamp of @p settings over @p footprint to its map of @p style. @p combDirection
+ * (unit, tangent to the surface; comb brush only) and @p cursorSpeed (object units per second)
+ * give the comb's target vector: direction × min(1, combStrength × speed / reference speed).
+ * @return the rects of texels that changed, in the painted map's texels (for regrowth).
+ */
+std::vector<TexelRect> applyStamp(Style& style,
+  const BrushSettings& settings,
+  const BrushFootprint& footprint,
+  const glm::vec3& combDirection = glm::vec3(0.0f),
+  float cursorSpeed = 0.0f);
+
+/// Writes @p edit's before (undo) or after (redo) values back; returns the rects it covers.
+std::vector<TexelRect> applyEdit(Style& style, const MapEdit& edit, bool undo);
+
+/**
+ * The tiles of @p grower to regrow after texels of @p rects changed in map @p map (whose
+ * resolution may differ from the placement map's), ascending, without duplicates.
+ */
+std::vector<std::size_t> tilesForMapRects(const HairGrower& grower,
+  const Style& style,
+  MapKind map,
+  const std::vector<TexelRect>& rects);
+} // namespace hair

@@ -1,0 +1,144 @@
+#pragma once
+/**
+ * @file HairGrower.h
+ * @brief Grows a Groom from a surface and a style, fully or tile by tile.
+ *
+ * Per face (mesh) or per texel (parametric surface), each placement texel spawns pores at
+ * positions drawn from a counter-based RNG keyed by the seed and the texel (and the face in
+ * per-area density mode); pores outside the face are discarded. Each pore becomes a strand:
+ * initial direction = interpolated normal + random jitter + comb vector, shaped by the
+ * cantilever model, pushed out of the bounding volume. All randomness is keyed, so growing a
+ * tile alone gives bit-identical strands to growing everything, for any thread count.
+ */
+#include "hair/surface/BoundingVolume.h"
+#include "hair/growth/Groom.h"
+#include "hair/mapping/Mapping.h"
+#include "hair/surface/ParametricSurface.h"
+#include "hair/style/Style.h"
+#include "hair/surface/TriangleMesh.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace hair
+{
+/// Texels [x0, x1) × [y0, y1) of the placement map; x may run past the edges of a wrapping map.
+struct TexelRect
+{
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = 0;
+  int y1 = 0;
+};
+
+/**
+ * @class HairGrower
+ * @brief Holds the precomputed per-face data (texture-space triangles, texel bounding boxes,
+ * tile → face lists) and grows tiles from the style it references.
+ *
+ * The surface and style are referenced, not copied: paint the style's maps, then regrow the
+ * tiles of the changed texels. Rebuild the grower when the surface, the mapping or the placement
+ * map's resolution changes.
+ */
+class HairGrower
+{
+public:
+  static constexpr int kTileSize = 16;
+
+  /// Grows on a triangle mesh with the style's mapping (parametric mapping needs UVs = params).
+  HairGrower(const TriangleMesh& mesh, const Style& style);
+  /// Grows on a parametric surface: analytically with its own parameters, else on its
+  /// tessellation with the style's mapping.
+  HairGrower(const ParametricSurface& surface, const Style& style);
+
+  HairGrower(const HairGrower&) = delete;
+  HairGrower& operator=(const HairGrower&) = delete;
+  HairGrower(HairGrower&&) = default;
+  ~HairGrower();
+
+  /// Grows every tile and the single strands. @p threads 0 = all cores.
+  Groom grow(int threads = 0) const;
+  /// A groom of the right shape with no strands: regrowTiles() over all its tiles, in any
+  /// batches, then equals grow() (how long growth reports progress and stops when cancelled).
+  Groom emptyGroom() const;
+  /// Regrows every tile of @p groom in place, reusing its memory (what an interactive session
+  /// does after a global change); same strands as grow().
+  void regrowAll(Groom& groom, int threads = 0) const;
+  /// Regrows the tiles covering @p rect (and nothing else); returns their indices, ascending.
+  std::vector<std::size_t> regrow(Groom& groom, const TexelRect& rect, int threads = 0) const;
+  /// Regrows the given tiles (indices from tilesCovering; the single-strand tile allowed).
+  void regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles, int threads = 0) const;
+  /// The tile indices holding texels of @p rect, ascending, without duplicates.
+  std::vector<std::size_t> tilesCovering(const TexelRect& rect) const;
+  /// The placement texels whose strands sample the colour/comb map texels of @p rect in a map of
+  /// @p width × @p height (a different resolution than placement is allowed).
+  TexelRect placementRectForMapRect(const TexelRect& rect, int width, int height) const;
+
+  /// Expected number of map strands for the current maps (integral of the requested density).
+  double expectedStrandCount() const;
+  /// Nodes (root excluded) that lie inside their strand's collision level. 0 without a volume.
+  std::size_t countPenetratingNodes(const Groom& groom) const;
+
+  /// The mesh hair grows on (the tessellation for a parametric surface) and its mapping.
+  const TriangleMesh& displayMesh() const { return mesh_; }
+  const std::optional<BoundingVolume>& volume() const { return volume_; }
+  const ResolvedMapping& mapping() const { return mapping_; }
+  bool isAnalytic() const { return parametric_ != nullptr && analytic_; }
+  const Style& style() const { return *style_; }
+
+private:
+  /// What the paper pre-generates per face, in placement-texel units (u·width, v·height).
+  struct FaceRecord
+  {
+    std::array<glm::vec2, 3> uv; ///< unwrapped texture-space corners, in texels
+    std::array<glm::vec3, 3> position;
+    std::array<glm::vec3, 3> normal;
+    glm::vec3 faceNormal{ 0.0f };
+    float inverseDenominator = 0.0f;      ///< 1 / (2 × signed texture-space area); 0: degenerate
+    float areaRatio = 0.0f;               ///< object-space area per unit texel area
+    int x0 = 0, x1 = -1, y0 = 0, y1 = -1; ///< texel bounding box, inclusive (x unwrapped)
+    std::uint32_t id = 0;                 ///< the face's index in the mesh
+  };
+  void prepareMesh();
+  void resolveVolume();
+  void growTile(std::size_t tile, StrandTile& out) const;
+  void growMeshTile(int tileX, int tileY) const;
+  void growParametricTile(int tileX, int tileY) const;
+  /// Expected strands of texel (x, y) of a parametric surface grown on its own parameters.
+  float parametricTexelRate(int x, int y) const;
+
+  const Style* style_ = nullptr;
+  const ParametricSurface* parametric_ = nullptr;
+  bool analytic_ = false;
+  TriangleMesh mesh_;
+  ResolvedMapping mapping_;
+  std::optional<BoundingVolume> volume_;
+  int width_ = 0;
+  int height_ = 0;
+  int tilesX_ = 0;
+  int tilesY_ = 0;
+  /// A face and one texel (x unwrapped) of it that may hold its pores.
+  struct Fragment
+  {
+    std::uint32_t face; ///< index into its tile's faces
+    std::int32_t x;
+    std::int32_t y;
+  };
+  /// What growing one tile reads, contiguous: copies of the records of the faces over it (in
+  /// face order) and its fragments in canonical order (face, row, column). Copies, not indices
+  /// into one array: a tile's faces are scattered through a fine mesh (75k faces on the bunny)
+  /// and every lookup would miss the cache.
+  struct TileMesh
+  {
+    std::vector<FaceRecord> faces;
+    std::vector<Fragment> fragments;
+  };
+  std::vector<TileMesh> tiles_;
+};
+} // namespace hair

@@ -1,0 +1,110 @@
+#pragma once
+/**
+ * @file ParametricSurface.h
+ * @brief Surfaces with their own (u, v) in [0, 1]²: sphere, ellipsoid, cylinder, torus.
+ *
+ * Hair grows on them analytically (position and normal straight from (u, v)); the tessellation
+ * is for display and for mappings other than their own parameters.
+ */
+#include "hair/surface/BoundingVolume.h"
+#include "hair/surface/TriangleMesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace hair
+{
+/// A point of a parametric surface with its unit outward normal and partial derivatives.
+struct SurfacePoint
+{
+  glm::vec3 position{ 0.0f };
+  glm::vec3 normal{ 0.0f };
+  glm::vec3 dPdu{ 0.0f }; ///< ∂P/∂u for u in [0, 1]
+  glm::vec3 dPdv{ 0.0f }; ///< ∂P/∂v for v in [0, 1]
+};
+
+/**
+ * @class ParametricSurface
+ * @brief P(u, v) for (u, v) in [0, 1]²; u wraps around for all four shapes.
+ */
+class ParametricSurface
+{
+public:
+  virtual ~ParametricSurface() = default;
+
+  virtual std::string name() const = 0;
+  virtual SurfacePoint evaluate(float u, float v) const = 0;
+  /// The collision volume that fits this surface exactly, if it is an ellipsoid.
+  virtual std::optional<BoundingVolume> exactVolume() const { return std::nullopt; }
+  virtual bool wrapsU() const { return true; }
+  virtual bool wrapsV() const { return false; }
+
+  /**
+   * A triangle mesh of @p segmentsU × @p segmentsV quads split in two, with uvs = parameters and
+   * analytic normals. The u = 1 column duplicates u = 0 so the uvs do not wrap.
+   */
+  TriangleMesh tessellate(int segmentsU = 96, int segmentsV = 48) const;
+};
+
+/// Sphere of radius r: u longitude, v from south (v = 0) to north pole along +Y.
+class SphereSurface : public ParametricSurface
+{
+public:
+  explicit SphereSurface(float radius = 8.0f) : radius_(radius) {}
+  std::string name() const override { return "sphere"; }
+  SurfacePoint evaluate(float u, float v) const override;
+  std::optional<BoundingVolume> exactVolume() const override;
+
+private:
+  float radius_;
+};
+
+/// Axis-aligned ellipsoid with radii (a, b, c) along X, Y, Z; parametrised like the sphere.
+class EllipsoidSurface : public ParametricSurface
+{
+public:
+  explicit EllipsoidSurface(const glm::vec3& radii = { 7.0f, 9.0f, 8.0f }) : radii_(radii) {}
+  std::string name() const override { return "ellipsoid"; }
+  SurfacePoint evaluate(float u, float v) const override;
+  std::optional<BoundingVolume> exactVolume() const override;
+
+private:
+  glm::vec3 radii_;
+};
+
+/// Open cylinder of radius r around +Y, from y = -h/2 (v = 0) to y = h/2 (v = 1).
+class CylinderSurface : public ParametricSurface
+{
+public:
+  CylinderSurface(float radius = 7.0f, float height = 16.0f) : radius_(radius), height_(height) {}
+  std::string name() const override { return "cylinder"; }
+  SurfacePoint evaluate(float u, float v) const override;
+
+private:
+  float radius_;
+  float height_;
+};
+
+/// Torus around +Y: major radius R, minor radius r; u around the axis, v around the tube.
+class TorusSurface : public ParametricSurface
+{
+public:
+  TorusSurface(float majorRadius = 8.0f, float minorRadius = 3.0f)
+    : majorRadius_(majorRadius), minorRadius_(minorRadius) {}
+  std::string name() const override { return "torus"; }
+  SurfacePoint evaluate(float u, float v) const override;
+  bool wrapsV() const override { return true; }
+  float majorRadius() const { return majorRadius_; }
+  float minorRadius() const { return minorRadius_; }
+
+private:
+  float majorRadius_;
+  float minorRadius_;
+};
+
+/// "sphere", "ellipsoid", "cylinder" or "torus" with head-sized defaults; throws hair::Error.
+std::unique_ptr<ParametricSurface> makeParametricSurface(const std::string& name);
+} // namespace hair

@@ -1,0 +1,284 @@
+#include "hair/growth/Cantilever.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace hair
+{
+namespace
+{
+/// sin and cos of x in [0, π] by Taylor series about π/2 (error < 1e-7): growth calls this
+/// twice per node, where libm's sinf/cosf would cost more than the rest of the node.
+inline void sinCos0ToPi(float x, float& s, float& c)
+{
+  const float y = x - 1.57079632679f; // y in [-π/2, π/2]; sin x = cos y, cos x = -sin y
+  const float y2 = y * y;
+  // clang-format off
+  const float sinY =
+    y * (1.0f + y2 * (-1.0f / 6 + y2 * (1.0f / 120 + y2 * (-1.0f / 5040 + y2 * (1.0f / 362880 +
+    y2 * (-1.0f / 39916800.0f))))));
+  const float cosY = 1.0f + y2 * (-0.5f + y2 * (1.0f / 24 + y2 * (-1.0f / 720 + y2 * (1.0f / 40320 +
+    y2 * (-1.0f / 3628800 + y2 * (1.0f / 479001600.0f))))));
+  // clang-format on
+  s = cosY;
+  c = -sinY;
+}
+
+/// ∫ₐᵇ (1 − s)² / 2 ds over a unit strand: the moment integral per unit w sinφ. For a strand of
+/// length L the integral over [aL, bL] is L³ times this, so one value serves every strand.
+inline float unitMomentIntegral(double a, double b)
+{
+  const double ra = 1.0 - a;
+  const double rb = 1.0 - b;
+  return static_cast<float>((ra * ra * ra - rb * rb * rb) / 6.0);
+}
+
+struct Collider
+{
+  glm::mat3 toUnit; // maps p - centre into the frame where the volume is the unit sphere
+  glm::vec3 centre;
+  const BoundingVolume* volume;
+
+  float level(const glm::vec3& p) const
+  {
+    const glm::vec3 q = toUnit * (p - centre);
+    return glm::dot(q, q);
+  }
+};
+} // namespace
+
+float collisionLevel(const BoundingVolume& volume, const glm::vec3& root)
+{
+  return std::min(1.0f, volume.level(root));
+}
+
+namespace
+{
+/// Strands grown side by side: the recurrence is sequential along a strand, so one strand at a
+/// time is bound by the latency of its chain; kLanes independent strands in structure-of-arrays
+/// form let the compiler vectorise across them and the CPU overlap their chains.
+constexpr int kLanes = 8;
+
+struct Lanes
+{
+  alignas(32) float x[kLanes], y[kLanes], z[kLanes];
+};
+
+// Branch-free min/max (std::clamp and std::min take references and block vectorisation).
+inline float minf(float a, float b)
+{
+  return a < b ? a : b;
+}
+
+/**
+ * Bending only turns a strand towards gravity, so between collisions it stays in the plane of
+ * its direction and gravity g: its direction is c·g + s·e, with e the unit vector of that plane
+ * perpendicular to g, c = cos φ, s = sin φ ≥ 0 and φ the angle to gravity. A bend by angle a is
+ * then a 2D rotation of (c, s), without the square roots and divisions of rotating a 3D vector.
+ */
+struct PlanarDirection
+{
+  float c, s;  // cos and sin of the angle to gravity
+  glm::vec3 e; // unit, ⟂ g; zero when the direction is along ±g
+};
+
+/// (c, s, e) of unit direction @p d against unit gravity @p g (g = 0: no bending, e = d).
+inline PlanarDirection decompose(const glm::vec3& d, const glm::vec3& g, bool bends)
+{
+  if (!bends)
+  {
+    return { 0.0f, 1.0f, d };
+  }
+  const float c = std::min(1.0f, std::max(-1.0f, glm::dot(d, g)));
+  const glm::vec3 r = d - c * g;
+  const float s = glm::length(r);
+  if (s < 1e-7f)
+  {
+    return { c < 0.0f ? -1.0f : 1.0f, 0.0f, glm::vec3(0.0f) }; // no moment along ±g
+  }
+  return { c, s, r / s };
+}
+
+/// Turns each lane's (c, s) towards gravity by angle k·s (k·sinφ), not past it: φ' = φ - a,
+/// and φ' = 0 where a would overshoot. Branch-free, selects instead of early returns.
+inline void bendLanes(const float* c, const float* s, const float* k, float* cOut, float* sOut)
+{
+  for (int l = 0; l < kLanes; ++l)
+  {
+    const float angle = minf(k[l] * s[l], 3.14159265f);
+    float sinA = 0.0f;
+    float cosA = 0.0f;
+    sinCos0ToPi(angle, sinA, cosA);
+    const float bentC = c[l] * cosA + s[l] * sinA; // cos(φ - a)
+    const float bentS = s[l] * cosA - c[l] * sinA; // sin(φ - a): < 0 past gravity
+    const bool overshoot = bentS < 0.0f;
+    cOut[l] = overshoot ? 1.0f : bentC;
+    sOut[l] = overshoot ? 0.0f : bentS;
+  }
+}
+} // namespace
+
+// One clone per instruction set, picked at load time: 8 lanes fill one AVX register. Neither
+// clone contracts to FMA (ISO C++ mode), so both give the same bits.
+__attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
+  std::span<const StrandSeed> seeds, const CantileverParameters& parameters, glm::vec3* nodes)
+{
+  const int segments = std::max(1, parameters.segments);
+  const std::size_t nodesPerStrand = static_cast<std::size_t>(segments) + 1;
+  const float bendScale = parameters.stiffness > 0.0f ? parameters.gravity / parameters.stiffness : 0.0f;
+  const glm::vec3 g = glm::length(parameters.gravityDirection) > 0.0f
+    ? glm::normalize(parameters.gravityDirection)
+    : glm::vec3(0.0f);
+  const bool bends = bendScale > 0.0f && glm::length(g) > 0.0f;
+
+  Collider collider{};
+  if (parameters.volume != nullptr)
+  {
+    const BoundingVolume& v = *parameters.volume;
+    const glm::mat3 inverseRadii(1.0f / v.radii.x, 0, 0, 0, 1.0f / v.radii.y, 0, 0, 0, 1.0f / v.radii.z);
+    collider = { inverseRadii * glm::transpose(v.axes), v.centre, &v };
+  }
+
+  // The moment integrals of each half segment are the same for every strand.
+  std::vector<float> halfMoments(2 * static_cast<std::size_t>(segments));
+  const auto n = static_cast<double>(segments);
+  for (int i = 0; i < segments; ++i)
+  {
+    halfMoments[2 * static_cast<std::size_t>(i)] = unitMomentIntegral(i / n, (i + 0.5) / n);
+    halfMoments[2 * static_cast<std::size_t>(i) + 1] =
+      unitMomentIntegral((i + 0.5) / n, (i + 1) / n);
+  }
+
+  for (std::size_t first = 0; first < seeds.size(); first += kLanes)
+  {
+    const int used = static_cast<int>(std::min<std::size_t>(kLanes, seeds.size() - first));
+    Lanes p{};
+    Lanes e{};                   // each lane's bending plane (PlanarDirection::e)
+    alignas(32) float c[kLanes]; // cos and sin of each lane's angle to gravity at its node
+    alignas(32) float s[kLanes];
+    alignas(32) float cHalf[kLanes]; // ... at the segment's midpoint: its direction
+    alignas(32) float sHalf[kLanes];
+    alignas(32) float bendCube[kLanes]; // w / EI × L³
+    alignas(32) float step[kLanes];
+    alignas(32) float target[kLanes];
+    alignas(32) float kHalf[kLanes];
+    alignas(32) float kFull[kLanes];
+    const auto setDirection = [&](int l, const glm::vec3& d)
+    {
+      const PlanarDirection planar = decompose(d, g, bends);
+      c[l] = planar.c;
+      s[l] = planar.s;
+      e.x[l] = planar.e.x;
+      e.y[l] = planar.e.y;
+      e.z[l] = planar.e.z;
+    };
+    for (int l = 0; l < kLanes; ++l)
+    {
+      // Unused lanes repeat the last strand and are never written out.
+      const StrandSeed& seed = seeds[first + static_cast<std::size_t>(std::min(l, used - 1))];
+      p.x[l] = seed.root.x;
+      p.y[l] = seed.root.y;
+      p.z[l] = seed.root.z;
+      setDirection(l, seed.direction);
+      bendCube[l] = bendScale * seed.length * seed.length * seed.length;
+      step[l] = seed.length / static_cast<float>(segments);
+      target[l] = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
+    }
+    for (int l = 0; l < used; ++l)
+    {
+      nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] = seeds[first + static_cast<std::size_t>(l)].root;
+    }
+
+    for (int i = 0; i < segments; ++i)
+    {
+      if (bends)
+      {
+        // Half a segment of bend gives the segment's own direction (midpoint rule); the second
+        // half, from the midpoint's angle, the direction at the next node.
+        const float firstHalf = halfMoments[2 * static_cast<std::size_t>(i)];
+        const float secondHalf = halfMoments[2 * static_cast<std::size_t>(i) + 1];
+        for (int l = 0; l < kLanes; ++l)
+        {
+          kHalf[l] = bendCube[l] * firstHalf;
+          kFull[l] = bendCube[l] * secondHalf;
+        }
+        bendLanes(c, s, kHalf, cHalf, sHalf);
+        bendLanes(cHalf, sHalf, kFull, c, s);
+      }
+      else
+      {
+        for (int l = 0; l < kLanes; ++l)
+        {
+          cHalf[l] = c[l];
+          sHalf[l] = s[l];
+        }
+      }
+      for (int l = 0; l < kLanes; ++l)
+      {
+        p.x[l] += step[l] * (cHalf[l] * g.x + sHalf[l] * e.x[l]);
+        p.y[l] += step[l] * (cHalf[l] * g.y + sHalf[l] * e.y[l]);
+        p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
+      }
+      if (collider.volume)
+      {
+        // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
+        alignas(32) float inside[kLanes];
+        const glm::mat3& m = collider.toUnit;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          const float rx = p.x[l] - collider.centre.x;
+          const float ry = p.y[l] - collider.centre.y;
+          const float rz = p.z[l] - collider.centre.z;
+          const float qx = m[0][0] * rx + m[1][0] * ry + m[2][0] * rz;
+          const float qy = m[0][1] * rx + m[1][1] * ry + m[2][1] * rz;
+          const float qz = m[0][2] * rx + m[1][2] * ry + m[2][2] * rz;
+          inside[l] = qx * qx + qy * qy + qz * qz < target[l] ? 1.0f : 0.0f;
+        }
+        float anyInside = 0.0f;
+        for (const float laneInside : inside)
+        {
+          anyInside += laneInside;
+        }
+        for (int l = 0; anyInside > 0.0f && l < used; ++l)
+        {
+          if (inside[l] == 0.0f)
+          {
+            continue;
+          }
+          const glm::vec3 next(p.x[l], p.y[l], p.z[l]);
+          if (collider.level(next) >= target[l])
+          {
+            continue;
+          }
+          // Pushed out along the volume's normal, then back to the segment's length; a few
+          // rounds settle it, and a final push guarantees no node stays inside.
+          const glm::vec3 previous = nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i)];
+          glm::vec3 q = next;
+          for (int round = 0; round < 3 && collider.level(q) < target[l]; ++round)
+          {
+            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+            q = previous + step[l] * glm::normalize(q - previous);
+          }
+          if (collider.level(q) < target[l])
+          {
+            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+          }
+          p.x[l] = q.x;
+          p.y[l] = q.y;
+          p.z[l] = q.z;
+          setDirection(l, glm::normalize(q - previous)); // a new bending plane from here on
+        }
+      }
+      for (int l = 0; l < used; ++l)
+      {
+        nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i) + 1] =
+          glm::vec3(p.x[l], p.y[l], p.z[l]);
+      }
+    }
+  }
+}
+} // namespace hair

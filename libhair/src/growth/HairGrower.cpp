@@ -1,0 +1,765 @@
+#include "hair/growth/HairGrower.h"
+
+#include "hair/growth/Cantilever.h"
+#include "hair/core/Error.h"
+#include "hair/core/Parallel.h"
+#include "hair/core/Rng.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace hair
+{
+namespace
+{
+constexpr float kMaxCandidatesPerTexel = 4096.0f; // bounds work on degenerate texture faces
+/// How far (in texels) outside a face a texel may be and still be walked for its pores: far
+/// more than the rounding of the barycentric test, so culling never changes a strand.
+constexpr float kFragmentMargin = 0.01f;
+
+int wrapIndex(int x, int size)
+{
+  if (x >= 0 && x < size)
+  {
+    return x; // the common case, without a division
+  }
+  const int m = x % size;
+  return m < 0 ? m + size : m;
+}
+
+std::uint32_t stochasticCount(float expected, KeyedRandom& rng)
+{
+  expected = std::min(expected, kMaxCandidatesPerTexel);
+  const float whole = std::floor(expected);
+  return static_cast<std::uint32_t>(whole) + (rng.uniform() < expected - whole ? 1u : 0u);
+}
+
+/// Area of triangle @p t clipped to the unit square at (x, y) (Sutherland–Hodgman, no heap).
+double clippedArea(const std::array<glm::vec2, 3>& t, double x, double y)
+{
+  std::array<glm::dvec2, 8> poly{ glm::dvec2(t[0]), glm::dvec2(t[1]), glm::dvec2(t[2]) };
+  std::size_t count = 3;
+  const auto clip = [&](int axis, double bound, bool keepBelow)
+  {
+    std::array<glm::dvec2, 8> out;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      const glm::dvec2 a = poly[i];
+      const glm::dvec2 b = poly[(i + 1) % count];
+      const bool aIn = keepBelow ? a[axis] <= bound : a[axis] >= bound;
+      const bool bIn = keepBelow ? b[axis] <= bound : b[axis] >= bound;
+      if (aIn)
+      {
+        out[n++] = a;
+      }
+      if (aIn != bIn)
+      {
+        out[n++] = a + (bound - a[axis]) / (b[axis] - a[axis]) * (b - a);
+      }
+    }
+    poly = out;
+    count = n; // a triangle clipped by 4 half-planes has at most 7 corners
+  };
+  clip(0, x, false);
+  clip(0, x + 1.0, true);
+  clip(1, y, false);
+  clip(1, y + 1.0, true);
+  double twice = 0.0;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const glm::dvec2 a = poly[i];
+    const glm::dvec2 b = poly[(i + 1) % count];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return std::abs(twice) * 0.5;
+}
+
+/// The x-extent of triangle @p t within the strip y0 ≤ v ≤ y1 (with a small margin, so that
+/// rounding never hides a texel the barycentric test would accept); false when they miss.
+bool rowSpan(const std::array<glm::vec2, 3>& t, float y0, float y1, float& xMin, float& xMax)
+{
+  xMin = std::numeric_limits<float>::max();
+  xMax = -xMin;
+  for (int i = 0; i < 3; ++i)
+  {
+    const glm::vec2 a = t[i];
+    const glm::vec2 b = t[(i + 1) % 3];
+    if (a.y >= y0 && a.y <= y1)
+    {
+      xMin = std::min(xMin, a.x);
+      xMax = std::max(xMax, a.x);
+    }
+    for (const float bound : { y0, y1 })
+    {
+      if ((a.y - bound) * (b.y - bound) < 0.0f)
+      {
+        const float x = a.x + (bound - a.y) / (b.y - a.y) * (b.x - a.x);
+        xMin = std::min(xMin, x);
+        xMax = std::max(xMax, x);
+      }
+    }
+  }
+  xMin -= 1e-3f;
+  xMax += 1e-3f;
+  return xMin <= xMax;
+}
+
+/// False when triangle @p t (in texels) and texel (x, y) are separated by one of the
+/// triangle's edges by more than @p margin texels: no point of the texel is inside the
+/// triangle, not even one the rounding of the barycentric test would let in. (The box's own
+/// axes are the caller's: its texels come from the triangle's bounding box.)
+bool triangleMeetsTexel(const std::array<glm::vec2, 3>& t, int x, int y, float margin)
+{
+  const glm::vec2 lo(static_cast<float>(x), static_cast<float>(y));
+  for (int i = 0; i < 3; ++i)
+  {
+    const glm::vec2 a = t[i];
+    const glm::vec2 edge = t[(i + 1) % 3] - a;
+    glm::vec2 inward(-edge.y, edge.x);
+    if (glm::dot(inward, t[(i + 2) % 3] - a) < 0.0f)
+    {
+      inward = -inward;
+    }
+    // The texel corner farthest inwards; the others are no closer to the triangle.
+    const glm::vec2 corner(
+      lo.x + (inward.x > 0.0f ? 1.0f : 0.0f), lo.y + (inward.y > 0.0f ? 1.0f : 0.0f));
+    if (glm::dot(inward, corner - a) < -margin * glm::length(inward))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A pore candidate of a texel: its position in the texel and the key of its random stream.
+struct Candidate
+{
+  glm::vec2 offset;
+  std::uint64_t key;
+};
+
+/// Per-tile scratch, reused across tiles of one thread.
+struct TileScratch
+{
+  std::vector<StrandSeed> seeds;
+  std::vector<glm::vec3> colours;
+  std::vector<std::uint32_t> texels;
+  // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
+  std::vector<Candidate> candidates;
+  std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
+  std::vector<std::uint32_t> candidateCount;
+  std::vector<float> candidateLength;
+  void clear()
+  {
+    seeds.clear();
+    colours.clear();
+    texels.clear();
+    candidates.clear();
+    candidateStart.assign(static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
+    candidateCount.assign(candidateStart.size(), 0);
+    candidateLength.assign(candidateStart.size(), 0.0f);
+  }
+};
+thread_local TileScratch tScratch;
+
+template <typename T>
+void assignExact(std::vector<T>& target, const std::vector<T>& source)
+{
+  target.assign(source.begin(), source.end());
+  if (target.capacity() > target.size() + target.size() / 4 + 16)
+  {
+    target.shrink_to_fit(); // keeps memory per strand bounded after a tile shrinks
+  }
+}
+
+/// Turns a pore into a strand: the per-strand random draws continue the pore's own stream.
+struct StrandFactory
+{
+  const Style& style;
+  int width;
+  int height;
+
+  /// Object-space length for placement texel (x, y) before per-strand jitter; ≤ 0: no hair.
+  float baseLength(int x, int y) const
+  {
+    const GrowthParameters& g = style.growth;
+    return style.placement.length(x, y) * g.maxLength +
+      style.placement.growthRate(x, y) * g.maxGrowthRate * g.time;
+  }
+
+  void make(const glm::vec3& root, const glm::vec3& normal, glm::vec2 uv, float length,
+    std::uint32_t texel, KeyedRandom& rng, TileScratch& out) const
+  {
+    const GrowthParameters& g = style.growth;
+    uv.x -= static_cast<float>(floorToInt(uv.x));
+    // Braces: list-initialisation evaluates left to right, so the draws have a fixed order.
+    const glm::vec3 jitter{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
+    glm::vec3 direction =
+      normal + g.directionJitter * jitter + g.combScale * style.comb.sample(uv.x, uv.y);
+    const float dirLength = glm::length(direction);
+    direction = dirLength > 1e-6f ? direction / dirLength : normal;
+    const float strandLength = length * std::max(0.0f, 1.0f + g.lengthJitter * rng.symmetric());
+    const float shade = 1.0f + g.colourJitter * rng.symmetric();
+    const glm::vec3 tint{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
+    const glm::vec3 colour = glm::clamp(
+      style.colour.sample(uv.x, uv.y) * shade * (glm::vec3(1.0f) + 0.3f * g.colourJitter * tint),
+      0.0f, 1.0f);
+    if (strandLength <= 0.0f)
+    {
+      return;
+    }
+    out.seeds.push_back({ root, direction, strandLength });
+    out.colours.push_back(colour);
+    out.texels.push_back(texel);
+  }
+};
+} // namespace
+
+HairGrower::HairGrower(const TriangleMesh& mesh, const Style& style)
+  : style_(&style)
+  , mesh_(mesh)
+{
+  validateMesh(mesh_, "surface");
+  if (!mesh_.hasNormals())
+  {
+    mesh_.normals = computeVertexNormals(mesh_);
+  }
+  mapping_ = resolveMapping(style.mapping, mesh_);
+  prepareMesh();
+  resolveVolume();
+}
+
+HairGrower::HairGrower(const ParametricSurface& surface, const Style& style)
+  : style_(&style)
+  , parametric_(&surface)
+  , analytic_(style.mapping.kind == MappingKind::Parametric)
+  , mesh_(surface.tessellate())
+{
+  mapping_ = resolveMapping(style.mapping, mesh_);
+  if (analytic_)
+  {
+    width_ = style.placement.width();
+    height_ = style.placement.height();
+    if (width_ <= 0 || height_ <= 0)
+    {
+      throw Error("the style has an empty placement map");
+    }
+    tilesX_ = (width_ + kTileSize - 1) / kTileSize;
+    tilesY_ = (height_ + kTileSize - 1) / kTileSize;
+  }
+  else
+  {
+    prepareMesh();
+  }
+  resolveVolume();
+}
+
+HairGrower::~HairGrower() = default;
+
+void HairGrower::prepareMesh()
+{
+  width_ = style_->placement.width();
+  height_ = style_->placement.height();
+  if (width_ <= 0 || height_ <= 0)
+  {
+    throw Error("the style has an empty placement map");
+  }
+  tilesX_ = (width_ + kTileSize - 1) / kTileSize;
+  tilesY_ = (height_ + kTileSize - 1) / kTileSize;
+  const bool wraps = mapping_.wrapsU();
+  const std::vector<FaceTexCoords> tex = computeFaceTexCoords(mesh_, mapping_);
+  const std::vector<FaceGeometry> geometry = computeFaceGeometry(mesh_);
+  std::vector<FaceRecord> faces(mesh_.faces.size());
+  std::vector<std::vector<std::uint32_t>> tileFaces(static_cast<std::size_t>(tilesX_) * tilesY_);
+  const glm::vec2 scale(static_cast<float>(width_), static_cast<float>(height_));
+  std::vector<int> lastFaceInTile(tileFaces.size(), -1);
+  for (std::size_t f = 0; f < mesh_.faces.size(); ++f)
+  {
+    FaceRecord& r = faces[f];
+    r.id = static_cast<std::uint32_t>(f);
+    for (int c = 0; c < 3; ++c)
+    {
+      r.uv[c] = tex[f].uv[c] * scale;
+      r.position[c] = mesh_.positions[mesh_.faces[f][c]];
+      r.normal[c] = mesh_.normals[mesh_.faces[f][c]];
+    }
+    r.faceNormal = geometry[f].normal;
+    const glm::vec2 e1 = r.uv[1] - r.uv[0];
+    const glm::vec2 e2 = r.uv[2] - r.uv[0];
+    const float twiceArea = e1.x * e2.y - e2.x * e1.y;
+    if (!std::isfinite(twiceArea) || std::abs(twiceArea) < 1e-12f || geometry[f].area <= 0.0f)
+    {
+      continue; // degenerate in texture space: no texel can hold a pore of it
+    }
+    r.inverseDenominator = 1.0f / twiceArea;
+    r.areaRatio = geometry[f].area / (0.5f * std::abs(twiceArea));
+    const glm::vec2 lo = glm::min(r.uv[0], glm::min(r.uv[1], r.uv[2]));
+    const glm::vec2 hi = glm::max(r.uv[0], glm::max(r.uv[1], r.uv[2]));
+    r.x0 = static_cast<int>(std::floor(lo.x));
+    r.x1 = static_cast<int>(std::floor(hi.x));
+    r.y0 = std::max(0, static_cast<int>(std::floor(lo.y)));
+    r.y1 = std::min(height_ - 1, static_cast<int>(std::floor(hi.y)));
+    if (!wraps)
+    {
+      r.x0 = std::max(0, r.x0);
+      r.x1 = std::min(width_ - 1, r.x1);
+    }
+    else if (r.x1 - r.x0 >= width_)
+    {
+      r.x1 = r.x0 + width_ - 1;
+    }
+    if (r.x0 > r.x1 || r.y0 > r.y1)
+    {
+      continue; // entirely off the map
+    }
+    for (int ty = r.y0 / kTileSize; ty <= r.y1 / kTileSize; ++ty)
+    {
+      for (int x = r.x0; x <= r.x1; ++x)
+      {
+        const std::size_t tile =
+          static_cast<std::size_t>(ty) * tilesX_ + wrapIndex(x, width_) / kTileSize;
+        if (lastFaceInTile[tile] != static_cast<int>(f))
+        {
+          lastFaceInTile[tile] = static_cast<int>(f);
+          tileFaces[tile].push_back(static_cast<std::uint32_t>(f));
+        }
+      }
+    }
+  }
+
+  // Every (face, texel) pair that may hold a pore of the face, per tile, in the canonical order
+  // (face, row, column): growth walks these and nothing else.
+  tiles_.assign(tileFaces.size(), {});
+  for (std::size_t tile = 0; tile < tileFaces.size(); ++tile)
+  {
+    const int tileX = static_cast<int>(tile % static_cast<std::size_t>(tilesX_));
+    const int ty0 = static_cast<int>(tile / static_cast<std::size_t>(tilesX_)) * kTileSize;
+    const int ty1 = std::min(height_, ty0 + kTileSize) - 1;
+    TileMesh& out = tiles_[tile];
+    for (const std::uint32_t f : tileFaces[tile])
+    {
+      const FaceRecord& r = faces[f];
+      const auto local = static_cast<std::uint32_t>(out.faces.size());
+      const std::size_t fragmentsBefore = out.fragments.size();
+      for (int y = std::max(r.y0, ty0); y <= std::min(r.y1, ty1); ++y)
+      {
+        // Only the texels of this row that the triangle reaches: faces stretched by a mapping
+        // (near a cylinder's axis) have wide boxes but thin rows.
+        int xBegin = r.x0;
+        int xEnd = r.x1;
+        if (xEnd - xBegin > 2)
+        {
+          float spanMin = 0.0f;
+          float spanMax = 0.0f;
+          if (!rowSpan(r.uv, static_cast<float>(y), static_cast<float>(y + 1), spanMin, spanMax))
+          {
+            continue;
+          }
+          xBegin = std::max(xBegin, floorToInt(spanMin));
+          xEnd = std::min(xEnd, floorToInt(spanMax));
+        }
+        for (int x = xBegin; x <= xEnd; ++x)
+        {
+          if (wrapIndex(x, width_) / kTileSize == tileX &&
+            triangleMeetsTexel(r.uv, x, y, kFragmentMargin))
+          {
+            out.fragments.push_back({ local, x, y });
+          }
+        }
+      }
+      if (out.fragments.size() > fragmentsBefore)
+      {
+        out.faces.push_back(r);
+      }
+    }
+    out.faces.shrink_to_fit();
+    out.fragments.shrink_to_fit();
+  }
+}
+
+void HairGrower::resolveVolume()
+{
+  switch (style_->volume.kind)
+  {
+    case VolumeKind::None:
+      volume_.reset();
+      break;
+    case VolumeKind::Explicit:
+      volume_ = style_->volume.volume;
+      break;
+    case VolumeKind::Fitted:
+      if (parametric_ != nullptr && parametric_->exactVolume())
+      {
+        volume_ = parametric_->exactVolume(); // the volume fits the surface exactly
+      }
+      else
+      {
+        volume_ = fitBoundingEllipsoid(mesh_.positions, style_->volume.fitScale);
+      }
+      break;
+  }
+}
+
+Groom HairGrower::grow(int threads) const
+{
+  Groom groom(style_->growth.segments + 1, tilesX_, tilesY_, kTileSize);
+  parallelFor(groom.tileCount(), threads, [&](std::size_t i) { growTile(i, groom.tile(i)); });
+  return groom;
+}
+
+Groom HairGrower::emptyGroom() const
+{
+  return { style_->growth.segments + 1, tilesX_, tilesY_, kTileSize };
+}
+
+void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles, int threads) const
+{
+  if (groom.nodesPerStrand() != style_->growth.segments + 1 || groom.tilesX() != tilesX_ ||
+    groom.tilesY() != tilesY_)
+  {
+    groom = grow(threads); // segments or resolution changed: nothing of the old groom fits
+    return;
+  }
+  parallelFor(tiles.size(), threads, [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i])); });
+}
+
+void HairGrower::regrowAll(Groom& groom, int threads) const
+{
+  std::vector<std::size_t> all(groom.tileCount());
+  for (std::size_t i = 0; i < all.size(); ++i)
+  {
+    all[i] = i;
+  }
+  regrowTiles(groom, all, threads);
+}
+
+std::vector<std::size_t> HairGrower::regrow(Groom& groom, const TexelRect& rect, int threads) const
+{
+  std::vector<std::size_t> tiles = tilesCovering(rect);
+  regrowTiles(groom, tiles, threads);
+  return tiles;
+}
+
+std::vector<std::size_t> HairGrower::tilesCovering(const TexelRect& rect) const
+{
+  std::vector<char> hit(static_cast<std::size_t>(tilesX_) * tilesY_, 0);
+  const bool wraps = isAnalytic() ? parametric_->wrapsU() : mapping_.wrapsU();
+  const int y0 = std::max(0, rect.y0);
+  const int y1 = std::min(height_, rect.y1);
+  int x0 = rect.x0;
+  int x1 = rect.x1;
+  if (!wraps)
+  {
+    x0 = std::max(0, x0);
+    x1 = std::min(width_, x1);
+  }
+  else if (x1 - x0 > width_)
+  {
+    x1 = x0 + width_;
+  }
+  for (int y = y0; y < y1; y += 1)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      hit[static_cast<std::size_t>(y / kTileSize) * tilesX_ + wrapIndex(x, width_) / kTileSize] = 1;
+    }
+  }
+  std::vector<std::size_t> tiles;
+  for (std::size_t i = 0; i < hit.size(); ++i)
+  {
+    if (hit[i])
+    {
+      tiles.push_back(i);
+    }
+  }
+  return tiles;
+}
+
+TexelRect HairGrower::placementRectForMapRect(const TexelRect& rect, int width, int height) const
+{
+  const auto scaleDown = [](int v, int from, int to)
+  { return static_cast<int>(std::floor(static_cast<double>(v) * to / from)); };
+  const auto scaleUp = [](int v, int from, int to)
+  { return static_cast<int>(std::ceil(static_cast<double>(v) * to / from)); };
+  return { scaleDown(rect.x0, width, width_), scaleDown(rect.y0, height, height_),
+    scaleUp(rect.x1, width, width_), scaleUp(rect.y1, height, height_) };
+}
+
+void HairGrower::growTile(std::size_t tile, StrandTile& out) const
+{
+  TileScratch& scratch = tScratch;
+  scratch.clear();
+  if (tile == static_cast<std::size_t>(tilesX_) * tilesY_)
+  {
+    for (const SingleStrand& s : style_->singleStrands)
+    {
+      const float len = glm::length(s.direction);
+      scratch.seeds.push_back({ s.root, len > 0.0f ? s.direction / len : glm::vec3(0, 0, 1), s.length });
+      scratch.colours.push_back(s.colour);
+      scratch.texels.push_back(Groom::kSingleStrandTexel);
+    }
+  }
+  else
+  {
+    const int tileX = static_cast<int>(tile % tilesX_);
+    const int tileY = static_cast<int>(tile / tilesX_);
+    if (isAnalytic())
+    {
+      growParametricTile(tileX, tileY);
+    }
+    else
+    {
+      growMeshTile(tileX, tileY);
+    }
+  }
+
+  const GrowthParameters& g = style_->growth;
+  CantileverParameters cantilever;
+  cantilever.segments = g.segments;
+  cantilever.stiffness = g.stiffness;
+  cantilever.gravity = g.gravity;
+  cantilever.gravityDirection = g.gravityDirection;
+  cantilever.volume = volume_ ? &*volume_ : nullptr;
+
+  const std::size_t nodesPerStrand = static_cast<std::size_t>(g.segments) + 1;
+  out.nodes.resize(scratch.seeds.size() * nodesPerStrand);
+  if (out.nodes.capacity() > out.nodes.size() + out.nodes.size() / 4 + 64)
+  {
+    out.nodes.shrink_to_fit();
+  }
+  growCantileverStrands(scratch.seeds, cantilever, out.nodes.data());
+  assignExact(out.colours, scratch.colours);
+  assignExact(out.texels, scratch.texels);
+  out.lengths.resize(scratch.seeds.size());
+  for (std::size_t i = 0; i < scratch.seeds.size(); ++i)
+  {
+    out.lengths[i] = scratch.seeds[i].length;
+  }
+  if (out.lengths.capacity() > out.lengths.size() + out.lengths.size() / 4 + 16)
+  {
+    out.lengths.shrink_to_fit();
+  }
+  ++out.revision;
+}
+
+void HairGrower::growMeshTile(int tileX, int tileY) const
+{
+  TileScratch& scratch = tScratch;
+  const GrowthParameters& g = style_->growth;
+  const StrandFactory factory{ *style_, width_, height_ };
+  const bool perArea = g.densityMode == DensityMode::PerArea;
+  const int ty0 = tileY * kTileSize;
+  const std::size_t tile = static_cast<std::size_t>(tileY) * tilesX_ + tileX;
+  const glm::vec2 inverseSize(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_));
+
+  const TileMesh& tileMesh = tiles_[tile];
+  for (const Fragment& fragment : tileMesh.fragments)
+  {
+    const FaceRecord& r = tileMesh.faces[fragment.face];
+    const std::uint32_t f = r.id;
+    const glm::vec2 e1 = r.uv[1] - r.uv[0];
+    const glm::vec2 e2 = r.uv[2] - r.uv[0];
+    const int x = fragment.x;
+    const int y = fragment.y;
+    const int wx = wrapIndex(x, width_);
+    const auto texel = static_cast<std::uint32_t>(y * width_ + wx);
+    const Candidate* candidates = nullptr;
+    std::uint32_t count = 0;
+    float length = 0.0f;
+    if (perArea)
+    {
+      const float density = style_->placement.density(wx, y);
+      length = factory.baseLength(wx, y);
+      if (density <= 0.0f || length <= 0.0f)
+      {
+        continue;
+      }
+      // Each face draws its own pores, in proportion to its object-space area.
+      const std::uint64_t key = hashKey(hashKey(g.seed, texel), 0x100000000ull + f);
+      KeyedRandom countRng(key);
+      count = stochasticCount(g.maxDensity * density * r.areaRatio, countRng);
+      scratch.candidates.resize(count);
+      for (std::uint32_t k = 0; k < count; ++k)
+      {
+        const std::uint64_t poreKey = hashKey(key, k + 1);
+        KeyedRandom rng(poreKey);
+        const float u = rng.uniform();
+        scratch.candidates[k] = { glm::vec2(u, rng.uniform()), poreKey };
+      }
+      candidates = scratch.candidates.data();
+    }
+    else
+    {
+      // The texel's pores are shared by every face over it; each face keeps those inside
+      // it. Drawn (with the texel's length) once per tile and texel, not once per face.
+      const std::size_t local =
+        static_cast<std::size_t>(y - ty0) * kTileSize + static_cast<std::size_t>(wx - tileX * kTileSize);
+      if (scratch.candidateStart[local] < 0)
+      {
+        const float density = style_->placement.density(wx, y);
+        const float texelLength = factory.baseLength(wx, y);
+        std::uint32_t n = 0;
+        scratch.candidateStart[local] = static_cast<std::int32_t>(scratch.candidates.size());
+        if (density > 0.0f && texelLength > 0.0f)
+        {
+          const std::uint64_t texelKey = hashKey(g.seed, texel);
+          KeyedRandom countRng(texelKey);
+          n = stochasticCount(g.maxDensity * density, countRng);
+          for (std::uint32_t k = 0; k < n; ++k)
+          {
+            const std::uint64_t poreKey = hashKey(texelKey, k + 1);
+            KeyedRandom rng(poreKey);
+            const float u = rng.uniform();
+            scratch.candidates.push_back({ glm::vec2(u, rng.uniform()), poreKey });
+          }
+        }
+        scratch.candidateCount[local] = n;
+        scratch.candidateLength[local] = texelLength;
+      }
+      count = scratch.candidateCount[local];
+      if (count == 0)
+      {
+        continue;
+      }
+      candidates = scratch.candidates.data() + scratch.candidateStart[local];
+      length = scratch.candidateLength[local];
+    }
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      const glm::vec2 q = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
+      const glm::vec2 e = q - r.uv[0];
+      const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
+      const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
+      const float b0 = 1.0f - b1 - b2;
+      if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+      {
+        continue;
+      }
+      const glm::vec3 root = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
+      glm::vec3 normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
+      const float normalLength = glm::length(normal);
+      normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+      // The strand's own draws continue the pore's stream after its two position draws.
+      KeyedRandom rng(candidates[k].key, 2);
+      factory.make(root, normal, q * inverseSize, length, texel, rng, scratch);
+    }
+  }
+}
+
+void HairGrower::growParametricTile(int tileX, int tileY) const
+{
+  TileScratch& scratch = tScratch;
+  const GrowthParameters& g = style_->growth;
+  const StrandFactory factory{ *style_, width_, height_ };
+  const float du = 1.0f / static_cast<float>(width_);
+  const float dv = 1.0f / static_cast<float>(height_);
+  for (int y = tileY * kTileSize; y < std::min(height_, (tileY + 1) * kTileSize); ++y)
+  {
+    for (int x = tileX * kTileSize; x < std::min(width_, (tileX + 1) * kTileSize); ++x)
+    {
+      const float density = style_->placement.density(x, y);
+      const float length = factory.baseLength(x, y);
+      if (density <= 0.0f || length <= 0.0f)
+      {
+        continue;
+      }
+      const auto texel = static_cast<std::uint32_t>(y * width_ + x);
+      const std::uint64_t key = hashKey(g.seed, texel);
+      KeyedRandom countRng(key);
+      const std::uint32_t count = stochasticCount(parametricTexelRate(x, y), countRng);
+      for (std::uint32_t k = 0; k < count; ++k)
+      {
+        KeyedRandom rng(hashKey(key, k + 1));
+        const float ru = rng.uniform(); // two statements: argument order is unspecified
+        const float rv = rng.uniform();
+        const glm::vec2 uv((static_cast<float>(x) + ru) * du, (static_cast<float>(y) + rv) * dv);
+        const SurfacePoint p = parametric_->evaluate(uv.x, uv.y);
+        factory.make(p.position, p.normal, uv, length, texel, rng, scratch);
+      }
+    }
+  }
+}
+
+float HairGrower::parametricTexelRate(int x, int y) const
+{
+  const GrowthParameters& g = style_->growth;
+  float rate = g.maxDensity * style_->placement.density(x, y);
+  if (g.densityMode == DensityMode::PerArea)
+  {
+    // Strands per unit area × the texel's patch area, |∂P/∂u × ∂P/∂v| du dv at its centre.
+    const float du = 1.0f / static_cast<float>(width_);
+    const float dv = 1.0f / static_cast<float>(height_);
+    const SurfacePoint c = parametric_->evaluate((static_cast<float>(x) + 0.5f) * du,
+      (static_cast<float>(y) + 0.5f) * dv);
+    rate *= glm::length(glm::cross(c.dPdu, c.dPdv)) * du * dv;
+  }
+  return rate;
+}
+
+double HairGrower::expectedStrandCount() const
+{
+  const GrowthParameters& g = style_->growth;
+  const bool perArea = g.densityMode == DensityMode::PerArea;
+  const StrandFactory factory{ *style_, width_, height_ };
+  double total = 0.0;
+  if (isAnalytic())
+  {
+    for (int y = 0; y < height_; ++y)
+    {
+      for (int x = 0; x < width_; ++x)
+      {
+        if (factory.baseLength(x, y) > 0.0f)
+        {
+          total += parametricTexelRate(x, y);
+        }
+      }
+    }
+    return total;
+  }
+  // Each (face, texel) pair that can hold pores is one fragment of one tile.
+  for (const TileMesh& tileMesh : tiles_)
+  {
+    for (const Fragment& fragment : tileMesh.fragments)
+    {
+      const FaceRecord& r = tileMesh.faces[fragment.face];
+      const int wx = wrapIndex(fragment.x, width_);
+      const float density = style_->placement.density(wx, fragment.y);
+      if (density <= 0.0f || factory.baseLength(wx, fragment.y) <= 0.0f)
+      {
+        continue;
+      }
+      const double rate = g.maxDensity * density * (perArea ? r.areaRatio : 1.0f);
+      total += rate * clippedArea(r.uv, fragment.x, fragment.y);
+    }
+  }
+  return total;
+}
+
+std::size_t HairGrower::countPenetratingNodes(const Groom& groom) const
+{
+  if (!volume_)
+  {
+    return 0;
+  }
+  std::size_t count = 0;
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  for (const StrandTile& tile : groom.tiles())
+  {
+    for (std::size_t s = 0; s < tile.strandCount(); ++s)
+    {
+      const glm::vec3* nodes = tile.nodes.data() + s * n;
+      const float target = collisionLevel(*volume_, nodes[0]) * (1.0f - 1e-4f);
+      for (std::size_t i = 1; i < n; ++i)
+      {
+        count += volume_->level(nodes[i]) < target ? 1 : 0;
+      }
+    }
+  }
+  return count;
+}
+} // namespace hair

@@ -1,0 +1,547 @@
+// Style files: parameter and map round trips, signed comb encodings, and every refusal.
+#include "hair/core/Error.h"
+#include "hair/io/ImageIO.h"
+#include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+class StyleIOTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    static std::atomic<int> counter{ 0 };
+    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+    dir_ = fs::temp_directory_path() /
+      ("follicle_style_io_" + std::to_string(stamp) + "_" + std::to_string(counter++));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override
+  {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  fs::path writeJson(const std::string& text, const std::string& name = "beard.json") const
+  {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+  /// The message loadStyle throws for @p text, or "" when it loads.
+  std::string loadError(const std::string& text) const
+  {
+    const fs::path p = writeJson(text);
+    try
+    {
+      (void)hair::loadStyle(p);
+    }
+    catch (const hair::Error& e)
+    {
+      return e.what();
+    }
+    return {};
+  }
+
+  fs::path dir_;
+};
+
+/// A style with every parameter away from its default.
+hair::Style fullStyle(int w, int h, hair::PixelEncoding encoding)
+{
+  hair::Style s;
+  s.name = "full beard \"v2\" \xC3\xA9";
+  s.mapping.kind = hair::MappingKind::Spherical;
+  s.mapping.fitToSurface = false;
+  s.mapping.centre = { 0.1f, -2.5f, 3.0f };
+  s.mapping.axis = { 0.0f, 0.0f, 1.0f };
+  s.mapping.front = { 1.0f / 3.0f, 0.7f, 0.0f };
+  s.mapping.heightMin = -0.3f;
+  s.mapping.heightMax = 7.25f;
+  s.growth.seed = 18446744073709551557ULL; // needs all 64 bits
+  s.growth.densityMode = hair::DensityMode::PerArea;
+  s.appearance.kajiyaKay = true;
+  s.appearance.rootToTip = 0.35f;
+  s.growth.maxDensity = 123.456f;
+  s.growth.maxLength = 0.1f;
+  s.growth.maxGrowthRate = 2.5f;
+  s.growth.time = 3.75f;
+  s.growth.segments = 31;
+  s.growth.stiffness = 1e-3f;
+  s.growth.gravity = 9.81f;
+  s.growth.gravityDirection = { 0.0f, 0.0f, -1.0f };
+  s.growth.directionJitter = 0.33f;
+  s.growth.lengthJitter = 0.2f;
+  s.growth.colourJitter = 0.01f;
+  s.growth.combScale = -1.5f;
+  s.volume.kind = hair::VolumeKind::Explicit;
+  s.volume.fitScale = 1.1f;
+  s.volume.volume.centre = { 1.0f, 2.0f, 3.0f };
+  s.volume.volume.radii = { 4.0f, 5.0f, 6.5f };
+  s.volume.volume.axes = glm::mat3(0.0f, 1.0f, 0.0f, -1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+  s.singleStrands = { { { 0.1f, 0.2f, 0.3f }, { 0.0f, 1.0f, 0.0f }, 0.05f, { 0.9f, 0.8f, 0.7f } },
+    { { -1.0f, 0.0f, 2.0f }, { 1.0f, 1.0f, 0.0f }, 2.0f, { 0.0f, 0.0f, 0.0f } } };
+  s.placementFile = "maps/placement.png";
+  s.colourFile = "colour_map.png";
+  s.combFile = "comb.png";
+  const float levels = encoding == hair::PixelEncoding::UInt16 ? 65535.0f : 255.0f;
+  s.placement.image = hair::Image(w, h, 3, 0.0f, encoding);
+  s.colour.image = hair::Image(w / 2 + 1, h / 2 + 1, 3, 0.0f, encoding); // other resolution
+  s.comb.image = hair::Image(w, h, 3, 0.0f, encoding);
+  int k = 0;
+  for (hair::Image* image : { &s.placement.image, &s.colour.image, &s.comb.image })
+  {
+    for (float& v : image->pixels())
+    {
+      v = static_cast<float>((k++ * 97) % 256) / 255.0f;
+      if (encoding != hair::PixelEncoding::Float)
+      {
+        v = std::round(v * levels) / levels;
+      }
+    }
+  }
+  for (float& v : s.comb.image.pixels())
+  {
+    v = 2.0f * v - 1.0f; // signed, in [-1, 1]
+  }
+  return s;
+}
+
+void expectSameParameters(const hair::Style& a, const hair::Style& b)
+{
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.mapping.kind, b.mapping.kind);
+  EXPECT_EQ(a.mapping.fitToSurface, b.mapping.fitToSurface);
+  EXPECT_EQ(a.mapping.centre, b.mapping.centre);
+  EXPECT_EQ(a.mapping.axis, b.mapping.axis);
+  EXPECT_EQ(a.mapping.front, b.mapping.front);
+  EXPECT_EQ(a.mapping.heightMin, b.mapping.heightMin);
+  EXPECT_EQ(a.mapping.heightMax, b.mapping.heightMax);
+  const hair::GrowthParameters& g = a.growth;
+  const hair::GrowthParameters& h = b.growth;
+  EXPECT_EQ(g.seed, h.seed);
+  EXPECT_EQ(g.densityMode, h.densityMode);
+  EXPECT_EQ(g.maxDensity, h.maxDensity);
+  EXPECT_EQ(g.maxLength, h.maxLength);
+  EXPECT_EQ(g.maxGrowthRate, h.maxGrowthRate);
+  EXPECT_EQ(g.time, h.time);
+  EXPECT_EQ(g.segments, h.segments);
+  EXPECT_EQ(g.stiffness, h.stiffness);
+  EXPECT_EQ(g.gravity, h.gravity);
+  EXPECT_EQ(g.gravityDirection, h.gravityDirection);
+  EXPECT_EQ(g.directionJitter, h.directionJitter);
+  EXPECT_EQ(g.lengthJitter, h.lengthJitter);
+  EXPECT_EQ(g.colourJitter, h.colourJitter);
+  EXPECT_EQ(g.combScale, h.combScale);
+  EXPECT_EQ(a.volume.kind, b.volume.kind);
+  EXPECT_EQ(a.volume.fitScale, b.volume.fitScale);
+  EXPECT_EQ(a.volume.volume.centre, b.volume.volume.centre);
+  EXPECT_EQ(a.volume.volume.radii, b.volume.volume.radii);
+  EXPECT_EQ(a.volume.volume.axes, b.volume.volume.axes);
+  EXPECT_EQ(a.appearance.kajiyaKay, b.appearance.kajiyaKay);
+  EXPECT_EQ(a.appearance.rootToTip, b.appearance.rootToTip);
+  EXPECT_EQ(a.singleStrands, b.singleStrands);
+  EXPECT_EQ(a.placementFile, b.placementFile);
+  EXPECT_EQ(a.colourFile, b.colourFile);
+  EXPECT_EQ(a.combFile, b.combFile);
+}
+
+void expectNear(const hair::Image& a, const hair::Image& b, float tolerance, const char* what)
+{
+  ASSERT_EQ(a.width(), b.width()) << what;
+  ASSERT_EQ(a.height(), b.height()) << what;
+  ASSERT_EQ(a.channels(), b.channels()) << what;
+  EXPECT_EQ(a.encoding(), b.encoding()) << what;
+  for (std::size_t i = 0; i < a.pixels().size(); ++i)
+  {
+    ASSERT_NEAR(a.pixels()[i], b.pixels()[i], tolerance) << what << " at index " << i;
+  }
+}
+
+TEST_F(StyleIOTest, RoundTripsEveryParameterAndStrand)
+{
+  const hair::Style original = fullStyle(8, 6, hair::PixelEncoding::UInt8);
+  const fs::path file = dir_ / "beard.json";
+  hair::saveStyle(original, file);
+  EXPECT_TRUE(fs::exists(dir_ / "maps" / "placement.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "colour_map.png"));
+  const hair::Style loaded = hair::loadStyle(file);
+  expectSameParameters(original, loaded);
+  // The maps hold 8-bit codes (k / 255), so they come back exactly; comb within float
+  // rounding of v = 2c - 1.
+  expectNear(loaded.placement.image, original.placement.image, 0.0f, "placement");
+  expectNear(loaded.colour.image, original.colour.image, 0.0f, "colour");
+  expectNear(loaded.comb.image, original.comb.image, 1e-6f, "comb");
+}
+
+TEST_F(StyleIOTest, MapsRoundTripExactlyIn16BitAndFloat)
+{
+  for (const auto encoding : { hair::PixelEncoding::UInt16, hair::PixelEncoding::Float })
+  {
+    hair::Style original = fullStyle(7, 5, encoding);
+    const std::string ext = encoding == hair::PixelEncoding::Float ? ".exr" : ".tif";
+    original.placementFile = "placement" + ext;
+    original.colourFile = "colour" + ext;
+    original.combFile = "comb" + ext;
+    const fs::path file = dir_ / ("style" + ext + ".json");
+    hair::saveStyle(original, file);
+    const hair::Style loaded = hair::loadStyle(file);
+    expectSameParameters(original, loaded);
+    expectNear(loaded.placement.image, original.placement.image, 0.0f, ext.c_str());
+    expectNear(loaded.colour.image, original.colour.image, 0.0f, ext.c_str());
+    expectNear(loaded.comb.image, original.comb.image, 0.0f, ext.c_str());
+  }
+}
+
+TEST_F(StyleIOTest, SphereAndFittedVolumesRoundTrip)
+{
+  hair::Style s = hair::makeEmptyStyle(4);
+  s.volume.kind = hair::VolumeKind::Explicit;
+  s.volume.volume.radii = glm::vec3(2.5f);
+  hair::saveStyle(s, dir_ / "sphere.json");
+  std::ifstream in(dir_ / "sphere.json");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  EXPECT_NE(text.find("\"kind\": \"sphere\""), std::string::npos) << text;
+  expectSameParameters(s, hair::loadStyle(dir_ / "sphere.json"));
+
+  s.volume.kind = hair::VolumeKind::Fitted;
+  s.volume.fitScale = 0.75f;
+  hair::saveStyle(s, dir_ / "fitted.json");
+  expectSameParameters(s, hair::loadStyle(dir_ / "fitted.json"));
+}
+
+TEST_F(StyleIOTest, SignedCombRoundTripsIn8Bit16BitAndFloat)
+{
+  struct Case
+  {
+    hair::PixelEncoding encoding;
+    const char* comb;
+    float firstTripTolerance;
+  };
+  // A comb step is 2 / (2^bits - 1) (v = 2c - 1), so quantisation errs by up to half of it.
+  for (const Case& c : { Case{ hair::PixelEncoding::UInt8, "comb.png", 1.0f / 255.0f + 1e-6f },
+         Case{ hair::PixelEncoding::UInt16, "comb.png", 1.0f / 65535.0f + 1e-7f },
+         Case{ hair::PixelEncoding::UInt16, "comb.tif", 1.0f / 65535.0f + 1e-7f },
+         Case{ hair::PixelEncoding::Float, "comb.exr", 0.0f } })
+  {
+    hair::Style s = hair::makeEmptyStyle(5);
+    s.combFile = c.comb;
+    s.comb.image = hair::Image(5, 3, 3, 0.0f, c.encoding);
+    const float values[] = { -1.0f, -0.5f, 0.0f, 0.25f, 1.0f, -0.999f, 0.75f };
+    for (std::size_t i = 0; i < s.comb.image.pixels().size(); ++i)
+    {
+      s.comb.image.pixels()[i] = values[i % 7];
+    }
+    if (c.encoding == hair::PixelEncoding::Float)
+    {
+      s.comb.image.pixels()[0] = -7.5f; // float combs are not limited to [-1, 1]
+    }
+    const std::string label =
+      std::string(c.comb) + " " + std::to_string(static_cast<int>(c.encoding));
+    const fs::path file = dir_ / ("comb" + std::to_string(static_cast<int>(c.encoding)) + ".json");
+    hair::saveStyle(s, file);
+    const hair::Style once = hair::loadStyle(file);
+    expectNear(once.comb.image, s.comb.image, c.firstTripTolerance, label.c_str());
+    // -1 and 1 are exact codes in every encoding.
+    EXPECT_EQ(once.comb.image.pixels()[7], -1.0f) << label;
+    EXPECT_EQ(once.comb.image.pixels()[4], 1.0f) << label;
+    // Once quantised, saving and loading again is exact.
+    hair::saveStyle(once, file);
+    expectNear(hair::loadStyle(file).comb.image, once.comb.image, 0.0f, label.c_str());
+  }
+}
+
+TEST_F(StyleIOTest, CombDecodesNormalMapEncoding)
+{
+  hair::Image encoded(1, 1, 3, 0.0f, hair::PixelEncoding::UInt8);
+  encoded.at(0, 0, 0) = 0.0f;
+  encoded.at(0, 0, 1) = 128.0f / 255.0f;
+  encoded.at(0, 0, 2) = 1.0f;
+  hair::writeImage(encoded, dir_ / "c.png", hair::PixelEncoding::UInt8);
+  const hair::Style s =
+    hair::loadStyle(writeJson(R"({"follicle_style": 1, "maps": {"comb": "c.png"}})"));
+  EXPECT_EQ(s.comb.image.at(0, 0, 0), -1.0f);
+  EXPECT_NEAR(s.comb.image.at(0, 0, 1), 0.0f, 1.0f / 255.0f + 1e-6f); // 2 * 128/255 - 1
+  EXPECT_EQ(s.comb.image.at(0, 0, 2), 1.0f);
+}
+
+TEST_F(StyleIOTest, MissingFieldsTakeDefaults)
+{
+  const hair::Style s =
+    hair::loadStyle(writeJson(R"({"follicle_style": 1, "unknown_key": [1, {}]})"));
+  const hair::Style defaults;
+  expectSameParameters(s, defaults);
+  EXPECT_EQ(s.placement.image.width(), 256);
+  EXPECT_EQ(s.placement.image.height(), 256);
+  EXPECT_EQ(s.placement.image.at(10, 20, 0), 0.0f);
+  EXPECT_EQ(s.colour.image.width(), 256);
+  EXPECT_EQ(s.colour.image.at(3, 4, 0), 0.25f);
+  EXPECT_EQ(s.colour.image.at(3, 4, 1), 0.15f);
+  EXPECT_EQ(s.colour.image.at(3, 4, 2), 0.08f);
+  EXPECT_EQ(s.comb.image.at(255, 255, 2), 0.0f);
+
+  // Partly given sections keep the defaults of the rest, and unknown keys are ignored.
+  const hair::Style partial = hair::loadStyle(writeJson(
+    R"({"follicle_style": 1, "growth": {"segments": 7, "future": true}, "mapping": {"kind": "uv"}})"));
+  EXPECT_EQ(partial.growth.segments, 7);
+  EXPECT_EQ(partial.growth.maxDensity, defaults.growth.maxDensity);
+  EXPECT_EQ(partial.mapping.kind, hair::MappingKind::ExplicitUV);
+  EXPECT_EQ(partial.mapping.axis, defaults.mapping.axis);
+}
+
+TEST_F(StyleIOTest, MissingMapsTakeThePlacementResolution)
+{
+  hair::writeImage(hair::Image(32, 16, 3, 0.5f), dir_ / "p.png", hair::PixelEncoding::UInt8);
+  const hair::Style s =
+    hair::loadStyle(writeJson(R"({"follicle_style": 1, "maps": {"placement": "p.png"}})"));
+  EXPECT_EQ(s.placement.image.width(), 32);
+  EXPECT_EQ(s.colour.image.width(), 32);
+  EXPECT_EQ(s.colour.image.height(), 16);
+  EXPECT_EQ(s.comb.image.width(), 32);
+  EXPECT_EQ(s.comb.image.height(), 16);
+  EXPECT_EQ(s.colour.image.at(31, 15, 0), 0.25f);
+}
+
+TEST_F(StyleIOTest, MakeEmptyStyle)
+{
+  const hair::Style s = hair::makeEmptyStyle(16);
+  EXPECT_EQ(s.placement.width(), 16);
+  EXPECT_EQ(s.placement.density(15, 15), 0.0f);
+  EXPECT_EQ(s.colour.colour(7, 7), glm::vec3(0.25f, 0.15f, 0.08f));
+  EXPECT_EQ(s.comb.vector(0, 0), glm::vec3(0.0f));
+  EXPECT_THROW((void)hair::makeEmptyStyle(0), hair::Error);
+}
+
+TEST_F(StyleIOTest, FourChannelMapsAcceptedAlphaIgnored)
+{
+  hair::writeImage(hair::Image(4, 4, 4, 0.5f), dir_ / "rgba.png", hair::PixelEncoding::UInt8);
+  const hair::Style s =
+    hair::loadStyle(writeJson(R"({"follicle_style": 1, "maps": {"colour": "rgba.png"}})"));
+  EXPECT_EQ(s.colour.image.channels(), 3);
+  EXPECT_EQ(s.colour.image.at(1, 1, 0), 128.0f / 255.0f);
+}
+
+TEST_F(StyleIOTest, OneAndTwoChannelMapsRefused)
+{
+  hair::writeImage(hair::Image(4, 4, 1, 0.5f), dir_ / "grey.png", hair::PixelEncoding::UInt8);
+  hair::writeImage(hair::Image(4, 4, 2, 0.5f), dir_ / "ga.png", hair::PixelEncoding::UInt8);
+  std::string message = loadError(R"({"follicle_style": 1, "maps": {"placement": "grey.png"}})");
+  EXPECT_NE(message.find("maps.placement: \"grey.png\" has 1 channel;"), std::string::npos)
+    << message;
+  message = loadError(R"({"follicle_style": 1, "maps": {"comb": "ga.png"}})");
+  EXPECT_NE(message.find("maps.comb: \"ga.png\" has 2 channels;"), std::string::npos) << message;
+}
+
+TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
+{
+  struct Case
+  {
+    const char* json;
+    const char* expected; // after "<file>: "
+  };
+  const Case cases[] = {
+    { R"("growth": {"max_length": "1"})", "growth.max_length: expected a number, got a string" },
+    { R"("growth": {"max_length": -1})", "growth.max_length: -1 must not be negative" },
+    { R"("growth": {"max_density": -0.5})", "growth.max_density: -0.5 must not be negative" },
+    { R"("growth": {"max_density": 10001})",
+      "growth.max_density: 10001 is above the maximum 10000" },
+    { R"("growth": {"max_growth_rate": -2})", "growth.max_growth_rate: -2 must not be negative" },
+    { R"("growth": {"segments": 0})", "growth.segments: 0 is outside [1, 255]" },
+    { R"("growth": {"segments": 256})", "growth.segments: 256 is outside [1, 255]" },
+    { R"("growth": {"segments": 2.5})", "growth.segments: expected an integer, got 2.5" },
+    { R"("growth": {"stiffness": 0})", "growth.stiffness: 0 must be positive" },
+    { R"("growth": {"seed": -1})", "growth.seed: expected an integer in [0, 2^64), got -1" },
+    { R"("growth": {"gravity": 1e39})",
+      "growth.gravity: number 1e39 is out of range (not finite as a float)" },
+    { R"("growth": {"gravity_direction": [0, 0, 0]})",
+      "growth.gravity_direction: must not be the zero vector" },
+    { R"("growth": {"density_mode": "lots"})",
+      "growth.density_mode: unknown value \"lots\"; expected one of \"per_texel\", \"per_area\"" },
+    { R"("growth": 3)", "growth: expected an object, got a number" },
+    { R"("appearance": {"shading": "phong"})",
+      "appearance.shading: expected \"flat\" or \"kajiya-kay\", got \"phong\"" },
+    { R"("appearance": {"root_to_tip": 1.5})", "appearance.root_to_tip: 1.5 is above the maximum 1" },
+    { R"("mapping": {"axis": [0, 0, 0]})", "mapping.axis: must not be the zero vector" },
+    { R"("mapping": {"axis": [0, 1]})",
+      "mapping.axis: expected an array of 3 numbers, got 2 elements" },
+    { R"("mapping": {"centre": [0, "x", 0]})",
+      "mapping.centre[1]: expected a number, got a string" },
+    { R"("mapping": {"front": [0, 2, 0]})", "mapping.front: must not be parallel to mapping.axis" },
+    { R"("mapping": {"kind": "conical"})", "mapping.kind: unknown value \"conical\"" },
+    { R"("mapping": {"fit_to_surface": 1})",
+      "mapping.fit_to_surface: expected a boolean, got a number" },
+    { R"("mapping": {"height_range": [1, 1]})", "mapping.height_range: min 1 must be below max 1" },
+    { R"("bounding_volume": {"fit_scale": 0})", "bounding_volume.fit_scale: 0 must be positive" },
+    { R"("bounding_volume": {"fit_scale": 4.5})",
+      "bounding_volume.fit_scale: 4.5 is above the maximum 4" },
+    { R"("bounding_volume": {"kind": "ellipsoid", "radii": [1, 0, 1]})",
+      "bounding_volume.radii[1]: 0 must be positive" },
+    { R"("bounding_volume": {"kind": "sphere", "radius": -1})",
+      "bounding_volume.radius: -1 must be positive" },
+    { R"("bounding_volume": {"axes": [[1, 0, 0], [1, 0, 0], [0, 0, 1]]})",
+      "bounding_volume.axes: the axes must be orthonormal" },
+    { R"("single_strands": [{"length": 1}, {"length": -1}])",
+      "single_strands[1].length: -1 must not be negative" },
+    { R"("single_strands": [{"direction": [0, 0, 0]}])",
+      "single_strands[0].direction: must not be the zero vector" },
+    { R"("single_strands": [5])", "single_strands[0]: expected an object, got a number" },
+    { R"("name": 5)", "name: expected a string, got a number" },
+    { R"("maps": {"colour": true})", "maps.colour: expected a string, got a boolean" },
+  };
+  for (const Case& c : cases)
+  {
+    const std::string json = std::string(R"({"follicle_style": 1, )") + c.json + "}";
+    const std::string message = loadError(json);
+    const std::string prefix = (dir_ / "beard.json").string() + ": " + c.expected;
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << "for " << json;
+  }
+}
+
+TEST_F(StyleIOTest, InvalidJsonGivesLineAndColumn)
+{
+  const std::string message = loadError("{\n  \"follicle_style\": 1,\n  \"name\": oops\n}");
+  EXPECT_EQ(message,
+    (dir_ / "beard.json").string() + ": invalid JSON at 3:11: unexpected 'o', expected a value");
+  EXPECT_EQ(loadError("[]"), (dir_ / "beard.json").string() + ": expected an object, got an array");
+}
+
+TEST_F(StyleIOTest, VersionIsRequiredAndFutureVersionsRefused)
+{
+  const std::string file = (dir_ / "beard.json").string();
+  EXPECT_EQ(loadError(R"({"follicle_style": 2})"),
+    file + ": written by a newer Follicle (version 2); this build reads up to 1");
+  EXPECT_EQ(loadError(R"({"name": "x"})"),
+    file + ": not a Follicle style: the \"follicle_style\" version field is missing");
+  EXPECT_EQ(
+    loadError(R"({"follicle_style": 0})"), file + ": follicle_style: 0 is outside [1, 2147483647]");
+  EXPECT_EQ(loadError(R"({"follicle_style": "1"})"),
+    file + ": follicle_style: expected a number, got a string");
+  EXPECT_EQ(loadError(R"({"follicle_style": 1})"), "");
+}
+
+TEST_F(StyleIOTest, MapPathsEscapingTheFolderRefused)
+{
+  fs::create_directories(dir_ / "sub");
+  hair::writeImage(hair::Image(2, 2, 3), dir_ / "outside.png", hair::PixelEncoding::UInt8);
+  const std::string style = (dir_ / "sub" / "beard.json").string();
+  const auto errorFor = [&](const std::string& mapPath)
+  {
+    std::ofstream(style) << R"({"follicle_style": 1, "maps": {"placement": ")" + mapPath + R"("}})";
+    try
+    {
+      (void)hair::loadStyle(style);
+    }
+    catch (const hair::Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorFor("../outside.png")
+              .rfind(style + ": maps.placement: \"../outside.png\" leaves the style's folder", 0),
+    0u);
+  EXPECT_NE(errorFor("a/../../outside.png").find("leaves the style's folder"), std::string::npos);
+  const std::string absolute = (dir_ / "outside.png").string();
+  EXPECT_NE(errorFor(absolute).find("is an absolute path"), std::string::npos);
+  EXPECT_NE(errorFor("").find("the map file name is empty"), std::string::npos);
+
+  // Saving refuses the same names rather than writing outside the folder.
+  hair::Style s = hair::makeEmptyStyle(2);
+  s.colourFile = "../evil.png";
+  EXPECT_THROW(hair::saveStyle(s, dir_ / "sub" / "out.json"), hair::Error);
+  EXPECT_FALSE(fs::exists(dir_ / "evil.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "sub" / "out.json"));
+}
+
+TEST_F(StyleIOTest, MissingMapIsNamed)
+{
+  const std::string message =
+    loadError(R"({"follicle_style": 1, "maps": {"colour": "nothere.png"}})");
+  EXPECT_EQ(
+    message.rfind(
+      (dir_ / "beard.json").string() + ": maps.colour: map file \"nothere.png\" not found", 0),
+    0u)
+    << message;
+}
+
+TEST_F(StyleIOTest, CorruptMapNamesStyleAndMap)
+{
+  std::ofstream(dir_ / "bad.png") << "not a png at all";
+  const std::string message = loadError(R"({"follicle_style": 1, "maps": {"comb": "bad.png"}})");
+  EXPECT_EQ(
+    message.rfind(
+      (dir_ / "beard.json").string() + ": maps.comb: " + (dir_ / "bad.png").string() + ": ", 0),
+    0u)
+    << message;
+}
+
+TEST_F(StyleIOTest, MissingStyleFileIsNamed)
+{
+  const fs::path p = dir_ / "nope.json";
+  try
+  {
+    (void)hair::loadStyle(p);
+    FAIL() << "expected hair::Error";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()), p.string() + ": no such file");
+  }
+}
+
+TEST_F(StyleIOTest, SaveRefusesWhatLoadWouldRefuse)
+{
+  hair::Style s = hair::makeEmptyStyle(2);
+  s.growth.segments = 0;
+  const fs::path file = dir_ / "bad.json";
+  try
+  {
+    hair::saveStyle(s, file);
+    FAIL() << "expected hair::Error";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()), file.string() + ": growth.segments: 0 is outside [1, 255]");
+  }
+  s = hair::makeEmptyStyle(2);
+  s.growth.maxLength = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(hair::saveStyle(s, file), hair::Error);
+  s = hair::makeEmptyStyle(2);
+  s.combFile = s.colourFile;
+  EXPECT_THROW(hair::saveStyle(s, file), hair::Error);
+  EXPECT_FALSE(fs::exists(file));
+}
+
+TEST_F(StyleIOTest, SaveOverwritesAtomicallyWithoutLeftovers)
+{
+  hair::Style s = hair::makeEmptyStyle(4);
+  hair::saveStyle(s, dir_ / "style.json");
+  s.name = "second";
+  hair::saveStyle(s, dir_ / "style.json");
+  EXPECT_EQ(hair::loadStyle(dir_ / "style.json").name, "second");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir_))
+  {
+    ++entries;
+  }
+  EXPECT_EQ(entries, 4); // style.json + three maps, no temporaries
+}
+} // namespace
