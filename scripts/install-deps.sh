@@ -12,7 +12,7 @@ packages=(
   libglm-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
-  clang-tidy # scripts/clang-tidy.sh, which CI runs
+  clang-tidy clang-format # scripts/clang-tidy.sh and scripts/check-format.sh, which CI runs
 )
 
 missing=()

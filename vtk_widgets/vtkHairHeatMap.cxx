@@ -3,9 +3,9 @@
 #include "vtkHairMeshConversion.h"
 #include "vtkHairRenderer.h"
 
+#include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
 #include "hair/mapping/Distortion.h"
-#include "hair/core/Error.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>

@@ -3,8 +3,8 @@
 #include "vtkHairHeatMap.h"
 #include "vtkHairRenderer.h"
 
-#include "hair/core/Error.h"
 #include "hair/analysis/Statistics.h"
+#include "hair/core/Error.h"
 
 #include <vtkAxis.h>
 #include <vtkChartXY.h>

@@ -4,11 +4,11 @@
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
 #include "hair/growth/Groom.h"
-#include "hair/style/Image.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/mapping/Mapping.h"
+#include "hair/style/Image.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>

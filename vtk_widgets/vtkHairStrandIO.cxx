@@ -2,8 +2,8 @@
 
 #include "vtkHairStrandSource.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/io/StrandIO.h"
 
 #include <vtkCellArray.h>

@@ -1,7 +1,7 @@
 #include "vtkHairStrandSource.h"
 
-#include "hair/growth/Groom.h"
 #include "hair/core/Parallel.h"
+#include "hair/growth/Groom.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
@@ -341,9 +341,8 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
         }
         if (stride == 1)
         {
-          std::memcpy(xyz + firstStrand[t] * nodes,
-            tile.nodes.data(),
-            tile.nodes.size() * sizeof(glm::vec3));
+          std::memcpy(
+            xyz + firstStrand[t] * nodes, tile.nodes.data(), tile.nodes.size() * sizeof(glm::vec3));
           std::copy(
             tile.colours.begin(), tile.colours.end(), linearColours.begin() + firstStrand[t]);
           return;

@@ -19,10 +19,11 @@
  * Cells are built with vtkCellArray::SetData(offsets, connectivity) rather than cell by cell,
  * in parallel over strands, with 32-bit ids while the point count allows. Large arrays are
  * allocated 2 MiB aligned and advised as transparent huge pages: a first build of 100k strands
- * writes ~60 MB of fresh memory, and 4 KiB page faults were most of its time. The source keeps the arrays of its last output and, on the next
- * update, rewrites in place those that nobody else references any more (and keeps the cells
- * if the strand and node counts are unchanged); arrays still referenced elsewhere, e.g. by a
- * shallow copy, are replaced by fresh ones, so kept copies never change.
+ * writes ~60 MB of fresh memory, and 4 KiB page faults were most of its time. The source keeps the
+ * arrays of its last output and, on the next update, rewrites in place those that nobody else
+ * references any more (and keeps the cells if the strand and node counts are unchanged); arrays
+ * still referenced elsewhere, e.g. by a shallow copy, are replaced by fresh ones, so kept copies
+ * never change.
  */
 #include <vtkPolyDataAlgorithm.h>
 
@@ -43,8 +44,8 @@ public:
   // No semicolon: the macro ends in a member definition and -Wpedantic rejects an extra one.
   // clang-format off
   vtkTypeMacro(vtkHairStrandSource, vtkPolyDataAlgorithm)
-  // clang-format on
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+    // clang-format on
+    void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The groom to convert, or nullptr for an empty output. Not owned.
   void SetGroom(const hair::Groom* groom);

@@ -1,8 +1,8 @@
 #include "vtkHairVolumeReader.h"
 #include "vtkHairReaderSupport.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>

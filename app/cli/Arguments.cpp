@@ -7,7 +7,8 @@
 namespace follicle::cli
 {
 Arguments::Arguments(const std::vector<std::string>& args,
-  const std::set<std::string>& valueOptions, const std::set<std::string>& flags)
+  const std::set<std::string>& valueOptions,
+  const std::set<std::string>& flags)
 {
   for (std::size_t i = 0; i < args.size(); ++i)
   {

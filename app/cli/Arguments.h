@@ -25,7 +25,8 @@ struct UsageError
 class Arguments
 {
 public:
-  Arguments(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,
+  Arguments(const std::vector<std::string>& args,
+    const std::set<std::string>& valueOptions,
     const std::set<std::string>& flags);
 
   bool has(const std::string& name) const;

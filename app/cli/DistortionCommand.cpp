@@ -2,17 +2,17 @@
 
 #include "Arguments.h"
 
-#include "hair/io/AtomicFile.h"
-#include "hair/mapping/AutoUv.h"
-#include "hair/mapping/Distortion.h"
+#include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"
 #include "hair/growth/HairGrower.h"
-#include "hair/mapping/Mapping.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/io/MeshIO.h"
+#include "hair/mapping/AutoUv.h"
+#include "hair/mapping/Distortion.h"
+#include "hair/mapping/Mapping.h"
+#include "hair/style/Style.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/analysis/Statistics.h"
-#include "hair/style/Style.h"
 
 #include "vtkHairHeatMap.h"
 #include "vtkHairMeshReader.h"

@@ -3,10 +3,10 @@
 #include "Arguments.h"
 #include "SurfaceSource.h"
 
-#include "hair/io/AtomicFile.h"
+#include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"
 #include "hair/growth/GrowthBudget.h"
-#include "hair/analysis/Statistics.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
@@ -126,10 +126,11 @@ RenderOptions parseRenderOptions(const Arguments& a, const hair::AppearanceParam
     parseSize(*size, renderOptions);
   }
   renderOptions.view = a.value("--view").value_or("front");
-  if (renderOptions.view != "front" && renderOptions.view != "back" && renderOptions.view != "left" &&
-    renderOptions.view != "right" && renderOptions.view != "top")
+  if (renderOptions.view != "front" && renderOptions.view != "back" &&
+    renderOptions.view != "left" && renderOptions.view != "right" && renderOptions.view != "top")
   {
-    throw UsageError{ "--view expects front|back|left|right|top, got '" + renderOptions.view + "'" };
+    throw UsageError{ "--view expects front|back|left|right|top, got '" + renderOptions.view +
+      "'" };
   }
   renderOptions.zoom = a.number("--zoom", 1.0);
   renderOptions.lineWidth = a.number("--line-width", 1.0);
@@ -175,17 +176,38 @@ RenderOptions parseRenderOptions(const Arguments& a, const hair::AppearanceParam
 
 double millisecondsSince(std::chrono::steady_clock::time_point start)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 } // namespace
 
 int runGrow(const std::vector<std::string>& args)
 {
   const Arguments a(args,
-    { "--mesh", "--surface", "--volume", "--iso", "--style", "--seed", "--time", "--threads",
-      "--remesh", "--out", "--max-strands", "--max-memory",
-      "--stats", "--render", "--size", "--view", "--zoom", "--line-width", "--world-width",
-      "--shading", "--root-to-tip", "--light-azimuth", "--light-elevation", "--background" },
+    { "--mesh",
+      "--surface",
+      "--volume",
+      "--iso",
+      "--style",
+      "--seed",
+      "--time",
+      "--threads",
+      "--remesh",
+      "--out",
+      "--max-strands",
+      "--max-memory",
+      "--stats",
+      "--render",
+      "--size",
+      "--view",
+      "--zoom",
+      "--line-width",
+      "--world-width",
+      "--shading",
+      "--root-to-tip",
+      "--light-azimuth",
+      "--light-elevation",
+      "--background" },
     { "--quiet", "--show-volume", "--texture-surface" });
   const bool quiet = a.has("--quiet");
   const int sources =
@@ -199,8 +221,10 @@ int runGrow(const std::vector<std::string>& args)
     throw UsageError{ "--volume FILE and --iso VALUE go together" };
   }
   const int threads = a.integer("--threads", 0, 0, 1024);
-  const double maxStrands = a.integer("--max-strands", static_cast<int>(hair::kMaxStrandsPerStyle),
-    0, static_cast<int>(hair::kMaxStrandsPerStyle));
+  const double maxStrands = a.integer("--max-strands",
+    static_cast<int>(hair::kMaxStrandsPerStyle),
+    0,
+    static_cast<int>(hair::kMaxStrandsPerStyle));
   const double maxMemoryGiB = a.number("--max-memory",
     static_cast<double>(hair::kDefaultGrowthMemoryLimit) / (1024.0 * 1024.0 * 1024.0));
   if (!(maxMemoryGiB > 0.0) || maxMemoryGiB > 1e6)
@@ -231,17 +255,21 @@ int runGrow(const std::vector<std::string>& args)
   const SurfaceSource surface = a.has("--mesh")
     ? SurfaceSource::fromMeshFile(*a.value("--mesh"), preparation, quiet)
     : a.has("--volume")
-    ? SurfaceSource::fromVolumeFile(*a.value("--volume"),
-        static_cast<float>(a.number("--iso", 0.0)), preparation, quiet)
+    ? SurfaceSource::fromVolumeFile(
+        *a.value("--volume"), static_cast<float>(a.number("--iso", 0.0)), preparation, quiet)
     : SurfaceSource::fromParametric(*a.value("--surface"));
   const hair::HairGrower grower = surface.makeGrower(style);
   progress("prepared " + surface.description() + " in " +
     std::to_string(static_cast<int>(millisecondsSince(loadStart))) + " ms");
 
   // The strand cap and the memory estimate, before anything is grown (doc/LIMITS.md).
-  const hair::GrowthBudgetResult budget = hair::checkGrowthBudget(grower, style, stylePath,
-    a.has("--out"), a.has("--render"),
-    static_cast<std::uint64_t>(maxMemoryGiB * 1024.0 * 1024.0 * 1024.0), maxStrands);
+  const hair::GrowthBudgetResult budget = hair::checkGrowthBudget(grower,
+    style,
+    stylePath,
+    a.has("--out"),
+    a.has("--render"),
+    static_cast<std::uint64_t>(maxMemoryGiB * 1024.0 * 1024.0 * 1024.0),
+    maxStrands);
   if (budget.capped)
   {
     std::cerr << "follicle-cli: warning: " << budget.warning << '\n';

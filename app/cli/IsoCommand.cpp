@@ -2,10 +2,10 @@
 
 #include "Arguments.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
-#include "hair/iso/Isosurface.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/io/MeshIO.h"
+#include "hair/iso/Isosurface.h"
 #include "hair/surface/MeshTopology.h"
 
 #include "vtkHairMeshConversion.h"

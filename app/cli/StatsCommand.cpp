@@ -3,9 +3,9 @@
 #include "Arguments.h"
 #include "SurfaceSource.h"
 
-#include "hair/io/AtomicFile.h"
-#include "hair/core/Error.h"
 #include "hair/analysis/Statistics.h"
+#include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 

@@ -9,8 +9,9 @@
 
 namespace follicle::cli
 {
-SurfaceSource SurfaceSource::fromMeshFile(
-  const std::string& path, const hair::MeshPreparationOptions& options, bool quiet)
+SurfaceSource SurfaceSource::fromMeshFile(const std::string& path,
+  const hair::MeshPreparationOptions& options,
+  bool quiet)
 {
   SurfaceSource source;
   const hair::PolygonSoup soup = follicle::readMeshFile(path);
@@ -39,8 +40,10 @@ SurfaceSource SurfaceSource::fromMeshFile(
   return source;
 }
 
-SurfaceSource SurfaceSource::fromVolumeFile(
-  const std::string& path, float iso, const hair::MeshPreparationOptions& options, bool quiet)
+SurfaceSource SurfaceSource::fromVolumeFile(const std::string& path,
+  float iso,
+  const hair::MeshPreparationOptions& options,
+  bool quiet)
 {
   // The isosurface has no UVs: the style's cylindrical or spherical mapping applies, as for an
   // OFF mesh. It goes through the same preparation as a mesh file.

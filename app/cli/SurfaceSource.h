@@ -4,9 +4,9 @@
  * @brief The surface hair grows on, from `--mesh FILE` or `--surface NAME`.
  */
 #include "hair/growth/HairGrower.h"
+#include "hair/style/Style.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/style/Style.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <memory>
@@ -22,11 +22,14 @@ class SurfaceSource
 {
 public:
   /// Reads and prepares a mesh file (warnings go to stderr unless @p quiet).
-  static SurfaceSource fromMeshFile(
-    const std::string& path, const hair::MeshPreparationOptions& options, bool quiet);
+  static SurfaceSource fromMeshFile(const std::string& path,
+    const hair::MeshPreparationOptions& options,
+    bool quiet);
   /// The isosurface at @p iso of a volume file (.vti, .mha, .vts), prepared like a mesh file.
-  static SurfaceSource fromVolumeFile(const std::string& path, float iso,
-    const hair::MeshPreparationOptions& options, bool quiet);
+  static SurfaceSource fromVolumeFile(const std::string& path,
+    float iso,
+    const hair::MeshPreparationOptions& options,
+    bool quiet);
   /// One of the parametric surfaces by name.
   static SurfaceSource fromParametric(const std::string& name);
 

@@ -2,8 +2,8 @@
 #include "Arguments.h"
 #include "DistortionCommand.h"
 #include "GrowCommand.h"
-#include "StatsCommand.h"
 #include "IsoCommand.h"
+#include "StatsCommand.h"
 
 #include "hair/core/Error.h"
 

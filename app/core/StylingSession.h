@@ -6,11 +6,11 @@
  * benchmarks drive exactly what the app runs.
  */
 #include "hair/brush/BrushStroke.h"
+#include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
-#include "hair/surface/ParametricSurface.h"
 #include "hair/style/Style.h"
-#include "hair/brush/SurfaceBrush.h"
+#include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec3.hpp>

@@ -4,8 +4,8 @@
 #include "StatisticsPanel.h"
 #include "ToolBox.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 
 #include "vtkHairStrandSource.h"
 #include "vtkHairVolumeReader.h"

@@ -10,13 +10,13 @@
 // Head frame (libcgal-demo's head.off): Y up, the face towards -X, eyes at y ≈ 12.65,
 // z ≈ ±2.0, chin at y ≈ 6, nose tip at (-7.3, 10.9, 0).
 #include "hair/core/Error.h"
+#include "hair/core/Rng.h"
+#include "hair/io/MeshIO.h"
 #include "hair/io/StyleIO.h"
 #include "hair/mapping/Mapping.h"
-#include "hair/io/MeshIO.h"
+#include "hair/style/Style.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/core/Rng.h"
-#include "hair/style/Style.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -41,8 +41,10 @@ struct Hit
 
 /// Outermost intersection of the ray o + t·d (t > 0) with the mesh (Möller–Trumbore).
 /// Only the faces in @p candidates are tried.
-std::optional<Hit> outermostHit(const hair::TriangleMesh& mesh, const std::vector<std::size_t>& candidates,
-  const glm::vec3& o, const glm::vec3& d)
+std::optional<Hit> outermostHit(const hair::TriangleMesh& mesh,
+  const std::vector<std::size_t>& candidates,
+  const glm::vec3& o,
+  const glm::vec3& d)
 {
   float best = -1.0f;
   std::size_t bestFace = 0;
@@ -109,7 +111,8 @@ float noise(const glm::vec3& p, float frequency, std::uint64_t seed)
                       static_cast<std::uint64_t>(c.y) + 4096),
         static_cast<std::uint64_t>(c.z) + 4096);
     const float value = hair::KeyedRandom(key).uniform();
-    const float weight = (o.x ? w.x : 1.0f - w.x) * (o.y ? w.y : 1.0f - w.y) * (o.z ? w.z : 1.0f - w.z);
+    const float weight =
+      (o.x ? w.x : 1.0f - w.x) * (o.y ? w.y : 1.0f - w.y) * (o.z ? w.z : 1.0f - w.z);
     result += weight * value;
   }
   return result;
@@ -176,8 +179,8 @@ TexelValue fullBeard(const Hit& h)
   t.density = std::max(beard, moustache);
   // Longest at the chin, shorter on the cheeks; the moustache is trimmed.
   const float chin = 1.0f - smoothstep(0.2f, 1.0f, a);
-  const float beardLength = 0.3f + 0.45f * chin * (1.0f - smoothstep(5.0f, 8.5f, p.y)) +
-    0.08f * noise(p, 1.5f, 3);
+  const float beardLength =
+    0.3f + 0.45f * chin * (1.0f - smoothstep(5.0f, 8.5f, p.y)) + 0.08f * noise(p, 1.5f, 3);
   t.length = moustache > beard ? 0.35f : beardLength;
   t.colour = beardColour(p);
   // Combed down along the face; the moustache down and out to the sides.
@@ -197,7 +200,8 @@ TexelValue simpleBeard(const Hit& h)
   t.length = 0.2f + 0.14f * (1.0f - smoothstep(0.3f, 1.3f, a)) + 0.05f * noise(p, 1.5f, 19);
   const glm::vec3 dark(0.12f, 0.07f, 0.04f);
   const glm::vec3 ginger(0.55f, 0.27f, 0.10f);
-  t.colour = glm::mix(ginger, dark, smoothstep(0.3f, 1.3f, a)) * (0.85f + 0.3f * noise(p, 1.2f, 23));
+  t.colour =
+    glm::mix(ginger, dark, smoothstep(0.3f, 1.3f, a)) * (0.85f + 0.3f * noise(p, 1.2f, 23));
   return t;
 }
 
@@ -210,20 +214,28 @@ TexelValue longBeard(const Hit& h, bool combed)
   t.density = std::max(beardOutline(p, a) * (1.0f - lips(p, a)), moustacheBand(p, a));
   const float chin = 1.0f - smoothstep(0.2f, 1.1f, a);
   t.length = 0.45f + 0.25f * chin + 0.06f * noise(p, 1.5f, 29);
-  t.colour = glm::mix(glm::vec3(0.20f, 0.11f, 0.05f), glm::vec3(0.42f, 0.24f, 0.11f), noise(p, 0.9f, 31));
+  t.colour =
+    glm::mix(glm::vec3(0.20f, 0.11f, 0.05f), glm::vec3(0.42f, 0.24f, 0.11f), noise(p, 0.9f, 31));
   if (combed)
   {
     // A swirl about the chin, turning anticlockwise as seen from the front, plus a sweep to the
     // subject's left (+Z, the right of a front view).
     const glm::vec2 d(p.y - 7.0f, p.z);
-    const glm::vec2 swirl = glm::length(d) > 1e-3f ? glm::normalize(glm::vec2(-d.y, d.x)) : glm::vec2(0.0f);
+    const glm::vec2 swirl =
+      glm::length(d) > 1e-3f ? glm::normalize(glm::vec2(-d.y, d.x)) : glm::vec2(0.0f);
     t.comb = glm::vec3(-0.2f, 1.3f * swirl.x - 0.4f, 1.3f * swirl.y + 1.4f);
   }
   return t;
 }
 
-TexelValue uncombedBeard(const Hit& h) { return longBeard(h, false); }
-TexelValue sweptBeard(const Hit& h) { return longBeard(h, true); }
+TexelValue uncombedBeard(const Hit& h)
+{
+  return longBeard(h, false);
+}
+TexelValue sweptBeard(const Hit& h)
+{
+  return longBeard(h, true);
+}
 
 /// Goatee: chin and moustache joined at the mouth corners.
 TexelValue goatee(const Hit& h)
@@ -231,8 +243,8 @@ TexelValue goatee(const Hit& h)
   const glm::vec3 p = h.position;
   const float a = std::abs(azimuth(p));
   TexelValue t = fullBeard(h);
-  const float chinPatch = (1.0f - smoothstep(0.45f, 0.6f, a)) * (1.0f - smoothstep(9.8f, 10.0f, p.y)) *
-    smoothstep(4.8f, 5.4f, p.y);
+  const float chinPatch = (1.0f - smoothstep(0.45f, 0.6f, a)) *
+    (1.0f - smoothstep(9.8f, 10.0f, p.y)) * smoothstep(4.8f, 5.4f, p.y);
   t.density *= chinPatch;
   t.colour = glm::vec3(0.08f, 0.06f, 0.05f) + 0.05f * noise(p, 2.0f, 5);
   return t;
@@ -247,8 +259,9 @@ TexelValue moustache(const Hit& h)
   TexelValue t;
   // The lower edge drops at the mouth corners (a chevron turning down into short "wings").
   const float lower = 8.85f - 0.9f * smoothstep(0.3f, 0.55f, a);
-  const float band = (1.0f - smoothstep(0.55f, 0.66f, a)) * smoothstep(lower - 0.1f, lower + 0.1f, p.y) *
-    (1.0f - smoothstep(9.8f, 10.0f, p.y)) * smoothstep(-5.0f, -5.6f, p.x);
+  const float band = (1.0f - smoothstep(0.55f, 0.66f, a)) *
+    smoothstep(lower - 0.1f, lower + 0.1f, p.y) * (1.0f - smoothstep(9.8f, 10.0f, p.y)) *
+    smoothstep(-5.0f, -5.6f, p.x);
   t.density = band * (1.0f - lips(p, a) * (1.0f - smoothstep(0.3f, 0.42f, a)));
   t.length = 0.3f + 0.1f * smoothstep(0.2f, 0.55f, a);
   t.colour = glm::vec3(0.22f, 0.12f, 0.06f) + 0.06f * noise(p, 2.0f, 37);
@@ -269,7 +282,8 @@ TexelValue muttonChops(const Hit& h)
   t.density = smoothstep(0.46f, 0.56f, a) * smoothstep(bottom - 0.3f, bottom + 0.2f, p.y) *
     (1.0f - smoothstep(top - 0.3f, top + 0.1f, p.y)) * (1.0f - smoothstep(back - 0.15f, back, a));
   t.length = 0.32f + 0.06f * noise(p, 1.5f, 41);
-  t.colour = glm::mix(glm::vec3(0.15f, 0.09f, 0.05f), glm::vec3(0.30f, 0.17f, 0.08f), noise(p, 1.0f, 43));
+  t.colour =
+    glm::mix(glm::vec3(0.15f, 0.09f, 0.05f), glm::vec3(0.30f, 0.17f, 0.08f), noise(p, 1.0f, 43));
   t.comb = glm::vec3(-0.5f, -1.4f, 0.0f); // down and a little forward
   return t;
 }
@@ -299,7 +313,9 @@ TexelValue chinStrap(const Hit& h)
 TexelValue growingBeard(const Hit& h)
 {
   TexelValue t = fullBeard(h);
-  t.growth = t.density > 0.0f ? 0.5f + 0.5f * (1.0f - smoothstep(0.2f, 1.2f, std::abs(azimuth(h.position)))) : 0.0f;
+  t.growth = t.density > 0.0f
+    ? 0.5f + 0.5f * (1.0f - smoothstep(0.2f, 1.2f, std::abs(azimuth(h.position))))
+    : 0.0f;
   t.length = t.density > 0.0f ? 0.04f : 0.0f;
   return t;
 }
@@ -342,8 +358,8 @@ TexelValue scalp(const Hit& h)
   const float aboveEar = 12.4f;
   const float nape = 6.5f;
   float hairline = a < 1.2f ? glm::mix(front, temple, smoothstep(0.0f, 1.2f, a))
-    : a < 1.75f          ? glm::mix(temple, aboveEar, smoothstep(1.2f, 1.75f, a))
-                         : glm::mix(aboveEar, nape, smoothstep(1.75f, 2.6f, a));
+    : a < 1.75f             ? glm::mix(temple, aboveEar, smoothstep(1.2f, 1.75f, a))
+                            : glm::mix(aboveEar, nape, smoothstep(1.75f, 2.6f, a));
   t.density = smoothstep(hairline - 0.1f, hairline + 0.3f, p.y);
   // Length grows with the distance from the front hairline: 6 × length is about 1.4 at the
   // forehead (swept back, it stays off the eyes), 3.5 at the crown and 5 at the nape.
@@ -351,11 +367,13 @@ TexelValue scalp(const Hit& h)
   const float fromFront = glm::length(p - hairlineFront);
   const float backness = smoothstep(0.3f, 2.4f, a);
   t.length = 0.22f + 0.62f * smoothstep(0.5f, 11.0f, fromFront) + 0.08f * noise(p, 0.7f, 13);
-  t.colour = glm::mix(glm::vec3(0.10f, 0.06f, 0.035f), glm::vec3(0.30f, 0.17f, 0.08f), noise(p, 0.5f, 17));
+  t.colour =
+    glm::mix(glm::vec3(0.10f, 0.06f, 0.035f), glm::vec3(0.30f, 0.17f, 0.08f), noise(p, 0.5f, 17));
   // Along the scalp, away from a point at the front hairline: back over the crown at the front
   // (lifting the fringe off the forehead), back and down at the sides and the back. The field
-  // has no parting or whorl on the scalp, so every strand lies on the hair behind it. Combed harder, the strands lie
-  // so flat that the scalp shows between their roots at the back of the crown.
+  // has no parting or whorl on the scalp, so every strand lies on the hair behind it. Combed
+  // harder, the strands lie so flat that the scalp shows between their roots at the back of the
+  // crown.
   const glm::vec3 away = p - hairlineFront + glm::vec3(0.0f, 0.6f * (1.0f - backness), 0.0f);
   const glm::vec3 along = away - glm::dot(away, h.normal) * h.normal;
   t.comb = 1.3f * (glm::length(along) > 1e-3f ? glm::normalize(along) : glm::vec3(0.0f));
@@ -366,7 +384,9 @@ TexelValue scalp(const Hit& h)
 /// the mapping's axis (cylindrical) or centre (spherical), outwards, outermost hit.
 using TexelHits = std::vector<std::optional<Hit>>;
 
-TexelHits castTexels(const hair::TriangleMesh& mesh, const hair::MappingParameters& parameters, int size)
+TexelHits castTexels(const hair::TriangleMesh& mesh,
+  const hair::MappingParameters& parameters,
+  int size)
 {
   const hair::ResolvedMapping mapping = hair::resolveMapping(parameters, mesh);
   TexelHits hits(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
@@ -420,11 +440,12 @@ TexelHits castTexels(const hair::TriangleMesh& mesh, const hair::MappingParamete
       }
       else
       {
-        origin = mapping.centre + (mapping.heightMin + v * (mapping.heightMax - mapping.heightMin)) * mapping.axis;
+        origin = mapping.centre +
+          (mapping.heightMin + v * (mapping.heightMax - mapping.heightMin)) * mapping.axis;
         direction = around;
       }
-      hits[static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x)] =
-        outermostHit(mesh, candidates, origin, direction);
+      hits[static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
+        static_cast<std::size_t>(x)] = outermostHit(mesh, candidates, origin, direction);
     }
   }
   return hits;
@@ -441,7 +462,8 @@ void paint(hair::Style& style, const TexelHits& hits, const Region& region, int 
     for (int x = 0; x < size; ++x)
     {
       const std::optional<Hit>& hit =
-        hits[static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x)];
+        hits[static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
+          static_cast<std::size_t>(x)];
       TexelValue t;
       if (hit)
       {
@@ -463,8 +485,10 @@ void paint(hair::Style& style, const TexelHits& hits, const Region& region, int 
 /// A region painted straight in a parametric surface's (u, v): u around, v along.
 using ParametricRegion = std::function<TexelValue(float u, float v, const hair::SurfacePoint&)>;
 
-void paintParametric(hair::Style& style, const hair::ParametricSurface& surface,
-  const ParametricRegion& region, int size)
+void paintParametric(hair::Style& style,
+  const hair::ParametricSurface& surface,
+  const ParametricRegion& region,
+  int size)
 {
   style.placement.image = hair::Image(size, size, 3, 0.0f);
   style.colour.image = hair::Image(size, size, 3, 0.0f);
@@ -507,10 +531,12 @@ float uDistance(float u, float centre)
 TexelValue sphereHair(float u, float v, const hair::SurfacePoint& s)
 {
   TexelValue t;
-  const float face = (1.0f - smoothstep(0.14f, 0.2f, uDistance(u, 0.5f))) * (1.0f - smoothstep(0.72f, 0.76f, v));
+  const float face =
+    (1.0f - smoothstep(0.14f, 0.2f, uDistance(u, 0.5f))) * (1.0f - smoothstep(0.72f, 0.76f, v));
   t.density = smoothstep(0.5f, 0.54f, v) * (1.0f - face);
   t.length = 0.45f + 0.05f * noise(s.position, 0.4f, 61);
-  t.colour = glm::mix(glm::vec3(0.55f, 0.38f, 0.16f), glm::vec3(0.78f, 0.60f, 0.30f), noise(s.position, 0.35f, 67));
+  t.colour = glm::mix(
+    glm::vec3(0.55f, 0.38f, 0.16f), glm::vec3(0.78f, 0.60f, 0.30f), noise(s.position, 0.35f, 67));
   t.comb = -0.8f * unit(s.dPdv); // towards the south pole
   return t;
 }
@@ -520,10 +546,12 @@ TexelValue sphereHair(float u, float v, const hair::SurfacePoint& s)
 TexelValue ellipsoidHair(float u, float v, const hair::SurfacePoint& s)
 {
   TexelValue t;
-  const float face = (1.0f - smoothstep(0.13f, 0.19f, uDistance(u, 0.5f))) * (1.0f - smoothstep(0.8f, 0.84f, v));
+  const float face =
+    (1.0f - smoothstep(0.13f, 0.19f, uDistance(u, 0.5f))) * (1.0f - smoothstep(0.8f, 0.84f, v));
   t.density = smoothstep(0.56f, 0.6f, v) * (1.0f - face);
   t.length = 0.9f + 0.1f * noise(s.position, 0.4f, 71);
-  t.colour = glm::mix(glm::vec3(0.07f, 0.05f, 0.04f), glm::vec3(0.22f, 0.13f, 0.07f), noise(s.position, 0.3f, 73));
+  t.colour = glm::mix(
+    glm::vec3(0.07f, 0.05f, 0.04f), glm::vec3(0.22f, 0.13f, 0.07f), noise(s.position, 0.3f, 73));
   t.comb = -0.6f * unit(s.dPdv);
   return t;
 }
@@ -535,7 +563,9 @@ TexelValue cylinderFur(float u, float v, const hair::SurfacePoint& s)
   t.density = smoothstep(0.02f, 0.05f, v) * (1.0f - smoothstep(0.95f, 0.98f, v));
   t.length = 0.22f + 0.04f * noise(s.position, 0.6f, 79);
   const float stripe = 0.5f + 0.5f * std::sin(glm::two_pi<float>() * (3.0f * u + 2.0f * v));
-  t.colour = glm::mix(glm::vec3(0.85f, 0.78f, 0.65f), glm::vec3(0.35f, 0.18f, 0.08f), smoothstep(0.35f, 0.65f, stripe));
+  t.colour = glm::mix(glm::vec3(0.85f, 0.78f, 0.65f),
+    glm::vec3(0.35f, 0.18f, 0.08f),
+    smoothstep(0.35f, 0.65f, stripe));
   t.comb = 0.9f * unit(unit(s.dPdu) + 0.8f * unit(s.dPdv));
   return t;
 }
@@ -547,7 +577,8 @@ TexelValue torusFur(float u, float v, const hair::SurfacePoint& s)
   t.density = 1.0f;
   t.length = 0.5f + 0.1f * noise(s.position, 0.8f, 83);
   const float ring = 0.5f + 0.5f * std::cos(glm::two_pi<float>() * 8.0f * u);
-  t.colour = glm::mix(glm::vec3(0.90f, 0.62f, 0.20f), glm::vec3(0.20f, 0.10f, 0.05f), smoothstep(0.3f, 0.7f, ring));
+  t.colour = glm::mix(
+    glm::vec3(0.90f, 0.62f, 0.20f), glm::vec3(0.20f, 0.10f, 0.05f), smoothstep(0.3f, 0.7f, ring));
   (void)v;
   t.comb = 0.8f * unit(s.dPdu);
   return t;
@@ -562,7 +593,8 @@ TexelValue bunnyFur(const Hit& h)
   t.length = 0.7f + 0.2f * noise(p, 8.0f, 89);
   const glm::vec3 brown(0.45f, 0.33f, 0.22f);
   const glm::vec3 cream(0.85f, 0.78f, 0.66f);
-  t.colour = glm::mix(brown, cream, smoothstep(-0.1f, -0.35f, p.y)) * (0.8f + 0.35f * noise(p, 6.0f, 97));
+  t.colour =
+    glm::mix(brown, cream, smoothstep(-0.1f, -0.35f, p.y)) * (0.8f + 0.35f * noise(p, 6.0f, 97));
   t.comb = glm::vec3(0.0f);
   return t;
 }
@@ -602,7 +634,9 @@ int main(int argc, char** argv)
     };
     TexelHits cylindricalHits;
     TexelHits sphericalHits;
-    const auto make = [&](const std::string& name, const std::string& title, const Region& region,
+    const auto make = [&](const std::string& name,
+                        const std::string& title,
+                        const Region& region,
                         const std::function<void(hair::Style&)>& tune)
     {
       hair::Style style = hair::makeEmptyStyle(256);
@@ -620,28 +654,41 @@ int main(int argc, char** argv)
     };
     const auto none = [](hair::Style&) {};
     // The default style shows itself lit, with darker roots.
-    make("full-beard", "Full beard with moustache", fullBeard, [](hair::Style& s)
+    make("full-beard",
+      "Full beard with moustache",
+      fullBeard,
+      [](hair::Style& s)
       {
         s.appearance.kajiyaKay = true;
         s.appearance.rootToTip = 0.25f;
       });
     make("simple-beard", "Simple beard (placement and colour maps only)", simpleBeard, none);
     make("uncombed-beard", "Long beard, not combed", uncombedBeard, none);
-    make("swept-beard", "Long beard, swirled and swept to one side by its comb map", sweptBeard, none);
+    make(
+      "swept-beard", "Long beard, swirled and swept to one side by its comb map", sweptBeard, none);
     make("goatee", "Goatee", goatee, none);
     make("moustache", "Moustache", moustache, [](hair::Style& s) { s.growth.maxDensity = 14.0f; });
     make("mutton-chops", "Mutton chops", muttonChops, none);
-    make("chin-strap", "Chin strap", chinStrap, [](hair::Style& s)
+    make("chin-strap",
+      "Chin strap",
+      chinStrap,
+      [](hair::Style& s)
       {
         s.growth.maxDensity = 16.0f;
         s.growth.stiffness = 12.0f;
       });
-    make("growing-beard", "Beard growing over time", growingBeard, [](hair::Style& s)
+    make("growing-beard",
+      "Beard growing over time",
+      growingBeard,
+      [](hair::Style& s)
       {
         s.growth.maxGrowthRate = 1.0f;
         s.growth.time = 0.0f;
       });
-    make("eyebrows", "Eyebrows", eyebrows, [](hair::Style& s)
+    make("eyebrows",
+      "Eyebrows",
+      eyebrows,
+      [](hair::Style& s)
       {
         s.growth.maxLength = 1.0f;
         s.growth.maxDensity = 24.0f;
@@ -649,7 +696,10 @@ int main(int argc, char** argv)
         s.growth.directionJitter = 0.15f;
         s.growth.combScale = 2.0f;
       });
-    make("scalp", "Scalp hair", scalp, [](hair::Style& s)
+    make("scalp",
+      "Scalp hair",
+      scalp,
+      [](hair::Style& s)
       {
         s.mapping.kind = hair::MappingKind::Spherical;
         s.growth.maxLength = 6.0f;
@@ -660,11 +710,14 @@ int main(int argc, char** argv)
       });
 
     // Parametric surfaces (follicle-cli grow --surface NAME), painted in their own (u, v).
-    const auto makeParametric = [&](const std::string& name, const std::string& title,
-                                  const std::string& surfaceName, const ParametricRegion& region,
+    const auto makeParametric = [&](const std::string& name,
+                                  const std::string& title,
+                                  const std::string& surfaceName,
+                                  const ParametricRegion& region,
                                   const std::function<void(hair::Style&)>& tune)
     {
-      const std::unique_ptr<hair::ParametricSurface> surface = hair::makeParametricSurface(surfaceName);
+      const std::unique_ptr<hair::ParametricSurface> surface =
+        hair::makeParametricSurface(surfaceName);
       hair::Style style = hair::makeEmptyStyle(256);
       defaults(style, title);
       style.mapping.kind = hair::MappingKind::Parametric;
@@ -672,13 +725,20 @@ int main(int argc, char** argv)
       paintParametric(style, *surface, region, 256);
       save(style, name);
     };
-    makeParametric("sphere-hair", "Hair on a sphere", "sphere", sphereHair, [](hair::Style& s)
+    makeParametric("sphere-hair",
+      "Hair on a sphere",
+      "sphere",
+      sphereHair,
+      [](hair::Style& s)
       {
         s.growth.maxLength = 8.0f;
         s.growth.maxDensity = 3.0f;
         s.growth.stiffness = 4.0f;
       });
-    makeParametric("ellipsoid-long-hair", "Long hair draped over an ellipsoid", "ellipsoid", ellipsoidHair,
+    makeParametric("ellipsoid-long-hair",
+      "Long hair draped over an ellipsoid",
+      "ellipsoid",
+      ellipsoidHair,
       [](hair::Style& s)
       {
         s.growth.maxLength = 14.0f;
@@ -687,14 +747,22 @@ int main(int argc, char** argv)
         s.growth.stiffness = 1.5f;
         s.volume.fitScale = 1.0f; // fitted on a parametric surface: its exact ellipsoid
       });
-    makeParametric("cylinder-fur", "Fur on a cylinder", "cylinder", cylinderFur, [](hair::Style& s)
+    makeParametric("cylinder-fur",
+      "Fur on a cylinder",
+      "cylinder",
+      cylinderFur,
+      [](hair::Style& s)
       {
         s.growth.maxLength = 6.0f;
         s.growth.maxDensity = 3.0f;
         s.growth.stiffness = 12.0f;
         s.volume.kind = hair::VolumeKind::None;
       });
-    makeParametric("torus-fur", "Fur on a torus", "torus", torusFur, [](hair::Style& s)
+    makeParametric("torus-fur",
+      "Fur on a torus",
+      "torus",
+      torusFur,
+      [](hair::Style& s)
       {
         s.growth.maxLength = 2.0f;
         s.growth.maxDensity = 3.0f;

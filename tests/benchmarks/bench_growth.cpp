@@ -3,8 +3,8 @@
 //      --benchmark_report_aggregates_only=true   (quote the medians)
 #include "hair/growth/HairGrower.h"
 #include "hair/io/MeshIO.h"
-#include "hair/surface/MeshPreparation.h"
 #include "hair/style/Style.h"
+#include "hair/surface/MeshPreparation.h"
 
 #include <benchmark/benchmark.h>
 
@@ -76,8 +76,8 @@ void fullGrow(benchmark::State& state, const std::string& meshName, double stran
   }
   state.counters["strands"] = static_cast<double>(grown);
   state.counters["bytes_per_strand"] = static_cast<double>(bytes) / static_cast<double>(grown);
-  state.counters["strands_per_s"] = benchmark::Counter(
-    static_cast<double>(grown), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["strands_per_s"] =
+    benchmark::Counter(static_cast<double>(grown), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 /// A full regrow of an existing groom (memory reused), as after a global change in a session.
@@ -111,7 +111,8 @@ void regrowBlock(benchmark::State& state, const std::string& meshName)
   {
     const int x = 120 + 8 * (i % 4);
     const int y = 100 + 8 * (i++ % 3);
-    const auto tiles = grower.regrow(groom, { x, y, x + 16, y + 16 }, static_cast<int>(state.range(0)));
+    const auto tiles =
+      grower.regrow(groom, { x, y, x + 16, y + 16 }, static_cast<int>(state.range(0)));
     regrown = 0;
     for (const std::size_t t : tiles)
     {
@@ -125,21 +126,33 @@ void registerAll()
 {
   for (const std::string name : { "bunny00.off", "head.off" })
   {
-    benchmark::RegisterBenchmark(("FullGrow100k/" + name).c_str(),
-      [name](benchmark::State& s) { fullGrow(s, name, 100000); })
-      ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(
+      ("FullGrow100k/" + name).c_str(), [name](benchmark::State& s) { fullGrow(s, name, 100000); })
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
     benchmark::RegisterBenchmark(("FullRegrow100k/" + name).c_str(),
       [name](benchmark::State& s) { fullRegrow(s, name, 100000); })
-      ->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-    benchmark::RegisterBenchmark(("Regrow16x16/" + name).c_str(),
-      [name](benchmark::State& s) { regrowBlock(s, name); })
-      ->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+    benchmark::RegisterBenchmark(
+      ("Regrow16x16/" + name).c_str(), [name](benchmark::State& s) { regrowBlock(s, name); })
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
   }
   for (const double strands : { 250000.0, 500000.0, 1000000.0 })
   {
-    benchmark::RegisterBenchmark(("FullGrowScaling/bunny00.off/" + std::to_string(static_cast<int>(strands))).c_str(),
+    benchmark::RegisterBenchmark(
+      ("FullGrowScaling/bunny00.off/" + std::to_string(static_cast<int>(strands))).c_str(),
       [strands](benchmark::State& s) { fullRegrow(s, "bunny00.off", strands); })
-      ->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   }
 }
 } // namespace

@@ -2,15 +2,15 @@
 // 50 ms), statistics of 1,000,000 strands (floor 200 ms), LSCM on the seamed bunny (floor 2 s).
 // Run: build/release/tests/benchmarks/bench_lab --benchmark_repetitions=5
 //      --benchmark_report_aggregates_only=true   (quote the medians)
+#include "hair/analysis/Statistics.h"
+#include "hair/growth/HairGrower.h"
+#include "hair/io/MeshIO.h"
 #include "hair/mapping/AutoUv.h"
 #include "hair/mapping/Distortion.h"
-#include "hair/growth/HairGrower.h"
 #include "hair/mapping/Mapping.h"
-#include "hair/io/MeshIO.h"
+#include "hair/style/Style.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/analysis/Statistics.h"
-#include "hair/style/Style.h"
 
 #include <benchmark/benchmark.h>
 

@@ -102,7 +102,8 @@ bool haveDisplay(benchmark::State& state)
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
-    state.SkipWithError("needs an X display: run under xvfb-run -a -s \"-screen 0 1280x1024x24 -noreset\"");
+    state.SkipWithError(
+      "needs an X display: run under xvfb-run -a -s \"-screen 0 1280x1024x24 -noreset\"");
     return false;
   }
   return true;

@@ -12,9 +12,9 @@
 #include "TestScenes.h"
 #include "vtkHairRenderer.h"
 
-#include "hair/surface/BoundingVolume.h"
 #include "hair/core/Error.h"
 #include "hair/style/Image.h"
+#include "hair/surface/BoundingVolume.h"
 
 #include <cmath>
 #include <iostream>

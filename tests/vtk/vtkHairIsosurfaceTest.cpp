@@ -5,8 +5,8 @@
 
 #include "hair/core/Error.h"
 #include "hair/iso/Isosurface.h"
-#include "hair/surface/MeshTopology.h"
 #include "hair/iso/ScalarField.h"
+#include "hair/surface/MeshTopology.h"
 
 #include "PaddedCell.h"
 #include "ProlateShell.h"

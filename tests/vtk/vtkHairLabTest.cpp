@@ -4,11 +4,11 @@
 #include "vtkHairPlots.h"
 #include "vtkHairStrandIO.h"
 
-#include "hair/mapping/Distortion.h"
+#include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"
+#include "hair/mapping/Distortion.h"
 #include "hair/mapping/Mapping.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/analysis/Statistics.h"
 
 #include <gtest/gtest.h>
 

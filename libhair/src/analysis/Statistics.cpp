@@ -1,7 +1,7 @@
 #include "hair/analysis/Statistics.h"
 
-#include "hair/mapping/Mapping.h"
 #include "hair/core/Parallel.h"
+#include "hair/mapping/Mapping.h"
 #include "hair/style/StyleMaps.h"
 
 #include <glm/common.hpp>

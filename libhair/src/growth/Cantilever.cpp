@@ -125,11 +125,14 @@ inline void bendLanes(const float* c, const float* s, const float* k, float* cOu
 // One clone per instruction set, picked at load time: 8 lanes fill one AVX register. Neither
 // clone contracts to FMA (ISO C++ mode), so both give the same bits.
 __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
-  std::span<const StrandSeed> seeds, const CantileverParameters& parameters, glm::vec3* nodes)
+  std::span<const StrandSeed> seeds,
+  const CantileverParameters& parameters,
+  glm::vec3* nodes)
 {
   const int segments = std::max(1, parameters.segments);
   const std::size_t nodesPerStrand = static_cast<std::size_t>(segments) + 1;
-  const float bendScale = parameters.stiffness > 0.0f ? parameters.gravity / parameters.stiffness : 0.0f;
+  const float bendScale =
+    parameters.stiffness > 0.0f ? parameters.gravity / parameters.stiffness : 0.0f;
   const glm::vec3 g = glm::length(parameters.gravityDirection) > 0.0f
     ? glm::normalize(parameters.gravityDirection)
     : glm::vec3(0.0f);
@@ -139,7 +142,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   if (parameters.volume != nullptr)
   {
     const BoundingVolume& v = *parameters.volume;
-    const glm::mat3 inverseRadii(1.0f / v.radii.x, 0, 0, 0, 1.0f / v.radii.y, 0, 0, 0, 1.0f / v.radii.z);
+    const glm::mat3 inverseRadii(
+      1.0f / v.radii.x, 0, 0, 0, 1.0f / v.radii.y, 0, 0, 0, 1.0f / v.radii.z);
     collider = { inverseRadii * glm::transpose(v.axes), v.centre, &v };
   }
 
@@ -190,7 +194,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     }
     for (int l = 0; l < used; ++l)
     {
-      nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] = seeds[first + static_cast<std::size_t>(l)].root;
+      nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] =
+        seeds[first + static_cast<std::size_t>(l)].root;
     }
 
     for (int i = 0; i < segments; ++i)
@@ -256,7 +261,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           }
           // Pushed out along the volume's normal, then back to the segment's length; a few
           // rounds settle it, and a final push guarantees no node stays inside.
-          const glm::vec3 previous = nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i)];
+          const glm::vec3 previous = nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand +
+            static_cast<std::size_t>(i)];
           glm::vec3 q = next;
           for (int round = 0; round < 3 && collider.level(q) < target[l]; ++round)
           {
@@ -275,8 +281,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       }
       for (int l = 0; l < used; ++l)
       {
-        nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i) + 1] =
-          glm::vec3(p.x[l], p.y[l], p.z[l]);
+        nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + static_cast<std::size_t>(i) +
+          1] = glm::vec3(p.x[l], p.y[l], p.z[l]);
       }
     }
   }

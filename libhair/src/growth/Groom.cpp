@@ -29,18 +29,19 @@ std::size_t Groom::memoryBytes() const
   for (const StrandTile& tile : tiles_)
   {
     bytes += tile.nodes.capacity() * sizeof(glm::vec3) +
-      tile.colours.capacity() * sizeof(glm::vec3) +
-      tile.texels.capacity() * sizeof(std::uint32_t) + tile.lengths.capacity() * sizeof(float);
+      tile.colours.capacity() * sizeof(glm::vec3) + tile.texels.capacity() * sizeof(std::uint32_t) +
+      tile.lengths.capacity() * sizeof(float);
   }
   return bytes;
 }
 
 namespace
 {
-template <typename T>
+template<typename T>
 bool sameBits(const std::vector<T>& a, const std::vector<T>& b)
 {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+  return a.size() == b.size() &&
+    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 } // namespace
 

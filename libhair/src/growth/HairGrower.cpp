@@ -1,9 +1,9 @@
 #include "hair/growth/HairGrower.h"
 
-#include "hair/growth/Cantilever.h"
 #include "hair/core/Error.h"
 #include "hair/core/Parallel.h"
 #include "hair/core/Rng.h"
+#include "hair/growth/Cantilever.h"
 
 #include <glm/geometric.hpp>
 
@@ -160,14 +160,15 @@ struct TileScratch
     colours.clear();
     texels.clear();
     candidates.clear();
-    candidateStart.assign(static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
+    candidateStart.assign(
+      static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
     candidateCount.assign(candidateStart.size(), 0);
     candidateLength.assign(candidateStart.size(), 0.0f);
   }
 };
 thread_local TileScratch tScratch;
 
-template <typename T>
+template<typename T>
 void assignExact(std::vector<T>& target, const std::vector<T>& source)
 {
   target.assign(source.begin(), source.end());
@@ -192,8 +193,13 @@ struct StrandFactory
       style.placement.growthRate(x, y) * g.maxGrowthRate * g.time;
   }
 
-  void make(const glm::vec3& root, const glm::vec3& normal, glm::vec2 uv, float length,
-    std::uint32_t texel, KeyedRandom& rng, TileScratch& out) const
+  void make(const glm::vec3& root,
+    const glm::vec3& normal,
+    glm::vec2 uv,
+    float length,
+    std::uint32_t texel,
+    KeyedRandom& rng,
+    TileScratch& out) const
   {
     const GrowthParameters& g = style.growth;
     uv.x -= static_cast<float>(floorToInt(uv.x));
@@ -208,7 +214,8 @@ struct StrandFactory
     const glm::vec3 tint{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
     const glm::vec3 colour = glm::clamp(
       style.colour.sample(uv.x, uv.y) * shade * (glm::vec3(1.0f) + 0.3f * g.colourJitter * tint),
-      0.0f, 1.0f);
+      0.0f,
+      1.0f);
     if (strandLength <= 0.0f)
     {
       return;
@@ -425,7 +432,8 @@ void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles
     groom = grow(threads); // segments or resolution changed: nothing of the old groom fits
     return;
   }
-  parallelFor(tiles.size(), threads, [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i])); });
+  parallelFor(
+    tiles.size(), threads, [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i])); });
 }
 
 void HairGrower::regrowAll(Groom& groom, int threads) const
@@ -486,8 +494,10 @@ TexelRect HairGrower::placementRectForMapRect(const TexelRect& rect, int width, 
   { return static_cast<int>(std::floor(static_cast<double>(v) * to / from)); };
   const auto scaleUp = [](int v, int from, int to)
   { return static_cast<int>(std::ceil(static_cast<double>(v) * to / from)); };
-  return { scaleDown(rect.x0, width, width_), scaleDown(rect.y0, height, height_),
-    scaleUp(rect.x1, width, width_), scaleUp(rect.y1, height, height_) };
+  return { scaleDown(rect.x0, width, width_),
+    scaleDown(rect.y0, height, height_),
+    scaleUp(rect.x1, width, width_),
+    scaleUp(rect.y1, height, height_) };
 }
 
 void HairGrower::growTile(std::size_t tile, StrandTile& out) const
@@ -499,7 +509,8 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out) const
     for (const SingleStrand& s : style_->singleStrands)
     {
       const float len = glm::length(s.direction);
-      scratch.seeds.push_back({ s.root, len > 0.0f ? s.direction / len : glm::vec3(0, 0, 1), s.length });
+      scratch.seeds.push_back(
+        { s.root, len > 0.0f ? s.direction / len : glm::vec3(0, 0, 1), s.length });
       scratch.colours.push_back(s.colour);
       scratch.texels.push_back(Groom::kSingleStrandTexel);
     }
@@ -555,7 +566,8 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
   const bool perArea = g.densityMode == DensityMode::PerArea;
   const int ty0 = tileY * kTileSize;
   const std::size_t tile = static_cast<std::size_t>(tileY) * tilesX_ + tileX;
-  const glm::vec2 inverseSize(1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_));
+  const glm::vec2 inverseSize(
+    1.0f / static_cast<float>(width_), 1.0f / static_cast<float>(height_));
 
   const TileMesh& tileMesh = tiles_[tile];
   for (const Fragment& fragment : tileMesh.fragments)
@@ -597,8 +609,8 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
     {
       // The texel's pores are shared by every face over it; each face keeps those inside
       // it. Drawn (with the texel's length) once per tile and texel, not once per face.
-      const std::size_t local =
-        static_cast<std::size_t>(y - ty0) * kTileSize + static_cast<std::size_t>(wx - tileX * kTileSize);
+      const std::size_t local = static_cast<std::size_t>(y - ty0) * kTileSize +
+        static_cast<std::size_t>(wx - tileX * kTileSize);
       if (scratch.candidateStart[local] < 0)
       {
         const float density = style_->placement.density(wx, y);
@@ -631,7 +643,8 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
     }
     for (std::uint32_t k = 0; k < count; ++k)
     {
-      const glm::vec2 q = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
+      const glm::vec2 q =
+        glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
       const glm::vec2 e = q - r.uv[0];
       const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
       const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
@@ -694,8 +707,8 @@ float HairGrower::parametricTexelRate(int x, int y) const
     // Strands per unit area × the texel's patch area, |∂P/∂u × ∂P/∂v| du dv at its centre.
     const float du = 1.0f / static_cast<float>(width_);
     const float dv = 1.0f / static_cast<float>(height_);
-    const SurfacePoint c = parametric_->evaluate((static_cast<float>(x) + 0.5f) * du,
-      (static_cast<float>(y) + 0.5f) * dv);
+    const SurfacePoint c = parametric_->evaluate(
+      (static_cast<float>(x) + 0.5f) * du, (static_cast<float>(y) + 0.5f) * dv);
     rate *= glm::length(glm::cross(c.dPdu, c.dPdv)) * du * dv;
   }
   return rate;

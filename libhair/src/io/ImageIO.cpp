@@ -1,7 +1,7 @@
 #include "hair/io/ImageIO.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 
 #include "io/ImageIOInternal.h"
 

@@ -7,15 +7,15 @@
  */
 #include "hair/io/MeshIO.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <initializer_list>
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string>

@@ -1,7 +1,7 @@
 #include "hair/io/StrandIO.h"
 
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 
 #include <glm/geometric.hpp>
 

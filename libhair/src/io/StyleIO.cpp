@@ -1,8 +1,8 @@
 // Style files: the versioned JSON of doc/STYLE_FORMAT.md plus the maps it names.
-#include "hair/io/AtomicFile.h"
-#include "hair/core/Error.h"
-#include "hair/io/ImageIO.h"
 #include "hair/io/StyleIO.h"
+#include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
+#include "hair/io/ImageIO.h"
 
 #include "io/ImageIOInternal.h"
 #include "io/Json.h"

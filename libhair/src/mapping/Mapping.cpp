@@ -37,7 +37,8 @@ bool ResolvedMapping::isSingular(const glm::vec3& p) const
 {
   const glm::vec3 r = p - centre;
   const float radial = std::hypot(glm::dot(r, front), glm::dot(r, side));
-  const float scale = kind == MappingKind::Spherical ? glm::length(r) : std::abs(heightMax - heightMin);
+  const float scale =
+    kind == MappingKind::Spherical ? glm::length(r) : std::abs(heightMax - heightMin);
   return radial <= kSingularEpsilon * std::max(scale, 1e-30f);
 }
 
@@ -100,8 +101,8 @@ ResolvedMapping resolveMapping(const MappingParameters& parameters, const Triang
   return m;
 }
 
-std::vector<FaceTexCoords> computeFaceTexCoords(
-  const TriangleMesh& mesh, const ResolvedMapping& mapping)
+std::vector<FaceTexCoords> computeFaceTexCoords(const TriangleMesh& mesh,
+  const ResolvedMapping& mapping)
 {
   std::vector<FaceTexCoords> result(mesh.faces.size());
   if (mapping.kind == MappingKind::ExplicitUV || mapping.kind == MappingKind::Parametric)

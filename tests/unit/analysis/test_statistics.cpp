@@ -1,8 +1,8 @@
+#include "hair/analysis/Statistics.h"
 #include "hair/growth/HairGrower.h"
 #include "hair/io/MeshIO.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/analysis/Statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Brushes: footprints measured on the surface, stamps, stroke records, and regrowth after a
 // stamp equal to a full regrow.
 #include "hair/brush/BrushStroke.h"
-#include "hair/growth/HairGrower.h"
-#include "hair/surface/ParametricSurface.h"
-#include "hair/style/Style.h"
 #include "hair/brush/SurfaceBrush.h"
+#include "hair/growth/HairGrower.h"
+#include "hair/style/Style.h"
+#include "hair/surface/ParametricSurface.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

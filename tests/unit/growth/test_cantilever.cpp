@@ -1,6 +1,6 @@
 // Physics invariants of the discrete cantilever model (pbrt-style: properties, not snapshots).
-#include "hair/surface/BoundingVolume.h"
 #include "hair/growth/Cantilever.h"
+#include "hair/surface/BoundingVolume.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -26,7 +26,8 @@ TEST(Cantilever, SegmentsAreEquidistant)
   p.segments = 15;
   p.gravity = 3.0f;
   p.stiffness = 1.0f;
-  for (const glm::vec3 dir : { glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0.3f, -0.9f, 0.3f) })
+  for (const glm::vec3 dir :
+    { glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0.3f, -0.9f, 0.3f) })
   {
     for (const float length : { 0.2f, 1.0f, 3.0f })
     {
@@ -144,7 +145,8 @@ TEST(Cantilever, NoNodeEntersTheVolume)
   {
     for (float phi = 0.0f; phi < 6.2f; phi += 0.4f)
     {
-      const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      const glm::vec3 n(
+        std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
       const auto nodes = grow({ n, n, 1.5f }, p);
       for (std::size_t i = 1; i < nodes.size(); ++i)
       {

@@ -1,10 +1,10 @@
 // Growth: pore placement, density, seams, determinism and incremental regrowth.
+#include "hair/analysis/Statistics.h"
+#include "hair/core/Rng.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
-#include "hair/surface/ParametricSurface.h"
-#include "hair/core/Rng.h"
-#include "hair/analysis/Statistics.h"
 #include "hair/style/Style.h"
+#include "hair/surface/ParametricSurface.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -160,7 +160,9 @@ TEST(Growth, IncrementalRegrowEqualsFullRegrow)
   for (int edit = 0; edit < 60; ++edit)
   {
     const int map = edit % 3;
-    hair::Image& image = map == 0 ? style.placement.image : map == 1 ? style.colour.image : style.comb.image;
+    hair::Image& image = map == 0 ? style.placement.image
+      : map == 1                  ? style.colour.image
+                                  : style.comb.image;
     const int x = static_cast<int>(rng.uniform() * static_cast<float>(image.width()));
     const int y = static_cast<int>(rng.uniform() * static_cast<float>(image.height()));
     for (int c = 0; c < 3; ++c)
@@ -247,7 +249,8 @@ TEST(Growth, PerAreaDensityFollowsSurfaceArea)
 TEST(Growth, SingleStrandsGrowAtTheirExactRoots)
 {
   hair::Style style = uniformStyle(16, 0.0f, 0.0f, 1.0f);
-  style.singleStrands.push_back({ glm::vec3(1, 2, 3), glm::vec3(0, 0, 2), 0.7f, glm::vec3(0.1f, 0.2f, 0.3f) });
+  style.singleStrands.push_back(
+    { glm::vec3(1, 2, 3), glm::vec3(0, 0, 2), 0.7f, glm::vec3(0.1f, 0.2f, 0.3f) });
   style.singleStrands.push_back({ glm::vec3(-1, 0, 0), glm::vec3(1, 0, 0), 0.3f, glm::vec3(1.0f) });
   const hair::TriangleMesh mesh = cylinderMesh();
   const hair::Groom groom = hair::HairGrower(mesh, style).grow();
@@ -283,7 +286,8 @@ TEST(Growth, CombVectorTurnsInitialDirection)
   {
     for (std::size_t s = 0; s < straight.tile(t).strandCount(); ++s)
     {
-      upStraight += glm::normalize(straight.tile(t).nodes[s * n + 1] - straight.tile(t).nodes[s * n]).y;
+      upStraight +=
+        glm::normalize(straight.tile(t).nodes[s * n + 1] - straight.tile(t).nodes[s * n]).y;
       upCombed += glm::normalize(combed.tile(t).nodes[s * n + 1] - combed.tile(t).nodes[s * n]).y;
     }
   }
@@ -328,6 +332,7 @@ TEST(Growth, PerAreaModeOnAMeshGrowsDensityTimesArea)
   const hair::HairGrower grower(mesh, style);
   const double area = hair::surfaceArea(mesh);
   EXPECT_NEAR(grower.expectedStrandCount(), 5.0 * area, 0.01 * 5.0 * area);
-  EXPECT_NEAR(static_cast<double>(grower.grow().strandCount()), 5.0 * area, 5.0 * std::sqrt(5.0 * area));
+  EXPECT_NEAR(
+    static_cast<double>(grower.grow().strandCount()), 5.0 * area, 5.0 * std::sqrt(5.0 * area));
 }
 } // namespace

@@ -6,9 +6,9 @@
 #include "hair/growth/HairGrower.h"
 #include "hair/io/MeshIO.h"
 #include "hair/io/StyleIO.h"
+#include "hair/style/Style.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
-#include "hair/style/Style.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Saves survive a kill mid-write: a child process is stopped inside a save and killed with
 // SIGKILL, and the previous file (or style) must be intact, never replaced by part of the new.
-#include "hair/io/AtomicFile.h"
 #include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
 #include "hair/io/ImageIO.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"

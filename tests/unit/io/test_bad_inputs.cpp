@@ -6,8 +6,8 @@
 #include "hair/io/ImageIO.h"
 #include "hair/io/MeshIO.h"
 #include "hair/io/StyleIO.h"
-#include "hair/surface/MeshPreparation.h"
 #include "hair/style/Style.h"
+#include "hair/surface/MeshPreparation.h"
 
 #include <gtest/gtest.h>
 

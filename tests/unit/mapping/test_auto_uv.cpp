@@ -1,9 +1,9 @@
-#include "hair/mapping/AutoUv.h"
-#include "hair/mapping/Distortion.h"
 #include "hair/core/Error.h"
 #include "hair/growth/HairGrower.h"
-#include "hair/mapping/Mapping.h"
 #include "hair/io/MeshIO.h"
+#include "hair/mapping/AutoUv.h"
+#include "hair/mapping/Distortion.h"
+#include "hair/mapping/Mapping.h"
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
 

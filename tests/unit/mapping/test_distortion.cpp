@@ -1,5 +1,5 @@
-#include "hair/mapping/Distortion.h"
 #include "hair/core/Error.h"
+#include "hair/mapping/Distortion.h"
 #include "hair/mapping/Mapping.h"
 #include "hair/surface/ParametricSurface.h"
 

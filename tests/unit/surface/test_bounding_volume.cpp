@@ -1,6 +1,6 @@
 // The ellipsoidal collision volume: level set, normal, push-out, and the CGAL fit.
-#include "hair/surface/BoundingVolume.h"
 #include "hair/core/Error.h"
+#include "hair/surface/BoundingVolume.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

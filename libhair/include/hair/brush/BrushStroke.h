@@ -4,9 +4,9 @@
  * @brief What the placement, colour, comb and eraser brushes write into a style's maps, and
  * the per-stroke record that undoes and redoes it exactly.
  */
+#include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/HairGrower.h"
 #include "hair/style/Style.h"
-#include "hair/brush/SurfaceBrush.h"
 
 #include <glm/vec3.hpp>
 

@@ -33,7 +33,8 @@ class KeyedRandom
 {
 public:
   constexpr explicit KeyedRandom(std::uint64_t key, std::uint64_t counter = 0)
-    : key_(key), counter_(counter)
+    : key_(key)
+    , counter_(counter)
   {
   }
 

@@ -28,9 +28,9 @@ struct StrandSeed
 
 struct CantileverParameters
 {
-  int segments = 15;                 ///< nodes per strand = segments + 1
-  float stiffness = 1.0f;            ///< EI
-  float gravity = 1.0f;              ///< weight per unit length w
+  int segments = 15;                               ///< nodes per strand = segments + 1
+  float stiffness = 1.0f;                          ///< EI
+  float gravity = 1.0f;                            ///< weight per unit length w
   glm::vec3 gravityDirection{ 0.0f, -1.0f, 0.0f }; ///< unit
   const BoundingVolume* volume = nullptr;          ///< collide with it when set
 };
@@ -41,8 +41,9 @@ struct CantileverParameters
  * keep it: a node never ends inside the volume's level set through its root, or the volume
  * itself when the root is outside.
  */
-void growCantileverStrands(
-  std::span<const StrandSeed> seeds, const CantileverParameters& parameters, glm::vec3* nodes);
+void growCantileverStrands(std::span<const StrandSeed> seeds,
+  const CantileverParameters& parameters,
+  glm::vec3* nodes);
 
 /// The level a strand rooted at @p root must stay at or above: min(1, level(root)).
 float collisionLevel(const BoundingVolume& volume, const glm::vec3& root);

@@ -18,11 +18,11 @@ namespace hair
 /// Strands of one tile, structure of arrays. Every strand has Groom::nodesPerStrand() nodes.
 struct StrandTile
 {
-  std::vector<glm::vec3> nodes;        ///< (#strands × nodesPerStrand), root first
-  std::vector<glm::vec3> colours;      ///< #strands, display RGB (sRGB) in [0, 1]
-  std::vector<std::uint32_t> texels;   ///< #strands, placement texel y * width + x
-  std::vector<float> lengths;          ///< #strands, object-space length
-  std::uint64_t revision = 0;          ///< bumped whenever the tile is regrown
+  std::vector<glm::vec3> nodes;      ///< (#strands × nodesPerStrand), root first
+  std::vector<glm::vec3> colours;    ///< #strands, display RGB (sRGB) in [0, 1]
+  std::vector<std::uint32_t> texels; ///< #strands, placement texel y * width + x
+  std::vector<float> lengths;        ///< #strands, object-space length
+  std::uint64_t revision = 0;        ///< bumped whenever the tile is regrown
 
   std::size_t strandCount() const { return colours.size(); }
   void clear()
@@ -59,7 +59,10 @@ public:
   std::span<const StrandTile> tiles() const { return tiles_; }
 
   std::size_t strandCount() const;
-  std::size_t nodeCount() const { return strandCount() * static_cast<std::size_t>(nodesPerStrand_); }
+  std::size_t nodeCount() const
+  {
+    return strandCount() * static_cast<std::size_t>(nodesPerStrand_);
+  }
   /// Bytes held by strand data (capacity, not size).
   std::size_t memoryBytes() const;
 

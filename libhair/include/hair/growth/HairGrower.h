@@ -10,11 +10,11 @@
  * cantilever model, pushed out of the bounding volume. All randomness is keyed, so growing a
  * tile alone gives bit-identical strands to growing everything, for any thread count.
  */
-#include "hair/surface/BoundingVolume.h"
 #include "hair/growth/Groom.h"
 #include "hair/mapping/Mapping.h"
-#include "hair/surface/ParametricSurface.h"
 #include "hair/style/Style.h"
+#include "hair/surface/BoundingVolume.h"
+#include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec2.hpp>

@@ -55,6 +55,6 @@ struct FaceTexCoords
  * so each face is one triangle in texture space and the texel grid wraps under it: no gap, no
  * double coverage. A corner at a singular point (pole, axis) takes the mean u of the others.
  */
-std::vector<FaceTexCoords> computeFaceTexCoords(
-  const TriangleMesh& mesh, const ResolvedMapping& mapping);
+std::vector<FaceTexCoords> computeFaceTexCoords(const TriangleMesh& mesh,
+  const ResolvedMapping& mapping);
 } // namespace hair

@@ -28,7 +28,10 @@ class Image
 {
 public:
   Image() = default;
-  Image(int width, int height, int channels, float fill = 0.0f,
+  Image(int width,
+    int height,
+    int channels,
+    float fill = 0.0f,
     PixelEncoding encoding = PixelEncoding::UInt8);
 
   int width() const { return width_; }

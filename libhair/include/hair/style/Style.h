@@ -5,8 +5,8 @@
  *
  * The on-disk form (versioned JSON naming its maps) is documented in doc/STYLE_FORMAT.md.
  */
-#include "hair/surface/BoundingVolume.h"
 #include "hair/style/StyleMaps.h"
+#include "hair/surface/BoundingVolume.h"
 
 #include <glm/vec3.hpp>
 
@@ -55,13 +55,13 @@ struct GrowthParameters
 {
   std::uint64_t seed = 1;
   DensityMode densityMode = DensityMode::PerTexel;
-  float maxDensity = 4.0f;     ///< strands per texel, or per unit area, at density 1
-  float maxLength = 1.0f;      ///< object-space length at length 1
-  float maxGrowthRate = 0.0f;  ///< length per unit time at growth rate 1
-  float time = 0.0f;           ///< growth time: length += growthRate * maxGrowthRate * time
-  int segments = 15;           ///< segments per strand (nodes = segments + 1)
-  float stiffness = 1.0f;      ///< bending stiffness EI per unit weight (larger bends less)
-  float gravity = 1.0f;        ///< weight per unit length
+  float maxDensity = 4.0f;    ///< strands per texel, or per unit area, at density 1
+  float maxLength = 1.0f;     ///< object-space length at length 1
+  float maxGrowthRate = 0.0f; ///< length per unit time at growth rate 1
+  float time = 0.0f;          ///< growth time: length += growthRate * maxGrowthRate * time
+  int segments = 15;          ///< segments per strand (nodes = segments + 1)
+  float stiffness = 1.0f;     ///< bending stiffness EI per unit weight (larger bends less)
+  float gravity = 1.0f;       ///< weight per unit length
   glm::vec3 gravityDirection{ 0.0f, -1.0f, 0.0f };
   float directionJitter = 0.1f; ///< magnitude of the random perturbation of the normal
   float lengthJitter = 0.1f;    ///< relative random variation of length
@@ -71,9 +71,9 @@ struct GrowthParameters
 
 enum class VolumeKind
 {
-  None,     ///< no collision
-  Fitted,   ///< CGAL's enclosing ellipsoid of the surface, scaled by fitScale
-  Explicit  ///< the ellipsoid given in the style
+  None,    ///< no collision
+  Fitted,  ///< CGAL's enclosing ellipsoid of the surface, scaled by fitScale
+  Explicit ///< the ellipsoid given in the style
 };
 
 struct VolumeParameters

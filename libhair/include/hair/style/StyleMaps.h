@@ -49,7 +49,10 @@ struct Vector3Map
 {
   Image image;
 
-  glm::vec3 at(int x, int y) const { return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) }; }
+  glm::vec3 at(int x, int y) const
+  {
+    return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) };
+  }
   glm::vec3 sample(float u, float v) const
   {
     return at(texelIndex(u, image.width()), texelIndex(v, image.height()));

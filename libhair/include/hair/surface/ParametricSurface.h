@@ -53,7 +53,10 @@ public:
 class SphereSurface : public ParametricSurface
 {
 public:
-  explicit SphereSurface(float radius = 8.0f) : radius_(radius) {}
+  explicit SphereSurface(float radius = 8.0f)
+    : radius_(radius)
+  {
+  }
   std::string name() const override { return "sphere"; }
   SurfacePoint evaluate(float u, float v) const override;
   std::optional<BoundingVolume> exactVolume() const override;
@@ -66,7 +69,10 @@ private:
 class EllipsoidSurface : public ParametricSurface
 {
 public:
-  explicit EllipsoidSurface(const glm::vec3& radii = { 7.0f, 9.0f, 8.0f }) : radii_(radii) {}
+  explicit EllipsoidSurface(const glm::vec3& radii = { 7.0f, 9.0f, 8.0f })
+    : radii_(radii)
+  {
+  }
   std::string name() const override { return "ellipsoid"; }
   SurfacePoint evaluate(float u, float v) const override;
   std::optional<BoundingVolume> exactVolume() const override;
@@ -79,7 +85,11 @@ private:
 class CylinderSurface : public ParametricSurface
 {
 public:
-  CylinderSurface(float radius = 7.0f, float height = 16.0f) : radius_(radius), height_(height) {}
+  CylinderSurface(float radius = 7.0f, float height = 16.0f)
+    : radius_(radius)
+    , height_(height)
+  {
+  }
   std::string name() const override { return "cylinder"; }
   SurfacePoint evaluate(float u, float v) const override;
 
@@ -93,7 +103,10 @@ class TorusSurface : public ParametricSurface
 {
 public:
   TorusSurface(float majorRadius = 8.0f, float minorRadius = 3.0f)
-    : majorRadius_(majorRadius), minorRadius_(minorRadius) {}
+    : majorRadius_(majorRadius)
+    , minorRadius_(minorRadius)
+  {
+  }
   std::string name() const override { return "torus"; }
   SurfacePoint evaluate(float u, float v) const override;
   bool wrapsV() const override { return true; }
