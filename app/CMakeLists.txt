@@ -1,14 +1,17 @@
 # app/: the command-line tool (and, later, the Qt desktop application).
 add_executable(follicle-cli
   cli/main.cpp
-  cli/Arguments.cpp
+  cli/CommandLine.cpp
   cli/SurfaceSource.cpp
   cli/GrowCommand.cpp
   cli/IsoCommand.cpp
   cli/DistortionCommand.cpp
   cli/StatsCommand.cpp)
 target_include_directories(follicle-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair follicle_warnings)
+find_package(CLI11 2.1 REQUIRED)
+target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair CLI11::CLI11
+  follicle_warnings)
+target_compile_definitions(follicle-cli PRIVATE FOLLICLE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS follicle-cli MODULES ${VTK_LIBRARIES})
 
 # app/core: the styling session and its VTK scene, without Qt (the app, its tests and the

@@ -9,7 +9,7 @@ packages=(
   libcgal-dev libcgal-demo libeigen3-dev libgmp-dev libmpfr-dev
   libopenimageio-dev openimageio-tools
   qtbase5-dev libqt5opengl5-dev
-  libglm-dev libtbb-dev
+  libglm-dev libtbb-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   clang-tidy clang-format # scripts/clang-tidy.sh and scripts/check-format.sh, which CI runs

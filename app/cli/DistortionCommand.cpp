@@ -1,6 +1,6 @@
 #include "DistortionCommand.h"
 
-#include "Arguments.h"
+#include "CommandLine.h"
 
 #include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"
@@ -17,6 +17,8 @@
 #include "vtkHairHeatMap.h"
 #include "vtkHairMeshReader.h"
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -27,32 +29,27 @@
 
 namespace follicle::cli
 {
-std::string distortionUsage()
-{
-  return R"(usage: follicle-cli distortion (--mesh FILE | --surface sphere|ellipsoid|cylinder|torus)
-                              --mapping NAME [options]
-       follicle-cli distortion --compare --mesh-dir DIR --out-dir DIR
-  --mapping NAME      cylindrical|spherical|uv|parametric|lscm|arap
-                      (uv: the mesh's own texture coordinates; parametric: a --surface's own
-                      (u, v); lscm, arap: automatic UVs, closed meshes cut along a seam first)
-  --report FILE.json  write the summaries (area-weighted mean, 95th percentile, max)
-  --faces FILE.csv    write the per-face metrics
-  --heatmap FILE.png  render one per-face metric on the surface with a colour legend
-  --metric M          area|l2|linf|angle|folds for --heatmap (default area: log2 of the
-                      normalised texture area over surface area)
-  --size WxH          heat map size (default 800x800)
-  --view V            front|back|left|right|top (default front)
-  --save-mesh F.obj   write the mesh with the mapping's texture coordinates (lscm, arap, uv)
-  --compare           every mapping on bunny00.off, head.off, torus_quad.off (from --mesh-dir),
-                      the parametric torus and sphere: writes distortion.md and distortion.json
-                      into --out-dir, with the bunny's density RMSE per texel and per area
-  --arap-max-faces N  --compare: skip ARAP on meshes with more faces (it takes a while)
-  --quiet             no progress on stderr
-)";
-}
-
 namespace
 {
+struct DistortionArguments
+{
+  std::optional<std::string> mesh;
+  std::optional<std::string> surface;
+  std::optional<std::string> mapping;
+  std::optional<std::string> report;
+  std::optional<std::string> faces;
+  std::optional<std::string> heatmap;
+  std::string metric = "area";
+  ImageSize size;
+  std::string view = "front";
+  std::optional<std::string> saveMesh;
+  bool compare = false;
+  std::optional<std::string> meshDir;
+  std::optional<std::string> outDir;
+  int arapMaxFaces = 2147483647;
+  bool quiet = false;
+};
+
 /// A surface to measure: a prepared mesh, or a parametric surface's tessellation.
 struct Subject
 {
@@ -204,11 +201,15 @@ hair::DensityStatistics uniformFurDensity(const hair::TriangleMesh& mesh, hair::
   return hair::computeStatistics(groom, grower, options).density;
 }
 
-int runCompare(const Arguments& a, bool quiet)
+int runCompare(const DistortionArguments& a, bool quiet)
 {
-  const int arapMaxFaces = a.integer("--arap-max-faces", 2147483647, 0, 2147483647);
-  const std::filesystem::path meshDir = a.required("--mesh-dir");
-  const std::filesystem::path outDir = a.required("--out-dir");
+  const int arapMaxFaces = a.arapMaxFaces;
+  if (!a.meshDir || !a.outDir)
+  {
+    throw UsageError{ "--compare needs --mesh-dir DIR and --out-dir DIR" };
+  }
+  const std::filesystem::path meshDir = *a.meshDir;
+  const std::filesystem::path outDir = *a.outDir;
   if (!std::filesystem::is_directory(outDir))
   {
     throw hair::Error(outDir.string() + ": no such folder");
@@ -314,72 +315,35 @@ int runCompare(const Arguments& a, bool quiet)
   hair::writeFileAtomically(outDir / "distortion.json", json.str());
   return 0;
 }
-} // namespace
 
-int runDistortion(const std::vector<std::string>& args)
+int runDistortion(const DistortionArguments& a)
 {
-  const Arguments a(args,
-    { "--mesh",
-      "--surface",
-      "--mapping",
-      "--report",
-      "--faces",
-      "--heatmap",
-      "--metric",
-      "--size",
-      "--view",
-      "--save-mesh",
-      "--mesh-dir",
-      "--out-dir",
-      "--arap-max-faces" },
-    { "--compare", "--quiet" });
-  const bool quiet = a.has("--quiet");
-  if (a.has("--compare"))
+  const bool quiet = a.quiet;
+  if (a.compare)
   {
     return runCompare(a, quiet);
   }
-  if (a.has("--mesh") == a.has("--surface"))
+  if (a.mesh.has_value() == a.surface.has_value())
   {
     throw UsageError{ "give exactly one of --mesh FILE and --surface NAME" };
   }
-  const std::string mappingName = a.required("--mapping");
+  if (!a.mapping)
+  {
+    throw UsageError{ "--mapping is required (" + std::string(kMappingNames) + ")" };
+  }
+  const std::string& mappingName = *a.mapping;
   if (mappingName != "cylindrical" && mappingName != "spherical" && mappingName != "uv" &&
     mappingName != "parametric" && !hair::parseAutoUvMethod(mappingName))
   {
     throw hair::Error("unknown mapping '" + mappingName + "'; expected " + kMappingNames);
   }
   HeatMapOptions heatOptions;
-  if (const auto metric = a.value("--metric"))
-  {
-    const auto parsed = parseMetric(*metric);
-    if (!parsed)
-    {
-      throw UsageError{ "--metric expects area|l2|linf|angle|folds, got '" + *metric + "'" };
-    }
-    heatOptions.metric = *parsed;
-  }
-  if (const auto size = a.value("--size"))
-  {
-    const auto x = size->find('x');
-    try
-    {
-      heatOptions.width = std::stoi(size->substr(0, x));
-      heatOptions.height = std::stoi(size->substr(x + 1));
-    }
-    catch (const std::exception&)
-    {
-      throw UsageError{ "--size expects WxH, got '" + *size + "'" };
-    }
-    if (x == std::string::npos || heatOptions.width < 16 || heatOptions.height < 16 ||
-      heatOptions.width > 8192 || heatOptions.height > 8192)
-    {
-      throw UsageError{ "--size expects WxH between 16x16 and 8192x8192, got '" + *size + "'" };
-    }
-  }
-  heatOptions.view = a.value("--view").value_or("front");
+  heatOptions.metric = *parseMetric(a.metric);
+  heatOptions.width = a.size.width;
+  heatOptions.height = a.size.height;
+  heatOptions.view = a.view;
 
-  const Subject subject =
-    a.has("--mesh") ? loadMesh(*a.value("--mesh"), quiet) : loadParametric(*a.value("--surface"));
+  const Subject subject = a.mesh ? loadMesh(*a.mesh, quiet) : loadParametric(*a.surface);
   const Mapped mapped = applyMapping(subject, mappingName);
   const auto start = std::chrono::steady_clock::now();
   const hair::DistortionReport report = hair::computeDistortion(mapped.mesh, mapped.mapping);
@@ -393,15 +357,15 @@ int runDistortion(const std::vector<std::string>& args)
               << ", " << report.flippedFaces << " flipped and " << report.overlappingFaces
               << " overlapping faces (" << ms << " ms)\n";
   }
-  if (const auto path = a.value("--report"))
+  if (const auto& path = a.report)
   {
     hair::writeFileAtomically(*path, hair::distortionToJson(report, subject.name, mappingName));
   }
-  if (const auto path = a.value("--faces"))
+  if (const auto& path = a.faces)
   {
     hair::writeFileAtomically(*path, hair::distortionFacesToCsv(report));
   }
-  if (const auto path = a.value("--save-mesh"))
+  if (const auto& path = a.saveMesh)
   {
     if (!mapped.mesh.hasUVs())
     {
@@ -410,10 +374,61 @@ int runDistortion(const std::vector<std::string>& args)
     }
     hair::writeObj(mapped.mesh, *path);
   }
-  if (const auto path = a.value("--heatmap"))
+  if (const auto& path = a.heatmap)
   {
     renderHeatMapToPng(mapped.mesh, report, heatOptions, *path);
   }
   return 0;
+}
+} // namespace
+
+Command addDistortionCommand(CLI::App& cli)
+{
+  auto a = std::make_shared<DistortionArguments>();
+  CLI::App* app = cli.add_subcommand(
+    "distortion", "measure a mapping's distortion on a surface, or compare all mappings");
+  app->footer(
+    "usage: follicle-cli distortion (--mesh FILE | --surface NAME) --mapping NAME [OPTIONS]\n"
+    "       follicle-cli distortion --compare --mesh-dir DIR --out-dir DIR");
+  app->add_option("--mesh", a->mesh, "the mesh: OBJ (with UVs), PLY, STL, VTP or OFF");
+  app->add_option("--surface", a->surface, "a parametric surface")
+    ->check(CLI::IsMember({ "sphere", "ellipsoid", "cylinder", "torus" }));
+  app->add_option("--mapping",
+    a->mapping,
+    std::string(kMappingNames) +
+      " (uv: the mesh's own texture coordinates; parametric: a --surface's own (u, v); lscm, "
+      "arap: automatic UVs, closed meshes cut along a seam first)");
+  app->add_option("--report",
+    a->report,
+    "write the summaries (area-weighted mean, 95th percentile, max) as JSON");
+  app->add_option("--faces", a->faces, "write the per-face metrics as CSV");
+  app->add_option("--heatmap",
+    a->heatmap,
+    "render one per-face metric on the surface with a colour legend (PNG)");
+  app
+    ->add_option("--metric",
+      a->metric,
+      "area|l2|linf|angle|folds for --heatmap (default area: log2 of the normalised texture area "
+      "over surface area)")
+    ->check(CLI::IsMember({ "area", "l2", "linf", "angle", "folds" }));
+  addSizeOption(*app, a->size, "heat map size");
+  addViewOption(*app, a->view);
+  app->add_option("--save-mesh",
+    a->saveMesh,
+    "write the mesh with the mapping's texture coordinates as OBJ (lscm, arap, uv)");
+  app->add_flag("--compare",
+    a->compare,
+    "every mapping on bunny00.off, head.off, torus_quad.off (from --mesh-dir), the parametric "
+    "torus and sphere: writes distortion.md and distortion.json into --out-dir, with the bunny's "
+    "density RMSE per texel and per area");
+  app->add_option("--mesh-dir", a->meshDir, "--compare: the folder of the test meshes");
+  app->add_option("--out-dir", a->outDir, "--compare: the folder to write into");
+  app
+    ->add_option("--arap-max-faces",
+      a->arapMaxFaces,
+      "--compare: skip ARAP on meshes with more faces (it takes a while)")
+    ->check(CLI::NonNegativeNumber);
+  app->add_flag("--quiet", a->quiet, "no progress on stderr");
+  return { app, [a] { return runDistortion(*a); } };
 }
 } // namespace follicle::cli

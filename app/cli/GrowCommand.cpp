@@ -1,6 +1,6 @@
 #include "GrowCommand.h"
 
-#include "Arguments.h"
+#include "CommandLine.h"
 #include "SurfaceSource.h"
 
 #include "hair/analysis/Statistics.h"
@@ -13,6 +13,7 @@
 #include "vtkHairRenderer.h"
 #include "vtkHairStrandSource.h"
 
+#include <CLI/CLI.hpp>
 #include <vtkNew.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -26,63 +27,8 @@
 
 namespace follicle::cli
 {
-std::string growUsage()
-{
-  return R"(usage: follicle-cli grow (--mesh FILE | --surface sphere|ellipsoid|cylinder|torus
-                         | --volume FILE --iso VALUE) --style STYLE.json [options]
-  --volume FILE       grow on the isosurface of a volume (.vti, .mha/.mhd, .vts) ...
-  --iso VALUE         ... at this value (values at or above it are inside)
-  --seed N            random seed (overrides the style's)
-  --time T            growth time (length += growth rate x time)
-  --threads N         threads for growth (0 = all cores, the default)
-  --remesh L          isotropic remeshing of the mesh to edge length L first
-  --max-strands N     cap on map strands (default and most 10000000): denser maps are thinned
-  --max-memory GIB    refuse up front a growth estimated above GIB GiB (default 24, and never
-                      more than the machine has)
-  --out FILE.vtp      write the strands as VTK polylines
-  --stats FILE.json   write strand statistics
-  --render FILE.png   render the groom on the surface
-  --size WxH          render size (default 800x800)
-  --view V            front|back|left|right|top (default front)
-  --zoom Z            camera zoom (default 1)
-  --line-width W      strand width in pixels (default 1)
-  --world-width W     strand width in world units instead (thinner as the camera moves away)
-  --shading S         flat|kajiya-kay (default: the style's appearance, else flat)
-  --root-to-tip F     0..1: darker roots, lighter tips (default: the style's, else 0)
-  --light-azimuth A   Kajiya-Kay key light, degrees right of the camera (default 40)
-  --light-elevation E Kajiya-Kay key light, degrees above the camera (default 35)
-  --background R,G,B  background colour, each in [0, 1] (default 0.1,0.1,0.12)
-  --show-volume       draw the style's bounding volume as a translucent wireframe
-  --texture-surface   paint the colour map on the surface (a preview: seams may smear)
-  --quiet             no progress on stderr
-)";
-}
-
 namespace
 {
-void parseSize(const std::string& text, RenderOptions& options)
-{
-  const auto x = text.find('x');
-  try
-  {
-    if (x == std::string::npos)
-    {
-      throw std::invalid_argument(text);
-    }
-    std::size_t used = 0;
-    options.width = std::stoi(text.substr(0, x), &used);
-    options.height = std::stoi(text.substr(x + 1));
-  }
-  catch (const std::exception&)
-  {
-    throw UsageError{ "--size expects WxH, got '" + text + "'" };
-  }
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
-  {
-    throw UsageError{ "--size must be between 16x16 and 8192x8192, got '" + text + "'" };
-  }
-}
-
 void writeStrands(const hair::Groom& groom, const std::string& path)
 {
   vtkNew<vtkHairStrandSource> source;
@@ -100,7 +46,8 @@ void writeStrands(const hair::Groom& groom, const std::string& path)
   hair::replaceWithTemporary(temporary, path);
 }
 
-std::array<double, 3> parseBackground(const std::string& text)
+/// "R,G,B" with each in [0, 1]; nothing otherwise.
+std::optional<std::array<double, 3>> parseBackground(const std::string& text)
 {
   std::array<double, 3> rgb{};
   std::istringstream in(text);
@@ -109,128 +56,151 @@ std::array<double, 3> parseBackground(const std::string& text)
   in >> rgb[0] >> comma1 >> rgb[1] >> comma2 >> rgb[2];
   const bool ok = in && comma1 == ',' && comma2 == ',' && (in >> std::ws).eof() &&
     std::all_of(rgb.begin(), rgb.end(), [](double c) { return c >= 0.0 && c <= 1.0; });
-  if (!ok)
-  {
-    throw UsageError{ "--background expects R,G,B with each in [0, 1], got '" + text + "'" };
-  }
-  return rgb;
+  return ok ? std::optional(rgb) : std::nullopt;
 }
 
-/// The render options of the command line; checked here so that a bad one fails before growth.
-/// Render options from the command line; the style's appearance gives the defaults.
-RenderOptions parseRenderOptions(const Arguments& a, const hair::AppearanceParameters& appearance)
+/// The render options of the command line, as parsed; the style's appearance fills in what was
+/// not given.
+struct RenderArguments
 {
-  RenderOptions renderOptions;
-  if (const auto size = a.value("--size"))
-  {
-    parseSize(*size, renderOptions);
-  }
-  renderOptions.view = a.value("--view").value_or("front");
-  if (renderOptions.view != "front" && renderOptions.view != "back" &&
-    renderOptions.view != "left" && renderOptions.view != "right" && renderOptions.view != "top")
-  {
-    throw UsageError{ "--view expects front|back|left|right|top, got '" + renderOptions.view +
-      "'" };
-  }
-  renderOptions.zoom = a.number("--zoom", 1.0);
-  renderOptions.lineWidth = a.number("--line-width", 1.0);
-  if (renderOptions.zoom <= 0.0 || renderOptions.lineWidth <= 0.0)
-  {
-    throw UsageError{ "--zoom and --line-width must be positive" };
-  }
-  renderOptions.worldWidth = a.number("--world-width", 0.0);
-  if (a.has("--world-width") && !(renderOptions.worldWidth > 0.0))
-  {
-    throw UsageError{ "--world-width must be positive" };
-  }
-  renderOptions.shading = appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat;
-  if (const auto shading = a.value("--shading"))
-  {
-    const auto parsed = parseStrandShading(*shading);
-    if (!parsed)
-    {
-      throw UsageError{ "--shading expects flat|kajiya-kay, got '" + *shading + "'" };
-    }
-    renderOptions.shading = *parsed;
-  }
-  renderOptions.rootToTip = a.number("--root-to-tip", appearance.rootToTip);
-  if (!(renderOptions.rootToTip >= 0.0 && renderOptions.rootToTip <= 1.0))
-  {
-    throw UsageError{ "--root-to-tip must be in [0, 1]" };
-  }
-  renderOptions.lightAzimuth = a.number("--light-azimuth", renderOptions.lightAzimuth);
-  renderOptions.lightElevation = a.number("--light-elevation", renderOptions.lightElevation);
-  if (!std::isfinite(renderOptions.lightAzimuth) ||
-    !(std::abs(renderOptions.lightElevation) <= 90.0))
-  {
-    throw UsageError{ "--light-azimuth must be finite, --light-elevation in [-90, 90] degrees" };
-  }
-  if (const auto background = a.value("--background"))
-  {
-    renderOptions.background = parseBackground(*background);
-  }
-  renderOptions.showVolume = a.has("--show-volume");
-  renderOptions.textureSurface = a.has("--texture-surface");
-  return renderOptions;
+  ImageSize size;
+  std::string view = "front";
+  double zoom = 1.0;
+  double lineWidth = 1.0;
+  std::optional<double> worldWidth;
+  std::optional<std::string> shading;
+  std::optional<double> rootToTip;
+  double lightAzimuth = RenderOptions{}.lightAzimuth;
+  double lightElevation = RenderOptions{}.lightElevation;
+  std::optional<std::string> background;
+  bool showVolume = false;
+  bool textureSurface = false;
+};
+
+void addRenderOptions(CLI::App& app, RenderArguments& r)
+{
+  addSizeOption(app, r.size, "render size");
+  addViewOption(app, r.view);
+  app.add_option("--zoom", r.zoom, "camera zoom (default 1)")->check(CLI::PositiveNumber);
+  app.add_option("--line-width", r.lineWidth, "strand width in pixels (default 1)")
+    ->check(CLI::PositiveNumber);
+  app
+    .add_option("--world-width",
+      r.worldWidth,
+      "strand width in world units instead (thinner as the camera moves away)")
+    ->check(CLI::PositiveNumber);
+  app
+    .add_option(
+      "--shading", r.shading, "flat|kajiya-kay (default: the style's appearance, else flat)")
+    ->check(CLI::Validator(
+      [](const std::string& name)
+      {
+        return parseStrandShading(name) ? std::string()
+                                        : "expects flat|kajiya-kay, got '" + name + "'";
+      },
+      ""));
+  app
+    .add_option("--root-to-tip",
+      r.rootToTip,
+      "0..1: darker roots, lighter tips (default: the style's, else 0)")
+    ->check(CLI::Range(0.0, 1.0));
+  app
+    .add_option("--light-azimuth",
+      r.lightAzimuth,
+      "Kajiya-Kay key light, degrees right of the camera (default 40)")
+    ->check(CLI::Validator(
+      [](const std::string& text)
+      {
+        double value = 0.0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+          ? std::string()
+          : "expects a finite number of degrees, got '" + text + "'";
+      },
+      ""));
+  app
+    .add_option("--light-elevation",
+      r.lightElevation,
+      "Kajiya-Kay key light, degrees above the camera (default 35)")
+    ->check(CLI::Range(-90.0, 90.0));
+  app
+    .add_option(
+      "--background", r.background, "background colour, each in [0, 1] (default 0.1,0.1,0.12)")
+    ->type_name("R,G,B")
+    ->check(CLI::Validator(
+      [](const std::string& text)
+      {
+        return parseBackground(text) ? std::string()
+                                     : "expects R,G,B with each in [0, 1], got '" + text + "'";
+      },
+      ""));
+  app.add_flag(
+    "--show-volume", r.showVolume, "draw the style's bounding volume as a translucent wireframe");
+  app.add_flag("--texture-surface",
+    r.textureSurface,
+    "paint the colour map on the surface (a preview: seams may smear)");
 }
+
+/// Render options from the command line; the style's appearance gives the defaults.
+RenderOptions renderOptionsFor(const RenderArguments& r,
+  const hair::AppearanceParameters& appearance)
+{
+  RenderOptions options;
+  options.width = r.size.width;
+  options.height = r.size.height;
+  options.view = r.view;
+  options.zoom = r.zoom;
+  options.lineWidth = r.lineWidth;
+  options.worldWidth = r.worldWidth.value_or(0.0);
+  options.shading = appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat;
+  if (r.shading)
+  {
+    options.shading = *parseStrandShading(*r.shading);
+  }
+  options.rootToTip = r.rootToTip.value_or(appearance.rootToTip);
+  options.lightAzimuth = r.lightAzimuth;
+  options.lightElevation = r.lightElevation;
+  if (r.background)
+  {
+    options.background = *parseBackground(*r.background);
+  }
+  options.showVolume = r.showVolume;
+  options.textureSurface = r.textureSurface;
+  return options;
+}
+
+struct GrowArguments
+{
+  SurfaceArguments surface;
+  std::optional<std::string> style;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> time;
+  int threads = 0;
+  int maxStrands = static_cast<int>(hair::kMaxStrandsPerStyle);
+  double maxMemoryGiB =
+    static_cast<double>(hair::kDefaultGrowthMemoryLimit) / (1024.0 * 1024.0 * 1024.0);
+  std::optional<std::string> out;
+  std::optional<std::string> stats;
+  std::optional<std::string> render;
+  RenderArguments renderArguments;
+  bool quiet = false;
+};
 
 double millisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
     .count();
 }
-} // namespace
 
-int runGrow(const std::vector<std::string>& args)
+int runGrow(const GrowArguments& a)
 {
-  const Arguments a(args,
-    { "--mesh",
-      "--surface",
-      "--volume",
-      "--iso",
-      "--style",
-      "--seed",
-      "--time",
-      "--threads",
-      "--remesh",
-      "--out",
-      "--max-strands",
-      "--max-memory",
-      "--stats",
-      "--render",
-      "--size",
-      "--view",
-      "--zoom",
-      "--line-width",
-      "--world-width",
-      "--shading",
-      "--root-to-tip",
-      "--light-azimuth",
-      "--light-elevation",
-      "--background" },
-    { "--quiet", "--show-volume", "--texture-surface" });
-  const bool quiet = a.has("--quiet");
-  const int sources =
-    (a.has("--mesh") ? 1 : 0) + (a.has("--surface") ? 1 : 0) + (a.has("--volume") ? 1 : 0);
-  if (sources != 1)
+  const bool quiet = a.quiet;
+  if (a.surface.sourceCount() != 1)
   {
     throw UsageError{ "give exactly one of --mesh FILE, --surface NAME and --volume FILE" };
   }
-  if (a.has("--volume") != a.has("--iso"))
-  {
-    throw UsageError{ "--volume FILE and --iso VALUE go together" };
-  }
-  const int threads = a.integer("--threads", 0, 0, 1024);
-  const double maxStrands = a.integer("--max-strands",
-    static_cast<int>(hair::kMaxStrandsPerStyle),
-    0,
-    static_cast<int>(hair::kMaxStrandsPerStyle));
-  const double maxMemoryGiB = a.number("--max-memory",
-    static_cast<double>(hair::kDefaultGrowthMemoryLimit) / (1024.0 * 1024.0 * 1024.0));
-  if (!(maxMemoryGiB > 0.0) || maxMemoryGiB > 1e6)
-  {
-    throw UsageError{ "--max-memory expects a positive number of GiB" };
-  }
+  const int threads = a.threads;
+  const auto maxStrands = static_cast<double>(a.maxStrands);
+  const double maxMemoryGiB = a.maxMemoryGiB;
 
   const auto progress = [quiet](const std::string& line)
   {
@@ -240,24 +210,17 @@ int runGrow(const std::vector<std::string>& args)
     }
   };
 
-  const std::string stylePath = a.required("--style");
+  const std::string& stylePath = requiredOption(a.style, "--style");
   hair::Style style = hair::loadStyle(stylePath);
-  if (a.has("--seed"))
+  if (a.seed)
   {
-    style.growth.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, 2147483647));
+    style.growth.seed = *a.seed;
   }
-  style.growth.time = static_cast<float>(a.number("--time", style.growth.time));
-  const RenderOptions renderOptions = parseRenderOptions(a, style.appearance);
+  style.growth.time = static_cast<float>(a.time.value_or(style.growth.time));
+  const RenderOptions renderOptions = renderOptionsFor(a.renderArguments, style.appearance);
 
   const auto loadStart = std::chrono::steady_clock::now();
-  hair::MeshPreparationOptions preparation;
-  preparation.remeshEdgeLength = a.number("--remesh", 0.0);
-  const SurfaceSource surface = a.has("--mesh")
-    ? SurfaceSource::fromMeshFile(*a.value("--mesh"), preparation, quiet)
-    : a.has("--volume")
-    ? SurfaceSource::fromVolumeFile(
-        *a.value("--volume"), static_cast<float>(a.number("--iso", 0.0)), preparation, quiet)
-    : SurfaceSource::fromParametric(*a.value("--surface"));
+  const SurfaceSource surface = SurfaceSource::open(a.surface, quiet);
   const hair::HairGrower grower = surface.makeGrower(style);
   progress("prepared " + surface.description() + " in " +
     std::to_string(static_cast<int>(millisecondsSince(loadStart))) + " ms");
@@ -266,8 +229,8 @@ int runGrow(const std::vector<std::string>& args)
   const hair::GrowthBudgetResult budget = hair::checkGrowthBudget(grower,
     style,
     stylePath,
-    a.has("--out"),
-    a.has("--render"),
+    a.out.has_value(),
+    a.render.has_value(),
     static_cast<std::uint64_t>(maxMemoryGiB * 1024.0 * 1024.0 * 1024.0),
     maxStrands);
   if (budget.capped)
@@ -283,19 +246,19 @@ int runGrow(const std::vector<std::string>& args)
         << growMs << " ms";
   progress(grown.str());
 
-  if (const auto stats = a.value("--stats"))
+  if (const auto& stats = a.stats)
   {
     hair::GroomStatistics statistics = hair::computeStatistics(groom, grower);
     statistics.growMilliseconds = growMs;
     hair::writeFileAtomically(*stats, hair::statisticsToJson(statistics));
     progress("wrote statistics to " + *stats);
   }
-  if (const auto out = a.value("--out"))
+  if (const auto& out = a.out)
   {
     writeStrands(groom, *out);
     progress("wrote strands to " + *out);
   }
-  if (const auto render = a.value("--render"))
+  if (const auto& render = a.render)
   {
     const auto renderStart = std::chrono::steady_clock::now();
     RenderExtras extras;
@@ -319,5 +282,39 @@ int runGrow(const std::vector<std::string>& args)
       std::to_string(static_cast<int>(millisecondsSince(renderStart))) + " ms");
   }
   return 0;
+}
+} // namespace
+
+Command addGrowCommand(CLI::App& cli)
+{
+  auto a = std::make_shared<GrowArguments>();
+  CLI::App* app = cli.add_subcommand(
+    "grow", "grow a style on a mesh or parametric surface; write strands, statistics, a render");
+  app->footer("usage: follicle-cli grow (--mesh FILE | --surface NAME | --volume FILE --iso VALUE) "
+              "--style STYLE.json [OPTIONS]");
+  addSurfaceOptions(*app, a->surface, true);
+  app->add_option("--style", a->style, "the style (JSON naming its maps); required");
+  addSeedOption(*app, a->seed);
+  app->add_option("--time", a->time, "growth time (length += growth rate x time)")
+    ->check(CLI::NonNegativeNumber);
+  addThreadsOption(*app, a->threads);
+  app
+    ->add_option("--max-strands",
+      a->maxStrands,
+      "cap on map strands (default and most 10000000): denser maps are thinned")
+    ->check(CLI::Range(0, static_cast<int>(hair::kMaxStrandsPerStyle)));
+  app
+    ->add_option("--max-memory",
+      a->maxMemoryGiB,
+      "refuse up front a growth estimated above GIB GiB (default 24, and never more than the "
+      "machine has)")
+    ->type_name("GIB")
+    ->check(CLI::Range(1e-9, 1e6));
+  app->add_option("--out", a->out, "write the strands as VTK polylines (.vtp)");
+  app->add_option("--stats", a->stats, "write strand statistics (.json)");
+  app->add_option("--render", a->render, "render the groom on the surface (.png)");
+  addRenderOptions(*app, a->renderArguments);
+  app->add_flag("--quiet", a->quiet, "no progress on stderr");
+  return { app, [a] { return runGrow(*a); } };
 }
 } // namespace follicle::cli

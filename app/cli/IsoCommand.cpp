@@ -1,6 +1,6 @@
 #include "IsoCommand.h"
 
-#include "Arguments.h"
+#include "CommandLine.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
@@ -11,6 +11,7 @@
 #include "vtkHairMeshConversion.h"
 #include "vtkHairVolumeReader.h"
 
+#include <CLI/CLI.hpp>
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
@@ -26,17 +27,6 @@
 
 namespace follicle::cli
 {
-std::string isoUsage()
-{
-  return R"(usage: follicle-cli iso --volume FILE --iso VALUE --out MESH [options]
-  --volume FILE       scalar volume: .vti, .mha/.mhd (regular grid) or .vts (curvilinear grid)
-  --iso VALUE         the isovalue; values at or above it are inside
-  --out MESH          the surface: .obj, .ply or .vtp (positions, normals, triangles)
-  --threads N         threads (0 = all cores, the default); the result does not depend on it
-  --quiet             no summary on stderr
-)";
-}
-
 namespace
 {
 std::string lowerExtension(const std::string& path)
@@ -84,26 +74,23 @@ void writeSurface(const hair::TriangleMesh& mesh, const std::string& path)
   }
   hair::replaceWithTemporary(temporary, path);
 }
-} // namespace
 
-int runIso(const std::vector<std::string>& args)
+struct IsoArguments
 {
-  const Arguments a(args, { "--volume", "--iso", "--out", "--threads" }, { "--quiet" });
-  const std::string volumePath = a.required("--volume");
-  const std::string out = a.required("--out");
-  const std::string extension = lowerExtension(out);
-  if (extension != ".obj" && extension != ".ply" && extension != ".vtp")
-  {
-    throw UsageError{ "--out must end in .obj, .ply or .vtp, got '" + out + "'" };
-  }
-  a.required("--iso");
-  const double iso = a.number("--iso", 0.0);
-  if (!std::isfinite(iso))
-  {
-    throw UsageError{ "--iso expects a finite number" };
-  }
+  std::optional<std::string> volume;
+  std::optional<double> iso;
+  std::optional<std::string> out;
+  int threads = 0;
+  bool quiet = false;
+};
+
+int runIso(const IsoArguments& a)
+{
+  const std::string& volumePath = requiredOption(a.volume, "--volume");
+  const double iso = requiredOption(a.iso, "--iso");
+  const std::string& out = requiredOption(a.out, "--out");
   hair::IsosurfaceOptions options;
-  options.threads = a.integer("--threads", 0, 0, 1024);
+  options.threads = a.threads;
 
   const auto start = std::chrono::steady_clock::now();
   const hair::Volume volume = readVolumeFile(volumePath);
@@ -113,7 +100,7 @@ int runIso(const std::vector<std::string>& args)
   const double ms =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   writeSurface(mesh, out);
-  if (!a.has("--quiet"))
+  if (!a.quiet)
   {
     const hair::MeshTopology t = hair::computeMeshTopology(mesh);
     std::ostringstream line;
@@ -125,5 +112,42 @@ int runIso(const std::vector<std::string>& args)
     std::cerr << line.str() << '\n';
   }
   return 0;
+}
+} // namespace
+
+Command addIsoCommand(CLI::App& cli)
+{
+  auto a = std::make_shared<IsoArguments>();
+  CLI::App* app = cli.add_subcommand(
+    "iso", "the isosurface of a scalar volume (.vti, .mha, .vts), written as a mesh");
+  app->footer("usage: follicle-cli iso --volume FILE --iso VALUE --out MESH [OPTIONS]");
+  app->add_option("--volume",
+    a->volume,
+    "scalar volume: .vti, .mha/.mhd (regular grid) or .vts (curvilinear grid); required");
+  app->add_option("--iso", a->iso, "the isovalue; values at or above it are inside; required")
+    ->check(CLI::Validator(
+      [](const std::string& text)
+      {
+        double value = 0.0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+          ? std::string()
+          : "expects a finite number, got '" + text + "'";
+      },
+      ""));
+  app
+    ->add_option(
+      "--out", a->out, "the surface: .obj, .ply or .vtp (positions, normals, triangles); required")
+    ->check(CLI::Validator(
+      [](const std::string& path)
+      {
+        const std::string extension = lowerExtension(path);
+        return extension == ".obj" || extension == ".ply" || extension == ".vtp"
+          ? std::string()
+          : "must end in .obj, .ply or .vtp, got '" + path + "'";
+      },
+      ""));
+  addThreadsOption(*app, a->threads);
+  app->add_flag("--quiet", a->quiet, "no summary on stderr");
+  return { app, [a] { return runIso(*a); } };
 }
 } // namespace follicle::cli

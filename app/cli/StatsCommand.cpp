@@ -1,6 +1,6 @@
 #include "StatsCommand.h"
 
-#include "Arguments.h"
+#include "CommandLine.h"
 #include "SurfaceSource.h"
 
 #include "hair/analysis/Statistics.h"
@@ -13,6 +13,8 @@
 #include "vtkHairPlots.h"
 #include "vtkHairStrandIO.h"
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -20,56 +22,34 @@
 
 namespace follicle::cli
 {
-std::string statsUsage()
+namespace
 {
-  return R"(usage: follicle-cli stats (--mesh FILE | --surface NAME) --style STYLE.json [options]
-       follicle-cli stats --strands FILE.vtp|FILE.hair [options]
-  --seed N              random seed (overrides the style's)
-  --density-mode M      per_texel|per_area (overrides the style's)
-  --max-density D       strands per texel (per_texel) or per unit area (per_area) at
-                        density 1 (overrides the style's)
-  --threads N           threads (0 = all cores, the default)
-  --json FILE.json      write the statistics as JSON (default: to standard output)
-  --csv FILE.csv        write them as CSV rows quantity,statistic,value
-  --plots DIR           write length.png, root_angle.png and curvature.png histograms into DIR
-  --density-heatmap F   render log2(achieved / requested density) on the surface to F.png
-  --export FILE         write the strands: .vtp (all arrays), .hair (cyHair), .obj
-                        (polylines) or .usda (USD BasisCurves)
-  --width W             strand width for .hair and .usda (default 0.01)
-  --bins N              histogram bins (default 20)
-  --quiet               no progress on stderr
-)";
-}
+struct StatsArguments
+{
+  SurfaceArguments surface;
+  std::optional<std::string> style;
+  std::optional<std::string> strands;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> densityMode;
+  std::optional<double> maxDensity;
+  int threads = 0;
+  std::optional<std::string> json;
+  std::optional<std::string> csv;
+  std::optional<std::string> plots;
+  std::optional<std::string> densityHeatmap;
+  std::optional<std::string> exportPath;
+  double width = 0.01;
+  int bins = 20;
+  bool quiet = false;
+};
 
-int runStats(const std::vector<std::string>& args)
+int runStats(const StatsArguments& a)
 {
-  const Arguments a(args,
-    { "--mesh",
-      "--surface",
-      "--style",
-      "--strands",
-      "--seed",
-      "--density-mode",
-      "--threads",
-      "--json",
-      "--csv",
-      "--plots",
-      "--density-heatmap",
-      "--export",
-      "--width",
-      "--bins" },
-    { "--quiet" });
-  const bool quiet = a.has("--quiet");
-  const int threads = a.integer("--threads", 0, 0, 1024);
-  const int bins = a.integer("--bins", 20, 1, 10000);
-  const double width = a.number("--width", 0.01);
-  if (!(width > 0.0))
-  {
-    throw UsageError{ "--width must be positive" };
-  }
-  const int sources =
-    (a.has("--mesh") ? 1 : 0) + (a.has("--surface") ? 1 : 0) + (a.has("--strands") ? 1 : 0);
-  if (sources != 1)
+  const bool quiet = a.quiet;
+  const int threads = a.threads;
+  const int bins = a.bins;
+  const double width = a.width;
+  if (a.surface.sourceCount() + (a.strands ? 1 : 0) != 1)
   {
     throw UsageError{ "give exactly one of --mesh FILE, --surface NAME and --strands FILE" };
   }
@@ -83,9 +63,9 @@ int runStats(const std::vector<std::string>& args)
 
   hair::GroomStatistics statistics;
   hair::Groom groom;
-  if (const auto strands = a.value("--strands"))
+  if (const auto& strands = a.strands)
   {
-    if (a.has("--style") || a.has("--density-heatmap"))
+    if (a.style || a.densityHeatmap)
     {
       throw UsageError{
         "--style and --density-heatmap need a surface (--mesh or --surface), not --strands"
@@ -97,32 +77,25 @@ int runStats(const std::vector<std::string>& args)
   }
   else
   {
-    hair::Style style = hair::loadStyle(a.required("--style"));
-    if (a.has("--seed"))
+    if (!a.style)
     {
-      style.growth.seed = static_cast<std::uint64_t>(a.integer("--seed", 1, 0, 2147483647));
+      throw UsageError{ "--style is required with --mesh or --surface" };
     }
-    if (const auto mode = a.value("--density-mode"))
+    hair::Style style = hair::loadStyle(*a.style);
+    if (a.seed)
     {
-      if (*mode != "per_texel" && *mode != "per_area")
-      {
-        throw UsageError{ "--density-mode expects per_texel|per_area, got '" + *mode + "'" };
-      }
+      style.growth.seed = *a.seed;
+    }
+    if (const auto& mode = a.densityMode)
+    {
       style.growth.densityMode =
         *mode == "per_area" ? hair::DensityMode::PerArea : hair::DensityMode::PerTexel;
     }
-    if (a.has("--max-density"))
+    if (a.maxDensity)
     {
-      const double d = a.number("--max-density", 1.0);
-      if (!(d > 0.0) || !std::isfinite(d))
-      {
-        throw UsageError{ "--max-density must be positive" };
-      }
-      style.growth.maxDensity = static_cast<float>(d);
+      style.growth.maxDensity = static_cast<float>(*a.maxDensity);
     }
-    const SurfaceSource surface = a.has("--mesh")
-      ? SurfaceSource::fromMeshFile(*a.value("--mesh"), {}, quiet)
-      : SurfaceSource::fromParametric(*a.value("--surface"));
+    const SurfaceSource surface = SurfaceSource::open(a.surface, quiet);
     const hair::HairGrower grower = surface.makeGrower(style);
     const auto start = std::chrono::steady_clock::now();
     groom = grower.grow(threads);
@@ -131,12 +104,12 @@ int runStats(const std::vector<std::string>& args)
     hair::StatisticsOptions options;
     options.bins = bins;
     options.threads = threads;
-    options.faceDensity = a.has("--density-heatmap");
+    options.faceDensity = a.densityHeatmap.has_value();
     statistics = hair::computeStatistics(groom, grower, options);
     statistics.growMilliseconds = growMs;
     progress("grew " + std::to_string(groom.strandCount()) + " strands on " +
       surface.description() + "; density RMSE " + std::to_string(statistics.density.rmseRelative));
-    if (const auto path = a.value("--density-heatmap"))
+    if (const auto& path = a.densityHeatmap)
     {
       std::vector<float> values(statistics.density.faceRatio.size());
       for (std::size_t f = 0; f < values.size(); ++f)
@@ -153,30 +126,72 @@ int runStats(const std::vector<std::string>& args)
   }
 
   const std::string json = hair::statisticsToJson(statistics);
-  if (const auto path = a.value("--json"))
+  if (const auto& path = a.json)
   {
     hair::writeFileAtomically(*path, json);
   }
-  else if (!a.has("--csv"))
+  else if (!a.csv)
   {
     std::cout << json;
   }
-  if (const auto path = a.value("--csv"))
+  if (const auto& path = a.csv)
   {
     hair::writeFileAtomically(*path, hair::statisticsToCsv(statistics));
   }
-  if (const auto folder = a.value("--plots"))
+  if (const auto& folder = a.plots)
   {
     for (const std::string& written : writeStatisticsPlots(statistics, *folder))
     {
       progress("wrote " + written);
     }
   }
-  if (const auto path = a.value("--export"))
+  if (const auto& path = a.exportPath)
   {
     writeStrandFile(groom, *path, static_cast<float>(width));
     progress("wrote strands to " + *path);
   }
   return 0;
+}
+} // namespace
+
+Command addStatsCommand(CLI::App& cli)
+{
+  auto a = std::make_shared<StatsArguments>();
+  CLI::App* app = cli.add_subcommand(
+    "stats", "strand statistics (JSON, CSV, plots) of a grown style or a strand file; export");
+  app->footer(
+    "usage: follicle-cli stats (--mesh FILE | --surface NAME) --style STYLE.json [OPTIONS]\n"
+    "       follicle-cli stats --strands FILE.vtp|FILE.hair [OPTIONS]");
+  addSurfaceOptions(*app, a->surface, false);
+  app->add_option("--style", a->style, "the style to grow (with --mesh or --surface)");
+  app->add_option("--strands", a->strands, "read strands from a file instead (.vtp, .hair)");
+  addSeedOption(*app, a->seed);
+  app->add_option("--density-mode", a->densityMode, "per_texel|per_area (overrides the style's)")
+    ->check(CLI::IsMember({ "per_texel", "per_area" }));
+  app
+    ->add_option("--max-density",
+      a->maxDensity,
+      "strands per texel (per_texel) or per unit area (per_area) at density 1 (overrides the "
+      "style's)")
+    ->check(CLI::PositiveNumber);
+  addThreadsOption(*app, a->threads);
+  app->add_option("--json", a->json, "write the statistics as JSON (default: to standard output)");
+  app->add_option("--csv", a->csv, "write them as CSV rows quantity,statistic,value");
+  app
+    ->add_option(
+      "--plots", a->plots, "write length.png, root_angle.png and curvature.png histograms into DIR")
+    ->type_name("DIR");
+  app->add_option("--density-heatmap",
+    a->densityHeatmap,
+    "render log2(achieved / requested density) on the surface to a PNG");
+  app->add_option("--export",
+    a->exportPath,
+    "write the strands: .vtp (all arrays), .hair (cyHair), .obj (polylines) or .usda (USD "
+    "BasisCurves)");
+  app->add_option("--width", a->width, "strand width for .hair and .usda (default 0.01)")
+    ->check(CLI::PositiveNumber);
+  app->add_option("--bins", a->bins, "histogram bins (default 20)")->check(CLI::Range(1, 10000));
+  app->add_flag("--quiet", a->quiet, "no progress on stderr");
+  return { app, [a] { return runStats(*a); } };
 }
 } // namespace follicle::cli

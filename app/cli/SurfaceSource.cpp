@@ -1,14 +1,55 @@
 #include "SurfaceSource.h"
 
+#include "CommandLine.h"
+
 #include "vtkHairMeshReader.h"
 #include "vtkHairVolumeReader.h"
 
 #include "hair/iso/Isosurface.h"
 
+#include <CLI/CLI.hpp>
+
+#include <cmath>
 #include <iostream>
 
 namespace follicle::cli
 {
+int SurfaceArguments::sourceCount() const
+{
+  return (mesh ? 1 : 0) + (surface ? 1 : 0) + (volume ? 1 : 0);
+}
+
+void addSurfaceOptions(CLI::App& app, SurfaceArguments& arguments, bool volumes)
+{
+  app.add_option("--mesh", arguments.mesh, "the mesh: OBJ (with UVs), PLY, STL, VTP or OFF");
+  app.add_option("--surface", arguments.surface, "a parametric surface")
+    ->check(CLI::IsMember({ "sphere", "ellipsoid", "cylinder", "torus" }));
+  if (volumes)
+  {
+    CLI::Option* volume = app.add_option("--volume",
+      arguments.volume,
+      "grow on the isosurface of a volume (.vti, .mha/.mhd, .vts) ...");
+    CLI::Option* iso = app.add_option(
+      "--iso", arguments.iso, "... at this value (values at or above it are inside)");
+    volume->needs(iso);
+    iso->needs(volume);
+    iso->check(CLI::Validator(
+      [](const std::string& text)
+      {
+        double value = 0.0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+          ? std::string()
+          : "expects a finite number, got '" + text + "'";
+      },
+      ""));
+    app
+      .add_option(
+        "--remesh", arguments.remesh, "isotropic remeshing of the mesh to edge length L first")
+      ->type_name("L")
+      ->check(CLI::NonNegativeNumber);
+  }
+}
+
 SurfaceSource SurfaceSource::fromMeshFile(const std::string& path,
   const hair::MeshPreparationOptions& options,
   bool quiet)
@@ -71,6 +112,28 @@ SurfaceSource SurfaceSource::fromParametric(const std::string& name)
   source.parametric_ = hair::makeParametricSurface(name);
   source.description_ = "parametric " + name;
   return source;
+}
+
+SurfaceSource SurfaceSource::open(const SurfaceArguments& arguments, bool quiet)
+{
+  if (arguments.sourceCount() != 1)
+  {
+    throw UsageError{ arguments.volume || arguments.iso
+        ? "give exactly one of --mesh FILE, --surface NAME and --volume FILE"
+        : "give exactly one of --mesh FILE and --surface NAME" };
+  }
+  hair::MeshPreparationOptions preparation;
+  preparation.remeshEdgeLength = arguments.remesh;
+  if (arguments.mesh)
+  {
+    return fromMeshFile(*arguments.mesh, preparation, quiet);
+  }
+  if (arguments.volume)
+  {
+    return fromVolumeFile(
+      *arguments.volume, static_cast<float>(*arguments.iso), preparation, quiet);
+  }
+  return fromParametric(*arguments.surface);
 }
 
 hair::HairGrower SurfaceSource::makeGrower(const hair::Style& style) const

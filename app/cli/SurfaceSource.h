@@ -1,7 +1,8 @@
 #pragma once
 /**
  * @file SurfaceSource.h
- * @brief The surface hair grows on, from `--mesh FILE` or `--surface NAME`.
+ * @brief The surface hair grows on, from `--mesh FILE`, `--surface NAME` or `--volume FILE
+ * --iso VALUE`.
  */
 #include "hair/growth/HairGrower.h"
 #include "hair/style/Style.h"
@@ -10,10 +11,33 @@
 #include "hair/surface/TriangleMesh.h"
 
 #include <memory>
+#include <optional>
 #include <string>
+
+namespace CLI
+{
+class App;
+} // namespace CLI
 
 namespace follicle::cli
 {
+/// The surface options of a command line, as parsed.
+struct SurfaceArguments
+{
+  std::optional<std::string> mesh;
+  std::optional<std::string> surface;
+  std::optional<std::string> volume;
+  std::optional<double> iso;
+  double remesh = 0.0;
+
+  /// How many of --mesh, --surface and --volume were given.
+  int sourceCount() const;
+};
+
+/// Adds `--mesh FILE` and `--surface NAME`; with @p volumes also `--volume FILE --iso VALUE`
+/// and `--remesh L`.
+void addSurfaceOptions(CLI::App& app, SurfaceArguments& arguments, bool volumes);
+
 /**
  * @class SurfaceSource
  * @brief A prepared mesh read from a file, or a parametric surface.
@@ -32,6 +56,8 @@ public:
     bool quiet);
   /// One of the parametric surfaces by name.
   static SurfaceSource fromParametric(const std::string& name);
+  /// The one surface @p arguments name (a UsageError unless exactly one is given).
+  static SurfaceSource open(const SurfaceArguments& arguments, bool quiet);
 
   /// A grower for @p style on this surface; both must outlive it.
   hair::HairGrower makeGrower(const hair::Style& style) const;

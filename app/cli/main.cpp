@@ -1,5 +1,5 @@
 // follicle-cli: grow hair from texture maps without a window.
-#include "Arguments.h"
+#include "CommandLine.h"
 #include "DistortionCommand.h"
 #include "GrowCommand.h"
 #include "IsoCommand.h"
@@ -7,78 +7,147 @@
 
 #include "hair/core/Error.h"
 
+#include <CLI/CLI.hpp>
+
 #include <exception>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#ifndef FOLLICLE_VERSION
+#define FOLLICLE_VERSION "unknown"
+#endif
 
 namespace
 {
-const char* const kUsage = R"(usage: follicle-cli COMMAND [options]
-commands:
-  grow     grow a style on a mesh or parametric surface; write strands, statistics, a render
-  distortion  measure a mapping's distortion on a surface, or compare all mappings
-  stats    strand statistics (JSON, CSV, plots) of a grown style or a strand file; export
-  iso      the isosurface of a scalar volume (.vti, .mha, .vts), written as a mesh
-  help     this text, or 'follicle-cli help COMMAND'
-)";
+/// The name of the subcommand a command line asks for ("" for none), for error messages.
+std::string commandName(const std::vector<follicle::cli::Command>& commands)
+{
+  for (const follicle::cli::Command& command : commands)
+  {
+    if (command.app->parsed())
+    {
+      return command.app->get_name();
+    }
+  }
+  return {};
+}
+
+/// A usage error, the way every command reports one: exit status 2.
+int reportUsage(const std::string& command, std::string message)
+{
+  // CLI11's words for an unknown option, in the project's.
+  for (const auto& [theirs, ours] :
+    { std::pair{ "The following argument was not expected: ", "unknown option or argument " },
+      std::pair{ "The following arguments were not expected: ", "unknown options or arguments " } })
+  {
+    if (message.rfind(theirs, 0) == 0)
+    {
+      message = ours + message.substr(std::string(theirs).size());
+    }
+  }
+  if (command.empty())
+  {
+    std::cerr << "follicle-cli: " << message << "\n(see 'follicle-cli --help')\n";
+  }
+  else
+  {
+    std::cerr << "follicle-cli " << command << ": " << message << "\n(see 'follicle-cli " << command
+              << " --help')\n";
+  }
+  return 2;
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
-  const std::vector<std::string> all(argv + 1, argv + argc);
-  if (all.empty() || all[0] == "help" || all[0] == "--help" || all[0] == "-h")
+  CLI::App cli("follicle-cli: grow hair from texture maps without a window", "follicle-cli");
+  cli.set_version_flag("--version", "follicle-cli " FOLLICLE_VERSION);
+  cli.require_subcommand(0, 1);
+  cli.fallthrough(false);
+  std::vector<follicle::cli::Command> commands;
+  commands.push_back(follicle::cli::addGrowCommand(cli));
+  commands.push_back(follicle::cli::addDistortionCommand(cli));
+  commands.push_back(follicle::cli::addStatsCommand(cli));
+  commands.push_back(follicle::cli::addIsoCommand(cli));
+  // `follicle-cli help [COMMAND]`, as before CLI11: the same text as `COMMAND --help`.
+  std::string helpTopic;
+  CLI::App* help = cli.add_subcommand("help", "this text, or 'follicle-cli help COMMAND'");
+  help->add_option("command", helpTopic, "a command");
+
+  if (argc < 2)
   {
-    if (all.size() > 1 && all[1] == "grow")
-    {
-      std::cout << follicle::cli::growUsage();
-    }
-    else if (all.size() > 1 && all[1] == "iso")
-    {
-      std::cout << follicle::cli::isoUsage();
-    }
-    else if (all.size() > 1 && all[1] == "distortion")
-    {
-      std::cout << follicle::cli::distortionUsage();
-    }
-    else if (all.size() > 1 && all[1] == "stats")
-    {
-      std::cout << follicle::cli::statsUsage();
-    }
-    else
-    {
-      std::cout << kUsage;
-    }
-    return all.empty() ? 2 : 0;
+    std::cerr << cli.help();
+    return 2;
   }
-  const std::string& command = all[0];
-  const std::vector<std::string> args(all.begin() + 1, all.end());
   try
   {
-    if (command == "grow")
+    cli.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp&)
+  {
+    std::cout << cli.help();
+    return 0;
+  }
+  catch (const CLI::CallForAllHelp&)
+  {
+    std::cout << cli.help("", CLI::AppFormatMode::All);
+    return 0;
+  }
+  catch (const CLI::CallForVersion& e)
+  {
+    std::cout << e.what() << '\n';
+    return 0;
+  }
+  catch (const CLI::ParseError& e)
+  {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
     {
-      return follicle::cli::runGrow(args);
+      return cli.exit(e); // a subcommand's --help
     }
-    if (command == "iso")
+    const std::string first = argv[1];
+    if (first.rfind('-', 0) != 0 && cli.get_subcommands().empty() &&
+      commandName(commands).empty() && first != "help")
     {
-      return follicle::cli::runIso(args);
+      return reportUsage("", "unknown command '" + first + "'");
     }
-    if (command == "distortion")
+    return reportUsage(commandName(commands), e.what());
+  }
+
+  if (help->parsed())
+  {
+    for (const follicle::cli::Command& command : commands)
     {
-      return follicle::cli::runDistortion(args);
+      if (command.app->get_name() == helpTopic)
+      {
+        std::cout << command.app->help("follicle-cli");
+        return 0;
+      }
     }
-    if (command == "stats")
+    if (!helpTopic.empty())
     {
-      return follicle::cli::runStats(args);
+      return reportUsage("", "unknown command '" + helpTopic + "'");
     }
-    std::cerr << "follicle-cli: unknown command '" << command << "'\n" << kUsage;
+    std::cout << cli.help();
+    return 0;
+  }
+  const std::string command = commandName(commands);
+  try
+  {
+    for (const follicle::cli::Command& c : commands)
+    {
+      if (c.app->parsed())
+      {
+        return c.run();
+      }
+    }
+    std::cerr << cli.help();
     return 2;
   }
   catch (const follicle::cli::UsageError& e)
   {
-    std::cerr << "follicle-cli " << command << ": " << e.message << "\n"
-              << "(see 'follicle-cli help " << command << "')\n";
-    return 2;
+    return reportUsage(command, e.message);
   }
   catch (const hair::Error& e)
   {

@@ -28,12 +28,36 @@ expect_exit(nan_mesh 1 "nan_mesh\\.off.*(finite|NaN|nan)" grow --mesh ${TMP}/nan
 expect_exit(index_out_of_range 1 "bad_index\\.off.*vertex 7" grow --mesh ${TMP}/bad_index.off --style ${DEFAULT_STYLE})
 expect_exit(invalid_style_json 1 "broken\\.json" grow --mesh ${HEAD} --style ${TMP}/broken.json)
 expect_exit(future_style_version 1 "future\\.json.*newer" grow --mesh ${HEAD} --style ${TMP}/future.json)
-expect_exit(unknown_surface 1 "sphere" grow --surface teapot --style ${DEFAULT_STYLE})
+expect_exit(unknown_surface 2 "teapot.*sphere" grow --surface teapot --style ${DEFAULT_STYLE})
 expect_exit(unknown_option 2 "--frobnicate" grow --frobnicate)
 expect_exit(missing_style 2 "--style" grow --mesh ${HEAD})
 expect_exit(bad_threads 2 "--threads" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --threads many)
 expect_exit(bad_shading 2 "--shading" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --shading phong)
 expect_exit(unknown_command 2 "unknown command" braid)
+expect_exit(unknown_option_before_missing_style 2 "unknown option.*--frobnicate" grow --mesh ${HEAD} --frobnicate)
+expect_exit(bad_size 2 "--size.*WxH" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --size 3x3)
+expect_exit(bad_background 2 "--background" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --background 1,2)
+expect_exit(iso_without_volume 2 "--iso.*--volume" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --iso 0.5)
+expect_exit(bad_light_elevation 2 "--light-elevation" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --light-elevation 95)
+
+# Every command has its own --help (exit 0, its options listed) and the tool a --version.
+foreach(command grow distortion stats iso)
+  add_test(NAME cli.help_${command} COMMAND ${CLI} ${command} --help)
+  set_tests_properties(cli.help_${command} PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "follicle-cli ${command} \\[OPTIONS\\].*--quiet")
+endforeach()
+add_test(NAME cli.help_topic COMMAND ${CLI} help grow)
+set_tests_properties(cli.help_topic PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "follicle-cli grow \\[OPTIONS\\].*--style")
+# --max-density is an option of stats (it was listed in its help but refused before CLI11).
+add_test(NAME cli.stats_max_density
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake --
+    ${CLI} stats --surface sphere --style ${PROJECT_SOURCE_DIR}/data/styles/sphere-hair/style.json
+    --max-density 0.5 --json ${TMP}/stats_max_density.json --quiet)
+set_tests_properties(cli.stats_max_density PROPERTIES LABELS cli)
+add_test(NAME cli.version COMMAND ${CLI} --version)
+set_tests_properties(cli.version PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "^follicle-cli ${PROJECT_VERSION}\n$")
 
 # Styles that lie: a corrupt map, a map outside the style's folder, a map that is not there.
 file(MAKE_DIRECTORY ${TMP}/corrupt_map)
