@@ -14,13 +14,15 @@ target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair 
 target_compile_definitions(follicle-cli PRIVATE FOLLICLE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS follicle-cli MODULES ${VTK_LIBRARIES})
 
-# app/core: the styling session and its VTK scene, without Qt (the app, its tests and the
-# stroke benchmark share it).
+# app/core: the styling session, its VTK scene and its background loader, without Qt (the app,
+# its tests and the stroke benchmark share it).
+find_package(Threads REQUIRED)
 add_library(follicle_core STATIC
   core/StylingSession.cpp core/StylingSession.h
+  core/SessionLoader.cpp core/SessionLoader.h
   core/SessionScene.cpp core/SessionScene.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_link_libraries(follicle_core PUBLIC Follicle::vtk_widgets Follicle::hair
+target_link_libraries(follicle_core PUBLIC Follicle::vtk_widgets Follicle::hair Threads::Threads
   PRIVATE follicle_warnings)
 
 if(FOLLICLE_BUILD_APP)

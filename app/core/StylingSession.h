@@ -30,6 +30,7 @@ struct SessionSurface
   std::unique_ptr<hair::ParametricSurface> parametric; ///< null for a mesh
   hair::TriangleMesh mesh;                             ///< the prepared mesh (empty if parametric)
   std::string description;                             ///< file path or surface name
+  std::string source; ///< what it was opened from, as LoadRequest::surfaceKey() writes it
 };
 
 /// A point where the ray through the cursor met the surface (object space).

@@ -1,202 +1,49 @@
 #include "MainWindow.h"
 
+#include "Autosave.h"
+#include "BackgroundLoader.h"
 #include "EditCommand.h"
+#include "RecentFiles.h"
 #include "StatisticsPanel.h"
 #include "ToolBox.h"
-
-#include "hair/core/Error.h"
-#include "hair/io/AtomicFile.h"
-
-#include "vtkHairStrandSource.h"
-#include "vtkHairVolumeReader.h"
 
 #include "hair/io/StyleIO.h"
 #include "hair/iso/ScalarField.h"
 
-#include <QAction>
+#include "vtkHairStrandIO.h"
+#include "vtkHairVolumeReader.h"
+
 #include <QActionGroup>
-#include <QApplication>
 #include <QCloseEvent>
-#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QInputDialog>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QKeySequence>
-#include <QLabel>
-#include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QProgressDialog>
 #include <QSaveFile>
 #include <QScrollArea>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
-#include <QTextBrowser>
 #include <QTimer>
 #include <QUndoStack>
-#include <QtConcurrent/QtConcurrentRun>
 
-#include <vtkNew.h>
-#include <vtkXMLPolyDataWriter.h>
-
-#include <filesystem>
 #include <iostream>
 
 namespace follicle::gui
 {
-namespace
-{
-const char* const kShortcuts = R"(<h3>Tools</h3>
-<table>
-<tr><td><b>P</b></td><td>placement brush (density, length, growth rate)</td></tr>
-<tr><td><b>C</b></td><td>colour brush</td></tr>
-<tr><td><b>B</b></td><td>comb brush (direction from the stroke, amount from its speed)</td></tr>
-<tr><td><b>E</b></td><td>eraser</td></tr>
-<tr><td><b>S</b></td><td>single strands: click to place, click a root to select</td></tr>
-<tr><td><b>N</b></td><td>navigate</td></tr>
-<tr><td><b>[</b> / <b>]</b></td><td>smaller / larger brush</td></tr>
-<tr><td><b>Delete</b></td><td>delete the selected strand</td></tr>
-</table>
-<h3>Camera</h3>
-<table>
-<tr><td>Alt + left drag, right drag</td><td>rotate</td></tr>
-<tr><td>middle drag, Shift + right drag</td><td>pan</td></tr>
-<tr><td>wheel</td><td>zoom</td></tr>
-<tr><td><b>Home</b></td><td>reset the camera</td></tr>
-</table>
-<h3>Files and editing</h3>
-<table>
-<tr><td><b>Ctrl+O</b></td><td>open style</td></tr>
-<tr><td><b>Ctrl+Shift+O</b></td><td>open mesh</td></tr>
-<tr><td><b>Ctrl+S</b> / <b>Ctrl+Shift+S</b></td><td>save style / save as</td></tr>
-<tr><td><b>Ctrl+E</b></td><td>export strands</td></tr>
-<tr><td><b>Ctrl+Z</b> / <b>Ctrl+Shift+Z</b></td><td>undo / redo a stroke</td></tr>
-<tr><td><b>F1</b></td><td>this list</td></tr>
-</table>)";
-
-/// A menu entry with a shortcut that runs @p run (Qt 5's addAction overloads put the shortcut
-/// last, after the functor; this reads in menu order).
-template<typename Receiver, typename Run>
-QAction* addEntry(QMenu* menu,
-  const QString& text,
-  const QKeySequence& shortcut,
-  Receiver* context,
-  Run run)
-{
-  QAction* action = menu->addAction(text);
-  action->setShortcut(shortcut);
-  QObject::connect(action, &QAction::triggered, context, run);
-  return action;
-}
-
-/// The surface part of an OpenRequest from what MainWindow remembers of it: a mesh path,
-/// "surface:NAME" or "volume:ISO@PATH".
-OpenRequest surfaceRequest(const QString& remembered)
-{
-  OpenRequest request;
-  if (remembered.startsWith("surface:"))
-  {
-    request.surface = remembered.mid(8);
-  }
-  else if (remembered.startsWith("volume:"))
-  {
-    const QString rest = remembered.mid(7);
-    const int at = rest.indexOf('@');
-    request.iso = rest.left(at).toFloat();
-    request.volume = rest.mid(at + 1);
-  }
-  else
-  {
-    request.mesh = remembered;
-  }
-  return request;
-}
-
-/// What a worker thread hands back: a grown session, or the reason it is not.
-struct LoadResult
-{
-  SessionSurface surface;
-  std::unique_ptr<hair::Style> style;
-  std::unique_ptr<hair::HairGrower> grower;
-  hair::Groom groom;
-  QString error;
-  bool cancelled = false;
-};
-
-/// Loads and grows off the GUI thread, tile batch by tile batch, so it reports and cancels.
-std::shared_ptr<LoadResult> loadAndGrow(const OpenRequest& request,
-  const std::shared_ptr<std::atomic<int>>& progress,
-  const std::shared_ptr<std::atomic<bool>>& cancel,
-  int threads)
-{
-  auto result = std::make_shared<LoadResult>();
-  try
-  {
-    if (!request.volume.isEmpty())
-    {
-      result->surface = loadVolumeSurface(request.volume.toStdString(), request.iso);
-    }
-    else if (!request.mesh.isEmpty())
-    {
-      result->surface = loadMeshSurface(request.mesh.toStdString());
-    }
-    else
-    {
-      result->surface = parametricSurface(request.surface.toStdString());
-    }
-    progress->store(10);
-    result->style = std::make_unique<hair::Style>(request.style.isEmpty()
-        ? hair::makeEmptyStyle(256)
-        : hair::loadStyle(request.style.toStdString()));
-    result->grower = makeGrower(result->surface, *result->style);
-    progress->store(20);
-    result->groom = result->grower->emptyGroom();
-    const std::size_t tiles = result->groom.tileCount();
-    const std::size_t batch = std::max<std::size_t>(16, tiles / 40);
-    for (std::size_t first = 0; first < tiles; first += batch)
-    {
-      if (cancel->load())
-      {
-        result->cancelled = true;
-        return result;
-      }
-      std::vector<std::size_t> ids;
-      for (std::size_t t = first; t < std::min(tiles, first + batch); ++t)
-      {
-        ids.push_back(t);
-      }
-      result->grower->regrowTiles(result->groom, ids, threads);
-      progress->store(20 + static_cast<int>(80 * std::min(tiles, first + batch) / tiles));
-    }
-  }
-  catch (const std::exception& e)
-  {
-    result->error = QString::fromStdString(e.what());
-  }
-  return result;
-}
-} // namespace
-
 MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   : QMainWindow(parent)
   , options_(std::move(options))
   , view_(new ModelView(this))
   , toolBox_(new ToolBox(this))
   , undo_(new QUndoStack(this))
-  , autosaveTimer_(new QTimer(this))
+  , loader_(new BackgroundLoader(this))
+  , autosave_(new Autosave(session_, options_.recoveryDir, this))
   , previewTimer_(new QTimer(this))
 {
-  if (options_.recoveryDir.isEmpty())
-  {
-    options_.recoveryDir =
-      QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/recovery";
-  }
   setCentralWidget(view_);
   view_->setSession(&session_);
   auto* dock = new QDockWidget(tr("Toolbox"), this);
@@ -246,6 +93,15 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   buildMenus();
   buildStatusBar();
 
+  connect(loader_, &BackgroundLoader::finished, this, &MainWindow::loadFinished);
+  connect(autosave_,
+    &Autosave::failed,
+    this,
+    [this](const QString& message)
+    {
+      std::cerr << "follicle: autosave failed: " << message.toStdString() << '\n';
+      statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 5000);
+    });
   connect(toolBox_, &ToolBox::settingsChanged, this, &MainWindow::applyToolSettings);
   connect(toolBox_, &ToolBox::toolChanged, this, &MainWindow::applyToolSettings);
   connect(toolBox_,
@@ -253,7 +109,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
     this,
     [this](float time)
     {
-      if (!session_.ready() || busy_)
+      if (!session_.ready() || loader_->busy())
       {
         return;
       }
@@ -264,7 +120,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
       lastUpdateMs_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
       updateStatus();
       updateTitle();
-      autosaveTimer_->start();
+      autosave_->schedule();
     });
   connect(view_, &ModelView::editMade, this, &MainWindow::onEdit);
   connect(view_,
@@ -296,21 +152,6 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
         view_->mapsChanged();
       }
     });
-  // Autosave a moment after the last change, never during a stroke.
-  autosaveTimer_->setSingleShot(true);
-  autosaveTimer_->setInterval(1500);
-  connect(autosaveTimer_,
-    &QTimer::timeout,
-    this,
-    [this]
-    {
-      if (session_.inStroke())
-      {
-        autosaveTimer_->start();
-        return;
-      }
-      autosave();
-    });
   resize(1280, 860);
   applyToolSettings();
   updateTitle();
@@ -320,274 +161,8 @@ MainWindow::~MainWindow()
 {
   // The undo stack, a child, signals as it dies; this window is half gone by then.
   undo_->disconnect(this);
-  autosaveTimer_->stop();
+  loader_->disconnect(this);
   previewTimer_->stop();
-}
-
-void MainWindow::buildMenus()
-{
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  addEntry(file, tr("&New Style"), QKeySequence(QKeySequence::New), this, &MainWindow::newStyle);
-  addEntry(file,
-    tr("&Open Style..."),
-    QKeySequence(QKeySequence::Open),
-    this,
-    &MainWindow::openStyleDialog);
-  addEntry(
-    file, tr("Open &Mesh..."), QKeySequence(tr("Ctrl+Shift+O")), this, &MainWindow::openMeshDialog);
-  addEntry(file, tr("Open &Volume..."), QKeySequence(), this, &MainWindow::openVolumeDialog);
-  QMenu* parametric = file->addMenu(tr("Open &Parametric Surface"));
-  for (const char* name : { "sphere", "ellipsoid", "cylinder", "torus" })
-  {
-    parametric->addAction(QString(name),
-      this,
-      [this, name]
-      {
-        if (maybeSave())
-        {
-          OpenRequest request;
-          request.surface = QString(name);
-          open(request);
-        }
-      });
-  }
-  recentMenu_ = file->addMenu(tr("&Recent Files"));
-  rebuildRecentMenu();
-  file->addSeparator();
-  addEntry(file, tr("&Save Style"), QKeySequence(QKeySequence::Save), this, &MainWindow::save);
-  addEntry(
-    file, tr("Save Style &As..."), QKeySequence((tr("Ctrl+Shift+S"))), this, &MainWindow::saveAs);
-  addEntry(file,
-    tr("&Export Strands..."),
-    QKeySequence(tr("Ctrl+E")),
-    this,
-    [this]
-    {
-      const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export strands"), {}, tr("VTK poly data (*.vtp)"));
-      if (!path.isEmpty())
-      {
-        exportStrands(path);
-      }
-    });
-  addEntry(file,
-    tr("Save Screens&hot..."),
-    QKeySequence(tr("F12")),
-    this,
-    [this]
-    {
-      const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save screenshot"), {}, tr("PNG image (*.png)"));
-      if (!path.isEmpty())
-      {
-        saveScreenshot(path);
-      }
-    });
-  file->addSeparator();
-  addEntry(file, tr("&Quit"), QKeySequence(QKeySequence::Quit), this, &QWidget::close);
-
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
-  undo->setShortcuts({ QKeySequence(tr("Ctrl+Z")) });
-  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({ QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y")) });
-  edit->addAction(undo);
-  edit->addAction(redo);
-  addEntry(edit,
-    tr("&Delete Strand"),
-    QKeySequence(QKeySequence::Delete),
-    view_,
-    &ModelView::deleteSelectedStrand);
-
-  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-  struct BrushKey
-  {
-    const char* name;
-    const char* key;
-    hair::BrushKind kind;
-  };
-  for (const BrushKey& b : { BrushKey{ "&Placement Brush", "P", hair::BrushKind::Placement },
-         BrushKey{ "&Colour Brush", "C", hair::BrushKind::Colour },
-         BrushKey{ "Com&b Brush", "B", hair::BrushKind::Comb },
-         BrushKey{ "&Eraser", "E", hair::BrushKind::Eraser } })
-  {
-    const hair::BrushKind kind = b.kind;
-    addEntry(tools,
-      tr(b.name),
-      QKeySequence((b.key)),
-      this,
-      [this, kind] { toolBox_->selectBrush(kind); });
-  }
-  addEntry(tools,
-    tr("&Single Strands"),
-    QKeySequence(("S")),
-    this,
-    [this] { toolBox_->selectTool(Tool::Strand); });
-  addEntry(tools,
-    tr("&Navigate"),
-    QKeySequence(("N")),
-    this,
-    [this] { toolBox_->selectTool(Tool::Navigate); });
-  tools->addSeparator();
-  addEntry(tools,
-    tr("Smaller Brush"),
-    QKeySequence(("[")),
-    this,
-    [this] { toolBox_->scaleRadius(1.0 / 1.2); });
-  addEntry(
-    tools, tr("Larger Brush"), QKeySequence(("]")), this, [this] { toolBox_->scaleRadius(1.2); });
-
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  auto* shading = new QActionGroup(this);
-  QAction* flat = view->addAction(tr("&Flat Strands"));
-  QAction* lit = view->addAction(tr("&Kajiya-Kay Strands"));
-  for (QAction* a : { flat, lit })
-  {
-    a->setCheckable(true);
-    shading->addAction(a);
-  }
-  lit->setChecked(true);
-  connect(shading,
-    &QActionGroup::triggered,
-    this,
-    [this, lit](QAction* a)
-    {
-      view_->scene()->setShading(a == lit ? StrandShading::KajiyaKay : StrandShading::Flat,
-        session_.ready() ? session_.style().appearance.rootToTip : 0.0);
-      view_->requestRender();
-    });
-  view->addSeparator();
-  auto* layers = new QActionGroup(this);
-  struct LayerEntry
-  {
-    const char* name;
-    SurfaceLayer layer;
-  };
-  for (const LayerEntry& l : { LayerEntry{ "Surface: &Skin", SurfaceLayer::Skin },
-         LayerEntry{ "Surface: Placement &Map", SurfaceLayer::Placement },
-         LayerEntry{ "Surface: C&olour Map", SurfaceLayer::Colour },
-         LayerEntry{ "Surface: Co&mb Map", SurfaceLayer::Comb },
-         LayerEntry{ "Surface: &Area Distortion", SurfaceLayer::AreaDistortion },
-         LayerEntry{ "Surface: S&tretch Distortion", SurfaceLayer::StretchDistortion },
-         LayerEntry{ "Surface: An&gle Distortion", SurfaceLayer::AngleDistortion },
-         LayerEntry{ "Surface: &Hidden", SurfaceLayer::Hidden } })
-  {
-    QAction* a = view->addAction(tr(l.name));
-    a->setCheckable(true);
-    a->setChecked(l.layer == SurfaceLayer::Skin);
-    layers->addAction(a);
-    const SurfaceLayer layer = l.layer;
-    connect(a,
-      &QAction::triggered,
-      this,
-      [this, layer]
-      {
-        if (session_.ready())
-        {
-          view_->scene()->setSurfaceLayer(layer, session_);
-          view_->requestRender();
-        }
-      });
-  }
-  view->addSeparator();
-  QAction* volume = view->addAction(tr("Show Bounding &Volume"));
-  volume->setCheckable(true);
-  connect(volume,
-    &QAction::toggled,
-    this,
-    [this](bool on)
-    {
-      view_->scene()->setShowVolume(on);
-      view_->requestRender();
-    });
-  if (auto* dock = findChild<QDockWidget*>("statistics"))
-  {
-    QAction* toggle = dock->toggleViewAction();
-    toggle->setText(tr("&Statistics Panel"));
-    toggle->setShortcut(QKeySequence(tr("Ctrl+I")));
-    view->addAction(toggle);
-  }
-  QAction* strands = view->addAction(tr("Show S&trands"));
-  strands->setCheckable(true);
-  strands->setChecked(true);
-  connect(strands,
-    &QAction::toggled,
-    this,
-    [this](bool on)
-    {
-      view_->scene()->setShowStrands(on);
-      view_->requestRender();
-    });
-  addEntry(view,
-    tr("&Reset Camera"),
-    QKeySequence((tr("Home"))),
-    this,
-    [this]
-    {
-      view_->resetCamera();
-      view_->requestRender();
-    });
-
-  QMenu* mapping = menuBar()->addMenu(tr("&Mapping"));
-  mappingGroup_ = new QActionGroup(this);
-  struct MappingEntry
-  {
-    const char* name;
-    hair::MappingKind kind;
-  };
-  for (const MappingEntry& m : { MappingEntry{ "&Cylindrical", hair::MappingKind::Cylindrical },
-         MappingEntry{ "&Spherical", hair::MappingKind::Spherical },
-         MappingEntry{ "Explicit &UV", hair::MappingKind::ExplicitUV },
-         MappingEntry{ "&Parametric", hair::MappingKind::Parametric } })
-  {
-    QAction* a = mapping->addAction(tr(m.name));
-    a->setCheckable(true);
-    a->setData(static_cast<int>(m.kind));
-    mappingGroup_->addAction(a);
-    const hair::MappingKind kind = m.kind;
-    connect(a, &QAction::triggered, this, [this, kind] { setMapping(kind); });
-  }
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  addEntry(help,
-    tr("&Keyboard Shortcuts"),
-    QKeySequence(QKeySequence::HelpContents),
-    this,
-    &MainWindow::showShortcuts);
-  help->addAction(tr("&About Follicle"),
-    this,
-    [this]
-    {
-      QMessageBox::about(this,
-        tr("About Follicle"),
-        tr("<b>Follicle</b> %1<br>Hair modelling with texture maps, after Baker &amp; King.")
-          .arg(QApplication::applicationVersion()));
-    });
-}
-
-void MainWindow::buildStatusBar()
-{
-  strandsLabel_ = new QLabel(this);
-  strandsLabel_->setMinimumWidth(260);
-  updateLabel_ = new QLabel(this);
-  fpsLabel_ = new QLabel(this);
-  statusBar()->addPermanentWidget(strandsLabel_);
-  statusBar()->addPermanentWidget(updateLabel_);
-  statusBar()->addPermanentWidget(fpsLabel_);
-  updateStatus();
-}
-
-void MainWindow::updateStatus()
-{
-  const hair::Groom& groom = session_.groom();
-  strandsLabel_->setText(tr("%1 strands, %2 nodes")
-                           .arg(QLocale().toString(static_cast<qulonglong>(groom.strandCount())),
-                             QLocale().toString(static_cast<qulonglong>(groom.nodeCount()))));
-  updateLabel_->setVisible(showTimings_);
-  fpsLabel_->setVisible(showTimings_);
-  updateLabel_->setText(tr("last update %1 ms").arg(lastUpdateMs_, 0, 'f', 1));
-  const double frame = view_->lastFrameMilliseconds();
-  fpsLabel_->setText(frame > 0.0 ? tr("%1 fps").arg(1000.0 / frame, 0, 'f', 1) : tr("– fps"));
 }
 
 void MainWindow::updateTitle()
@@ -601,12 +176,11 @@ void MainWindow::updateTitle()
 void MainWindow::showError(const QString& title, const QString& message)
 {
   lastError_ = message;
-  if (quiet_)
+  std::cerr << "follicle: " << title.toStdString() << ": " << message.toStdString() << '\n';
+  if (!quiet_)
   {
-    std::cerr << "follicle: " << title.toStdString() << ": " << message.toStdString() << '\n';
-    return;
+    QMessageBox::warning(this, title, message);
   }
-  QMessageBox::warning(this, title, message);
 }
 
 void MainWindow::applyToolSettings()
@@ -621,10 +195,7 @@ void MainWindow::onEdit(const SessionEdit& edit)
     session_, edit, [this](const std::vector<std::size_t>& tiles) { afterTiles(tiles); }));
   toolBox_->showMaps(session_.style());
   view_->mapsChanged();
-  updateTitle();
-  updateStatus();
-  autosaveTimer_->start();
-  statisticsTimer_->start();
+  afterChange();
 }
 
 void MainWindow::afterTiles(const std::vector<std::size_t>& tiles)
@@ -632,103 +203,116 @@ void MainWindow::afterTiles(const std::vector<std::size_t>& tiles)
   view_->tilesChanged(tiles);
   view_->mapsChanged();
   toolBox_->showMaps(session_.style());
-  updateStatus();
+  afterChange();
+}
+
+void MainWindow::afterChange()
+{
   updateTitle();
-  autosaveTimer_->start();
+  updateStatus();
+  autosave_->schedule();
   statisticsTimer_->start();
 }
 
-void MainWindow::open(const OpenRequest& request, const std::function<void(bool)>& done)
+// --- Loading -------------------------------------------------------------------------------
+
+void MainWindow::open(const LoadRequest& request, const std::function<void(LoadStatus)>& done)
 {
-  if (busy_)
+  if (!loader_->start(request, options_.threads))
   {
     if (done)
     {
-      done(false);
+      done(LoadStatus::Failed);
     }
     return;
   }
-  busy_ = true;
-  auto progress = std::make_shared<std::atomic<int>>(0);
-  auto cancel = std::make_shared<std::atomic<bool>>(false);
-  const int threads = options_.threads;
-  auto* dialog = new QProgressDialog(tr("Loading and growing..."), tr("Cancel"), 0, 100, this);
-  dialog->setWindowModality(Qt::WindowModal);
-  dialog->setMinimumDuration(400);
-  dialog->setAutoClose(false);
-  dialog->setAutoReset(false);
-  auto* poll = new QTimer(dialog);
-  connect(
-    poll, &QTimer::timeout, dialog, [dialog, progress] { dialog->setValue(progress->load()); });
-  poll->start(50);
-  connect(dialog, &QProgressDialog::canceled, this, [cancel] { cancel->store(true); });
-
-  auto* watcher = new QFutureWatcher<std::shared_ptr<LoadResult>>(this);
-  connect(watcher,
-    &QFutureWatcherBase::finished,
-    this,
-    [=, this]
-    {
-      const std::shared_ptr<LoadResult> result = watcher->result();
-      watcher->deleteLater();
-      dialog->deleteLater();
-      busy_ = false;
-      bool ok = false;
-      if (result->cancelled)
-      {
-        statusBar()->showMessage(tr("Loading cancelled; the current session is unchanged."), 5000);
-      }
-      else if (!result->error.isEmpty())
-      {
-        showError(tr("Cannot open"), result->error);
-      }
-      else
-      {
-        session_.adopt(std::move(result->surface),
-          std::move(result->style),
-          std::move(result->grower),
-          std::move(result->groom));
-        session_.setStylePath(request.style.isEmpty()
-            ? std::filesystem::path()
-            : std::filesystem::path(request.style.toStdString()));
-        meshPath_ = !request.volume.isEmpty()
-          ? QString("volume:%1@%2").arg(request.iso, 0, 'g', 9).arg(request.volume)
-          : (request.mesh.isEmpty() ? "surface:" + request.surface : request.mesh);
-        if (!request.mesh.isEmpty())
-        {
-          addRecent(request.mesh);
-        }
-        if (!request.style.isEmpty())
-        {
-          addRecent(request.style);
-        }
-        sessionLoaded();
-        ok = true;
-      }
-      if (done)
-      {
-        done(ok);
-      }
-    });
-  watcher->setFuture(QtConcurrent::run([request, progress, cancel, threads]
-    { return loadAndGrow(request, progress, cancel, threads); }));
+  loading_ = request;
+  loadDone_ = done;
+  showProgress();
 }
 
-bool MainWindow::openAndWait(const OpenRequest& request)
+bool MainWindow::openAndWait(const LoadRequest& request)
 {
   QEventLoop loop;
-  bool result = false;
+  bool ended = false;
+  bool loaded = false;
   open(request,
-    [&](bool ok)
+    [&](LoadStatus status)
     {
-      result = ok;
+      ended = true;
+      loaded = status == LoadStatus::Loaded;
       loop.quit();
     });
-  if (busy_)
+  if (!ended)
   {
     loop.exec();
   }
-  return result;
+  return loaded;
+}
+
+void MainWindow::showProgress()
+{
+  progress_ = new QProgressDialog(tr("Loading and growing..."), tr("Cancel"), 0, 100, this);
+  // The dialog's own setValue() runs the event loop when it is modal, and a load that ends in
+  // there would report from inside it: the worker's progress goes to the bar instead, and the
+  // dialog shows itself after the minimum duration.
+  auto* bar = new QProgressBar(progress_);
+  progress_->setBar(bar);
+  progress_->setRange(0, 100);
+  progress_->setWindowModality(Qt::WindowModal);
+  progress_->setMinimumDuration(400);
+  progress_->setAutoClose(false);
+  progress_->setAutoReset(false);
+  progress_->setValue(0); // not shown yet: starts the minimum duration, runs no events
+  connect(loader_, &BackgroundLoader::progressed, bar, &QProgressBar::setValue);
+  connect(progress_, &QProgressDialog::canceled, loader_, &BackgroundLoader::cancel);
+}
+
+void MainWindow::closeProgress()
+{
+  if (progress_)
+  {
+    progress_->disconnect(loader_);
+    delete progress_; // now, not later: nothing may stay on screen above what comes next
+    progress_ = nullptr;
+  }
+}
+
+void MainWindow::loadFinished()
+{
+  // The progress dialog goes first, then the report: a message under a modal progress dialog
+  // could not be answered (issue 13).
+  closeProgress();
+  LoadOutcome outcome = loader_->takeOutcome();
+  const LoadRequest request = std::move(loading_);
+  const std::function<void(LoadStatus)> done = std::move(loadDone_);
+  loading_ = {};
+  loadDone_ = {};
+  const LoadStatus status = outcome.status;
+  switch (status)
+  {
+    case LoadStatus::Cancelled:
+      statusBar()->showMessage(tr("Loading cancelled; the current session is unchanged."), 5000);
+      break;
+    case LoadStatus::Failed:
+      showError(tr("Cannot open"), QString::fromStdString(outcome.error));
+      break;
+    case LoadStatus::Loaded:
+      adoptLoaded(session_, std::move(outcome), request);
+      for (const std::string& path : { request.mesh, request.style })
+      {
+        if (!path.empty())
+        {
+          recent_->add(QString::fromStdString(path));
+        }
+      }
+      sessionLoaded();
+      break;
+  }
+  if (done)
+  {
+    done(status);
+  }
 }
 
 void MainWindow::sessionLoaded()
@@ -746,133 +330,20 @@ void MainWindow::sessionLoaded()
   {
     a->setChecked(a->data().toInt() == static_cast<int>(style.mapping.kind));
   }
-  autosavedChange_ = session_.changeCount();
+  autosave_->markSaved();
   updateStatus();
   updateTitle();
   statisticsTimer_->start();
 }
 
-void MainWindow::setMapping(hair::MappingKind kind)
+LoadRequest MainWindow::currentSurface() const
 {
-  if (!session_.ready() || session_.style().mapping.kind == kind)
-  {
-    return;
-  }
-  const hair::MappingKind previous = session_.style().mapping.kind;
-  session_.mutableStyle().mapping.kind = kind;
-  try
-  {
-    session_.rebuild();
-  }
-  catch (const std::exception& e)
-  {
-    session_.mutableStyle().mapping.kind = previous;
-    session_.rebuild();
-    showError(tr("Cannot change the mapping"), QString::fromStdString(e.what()));
-  }
-  // Edits were recorded against the old mapping's tiles; they still hold (texel values), but
-  // regrowing them needs the new grower, which apply() uses: keep the stack.
-  sessionLoaded();
-  session_.setModified(true);
-  updateTitle();
-  for (QAction* a : mappingGroup_->actions())
-  {
-    a->setChecked(a->data().toInt() == static_cast<int>(session_.style().mapping.kind));
-  }
+  return LoadRequest::fromSurfaceKey(session_.surface().source);
 }
 
-bool MainWindow::saveStyleTo(const QString& path)
+std::string MainWindow::currentStylePath() const
 {
-  try
-  {
-    hair::saveStyle(session_.style(), path.toStdString());
-  }
-  catch (const std::exception& e)
-  {
-    showError(tr("Cannot save the style"), QString::fromStdString(e.what()));
-    return false;
-  }
-  session_.setStylePath(path.toStdString());
-  session_.setModified(false);
-  undo_->setClean();
-  addRecent(path);
-  updateTitle();
-  statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
-  return true;
-}
-
-bool MainWindow::save()
-{
-  if (session_.stylePath().empty())
-  {
-    return saveAs();
-  }
-  return saveStyleTo(QString::fromStdString(session_.stylePath().string()));
-}
-
-bool MainWindow::saveAs()
-{
-  const QString path =
-    QFileDialog::getSaveFileName(this, tr("Save style"), {}, tr("Follicle style (*.json)"));
-  return !path.isEmpty() && saveStyleTo(path);
-}
-
-bool MainWindow::exportStrands(const QString& path)
-{
-  try
-  {
-    vtkNew<vtkHairStrandSource> source;
-    source->SetGroom(&session_.groom());
-    source->Update();
-    const std::filesystem::path target = path.toStdString();
-    const std::filesystem::path temporary = hair::temporarySiblingPath(target);
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetInputConnection(source->GetOutputPort());
-    writer->SetFileName(temporary.string().c_str());
-    writer->SetDataModeToBinary();
-    if (writer->Write() != 1)
-    {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw hair::Error(path.toStdString() + ": cannot write the strands");
-    }
-    hair::replaceWithTemporary(temporary, target);
-  }
-  catch (const std::exception& e)
-  {
-    showError(tr("Cannot export the strands"), QString::fromStdString(e.what()));
-    return false;
-  }
-  statusBar()->showMessage(tr("Exported %1").arg(path), 3000);
-  return true;
-}
-
-QImage MainWindow::screenshot()
-{
-  view_->renderNow();
-  return grab().toImage();
-}
-
-bool MainWindow::saveScreenshot(const QString& path)
-{
-  QSaveFile file(path); // a temporary file renamed over the target on commit
-  if (!file.open(QIODevice::WriteOnly) || !screenshot().save(&file, "PNG") || !file.commit())
-  {
-    showError(tr("Cannot save the screenshot"), tr("%1: %2").arg(path, file.errorString()));
-    return false;
-  }
-  return true;
-}
-
-void MainWindow::newStyle()
-{
-  if (!session_.ready() || !maybeSave())
-  {
-    return;
-  }
-  session_.setStyle(hair::makeEmptyStyle(256));
-  session_.setStylePath({});
-  sessionLoaded();
+  return session_.stylePath().string();
 }
 
 void MainWindow::openStyleDialog()
@@ -887,8 +358,8 @@ void MainWindow::openStyleDialog()
   {
     return;
   }
-  OpenRequest request = surfaceRequest(meshPath_);
-  request.style = path;
+  LoadRequest request = currentSurface();
+  request.style = path.toStdString();
   open(request);
 }
 
@@ -900,16 +371,14 @@ void MainWindow::openMeshDialog()
   }
   const QString path = QFileDialog::getOpenFileName(
     this, tr("Open mesh"), {}, tr("Meshes (*.obj *.ply *.stl *.off *.vtp)"));
-  if (!path.isEmpty())
+  if (path.isEmpty())
   {
-    const QString style = session_.stylePath().empty()
-      ? QString()
-      : QString::fromStdString(session_.stylePath().string());
-    OpenRequest request;
-    request.mesh = path;
-    request.style = style;
-    open(request);
+    return;
   }
+  LoadRequest request;
+  request.mesh = path.toStdString();
+  request.style = currentStylePath();
+  open(request);
 }
 
 void MainWindow::openVolumeDialog()
@@ -949,14 +418,121 @@ void MainWindow::openVolumeDialog()
   {
     return;
   }
-  const QString style = session_.stylePath().empty()
-    ? QString()
-    : QString::fromStdString(session_.stylePath().string());
-  OpenRequest request;
-  request.volume = path;
+  LoadRequest request;
+  request.volume = path.toStdString();
   request.iso = static_cast<float>(iso);
-  request.style = style;
+  request.style = currentStylePath();
   open(request);
+}
+
+void MainWindow::openParametric(const QString& name)
+{
+  if (!maybeSave())
+  {
+    return;
+  }
+  LoadRequest request;
+  request.surface = name.toStdString();
+  open(request);
+}
+
+void MainWindow::openRecent(const QString& path)
+{
+  if (!maybeSave())
+  {
+    return;
+  }
+  LoadRequest request;
+  if (path.endsWith(".json", Qt::CaseInsensitive))
+  {
+    request = currentSurface();
+    request.style = path.toStdString();
+  }
+  else
+  {
+    request.mesh = path.toStdString();
+  }
+  open(request);
+}
+
+// --- Editing the style ---------------------------------------------------------------------
+
+void MainWindow::newStyle()
+{
+  if (!session_.ready() || !maybeSave())
+  {
+    return;
+  }
+  session_.setStyle(hair::makeEmptyStyle(256));
+  session_.setStylePath({});
+  sessionLoaded();
+}
+
+void MainWindow::setMapping(hair::MappingKind kind)
+{
+  if (!session_.ready() || session_.style().mapping.kind == kind)
+  {
+    return;
+  }
+  const hair::MappingKind previous = session_.style().mapping.kind;
+  session_.mutableStyle().mapping.kind = kind;
+  try
+  {
+    session_.rebuild();
+  }
+  catch (const std::exception& e)
+  {
+    session_.mutableStyle().mapping.kind = previous;
+    session_.rebuild();
+    showError(tr("Cannot change the mapping"), QString::fromStdString(e.what()));
+  }
+  // Edits were recorded against the old mapping's tiles; they still hold (texel values), but
+  // regrowing them needs the new grower, which apply() uses: keep the stack.
+  sessionLoaded();
+  session_.setModified(true);
+  updateTitle();
+  for (QAction* a : mappingGroup_->actions())
+  {
+    a->setChecked(a->data().toInt() == static_cast<int>(session_.style().mapping.kind));
+  }
+}
+
+// --- Saving and exporting ------------------------------------------------------------------
+
+bool MainWindow::saveStyleTo(const QString& path)
+{
+  try
+  {
+    hair::saveStyle(session_.style(), path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    showError(tr("Cannot save the style"), QString::fromStdString(e.what()));
+    return false;
+  }
+  session_.setStylePath(path.toStdString());
+  session_.setModified(false);
+  undo_->setClean();
+  recent_->add(path);
+  updateTitle();
+  statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
+  return true;
+}
+
+bool MainWindow::save()
+{
+  if (session_.stylePath().empty())
+  {
+    return saveAs();
+  }
+  return saveStyleTo(QString::fromStdString(session_.stylePath().string()));
+}
+
+bool MainWindow::saveAs()
+{
+  const QString path =
+    QFileDialog::getSaveFileName(this, tr("Save style"), {}, tr("Follicle style (*.json)"));
+  return !path.isEmpty() && saveStyleTo(path);
 }
 
 bool MainWindow::maybeSave()
@@ -976,98 +552,79 @@ bool MainWindow::maybeSave()
   return answer == QMessageBox::Discard;
 }
 
-void MainWindow::addRecent(const QString& path)
+bool MainWindow::exportStrands(const QString& path)
 {
-  QSettings settings;
-  QStringList recent = settings.value("recentFiles").toStringList();
-  recent.removeAll(QFileInfo(path).absoluteFilePath());
-  recent.prepend(QFileInfo(path).absoluteFilePath());
-  while (recent.size() > 10)
+  try
   {
-    recent.removeLast();
+    writeStrandFile(session_.groom(), path.toStdString());
   }
-  settings.setValue("recentFiles", recent);
-  rebuildRecentMenu();
+  catch (const std::exception& e)
+  {
+    showError(tr("Cannot export the strands"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1").arg(path), 3000);
+  return true;
 }
 
-void MainWindow::rebuildRecentMenu()
+void MainWindow::exportDialog()
 {
-  recentMenu_->clear();
-  const QStringList recent = QSettings().value("recentFiles").toStringList();
-  for (const QString& path : recent)
+  const QString vtp = tr("VTK poly data (*.vtp)");
+  QString filter = vtp;
+  QString path = QFileDialog::getSaveFileName(this,
+    tr("Export strands"),
+    {},
+    vtp + ";;" + tr("cyHair (*.hair);;OBJ polylines (*.obj);;USD curves (*.usda)"),
+    &filter);
+  if (path.isEmpty())
   {
-    recentMenu_->addAction(path,
-      this,
-      [this, path]
-      {
-        if (!maybeSave())
-        {
-          return;
-        }
-        if (path.endsWith(".json", Qt::CaseInsensitive))
-        {
-          OpenRequest request = surfaceRequest(meshPath_);
-          request.style = path;
-          open(request);
-        }
-        else
-        {
-          OpenRequest request;
-          request.mesh = path;
-          open(request);
-        }
-      });
+    return;
   }
-  recentMenu_->setEnabled(!recent.isEmpty());
+  if (QFileInfo(path).suffix().isEmpty())
+  {
+    // The chosen filter's extension, as "name (*.ext)" gives it.
+    path += filter.mid(filter.lastIndexOf("*.") + 1).chopped(1);
+  }
+  exportStrands(path);
 }
+
+QImage MainWindow::screenshot()
+{
+  view_->renderNow();
+  return grab().toImage();
+}
+
+bool MainWindow::saveScreenshot(const QString& path)
+{
+  QSaveFile file(path); // a temporary file renamed over the target on commit
+  if (!file.open(QIODevice::WriteOnly) || !screenshot().save(&file, "PNG") || !file.commit())
+  {
+    showError(tr("Cannot save the screenshot"), tr("%1: %2").arg(path, file.errorString()));
+    return false;
+  }
+  return true;
+}
+
+void MainWindow::screenshotDialog()
+{
+  const QString path =
+    QFileDialog::getSaveFileName(this, tr("Save screenshot"), {}, tr("PNG image (*.png)"));
+  if (!path.isEmpty())
+  {
+    saveScreenshot(path);
+  }
+}
+
+// --- Autosave and recovery -----------------------------------------------------------------
 
 QString MainWindow::recoveryStylePath() const
 {
-  return options_.recoveryDir + "/style.json";
+  return autosave_->styleFile();
 }
 
 void MainWindow::autosave()
 {
-  if (!session_.ready() || session_.changeCount() == autosavedChange_ || !session_.modified())
-  {
-    return;
-  }
-  try
-  {
-    QDir().mkpath(options_.recoveryDir);
-    hair::saveStyle(session_.style(), recoveryStylePath().toStdString());
-    QJsonObject info;
-    info["surface"] = meshPath_;
-    info["style"] = QString::fromStdString(session_.stylePath().string());
-    hair::writeFileAtomically((options_.recoveryDir + "/session.json").toStdString(),
-      QJsonDocument(info).toJson().toStdString());
-    autosavedChange_ = session_.changeCount();
-  }
-  catch (const std::exception& e)
-  {
-    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 5000);
-  }
-}
-
-void MainWindow::clearRecovery()
-{
-  // Only the files autosave writes: the folder may be one the user named.
-  const std::filesystem::path dir = options_.recoveryDir.toStdString();
-  std::error_code ignored;
-  std::filesystem::remove(dir / "session.json", ignored);
-  std::filesystem::remove(dir / "style.json", ignored);
-  for (const std::string& name : { session_.style().placementFile,
-         session_.style().colourFile,
-         session_.style().combFile,
-         std::string("placement.png"),
-         std::string("colour.png"),
-         std::string("comb.png") })
-  {
-    if (!name.empty() && name.find("..") == std::string::npos)
-    {
-      std::filesystem::remove(dir / name, ignored);
-    }
-  }
+  autosave_->saveNow();
 }
 
 bool MainWindow::offerRecovery()
@@ -1076,44 +633,31 @@ bool MainWindow::offerRecovery()
   {
     return false;
   }
-  QFile infoFile(options_.recoveryDir + "/session.json");
-  if (!infoFile.open(QIODevice::ReadOnly) || !QFileInfo::exists(recoveryStylePath()))
+  const std::optional<RecoveryRecord> record = autosave_->leftBehind();
+  if (!record)
   {
     return false;
   }
-  const QJsonObject info = QJsonDocument::fromJson(infoFile.readAll()).object();
-  const QString surface = info["surface"].toString();
   if (options_.askToRecover && !quiet_ &&
     QMessageBox::question(this,
       tr("Recover unsaved work?"),
       tr("Follicle did not close cleanly last time. Recover the style it autosaved?")) !=
       QMessageBox::Yes)
   {
-    clearRecovery();
+    autosave_->clear();
     return false;
   }
-  OpenRequest request = surfaceRequest(surface);
-  request.style = recoveryStylePath();
+  LoadRequest request = LoadRequest::fromSurfaceKey(record->surface.toStdString());
+  request.style = record->styleFile.toStdString();
   if (!openAndWait(request))
   {
     return false;
   }
-  const QString original = info["style"].toString();
-  session_.setStylePath(original.toStdString());
+  session_.setStylePath(record->originalStyle.toStdString());
   session_.setModified(true);
   updateTitle();
   statusBar()->showMessage(tr("Recovered the autosaved style."), 5000);
   return true;
-}
-
-void MainWindow::showShortcuts()
-{
-  auto* box = new QMessageBox(this);
-  box->setWindowTitle(tr("Keyboard shortcuts"));
-  box->setTextFormat(Qt::RichText);
-  box->setText(kShortcuts);
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->show();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
@@ -1123,7 +667,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
     event->ignore();
     return;
   }
-  clearRecovery();
+  autosave_->clear();
   event->accept();
 }
 } // namespace follicle::gui

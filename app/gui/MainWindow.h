@@ -1,27 +1,31 @@
 #pragma once
 /**
  * @file MainWindow.h
- * @brief Follicle's main window: toolbox on the left, model view on the right, menus, undo,
- * autosave and recovery, background loading with progress.
+ * @brief Follicle's main window: toolbox on the left, model view on the right, menus
+ * (MainWindowMenus.cpp), undo, and what it drives: loading on a worker (BackgroundLoader),
+ * autosave and recovery (Autosave), recent files (RecentFiles).
  */
 #include "ModelView.h"
+#include "SessionLoader.h"
 #include "StylingSession.h"
 
 #include <QMainWindow>
 #include <QString>
 
-#include <atomic>
 #include <functional>
-#include <memory>
 
 class QActionGroup;
 class QLabel;
 class QMenu;
+class QProgressDialog;
 class QTimer;
 class QUndoStack;
 
 namespace follicle::gui
 {
+class Autosave;
+class BackgroundLoader;
+class RecentFiles;
 class StatisticsPanel;
 class ToolBox;
 
@@ -32,16 +36,6 @@ struct WindowOptions
   bool askToRecover = true; ///< false: recover without asking (tests), or with noRecovery skip
   bool noRecovery = false;  ///< never offer recovery (screenshots)
   int threads = 0;          ///< growth threads, 0 = all cores
-};
-
-/// What to open: a mesh file or a parametric surface name, and a style (empty: a new one).
-struct OpenRequest
-{
-  QString mesh;
-  QString surface;
-  QString style;
-  QString volume; ///< a scalar volume whose isosurface at `iso` is the surface
-  float iso = 0.0f;
 };
 
 /**
@@ -57,12 +51,14 @@ public:
 
   /**
    * Opens a surface and a style: loading and growing run on a worker thread behind a progress
-   * dialog that can cancel. @p done runs on the GUI thread afterwards with true on success;
-   * on failure a message names the file and the problem and the current session stays.
+   * dialog that can cancel. @p done runs on the GUI thread afterwards with the outcome. On
+   * failure the progress dialog closes first, then a message (and stderr) names the file and
+   * the problem; the current session, its undo history and its files stay as they were.
+   * While another load runs nothing starts and @p done gets LoadStatus::Failed.
    */
-  void open(const OpenRequest& request, const std::function<void(bool)>& done = {});
+  void open(const LoadRequest& request, const std::function<void(LoadStatus)>& done = {});
   /// open(), waiting for the result (tests, --screenshot). Returns success.
-  bool openAndWait(const OpenRequest& request);
+  bool openAndWait(const LoadRequest& request);
 
   /// Offers (or, per the options, takes) the recovery file left by a crashed session.
   /// Returns true when a session was recovered.
@@ -73,7 +69,9 @@ public:
 
   /// Saves the style to @p path (atomically). Shows a message and returns false on failure.
   bool saveStyleTo(const QString& path);
-  /// Writes the strands (.vtp). Returns false on failure (with a message).
+  /// Writes the strands with the writer `follicle-cli stats --export` uses, in the format of
+  /// @p path's extension (.vtp with every array, .hair, .obj, .usda). Returns false on
+  /// failure (with a message).
   bool exportStrands(const QString& path);
   /// The window's image, as it is on screen now (after a render).
   QImage screenshot();
@@ -84,7 +82,7 @@ public:
   ToolBox* toolBox() const { return toolBox_; }
   StatisticsPanel* statisticsPanel() const { return statistics_; }
   QUndoStack* undoStack() const { return undo_; }
-  /// Messages are written to stderr instead of shown in dialogs (tests, --screenshot).
+  /// Messages go only to stderr, not also to dialogs (tests, --screenshot); no questions.
   void setQuiet(bool quiet) { quiet_ = quiet; }
   /// Whether the status bar shows timings (off for screenshots that must match a baseline).
   void setShowTimings(bool show) { showTimings_ = show; }
@@ -94,47 +92,66 @@ protected:
   void closeEvent(QCloseEvent* event) override;
 
 private:
+  // Menus and status bar (MainWindowMenus.cpp).
   void buildMenus();
+  void buildFileMenu();
+  void buildEditMenu();
+  void buildToolsMenu();
+  void buildViewMenu();
+  void buildMappingMenu();
+  void buildHelpMenu();
   void buildStatusBar();
+  void showShortcuts();
+
   void applyToolSettings();
   void onEdit(const SessionEdit& edit);
   void afterTiles(const std::vector<std::size_t>& tiles);
+  void afterChange();
+  void showProgress();
+  void closeProgress();
+  void loadFinished();
   void sessionLoaded();
   void updateStatus();
   void updateTitle();
+  /// Writes "follicle: TITLE: MESSAGE" to stderr and, unless quiet, shows it in a dialog.
   void showError(const QString& title, const QString& message);
   bool maybeSave();
-  void addRecent(const QString& path);
-  void rebuildRecentMenu();
   void setMapping(hair::MappingKind kind);
+  /// A request for the current surface (what Open Style keeps).
+  LoadRequest currentSurface() const;
+  /// The current style's path, for requests that keep the style (empty for a new style).
+  std::string currentStylePath() const;
+  void openStyleDialog();
   void openMeshDialog();
   void openVolumeDialog();
-  void openStyleDialog();
+  void openParametric(const QString& name);
+  void openRecent(const QString& path);
+  void exportDialog();
+  void screenshotDialog();
   void newStyle();
   bool save();
   bool saveAs();
-  void clearRecovery();
-  void showShortcuts();
 
   WindowOptions options_;
   StylingSession session_;
   ModelView* view_ = nullptr;
   ToolBox* toolBox_ = nullptr;
   QUndoStack* undo_ = nullptr;
-  QTimer* autosaveTimer_ = nullptr;
+  BackgroundLoader* loader_ = nullptr;
+  QProgressDialog* progress_ = nullptr; ///< while a load runs
+  LoadRequest loading_;                 ///< what the running load opens
+  std::function<void(LoadStatus)> loadDone_;
+  Autosave* autosave_ = nullptr;
+  RecentFiles* recent_ = nullptr;
   QTimer* previewTimer_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   QTimer* statisticsTimer_ = nullptr;
   QLabel* strandsLabel_ = nullptr;
   QLabel* updateLabel_ = nullptr;
   QLabel* fpsLabel_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
   QActionGroup* mappingGroup_ = nullptr;
-  QString meshPath_; ///< what the surface came from: a file, or "surface:NAME"
-  std::uint64_t autosavedChange_ = 0;
   bool quiet_ = false;
   bool showTimings_ = true;
-  bool busy_ = false;
   QString lastError_;
   double lastUpdateMs_ = 0.0;
 };

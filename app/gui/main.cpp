@@ -107,31 +107,30 @@ int main(int argc, char** argv)
   }
   window.show();
 
-  follicle::gui::OpenRequest request;
+  follicle::LoadRequest request;
   if (parser.isSet(volumeOption))
   {
-    request.volume = parser.value(volumeOption);
+    request.volume = parser.value(volumeOption).toStdString();
     request.iso = parser.value(isoOption).toFloat();
   }
   else if (parser.isSet(surfaceOption))
   {
-    request.surface = parser.value(surfaceOption);
+    request.surface = parser.value(surfaceOption).toStdString();
   }
   else
   {
-    request.mesh = parser.value(meshOption);
+    request.mesh = parser.value(meshOption).toStdString();
   }
   if (!parser.isSet(newStyleOption))
   {
-    request.style = parser.value(styleOption);
+    request.style = parser.value(styleOption).toStdString();
   }
 
   if (screenshot)
   {
     if (!window.openAndWait(request))
     {
-      std::cerr << "follicle: cannot open: " << window.lastError().toStdString() << '\n';
-      return 1;
+      return 1; // the window has written why to stderr
     }
     window.view()->renderNow();
     std::cerr << "follicle: first full frame after " << sinceStart.elapsed() << " ms\n";
@@ -142,15 +141,24 @@ int main(int argc, char** argv)
     std::cout << "follicle: wrote " << parser.value(screenshotOption).toStdString() << '\n';
     return 0;
   }
-  // Recovery first: if the last session crashed, its autosave replaces the default files.
+  // Recovery first: if the last session crashed, its autosave replaces the default files. A
+  // start-up mesh or style that cannot be opened ends the app with status 1 once its message
+  // has been answered (a cancelled load leaves the window open).
   QTimer::singleShot(0,
     &window,
     [&window, request]
     {
       if (!window.offerRecovery())
       {
-        window.open(request);
+        window.open(request,
+          [](follicle::LoadStatus status)
+          {
+            if (status == follicle::LoadStatus::Failed)
+            {
+              QApplication::exit(1);
+            }
+          });
       }
     });
-  return app.exec();
+  return QApplication::exec();
 }

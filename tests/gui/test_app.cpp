@@ -34,11 +34,11 @@ using follicle::gui::ModelView;
 
 namespace
 {
-follicle::gui::OpenRequest headWith(const QString& style)
+follicle::LoadRequest headWith(const QString& style)
 {
-  follicle::gui::OpenRequest request;
-  request.mesh = QStringLiteral(FOLLICLE_MESH_DIR "/head.off");
-  request.style = style;
+  follicle::LoadRequest request;
+  request.mesh = FOLLICLE_MESH_DIR "/head.off";
+  request.style = style.toStdString();
   return request;
 }
 
