@@ -12,6 +12,7 @@ packages=(
   libglm-dev libtbb-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
+  xdotool # tests/gui/startup_failure.sh answers the app's message as a person would
   clang-tidy clang-format # scripts/clang-tidy.sh and scripts/check-format.sh, which CI runs
 )
 

@@ -1,16 +1,25 @@
 # GUI tests: Qt Test driving the real main window under Xvfb (scripts/test.sh runs ctest inside
-# one xvfb-run), and a screenshot of the window against its baseline.
+# one xvfb-run), and a screenshot of the window against its baseline. Also the app's session
+# layer without Qt (app/core's SessionLoader), which the app drives.
+add_executable(app_core_tests test_session_loader.cpp)
+target_link_libraries(app_core_tests PRIVATE follicle_core GTest::gtest_main follicle_warnings)
+target_compile_definitions(app_core_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+vtk_module_autoinit(TARGETS app_core_tests MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(app_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app_core)
+
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test GLOBAL)
 add_executable(gui_tests test_app.cpp)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(gui_tests PRIVATE follicle_gui Qt5::Test follicle_warnings)
-target_compile_definitions(gui_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+target_link_libraries(gui_tests PRIVATE follicle_gui Qt5::Test VTK::IOXML follicle_warnings)
+target_compile_definitions(gui_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
+  FOLLICLE_CLI="$<TARGET_FILE:follicle-cli>")
 vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES} VTK::GUISupportQt)
 foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTheDrag
     fasterDragCombsMore colourBrushRecoloursOnlyStrandsUnderIt undoRestoresAndRedoReapplies
     saveThenLoadGivesIdenticalStrands singleStrandIsPlacedAtTheHitPoint autosaveRecoversAfterACrash
     appKilledAfterAStrokeIsRecovered
-    statisticsPanelFollowsStrokes heatMapViewShowsDistortion badStyleKeepsTheSession)
+    statisticsPanelFollowsStrokes heatMapViewShowsDistortion badStyleKeepsTheSession
+    fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")
@@ -28,4 +37,36 @@ add_test(NAME gui.screenshot_volume_with_style
     --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_volume.png --size 800x600)
 set_tests_properties(gui.screenshot_volume_with_style PROPERTIES LABELS gui TIMEOUT 120
-  FIXTURES_REQUIRED iso_volumes FAIL_REGULAR_EXPRESSION "invalid style override|cannot open")
+  FIXTURES_REQUIRED iso_volumes FAIL_REGULAR_EXPRESSION "invalid style override|[Cc]annot open")
+
+# Issue 13: a start-up mesh that cannot be opened ends the app with status 1 and one line on
+# stderr naming the file (it exited 0, silently). XDG_RUNTIME_DIR: Qt warns without one.
+set(runtime_dir ${CMAKE_CURRENT_BINARY_DIR}/runtime)
+file(MAKE_DIRECTORY ${runtime_dir})
+file(CHMOD ${runtime_dir} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+add_test(NAME gui.screenshot_of_a_mesh_that_is_not_one_fails
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=unknown mesh format"
+    -DEXPECT_FILE=/etc/passwd -P ${PROJECT_SOURCE_DIR}/tests/cli/ExpectExit.cmake --
+    $<TARGET_FILE:follicle> --mesh /etc/passwd
+    --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_not_a_mesh.png)
+add_test(NAME gui.screenshot_of_a_style_that_is_not_one_fails
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=invalid JSON"
+    -DEXPECT_FILE=/etc/passwd -P ${PROJECT_SOURCE_DIR}/tests/cli/ExpectExit.cmake --
+    $<TARGET_FILE:follicle> --style /etc/passwd
+    --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_not_a_style.png)
+set_tests_properties(gui.screenshot_of_a_mesh_that_is_not_one_fails
+  gui.screenshot_of_a_style_that_is_not_one_fails PROPERTIES LABELS gui TIMEOUT 120
+  ENVIRONMENT "XDG_RUNTIME_DIR=${runtime_dir}")
+
+# The same without --screenshot, answered as a person would (xdotool): the message comes alone,
+# then the app exits 1. The corrupt map on the bunny with one thread fails after the progress
+# dialog has shown. Alone (RUN_SERIAL): the clicks go to whatever window is on top.
+add_test(NAME gui.startup_with_a_mesh_that_is_not_one_exits_1
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startup_failure.sh /etc/passwd
+    $<TARGET_FILE:follicle> --mesh /etc/passwd)
+add_test(NAME gui.startup_with_a_corrupt_map_exits_1
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startup_failure.sh placement.png
+    $<TARGET_FILE:follicle> --threads 1 --mesh ${FOLLICLE_MESH_DIR}/bunny00.off
+    --style ${PROJECT_SOURCE_DIR}/tests/bad_inputs/maps/corrupt_png/style.json)
+set_tests_properties(gui.startup_with_a_mesh_that_is_not_one_exits_1
+  gui.startup_with_a_corrupt_map_exits_1 PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL ON)

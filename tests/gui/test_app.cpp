@@ -10,21 +10,38 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QProcess>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <glm/geometric.hpp>
 
 #include <cstdio>
+#include <deque>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -77,6 +94,165 @@ glm::vec3 meanDirectionNear(const hair::Groom& groom, const glm::vec3& at, float
   }
   *count = n;
   return n > 0 ? sum / static_cast<float>(n) : sum;
+}
+
+/// The action of @p actions whose text, without its '&', is @p text or starts with it and a
+/// space ("Undo" for "Undo Placement stroke"); null if none.
+QAction* actionNamed(const QList<QAction*>& actions, const QString& text)
+{
+  for (QAction* a : actions)
+  {
+    const QString name = QString(a->text()).remove('&');
+    if (name == text || name.startsWith(text + ' '))
+    {
+      return a;
+    }
+  }
+  return nullptr;
+}
+
+/// A left click at @p at (in @p widget's coordinates) delivered through @p widget's window, as
+/// the window system delivers one: a modal dialog that blocks the window drops it.
+void clickThroughWindow(QWidget* widget, const QPoint& at)
+{
+  QWidget* top = widget->window();
+  QTest::mouseClick(top->windowHandle(), Qt::LeftButton, {}, widget->mapTo(top, at));
+}
+
+/// Return pressed in @p widget's window, through the window system path (modality applies).
+void returnThroughWindow(QWidget* widget)
+{
+  QTest::keyClick(widget->window()->windowHandle(), Qt::Key_Return);
+}
+
+/// Visible top-level dialogs (message boxes, progress dialogs, file dialogs).
+QStringList visibleDialogs()
+{
+  QStringList shown;
+  for (QWidget* w : QApplication::topLevelWidgets())
+  {
+    if (w->isVisible() && qobject_cast<QDialog*>(w))
+    {
+      shown << QString("%1 '%2'").arg(w->metaObject()->className(), w->windowTitle());
+    }
+  }
+  return shown;
+}
+
+/// Closes every visible dialog by hand (reject), to unwind an app that does not answer.
+void rejectAllDialogs()
+{
+  for (QWidget* w : QApplication::topLevelWidgets())
+  {
+    auto* dialog = qobject_cast<QDialog*>(w);
+    if (dialog != nullptr && dialog->isVisible())
+    {
+      dialog->reject();
+    }
+  }
+}
+
+/**
+ * Answers the modal dialogs that appear, one step per dialog, in order, from a timer: a modal
+ * dialog runs its own event loop, so the test cannot wait for it in line. A step is offered
+ * every visible modal dialog and returns true once it has answered the one it waits for.
+ * Past @p deadlineMs the script gives up: it notes the dialogs still up (stuck()) and closes
+ * them by hand, so that a test of an app that does not answer fails instead of hanging.
+ */
+class DialogScript : public QObject
+{
+public:
+  using Step = std::function<bool(QWidget* modal)>;
+
+  explicit DialogScript(std::deque<Step> steps, int deadlineMs = 30000)
+    : steps_(std::move(steps))
+  {
+    clock_.start();
+    connect(&timer_, &QTimer::timeout, this, [this, deadlineMs] { tick(deadlineMs); });
+    timer_.start(20);
+  }
+  bool finished() const { return steps_.empty() || !stuck_.isEmpty(); }
+  /// The dialogs that were up when the script gave up (empty: it did not).
+  QStringList stuck() const { return stuck_; }
+  /// Gives up now if dialogs are still up (called by a step that expects them gone).
+  void giveUpIfDialogsRemain()
+  {
+    if (stuck_.isEmpty() && !visibleDialogs().isEmpty())
+    {
+      stuck_ = visibleDialogs();
+      rejectAllDialogs();
+    }
+  }
+
+private:
+  void tick(int deadlineMs)
+  {
+    if (finished())
+    {
+      return;
+    }
+    if (clock_.elapsed() > deadlineMs)
+    {
+      stuck_ = visibleDialogs();
+      stuck_ << QStringLiteral("(waiting for step %1)").arg(step_);
+      rejectAllDialogs();
+      return;
+    }
+    for (QWidget* w : QApplication::topLevelWidgets())
+    {
+      if (w->isVisible() && w->isModal() && steps_.front()(w))
+      {
+        steps_.pop_front();
+        ++step_;
+        return;
+      }
+    }
+  }
+
+  std::deque<Step> steps_;
+  QStringList stuck_;
+  QTimer timer_;
+  QElapsedTimer clock_;
+  int step_ = 0;
+};
+
+/// Answers "Unsaved changes" with a click on Discard.
+DialogScript::Step discardChanges()
+{
+  return [](QWidget* modal)
+  {
+    auto* box = qobject_cast<QMessageBox*>(modal);
+    if (!box || box->windowTitle() != "Unsaved changes")
+    {
+      return false;
+    }
+    QAbstractButton* discard = box->button(QMessageBox::Discard);
+    clickThroughWindow(discard, discard->rect().center());
+    return true;
+  };
+}
+
+/// Chooses @p path in a file dialog: the name in its line edit, then Return.
+DialogScript::Step chooseFile(const QString& path)
+{
+  return [path](QWidget* modal)
+  {
+    auto* dialog = qobject_cast<QFileDialog*>(modal);
+    if (!dialog)
+    {
+      return false;
+    }
+    auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
+    if (!name)
+    {
+      qWarning("the file dialog has no file name field");
+      return false;
+    }
+    name->setFocus();
+    name->setText(path);
+    returnThroughWindow(name);
+    return true;
+  };
 }
 
 float distanceToPath(const glm::vec3& p, const std::vector<glm::vec3>& path)
@@ -186,6 +362,35 @@ private:
     send(view, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton, clock_ + 1);
     QCoreApplication::processEvents();
     return hits;
+  }
+
+  /// Opens @p title in the menu bar and chooses @p entry, with clicks through the windows.
+  /// False (with a failure recorded) when the menu or the entry is not there or not enabled.
+  bool clickMenu(const QString& title, const QString& entry)
+  {
+    QMenuBar* bar = window_->menuBar();
+    QAction* menuAction = actionNamed(bar->actions(), title);
+    if (!menuAction || !menuAction->menu())
+    {
+      qWarning("no menu %s", qPrintable(title));
+      return false;
+    }
+    clickThroughWindow(bar, bar->actionGeometry(menuAction).center());
+    QMenu* menu = menuAction->menu();
+    if (!QTest::qWaitFor([menu] { return menu->isVisible(); }, 5000))
+    {
+      qWarning("the %s menu did not open", qPrintable(title));
+      return false;
+    }
+    QAction* item = actionNamed(menu->actions(), entry);
+    if (!item || !item->isEnabled())
+    {
+      qWarning("no enabled entry %s in %s", qPrintable(entry), qPrintable(title));
+      return false;
+    }
+    QTest::mouseClick(
+      menu->windowHandle(), Qt::LeftButton, {}, menu->actionGeometry(item).center());
+    return true;
   }
 
   void useBrush(hair::BrushKind kind, float radius, float strength)
@@ -476,11 +681,180 @@ private slots:
     window_->undoStack()->undo(); // the history survived the failed load
     QVERIFY(!window_->session().groom().identical(painted));
   }
+  void fileOpenOfABadFileLeavesAnAnsweringApp()
+  {
+    // Issue 13: File > Open of a file that is not a style froze the app (its error box under
+    // the progress dialog). With dialogs on (not quiet), every answer given through the
+    // windows as the window system gives it, so a blocking modal dialog would drop it.
+    open(kBeard);
+    window_->setQuiet(false);
+    const hair::Groom original = window_->session().groom();
+    useBrush(hair::BrushKind::Placement, 0.7f, 0.8f);
+    drag(chinPath(6), 30);
+    const hair::Groom painted = window_->session().groom();
+    QVERIFY(!painted.identical(original));
+    const QString title = window_->windowTitle();
+    const std::string surface = window_->session().surface().source;
+    QTemporaryDir dir;
+    QFile notAStyle(dir.path() + "/not-a-style.json");
+    QVERIFY(notAStyle.open(QIODevice::WriteOnly));
+    notAStyle.write("{ \"name\": \"a JSON file, not a style\" }\n");
+    notAStyle.close();
+    const QString corruptMap =
+      QStringLiteral(FOLLICLE_TEST_DIR "/bad_inputs/maps/corrupt_png/style.json");
+    struct Case
+    {
+      QString file;
+      QString named; ///< what the message must name
+    };
+    for (const Case& c : { Case{ "/etc/passwd", "/etc/passwd" },
+           Case{ notAStyle.fileName(), notAStyle.fileName() },
+           Case{ corruptMap, "placement.png" } })
+    {
+      QString message;
+      QStringList dialogsUnderTheMessage;
+      QElapsedTimer messageShown;
+      std::unique_ptr<DialogScript> script;
+      script = std::make_unique<DialogScript>(std::deque<DialogScript::Step>{ discardChanges(),
+        chooseFile(c.file),
+        [&](QWidget* modal)
+        {
+          auto* box = qobject_cast<QMessageBox*>(modal);
+          if (!box || box->windowTitle() != "Cannot open")
+          {
+            return false;
+          }
+          // Longer than the progress dialog's minimum duration (400 ms): a progress dialog
+          // still alive would be on screen by now.
+          if (!messageShown.isValid())
+          {
+            messageShown.start();
+          }
+          if (messageShown.elapsed() < 800)
+          {
+            return false;
+          }
+          message = box->text();
+          dialogsUnderTheMessage = visibleDialogs();
+          returnThroughWindow(box);
+          // Answered, the message must go; if it does not, the script gives up (the app is
+          // unwound by hand) and the test fails below instead of hanging in the message.
+          QTimer::singleShot(3000, script.get(), [&script] { script->giveUpIfDialogsRemain(); });
+          return true;
+        } });
+      QVERIFY(clickMenu("File", "Open Style..."));
+      QTRY_VERIFY_WITH_TIMEOUT(script->finished(), 60000);
+      QVERIFY2(script->stuck().isEmpty(),
+        qPrintable("the app did not answer: " + script->stuck().join(", ")));
+      // The message was answered: no dialog is left, nothing modal blocks the window.
+      QTRY_VERIFY2_WITH_TIMEOUT(
+        visibleDialogs().isEmpty(), qPrintable(visibleDialogs().join(", ")), 5000);
+      QVERIFY(QApplication::activeModalWidget() == nullptr);
+      QCOMPARE(dialogsUnderTheMessage,
+        QStringList{ "QMessageBox 'Cannot open'" }); // the progress dialog had gone first
+      QVERIFY2(message.contains(c.named), qPrintable(message));
+      QCOMPARE(window_->lastError(), message);
+      // The session is as it was: strands, style, surface, title, history.
+      QVERIFY(window_->session().groom().identical(painted));
+      QCOMPARE(QString::fromStdString(window_->session().stylePath().string()), kBeard);
+      QCOMPARE(window_->session().surface().source, surface);
+      QVERIFY(window_->session().modified());
+      QCOMPARE(window_->windowTitle(), title);
+      QCOMPARE(window_->undoStack()->count(), 1);
+      // And the app answers: Edit > Undo and Redo, clicked, undo and redo the stroke.
+      QVERIFY(clickMenu("Edit", "Undo"));
+      QTRY_VERIFY(window_->session().groom().identical(original));
+      QVERIFY(clickMenu("Edit", "Redo"));
+      QTRY_VERIFY(window_->session().groom().identical(painted));
+    }
+  }
+
+  void exportWritesWhatTheCliExports()
+  {
+    // File > Export writes with the strand writer of `follicle-cli stats --export`: the same
+    // file, array for array, for the same mesh and style.
+    const QString eyebrows = QStringLiteral(FOLLICLE_DATA_DIR "/styles/eyebrows/style.json");
+    open(eyebrows);
+    window_->setQuiet(false);
+    QTemporaryDir dir;
+    const QString cliFile = dir.path() + "/cli.vtp";
+    QProcess cli;
+    cli.start(QStringLiteral(FOLLICLE_CLI),
+      { "stats",
+        "--mesh",
+        QStringLiteral(FOLLICLE_MESH_DIR "/head.off"),
+        "--style",
+        eyebrows,
+        "--export",
+        cliFile,
+        "--quiet" });
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 0);
+    // Through the dialog, with a name without extension: the chosen filter's (.vtp) is added.
+    DialogScript script({ chooseFile(dir.path() + "/app") });
+    QVERIFY(clickMenu("File", "Export Strands..."));
+    QTRY_VERIFY_WITH_TIMEOUT(script.finished(), 30000);
+    QVERIFY2(script.stuck().isEmpty(), qPrintable(script.stuck().join(", ")));
+    QTRY_VERIFY(QFileInfo::exists(dir.path() + "/app.vtp"));
+
+    vtkNew<vtkXMLPolyDataReader> appReader;
+    appReader->SetFileName(qPrintable(dir.path() + "/app.vtp"));
+    appReader->Update();
+    vtkNew<vtkXMLPolyDataReader> cliReader;
+    cliReader->SetFileName(qPrintable(cliFile));
+    cliReader->Update();
+    vtkPolyData* app = appReader->GetOutput();
+    vtkPolyData* expected = cliReader->GetOutput();
+    const auto strands = static_cast<vtkIdType>(window_->session().groom().strandCount());
+    QVERIFY(strands > 1000);
+    QCOMPARE(app->GetNumberOfCells(), strands);
+    QCOMPARE(expected->GetNumberOfCells(), strands);
+    QCOMPARE(app->GetNumberOfPoints(), expected->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < app->GetNumberOfPoints(); ++i)
+    {
+      double a[3];
+      double b[3];
+      app->GetPoint(i, a);
+      expected->GetPoint(i, b);
+      QVERIFY(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]);
+    }
+    for (const char* name : { "Length", "Texel", "StrandColour" })
+    {
+      QVERIFY2(app->GetCellData()->GetArray(name), name);
+    }
+    const auto sameArrays = [](vtkFieldData* got, vtkFieldData* want)
+    {
+      QCOMPARE(got->GetNumberOfArrays(), want->GetNumberOfArrays());
+      for (int k = 0; k < want->GetNumberOfArrays(); ++k)
+      {
+        vtkDataArray* w = want->GetArray(k);
+        vtkDataArray* g = got->GetArray(w->GetName());
+        QVERIFY2(g, w->GetName());
+        QCOMPARE(g->GetDataType(), w->GetDataType());
+        QCOMPARE(g->GetNumberOfComponents(), w->GetNumberOfComponents());
+        QCOMPARE(g->GetNumberOfTuples(), w->GetNumberOfTuples());
+        for (vtkIdType t = 0; t < w->GetNumberOfTuples(); ++t)
+        {
+          for (int c = 0; c < w->GetNumberOfComponents(); ++c)
+          {
+            if (g->GetComponent(t, c) != w->GetComponent(t, c))
+            {
+              QFAIL(qPrintable(QString("%1[%2][%3] differs").arg(w->GetName()).arg(t).arg(c)));
+            }
+          }
+        }
+      }
+    };
+    sameArrays(app->GetPointData(), expected->GetPointData());
+    sameArrays(app->GetCellData(), expected->GetCellData());
+  }
 };
 
 int main(int argc, char** argv)
 {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  // Qt's own file dialog, whatever platform theme is installed: the tests fill it in.
+  QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   QApplication app(argc, argv);
   QApplication::setOrganizationName("FollicleTests");
   const QStringList arguments = QApplication::arguments();
