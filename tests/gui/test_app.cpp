@@ -375,9 +375,25 @@ private:
       qWarning("no menu %s", qPrintable(title));
       return false;
     }
-    clickThroughWindow(bar, bar->actionGeometry(menuAction).center());
     QMenu* menu = menuAction->menu();
-    if (!QTest::qWaitFor([menu] { return menu->isVisible(); }, 5000))
+    // The last menu has closed first. A click on the title the menu bar still takes for the
+    // open one closes instead of opening (seen under load right after an entry of that menu):
+    // as a person would, click again.
+    if (!QTest::qWaitFor([] { return QApplication::activePopupWidget() == nullptr; }, 5000))
+    {
+      qWarning("a popup is still open before %s", qPrintable(title));
+    }
+    bool opened = false;
+    for (int attempt = 0; attempt < 3 && !opened; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        qWarning("clicking %s again", qPrintable(title));
+      }
+      clickThroughWindow(bar, bar->actionGeometry(menuAction).center());
+      opened = QTest::qWaitFor([menu] { return menu->isVisible(); }, 3000);
+    }
+    if (!opened)
     {
       qWarning("the %s menu did not open", qPrintable(title));
       return false;
