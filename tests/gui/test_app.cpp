@@ -790,8 +790,7 @@ private slots:
     // File > Export writes with the strand writer of `follicle-cli stats --export`: the same
     // file, array for array, for the same mesh and style.
     const QString eyebrows = QStringLiteral(FOLLICLE_DATA_DIR "/styles/eyebrows/style.json");
-    open(eyebrows);
-    window_->setQuiet(false);
+    open(eyebrows); // quiet: a failed export fails the test instead of waiting in a message
     QTemporaryDir dir;
     const QString cliFile = dir.path() + "/cli.vtp";
     QProcess cli;
@@ -811,7 +810,7 @@ private slots:
     QVERIFY(clickMenu("File", "Export Strands..."));
     QTRY_VERIFY_WITH_TIMEOUT(script.finished(), 30000);
     QVERIFY2(script.stuck().isEmpty(), qPrintable(script.stuck().join(", ")));
-    QTRY_VERIFY(QFileInfo::exists(dir.path() + "/app.vtp"));
+    QTRY_VERIFY2(QFileInfo::exists(dir.path() + "/app.vtp"), qPrintable(window_->lastError()));
 
     vtkNew<vtkXMLPolyDataReader> appReader;
     appReader->SetFileName(qPrintable(dir.path() + "/app.vtp"));
