@@ -1,10 +1,15 @@
 #include "io/Json.h"
 
-#include <algorithm>
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <optional>
 #include <system_error>
+#include <utility>
 
 namespace hair::json
 {
@@ -44,52 +49,6 @@ std::string shortestText(T value)
     throw Error("cannot format a number");
   }
   return std::string(buffer.data(), end);
-}
-/// Whether valid JSON number text whose conversion is out of range is tiny (not huge):
-/// its decimal magnitude (digits before the point, or minus leading fraction zeros, plus the
-/// exponent) is not positive.
-bool isUnderflow(std::string_view text)
-{
-  std::size_t i = text.front() == '-' ? 1 : 0;
-  const std::size_t intStart = i;
-  while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-  {
-    ++i;
-  }
-  long long magnitude = 0;
-  if (text.substr(intStart, i - intStart) != "0")
-  {
-    magnitude = static_cast<long long>(i - intStart);
-  }
-  if (i < text.size() && text[i] == '.')
-  {
-    ++i;
-    if (magnitude == 0)
-    {
-      while (i < text.size() && text[i] == '0')
-      {
-        --magnitude;
-        ++i;
-      }
-    }
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
-    {
-      ++i;
-    }
-  }
-  if (i < text.size() && (text[i] == 'e' || text[i] == 'E'))
-  {
-    ++i;
-    const bool negative = text[i] == '-';
-    i += (text[i] == '-' || text[i] == '+') ? 1 : 0;
-    long long exponent = 0;
-    for (; i < text.size(); ++i)
-    {
-      exponent = std::min(exponent * 10 + (text[i] - '0'), 1000000000LL); // saturate
-    }
-    magnitude += negative ? -exponent : exponent;
-  }
-  return magnitude <= 0;
 }
 } // namespace
 
@@ -156,27 +115,11 @@ Value::Value(Object o)
 {
 }
 
-Value Value::numberFromText(std::string text)
+Value Value::number(double value, std::string text)
 {
   Value v;
   v.type_ = Type::Number;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v.number_);
-  if (ec == std::errc::result_out_of_range)
-  {
-    // Too small for a double is valid JSON and means (signed) zero; too large is refused,
-    // because infinity is not a JSON value and would poison any arithmetic downstream.
-    if (!isUnderflow(text))
-    {
-      throw Error("number " + text + " is too large");
-    }
-    v.number_ = text.front() == '-' ? -0.0 : 0.0;
-    v.text_ = std::move(text);
-    return v;
-  }
-  if (ec != std::errc() || end != text.data() + text.size())
-  {
-    throw Error("invalid number " + text);
-  }
+  v.number_ = value;
   v.text_ = std::move(text);
   return v;
 }
@@ -317,514 +260,277 @@ ParseError::ParseError(int line, int column, const std::string& problem)
 
 namespace
 {
-class Parser
+using Nlohmann = nlohmann::json;
+
+/// 1-based line and column of byte @p at of @p text; columns count characters, not bytes.
+std::pair<int, int> lineAndColumn(std::string_view text, std::size_t at)
 {
-public:
-  explicit Parser(std::string_view text)
-    : text_(text)
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i)
   {
-    // A BOM is not JSON, but editors on some systems add one; it carries no information.
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF")
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n')
     {
-      pos_ = 3;
+      ++line;
+      column = 1;
+    }
+    else if ((c & 0xC0) != 0x80) // count characters, not UTF-8 continuation bytes
+    {
+      ++column;
     }
   }
+  return { line, column };
+}
 
-  Value document()
+/// "'x'" for a printable ASCII character, "byte 0xNN" otherwise, "end of input" past the end.
+std::string describeByte(std::string_view text, std::size_t at)
+{
+  if (at >= text.size())
   {
-    skipWhitespace();
-    Value v = value(0);
-    skipWhitespace();
-    if (pos_ != text_.size())
+    return "end of input";
+  }
+  const auto c = static_cast<unsigned char>(text[at]);
+  if (c < 0x20 || c >= 0x7F)
+  {
+    static const char* hex = "0123456789ABCDEF";
+    return std::string("byte 0x") + hex[c >> 4] + hex[c & 0xF];
+  }
+  return std::string("'") + static_cast<char>(c) + "'";
+}
+
+/**
+ * The text for nlohmann's lexer, one byte at a time, remembering how far it has read: the SAX
+ * callbacks learn where they are from it (the lexer's own position reaches only parse errors).
+ */
+class TrackingIterator
+{
+public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  TrackingIterator(const char* at, const char** readUpTo)
+    : at_(at)
+    , readUpTo_(readUpTo)
+  {
+  }
+  reference operator*() const { return *at_; }
+  TrackingIterator& operator++()
+  {
+    ++at_;
+    *readUpTo_ = at_;
+    return *this;
+  }
+  TrackingIterator operator++(int)
+  {
+    TrackingIterator before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const TrackingIterator& other) const { return at_ == other.at_; }
+
+private:
+  const char* at_;
+  const char** readUpTo_;
+};
+
+/**
+ * nlohmann-json's SAX events → a Value tree, with what the SAX parser leaves to its user:
+ * refusing duplicate keys and nesting deeper than kMaxDepth (the tree's destructor, comparison
+ * and writer recurse), keeping each number's text, and placing every error at a line and column.
+ */
+class Builder
+{
+public:
+  using number_integer_t = Nlohmann::number_integer_t;
+  using number_unsigned_t = Nlohmann::number_unsigned_t;
+  using number_float_t = Nlohmann::number_float_t;
+  using string_t = Nlohmann::string_t;
+  using binary_t = Nlohmann::binary_t;
+
+  Builder(std::string_view text, const char* const& readUpTo)
+    : text_(text)
+    , readUpTo_(readUpTo)
+  {
+  }
+
+  bool null() { return add(Value()); }
+  bool boolean(bool b) { return add(Value(b)); }
+  bool number_integer(number_integer_t n)
+  {
+    // Non-negative integers arrive as unsigned: a signed zero can only have been "-0".
+    return add(n == 0 ? Value::number(-0.0, "-0") : Value(std::int64_t{ n }));
+  }
+  bool number_unsigned(number_unsigned_t n) { return add(Value(std::uint64_t{ n })); }
+  bool number_float(number_float_t d, const string_t& text)
+  {
+    // The lexer writes the decimal point of the C locale in force (',' in some); the text is
+    // JSON number grammar otherwise, so anything but digits, signs and exponents is that point.
+    std::string json = text;
+    for (char& c : json)
     {
-      fail("unexpected " + describeHere() + " after the JSON value");
+      if ((c < '0' || c > '9') && c != '-' && c != '+' && c != 'e' && c != 'E')
+      {
+        c = '.';
+      }
     }
-    return v;
+    return add(Value::number(d, std::move(json)));
+  }
+  bool string(string_t& s) { return add(Value(std::move(s))); }
+  bool binary(binary_t& /*unused*/) { return false; } // JSON text has no binary values
+  bool start_object(std::size_t /*unknown*/) { return open(Value(Object{})); }
+  bool key(string_t& k)
+  {
+    if (open_.back().find(k) != nullptr)
+    {
+      return fail(keyStart(), "duplicate key \"" + k + "\"");
+    }
+    keys_.back() = std::move(k);
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool start_array(std::size_t /*unknown*/) { return open(Value(Array{})); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t position, const std::string& token, const Nlohmann::exception& e)
+  {
+    // position counts the bytes read, the one that stopped the lexer included (end of input
+    // counts one).
+    const std::size_t stop = position > 0 ? position - 1 : 0;
+    if (e.id == 406) // a number beyond a double: placed at its first character, as a number
+    {
+      return fail(position >= token.size() ? position - token.size() : 0,
+        "number " + token + " is too large");
+    }
+    std::string problem = e.what();
+    // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error while
+    // parsing value - invalid literal; last read: '...'": keep the problem. The lexer's
+    // "last read" buffer can hold earlier tokens; the position says where instead.
+    const std::size_t dash = problem.find(" - ");
+    if (dash != std::string::npos)
+    {
+      problem.erase(0, dash + 3);
+    }
+    const std::size_t lastRead = problem.find("; last read:");
+    if (lastRead != std::string::npos)
+    {
+      problem.erase(lastRead);
+    }
+    if (problem == "invalid literal")
+    {
+      problem += ", got " + describeByte(text_, stop);
+    }
+    return fail(stop, problem);
+  }
+
+  /// The document, or throws the error that stopped it (@p complete: the parser's verdict).
+  Value take(bool complete)
+  {
+    if (error_)
+    {
+      throw *error_;
+    }
+    if (!complete)
+    {
+      throw ParseError(1, 1, "the JSON reader stopped without saying why");
+    }
+    return std::move(root_);
   }
 
 private:
-  [[noreturn]] void fail(const std::string& problem) const { failAt(pos_, problem); }
+  std::size_t read() const { return static_cast<std::size_t>(readUpTo_ - text_.data()); }
 
-  [[noreturn]] void failAt(std::size_t at, const std::string& problem) const
+  /// The opening quote of the key just read: the lexer stopped at its closing quote, and inside
+  /// a valid string a quote is escaped exactly when an odd number of backslashes precede it.
+  std::size_t keyStart() const
   {
-    int line = 1;
-    int column = 1;
-    for (std::size_t i = 0; i < at && i < text_.size(); ++i)
+    std::size_t i = read() - 1;
+    while (i > 0)
     {
-      const auto c = static_cast<unsigned char>(text_[i]);
-      if (c == '\n')
+      --i;
+      if (text_[i] != '"')
       {
-        ++line;
-        column = 1;
+        continue;
       }
-      else if ((c & 0xC0) != 0x80) // count characters, not UTF-8 continuation bytes
+      std::size_t backslashes = 0;
+      while (backslashes < i && text_[i - 1 - backslashes] == '\\')
       {
-        ++column;
+        ++backslashes;
+      }
+      if (backslashes % 2 == 0)
+      {
+        return i;
       }
     }
-    throw ParseError(line, column, problem);
+    return i;
   }
 
-  std::string describeHere() const
+  bool fail(std::size_t at, const std::string& problem)
   {
-    if (pos_ >= text_.size())
-    {
-      return "end of input";
-    }
-    const auto c = static_cast<unsigned char>(text_[pos_]);
-    if (c < 0x20 || c >= 0x7F)
-    {
-      static const char* hex = "0123456789ABCDEF";
-      return std::string("byte 0x") + hex[c >> 4] + hex[c & 0xF];
-    }
-    return std::string("'") + static_cast<char>(c) + "'";
+    const auto [line, column] = lineAndColumn(text_, at);
+    error_.emplace(line, column, problem);
+    return false;
   }
 
-  bool atEnd() const { return pos_ >= text_.size(); }
-  char peek() const { return atEnd() ? '\0' : text_[pos_]; }
-
-  void skipWhitespace()
+  bool add(Value value)
   {
-    while (!atEnd() && (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r'))
+    if (open_.empty())
     {
-      ++pos_;
+      root_ = std::move(value);
     }
-  }
-
-  void expectChar(char c, const char* what)
-  {
-    if (peek() != c || atEnd())
+    else if (open_.back().isArray())
     {
-      fail(std::string("expected ") + what + ", got " + describeHere());
-    }
-    ++pos_;
-  }
-
-  Value value(int depth)
-  {
-    if (depth > kMaxDepth)
-    {
-      fail("nesting deeper than " + std::to_string(kMaxDepth) + " levels");
-    }
-    if (atEnd())
-    {
-      fail("unexpected end of input, expected a value");
-    }
-    switch (peek())
-    {
-      case '{':
-        return object(depth);
-      case '[':
-        return array(depth);
-      case '"':
-        return { string() };
-      case 't':
-        literal("true");
-        return { true };
-      case 'f':
-        literal("false");
-        return { false };
-      case 'n':
-        literal("null");
-        return {};
-      default:
-        if (peek() == '-' || (peek() >= '0' && peek() <= '9'))
-        {
-          return number();
-        }
-        fail("unexpected " + describeHere() + ", expected a value");
-    }
-  }
-
-  void literal(std::string_view word)
-  {
-    if (text_.substr(pos_, word.size()) != word)
-    {
-      fail("invalid literal, expected '" + std::string(word) + "'");
-    }
-    pos_ += word.size();
-  }
-
-  Value number()
-  {
-    const std::size_t start = pos_;
-    auto digits = [this]
-    {
-      const std::size_t from = pos_;
-      while (!atEnd() && peek() >= '0' && peek() <= '9')
-      {
-        ++pos_;
-      }
-      return pos_ - from;
-    };
-    if (peek() == '-')
-    {
-      ++pos_;
-    }
-    if (peek() == '0')
-    {
-      ++pos_;
-      if (peek() >= '0' && peek() <= '9')
-      {
-        fail("leading zeros are not allowed in numbers");
-      }
-    }
-    else if (digits() == 0)
-    {
-      fail("expected a digit, got " + describeHere());
-    }
-    if (peek() == '.')
-    {
-      ++pos_;
-      if (digits() == 0)
-      {
-        fail("expected a digit after the decimal point, got " + describeHere());
-      }
-    }
-    if (peek() == 'e' || peek() == 'E')
-    {
-      ++pos_;
-      if (peek() == '+' || peek() == '-')
-      {
-        ++pos_;
-      }
-      if (digits() == 0)
-      {
-        fail("expected a digit in the exponent, got " + describeHere());
-      }
-    }
-    try
-    {
-      return Value::numberFromText(std::string(text_.substr(start, pos_ - start)));
-    }
-    catch (const Error& e)
-    {
-      failAt(start, e.what());
-    }
-  }
-
-  unsigned hex4()
-  {
-    unsigned code = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      const char c = peek();
-      unsigned digit = 0;
-      if (c >= '0' && c <= '9')
-      {
-        digit = static_cast<unsigned>(c - '0');
-      }
-      else if (c >= 'a' && c <= 'f')
-      {
-        digit = static_cast<unsigned>(c - 'a' + 10);
-      }
-      else if (c >= 'A' && c <= 'F')
-      {
-        digit = static_cast<unsigned>(c - 'A' + 10);
-      }
-      else
-      {
-        fail("expected 4 hex digits after \\u, got " + describeHere());
-      }
-      code = code * 16 + digit;
-      ++pos_;
-    }
-    return code;
-  }
-
-  static void appendUtf8(std::string& out, unsigned code)
-  {
-    if (code < 0x80)
-    {
-      out += static_cast<char>(code);
-    }
-    else if (code < 0x800)
-    {
-      out += static_cast<char>(0xC0 | (code >> 6));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    }
-    else if (code < 0x10000)
-    {
-      out += static_cast<char>(0xE0 | (code >> 12));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
+      open_.back().asArray().push_back(std::move(value));
     }
     else
     {
-      out += static_cast<char>(0xF0 | (code >> 18));
-      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
+      open_.back().asObject().emplace_back(std::move(keys_.back()), std::move(value));
     }
+    return true;
   }
 
-  /// Copies one raw UTF-8 character, refusing malformed, overlong and surrogate encodings so
-  /// that everything a Value holds is valid UTF-8.
-  void copyUtf8(std::string& out)
+  bool open(Value container)
   {
-    const auto lead = static_cast<unsigned char>(text_[pos_]);
-    int extra = 0;
-    unsigned code = 0;
-    if (lead >= 0xC2 && lead <= 0xDF)
+    // Depth 0 is the document itself; the bracket just read is the last byte read.
+    if (open_.size() > static_cast<std::size_t>(kMaxDepth))
     {
-      extra = 1;
-      code = lead & 0x1Fu;
+      return fail(read() - 1, "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
     }
-    else if (lead >= 0xE0 && lead <= 0xEF)
-    {
-      extra = 2;
-      code = lead & 0x0Fu;
-    }
-    else if (lead >= 0xF0 && lead <= 0xF4)
-    {
-      extra = 3;
-      code = lead & 0x07u;
-    }
-    else
-    {
-      fail("invalid UTF-8 in string");
-    }
-    if (pos_ + static_cast<std::size_t>(extra) >= text_.size())
-    {
-      fail("truncated UTF-8 in string");
-    }
-    for (int i = 1; i <= extra; ++i)
-    {
-      const auto c = static_cast<unsigned char>(text_[pos_ + static_cast<std::size_t>(i)]);
-      if ((c & 0xC0) != 0x80)
-      {
-        fail("invalid UTF-8 in string");
-      }
-      code = (code << 6) | (c & 0x3Fu);
-    }
-    static constexpr std::array<unsigned, 4> minimum{ 0, 0x80, 0x800, 0x10000 };
-    if (code < minimum[static_cast<std::size_t>(extra)] || code > 0x10FFFF ||
-      (code >= 0xD800 && code <= 0xDFFF))
-    {
-      fail("invalid UTF-8 in string");
-    }
-    out.append(text_.substr(pos_, static_cast<std::size_t>(extra) + 1));
-    pos_ += static_cast<std::size_t>(extra) + 1;
+    open_.push_back(std::move(container));
+    keys_.emplace_back();
+    return true;
   }
 
-  std::string string()
+  bool close()
   {
-    const std::size_t start = pos_;
-    ++pos_; // opening quote
-    std::string out;
-    for (;;)
-    {
-      if (atEnd())
-      {
-        failAt(start, "unterminated string");
-      }
-      const auto c = static_cast<unsigned char>(text_[pos_]);
-      if (c == '"')
-      {
-        ++pos_;
-        return out;
-      }
-      if (c < 0x20)
-      {
-        fail("control character in string (write it as an escape such as \\n)");
-      }
-      if (c >= 0x80)
-      {
-        copyUtf8(out);
-        continue;
-      }
-      if (c != '\\')
-      {
-        out += static_cast<char>(c);
-        ++pos_;
-        continue;
-      }
-      const std::size_t escapeStart = pos_;
-      ++pos_;
-      if (atEnd())
-      {
-        failAt(start, "unterminated string");
-      }
-      const char e = text_[pos_++];
-      switch (e)
-      {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u':
-        {
-          unsigned code = hex4();
-          if (code >= 0xDC00 && code <= 0xDFFF)
-          {
-            failAt(escapeStart, "unpaired low surrogate in \\u escape");
-          }
-          if (code >= 0xD800 && code <= 0xDBFF)
-          {
-            // UTF-16 surrogate pair: the low half must follow immediately.
-            if (text_.substr(pos_, 2) != "\\u")
-            {
-              failAt(escapeStart, "unpaired high surrogate in \\u escape");
-            }
-            pos_ += 2;
-            const unsigned low = hex4();
-            if (low < 0xDC00 || low > 0xDFFF)
-            {
-              failAt(escapeStart, "unpaired high surrogate in \\u escape");
-            }
-            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
-          }
-          appendUtf8(out, code);
-          break;
-        }
-        default:
-          failAt(escapeStart, std::string("invalid escape \\") + e);
-      }
-    }
-  }
-
-  Value array(int depth)
-  {
-    ++pos_; // '['
-    Value result{ Array{} };
-    skipWhitespace();
-    if (peek() == ']' && !atEnd())
-    {
-      ++pos_;
-      return result;
-    }
-    for (;;)
-    {
-      skipWhitespace();
-      result.push(value(depth + 1));
-      skipWhitespace();
-      if (peek() == ',' && !atEnd())
-      {
-        ++pos_;
-        skipWhitespace();
-        if (peek() == ']' && !atEnd())
-        {
-          fail("trailing comma before ']'");
-        }
-        continue;
-      }
-      expectChar(']', "',' or ']' in array");
-      return result;
-    }
-  }
-
-  Value object(int depth)
-  {
-    ++pos_; // '{'
-    Value result{ Object{} };
-    skipWhitespace();
-    if (peek() == '}' && !atEnd())
-    {
-      ++pos_;
-      return result;
-    }
-    for (;;)
-    {
-      skipWhitespace();
-      if (peek() != '"' || atEnd())
-      {
-        fail("expected a string key in object, got " + describeHere());
-      }
-      const std::size_t keyStart = pos_;
-      std::string key = string();
-      if (result.find(key) != nullptr)
-      {
-        failAt(keyStart, "duplicate key \"" + key + "\"");
-      }
-      skipWhitespace();
-      expectChar(':', "':' after object key");
-      skipWhitespace();
-      Value member = value(depth + 1);
-      result.asObject().emplace_back(std::move(key), std::move(member));
-      skipWhitespace();
-      if (peek() == ',' && !atEnd())
-      {
-        ++pos_;
-        skipWhitespace();
-        if (peek() == '}' && !atEnd())
-        {
-          fail("trailing comma before '}'");
-        }
-        continue;
-      }
-      expectChar('}', "',' or '}' in object");
-      return result;
-    }
+    Value done = std::move(open_.back());
+    open_.pop_back();
+    keys_.pop_back();
+    return add(std::move(done));
   }
 
   std::string_view text_;
-  std::size_t pos_ = 0;
+  const char* const& readUpTo_;
+  std::vector<Value> open_;       ///< the arrays and objects being filled, outermost first
+  std::vector<std::string> keys_; ///< per open container: the key of the member being read
+  Value root_;
+  std::optional<ParseError> error_;
 };
 
 void writeString(std::string& out, const std::string& s)
 {
-  out += '"';
-  for (const char ch : s)
+  try
   {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c)
-    {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      default:
-        if (c < 0x20 || c == 0x7F)
-        {
-          static const char* hex = "0123456789abcdef";
-          out += "\\u00";
-          out += hex[c >> 4];
-          out += hex[c & 0xF];
-        }
-        else
-        {
-          out += ch;
-        }
-    }
+    // nlohmann's serializer escapes '"', '\\' and control characters, and refuses invalid
+    // UTF-8 (which no JSON reader would accept back).
+    out += Nlohmann(s).dump();
   }
-  out += '"';
+  catch (const Nlohmann::type_error&)
+  {
+    throw Error("cannot write the text \"" + s + "\" as JSON: it is not valid UTF-8");
+  }
 }
 
 bool isContainer(const Value& v)
@@ -914,7 +620,12 @@ void writeValue(std::string& out, const Value& v, int indent)
 
 Value parse(std::string_view text)
 {
-  return Parser(text).document();
+  const char* readUpTo = text.data();
+  Builder builder(text, readUpTo);
+  const bool complete = Nlohmann::sax_parse(TrackingIterator(text.data(), &readUpTo),
+    TrackingIterator(text.data() + text.size(), &readUpTo),
+    &builder);
+  return builder.take(complete);
 }
 
 std::string write(const Value& value)

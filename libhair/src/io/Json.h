@@ -1,13 +1,14 @@
 #pragma once
 /**
  * @file Json.h
- * @brief A small JSON value, parser and pretty writer for libhair's own files (internal).
+ * @brief A small JSON value, its reader (nlohmann-json's SAX parser) and a pretty writer for
+ * libhair's own files (internal).
  *
- * libhair may depend only on GLM, CGAL and OpenImageIO, and its files (styles) are small, so
- * this is a plain tree. Numbers keep the text they were read from or written as, so a float
+ * Style files are small, so a document is a plain tree. Numbers keep the text they were read
+ * from or written as (nlohmann's SAX interface hands over each number's text), so a float
  * written with its shortest representation reads back bit-exact as a float (parsing "0.1" to
  * double and rounding to float could, in rare cases, round twice) and 64-bit integers (seeds)
- * survive without passing through a double.
+ * survive without passing through a double. nlohmann-json stays inside Json.cpp.
  */
 #include "hair/core/Error.h"
 
@@ -60,8 +61,8 @@ public:
   Value(Array a);
   Value(Object o);
 
-  /// A number from JSON number text (which must already be valid JSON grammar).
-  static Value numberFromText(std::string text);
+  /// A number read as @p value from its JSON text @p text (which the reader has checked).
+  static Value number(double value, std::string text);
 
   Type type() const { return type_; }
   bool isNull() const { return type_ == Type::Null; }
@@ -121,11 +122,14 @@ private:
 /// Nesting deeper than this is refused, so hostile input cannot overflow the stack.
 inline constexpr int kMaxDepth = 256;
 
-/// Parses one JSON document (RFC 8259; a leading UTF-8 byte order mark is skipped).
-/// Throws ParseError. Duplicate object keys are refused: which one wins would be a guess.
+/// Parses one JSON document (RFC 8259, strings valid UTF-8; a leading UTF-8 byte order mark is
+/// skipped). Throws ParseError at the character where reading stopped (for a number too large
+/// for a double, at its first character). Duplicate object keys are refused (which one wins
+/// would be a guess), at the repeated key.
 Value parse(std::string_view text);
 
 /// Pretty-prints with 2-space indentation and a final newline; arrays holding no array or
-/// object stay on one line ("[0, 1, 0]"). Non-ASCII text is written as UTF-8.
+/// object stay on one line ("[0, 1, 0]"). Non-ASCII text is written as UTF-8; a string that is
+/// not valid UTF-8 cannot be JSON and throws hair::Error.
 std::string write(const Value& value);
 } // namespace hair::json

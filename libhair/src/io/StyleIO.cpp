@@ -896,6 +896,15 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   checkMap(r, "maps.placement", style.placement.image);
   checkMap(r, "maps.colour", style.colour.image);
   checkMap(r, "maps.comb", style.comb.image);
+  std::string text;
+  try
+  {
+    text = json::write(doc);
+  }
+  catch (const Error& e)
+  {
+    r.fail("", e.what()); // text that is not UTF-8 (a name, a map's file name)
+  }
 
   // Every file is written to a temporary sibling and flushed first; only when all are on disk
   // are they renamed over their targets, maps first and the JSON last. A failure (or a kill)
@@ -936,7 +945,7 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     stage(style.colour.image, style.colourFile, "maps.colour");
     stage(encodeComb(style.comb.image), style.combFile, "maps.comb");
     const std::filesystem::path temporary = temporarySiblingPath(path);
-    writeTemporaryFile(temporary, json::write(doc), path);
+    writeTemporaryFile(temporary, text, path);
     written.emplace_back(temporary, path);
   }
   catch (...)

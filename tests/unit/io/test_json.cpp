@@ -1,11 +1,16 @@
-// libhair's internal JSON: parse/print round trips, escapes, numbers, errors with line:column.
+// libhair's internal JSON (nlohmann-json's SAX reader under a small value tree): parse/print
+// round trips, escapes, numbers kept as their text, errors with line:column, duplicate keys and
+// the nesting limit.
 #include "../../../libhair/src/io/Json.h"
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <system_error>
+#include <utility>
 
 namespace
 {
@@ -140,32 +145,90 @@ TEST(JsonTest, NumbersRoundTripExactly)
   EXPECT_EQ(hair::json::parse("[1.50]").asArray()[0].numberText(), "1.50");
   // Tiny numbers are zero; huge ones cannot be a double and are refused.
   EXPECT_EQ(hair::json::parse("1e-400").asNumber(), 0.0);
+  EXPECT_TRUE(std::signbit(hair::json::parse("-1e-400").asNumber()));
   EXPECT_EQ(parseErrorOf("1e400"), "1:1: number 1e400 is too large");
+  EXPECT_EQ(parseErrorOf("[0,\n -1e400]"), "2:2: number -1e400 is too large");
   EXPECT_THROW((void)Value(std::numeric_limits<double>::quiet_NaN()), hair::Error);
+}
+
+TEST(JsonTest, NumberTextGivesFloatsWithoutDoubleRounding)
+{
+  // 1 + 2^-24 + 1.6e-20: the nearest double is 1 + 2^-24, halfway between the floats 1 and
+  // 1 + 2^-23, so text -> double -> float rounds to 1; the text read as a float is 1 + 2^-23.
+  const std::string text = "1.0000000596046447755";
+  const Value v = hair::json::parse("[" + text + "]").asArray()[0];
+  ASSERT_EQ(v.numberText(), text);
+  float direct = 0.0f;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), direct);
+  ASSERT_EQ(result.ec, std::errc());
+  EXPECT_EQ(direct, std::nextafter(1.0f, 2.0f));
+  EXPECT_EQ(static_cast<float>(v.asNumber()), 1.0f); // what a double alone would give
+}
+
+TEST(JsonTest, SignedZeroKeepsItsSign)
+{
+  // nlohmann reads "-0" as the integer 0; the sign must survive (a float -0.0f is written "-0").
+  for (const char* text : { "-0", "-0.0", "-0e5" })
+  {
+    const Value v = hair::json::parse(text);
+    EXPECT_TRUE(std::signbit(v.asNumber())) << text;
+    EXPECT_EQ(v.numberText(), text);
+  }
+  EXPECT_FALSE(std::signbit(hair::json::parse("0").asNumber()));
+  EXPECT_EQ(hair::json::write(hair::json::parse(hair::json::write(Value(-0.0f)))), "-0\n");
+}
+
+TEST(JsonTest, IntegersKeepAll64Bits)
+{
+  EXPECT_EQ(hair::json::parse("18446744073709551615").numberText(), "18446744073709551615");
+  EXPECT_EQ(hair::json::parse("-9223372036854775808").numberText(), "-9223372036854775808");
+  // Beyond 64 bits: a (rounded) double, the text as read.
+  const Value big = hair::json::parse("18446744073709551616");
+  EXPECT_EQ(big.numberText(), "18446744073709551616");
+  EXPECT_EQ(big.asNumber(), 18446744073709551616.0);
 }
 
 TEST(JsonTest, ErrorsGiveLineAndColumn)
 {
-  EXPECT_EQ(parseErrorOf("{\n  \"a\": 1,\n  \"b\": x\n}"), "3:8: unexpected 'x', expected a value");
-  EXPECT_EQ(parseErrorOf("[1, 2"), "1:6: expected ',' or ']' in array, got end of input");
-  EXPECT_EQ(parseErrorOf("{\"a\" 1}"), "1:6: expected ':' after object key, got '1'");
-  EXPECT_EQ(parseErrorOf("[1,]"), "1:4: trailing comma before ']'");
-  EXPECT_EQ(parseErrorOf("{\"a\": 1, \"a\": 2}"), "1:10: duplicate key \"a\"");
-  EXPECT_EQ(parseErrorOf("  \"abc"), "1:3: unterminated string");
-  EXPECT_EQ(parseErrorOf("[01]"), "1:3: leading zeros are not allowed in numbers");
-  EXPECT_EQ(parseErrorOf("[\"\\x\"]"), "1:3: invalid escape \\x");
-  EXPECT_EQ(parseErrorOf("[\"\\ud800\"]"), "1:3: unpaired high surrogate in \\u escape");
-  EXPECT_EQ(parseErrorOf("[\"\\udc00\"]"), "1:3: unpaired low surrogate in \\u escape");
-  EXPECT_EQ(parseErrorOf("1 2"), "1:3: unexpected '2' after the JSON value");
-  EXPECT_EQ(parseErrorOf(""), "1:1: unexpected end of input, expected a value");
-  EXPECT_EQ(parseErrorOf("[tru]"), "1:2: invalid literal, expected 'true'");
-  EXPECT_EQ(parseErrorOf("[NaN]"), "1:2: unexpected 'N', expected a value");
-  EXPECT_EQ(parseErrorOf("[\"a\nb\"]"),
-    "1:4: control character in string (write it as an escape such as \\n)");
+  // Where reading stopped (columns count characters), and what was wrong there.
+  const auto expectError =
+    [](const std::string& text, const std::string& position, const std::string& problem)
+  {
+    const std::string message = parseErrorOf(text);
+    EXPECT_EQ(message.substr(0, position.size() + 2), position + ": ") << text;
+    EXPECT_NE(message.find(problem), std::string::npos) << text << " gave " << message;
+  };
+  expectError("{\n  \"a\": 1,\n  \"b\": x\n}", "3:8", "invalid literal, got 'x'");
+  expectError("[1, 2", "1:6", "unexpected end of input; expected ']'");
+  expectError("{\"a\" 1}", "1:6", "expected ':'");
+  expectError("[1,]", "1:4", "unexpected ']'");
+  expectError("{\"a\": 1,}", "1:9", "unexpected '}'; expected string literal");
+  expectError("  \"abc", "1:7", "missing closing quote");
+  expectError("[01]", "1:3", "unexpected number literal; expected ']'");
+  expectError("[\"\\x\"]", "1:4", "forbidden character after backslash");
+  expectError("[\"\\ud800\"]", "1:9", "surrogate U+D800..U+DBFF must be followed by U+DC00");
+  expectError("[\"\\udc00\"]", "1:8", "surrogate U+DC00..U+DFFF must follow U+D800");
+  expectError("1 2", "1:3", "expected end of input");
+  expectError("", "1:1", "unexpected end of input");
+  expectError("[tru]", "1:5", "invalid literal, got ']'");
+  expectError("[NaN]", "1:2", "invalid literal, got 'N'");
+  expectError("[\"a\nb\"]", "1:4", "control character U+000A (LF) must be escaped");
   // Columns count characters: "é" is two bytes but one column.
-  EXPECT_EQ(parseErrorOf("[\"é\", ?]"), "1:7: unexpected '?', expected a value");
-  EXPECT_EQ(parseErrorOf("[\"\xFF\"]"), "1:3: invalid UTF-8 in string");
-  EXPECT_EQ(parseErrorOf("[\"\xC0\xAF\"]"), "1:3: invalid UTF-8 in string"); // overlong '/'
+  expectError("[\"é\", ?]", "1:7", "invalid literal, got '?'");
+  expectError("[\"\xFF\"]", "1:3", "ill-formed UTF-8");
+  expectError("[\"\xC0\xAF\"]", "1:3", "ill-formed UTF-8");     // overlong '/'
+  expectError("[\"\xED\xA0\x80\"]", "1:4", "ill-formed UTF-8"); // a UTF-16 surrogate in UTF-8
+  expectError("[\n\n  \xFF]", "3:3", "invalid literal, got byte 0xFF");
+}
+
+TEST(JsonTest, RefusesDuplicateKeysAtTheRepeatedKey)
+{
+  EXPECT_EQ(parseErrorOf("{\"a\": 1, \"a\": 2}"), "1:10: duplicate key \"a\"");
+  // In a nested object, on a later line, the key holding an escaped quote and backslash.
+  EXPECT_EQ(parseErrorOf("{\"o\": {\"q\\\"\\\\\": 1,\n   \"q\\\"\\\\\": 2}}"),
+    "2:4: duplicate key \"q\"\\\"");
+  // The same key in different objects is fine.
+  EXPECT_EQ(parseErrorOf(R"([{"a": 1}, {"a": 2}, {"b": {"a": 3}, "a": 4}])"), "");
 }
 
 TEST(JsonTest, ParseErrorCarriesPosition)
@@ -182,14 +245,27 @@ TEST(JsonTest, ParseErrorCarriesPosition)
   }
 }
 
-TEST(JsonTest, RefusesDeepNesting)
+TEST(JsonTest, RefusesNestingBeyondTheLimit)
 {
-  const std::string deep(100000, '[');
-  EXPECT_NE(parseErrorOf(deep).find("nesting deeper than"), std::string::npos);
-  const int ok = hair::json::kMaxDepth;
-  const std::string fine =
-    std::string(static_cast<std::size_t>(ok), '[') + std::string(static_cast<std::size_t>(ok), ']');
-  EXPECT_EQ(parseErrorOf(fine), "");
+  // The document is depth 0: kMaxDepth + 1 nested containers are fine, one more is refused at
+  // its opening bracket; arrays and objects count alike.
+  const auto nested = [](int levels)
+  {
+    std::string open;
+    std::string close;
+    for (int i = 0; i < levels; ++i)
+    {
+      open += i % 2 == 0 ? "[" : "{\"k\": ";
+      close += i % 2 == 0 ? ']' : '}';
+    }
+    return std::pair{ open, open + std::string(close.rbegin(), close.rend()) };
+  };
+  EXPECT_EQ(parseErrorOf(nested(hair::json::kMaxDepth + 1).second), "");
+  const auto [open, deeper] = nested(hair::json::kMaxDepth + 2);
+  EXPECT_EQ(parseErrorOf(deeper),
+    "1:" + std::to_string(open.find_last_of("[{") + 1) + ": nesting deeper than " +
+      std::to_string(hair::json::kMaxDepth) + " levels");
+  EXPECT_NE(parseErrorOf(std::string(100000, '[')).find("nesting deeper than"), std::string::npos);
 }
 
 TEST(JsonTest, SkipsByteOrderMark)

@@ -416,11 +416,25 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
   }
 }
 
+TEST_F(StyleIOTest, FloatsAreReadFromTheirTextNotThroughADouble)
+{
+  // 1.0000000596046447755 as a double is 1 + 2^-24, halfway between two floats, which rounds
+  // (to even) to 1; read as a float it is 1 + 2^-23. "-0" must keep its sign.
+  const hair::Style s = hair::loadStyle(writeJson(R"({"follicle_style": 1,
+    "growth": {"max_length": 1.0000000596046447755, "comb_scale": -0}})"));
+  EXPECT_EQ(s.growth.maxLength, std::nextafter(1.0f, 2.0f));
+  EXPECT_EQ(s.growth.combScale, 0.0f);
+  EXPECT_TRUE(std::signbit(s.growth.combScale));
+  // A saved -0 comes back as -0 (it is written "-0", which JSON readers take for an integer).
+  hair::saveStyle(s, dir_ / "again.json");
+  EXPECT_TRUE(std::signbit(hair::loadStyle(dir_ / "again.json").growth.combScale));
+}
+
 TEST_F(StyleIOTest, InvalidJsonGivesLineAndColumn)
 {
   const std::string message = loadError("{\n  \"follicle_style\": 1,\n  \"name\": oops\n}");
-  EXPECT_EQ(message,
-    (dir_ / "beard.json").string() + ": invalid JSON at 3:11: unexpected 'o', expected a value");
+  EXPECT_EQ(
+    message, (dir_ / "beard.json").string() + ": invalid JSON at 3:11: invalid literal, got 'o'");
   EXPECT_EQ(loadError("[]"), (dir_ / "beard.json").string() + ": expected an object, got an array");
 }
 
@@ -528,7 +542,22 @@ TEST_F(StyleIOTest, SaveRefusesWhatLoadWouldRefuse)
   s = hair::makeEmptyStyle(2);
   s.combFile = s.colourFile;
   EXPECT_THROW(hair::saveStyle(s, file), hair::Error);
+  // A name that is not UTF-8 cannot be JSON text: refused before any file is written.
+  s = hair::makeEmptyStyle(2);
+  s.name = "beard \xFF";
+  try
+  {
+    hair::saveStyle(s, file);
+    FAIL() << "expected hair::Error";
+  }
+  catch (const hair::Error& e)
+  {
+    const std::string message = e.what();
+    EXPECT_EQ(message.substr(0, file.string().size() + 2), file.string() + ": ");
+    EXPECT_NE(message.find("not valid UTF-8"), std::string::npos) << message;
+  }
   EXPECT_FALSE(fs::exists(file));
+  EXPECT_FALSE(fs::exists(dir_ / s.placementFile));
 }
 
 TEST_F(StyleIOTest, SaveOverwritesAtomicallyWithoutLeftovers)
