@@ -10,7 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   qtbase5-dev libqt5opengl5-dev
   libglm-dev libtbb-dev libcli11-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   clang-tidy clang-format # scripts/clang-tidy.sh and scripts/check-format.sh, which CI runs

@@ -6,6 +6,7 @@
 #include "io/ImageIOInternal.h"
 
 #include <OpenImageIO/imageio.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -75,31 +76,6 @@ PixelEncoding encodingOf(const OIIO::TypeDesc& format)
   return PixelEncoding::UInt16;
 }
 
-/// CRC-32 (ISO 3309, as PNG uses it) of @p size bytes, continuing from @p crc.
-std::uint32_t crc32(const unsigned char* data, std::size_t size, std::uint32_t crc = 0)
-{
-  static const std::array<std::uint32_t, 256> table = []
-  {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n)
-    {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k)
-      {
-        c = (c & 1u) != 0 ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      }
-      t[n] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (std::size_t i = 0; i < size; ++i)
-  {
-    crc = table[(crc ^ data[i]) & 0xffu] ^ (crc >> 8);
-  }
-  return ~crc;
-}
-
 std::uint32_t bigEndian32(const unsigned char* p)
 {
   return (std::uint32_t{ p[0] } << 24) | (std::uint32_t{ p[1] } << 16) |
@@ -158,8 +134,9 @@ void checkPngStructure(const std::filesystem::path& path)
       fail(path, "corrupt PNG: the first chunk is not IHDR");
     }
     first = false;
-    // Read the chunk in pieces, so a length that lies costs no memory.
-    std::uint32_t crc = crc32(header.data() + 4, 4);
+    // The chunk's CRC-32 (ISO 3309, zlib's) covers its type and data, read in pieces so that
+    // a length that lies costs no memory.
+    uLong crc = ::crc32(0UL, header.data() + 4, 4);
     std::uint32_t left = length;
     chunk.resize(65536);
     while (left > 0)
@@ -169,7 +146,7 @@ void checkPngStructure(const std::filesystem::path& path)
       {
         fail(path, "truncated PNG: the file ends inside its " + type + " chunk");
       }
-      crc = crc32(chunk.data(), piece, crc);
+      crc = ::crc32(crc, chunk.data(), piece);
       left -= piece;
     }
     std::array<unsigned char, 4> stored{};
