@@ -1,9 +1,10 @@
 # libhair: surfaces, mappings, style maps and their I/O, pores, strand growth, collision,
 # statistics. Depends on GLM, CGAL, OpenImageIO, nlohmann-json (style files, inside io/Json.cpp
-# only) and zlib (PNG checksums): no Qt, no VTK.
+# only), zlib (PNG checksums) and oneTBB (parallelFor): no Qt, no VTK.
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(TBB REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -37,7 +38,8 @@ add_library(Follicle::hair ALIAS hair)
 target_include_directories(hair PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hair PUBLIC glm::glm Threads::Threads
-  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB follicle_warnings)
+  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB TBB::tbb
+  follicle_warnings)
 # Linking the object library adds its objects and CGAL's libraries (GMP, MPFR), link-only.
 target_link_libraries(hair PRIVATE hair_cgal)
 target_compile_definitions(hair PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)

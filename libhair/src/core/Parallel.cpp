@@ -1,14 +1,38 @@
 #include "hair/core/Parallel.h"
 
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+#include <oneapi/tbb/task_arena.h>
+
 #include <algorithm>
-#include <atomic>
-#include <exception>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
-#include <vector>
 
 namespace hair
 {
+namespace
+{
+/// The arena of @p threads slots (the caller's included), made once per count and kept: making
+/// one per call costs more than a small regrow. Concurrent callers of one count share it.
+tbb::task_arena& arenaOf(int threads)
+{
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<tbb::task_arena>> arenas;
+  const std::lock_guard lock(mutex);
+  std::unique_ptr<tbb::task_arena>& arena = arenas[threads];
+  if (!arena)
+  {
+    arena = std::make_unique<tbb::task_arena>(threads);
+  }
+  return *arena;
+}
+} // namespace
+
 int defaultThreadCount()
 {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -26,39 +50,30 @@ void parallelFor(std::size_t count, int threads, const std::function<void(std::s
     }
     return;
   }
-  std::atomic<std::size_t> next{ 0 };
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  auto work = [&]
+  // TBB's pool has one thread per core; a caller asking for more (to show that results do not
+  // depend on the thread count, say) gets them for the call.
+  std::optional<tbb::global_control> wider;
+  if (workers > tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism))
   {
-    for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1))
-    {
-      try
-      {
-        body(i);
-      }
-      catch (...)
-      {
-        const std::lock_guard lock(failureMutex);
-        if (!failure)
-        {
-          failure = std::current_exception();
-        }
-        next.store(count);
-      }
-    }
-  };
-  std::vector<std::jthread> pool;
-  pool.reserve(workers - 1);
-  for (std::size_t t = 1; t < workers; ++t)
-  {
-    pool.emplace_back(work);
+    wider.emplace(tbb::global_control::max_allowed_parallelism, workers);
   }
-  work();
-  pool.clear(); // joins
-  if (failure)
-  {
-    std::rethrow_exception(failure);
-  }
+  // One task per item (grain 1, simple partitioner): the split never depends on timing, and a
+  // body computes the same whichever thread runs it. A body's exception cancels the items not
+  // yet started and is rethrown here once the running ones have finished.
+  arenaOf(static_cast<int>(workers))
+    .execute(
+      [&]
+      {
+        tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, count, 1),
+          [&](const tbb::blocked_range<std::size_t>& range)
+          {
+            for (std::size_t i = range.begin(); i != range.end(); ++i)
+            {
+              body(i);
+            }
+          },
+          tbb::simple_partitioner());
+      });
 }
 } // namespace hair

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file Parallel.h
- * @brief A minimal parallel loop over independent work items.
+ * @brief A parallel loop over independent work items (oneTBB underneath).
  */
 #include <cstddef>
 #include <functional>
@@ -12,9 +12,11 @@ namespace hair
 int defaultThreadCount();
 
 /**
- * Calls @p body(i) for every i in [0, count) on up to @p threads threads (0 = all cores).
- * Items are handed out dynamically; results must not depend on which thread runs which item.
- * The first exception thrown by a body is rethrown after all threads stop.
+ * Calls @p body(i) for every i in [0, count) on up to @p threads threads (0 = all cores; more
+ * than the cores is honoured too), in a TBB arena of that many slots. Each item is one task, so
+ * the partition is fixed; which thread runs an item is not, and results must not depend on it.
+ * The first exception thrown by a body is rethrown once the running bodies have finished; items
+ * not yet started are skipped.
  */
 void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& body);
 } // namespace hair
