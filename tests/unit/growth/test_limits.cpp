@@ -10,9 +10,10 @@
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
 
+#include "TemporaryFolder.h"
+
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -41,13 +42,6 @@ hair::Style sphereStyle(int size, float density, float maxDensity, int segments 
   return style;
 }
 
-fs::path scratch(const std::string& name)
-{
-  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  fs::path dir = fs::temp_directory_path() / ("follicle_limits_" + name + std::to_string(stamp));
-  fs::create_directories(dir);
-  return dir;
-}
 } // namespace
 
 TEST(GrowthBudget, EstimateFollowsTheExpectedCountAndNodes)
@@ -226,7 +220,7 @@ TEST(Reproducibility, StrandsAreBitIdenticalAcrossThreadsAndSaveLoadCycles)
     EXPECT_TRUE(reference.identical(hair::HairGrower(sphere, style).grow(threads))) << threads;
   }
 
-  const fs::path dir = scratch("cycles");
+  const follicle::test::TemporaryFolder dir("limits_cycles");
   hair::Style current = style;
   for (int cycle = 0; cycle < 3; ++cycle)
   {
@@ -236,6 +230,4 @@ TEST(Reproducibility, StrandsAreBitIdenticalAcrossThreadsAndSaveLoadCycles)
     const hair::Groom again = hair::HairGrower(sphere, current).grow(cycle + 1);
     EXPECT_TRUE(reference.identical(again)) << "after save/load cycle " << cycle;
   }
-  std::error_code ec;
-  fs::remove_all(dir, ec);
 }

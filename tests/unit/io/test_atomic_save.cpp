@@ -6,6 +6,8 @@
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
+#include "TemporaryFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -14,7 +16,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -56,20 +57,6 @@ std::string readAll(const fs::path& file)
 class AtomicSave : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    static std::atomic<int> counter{ 0 };
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    dir_ = fs::temp_directory_path() /
-      ("follicle_atomic_" + std::to_string(stamp) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override
-  {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
   /// Runs @p save in a child that stops inside its first large write, then kills the child
   /// with SIGKILL. Returns once the child is dead.
   template<typename Save>
@@ -124,7 +111,8 @@ protected:
     return found;
   }
 
-  fs::path dir_;
+  follicle::test::TemporaryFolder folder_{ "atomic" };
+  const fs::path dir_ = folder_.path();
   std::vector<fs::path> partialFiles_; ///< temporaries that existed while the child was stopped
 };
 } // namespace

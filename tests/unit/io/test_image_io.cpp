@@ -2,12 +2,12 @@
 #include "hair/core/Error.h"
 #include "hair/io/ImageIO.h"
 
+#include "TemporaryFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -23,21 +23,8 @@ namespace fs = std::filesystem;
 class ImageIOTest : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    static std::atomic<int> counter{ 0 };
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    dir_ = fs::temp_directory_path() /
-      ("follicle_image_io_" + std::to_string(stamp) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override
-  {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  fs::path dir_;
+  follicle::test::TemporaryFolder folder_{ "image_io" };
+  const fs::path dir_ = folder_.path();
 };
 
 /// Values exactly representable in @p levels + 1 steps, different in every channel and texel.

@@ -4,10 +4,10 @@
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
+#include "TemporaryFolder.h"
+
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,20 +23,6 @@ namespace fs = std::filesystem;
 class StyleIOTest : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    static std::atomic<int> counter{ 0 };
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    dir_ = fs::temp_directory_path() /
-      ("follicle_style_io_" + std::to_string(stamp) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override
-  {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
   fs::path writeJson(const std::string& text, const std::string& name = "beard.json") const
   {
     const fs::path p = dir_ / name;
@@ -59,7 +45,8 @@ protected:
     return {};
   }
 
-  fs::path dir_;
+  follicle::test::TemporaryFolder folder_{ "style_io" };
+  const fs::path dir_ = folder_.path();
 };
 
 /// A style with every parameter away from its default.
