@@ -1,6 +1,7 @@
 #include "hair/brush/BrushStroke.h"
 
 #include "hair/core/Error.h"
+#include "hair/style/StyleMaps.h"
 
 #include <glm/geometric.hpp>
 
@@ -147,12 +148,11 @@ float storableValue(float value, PixelEncoding encoding, bool signedVector)
   }
   const float levels = encoding == PixelEncoding::UInt8 ? 255.0f : 65535.0f;
   // Exactly what writing the file and reading it back gives (ImageIO reads code k as
-  // k / levels; comb maps store (v + 1) / 2).
+  // k / levels; comb maps store encodeSignedUnit(v)).
   if (signedVector)
   {
-    const float c = (std::clamp(value, -1.0f, 1.0f) + 1.0f) * 0.5f;
-    const float code = std::round(c * levels);
-    return 2.0f * (code / levels) - 1.0f;
+    const float code = std::round(encodeSignedUnit(value) * levels);
+    return decodeSignedUnit(code / levels);
   }
   const float code = std::round(std::clamp(value, 0.0f, 1.0f) * levels);
   return code / levels;

@@ -604,14 +604,14 @@ bool isInteger(PixelEncoding e)
   return e == PixelEncoding::UInt8 || e == PixelEncoding::UInt16;
 }
 
-/// Integer comb files store c = (v + 1) / 2 (the normal-map encoding); float files store v.
+/// Integer comb files store encodeSignedUnit(v); float files store v.
 void decodeComb(Image& image)
 {
   if (isInteger(image.encoding()))
   {
     for (float& value : image.pixels())
     {
-      value = 2.0f * value - 1.0f;
+      value = decodeSignedUnit(value);
     }
   }
 }
@@ -623,7 +623,7 @@ Image encodeComb(const Image& decoded)
   {
     for (float& value : encoded.pixels())
     {
-      value = (std::clamp(value, -1.0f, 1.0f) + 1.0f) * 0.5f;
+      value = encodeSignedUnit(value);
     }
   }
   return encoded;

@@ -3,14 +3,20 @@
 #include "hair/brush/BrushStroke.h"
 #include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/HairGrower.h"
+#include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 #include "hair/surface/ParametricSurface.h"
+
+#include "TemporaryFolder.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -224,4 +230,35 @@ TEST(Brush, PaintedValuesAreWhatTheFileStores)
   const float code = std::round((comb + 1.0f) * 0.5f * 255.0f);
   EXPECT_EQ(comb, 2.0f * (code / 255.0f) - 1.0f);
   EXPECT_EQ(hair::storableValue(0.123456f, hair::PixelEncoding::Float, false), 0.123456f);
+  EXPECT_EQ(hair::encodeSignedUnit(-1.0f), 0.0f);
+  EXPECT_EQ(hair::encodeSignedUnit(0.0f), 0.5f);
+  EXPECT_EQ(hair::encodeSignedUnit(3.0f), 1.0f); // clamped
+  EXPECT_EQ(hair::decodeSignedUnit(0.25f), -0.5f);
+}
+
+TEST(Brush, PaintedCombValuesSurviveSaveAndLoadBitForBit)
+{
+  // The brush and the style files share one signed encoding: what a comb stroke leaves in the
+  // map is exactly what saving and loading it gives back, in 8 and 16 bits.
+  const follicle::test::TemporaryFolder folder("brush_comb");
+  for (const auto encoding : { hair::PixelEncoding::UInt8, hair::PixelEncoding::UInt16 })
+  {
+    hair::Style style = hair::makeEmptyStyle(16);
+    style.comb.image = hair::Image(16, 16, 3, 0.0f, encoding);
+    std::vector<float>& pixels = style.comb.image.pixels();
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+    {
+      const float v = -1.25f + 2.5f * static_cast<float>(i) / static_cast<float>(pixels.size());
+      pixels[i] = hair::storableValue(v, encoding, true);
+    }
+    const auto file = folder / ("comb" + std::to_string(static_cast<int>(encoding)) + ".json");
+    style.combFile = "comb" + std::to_string(static_cast<int>(encoding)) + ".png";
+    hair::saveStyle(style, file);
+    const hair::Image loaded = hair::loadStyle(file).comb.image;
+    ASSERT_EQ(loaded.pixels().size(), pixels.size());
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+    {
+      ASSERT_EQ(loaded.pixels()[i], pixels[i]) << "pixel value " << i;
+    }
+  }
 }

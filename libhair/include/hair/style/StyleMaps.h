@@ -68,11 +68,25 @@ struct ColourMap : Vector3Map
   glm::vec3 colour(int x, int y) const { return at(x, y); }
 };
 
+/// A signed unit value @p v stored in an 8/16-bit map (the normal-map encoding): c = (v + 1) / 2,
+/// v clamped to [-1, 1] first. Comb files store this; float files store v itself.
+inline float encodeSignedUnit(float v)
+{
+  return (std::clamp(v, -1.0f, 1.0f) + 1.0f) * 0.5f;
+}
+
+/// The inverse of encodeSignedUnit: v = 2c - 1.
+inline float decodeSignedUnit(float c)
+{
+  return 2.0f * c - 1.0f;
+}
+
 /**
  * @class CombMap
  * @brief A signed 3-vector per texel (object-space X, Y, Z) added to the initial direction.
  *
- * Held decoded: 8/16-bit files use the normal-map encoding (v = 2c - 1), float files raw values.
+ * Held decoded: 8/16-bit files use the normal-map encoding (encodeSignedUnit), float files raw
+ * values.
  */
 struct CombMap : Vector3Map
 {
