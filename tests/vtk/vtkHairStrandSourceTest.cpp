@@ -14,7 +14,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -241,13 +240,15 @@ TEST(VtkHairStrandSource, DegenerateStrandsGetNoNaNs)
   EXPECT_EQ(bytes[2], 0);
 }
 
-TEST(VtkHairStrandSource, BuildsALargeGroomQuickly)
+TEST(VtkHairStrandSource, BuildsALargeGroom)
 {
-  // 100k strands × 16 nodes should rebuild in ≤ 20 ms in an optimised build. The limits here are
-  // loose (shared, slow test machines; debug builds); the times are printed for the record.
+  // 100k strands × 16 nodes: every node and strand arrives, on the first build and on a rebuild
+  // into the reused buffers. How fast is measured by bench_render (BM_PolyDataFirstBuild,
+  // BM_PolyDataRebuild, the same size), never here.
   constexpr int nodes = 16;
+  constexpr int strands = 100000;
   hair::Groom groom(nodes, 4, 4, 16);
-  for (int s = 0; s < 100000; ++s)
+  for (int s = 0; s < strands; ++s)
   {
     hair::StrandTile& tile = groom.tile(static_cast<std::size_t>(s % 16));
     const glm::vec3 root(static_cast<float>(s % 317), static_cast<float>(s / 317), 0.0f);
@@ -261,27 +262,14 @@ TEST(VtkHairStrandSource, BuildsALargeGroomQuickly)
   }
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
-  const auto timeUpdate = [&]
+  for (int build = 0; build < 2; ++build)
   {
     source->GroomChanged();
-    const auto start = std::chrono::steady_clock::now();
     source->Update();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-  };
-  // The first build allocates (and page-faults) ~80 MB; rebuilds reuse the buffers.
-  const double first = timeUpdate();
-  double rebuild = 1e9;
-  for (int repeat = 0; repeat < 3; ++repeat)
-  {
-    rebuild = std::min(rebuild, timeUpdate());
+    vtkPolyData* out = source->GetOutput();
+    EXPECT_EQ(out->GetNumberOfPoints(), vtkIdType{ strands } * nodes) << "build " << build;
+    EXPECT_EQ(out->GetNumberOfLines(), vtkIdType{ strands }) << "build " << build;
   }
-  EXPECT_EQ(source->GetOutput()->GetNumberOfPoints(), 100000 * nodes);
-  RecordProperty("FirstBuildMilliseconds", std::to_string(first));
-  RecordProperty("RebuildMilliseconds", std::to_string(rebuild));
-  std::cout << "100k × 16 strands: first build " << first << " ms, rebuild " << rebuild << " ms\n";
-  EXPECT_LT(first, 2000.0);
-  EXPECT_LT(rebuild, 200.0);
 }
 
 TEST(VtkHairStrandSource, RebuildReusesBuffersButNeverChangesKeptCopies)
