@@ -131,6 +131,50 @@ std::pair<std::size_t, std::size_t> componentsAndBorders(const SurfaceMesh& sm)
   return { components, borders };
 }
 
+/// Shortest paths over the edges, by length, from a set of source vertices.
+struct ShortestPaths
+{
+  std::vector<double> distance;   ///< per vertex; infinity where no path reaches
+  std::vector<SmHalfedge> parent; ///< per vertex, the halfedge into it on its path (null at the
+                                  ///< sources and where no path reaches)
+};
+
+/// Dijkstra from @p sources (each at distance 0); ties go to the lower vertex index.
+ShortestPaths shortestPaths(const SurfaceMesh& sm, const std::vector<SmVertex>& sources)
+{
+  const std::size_t nv = sm.number_of_vertices();
+  ShortestPaths paths{ std::vector<double>(nv, std::numeric_limits<double>::infinity()),
+    std::vector<SmHalfedge>(nv, SurfaceMesh::null_halfedge()) };
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (const SmVertex s : sources)
+  {
+    paths.distance[s.idx()] = 0.0;
+    queue.emplace(0.0, s.idx());
+  }
+  while (!queue.empty())
+  {
+    const auto [d, vi] = queue.top();
+    queue.pop();
+    if (d > paths.distance[vi])
+    {
+      continue;
+    }
+    for (const SmHalfedge h : CGAL::halfedges_around_source(SmVertex(vi), sm))
+    {
+      const SmVertex t = sm.target(h);
+      const double nd = d + std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(t)));
+      if (nd < paths.distance[t.idx()])
+      {
+        paths.distance[t.idx()] = nd;
+        paths.parent[t.idx()] = h;
+        queue.emplace(nd, t.idx());
+      }
+    }
+  }
+  return paths;
+}
+
 /**
  * The seam of a closed mesh (tree–cotree): a shortest-path tree of the vertices from the lowest
  * one, a spanning tree of the faces across the other edges, and the edges in neither, with the
@@ -140,8 +184,6 @@ std::pair<std::size_t, std::size_t> componentsAndBorders(const SurfaceMesh& sm)
 std::vector<SmEdge> closedMeshSeam(const SurfaceMesh& sm)
 {
   const std::size_t nv = sm.number_of_vertices();
-  const auto length = [&](SmHalfedge h)
-  { return std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(sm.target(h)))); };
   SmVertex root = *sm.vertices().begin();
   for (const SmVertex v : sm.vertices())
   {
@@ -150,32 +192,9 @@ std::vector<SmEdge> closedMeshSeam(const SurfaceMesh& sm)
       root = v;
     }
   }
-  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
-  std::vector<SmHalfedge> parent(nv, SurfaceMesh::null_halfedge()); // halfedge into the vertex
-  using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  distance[root.idx()] = 0.0;
-  queue.emplace(0.0, root.idx());
-  while (!queue.empty())
-  {
-    const auto [d, vi] = queue.top();
-    queue.pop();
-    if (d > distance[vi])
-    {
-      continue;
-    }
-    for (const SmHalfedge h : CGAL::halfedges_around_source(SmVertex(vi), sm))
-    {
-      const SmVertex t = sm.target(h);
-      const double nd = d + length(h);
-      if (nd < distance[t.idx()])
-      {
-        distance[t.idx()] = nd;
-        parent[t.idx()] = h;
-        queue.emplace(nd, t.idx());
-      }
-    }
-  }
+  const ShortestPaths tree = shortestPaths(sm, { root });
+  const std::vector<double>& distance = tree.distance;
+  const std::vector<SmHalfedge>& parent = tree.parent;
   std::vector<char> inTree(sm.number_of_edges(), 0);
   for (std::size_t v = 0; v < nv; ++v)
   {
@@ -316,38 +335,17 @@ std::vector<SmEdge> borderConnectingSeam(const SurfaceMesh& sm)
     } while (g != h);
     ++loops;
   }
-  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
-  std::vector<SmHalfedge> parent(nv, SurfaceMesh::null_halfedge());
-  using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  std::vector<SmVertex> firstBorder;
   for (std::size_t v = 0; v < nv; ++v)
   {
     if (loopOf[v] == 0)
     {
-      distance[v] = 0.0;
-      queue.emplace(0.0, static_cast<std::uint32_t>(v));
+      firstBorder.emplace_back(static_cast<SurfaceMesh::size_type>(v));
     }
   }
-  while (!queue.empty())
-  {
-    const auto [d, vi] = queue.top();
-    queue.pop();
-    if (d > distance[vi])
-    {
-      continue;
-    }
-    for (const SmHalfedge h : CGAL::halfedges_around_source(SmVertex(vi), sm))
-    {
-      const SmVertex t = sm.target(h);
-      const double nd = d + std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(t)));
-      if (nd < distance[t.idx()])
-      {
-        distance[t.idx()] = nd;
-        parent[t.idx()] = h;
-        queue.emplace(nd, t.idx());
-      }
-    }
-  }
+  const ShortestPaths paths = shortestPaths(sm, firstBorder);
+  const std::vector<double>& distance = paths.distance;
+  const std::vector<SmHalfedge>& parent = paths.parent;
   std::vector<char> cut(sm.number_of_edges(), 0);
   for (int loop = 1; loop < loops; ++loop)
   {
