@@ -7,6 +7,13 @@ set(FOLLICLE_TEST_DEFINITIONS
   FOLLICLE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
 
+# Every test that renders runs on an X server of its own: run-with-xvfb.sh starts a private Xvfb,
+# waits until it accepts connections, runs the test and stops it (the reasons are in the script).
+# ctest needs no X server around it. Test programs that render take it as their
+# CROSSCOMPILING_EMULATOR (a prefix ctest puts before the program, even when not
+# cross-compiling); tests of other commands put it first.
+set(FOLLICLE_RUN_WITH_XVFB "${CMAKE_CURRENT_SOURCE_DIR}/support/run-with-xvfb.sh")
+
 # Header-only helpers shared by the tests and benchmarks (tests/support).
 add_library(follicle_test_support INTERFACE)
 target_include_directories(follicle_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)

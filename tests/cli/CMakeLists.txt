@@ -148,8 +148,10 @@ expect_exit(stats_unknown_strand_format 1 "\\.abc" stats --strands ${TMP}/strand
 expect_exit(stats_unknown_export_format 1 "\\.abc" stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --export ${TMP}/strands.abc --quiet)
 expect_exit(stats_bad_density_mode 2 "--density-mode" stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --density-mode lots)
 expect_exit(stats_two_sources 2 "exactly one" stats --mesh ${HEAD} --strands ${TMP}/x.hair)
+# The plots are rendered (VTK charts): on an X server of its own, like every rendering test.
 add_test(NAME cli.stats_plots
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake --
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DEXPECT_EXIT=0
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake --
     ${CLI} stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --json ${TMP}/plots_stats.json --plots ${TMP} --quiet)
 set_tests_properties(cli.stats_plots PROPERTIES LABELS cli)
 

@@ -1,7 +1,7 @@
 # The figures of Baker & King, "Interactive Modelling of Hair with Texture Maps", as image tests.
 # Each grows a style from data/styles (made by follicle-make-styles, data/generator/) and renders
-# it at 400 × 400 against tests/baselines/<test>.png. Run them with
-#   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest -L figures
+# it at 400 × 400 against tests/baselines/<test>.png, each on an X server of its own. Run them
+# with `ctest --preset release -L figures`.
 #
 #   figure                          test                      style (data/styles/...)    surface / view
 #   1 simple beard (placement +     fig1_simple_beard         simple-beard               head.off

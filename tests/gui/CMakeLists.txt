@@ -1,8 +1,10 @@
-# GUI tests: Qt Test driving the real main window under Xvfb (scripts/test.sh runs ctest inside
-# one xvfb-run), and a screenshot of the window against its baseline.
+# GUI tests: Qt Test driving the real main window, each on an Xvfb of its own
+# (FOLLICLE_RUN_WITH_XVFB, tests/CMakeLists.txt), and a screenshot of the window against its
+# baseline.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test GLOBAL)
 add_executable(gui_tests test_app.cpp)
-set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
+set_target_properties(gui_tests PROPERTIES AUTOMOC ON
+  CROSSCOMPILING_EMULATOR ${FOLLICLE_RUN_WITH_XVFB})
 target_link_libraries(gui_tests PRIVATE follicle_gui Qt5::Test follicle_warnings)
 target_compile_definitions(gui_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES} VTK::GUISupportQt)
@@ -24,7 +26,8 @@ follicle_add_image_test(NAME gui_main_window
 # The app on an isosurface, with a style given by --style (which Qt would otherwise take for
 # its widget style): opens, renders, exits 0.
 add_test(NAME gui.screenshot_volume_with_style
-  COMMAND follicle --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/blobs.vti --iso 0.5
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} $<TARGET_FILE:follicle>
+    --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/blobs.vti --iso 0.5
     --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_volume.png --size 800x600)
 set_tests_properties(gui.screenshot_volume_with_style PROPERTIES LABELS gui TIMEOUT 120

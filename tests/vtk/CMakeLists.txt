@@ -1,8 +1,8 @@
 # Tests of vtk_widgets, and the image-test machinery every rendering test of Follicle uses.
 #
 # These tests render: they need an X server even off-screen (Debian's VTK 9.1 has no EGL or
-# OSMesa). Run the whole ctest under one Xvfb, which is more robust than one per test:
-#   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir <build> --output-on-failure
+# OSMesa). Each gets one of its own from ${FOLLICLE_RUN_WITH_XVFB} (tests/CMakeLists.txt), so a
+# plain `ctest --test-dir <build>` runs them.
 
 # VTK's targets and VTK_LIBRARIES come from vtk_widgets/CMakeLists.txt (found GLOBAL).
 
@@ -23,6 +23,7 @@ target_compile_definitions(vtk_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
   FOLLICLE_IMAGE_COMPARE="$<TARGET_FILE:follicle_image_compare>")
 add_dependencies(vtk_tests follicle_image_compare)
 vtk_module_autoinit(TARGETS vtk_tests MODULES ${VTK_LIBRARIES})
+set_target_properties(vtk_tests PROPERTIES CROSSCOMPILING_EMULATOR ${FOLLICLE_RUN_WITH_XVFB})
 include(GoogleTest)
 gtest_discover_tests(vtk_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vtk)
 

@@ -13,8 +13,8 @@
 #
 # COMMAND may start with an executable target (like add_test) and may use generator
 # expressions. The two steps are chained by a generated cmake -P script, one per test, so the
-# command line needs no quoting or list escaping. Rendering needs an X server: run ctest under
-# xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".
+# command line needs no quoting or list escaping. Rendering needs an X server: the script runs on
+# one of its own (FOLLICLE_RUN_WITH_XVFB, tests/CMakeLists.txt).
 include_guard(GLOBAL)
 
 
@@ -31,6 +31,9 @@ function(follicle_add_image_test)
   endif()
   if(NOT ARG_BASELINE)
     set(ARG_BASELINE "${PROJECT_SOURCE_DIR}/tests/baselines/${ARG_NAME}.png")
+  endif()
+  if(NOT FOLLICLE_RUN_WITH_XVFB)
+    message(FATAL_ERROR "follicle_add_image_test: FOLLICLE_RUN_WITH_XVFB is not set (tests/CMakeLists.txt)")
   endif()
   if(NOT TARGET follicle_image_compare)
     message(FATAL_ERROR "follicle_add_image_test: follicle_image_compare is not defined yet")
@@ -68,7 +71,7 @@ set(THRESHOLD [==[${ARG_THRESHOLD}]==])
 set(COMPARE [==[$<TARGET_FILE:follicle_image_compare>]==])
 include([==[${runner}]==])
 ")
-  add_test(NAME ${ARG_NAME} COMMAND ${CMAKE_COMMAND} -P "${script}")
+  add_test(NAME ${ARG_NAME} COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -P "${script}")
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "image;${ARG_LABELS}" TIMEOUT 300)
   if(ARG_WILL_FAIL)
     set_tests_properties(${ARG_NAME} PROPERTIES WILL_FAIL TRUE)
