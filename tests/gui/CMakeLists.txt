@@ -1,6 +1,7 @@
-# GUI tests: Qt Test driving the real main window under Xvfb (scripts/test.sh runs ctest inside
-# one xvfb-run), and a screenshot of the window against its baseline. Also the app's session
-# layer without Qt (app/core's SessionLoader), which the app drives.
+# GUI tests: Qt Test driving the real main window, each on an Xvfb of its own
+# (FOLLICLE_RUN_WITH_XVFB, tests/CMakeLists.txt), and a screenshot of the window against its
+# baseline. Also the app's session layer without Qt (app/core's SessionLoader), which the app
+# drives.
 add_executable(app_core_tests test_session_loader.cpp)
 target_link_libraries(app_core_tests PRIVATE follicle_core GTest::gtest_main follicle_warnings)
 target_compile_definitions(app_core_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
@@ -9,7 +10,8 @@ gtest_discover_tests(app_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app_c
 
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test GLOBAL)
 add_executable(gui_tests test_app.cpp)
-set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
+set_target_properties(gui_tests PROPERTIES AUTOMOC ON
+  CROSSCOMPILING_EMULATOR ${FOLLICLE_RUN_WITH_XVFB})
 target_link_libraries(gui_tests PRIVATE follicle_gui Qt5::Test VTK::IOXML follicle_warnings)
 target_compile_definitions(gui_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
   FOLLICLE_CLI="$<TARGET_FILE:follicle-cli>")
@@ -33,7 +35,8 @@ follicle_add_image_test(NAME gui_main_window
 # The app on an isosurface, with a style given by --style (which Qt would otherwise take for
 # its widget style): opens, renders, exits 0.
 add_test(NAME gui.screenshot_volume_with_style
-  COMMAND follicle --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/blobs.vti --iso 0.5
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} $<TARGET_FILE:follicle>
+    --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/blobs.vti --iso 0.5
     --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_volume.png --size 800x600)
 set_tests_properties(gui.screenshot_volume_with_style PROPERTIES LABELS gui TIMEOUT 120
@@ -45,12 +48,12 @@ set(runtime_dir ${CMAKE_CURRENT_BINARY_DIR}/runtime)
 file(MAKE_DIRECTORY ${runtime_dir})
 file(CHMOD ${runtime_dir} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 add_test(NAME gui.screenshot_of_a_mesh_that_is_not_one_fails
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=unknown mesh format"
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=unknown mesh format"
     -DEXPECT_FILE=/etc/passwd -P ${PROJECT_SOURCE_DIR}/tests/cli/ExpectExit.cmake --
     $<TARGET_FILE:follicle> --mesh /etc/passwd
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_not_a_mesh.png)
 add_test(NAME gui.screenshot_of_a_style_that_is_not_one_fails
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=invalid JSON"
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=invalid JSON"
     -DEXPECT_FILE=/etc/passwd -P ${PROJECT_SOURCE_DIR}/tests/cli/ExpectExit.cmake --
     $<TARGET_FILE:follicle> --style /etc/passwd
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_not_a_style.png)
@@ -60,13 +63,13 @@ set_tests_properties(gui.screenshot_of_a_mesh_that_is_not_one_fails
 
 # The same without --screenshot, answered as a person would (xdotool): the message comes alone,
 # then the app exits 1. The corrupt map on the bunny with one thread fails after the progress
-# dialog has shown. Alone (RUN_SERIAL): the clicks go to whatever window is on top.
+# dialog has shown. Each on an X server of its own, so no other client's window is on top.
 add_test(NAME gui.startup_with_a_mesh_that_is_not_one_exits_1
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startup_failure.sh /etc/passwd
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/startup_failure.sh /etc/passwd
     $<TARGET_FILE:follicle> --mesh /etc/passwd)
 add_test(NAME gui.startup_with_a_corrupt_map_exits_1
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startup_failure.sh placement.png
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/startup_failure.sh placement.png
     $<TARGET_FILE:follicle> --threads 1 --mesh ${FOLLICLE_MESH_DIR}/bunny00.off
     --style ${PROJECT_SOURCE_DIR}/tests/bad_inputs/maps/corrupt_png/style.json)
 set_tests_properties(gui.startup_with_a_mesh_that_is_not_one_exits_1
-  gui.startup_with_a_corrupt_map_exits_1 PROPERTIES LABELS gui TIMEOUT 180 RUN_SERIAL ON)
+  gui.startup_with_a_corrupt_map_exits_1 PROPERTIES LABELS gui TIMEOUT 180)

@@ -4,8 +4,8 @@
 # alone (no progress dialog left on screen), stderr names NAMED, and once answered the app
 # exits with status 1 (it exited 0, silently, under a progress dialog that did not answer).
 #   startup_failure.sh NAMED FOLLICLE ARGS...
-# Needs an X server ($DISPLAY; ctest runs under xvfb-run) and no other client's windows over
-# the message: the test runs alone (RUN_SERIAL).
+# Needs an X server ($DISPLAY) with no other client's windows over the message: ctest runs it on
+# one of its own (tests/support/run-with-xvfb.sh).
 set -u
 named=$1
 shift

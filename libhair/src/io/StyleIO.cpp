@@ -604,14 +604,14 @@ bool isInteger(PixelEncoding e)
   return e == PixelEncoding::UInt8 || e == PixelEncoding::UInt16;
 }
 
-/// Integer comb files store c = (v + 1) / 2 (the normal-map encoding); float files store v.
+/// Integer comb files store encodeSignedUnit(v); float files store v.
 void decodeComb(Image& image)
 {
   if (isInteger(image.encoding()))
   {
     for (float& value : image.pixels())
     {
-      value = 2.0f * value - 1.0f;
+      value = decodeSignedUnit(value);
     }
   }
 }
@@ -623,7 +623,7 @@ Image encodeComb(const Image& decoded)
   {
     for (float& value : encoded.pixels())
     {
-      value = (std::clamp(value, -1.0f, 1.0f) + 1.0f) * 0.5f;
+      value = encodeSignedUnit(value);
     }
   }
   return encoded;
@@ -896,6 +896,15 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   checkMap(r, "maps.placement", style.placement.image);
   checkMap(r, "maps.colour", style.colour.image);
   checkMap(r, "maps.comb", style.comb.image);
+  std::string text;
+  try
+  {
+    text = json::write(doc);
+  }
+  catch (const Error& e)
+  {
+    r.fail("", e.what()); // text that is not UTF-8 (a name, a map's file name)
+  }
 
   // Every file is written to a temporary sibling and flushed first; only when all are on disk
   // are they renamed over their targets, maps first and the JSON last. A failure (or a kill)
@@ -936,7 +945,7 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     stage(style.colour.image, style.colourFile, "maps.colour");
     stage(encodeComb(style.comb.image), style.combFile, "maps.comb");
     const std::filesystem::path temporary = temporarySiblingPath(path);
-    writeTemporaryFile(temporary, json::write(doc), path);
+    writeTemporaryFile(temporary, text, path);
     written.emplace_back(temporary, path);
   }
   catch (...)
