@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 # C is required: Debian's VTK config looks for MPI C.
 project(Follicle VERSION 0.1.0 DESCRIPTION "Hair modelling with texture maps" LANGUAGES C CXX)
 
-option(FOLLICLE_BUILD_VTK "Build vtk_widgets and the command-line tool (needs VTK 9.1)" ON)
+option(FOLLICLE_BUILD_VTK "Build the vtkHairWidgets VTK module and the command-line tool (needs VTK 9.1)" ON)
 option(FOLLICLE_BUILD_APP "Build the Qt styling app (needs Qt 5.15 and VTK's Qt support)" ON)
 option(FOLLICLE_BUILD_TESTS "Build the GoogleTest and ctest suites" ON)
 option(FOLLICLE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -61,7 +61,35 @@ endif()
 add_subdirectory(libhair)
 add_subdirectory(data)
 if(FOLLICLE_BUILD_VTK)
-  add_subdirectory(vtk_widgets)
+  # Every VTK module Follicle uses: those vtkHairWidgets/vtk.module names, and those the app and
+  # the tests use directly. Found here, so the targets and VTK_LIBRARIES (for
+  # vtk_module_autoinit) are seen by every folder below.
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+    FiltersCore FiltersSources FiltersGeneral
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle
+    IOCore IOPLY IOGeometry IOImage IOXML IOLegacy ImagingCore TestingRendering
+    # Heat map legends and statistics plots.
+    RenderingAnnotation ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
+  # Follicle's own VTK module, Follicle::vtkHairWidgets (vtkHairWidgets/vtk.module), built by
+  # VTK's module system: it checks the module's dependencies, makes its export header and
+  # applies VTK's autoinit to it. The library is static and not installed as a package.
+  include(GNUInstallDirs)
+  vtk_module_scan(
+    MODULE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/vtkHairWidgets/vtk.module
+    PROVIDES_MODULES FOLLICLE_VTK_MODULES
+    WANT_BY_DEFAULT ON
+    ENABLE_TESTS OFF
+    HIDE_MODULES_FROM_CACHE ON)
+  vtk_module_build(
+    MODULES ${FOLLICLE_VTK_MODULES}
+    PACKAGE FollicleVTK
+    INSTALL_HEADERS OFF
+    ENABLE_WRAPPING OFF
+    # Its tests are tests/vtk, registered by tests/CMakeLists.txt.
+    TEST_DIRECTORY_NAME NONE
+    # Our warnings (and -Werror with FOLLICLE_WARNINGS_AS_ERRORS) for the module's own code.
+    UTILITY_TARGET follicle_warnings)
   add_subdirectory(app)
 endif()
 if(FOLLICLE_BUILD_TESTS)

@@ -8,7 +8,8 @@ add_executable(follicle-cli
   cli/DistortionCommand.cpp
   cli/StatsCommand.cpp)
 target_include_directories(follicle-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair follicle_warnings)
+target_link_libraries(follicle-cli PRIVATE Follicle::vtkHairWidgets Follicle::hair VTK::IOPLY VTK::IOXML
+  follicle_warnings)
 vtk_module_autoinit(TARGETS follicle-cli MODULES ${VTK_LIBRARIES})
 
 # app/core: the styling session and its VTK scene, without Qt (the app, its tests and the
@@ -17,8 +18,8 @@ add_library(follicle_core STATIC
   core/StylingSession.cpp core/StylingSession.h
   core/SessionScene.cpp core/SessionScene.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_link_libraries(follicle_core PUBLIC Follicle::vtk_widgets Follicle::hair
-  PRIVATE follicle_warnings)
+target_link_libraries(follicle_core PUBLIC Follicle::vtkHairWidgets Follicle::hair
+  PRIVATE VTK::FiltersSources follicle_warnings)
 
 if(FOLLICLE_BUILD_APP)
   add_subdirectory(gui)

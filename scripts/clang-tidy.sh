@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs clang-tidy (the checked-in .clang-tidy) over Follicle's own sources: libhair, vtk_widgets,
+# Runs clang-tidy (the checked-in .clang-tidy) over Follicle's own sources: libhair, vtkHairWidgets,
 # app and data/generator, not tests or generated code. Exits non-zero if it reports anything.
 #   scripts/clang-tidy.sh [BUILD_DIR=build/release] [FILE_REGEX]
 # BUILD_DIR must hold compile_commands.json (every configure writes one). On 2 cores a full run
@@ -24,7 +24,7 @@ seen = set()
 for entry in json.load(open(db)):
     f = entry["file"]
     rel = f[len(root) + 1:] if f.startswith(root + "/") else f
-    if re.match(r"(libhair|vtk_widgets|app|data/generator)/", rel) and pattern.search(rel) \
+    if re.match(r"(libhair|vtkHairWidgets|app|data/generator)/", rel) and pattern.search(rel) \
             and rel not in seen:
         seen.add(rel)
         print(rel)

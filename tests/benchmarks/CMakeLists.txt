@@ -10,13 +10,13 @@ target_compile_definitions(bench_lab PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 # Rendering benchmarks: needs an X display (run under xvfb-run; see bench_render.cpp).
 if(FOLLICLE_BUILD_VTK)
   add_executable(bench_render bench_render.cpp)
-  target_link_libraries(bench_render PRIVATE Follicle::vtk_widgets benchmark::benchmark
+  target_link_libraries(bench_render PRIVATE Follicle::vtkHairWidgets benchmark::benchmark
     follicle_warnings)
   vtk_module_autoinit(TARGETS bench_render MODULES ${VTK_LIBRARIES})
   # Isosurfaces: Follicle against vtkMarchingCubes and vtkFlyingEdges3D (no display needed).
   add_executable(bench_isosurface bench_isosurface.cpp)
-  target_link_libraries(bench_isosurface PRIVATE Follicle::vtk_widgets benchmark::benchmark
-    follicle_warnings follicle_test_support)
+  target_link_libraries(bench_isosurface PRIVATE Follicle::vtkHairWidgets VTK::FiltersCore
+    benchmark::benchmark follicle_warnings follicle_test_support)
   vtk_module_autoinit(TARGETS bench_isosurface MODULES ${VTK_LIBRARIES})
 endif()
 

@@ -58,7 +58,7 @@ follicle_add_image_test(NAME cli_head_full_beard
 
 # Isosurfaces (issue 7): volumes made at test time by follicle_make_volume, never committed.
 add_executable(follicle_make_volume make_volume.cxx)
-target_link_libraries(follicle_make_volume PRIVATE Follicle::vtk_widgets follicle_warnings
+target_link_libraries(follicle_make_volume PRIVATE Follicle::vtkHairWidgets VTK::IOXML follicle_warnings
   follicle_test_support)
 vtk_module_autoinit(TARGETS follicle_make_volume MODULES ${VTK_LIBRARIES})
 set(VOLUMES ${TMP}/volumes)

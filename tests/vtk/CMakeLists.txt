@@ -1,10 +1,10 @@
-# Tests of vtk_widgets, and the image-test machinery every rendering test of Follicle uses.
+# Tests of the vtkHairWidgets module, and the image-test machinery every rendering test of Follicle uses.
 #
 # These tests render: they need an X server even off-screen (Debian's VTK 9.1 has no EGL or
 # OSMesa). Run the whole ctest under one Xvfb, which is more robust than one per test:
 #   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir <build> --output-on-failure
 
-# VTK's targets and VTK_LIBRARIES come from vtk_widgets/CMakeLists.txt (found GLOBAL).
+# VTK's targets and VTK_LIBRARIES come from the top-level CMakeLists.txt.
 
 # Compares a PNG with its baseline; used by follicle_add_image_test and by the tests below.
 add_executable(follicle_image_compare image_compare.cxx)
@@ -17,8 +17,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/FollicleImageTest.cmake)
 # GoogleTest suites (names start with Vtk).
 file(GLOB VTK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtk_tests ${VTK_TEST_SOURCES})
-target_link_libraries(vtk_tests PRIVATE Follicle::vtk_widgets GTest::gtest_main follicle_warnings
-  follicle_test_support)
+target_link_libraries(vtk_tests PRIVATE Follicle::vtkHairWidgets VTK::FiltersCore VTK::IOImage
+  VTK::IOXML GTest::gtest_main follicle_warnings follicle_test_support)
 target_compile_definitions(vtk_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
   FOLLICLE_IMAGE_COMPARE="$<TARGET_FILE:follicle_image_compare>")
 add_dependencies(vtk_tests follicle_image_compare)
@@ -28,7 +28,7 @@ gtest_discover_tests(vtk_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS vtk)
 
 # Image tests of the renderer itself, on a procedural sphere scene.
 add_executable(follicle_render_test_scene render_test_scene.cxx)
-target_link_libraries(follicle_render_test_scene PRIVATE Follicle::vtk_widgets follicle_warnings)
+target_link_libraries(follicle_render_test_scene PRIVATE Follicle::vtkHairWidgets follicle_warnings)
 vtk_module_autoinit(TARGETS follicle_render_test_scene MODULES ${VTK_LIBRARIES})
 
 foreach(view IN ITEMS front top)

@@ -1,7 +1,7 @@
 /**
  * @file render_test_scene.cxx
  * @brief follicle_render_test_scene OUTPUT.png [VIEW] [options]: renders the sphere test scene
- * (see TestScenes.h) with follicle::renderToPng, 400 × 400, for the image tests of vtk_widgets.
+ * (see TestScenes.h) with follicle::renderToPng, 400 × 400, for the image tests of vtkHairWidgets.
  *
  * Options (defaults: flat, 2 px lines, zoom 1): --shading flat|kajiya-kay, --line-width PX,
  * --world-width W, --zoom Z, --root-to-tip F, --show-volume (a tilted ellipsoid round the sphere),

@@ -1,4 +1,4 @@
-// Tests of the lab tools in vtk_widgets: heat maps, histogram plots, .vtp strand round trips.
+// Tests of the lab tools in vtkHairWidgets: heat maps, histogram plots, .vtp strand round trips.
 // The rendering tests need an X server (run ctest under xvfb-run, see CMakeLists.txt).
 #include "vtkHairHeatMap.h"
 #include "vtkHairPlots.h"

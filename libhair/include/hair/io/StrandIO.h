@@ -2,7 +2,7 @@
 /**
  * @file StrandIO.h
  * @brief Strands in interchange formats: Cem Yuksel's cyHair `.hair` (read and write), OBJ
- * polylines and USD ASCII `.usda` BasisCurves (write). VTK `.vtp` lives in vtk_widgets
+ * polylines and USD ASCII `.usda` BasisCurves (write). VTK `.vtp` lives in vtkHairWidgets
  * (vtkHairStrandIO.h). Alembic is not packaged in Debian 12 and is not offered.
  *
  * Every writer replaces its file atomically (hair/AtomicFile.h). Strands are written in the

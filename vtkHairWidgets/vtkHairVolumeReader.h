@@ -3,6 +3,8 @@
  * @file vtkHairVolumeReader.h
  * @brief Reads and writes the scalar volumes Follicle extracts isosurfaces from.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "hair/iso/ScalarField.h"
 
 #include <vtkSmartPointer.h>
@@ -29,15 +31,15 @@ namespace follicle
  * more than one component, fewer than 2 points along an axis (not a 3D volume), or non-finite
  * values.
  */
-hair::Volume readVolumeFile(const std::string& path);
+VTKHAIRWIDGETS_EXPORT hair::Volume readVolumeFile(const std::string& path);
 
 /// The same as readVolumeFile, for a data set already in memory; @p source names it in errors.
-hair::Volume toVolume(vtkDataSet* data, const std::string& source);
+VTKHAIRWIDGETS_EXPORT hair::Volume toVolume(vtkDataSet* data, const std::string& source);
 
 /// The regular grid as VTK image data with its values as the point scalars "values".
-vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid);
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid);
 
 /// Writes @p grid as .vti (binary XML) or .mha (MetaImage), by the extension, atomically.
 /// @throws hair::Error naming @p path when it cannot be written or the extension is unknown.
-void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path);
+VTKHAIRWIDGETS_EXPORT void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path);
 } // namespace follicle

@@ -6,6 +6,8 @@
  *
  * Rendering needs an X display like vtkHairRenderer.h (run under xvfb-run).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkSmartPointer.h>
 
 #include <cstddef>
@@ -34,14 +36,15 @@ struct Histogram
 };
 
 /// The histograms of @p statistics: strand length, root angle to the normal, curvature.
-std::vector<Histogram> statisticsHistograms(const hair::GroomStatistics& statistics);
+VTKHAIRWIDGETS_EXPORT std::vector<Histogram> statisticsHistograms(
+  const hair::GroomStatistics& statistics);
 
 /// A bar chart of @p histogram (bin centres on x, counts on y), for any vtkContextView.
-vtkSmartPointer<vtkChartXY> makeHistogramChart(const Histogram& histogram);
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkChartXY> makeHistogramChart(const Histogram& histogram);
 
 /// The chart rendered off-screen, @p width × @p height RGB, rows bottom-up.
 /// @throws hair::Error without an X display or for a size ≤ 0.
-vtkSmartPointer<vtkImageData> renderHistogram(const Histogram& histogram,
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> renderHistogram(const Histogram& histogram,
   int width = 640,
   int height = 400);
 
@@ -50,7 +53,8 @@ vtkSmartPointer<vtkImageData> renderHistogram(const Histogram& histogram,
  * atomically; returns the paths written.
  * @throws hair::Error naming the folder or file on failure.
  */
-std::vector<std::string> writeStatisticsPlots(const hair::GroomStatistics& statistics,
+VTKHAIRWIDGETS_EXPORT std::vector<std::string> writeStatisticsPlots(
+  const hair::GroomStatistics& statistics,
   const std::string& folder,
   int width = 640,
   int height = 400);

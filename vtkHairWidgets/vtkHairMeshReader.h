@@ -3,6 +3,8 @@
  * @file vtkHairMeshReader.h
  * @brief Reads a surface mesh file of any format Follicle accepts into a hair::PolygonSoup.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "hair/surface/PolygonSoup.h"
 
 #include <string>
@@ -26,5 +28,5 @@ namespace follicle
  * @throws hair::Error "<path>: <problem>" for a missing file, an unknown extension, a reader
  * error, a malformed or truncated file, an out-of-range index or an empty result.
  */
-hair::PolygonSoup readMeshFile(const std::string& path);
+VTKHAIRWIDGETS_EXPORT hair::PolygonSoup readMeshFile(const std::string& path);
 } // namespace follicle

@@ -11,10 +11,12 @@
  * - mouse motion without a button: HoverEvent (to move the brush circle).
  * The events carry the display position, int[2], origin at the bottom left.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 
-class vtkHairBrushInteractorStyle : public vtkInteractorStyleTrackballCamera
+class VTKHAIRWIDGETS_EXPORT vtkHairBrushInteractorStyle : public vtkInteractorStyleTrackballCamera
 {
 public:
   static vtkHairBrushInteractorStyle* New();

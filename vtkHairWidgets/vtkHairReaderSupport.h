@@ -3,7 +3,7 @@
  * @file vtkHairReaderSupport.h
  * @brief What Follicle's VTK-based readers share: an observer that turns VTK's error events
  * into one line for a hair::Error, and the lower-case extension that picks a reader.
- * Internal to vtk_widgets (included by the .cxx files only).
+ * Internal to vtkHairWidgets (included by the .cxx files only).
  */
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>

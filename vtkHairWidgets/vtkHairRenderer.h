@@ -7,6 +7,8 @@
  * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without
  * DISPLAY these functions throw instead of letting VTK abort.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "hair/surface/BoundingVolume.h"
 
 #include <vtkSmartPointer.h>
@@ -51,7 +53,7 @@ enum class StrandShading
 };
 
 /// "flat" or "kajiya-kay"; nothing for anything else.
-std::optional<StrandShading> parseStrandShading(const std::string& name);
+VTKHAIRWIDGETS_EXPORT std::optional<StrandShading> parseStrandShading(const std::string& name);
 
 struct RenderOptions
 {
@@ -95,21 +97,23 @@ struct RenderExtras
  * the u = 0/1 seam of a wrapping mapping interpolate u backwards across the whole map and show
  * a smeared strip there. Acceptable for a preview; growth uses the per-face, unwrapped UVs.
  */
-std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
+VTKHAIRWIDGETS_EXPORT std::vector<glm::vec2> surfaceTextureCoordinates(
+  const hair::TriangleMesh& mesh,
   const hair::ResolvedMapping& mapping);
 
 /// @p image (display values in [0, 1]; one channel is shown grey) as an 8-bit RGB
 /// vtkImageData; rows are bottom-up in both, so texture v = 0 is row 0 as in libhair.
-vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image);
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image);
 
 /// The unit sphere mapped onto @p volume (x → centre + axes · (radii ∘ x)), 32 × 16 facets.
-vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume);
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkPolyData> volumeWireframe(
+  const hair::BoundingVolume& volume);
 
 /**
  * Renders @p window once and returns a copy of its back buffer as RGB, rows bottom-up.
  * @p window should be off-screen with multisampling off, so pixels are stable for tests.
  */
-vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
 
 /**
  * Renders @p surface (smooth shaded, skin coloured, or textured) and @p groom (lines in their
@@ -122,14 +126,14 @@ vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
  * world width < 0, root-to-tip outside [0, 1], surface UVs not one per vertex) or no X
  * display.
  */
-vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
   const RenderExtras& extras = {});
 
 /// Writes @p image as an 8-bit PNG through a temporary sibling renamed over @p pngPath
 /// (hair/AtomicFile.h). @throws hair::Error naming the file when it cannot be written.
-void writePngAtomically(vtkImageData* image, const std::string& pngPath);
+VTKHAIRWIDGETS_EXPORT void writePngAtomically(vtkImageData* image, const std::string& pngPath);
 
 /**
  * renderToImage(), written to @p pngPath as an 8-bit RGB PNG. The image goes to a temporary
@@ -137,7 +141,7 @@ void writePngAtomically(vtkImageData* image, const std::string& pngPath);
  * a half-written file.
  * @throws hair::Error as renderToImage(), or when the file cannot be written.
  */
-void renderToPng(const hair::TriangleMesh& surface,
+VTKHAIRWIDGETS_EXPORT void renderToPng(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
   const std::string& pngPath,

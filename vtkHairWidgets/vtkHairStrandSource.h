@@ -25,6 +25,8 @@
  * still referenced elsewhere, e.g. by a shallow copy, are replaced by fresh ones, so kept copies
  * never change.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkPolyDataAlgorithm.h>
 
 #include <cstddef>
@@ -37,7 +39,7 @@ namespace hair
 class Groom;
 }
 
-class vtkHairStrandSource : public vtkPolyDataAlgorithm
+class VTKHAIRWIDGETS_EXPORT vtkHairStrandSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkHairStrandSource* New();

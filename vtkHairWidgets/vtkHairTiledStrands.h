@@ -14,6 +14,8 @@
  * Every chunk actor takes the shading and width of GetAppearance() (call AppearanceChanged()
  * after changing it).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "vtkHairStrandActor.h" // for GetAppearance
 
 #include <vtkObject.h>
@@ -31,7 +33,7 @@ namespace hair
 class Groom;
 }
 
-class vtkHairTiledStrands : public vtkObject
+class VTKHAIRWIDGETS_EXPORT vtkHairTiledStrands : public vtkObject
 {
 public:
   static vtkHairTiledStrands* New();

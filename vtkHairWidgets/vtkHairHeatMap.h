@@ -8,6 +8,8 @@
  * actor, its lookup table and the legend; add both actors to a renderer.
  * Off-screen rendering needs an X display like vtkHairRenderer.h (run under xvfb-run).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -47,10 +49,12 @@ struct HeatMapScale
 };
 
 /// The per-face values of @p metric in @p report (shape #F; NaN for degenerate faces).
-std::vector<float> heatMapValues(const hair::DistortionReport& report, HeatMapMetric metric);
+VTKHAIRWIDGETS_EXPORT std::vector<float> heatMapValues(const hair::DistortionReport& report,
+  HeatMapMetric metric);
 
 /// The scale that suits @p metric for @p report: ranges from its 95th percentiles.
-HeatMapScale heatMapScale(const hair::DistortionReport& report, HeatMapMetric metric);
+VTKHAIRWIDGETS_EXPORT HeatMapScale heatMapScale(const hair::DistortionReport& report,
+  HeatMapMetric metric);
 
 /// What a view needs to show a heat map: the coloured surface, the shared lookup table (NaN
 /// faces grey), and the legend (a vtkScalarBarActor on the right).
@@ -65,7 +69,7 @@ struct HeatMapScene
  * The actors showing @p faceValues (one per face of @p mesh) on @p mesh with @p scale.
  * @throws hair::Error when faceValues.size() differs from the number of faces.
  */
-HeatMapScene makeHeatMapScene(const hair::TriangleMesh& mesh,
+VTKHAIRWIDGETS_EXPORT HeatMapScene makeHeatMapScene(const hair::TriangleMesh& mesh,
   const std::vector<float>& faceValues,
   const HeatMapScale& scale);
 
@@ -84,19 +88,19 @@ struct HeatMapOptions
  * options.view; returns RGB rows bottom-up.
  * @throws hair::Error for bad options or no X display.
  */
-vtkSmartPointer<vtkImageData> renderHeatMap(const hair::TriangleMesh& mesh,
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> renderHeatMap(const hair::TriangleMesh& mesh,
   const std::vector<float>& faceValues,
   const HeatMapScale& scale,
   const HeatMapOptions& options);
 
 /// renderHeatMap() of options.metric in @p report, written atomically to @p pngPath.
-void renderHeatMapToPng(const hair::TriangleMesh& mesh,
+VTKHAIRWIDGETS_EXPORT void renderHeatMapToPng(const hair::TriangleMesh& mesh,
   const hair::DistortionReport& report,
   const HeatMapOptions& options,
   const std::string& pngPath);
 
 /// renderHeatMap() of any per-face values, written atomically to @p pngPath.
-void renderHeatMapToPng(const hair::TriangleMesh& mesh,
+VTKHAIRWIDGETS_EXPORT void renderHeatMapToPng(const hair::TriangleMesh& mesh,
   const std::vector<float>& faceValues,
   const HeatMapScale& scale,
   const HeatMapOptions& options,

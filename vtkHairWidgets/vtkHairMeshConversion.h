@@ -5,6 +5,8 @@
  *
  * libhair knows nothing of VTK; these are the only places where its meshes cross over.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "hair/surface/PolygonSoup.h"
 #include "hair/surface/TriangleMesh.h"
 
@@ -21,7 +23,7 @@ namespace follicle
  * mesh has them, point normals ("Normals", set as the active normals) and UVs ("UV", set as the
  * active texture coordinates). Face indices are not checked: validate the mesh first.
  */
-vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh);
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh);
 
 /**
  * A polygon soup from @p polyData: its points, its polygons, and its triangle strips split into
@@ -30,5 +32,6 @@ vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh);
  * components) are copied if present. @p source names the soup in later error messages.
  * @throws hair::Error for a null input or one with more points than 32-bit indices address.
  */
-hair::PolygonSoup toPolygonSoup(vtkPolyData* polyData, const std::string& source = {});
+VTKHAIRWIDGETS_EXPORT hair::PolygonSoup toPolygonSoup(vtkPolyData* polyData,
+  const std::string& source = {});
 } // namespace follicle

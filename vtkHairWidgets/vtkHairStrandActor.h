@@ -33,16 +33,18 @@
  *
  * When the width exceeds the driver's maximum line width VTK 9.1 draws quads from a geometry
  * shader; the actor's shaders pass their varyings through it (the .glsl files of
- * vtk_widgets/shaders, compiled into the library).
+ * vtkHairWidgets/shaders, compiled into the library).
  *
  * Colours are display values and are shaded as they are (like VTK's own lighting).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkOpenGLActor.h>
 #include <vtkWeakPointer.h> // for AppliedMapper
 
 class vtkPolyDataMapper;
 
-class vtkHairStrandActor : public vtkOpenGLActor
+class VTKHAIRWIDGETS_EXPORT vtkHairStrandActor : public vtkOpenGLActor
 {
 public:
   static vtkHairStrandActor* New();

@@ -4,6 +4,8 @@
  * @brief Strands as VTK XML PolyData (`.vtp`), written with every array and read back for
  * statistics; and reading any strand file Follicle writes (`.vtp`, cyHair `.hair`).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "hair/growth/Groom.h"
 
 #include <string>
@@ -16,7 +18,7 @@ namespace follicle
  * Texel (unsigned int; 4294967295 for single strands) and StrandColour (float RGB, exact).
  * @throws hair::Error naming @p path when it cannot be written.
  */
-void writeStrandsVtp(const hair::Groom& groom, const std::string& path);
+VTKHAIRWIDGETS_EXPORT void writeStrandsVtp(const hair::Groom& groom, const std::string& path);
 
 /**
  * Reads polylines from a `.vtp` file into a groom of one tile, every polyline one strand:
@@ -25,15 +27,17 @@ void writeStrandsVtp(const hair::Groom& groom, const std::string& path);
  * @throws hair::Error "<path>: <problem>" for a missing or unreadable file, no polylines, or
  * polylines of different point counts.
  */
-hair::Groom readStrandsVtp(const std::string& path);
+VTKHAIRWIDGETS_EXPORT hair::Groom readStrandsVtp(const std::string& path);
 
 /// readStrandsVtp() for `.vtp`, hair::readCyHair() for `.hair`; hair::Error for other extensions.
-hair::Groom readStrandFile(const std::string& path);
+VTKHAIRWIDGETS_EXPORT hair::Groom readStrandFile(const std::string& path);
 
 /**
  * Writes strands in the format the extension of @p path names: `.vtp`, `.hair` (cyHair), `.obj`
  * (polylines) or `.usda` (USD BasisCurves), with strand width @p width (cyHair, USD).
  * @throws hair::Error for another extension or a failed write.
  */
-void writeStrandFile(const hair::Groom& groom, const std::string& path, float width = 0.01f);
+VTKHAIRWIDGETS_EXPORT void writeStrandFile(const hair::Groom& groom,
+  const std::string& path,
+  float width = 0.01f);
 } // namespace follicle

@@ -9,6 +9,8 @@
  * walk over every cell. The surface's cell ids are the mesh's face indices (toPolyData keeps
  * the order). Strands and helpers are never picked.
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
 
@@ -17,7 +19,7 @@ class vtkCellPicker;
 class vtkRenderer;
 class vtkStaticCellLocator;
 
-class vtkHairBrushPicker : public vtkObject
+class VTKHAIRWIDGETS_EXPORT vtkHairBrushPicker : public vtkObject
 {
 public:
   static vtkHairBrushPicker* New();
