@@ -31,6 +31,7 @@ set(classes
 
 # Free functions (namespace follicle), public.
 set(function_files
+  FileExtension
   vtkHairHeatMap
   vtkHairMeshConversion
   vtkHairMeshReader
@@ -42,16 +43,25 @@ set(sources ${function_files})
 list(TRANSFORM sources APPEND .cxx)
 set(headers ${function_files})
 list(TRANSFORM headers APPEND .h)
-list(APPEND headers vtkHairReaderSupport.h)
+
+# Private: the implementation's own helpers, not on the module's include path (so nothing
+# outside the module includes them) and never installed.
+set(private_sources
+  private/MeshFileChecks.cxx)
+set(private_headers
+  private/MeshFileChecks.h
+  private/VtkErrorCollector.h
+  ${shader_header})
 
 vtk_module_add_module(Follicle::vtkHairWidgets
   # One library inside each program, as before: nothing to install or to find at run time.
   FORCE_STATIC
   CLASSES ${classes}
-  SOURCES ${sources}
+  SOURCES ${sources} ${private_sources}
   HEADERS ${headers}
-  PRIVATE_HEADERS ${shader_header})
-vtk_module_include(Follicle::vtkHairWidgets PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_include(Follicle::vtkHairWidgets
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private ${CMAKE_CURRENT_BINARY_DIR}/generated)
 vtk_module_link(Follicle::vtkHairWidgets PUBLIC Follicle::hair)
 # VTK's headers do not build cleanly with our warning set. The VTK:: targets are imported, so
 # their include directories reach this target and its consumers as SYSTEM (-isystem) and

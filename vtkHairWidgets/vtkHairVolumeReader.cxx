@@ -1,5 +1,7 @@
 #include "vtkHairVolumeReader.h"
-#include "vtkHairReaderSupport.h"
+
+#include "FileExtension.h"
+#include "VtkErrorCollector.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
@@ -36,8 +38,6 @@ namespace follicle
 {
 namespace
 {
-using readers::ErrorCollector;
-using readers::lowerExtension;
 
 vtkDataArray* fieldArray(vtkDataSet* data, const std::string& source)
 {
@@ -222,7 +222,7 @@ hair::Volume readVolumeFile(const std::string& path)
     throw hair::Error(path + ": unknown volume format '" + extension +
       "' (Follicle reads .vti, .mha, .mhd and .vts)");
   }
-  ErrorCollector errors;
+  VtkErrorCollector errors;
   errors.observe(reader);
   errors.observe(reader->GetExecutive());
   reader->Update();
@@ -264,7 +264,7 @@ void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path)
     writer->SetFileName(temporary.string().c_str());
     writer->SetInputData(image);
     writer->SetDataModeToBinary();
-    ErrorCollector errors;
+    VtkErrorCollector errors;
     errors.observe(writer);
     if (writer->Write() == 0 || errors.failed())
     {
@@ -281,7 +281,7 @@ void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path)
     writer->SetFileName(path.c_str());
     writer->SetCompression(false);
     writer->SetInputData(image);
-    ErrorCollector errors;
+    VtkErrorCollector errors;
     errors.observe(writer);
     writer->Write();
     if (errors.failed() || !std::filesystem::exists(path))

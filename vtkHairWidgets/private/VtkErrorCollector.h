@@ -1,9 +1,8 @@
 #pragma once
 /**
- * @file vtkHairReaderSupport.h
- * @brief What Follicle's VTK-based readers share: an observer that turns VTK's error events
- * into one line for a hair::Error, and the lower-case extension that picks a reader.
- * Internal to vtkHairWidgets (included by the .cxx files only).
+ * @file VtkErrorCollector.h
+ * @brief Turns the error events of VTK objects into one line for a hair::Error. Private to
+ * vtkHairWidgets: its readers and writers observe the VTK objects they run with it.
  */
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -12,20 +11,19 @@
 
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
 #include <string>
 
-namespace follicle::readers
+namespace follicle
 {
 /// Collects the first error message reported by the objects it observes.
-class ErrorCollector
+class VtkErrorCollector
 {
 public:
   void observe(vtkObject* object)
   {
     auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
     callback->SetClientData(this);
-    callback->SetCallback(&ErrorCollector::onError);
+    callback->SetCallback(&VtkErrorCollector::onError);
     // Observing the event also keeps VTK from printing it: the message ends up in our
     // exception instead of on stderr.
     object->AddObserver(vtkCommand::ErrorEvent, callback);
@@ -36,7 +34,7 @@ public:
 private:
   static void onError(vtkObject*, unsigned long, void* clientData, void* callData)
   {
-    auto* self = static_cast<ErrorCollector*>(clientData);
+    auto* self = static_cast<VtkErrorCollector*>(clientData);
     if (self->failed_)
     {
       return;
@@ -57,15 +55,4 @@ private:
   bool failed_ = false;
   std::string message_;
 };
-
-/// The extension of @p path in lower case, with its dot (".vtp"), or empty.
-inline std::string lowerExtension(const std::string& path)
-{
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(),
-    extension.end(),
-    extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-} // namespace follicle::readers
+} // namespace follicle
