@@ -31,14 +31,18 @@ set(classes
 
 # Free functions (namespace follicle), public.
 set(function_files
-  FileExtension
-  vtkHairHeatMap
-  vtkHairMeshConversion
-  vtkHairMeshReader
-  vtkHairPlots
-  vtkHairRenderer
-  vtkHairStrandIO
-  vtkHairVolumeReader)
+  FileExtension     # lowerExtension: the extension that picks a reader or writer
+  GroomRendering    # renderToImage / renderToPng: a groom on its surface, off-screen
+  HeatMap           # per-face values (distortion, density) on the surface with a legend
+  MeshConversion    # hair::TriangleMesh / PolygonSoup <-> vtkPolyData
+  MeshFiles         # readMeshFile: .obj .ply .stl .vtp .off -> hair::PolygonSoup
+  OffscreenRender   # captureImage: a render window's pixels
+  PngFile           # writePngAtomically
+  StatisticsPlots   # strand statistics as histogram charts
+  StrandFiles       # strands to and from .vtp, .hair, .obj, .usda
+  SurfaceTexture    # a style map shown on the surface
+  VolumeFiles       # scalar volumes (.vti .mha .mhd .vts) <-> hair::Volume
+  VolumeWireframe)  # the collision ellipsoid as polygons
 set(sources ${function_files})
 list(TRANSFORM sources APPEND .cxx)
 set(headers ${function_files})

@@ -14,8 +14,8 @@
 #include "hair/surface/MeshPreparation.h"
 #include "hair/surface/ParametricSurface.h"
 
-#include "vtkHairHeatMap.h"
-#include "vtkHairMeshReader.h"
+#include "HeatMap.h"
+#include "MeshFiles.h"
 
 #include <chrono>
 #include <cmath>

@@ -10,7 +10,8 @@
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
-#include "vtkHairRenderer.h"
+#include "GroomRendering.h"
+#include "SurfaceTexture.h"
 #include "vtkHairStrandSource.h"
 
 #include <vtkNew.h>

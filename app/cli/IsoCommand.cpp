@@ -8,8 +8,8 @@
 #include "hair/iso/Isosurface.h"
 #include "hair/surface/MeshTopology.h"
 
-#include "vtkHairMeshConversion.h"
-#include "vtkHairVolumeReader.h"
+#include "MeshConversion.h"
+#include "VolumeFiles.h"
 
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>

@@ -9,9 +9,9 @@
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
-#include "vtkHairHeatMap.h"
-#include "vtkHairPlots.h"
-#include "vtkHairStrandIO.h"
+#include "HeatMap.h"
+#include "StatisticsPlots.h"
+#include "StrandFiles.h"
 
 #include <chrono>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "SurfaceSource.h"
 
-#include "vtkHairMeshReader.h"
-#include "vtkHairVolumeReader.h"
+#include "MeshFiles.h"
+#include "VolumeFiles.h"
 
 #include "hair/iso/Isosurface.h"
 

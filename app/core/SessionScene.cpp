@@ -1,8 +1,10 @@
 #include "SessionScene.h"
 
+#include "HeatMap.h"
+#include "MeshConversion.h"
+#include "SurfaceTexture.h"
+#include "VolumeWireframe.h"
 #include "vtkHairBrushPicker.h"
-#include "vtkHairHeatMap.h"
-#include "vtkHairMeshConversion.h"
 #include "vtkHairStrandActor.h"
 #include "vtkHairTiledStrands.h"
 

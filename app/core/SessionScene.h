@@ -6,7 +6,7 @@
  */
 #include "StylingSession.h"
 
-#include "vtkHairRenderer.h"
+#include "GroomRendering.h"
 
 #include <vtkSmartPointer.h>
 

@@ -5,8 +5,8 @@
 
 #include "hair/iso/Isosurface.h"
 
-#include "vtkHairMeshReader.h"
-#include "vtkHairVolumeReader.h"
+#include "MeshFiles.h"
+#include "VolumeFiles.h"
 
 #include <glm/geometric.hpp>
 

@@ -7,8 +7,8 @@
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
 
+#include "VolumeFiles.h"
 #include "vtkHairStrandSource.h"
-#include "vtkHairVolumeReader.h"
 
 #include "hair/io/StyleIO.h"
 #include "hair/iso/ScalarField.h"

@@ -1,6 +1,6 @@
 #include "StatisticsPanel.h"
 
-#include "vtkHairPlots.h"
+#include "StatisticsPlots.h"
 
 #include <QElapsedTimer>
 #include <QLabel>

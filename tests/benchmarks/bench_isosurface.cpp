@@ -5,7 +5,7 @@
 #include "hair/iso/Isosurface.h"
 #include "hair/iso/ScalarField.h"
 
-#include "vtkHairVolumeReader.h"
+#include "VolumeFiles.h"
 
 #include "ProlateShell.h"
 

@@ -4,7 +4,7 @@
 //              grid (.vts), its θ seam duplicated, with a smooth bump in the wall; iso 0.5
 //   flat       a 2D image (16 x 16 x 1), which is no volume
 //   empty      a 3D image without point data
-#include "vtkHairVolumeReader.h"
+#include "VolumeFiles.h"
 
 #include "hair/core/Error.h"
 

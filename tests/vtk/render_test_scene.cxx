@@ -8,9 +8,9 @@
  * --texture-surface (a checker map on the sphere's own UVs), --small-line-driver (emulate a
  * driver whose widest line is 1 pixel, so VTK draws wide lines with its geometry shader).
  */
+#include "GroomRendering.h"
 #include "SmallLineWidthWindow.h"
 #include "TestScenes.h"
-#include "vtkHairRenderer.h"
 
 #include "hair/core/Error.h"
 #include "hair/style/Image.h"

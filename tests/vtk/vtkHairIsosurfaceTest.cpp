@@ -1,7 +1,7 @@
 // Volumes read through VTK, and Follicle's isosurfaces beside VTK's own (vtkMarchingCubes,
 // vtkContourFilter) on fields whose trilinear topology is known, and on curved hexahedra.
-#include "vtkHairMeshConversion.h"
-#include "vtkHairVolumeReader.h"
+#include "MeshConversion.h"
+#include "VolumeFiles.h"
 
 #include "hair/core/Error.h"
 #include "hair/iso/Isosurface.h"

@@ -1,8 +1,8 @@
 // Tests of the lab tools in vtkHairWidgets: heat maps, histogram plots, .vtp strand round trips.
 // The rendering tests need an X server (run ctest under xvfb-run, see CMakeLists.txt).
-#include "vtkHairHeatMap.h"
-#include "vtkHairPlots.h"
-#include "vtkHairStrandIO.h"
+#include "HeatMap.h"
+#include "StatisticsPlots.h"
+#include "StrandFiles.h"
 
 #include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"

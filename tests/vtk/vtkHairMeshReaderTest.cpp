@@ -1,4 +1,4 @@
-#include "vtkHairMeshReader.h"
+#include "MeshFiles.h"
 
 #include "hair/core/Error.h"
 

@@ -1,9 +1,10 @@
 // vtkHairStrandActor: flat and Kajiya-Kay strands, the wide-line (geometry shader) path, world
 // widths. These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".
 #include "vtkHairStrandActor.h"
+#include "GroomRendering.h"
+#include "OffscreenRender.h"
 #include "SmallLineWidthWindow.h"
 #include "TestScenes.h"
-#include "vtkHairRenderer.h"
 #include "vtkHairStrandSource.h"
 
 #include <gtest/gtest.h>

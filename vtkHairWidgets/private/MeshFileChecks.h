@@ -2,7 +2,7 @@
 /**
  * @file MeshFileChecks.h
  * @brief Checks of PLY and OBJ files before VTK's readers see them. Private to vtkHairWidgets
- * (vtkHairMeshReader runs them).
+ * (MeshFiles.cxx runs them).
  *
  * vtkPLYReader 9.1 crashes (segfault or double free) on a header without end_header, a file
  * without a vertex element or a truncated body; vtkOBJReader reads a malformed number as 0

@@ -3,7 +3,7 @@
  * @file StrandIO.h
  * @brief Strands in interchange formats: Cem Yuksel's cyHair `.hair` (read and write), OBJ
  * polylines and USD ASCII `.usda` BasisCurves (write). VTK `.vtp` lives in vtkHairWidgets
- * (vtkHairStrandIO.h). Alembic is not packaged in Debian 12 and is not offered.
+ * (StrandFiles.h). Alembic is not packaged in Debian 12 and is not offered.
  *
  * Every writer replaces its file atomically (hair/AtomicFile.h). Strands are written in the
  * groom's order: tile by tile, the single strands last.

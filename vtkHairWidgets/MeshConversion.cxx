@@ -1,4 +1,4 @@
-#include "vtkHairMeshConversion.h"
+#include "MeshConversion.h"
 
 #include "hair/core/Error.h"
 

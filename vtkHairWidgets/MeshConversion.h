@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file vtkHairMeshConversion.h
+ * @file MeshConversion.h
  * @brief Conversions between libhair's meshes and vtkPolyData.
  *
  * libhair knows nothing of VTK; these are the only places where its meshes cross over.

@@ -1,25 +1,22 @@
-#include "vtkHairRenderer.h"
+#include "GroomRendering.h"
 
-#include "vtkHairMeshConversion.h"
+#include "MeshConversion.h"
+#include "OffscreenRender.h"
+#include "PngFile.h"
+#include "SurfaceTexture.h"
+#include "VolumeWireframe.h"
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
 #include "hair/core/Error.h"
 #include "hair/growth/Groom.h"
-#include "hair/io/AtomicFile.h"
-#include "hair/mapping/Mapping.h"
 #include "hair/style/Image.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
-#include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkMath.h>
-#include <vtkMatrix4x4.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -27,20 +24,11 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkTexture.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
-
-#include <glm/mat3x3.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <system_error>
 
 namespace follicle
 {
@@ -133,54 +121,6 @@ void addBounds(vtkPolyData* data, double bounds[6], bool& any)
 }
 } // namespace
 
-vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image)
-{
-  auto data = vtkSmartPointer<vtkImageData>::New();
-  data->SetDimensions(image.width(), image.height(), 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* out = static_cast<unsigned char*>(data->GetScalarPointer());
-  const int channels = image.channels();
-  for (int y = 0; y < image.height(); ++y)
-  {
-    for (int x = 0; x < image.width(); ++x)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const float value = image.at(x, y, channels >= 3 ? c : 0);
-        const float clamped = std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
-        *out++ = static_cast<unsigned char>(std::lround(clamped * 255.0f));
-      }
-    }
-  }
-  return data;
-}
-
-vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume)
-{
-  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(32);
-  sphere->SetPhiResolution(16);
-  auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      // glm is column-major: axes[column] is the unit axis that radii[column] scales.
-      matrix->SetElement(row, column, volume.axes[column][row] * volume.radii[column]);
-    }
-    matrix->SetElement(row, 3, volume.centre[row]);
-  }
-  auto transform = vtkSmartPointer<vtkTransform>::New();
-  transform->SetMatrix(matrix);
-  auto filter = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
-  filter->SetInputConnection(sphere->GetOutputPort());
-  filter->SetTransform(transform);
-  filter->Update();
-  vtkSmartPointer<vtkPolyData> output = filter->GetOutput();
-  return output;
-}
-
 std::optional<StrandShading> parseStrandShading(const std::string& name)
 {
   if (name == "flat")
@@ -192,23 +132,6 @@ std::optional<StrandShading> parseStrandShading(const std::string& name)
     return StrandShading::KajiyaKay;
   }
   return std::nullopt;
-}
-
-std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
-  const hair::ResolvedMapping& mapping)
-{
-  if (mapping.kind == hair::MappingKind::ExplicitUV ||
-    mapping.kind == hair::MappingKind::Parametric)
-  {
-    return mesh.hasUVs() ? mesh.uvs : std::vector<glm::vec2>{};
-  }
-  std::vector<glm::vec2> uvs;
-  uvs.reserve(mesh.positions.size());
-  for (const glm::vec3& p : mesh.positions)
-  {
-    uvs.push_back(mapping.map(p));
-  }
-  return uvs;
 }
 
 vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
@@ -349,41 +272,6 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   window->SetSize(options.width, options.height);
   window->AddRenderer(renderer);
   return captureImage(window);
-}
-
-vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window)
-{
-  window->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-
-void writePngAtomically(vtkImageData* image, const std::string& pngPath)
-{
-  const std::filesystem::path temporary = hair::temporarySiblingPath(pngPath);
-  bool failed = false;
-  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
-  callback->SetClientData(&failed);
-  callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void*)
-    { *static_cast<bool*>(clientData) = true; });
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->AddObserver(vtkCommand::ErrorEvent, callback);
-  writer->SetInputData(image);
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  std::error_code ec;
-  if (failed || writer->GetErrorCode() != 0 || !std::filesystem::exists(temporary, ec))
-  {
-    std::filesystem::remove(temporary, ec);
-    throw hair::Error(pngPath + ": cannot write the PNG");
-  }
-  hair::replaceWithTemporary(temporary, pngPath);
 }
 
 void renderToPng(const hair::TriangleMesh& surface,

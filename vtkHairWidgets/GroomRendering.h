@@ -1,11 +1,11 @@
 #pragma once
 /**
- * @file vtkHairRenderer.h
+ * @file GroomRendering.h
  * @brief Off-screen rendering of a groom on its surface, for the command-line tool and tests.
  *
  * Debian's VTK 9.1 is built for X only: even off-screen rendering needs an X server, so run
  * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without
- * DISPLAY these functions throw instead of letting VTK abort.
+ * DISPLAY these functions throw instead of letting VTK abort (OffscreenRender.h).
  */
 #include "vtkHairWidgetsModule.h" // for export macro
 
@@ -13,7 +13,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include <glm/vec2.hpp>
+#include <glm/vec2.hpp> // for RenderExtras::surfaceUVs
 
 #include <array>
 #include <optional>
@@ -21,19 +21,26 @@
 #include <vector>
 
 class vtkImageData;
-class vtkPolyData;
-class vtkRenderWindow;
 
 namespace hair
 {
 class Groom;
 class Image;
-struct ResolvedMapping;
 struct TriangleMesh;
 } // namespace hair
 
 namespace follicle
 {
+/// How strands are shaded.
+enum class StrandShading
+{
+  Flat,     ///< unlit, each strand in its colour (VTK's own lines)
+  KajiyaKay ///< Kajiya-Kay lit by a headlight and a key light (vtkHairStrandActor)
+};
+
+/// "flat" or "kajiya-kay"; nothing for anything else.
+VTKHAIRWIDGETS_EXPORT std::optional<StrandShading> parseStrandShading(const std::string& name);
+
 /**
  * @brief What renderToImage() and renderToPng() draw, and how.
  *
@@ -46,15 +53,6 @@ namespace follicle
  * Y is up in every view but "top". The camera frames the bounding box of everything drawn,
  * centred on its centre; zoom > 1 then moves in (VTK's vtkCamera::Zoom).
  */
-enum class StrandShading
-{
-  Flat,     ///< unlit, each strand in its colour (VTK's own lines)
-  KajiyaKay ///< Kajiya-Kay lit by a headlight and a key light (vtkHairStrandActor)
-};
-
-/// "flat" or "kajiya-kay"; nothing for anything else.
-VTKHAIRWIDGETS_EXPORT std::optional<StrandShading> parseStrandShading(const std::string& name);
-
 struct RenderOptions
 {
   int width = 800;
@@ -86,34 +84,10 @@ struct RenderExtras
   /// A map to paint on the surface (the colour map: display RGB in [0, 1], row 0 at v = 0).
   /// Not owned; must outlive the call.
   const hair::Image* surfaceTexture = nullptr;
-  /// Its texture coordinates, one per surface vertex (see surfaceTextureCoordinates()).
+  /// Its texture coordinates, one per surface vertex (surfaceTextureCoordinates() of
+  /// SurfaceTexture.h).
   std::vector<glm::vec2> surfaceUVs;
 };
-
-/**
- * Per-vertex texture coordinates of @p mesh under @p mapping, to show a map on the surface:
- * the mesh's own UVs for explicit-UV and parametric mappings (empty if it has none), the
- * mapping's (u, v) for cylindrical and spherical ones. Per vertex, not per face: faces across
- * the u = 0/1 seam of a wrapping mapping interpolate u backwards across the whole map and show
- * a smeared strip there. Acceptable for a preview; growth uses the per-face, unwrapped UVs.
- */
-VTKHAIRWIDGETS_EXPORT std::vector<glm::vec2> surfaceTextureCoordinates(
-  const hair::TriangleMesh& mesh,
-  const hair::ResolvedMapping& mapping);
-
-/// @p image (display values in [0, 1]; one channel is shown grey) as an 8-bit RGB
-/// vtkImageData; rows are bottom-up in both, so texture v = 0 is row 0 as in libhair.
-VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image);
-
-/// The unit sphere mapped onto @p volume (x → centre + axes · (radii ∘ x)), 32 × 16 facets.
-VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkPolyData> volumeWireframe(
-  const hair::BoundingVolume& volume);
-
-/**
- * Renders @p window once and returns a copy of its back buffer as RGB, rows bottom-up.
- * @p window should be off-screen with multisampling off, so pixels are stable for tests.
- */
-VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
 
 /**
  * Renders @p surface (smooth shaded, skin coloured, or textured) and @p groom (lines in their
@@ -131,14 +105,10 @@ VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> renderToImage(const hair::Tr
   const RenderOptions& options,
   const RenderExtras& extras = {});
 
-/// Writes @p image as an 8-bit PNG through a temporary sibling renamed over @p pngPath
-/// (hair/AtomicFile.h). @throws hair::Error naming the file when it cannot be written.
-VTKHAIRWIDGETS_EXPORT void writePngAtomically(vtkImageData* image, const std::string& pngPath);
-
 /**
  * renderToImage(), written to @p pngPath as an 8-bit RGB PNG. The image goes to a temporary
- * sibling first and is then renamed over @p pngPath (hair/AtomicFile.h), so a reader never sees
- * a half-written file.
+ * sibling first and is then renamed over @p pngPath (hair/io/AtomicFile.h), so a reader never
+ * sees a half-written file.
  * @throws hair::Error as renderToImage(), or when the file cannot be written.
  */
 VTKHAIRWIDGETS_EXPORT void renderToPng(const hair::TriangleMesh& surface,

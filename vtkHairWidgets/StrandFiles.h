@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file vtkHairStrandIO.h
+ * @file StrandFiles.h
  * @brief Strands as VTK XML PolyData (`.vtp`), written with every array and read back for
  * statistics; and reading any strand file Follicle writes (`.vtp`, cyHair `.hair`).
  */

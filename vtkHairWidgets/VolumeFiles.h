@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file vtkHairVolumeReader.h
+ * @file VolumeFiles.h
  * @brief Reads and writes the scalar volumes Follicle extracts isosurfaces from.
  */
 #include "vtkHairWidgetsModule.h" // for export macro

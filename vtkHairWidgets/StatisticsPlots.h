@@ -1,10 +1,10 @@
 #pragma once
 /**
- * @file vtkHairPlots.h
+ * @file StatisticsPlots.h
  * @brief Histogram plots of strand statistics with VTK's chart classes (vtkChartXY bars),
  * rendered off-screen to PNG; the application can show the same charts in a vtkContextView.
  *
- * Rendering needs an X display like vtkHairRenderer.h (run under xvfb-run).
+ * Rendering needs an X display (OffscreenRender.h; run under xvfb-run).
  */
 #include "vtkHairWidgetsModule.h" // for export macro
 

@@ -1,4 +1,4 @@
-#include "vtkHairVolumeReader.h"
+#include "VolumeFiles.h"
 
 #include "FileExtension.h"
 #include "VtkErrorCollector.h"

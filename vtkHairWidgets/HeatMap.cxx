@@ -1,7 +1,8 @@
-#include "vtkHairHeatMap.h"
+#include "HeatMap.h"
 
-#include "vtkHairMeshConversion.h"
-#include "vtkHairRenderer.h"
+#include "MeshConversion.h"
+#include "OffscreenRender.h"
+#include "PngFile.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"

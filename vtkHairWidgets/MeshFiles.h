@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file vtkHairMeshReader.h
+ * @file MeshFiles.h
  * @brief Reads a surface mesh file of any format Follicle accepts into a hair::PolygonSoup.
  */
 #include "vtkHairWidgetsModule.h" // for export macro

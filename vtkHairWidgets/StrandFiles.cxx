@@ -1,4 +1,4 @@
-#include "vtkHairStrandIO.h"
+#include "StrandFiles.h"
 
 #include "vtkHairStrandSource.h"
 

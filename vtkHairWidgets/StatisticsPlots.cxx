@@ -1,7 +1,7 @@
-#include "vtkHairPlots.h"
+#include "StatisticsPlots.h"
 
-#include "vtkHairHeatMap.h"
-#include "vtkHairRenderer.h"
+#include "OffscreenRender.h"
+#include "PngFile.h"
 
 #include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"

@@ -1,12 +1,12 @@
 #pragma once
 /**
- * @file vtkHairHeatMap.h
+ * @file HeatMap.h
  * @brief A per-face scalar (mapping distortion, achieved density) painted on the surface with
  * a colour legend: actors for a view, or an off-screen render to PNG.
  *
  * The application shows the same scene as a view mode: makeHeatMapScene() gives the surface
  * actor, its lookup table and the legend; add both actors to a renderer.
- * Off-screen rendering needs an X display like vtkHairRenderer.h (run under xvfb-run).
+ * Off-screen rendering needs an X display (OffscreenRender.h; run under xvfb-run).
  */
 #include "vtkHairWidgetsModule.h" // for export macro
 

@@ -1,4 +1,4 @@
-#include "vtkHairRenderer.h"
+#include "GroomRendering.h"
 #include "TestScenes.h"
 
 #include "hair/core/Error.h"

@@ -1,9 +1,9 @@
-#include "vtkHairMeshReader.h"
+#include "MeshFiles.h"
 
 #include "FileExtension.h"
+#include "MeshConversion.h"
 #include "MeshFileChecks.h"
 #include "VtkErrorCollector.h"
-#include "vtkHairMeshConversion.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/MeshIO.h"
