@@ -25,9 +25,12 @@ add_custom_command(OUTPUT ${shader_header}
 set(classes
   vtkHairBrushInteractorStyle
   vtkHairBrushPicker
+  vtkHairMeshReader
   vtkHairStrandActor
   vtkHairStrandSource
-  vtkHairTiledStrands)
+  vtkHairStrandWriter
+  vtkHairTiledStrands
+  vtkHairVolumeReader)
 
 # Free functions (namespace follicle), public.
 set(function_files

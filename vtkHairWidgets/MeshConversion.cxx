@@ -11,6 +11,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -65,6 +66,45 @@ vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh)
   if (mesh.hasUVs())
   {
     polyData->GetPointData()->SetTCoords(floatArray<2>(mesh.uvs, "UV"));
+  }
+  return polyData;
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const hair::PolygonSoup& soup)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(floatArray<3>(soup.positions, "Points"));
+
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(static_cast<vtkIdType>(soup.polygons.size()) + 1);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType corners = 0;
+  *offset++ = 0;
+  for (const auto& polygon : soup.polygons)
+  {
+    corners += static_cast<vtkIdType>(polygon.size());
+    *offset++ = corners;
+  }
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  connectivity->SetNumberOfTuples(corners);
+  vtkIdType* ids = connectivity->GetPointer(0);
+  for (const auto& polygon : soup.polygons)
+  {
+    ids = std::copy(polygon.begin(), polygon.end(), ids);
+  }
+  auto polygons = vtkSmartPointer<vtkCellArray>::New();
+  polygons->SetData(offsets, connectivity);
+
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetPolys(polygons);
+  if (!soup.normals.empty() && soup.normals.size() == soup.positions.size())
+  {
+    polyData->GetPointData()->SetNormals(floatArray<3>(soup.normals, "Normals"));
+  }
+  if (!soup.uvs.empty() && soup.uvs.size() == soup.positions.size())
+  {
+    polyData->GetPointData()->SetTCoords(floatArray<2>(soup.uvs, "UV"));
   }
   return polyData;
 }

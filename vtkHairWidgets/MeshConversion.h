@@ -26,6 +26,14 @@ namespace follicle
 VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkPolyData> toPolyData(const hair::TriangleMesh& mesh);
 
 /**
+ * A new vtkPolyData holding @p soup: float points, one polygon cell per polygon (in order), and
+ * point normals ("Normals") and UVs ("UV") as the active normals and texture coordinates where
+ * the soup has one per point. Indices are not checked. toPolygonSoup() of the result gives
+ * @p soup back exactly (but its source).
+ */
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkPolyData> toPolyData(const hair::PolygonSoup& soup);
+
+/**
  * A polygon soup from @p polyData: its points, its polygons, and its triangle strips split into
  * triangles (keeping their orientation; degenerate strip triangles dropped). Vertices and lines
  * are ignored. Active point normals (3 components) and texture coordinates (first 2

@@ -1,133 +1,37 @@
 #include "MeshFiles.h"
 
-#include "FileExtension.h"
 #include "MeshConversion.h"
-#include "MeshFileChecks.h"
 #include "VtkErrorCollector.h"
+#include "vtkHairMeshReader.h"
 
 #include "hair/core/Error.h"
-#include "hair/io/MeshIO.h"
 
 #include <vtkExecutive.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
-#include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
-
-#include <cmath>
-#include <cstdint>
-#include <filesystem>
-#include <string>
-#include <system_error>
 
 namespace follicle
 {
-namespace
+hair::PolygonSoup readMeshFile(const std::string& path)
 {
-template<typename Reader>
-vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
-{
+  vtkNew<vtkHairMeshReader> reader;
+  // The reader's own message says it all; keep VTK from printing it (and the executive's
+  // "returned failure") on stderr as well.
   VtkErrorCollector errors;
   errors.observe(reader);
-  // The executive reports "Algorithm ... returned failure" on itself, not on the reader.
   errors.observe(reader->GetExecutive());
   reader->SetFileName(path.c_str());
   reader->Update();
+  if (!reader->GetErrorMessage().empty())
+  {
+    throw hair::Error(reader->GetErrorMessage());
+  }
   if (errors.failed())
   {
     throw hair::Error(path + ": " + errors.message());
   }
-  vtkPolyData* output = reader->GetOutput();
-  if (!output)
-  {
-    throw hair::Error(path + ": reader produced no output");
-  }
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(output);
-  return copy;
-}
-} // namespace
-
-hair::PolygonSoup readMeshFile(const std::string& path)
-{
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-  {
-    throw hair::Error(path + ": no such file");
-  }
-  if (!std::filesystem::is_regular_file(path, ec))
-  {
-    throw hair::Error(path + ": not a regular file");
-  }
-
-  const std::string extension = lowerExtension(path);
-  hair::PolygonSoup soup;
-  if (extension == ".off")
-  {
-    soup = hair::readOff(path);
-  }
-  else
-  {
-    vtkSmartPointer<vtkPolyData> polyData;
-    if (extension == ".obj")
-    {
-      checkObj(path);
-      polyData = runReader(vtkSmartPointer<vtkOBJReader>::New().GetPointer(), path);
-    }
-    else if (extension == ".ply")
-    {
-      checkPly(path);
-      polyData = runReader(vtkSmartPointer<vtkPLYReader>::New().GetPointer(), path);
-    }
-    else if (extension == ".stl")
-    {
-      auto reader = vtkSmartPointer<vtkSTLReader>::New();
-      reader->MergingOn();
-      polyData = runReader(reader.GetPointer(), path);
-    }
-    else if (extension == ".vtp")
-    {
-      polyData = runReader(vtkSmartPointer<vtkXMLPolyDataReader>::New().GetPointer(), path);
-    }
-    else
-    {
-      throw hair::Error(path + ": unknown mesh format '" + extension +
-        "' (expected .obj, .ply, .stl, .vtp or .off)");
-    }
-    soup = toPolygonSoup(polyData, path);
-  }
-
+  hair::PolygonSoup soup = toPolygonSoup(reader->GetOutput(), path);
   soup.source = path;
-  if (soup.positions.empty())
-  {
-    throw hair::Error(path + ": no vertices");
-  }
-  if (soup.polygons.empty())
-  {
-    throw hair::Error(path + ": no polygons");
-  }
-  // VTK's readers do not check these; a bad index would crash whoever uses the soup first.
-  for (std::size_t v = 0; v < soup.positions.size(); ++v)
-  {
-    const glm::vec3& p = soup.positions[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-    {
-      throw hair::Error(path + ": vertex " + std::to_string(v) + " is not finite");
-    }
-  }
-  for (std::size_t f = 0; f < soup.polygons.size(); ++f)
-  {
-    for (std::uint32_t index : soup.polygons[f])
-    {
-      if (index >= soup.positions.size())
-      {
-        throw hair::Error(path + ": polygon " + std::to_string(f) + " refers to vertex " +
-          std::to_string(index) + " of " + std::to_string(soup.positions.size()));
-      }
-    }
-  }
   return soup;
 }
 } // namespace follicle

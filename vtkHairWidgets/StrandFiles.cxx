@@ -1,23 +1,22 @@
 #include "StrandFiles.h"
 
+#include "VtkErrorCollector.h"
 #include "vtkHairStrandSource.h"
+#include "vtkHairStrandWriter.h"
 
 #include "hair/core/Error.h"
-#include "hair/io/AtomicFile.h"
 #include "hair/io/StrandIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkFloatArray.h>
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkUnsignedIntArray.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -42,50 +41,33 @@ void writeStrandsVtp(const hair::Groom& groom, const std::string& path)
 {
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
+  source->StrandAttributesOn();
+  // A groom the source refuses (tiles whose node arrays do not match) is not written at all:
+  // the source runs first, so the file is only touched with its whole output.
+  VtkErrorCollector sourceErrors;
+  sourceErrors.observe(source);
+  sourceErrors.observe(source->GetExecutive());
   source->Update();
-  vtkNew<vtkPolyData> data;
-  data->ShallowCopy(source->GetOutput());
-
-  const std::size_t strands = groom.strandCount();
-  vtkNew<vtkFloatArray> lengths;
-  lengths->SetName("Length");
-  lengths->SetNumberOfValues(static_cast<vtkIdType>(strands));
-  vtkNew<vtkUnsignedIntArray> texels;
-  texels->SetName("Texel");
-  texels->SetNumberOfValues(static_cast<vtkIdType>(strands));
-  vtkNew<vtkFloatArray> colours;
-  colours->SetName("StrandColour");
-  colours->SetNumberOfComponents(3);
-  colours->SetNumberOfTuples(static_cast<vtkIdType>(strands));
-  vtkIdType s = 0;
-  for (const hair::StrandTile& tile : groom.tiles())
+  if (sourceErrors.failed())
   {
-    for (std::size_t i = 0; i < tile.strandCount(); ++i, ++s)
-    {
-      lengths->SetValue(s, tile.lengths[i]);
-      texels->SetValue(s, tile.texels[i]);
-      colours->SetTuple3(s, tile.colours[i].x, tile.colours[i].y, tile.colours[i].z);
-    }
+    throw hair::Error(path + ": cannot write the strands: " + sourceErrors.message());
   }
-  if (data->GetNumberOfCells() == static_cast<vtkIdType>(strands))
+  vtkNew<vtkHairStrandWriter> writer;
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  // The writer's own message says it all; keep VTK from printing it on stderr as well.
+  VtkErrorCollector writerErrors;
+  writerErrors.observe(writer);
+  writerErrors.observe(writer->GetExecutive());
+  writer->Write();
+  if (!writer->GetErrorMessage().empty())
   {
-    data->GetCellData()->AddArray(lengths);
-    data->GetCellData()->AddArray(texels);
-    data->GetCellData()->AddArray(colours);
+    throw hair::Error(writer->GetErrorMessage());
   }
-
-  const std::filesystem::path temporary = hair::temporarySiblingPath(path);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporary.string().c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary();
-  if (writer->Write() == 0)
+  if (writerErrors.failed())
   {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw hair::Error(path + ": cannot write the strands");
+    throw hair::Error(path + ": cannot write the strands: " + writerErrors.message());
   }
-  hair::replaceWithTemporary(temporary, path);
 }
 
 hair::Groom readStrandsVtp(const std::string& path)

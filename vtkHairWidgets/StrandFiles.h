@@ -13,9 +13,9 @@
 namespace follicle
 {
 /**
- * Writes @p groom as binary `.vtp` polylines, atomically: vtkHairStrandSource's arrays (point
- * data Colour, Tangent, StrandParameter; cell data StrandId) plus cell data Length (float),
- * Texel (unsigned int; 4294967295 for single strands) and StrandColour (float RGB, exact).
+ * Writes @p groom as binary `.vtp` polylines, atomically: vtkHairStrandSource with
+ * StrandAttributes (point data Colour, Tangent, StrandParameter; cell data StrandId, Length,
+ * Texel and StrandColour) into vtkHairStrandWriter.
  * @throws hair::Error naming @p path when it cannot be written.
  */
 VTKHAIRWIDGETS_EXPORT void writeStrandsVtp(const hair::Groom& groom, const std::string& path);

@@ -1,5 +1,7 @@
 #include "VolumeFiles.h"
 
+#include "vtkHairVolumeReader.h"
+
 #include "FileExtension.h"
 #include "VtkErrorCollector.h"
 
@@ -9,26 +11,20 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include <vtkAlgorithm.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
-#include <vtkMetaImageReader.h>
 #include <vtkMetaImageWriter.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
-#include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
-#include <vtkXMLStructuredGridReader.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -188,54 +184,23 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
 
 hair::Volume readVolumeFile(const std::string& path)
 {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-  {
-    throw hair::Error(path + ": no such file");
-  }
-  const std::string extension = lowerExtension(path);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (extension == ".vti")
-  {
-    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    xml->SetFileName(path.c_str());
-    reader = xml;
-  }
-  else if (extension == ".mha" || extension == ".mhd")
-  {
-    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
-    meta->SetFileName(path.c_str());
-    if (meta->CanReadFile(path.c_str()) == 0)
-    {
-      throw hair::Error(path + ": not a MetaImage file");
-    }
-    reader = meta;
-  }
-  else if (extension == ".vts")
-  {
-    auto xml = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
-    xml->SetFileName(path.c_str());
-    reader = xml;
-  }
-  else
-  {
-    throw hair::Error(path + ": unknown volume format '" + extension +
-      "' (Follicle reads .vti, .mha, .mhd and .vts)");
-  }
+  vtkNew<vtkHairVolumeReader> reader;
+  // The reader's own message says it all; keep VTK from printing it (and the executive's
+  // "returned failure") on stderr as well.
   VtkErrorCollector errors;
   errors.observe(reader);
   errors.observe(reader->GetExecutive());
+  reader->SetFileName(path.c_str());
   reader->Update();
+  if (!reader->GetErrorMessage().empty())
+  {
+    throw hair::Error(reader->GetErrorMessage());
+  }
   if (errors.failed())
   {
     throw hair::Error(path + ": cannot read: " + errors.message());
   }
-  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
-  if (data == nullptr || data->GetNumberOfPoints() == 0)
-  {
-    throw hair::Error(path + ": the file holds no points");
-  }
-  return toVolume(data, path);
+  return toVolume(vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0)), path);
 }
 
 vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid)

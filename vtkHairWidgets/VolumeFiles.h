@@ -13,16 +13,15 @@
 
 class vtkDataSet;
 class vtkImageData;
-class vtkStructuredGrid;
 
 namespace follicle
 {
 /**
- * Reads @p path, choosing the reader by its extension (case-insensitive):
- * - .vti: vtkXMLImageDataReader, and .mha / .mhd: vtkMetaImageReader → a regular grid (an image
- *   whose direction matrix is not the identity becomes hexahedra, so it keeps its placement);
- * - .vts: vtkXMLStructuredGridReader → a curvilinear grid as hexahedra; nodes closer than 1e-9
- *   of the grid's size are merged (the seam of a periodic grid).
+ * Reads @p path with vtkHairVolumeReader (.vti, .mha / .mhd, .vts: see there) and turns the data
+ * set into a volume with toVolume(): image data → a regular grid (an image whose direction
+ * matrix is not the identity becomes hexahedra, so it keeps its placement); a structured grid →
+ * a curvilinear grid as hexahedra, nodes closer than 1e-9 of the grid's size merged (the seam
+ * of a periodic grid).
  *
  * The field is the point scalars, else the only one-component point array; it is read as float.
  * Any error event of the reader counts as a failure.

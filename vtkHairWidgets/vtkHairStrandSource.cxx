@@ -11,6 +11,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -19,6 +20,7 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkUnsignedIntArray.h>
 
 #include <glm/geometric.hpp>
 
@@ -254,7 +256,46 @@ void vtkHairStrandSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SelectedTiles: "
      << (this->Tiles ? std::to_string(this->Tiles->size()) : std::string("all")) << "\n";
   os << indent << "StrandStride: " << this->StrandStride << "\n";
+  os << indent << "StrandAttributes: " << (this->StrandAttributes ? "on" : "off") << "\n";
 }
+
+namespace
+{
+/**
+ * The per-strand arrays of a strand file, for @p tiles with every @p stride-th strand kept:
+ * Length (float), Texel (unsigned int) and StrandColour (float RGB, the exact linear colour).
+ */
+void addStrandAttributes(vtkCellData* cells,
+  const std::vector<const hair::StrandTile*>& tiles,
+  std::size_t stride,
+  vtkIdType strandCount)
+{
+  vtkNew<vtkFloatArray> lengths;
+  lengths->SetName(follicle::strand_arrays::kLength);
+  lengths->SetNumberOfValues(strandCount);
+  vtkNew<vtkUnsignedIntArray> texels;
+  texels->SetName(follicle::strand_arrays::kTexel);
+  texels->SetNumberOfValues(strandCount);
+  vtkNew<vtkFloatArray> colours;
+  colours->SetName(follicle::strand_arrays::kStrandColour);
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(strandCount);
+  vtkIdType out = 0;
+  for (const hair::StrandTile* tile : tiles)
+  {
+    for (std::size_t s = 0; s < tile->strandCount(); s += stride, ++out)
+    {
+      lengths->SetValue(out, tile->lengths[s]);
+      texels->SetValue(out, tile->texels[s]);
+      const float rgb[3] = { tile->colours[s].x, tile->colours[s].y, tile->colours[s].z };
+      colours->SetTypedTuple(out, rgb);
+    }
+  }
+  cells->AddArray(lengths);
+  cells->AddArray(texels);
+  cells->AddArray(colours);
+}
+} // namespace
 
 int vtkHairStrandSource::RequestData(vtkInformation*,
   vtkInformationVector**,
@@ -272,6 +313,10 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   const hair::Groom* groom = this->Groom;
   if (!groom || groom->nodesPerStrand() <= 0)
   {
+    if (this->StrandAttributes)
+    {
+      addStrandAttributes(output->GetCellData(), {}, 1, 0);
+    }
     return 1;
   }
 
@@ -430,5 +475,9 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   output->GetPointData()->AddArray(tangents);
   output->GetPointData()->AddArray(parameters);
   output->GetCellData()->AddArray(strandIds);
+  if (this->StrandAttributes)
+  {
+    addStrandAttributes(output->GetCellData(), tiles, stride, strandCount);
+  }
   return 1;
 }

@@ -11,7 +11,11 @@
  * - point data "Tangent": float unit tangent (central differences, one-sided at the ends); a
  *   Kajiya-Kay shader reads it as a vertex attribute;
  * - point data "StrandParameter": float, normalised arc length, 0 at the root and 1 at the tip;
- * - cell data "StrandId": vtkIdType, the strand's index in this output.
+ * - cell data "StrandId": vtkIdType, the strand's index in this output;
+ * - with StrandAttributes on, also what a strand file keeps of each strand (vtkHairStrandWriter):
+ *   cell data "Length" (float), "Texel" (unsigned int; 4294967295 for single strands) and
+ *   "StrandColour" (float RGB, the exact linear colour).
+ * The names are the constants of follicle::strand_arrays, below.
  *
  * The source keeps a pointer, not a copy: the groom must outlive the source's updates. The
  * source cannot see edits to the groom, so call GroomChanged() after regrowing (or Modified()).
@@ -38,6 +42,19 @@ namespace hair
 {
 class Groom;
 }
+
+/// The names of vtkHairStrandSource's arrays, which are also those of Follicle's `.vtp` strand
+/// files: use these, never the bare strings.
+namespace follicle::strand_arrays
+{
+inline constexpr const char* kColour = "Colour";                   ///< point data, uchar RGB
+inline constexpr const char* kTangent = "Tangent";                 ///< point data, float xyz
+inline constexpr const char* kStrandParameter = "StrandParameter"; ///< point data, float
+inline constexpr const char* kStrandId = "StrandId";               ///< cell data, vtkIdType
+inline constexpr const char* kLength = "Length";                   ///< cell data, float
+inline constexpr const char* kTexel = "Texel";                     ///< cell data, uint
+inline constexpr const char* kStrandColour = "StrandColour";       ///< cell data, float RGB
+} // namespace follicle::strand_arrays
 
 class VTKHAIRWIDGETS_EXPORT vtkHairStrandSource : public vtkPolyDataAlgorithm
 {
@@ -71,6 +88,14 @@ public:
   vtkGetMacro(StrandStride, int);
   ///@}
 
+  ///@{
+  /// Also gives each strand's Length, Texel and StrandColour as cell data (off by default: a
+  /// view does not need them): what vtkHairStrandWriter's files keep.
+  vtkSetMacro(StrandAttributes, bool);
+  vtkGetMacro(StrandAttributes, bool);
+  vtkBooleanMacro(StrandAttributes, bool);
+  ///@}
+
 protected:
   vtkHairStrandSource();
   ~vtkHairStrandSource() override;
@@ -86,6 +111,7 @@ private:
   const hair::Groom* Groom = nullptr;
   std::optional<std::vector<std::size_t>> Tiles;
   int StrandStride = 1;
+  bool StrandAttributes = false;
   struct BufferCache;
   std::unique_ptr<BufferCache> Buffers;
 };

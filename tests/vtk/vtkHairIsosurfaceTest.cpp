@@ -2,6 +2,7 @@
 // vtkContourFilter) on fields whose trilinear topology is known, and on curved hexahedra.
 #include "MeshConversion.h"
 #include "VolumeFiles.h"
+#include "vtkHairVolumeReader.h"
 
 #include "hair/core/Error.h"
 #include "hair/iso/Isosurface.h"
@@ -14,18 +15,24 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <gtest/gtest.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellLocator.h>
+#include <vtkCommand.h>
 #include <vtkContourFilter.h>
+#include <vtkDataSet.h>
+#include <vtkExecutive.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericCell.h>
 #include <vtkImageData.h>
 #include <vtkMarchingCubes.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStructuredGrid.h>
 #include <vtkXMLImageDataWriter.h>
+#include <vtkXMLStructuredGridWriter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +42,7 @@
 #include <map>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace
@@ -542,6 +550,134 @@ TEST(VtkVolumeReader, KeepsTheDirectionOfAnOrientedImage)
   {
     EXPECT_NEAR(glm::length(glm::dvec3(p) - glm::dvec3(0.4, 0.6, 0.6)), 0.5, 0.02);
   }
+}
+
+// The reader as a pipeline source: its output is the file's own data set, feeds a VTK filter
+// as the same data handed over in memory does, and keeps an oriented image's direction.
+TEST(VtkVolumeReader, GivesAPipelineTheFilesDataSet)
+{
+  const hair::RegularGrid grid = sampleGrid({ 9, 10, 11 },
+    glm::dvec3(-1.0),
+    glm::dvec3(1.0, 1.2, 1.4),
+    [](glm::dvec3 p) { return 0.8 - glm::length(p); });
+  vtkNew<vtkContourFilter> direct;
+  direct->SetInputData(follicle::toImageData(grid));
+  direct->SetValue(0, 0.0);
+  direct->Update();
+  ASSERT_GT(direct->GetOutput()->GetNumberOfPoints(), 0);
+  for (const std::string name : { "pipeline.vti", "pipeline.mha" })
+  {
+    SCOPED_TRACE(name);
+    const std::string path = outputPath(name);
+    follicle::writeVolumeFile(grid, path);
+    vtkNew<vtkHairVolumeReader> reader;
+    reader->SetFileName(path.c_str());
+    vtkNew<vtkContourFilter> contour;
+    contour->SetInputConnection(reader->GetOutputPort());
+    contour->SetValue(0, 0.0);
+    contour->Update();
+    EXPECT_TRUE(reader->GetErrorMessage().empty()) << reader->GetErrorMessage();
+    auto* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+    ASSERT_NE(image, nullptr);
+    int dims[3];
+    image->GetDimensions(dims);
+    EXPECT_EQ(dims[0], 9);
+    EXPECT_EQ(dims[2], 11);
+    EXPECT_EQ(contour->GetOutput()->GetNumberOfPoints(), direct->GetOutput()->GetNumberOfPoints());
+    EXPECT_EQ(contour->GetOutput()->GetNumberOfCells(), direct->GetOutput()->GetNumberOfCells());
+  }
+
+  const std::string vts = outputPath("pipeline.vts");
+  {
+    vtkNew<vtkXMLStructuredGridWriter> writer;
+    writer->SetFileName(vts.c_str());
+    writer->SetInputData(ventricleGrid(3, 8, 16, wallBump));
+    ASSERT_EQ(writer->Write(), 1);
+  }
+  vtkNew<vtkHairVolumeReader> reader;
+  reader->SetFileName(vts.c_str());
+  reader->Update();
+  auto* structured = vtkStructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(structured, nullptr) << reader->GetErrorMessage();
+  EXPECT_EQ(structured->GetNumberOfPoints(), 4 * 9 * 17);
+  // readVolumeFile of the file is toVolume of what the file holds.
+  const hair::Volume fromFile = follicle::readVolumeFile(vts);
+  const hair::Volume inMemory = follicle::toVolume(ventricleGrid(3, 8, 16, wallBump), vts);
+  ASSERT_TRUE(fromFile.hexes.has_value());
+  EXPECT_EQ(fromFile.hexes->nodes, inMemory.hexes->nodes);
+  EXPECT_EQ(fromFile.hexes->values, inMemory.hexes->values);
+
+  // An image turned a quarter about z keeps its turn through the file.
+  const vtkSmartPointer<vtkImageData> turned = follicle::toImageData(grid);
+  turned->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  const std::string turnedPath = outputPath("pipeline_turned.vti");
+  {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetFileName(turnedPath.c_str());
+    writer->SetInputData(turned);
+    ASSERT_EQ(writer->Write(), 1);
+  }
+  vtkNew<vtkHairVolumeReader> turnedReader;
+  turnedReader->SetFileName(turnedPath.c_str());
+  turnedReader->Update();
+  auto* turnedImage = vtkImageData::SafeDownCast(turnedReader->GetOutputDataObject(0));
+  ASSERT_NE(turnedImage, nullptr);
+  EXPECT_EQ(turnedImage->GetDirectionMatrix()->GetElement(0, 1), -1.0);
+  EXPECT_TRUE(follicle::readVolumeFile(turnedPath).hexes.has_value());
+}
+
+TEST(VtkVolumeReader, CanReadFileByExtensionAndHeader)
+{
+  const hair::RegularGrid grid =
+    sampleGrid({ 3, 3, 3 }, glm::dvec3(0.0), glm::dvec3(1.0), [](glm::dvec3 p) { return p.x; });
+  for (const std::string name : { "can_read.vti", "can_read.mha" })
+  {
+    const std::string path = outputPath(name);
+    follicle::writeVolumeFile(grid, path);
+    EXPECT_EQ(vtkHairVolumeReader::CanReadFile(path.c_str()), 1) << name;
+  }
+  const std::string text = outputPath("can_read_text.vti");
+  std::FILE* f = std::fopen(text.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("this is not XML\n", f);
+  std::fclose(f);
+  EXPECT_EQ(vtkHairVolumeReader::CanReadFile(text.c_str()), 0);
+  const std::string wrongKind = outputPath("can_read_image.vts");
+  std::filesystem::copy_file(
+    outputPath("can_read.vti"), wrongKind, std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(vtkHairVolumeReader::CanReadFile(wrongKind.c_str()), 0) << "image data named .vts";
+  const std::string stl = outputPath("can_read.stl");
+  std::filesystem::copy_file(
+    outputPath("can_read.vti"), stl, std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(vtkHairVolumeReader::CanReadFile(stl.c_str()), 0);
+  EXPECT_EQ(vtkHairVolumeReader::CanReadFile(outputPath("can_read_missing.vti").c_str()), 0);
+  EXPECT_EQ(vtkHairVolumeReader::CanReadFile(nullptr), 0);
+}
+
+TEST(VtkVolumeReader, ReportsTheFileAndTheProblem)
+{
+  const std::string missing = outputPath("report_missing.vti");
+  vtkNew<vtkHairVolumeReader> reader;
+  vtkNew<vtkCallbackCommand> quiet; // keeps the expected error off stderr
+  reader->AddObserver(vtkCommand::ErrorEvent, quiet);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  reader->SetFileName(missing.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetErrorMessage(), missing + ": no such file");
+  auto* output = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  EXPECT_TRUE(output == nullptr || output->GetNumberOfPoints() == 0);
+  try
+  {
+    follicle::readVolumeFile(missing);
+    ADD_FAILURE() << "no error";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()), reader->GetErrorMessage());
+  }
+  std::ostringstream printed;
+  reader->Print(printed);
+  EXPECT_NE(printed.str().find("FileName: " + missing), std::string::npos) << printed.str();
 }
 
 TEST(VtkIsosurface, TopologyBesideVtkMarchingCubesAndContourFilter)

@@ -3,6 +3,8 @@
 #include "HeatMap.h"
 #include "StatisticsPlots.h"
 #include "StrandFiles.h"
+#include "vtkHairStrandSource.h"
+#include "vtkHairStrandWriter.h"
 
 #include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"
@@ -13,19 +15,27 @@
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkScalarBarActor.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
+#include <string>
 
 namespace
 {
@@ -34,6 +44,14 @@ std::filesystem::path outputPath(const std::string& name)
   const std::filesystem::path dir = FOLLICLE_TEST_OUTPUT_DIR;
   std::filesystem::create_directories(dir);
   return dir / name;
+}
+
+std::string fileBytes(const std::filesystem::path& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 hair::DistortionReport torusCylindrical(hair::TriangleMesh& mesh)
@@ -191,4 +209,94 @@ TEST(VtkStrandIO, VtpRoundTripsWithEveryArray)
   EXPECT_EQ(back.tile(0).colours, colours);
   EXPECT_THROW(follicle::readStrandFile(outputPath("missing.vtp").string()), hair::Error);
   EXPECT_THROW(follicle::writeStrandFile(groom, outputPath("strands.abc").string()), hair::Error);
+}
+
+// The strand writer against VTK's own: the same bytes as vtkXMLPolyDataWriter (binary) writes
+// for the source's output, with the per-strand arrays StrandAttributes adds.
+TEST(VtkStrandIO, WriterWritesWhatVtksXmlWriterWrites)
+{
+  const hair::Groom groom = sampleGroom();
+  vtkNew<vtkHairStrandSource> source;
+  source->SetGroom(&groom);
+  source->StrandAttributesOn();
+  const auto path = outputPath("strands_writer.vtp");
+  vtkNew<vtkHairStrandWriter> writer;
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  EXPECT_EQ(writer->Write(), 1);
+  EXPECT_TRUE(writer->GetErrorMessage().empty()) << writer->GetErrorMessage();
+
+  const auto reference = outputPath("strands_writer_reference.vtp");
+  vtkNew<vtkXMLPolyDataWriter> vtkWriter;
+  vtkWriter->SetInputConnection(source->GetOutputPort());
+  vtkWriter->SetFileName(reference.c_str());
+  vtkWriter->SetDataModeToBinary();
+  ASSERT_EQ(vtkWriter->Write(), 1);
+  EXPECT_EQ(fileBytes(path), fileBytes(reference));
+
+  vtkCellData* cells = source->GetOutput()->GetCellData();
+  ASSERT_NE(cells->GetArray(follicle::strand_arrays::kLength), nullptr);
+  EXPECT_EQ(cells->GetArray(follicle::strand_arrays::kLength)->GetTuple1(4), 1.125);
+  EXPECT_EQ(cells->GetArray(follicle::strand_arrays::kTexel)->GetTuple1(1), 11.0);
+  EXPECT_EQ(cells->GetArray(follicle::strand_arrays::kTexel)->GetTuple1(3),
+    static_cast<double>(hair::Groom::kSingleStrandTexel));
+  // writeStrandsVtp is this pipeline.
+  const auto viaFunction = outputPath("strands_writer_function.vtp");
+  follicle::writeStrandsVtp(groom, viaFunction.string());
+  EXPECT_EQ(fileBytes(viaFunction), fileBytes(path));
+
+  // Without StrandAttributes (the default) a view's source has no per-strand file arrays.
+  vtkNew<vtkHairStrandSource> view;
+  view->SetGroom(&groom);
+  view->Update();
+  EXPECT_EQ(view->GetOutput()->GetCellData()->GetArray(follicle::strand_arrays::kLength), nullptr);
+}
+
+// A failed write names the file and leaves what was there, and no temporary beside it.
+TEST(VtkStrandIO, FailedWriteKeepsTheFileAndSaysWhy)
+{
+  const hair::Groom groom = sampleGroom();
+  const std::filesystem::path folder = outputPath("strand_writer_readonly");
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path path = folder / "kept.vtp";
+  follicle::writeStrandsVtp(groom, path.string());
+  const std::string before = fileBytes(path);
+  ASSERT_FALSE(before.empty());
+
+  // A folder where the file should be: nothing can be renamed over it.
+  const std::filesystem::path blocked = folder / "blocked.vtp";
+  std::filesystem::create_directories(blocked / "inside");
+  vtkNew<vtkHairStrandSource> source;
+  source->SetGroom(&groom);
+  vtkNew<vtkHairStrandWriter> writer;
+  vtkNew<vtkCallbackCommand> quiet; // keeps the expected error off stderr
+  writer->AddObserver(vtkCommand::ErrorEvent, quiet);
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(blocked.c_str());
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_EQ(writer->GetErrorMessage().rfind(blocked.string() + ": ", 0), 0u)
+    << writer->GetErrorMessage();
+  EXPECT_TRUE(std::filesystem::is_directory(blocked / "inside"));
+
+  const std::filesystem::path missingFolder = folder / "no_such_folder" / "strands.vtp";
+  try
+  {
+    follicle::writeStrandsVtp(groom, missingFolder.string());
+    ADD_FAILURE() << "no error";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind(missingFolder.string() + ": ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(fileBytes(path), before);
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+  {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "kept.vtp" || name == "blocked.vtp") << "left behind: " << name;
+  }
+
+  std::ostringstream printed;
+  writer->Print(printed);
+  EXPECT_NE(printed.str().find("FileName: " + blocked.string()), std::string::npos);
 }

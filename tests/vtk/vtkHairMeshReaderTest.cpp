@@ -1,13 +1,25 @@
+#include "vtkHairMeshReader.h"
+#include "MeshConversion.h"
 #include "MeshFiles.h"
 
 #include "hair/core/Error.h"
 
 #include <gtest/gtest.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkSmartPointer.h>
 
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -206,4 +218,116 @@ TEST(VtkHairMeshReader, PlyThatCrashesVtkIsRefused)
     follicle::readMeshFile(writeText("reader_binary.ply", binaryHeader + body).string());
   EXPECT_EQ(soup.positions.size(), 3u);
   EXPECT_EQ(soup.polygons.size(), 1u);
+}
+
+TEST(VtkHairMeshReader, CanReadFileByExtensionAndMagic)
+{
+  const std::filesystem::path obj = writeText("reader_can_square.obj", kSquareObj);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(obj.c_str()), 1);
+  const std::filesystem::path upper = writeText("reader_can_square.OBJ", kSquareObj);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(upper.c_str()), 1);
+  const std::filesystem::path ply =
+    writeText("reader_can.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n");
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(ply.c_str()), 1);
+  // A .ply or .vtp whose first bytes say otherwise, an unknown extension, a folder, nothing.
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(writeText("reader_can_not.ply", "hello\n").c_str()), 0);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(writeText("reader_can_not.vtp", "hello\n").c_str()), 0);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(writeText("reader_can.xyz", kSquareObj).c_str()), 0);
+  const std::filesystem::path dir = outputPath("reader_can_dir.obj");
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(dir.c_str()), 0);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(outputPath("reader_can_missing.obj").c_str()), 0);
+  EXPECT_EQ(vtkHairMeshReader::CanReadFile(nullptr), 0);
+}
+
+// The reader as a pipeline source: its output feeds a VTK filter, and is the mesh
+// readMeshFile returns (points, polygons, UVs, normals).
+TEST(VtkHairMeshReader, FeedsAPipelineWithWhatReadMeshFileReturns)
+{
+  const std::filesystem::path path = writeText("reader_pipeline_square.obj", kSquareObj);
+  vtkNew<vtkHairMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(reader->GetOutputPort());
+  normals->Update();
+  EXPECT_TRUE(reader->GetErrorMessage().empty()) << reader->GetErrorMessage();
+  EXPECT_EQ(normals->GetOutput()->GetNumberOfPolys(), 2);
+
+  vtkPolyData* output = reader->GetOutput();
+  ASSERT_EQ(output->GetNumberOfPoints(), 4);
+  EXPECT_EQ(output->GetNumberOfPolys(), 2);
+  EXPECT_EQ(output->GetNumberOfLines(), 0);
+  ASSERT_NE(output->GetPointData()->GetTCoords(), nullptr);
+  ASSERT_NE(output->GetPointData()->GetNormals(), nullptr);
+
+  const hair::PolygonSoup soup = follicle::readMeshFile(path.string());
+  const hair::PolygonSoup fromOutput = follicle::toPolygonSoup(output, path.string());
+  EXPECT_EQ(fromOutput.positions, soup.positions);
+  EXPECT_EQ(fromOutput.polygons, soup.polygons);
+  EXPECT_EQ(fromOutput.uvs, soup.uvs);
+  EXPECT_EQ(fromOutput.normals, soup.normals);
+}
+
+TEST(VtkHairMeshReader, OffMeshesComeOutAsPolygons)
+{
+  const std::filesystem::path path = writeText("reader_quad_and_triangle.off",
+    "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n4 0 1 2 3\n3 1 4 2\n");
+  vtkNew<vtkHairMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* output = reader->GetOutput();
+  ASSERT_EQ(output->GetNumberOfPoints(), 5);
+  ASSERT_EQ(output->GetNumberOfPolys(), 2);
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  output->GetPolys()->GetCellAtId(0, size, ids);
+  ASSERT_EQ(size, 4);
+  EXPECT_EQ(ids[3], 3);
+  output->GetPolys()->GetCellAtId(1, size, ids);
+  ASSERT_EQ(size, 3);
+  EXPECT_EQ(ids[1], 4);
+  double p[3];
+  output->GetPoint(4, p);
+  EXPECT_EQ(p[0], 2.0);
+}
+
+// Failure the VTK way: an error event, an empty output and the line readMeshFile throws.
+TEST(VtkHairMeshReader, ReportsTheFileAndTheProblem)
+{
+  const std::filesystem::path path =
+    writeText("reader_report_bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  vtkNew<vtkHairMeshReader> reader;
+  int errorEvents = 0;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errorEvents);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+  reader->AddObserver(vtkCommand::ErrorEvent, onError);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_GE(errorEvents, 1);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  const std::string message = reader->GetErrorMessage();
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  try
+  {
+    follicle::readMeshFile(path.string());
+    ADD_FAILURE() << "no error";
+  }
+  catch (const hair::Error& error)
+  {
+    EXPECT_EQ(std::string(error.what()), message);
+  }
+
+  // The same reader then reads a good file, and forgets the failure.
+  const std::filesystem::path good = writeText("reader_report_good.obj", kSquareObj);
+  reader->SetFileName(good.c_str());
+  reader->Update();
+  EXPECT_TRUE(reader->GetErrorMessage().empty()) << reader->GetErrorMessage();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 2);
+
+  std::ostringstream printed;
+  reader->Print(printed);
+  EXPECT_NE(printed.str().find("FileName: " + good.string()), std::string::npos) << printed.str();
 }
