@@ -34,12 +34,13 @@ set(classes
 
 # Free functions (namespace follicle), public.
 set(function_files
+  CameraViews       # the named views and a camera framing a box from one
   FileExtension     # lowerExtension: the extension that picks a reader or writer
   GroomRendering    # renderToImage / renderToPng: a groom on its surface, off-screen
   HeatMap           # per-face values (distortion, density) on the surface with a legend
   MeshConversion    # hair::TriangleMesh / PolygonSoup <-> vtkPolyData
   MeshFiles         # readMeshFile: .obj .ply .stl .vtp .off -> hair::PolygonSoup
-  OffscreenRender   # captureImage: a render window's pixels
+  OffscreenRender   # the display check, the off-screen window, its capture
   PngFile           # writePngAtomically
   StatisticsPlots   # strand statistics as histogram charts
   StrandFiles       # strands to and from .vtp, .hair, .obj, .usda

@@ -1,5 +1,6 @@
 #include "GroomRendering.h"
 
+#include "CameraViews.h"
 #include "MeshConversion.h"
 #include "OffscreenRender.h"
 #include "PngFile.h"
@@ -14,7 +15,6 @@
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
@@ -28,43 +28,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace follicle
 {
 namespace
 {
-struct ViewDirection
-{
-  std::array<double, 3> towardsCamera; ///< from the focal point to the camera
-  std::array<double, 3> up;
-};
-
-ViewDirection viewDirection(const std::string& view)
-{
-  if (view == "front")
-  {
-    return { { -1, 0, 0 }, { 0, 1, 0 } };
-  }
-  if (view == "back")
-  {
-    return { { 1, 0, 0 }, { 0, 1, 0 } };
-  }
-  if (view == "left")
-  {
-    return { { 0, 0, 1 }, { 0, 1, 0 } };
-  }
-  if (view == "right")
-  {
-    return { { 0, 0, -1 }, { 0, 1, 0 } };
-  }
-  if (view == "top")
-  {
-    return { { 0, 1, 0 }, { -1, 0, 0 } };
-  }
-  throw hair::Error("unknown view '" + view + "' (expected front, back, left, right or top)");
-}
-
 void checkOptions(const RenderOptions& options)
 {
   if (options.width <= 0 || options.height <= 0)
@@ -94,13 +62,7 @@ void checkOptions(const RenderOptions& options)
     throw hair::Error("light azimuth must be finite and elevation in [-90, 90] degrees");
   }
   viewDirection(options.view);
-  // VTK aborts the process when it cannot open a display; fail politely instead.
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw hair::Error("rendering needs an X display (VTK 9.1 on Debian has no EGL/OSMesa): "
-                      "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
-  }
+  requireDisplay("rendering");
 }
 
 /// Grows @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) to hold @p data's points.
@@ -249,27 +211,10 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
 
   if (anyBounds)
   {
-    const ViewDirection direction = viewDirection(options.view);
-    const double centre[3] = {
-      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
-    };
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetFocalPoint(centre);
-    camera->SetPosition(centre[0] + direction.towardsCamera[0],
-      centre[1] + direction.towardsCamera[1],
-      centre[2] + direction.towardsCamera[2]);
-    camera->SetViewUp(direction.up[0], direction.up[1], direction.up[2]);
-    // ResetCamera keeps the view direction and moves back until the bounds fit.
-    renderer->ResetCamera(bounds);
-    camera->Zoom(options.zoom);
-    renderer->ResetCameraClippingRange(bounds);
+    frameBounds(renderer, bounds, viewDirection(options.view), options.zoom);
   }
 
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  // Multisampling makes edge pixels depend on the driver; image tests need them stable.
-  window->SetMultiSamples(0);
-  window->SetSize(options.width, options.height);
+  vtkSmartPointer<vtkRenderWindow> window = makeOffscreenWindow(options.width, options.height);
   window->AddRenderer(renderer);
   return captureImage(window);
 }

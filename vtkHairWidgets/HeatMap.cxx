@@ -1,23 +1,19 @@
 #include "HeatMap.h"
 
+#include "CameraViews.h"
 #include "MeshConversion.h"
 #include "OffscreenRender.h"
 #include "PngFile.h"
 
 #include "hair/core/Error.h"
-#include "hair/io/AtomicFile.h"
 #include "hair/mapping/Distortion.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCamera.h>
 #include <vtkCellData.h>
-#include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
-#include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -28,9 +24,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <system_error>
 
 namespace follicle
 {
@@ -38,37 +31,6 @@ namespace
 {
 constexpr int kTableSize = 256;
 
-void cameraFor(const std::string& view,
-  std::array<double, 3>& towardsCamera,
-  std::array<double, 3>& up)
-{
-  up = { 0, 1, 0 };
-  if (view == "front")
-  {
-    towardsCamera = { -1, 0, 0 };
-  }
-  else if (view == "back")
-  {
-    towardsCamera = { 1, 0, 0 };
-  }
-  else if (view == "left")
-  {
-    towardsCamera = { 0, 0, 1 };
-  }
-  else if (view == "right")
-  {
-    towardsCamera = { 0, 0, -1 };
-  }
-  else if (view == "top")
-  {
-    towardsCamera = { 0, 1, 0 };
-    up = { -1, 0, 0 };
-  }
-  else
-  {
-    throw hair::Error("unknown view '" + view + "' (expected front, back, left, right or top)");
-  }
-}
 } // namespace
 
 std::vector<float> heatMapValues(const hair::DistortionReport& report, HeatMapMetric metric)
@@ -225,15 +187,8 @@ vtkSmartPointer<vtkImageData> renderHeatMap(const hair::TriangleMesh& mesh,
   {
     throw hair::Error("heat map size and zoom must be positive");
   }
-  std::array<double, 3> towards{};
-  std::array<double, 3> up{};
-  cameraFor(options.view, towards, up);
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw hair::Error("rendering needs an X display (VTK 9.1 on Debian has no EGL/OSMesa): "
-                      "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
-  }
+  const ViewDirection view = viewDirection(options.view);
+  requireDisplay("rendering");
   const HeatMapScene scene = makeHeatMapScene(mesh, faceValues, scale);
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(options.background[0], options.background[1], options.background[2]);
@@ -241,21 +196,9 @@ vtkSmartPointer<vtkImageData> renderHeatMap(const hair::TriangleMesh& mesh,
   renderer->AddActor2D(scene.legend);
   double bounds[6];
   scene.surface->GetBounds(bounds);
-  const double centre[3] = {
-    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
-  };
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(centre[0] + towards[0], centre[1] + towards[1], centre[2] + towards[2]);
-  camera->SetViewUp(up[0], up[1], up[2]);
-  renderer->ResetCamera(bounds);
-  camera->Zoom(options.zoom * 0.9); // room for the legend
-  renderer->ResetCameraClippingRange(bounds);
+  frameBounds(renderer, bounds, view, options.zoom * 0.9); // room for the legend
 
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(options.width, options.height);
+  vtkSmartPointer<vtkRenderWindow> window = makeOffscreenWindow(options.width, options.height);
   window->AddRenderer(renderer);
   return captureImage(window);
 }

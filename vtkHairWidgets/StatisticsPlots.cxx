@@ -19,7 +19,6 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 namespace follicle
@@ -84,19 +83,12 @@ vtkSmartPointer<vtkImageData> renderHistogram(const Histogram& histogram, int wi
   {
     throw hair::Error("plot size must be positive");
   }
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw hair::Error("plotting needs an X display (VTK 9.1 on Debian has no EGL/OSMesa): "
-                      "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
-  }
+  requireDisplay("plotting");
   vtkNew<vtkContextView> view;
   view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   view->GetScene()->AddItem(makeHistogramChart(histogram));
   vtkRenderWindow* window = view->GetRenderWindow();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
+  setUpOffscreen(window, width, height);
   return captureImage(window);
 }
 

@@ -1,5 +1,6 @@
 #include "StrandFiles.h"
 
+#include "FileExtension.h"
 #include "VtkErrorCollector.h"
 #include "vtkHairStrandSource.h"
 #include "vtkHairStrandWriter.h"
@@ -18,25 +19,11 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
 namespace follicle
 {
-namespace
-{
-std::string extensionOf(const std::string& path)
-{
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(),
-    ext.end(),
-    ext.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-} // namespace
-
 void writeStrandsVtp(const hair::Groom& groom, const std::string& path)
 {
   vtkNew<vtkHairStrandSource> source;
@@ -99,8 +86,8 @@ hair::Groom readStrandsVtp(const std::string& path)
   std::vector<glm::vec3> nodes;
   nodes.reserve(static_cast<std::size_t>(strands * n));
   std::vector<glm::vec3> colours(static_cast<std::size_t>(strands), glm::vec3(0.5f));
-  vtkDataArray* strandColours = data->GetCellData()->GetArray("StrandColour");
-  vtkDataArray* pointColours = data->GetPointData()->GetArray("Colour");
+  vtkDataArray* strandColours = data->GetCellData()->GetArray(strand_arrays::kStrandColour);
+  vtkDataArray* pointColours = data->GetPointData()->GetArray(strand_arrays::kColour);
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
   for (vtkIdType s = 0; s < strands; ++s)
@@ -134,14 +121,14 @@ hair::Groom readStrandsVtp(const std::string& path)
   hair::Groom groom =
     hair::makeImportedGroom(static_cast<int>(n), std::move(nodes), std::move(colours));
   hair::StrandTile& tile = groom.tile(0);
-  if (vtkDataArray* lengths = data->GetCellData()->GetArray("Length"))
+  if (vtkDataArray* lengths = data->GetCellData()->GetArray(strand_arrays::kLength))
   {
     for (vtkIdType s = 0; s < strands && s < lengths->GetNumberOfTuples(); ++s)
     {
       tile.lengths[static_cast<std::size_t>(s)] = static_cast<float>(lengths->GetTuple1(s));
     }
   }
-  if (vtkDataArray* texels = data->GetCellData()->GetArray("Texel"))
+  if (vtkDataArray* texels = data->GetCellData()->GetArray(strand_arrays::kTexel))
   {
     for (vtkIdType s = 0; s < strands && s < texels->GetNumberOfTuples(); ++s)
     {
@@ -153,7 +140,7 @@ hair::Groom readStrandsVtp(const std::string& path)
 
 hair::Groom readStrandFile(const std::string& path)
 {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowerExtension(path);
   if (ext == ".vtp")
   {
     return readStrandsVtp(path);
@@ -167,7 +154,7 @@ hair::Groom readStrandFile(const std::string& path)
 
 void writeStrandFile(const hair::Groom& groom, const std::string& path, float width)
 {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowerExtension(path);
   hair::StrandWriteOptions options;
   options.rootWidth = width;
   options.tipWidth = width;

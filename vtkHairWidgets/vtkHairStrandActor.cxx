@@ -1,4 +1,5 @@
 #include "vtkHairStrandActor.h"
+#include "vtkHairStrandSource.h" // for the array names
 
 #include "FollicleShaders.h" // generated from shaders/*.glsl
 
@@ -123,7 +124,7 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
   // The colours are the strands' own; setters that change nothing do not modify the mapper.
   mapper->ScalarVisibilityOn();
   mapper->SetScalarModeToUsePointFieldData();
-  mapper->SelectColorArray("Colour");
+  mapper->SelectColorArray(follicle::strand_arrays::kColour);
   mapper->SetColorModeToDirectScalars();
 
   const ShaderState wanted =
@@ -137,10 +138,14 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
   mapper->RemoveAllVertexAttributeMappings();
   if (wanted == ShaderState::Custom)
   {
-    mapper->MapDataArrayToVertexAttribute(
-      "hairTangentMC", "Tangent", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-    mapper->MapDataArrayToVertexAttribute(
-      "hairParameterMC", "StrandParameter", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    mapper->MapDataArrayToVertexAttribute("hairTangentMC",
+      follicle::strand_arrays::kTangent,
+      vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      -1);
+    mapper->MapDataArrayToVertexAttribute("hairParameterMC",
+      follicle::strand_arrays::kStrandParameter,
+      vtkDataObject::FIELD_ASSOCIATION_POINTS,
+      -1);
     // replaceFirst: ours go in before VTK's own; each keeps the tag it replaces (except the
     // lighting block, which is ours alone) so that VTK still fills it in.
     namespace glsl = follicle::shaders;

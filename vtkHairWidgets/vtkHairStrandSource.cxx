@@ -403,10 +403,14 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
       });
   }
 
-  auto colours = reuseOrNew(this->Buffers->Colours, pointCount, 3, "Colour");
-  auto tangents = reuseOrNew(this->Buffers->Tangents, pointCount, 3, "Tangent");
-  auto parameters = reuseOrNew(this->Buffers->Parameters, pointCount, 1, "StrandParameter");
-  auto strandIds = reuseOrNew(this->Buffers->StrandIds, strandCount, 1, "StrandId");
+  auto colours =
+    reuseOrNew(this->Buffers->Colours, pointCount, 3, follicle::strand_arrays::kColour);
+  auto tangents =
+    reuseOrNew(this->Buffers->Tangents, pointCount, 3, follicle::strand_arrays::kTangent);
+  auto parameters =
+    reuseOrNew(this->Buffers->Parameters, pointCount, 1, follicle::strand_arrays::kStrandParameter);
+  auto strandIds =
+    reuseOrNew(this->Buffers->StrandIds, strandCount, 1, follicle::strand_arrays::kStrandId);
 
   // Same strand and node counts as last time: the cells are the same, keep them as they are.
   vtkSmartPointer<vtkCellArray>& oldLines = this->Buffers->Lines;

@@ -6,6 +6,7 @@
 //   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/tests/benchmarks/bench_render
 //     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true   (one line; medians)
 // The machine's other load changes these numbers (llvmpipe renders on every core): note it.
+#include "OffscreenRender.h"
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
@@ -126,7 +127,7 @@ vtkSmartPointer<vtkRenderWindow> makeWindow(vtkPolyData* data, Drawing drawing)
     actor = vtkSmartPointer<vtkActor>::New();
     mapper->ScalarVisibilityOn();
     mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray("Colour");
+    mapper->SelectColorArray(follicle::strand_arrays::kColour);
     mapper->SetColorModeToDirectScalars();
     actor->GetProperty()->LightingOff();
   }
@@ -145,10 +146,7 @@ vtkSmartPointer<vtkRenderWindow> makeWindow(vtkPolyData* data, Drawing drawing)
   camera->SetFocalPoint(0.0, 0.3, 0.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
   renderer->ResetCamera();
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(kSize, kSize);
+  vtkSmartPointer<vtkRenderWindow> window = follicle::makeOffscreenWindow(kSize, kSize);
   window->AddRenderer(renderer);
   return window;
 }

@@ -8,6 +8,7 @@
 // Needs an X display:
 //   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/release/tests/benchmarks/bench_stroke
 //     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "OffscreenRender.h"
 #include "SessionScene.h"
 #include "StylingSession.h"
 
@@ -44,9 +45,7 @@ struct Bench
   {
     session.reset(follicle::loadMeshSurface(FOLLICLE_MESH_DIR "/head.off"),
       hair::loadStyle(FOLLICLE_DATA_DIR "/styles/full-beard/style.json"));
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(1000, 800);
+    follicle::setUpOffscreen(window, 1000, 800);
     window->AddRenderer(renderer);
     scene = std::make_unique<follicle::SessionScene>(renderer);
     scene->rebuild(session);

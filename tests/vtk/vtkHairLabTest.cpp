@@ -180,11 +180,16 @@ TEST(VtkStrandIO, VtpRoundTripsWithEveryArray)
   reader->Update();
   vtkPolyData* data = reader->GetOutput();
   EXPECT_EQ(data->GetNumberOfLines(), 6);
-  for (const char* name : { "Colour", "Tangent", "StrandParameter" })
+  for (const char* name : { follicle::strand_arrays::kColour,
+         follicle::strand_arrays::kTangent,
+         follicle::strand_arrays::kStrandParameter })
   {
     EXPECT_NE(data->GetPointData()->GetArray(name), nullptr) << name;
   }
-  for (const char* name : { "StrandId", "Length", "Texel", "StrandColour" })
+  for (const char* name : { follicle::strand_arrays::kStrandId,
+         follicle::strand_arrays::kLength,
+         follicle::strand_arrays::kTexel,
+         follicle::strand_arrays::kStrandColour })
   {
     EXPECT_NE(data->GetCellData()->GetArray(name), nullptr) << name;
   }

@@ -96,9 +96,7 @@ Rendered renderStrands(const hair::Groom& groom,
   vtkSmartPointer<vtkRenderWindow> window = smallLineWidthDriver
     ? vtkSmartPointer<vtkRenderWindow>(vtkSmartPointer<vtkFollicleSmallLineWidthWindow>::New())
     : vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
+  follicle::setUpOffscreen(window, 300, 300);
   window->AddRenderer(renderer);
   result.image = follicle::captureImage(window);
   result.renderedWidth = actor->GetRenderedLineWidth();
@@ -237,9 +235,7 @@ TEST(VtkHairStrandActor, RootToTipDarkensRootsInFlatMode)
 TEST(VtkHairStrandActor, PixelsPerWorldUnitFollowsTheCamera)
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetSize(200, 400);
+  vtkSmartPointer<vtkRenderWindow> window = follicle::makeOffscreenWindow(200, 400);
   window->AddRenderer(renderer);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetViewAngle(90.0);

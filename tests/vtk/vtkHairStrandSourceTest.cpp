@@ -93,7 +93,7 @@ TEST(VtkHairStrandSource, CountsCellsAndPoints)
       }
     }
   }
-  vtkDataArray* strandIds = output->GetCellData()->GetArray("StrandId");
+  vtkDataArray* strandIds = output->GetCellData()->GetArray(follicle::strand_arrays::kStrandId);
   ASSERT_NE(strandIds, nullptr);
   for (vtkIdType s = 0; s < 6; ++s)
   {
@@ -107,7 +107,7 @@ TEST(VtkHairStrandSource, TangentsAreUnitAndFollowTheStrand)
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
   vtkPolyData* output = run(source);
-  vtkDataArray* tangents = output->GetPointData()->GetArray("Tangent");
+  vtkDataArray* tangents = output->GetPointData()->GetArray(follicle::strand_arrays::kTangent);
   ASSERT_NE(tangents, nullptr);
   ASSERT_EQ(tangents->GetNumberOfComponents(), 3);
   const auto point = [&](vtkIdType i)
@@ -144,7 +144,8 @@ TEST(VtkHairStrandSource, StrandParameterRunsFromRootToTip)
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
   vtkPolyData* output = run(source);
-  vtkDataArray* parameter = output->GetPointData()->GetArray("StrandParameter");
+  vtkDataArray* parameter =
+    output->GetPointData()->GetArray(follicle::strand_arrays::kStrandParameter);
   ASSERT_NE(parameter, nullptr);
   ASSERT_EQ(parameter->GetNumberOfComponents(), 1);
   for (vtkIdType s = 0; s < 6; ++s)
@@ -169,7 +170,8 @@ TEST(VtkHairStrandSource, ColoursAreTheStrandDisplayColoursInBytes)
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
   vtkPolyData* output = run(source);
-  auto* colours = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("Colour"));
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(
+    output->GetPointData()->GetArray(follicle::strand_arrays::kColour));
   ASSERT_NE(colours, nullptr);
   ASSERT_EQ(colours->GetNumberOfComponents(), 3);
   // Raw bytes rather than GetValue(): GCC's -Wnull-dereference fires inside VTK's inlined
@@ -226,14 +228,15 @@ TEST(VtkHairStrandSource, DegenerateStrandsGetNoNaNs)
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
   vtkPolyData* output = run(source);
-  vtkDataArray* tangents = output->GetPointData()->GetArray("Tangent");
+  vtkDataArray* tangents = output->GetPointData()->GetArray(follicle::strand_arrays::kTangent);
   for (vtkIdType i = 0; i < 3; ++i)
   {
     double t[3];
     tangents->GetTuple(i, t);
     EXPECT_NEAR(t[1], 1.0, 1e-6) << i;
   }
-  auto* colours = vtkUnsignedCharArray::SafeDownCast(output->GetPointData()->GetArray("Colour"));
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(
+    output->GetPointData()->GetArray(follicle::strand_arrays::kColour));
   ASSERT_NE(colours, nullptr);
   const unsigned char* bytes = colours->GetPointer(0);
   EXPECT_EQ(bytes[0], 255);
@@ -290,14 +293,16 @@ TEST(VtkHairStrandSource, RebuildReusesBuffersButNeverChangesKeptCopies)
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
   vtkPolyData* output = run(source);
-  const void* tangentsBefore = output->GetPointData()->GetArray("Tangent")->GetVoidPointer(0);
+  const void* tangentsBefore =
+    output->GetPointData()->GetArray(follicle::strand_arrays::kTangent)->GetVoidPointer(0);
   const vtkCellArray* linesBefore = output->GetLines();
 
   // Same shape: buffers rewritten in place, and the new positions show.
   groom.tile(0).nodes[0] = glm::vec3(0.0f, -1.0f, 0.0f);
   source->GroomChanged();
   output = run(source);
-  EXPECT_EQ(output->GetPointData()->GetArray("Tangent")->GetVoidPointer(0), tangentsBefore);
+  EXPECT_EQ(output->GetPointData()->GetArray(follicle::strand_arrays::kTangent)->GetVoidPointer(0),
+    tangentsBefore);
   EXPECT_EQ(output->GetLines(), linesBefore);
   EXPECT_EQ(output->GetPoint(0)[1], -1.0);
   EXPECT_EQ(output->GetNumberOfCells(), 6);
@@ -310,8 +315,8 @@ TEST(VtkHairStrandSource, RebuildReusesBuffersButNeverChangesKeptCopies)
   output = run(source);
   EXPECT_EQ(output->GetPoint(0)[1], -2.0);
   EXPECT_EQ(kept->GetPoint(0)[1], -1.0);
-  EXPECT_NE(output->GetPointData()->GetArray("Tangent")->GetVoidPointer(0),
-    kept->GetPointData()->GetArray("Tangent")->GetVoidPointer(0));
+  EXPECT_NE(output->GetPointData()->GetArray(follicle::strand_arrays::kTangent)->GetVoidPointer(0),
+    kept->GetPointData()->GetArray(follicle::strand_arrays::kTangent)->GetVoidPointer(0));
   EXPECT_EQ(kept->GetNumberOfCells(), 6);
 
   // Another shape after reuse: cells rebuilt.
@@ -323,4 +328,18 @@ TEST(VtkHairStrandSource, RebuildReusesBuffersButNeverChangesKeptCopies)
   vtkNew<vtkIdList> ids;
   output->GetCellPoints(6, ids);
   EXPECT_EQ(ids->GetId(0), 6 * kNodes);
+}
+
+// The array names are also those of every .vtp strand file written so far: changing one would
+// make old files read without it.
+TEST(VtkHairStrandSource, ArrayNamesAreThoseOfTheFileFormat)
+{
+  namespace names = follicle::strand_arrays;
+  EXPECT_STREQ(names::kColour, "Colour");
+  EXPECT_STREQ(names::kTangent, "Tangent");
+  EXPECT_STREQ(names::kStrandParameter, "StrandParameter");
+  EXPECT_STREQ(names::kStrandId, "StrandId");
+  EXPECT_STREQ(names::kLength, "Length");
+  EXPECT_STREQ(names::kTexel, "Texel");
+  EXPECT_STREQ(names::kStrandColour, "StrandColour");
 }
