@@ -44,14 +44,9 @@ VTKHAIRWIDGETS_EXPORT std::optional<StrandShading> parseStrandShading(const std:
 /**
  * @brief What renderToImage() and renderToPng() draw, and how.
  *
- * Views, for a model with Y up facing −X (as Follicle's default head does):
- * - "front": the camera on the −X side looking along +X, at the face;
- * - "back":  on the +X side looking along −X;
- * - "left":  on the +Z side looking along −Z, at the subject's left side;
- * - "right": on the −Z side looking along +Z, at the subject's right side;
- * - "top":   above (+Y) looking down −Y, with the face (−X) at the top of the image.
- * Y is up in every view but "top". The camera frames the bounding box of everything drawn,
- * centred on its centre; zoom > 1 then moves in (VTK's vtkCamera::Zoom).
+ * The view is one of CameraViews.h's ("front", "back", "left", "right", "top"). The camera
+ * frames the bounding box of everything drawn, centred on its centre; zoom > 1 then moves in
+ * (VTK's vtkCamera::Zoom).
  */
 struct RenderOptions
 {
