@@ -9,8 +9,8 @@ add_executable(follicle-cli
   cli/StatsCommand.cpp)
 target_include_directories(follicle-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 find_package(CLI11 2.1 REQUIRED)
-target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair CLI11::CLI11
-  follicle_warnings)
+target_link_libraries(follicle-cli PRIVATE Follicle::vtkHairWidgets Follicle::hair VTK::IOPLY
+  VTK::IOXML CLI11::CLI11 follicle_warnings)
 target_compile_definitions(follicle-cli PRIVATE FOLLICLE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS follicle-cli MODULES ${VTK_LIBRARIES})
 
@@ -22,8 +22,8 @@ add_library(follicle_core STATIC
   core/SessionLoader.cpp core/SessionLoader.h
   core/SessionScene.cpp core/SessionScene.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_link_libraries(follicle_core PUBLIC Follicle::vtk_widgets Follicle::hair Threads::Threads
-  PRIVATE follicle_warnings)
+target_link_libraries(follicle_core PUBLIC Follicle::vtkHairWidgets Follicle::hair Threads::Threads
+  PRIVATE VTK::FiltersSources follicle_warnings)
 
 if(FOLLICLE_BUILD_APP)
   add_subdirectory(gui)

@@ -1,40 +1,77 @@
-# follicle_vtk: the VTK side of Follicle (strand source, mesh conversion and reading, off-screen
-# rendering). libhair stays free of VTK; everything that needs VTK lives here.
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel
-  FiltersCore FiltersSources FiltersGeneral
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle
-  IOPLY IOGeometry IOImage IOXML IOLegacy ImagingCore TestingRendering
-  # Heat map legends and statistics plots (vtkHairHeatMap, vtkHairPlots).
-  RenderingAnnotation ChartsCore ViewsContext2D RenderingContextOpenGL2
-  # Imported targets are otherwise local to this directory; app/ and tests/ link them too.
-  GLOBAL)
-# For vtk_module_autoinit in the sibling directories (app/, tests/vtk/).
-set(VTK_LIBRARIES ${VTK_LIBRARIES} PARENT_SCOPE)
-
-file(GLOB FOLLICLE_VTK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
-file(GLOB FOLLICLE_VTK_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# Follicle::vtkHairWidgets, the VTK module (vtk.module) holding Follicle's VTK side. libhair
+# stays free of VTK; everything that needs VTK lives here. The top-level CMakeLists.txt finds VTK
+# and builds this folder with vtk_module_scan / vtk_module_build; vtk_module_add_module makes the
+# library and its export header, vtkHairWidgetsModule.h (VTKHAIRWIDGETS_EXPORT).
 
 # The strand shaders live in shaders/*.glsl and are embedded into a generated header at build
 # time (EmbedShaders.cmake), so the library carries them and editing one rebuilds it.
-file(GLOB FOLLICLE_SHADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
-set(FOLLICLE_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/FollicleShaders.h)
-add_custom_command(OUTPUT ${FOLLICLE_SHADER_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${FOLLICLE_SHADER_HEADER} "-DSOURCES=${FOLLICLE_SHADER_SOURCES}"
+set(shader_sources
+  shaders/HairStrandFSDec.glsl
+  shaders/HairStrandFSLight.glsl
+  shaders/HairStrandGSDec.glsl
+  shaders/HairStrandGSImpl.glsl
+  shaders/HairStrandVSDec.glsl
+  shaders/HairStrandVSImpl.glsl)
+list(TRANSFORM shader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/FollicleShaders.h)
+add_custom_command(OUTPUT ${shader_header}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${shader_header} "-DSOURCES=${shader_sources}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/shaders/EmbedShaders.cmake
-  DEPENDS ${FOLLICLE_SHADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/EmbedShaders.cmake
+  DEPENDS ${shader_sources} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/EmbedShaders.cmake
   COMMENT "Embedding the strand shaders"
   VERBATIM)
 
-add_library(follicle_vtk ${FOLLICLE_VTK_SOURCES} ${FOLLICLE_VTK_HEADERS} ${FOLLICLE_SHADER_HEADER})
-add_library(Follicle::vtk_widgets ALIAS follicle_vtk)
-target_include_directories(follicle_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# VTK classes: <class>.h is public, <class>.cxx its implementation.
+set(classes
+  vtkHairBrushInteractorStyle
+  vtkHairBrushPicker
+  vtkHairMeshReader
+  vtkHairStrandActor
+  vtkHairStrandSource
+  vtkHairStrandWriter
+  vtkHairTiledStrands
+  vtkHairVolumeReader)
+
+# Free functions (namespace follicle), public.
+set(function_files
+  CameraViews       # the named views and a camera framing a box from one
+  FileExtension     # lowerExtension: the extension that picks a reader or writer
+  GroomRendering    # renderToImage / renderToPng: a groom on its surface, off-screen
+  HeatMap           # per-face values (distortion, density) on the surface with a legend
+  MeshConversion    # hair::TriangleMesh / PolygonSoup <-> vtkPolyData
+  MeshFiles         # readMeshFile: .obj .ply .stl .vtp .off -> hair::PolygonSoup
+  OffscreenRender   # the display check, the off-screen window, its capture
+  PngFile           # writePngAtomically
+  StatisticsPlots   # strand statistics as histogram charts
+  StrandFiles       # strands to and from .vtp, .hair, .obj, .usda
+  SurfaceTexture    # a style map shown on the surface
+  VolumeFiles       # scalar volumes (.vti .mha .mhd .vts) <-> hair::Volume
+  VolumeWireframe)  # the collision ellipsoid as polygons
+set(sources ${function_files})
+list(TRANSFORM sources APPEND .cxx)
+set(headers ${function_files})
+list(TRANSFORM headers APPEND .h)
+
+# Private: the implementation's own helpers, not on the module's include path (so nothing
+# outside the module includes them) and never installed.
+set(private_sources
+  private/MeshFileChecks.cxx)
+set(private_headers
+  private/MeshFileChecks.h
+  private/VtkErrorCollector.h
+  ${shader_header})
+
+vtk_module_add_module(Follicle::vtkHairWidgets
+  # One library inside each program, as before: nothing to install or to find at run time.
+  FORCE_STATIC
+  CLASSES ${classes}
+  SOURCES ${sources} ${private_sources}
+  HEADERS ${headers}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_include(Follicle::vtkHairWidgets
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private ${CMAKE_CURRENT_BINARY_DIR}/generated)
+vtk_module_link(Follicle::vtkHairWidgets PUBLIC Follicle::hair)
 # VTK's headers do not build cleanly with our warning set. The VTK:: targets are imported, so
 # their include directories reach this target and its consumers as SYSTEM (-isystem) and
 # -Werror judges only our code; NO_SYSTEM_FROM_IMPORTED OFF states that we rely on it.
-set_target_properties(follicle_vtk PROPERTIES POSITION_INDEPENDENT_CODE ON
-  NO_SYSTEM_FROM_IMPORTED OFF)
-target_link_libraries(follicle_vtk PUBLIC Follicle::hair ${VTK_LIBRARIES} PRIVATE follicle_warnings)
-# Without the generated autoinit the object factories (render window, mappers) return null.
-vtk_module_autoinit(TARGETS follicle_vtk MODULES ${VTK_LIBRARIES})
+vtk_module_set_properties(Follicle::vtkHairWidgets NO_SYSTEM_FROM_IMPORTED OFF)

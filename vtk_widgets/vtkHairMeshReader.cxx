@@ -1,384 +1,41 @@
 #include "vtkHairMeshReader.h"
-#include "vtkHairReaderSupport.h"
 
-#include "vtkHairMeshConversion.h"
+#include "FileExtension.h"
+#include "MeshConversion.h"
+#include "MeshFileChecks.h"
+#include "VtkErrorCollector.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/MeshIO.h"
 
-#include <vtkAlgorithm.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkExecutive.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
 #include <vtkOBJReader.h>
+#include <vtkObjectFactory.h>
 #include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataAlgorithm.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <sstream>
+#include <string>
 #include <system_error>
-#include <vector>
 
-namespace follicle
-{
+vtkStandardNewMacro(vtkHairMeshReader);
+
 namespace
 {
-using readers::ErrorCollector;
-using readers::lowerExtension;
-
-bool isNumber(const std::string& token)
-{
-  if (token.empty())
-  {
-    return false;
-  }
-  char* end = nullptr;
-  std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size();
-}
-
-/// Size in bytes of a PLY scalar type, 0 if unknown.
-int plyTypeSize(const std::string& type)
-{
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
-  {
-    return 1;
-  }
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
-  {
-    return 2;
-  }
-  if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" ||
-    type == "float32")
-  {
-    return 4;
-  }
-  if (type == "double" || type == "float64")
-  {
-    return 8;
-  }
-  return 0;
-}
-
-/**
- * Walks a whole PLY file (header and body) without keeping anything. vtkPLYReader 9.1 crashes
- * (segfault or double free) on a header without end_header, a file without a vertex element or a
- * truncated body, so every such file must be turned away before it gets there.
- */
-void checkPly(const std::string& path)
-{
-  const auto fail = [&path](const std::string& why) { throw hair::Error(path + ": " + why); };
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    fail("cannot open");
-  }
-  struct Property
-  {
-    std::string name;
-    int size = 0;      ///< bytes of a scalar, or of each list item
-    int countSize = 0; ///< bytes of a list's count; 0 for a scalar
-    bool countSigned = false;
-  };
-  struct Element
-  {
-    std::string name;
-    std::uint64_t count = 0;
-    std::vector<Property> properties;
-  };
-  std::vector<Element> elements;
-  std::string format;
-  std::string line;
-  int lineNumber = 0;
-  bool ended = false;
-  while (!ended && std::getline(in, line))
-  {
-    ++lineNumber;
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    const std::string where = "line " + std::to_string(lineNumber) + ": ";
-    if (lineNumber == 1)
-    {
-      if (keyword != "ply")
-      {
-        fail("not a PLY file (no 'ply' magic)");
-      }
-    }
-    else if (keyword == "format")
-    {
-      words >> format;
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-      {
-        fail(where + "unknown PLY format '" + format + "'");
-      }
-    }
-    else if (keyword == "element")
-    {
-      Element element;
-      std::string count;
-      words >> element.name >> count;
-      if (element.name.empty() || count.empty() ||
-        count.find_first_not_of("0123456789") != std::string::npos)
-      {
-        fail(where + "bad element line");
-      }
-      element.count = std::strtoull(count.c_str(), nullptr, 10);
-      elements.push_back(element);
-    }
-    else if (keyword == "property")
-    {
-      if (elements.empty())
-      {
-        fail(where + "property before any element");
-      }
-      Property property;
-      std::string type;
-      words >> type;
-      if (type == "list")
-      {
-        std::string countType;
-        std::string itemType;
-        words >> countType >> itemType >> property.name;
-        property.countSize = plyTypeSize(countType);
-        property.countSigned = countType == "char" || countType == "int8" || countType == "short" ||
-          countType == "int16" || countType == "int" || countType == "int32";
-        property.size = plyTypeSize(itemType);
-        if (property.countSize == 0 || property.size == 0 || countType.find("float") == 0 ||
-          countType == "double")
-        {
-          fail(where + "bad list property");
-        }
-      }
-      else
-      {
-        words >> property.name;
-        property.size = plyTypeSize(type);
-        if (property.size == 0)
-        {
-          fail(where + "unknown property type '" + type + "'");
-        }
-      }
-      if (property.name.empty())
-      {
-        fail(where + "property without a name");
-      }
-      elements.back().properties.push_back(property);
-    }
-    else if (keyword == "end_header")
-    {
-      ended = true;
-    }
-    else if (!keyword.empty() && keyword != "comment" && keyword != "obj_info")
-    {
-      fail(where + "unknown header keyword '" + keyword + "'");
-    }
-  }
-  if (!ended)
-  {
-    fail("PLY header has no end_header");
-  }
-  if (format.empty())
-  {
-    fail("PLY header has no format line");
-  }
-  const auto vertex = std::find_if(
-    elements.begin(), elements.end(), [](const Element& e) { return e.name == "vertex"; });
-  if (vertex == elements.end())
-  {
-    fail("PLY file has no vertex element");
-  }
-  for (const char* axis : { "x", "y", "z" })
-  {
-    if (std::none_of(vertex->properties.begin(),
-          vertex->properties.end(),
-          [axis](const Property& p) { return p.name == axis && p.countSize == 0; }))
-    {
-      fail(std::string("PLY vertices have no '") + axis + "' property");
-    }
-  }
-
-  const auto truncated = [&fail](const Element& element)
-  { fail("PLY file ends inside its " + element.name + " elements"); };
-  if (format == "ascii")
-  {
-    std::string token;
-    for (const Element& element : elements)
-    {
-      for (std::uint64_t i = 0; i < element.count; ++i)
-      {
-        for (const Property& property : element.properties)
-        {
-          std::uint64_t items = 1;
-          if (property.countSize != 0)
-          {
-            if (!(in >> token))
-            {
-              truncated(element);
-            }
-            if (token.find_first_not_of("0123456789") != std::string::npos)
-            {
-              fail("bad list length '" + token + "' in the " + element.name + " elements");
-            }
-            items = std::strtoull(token.c_str(), nullptr, 10);
-          }
-          for (std::uint64_t k = 0; k < items; ++k)
-          {
-            if (!(in >> token))
-            {
-              truncated(element);
-            }
-            if (!isNumber(token))
-            {
-              fail("bad number '" + token + "' in the " + element.name + " elements");
-            }
-          }
-        }
-      }
-    }
-    return;
-  }
-
-  const bool bigEndian = format == "binary_big_endian";
-  const auto readCount = [&](const Property& property, const Element& element) -> std::uint64_t
-  {
-    unsigned char bytes[8] = {};
-    if (!in.read(reinterpret_cast<char*>(bytes), property.countSize))
-    {
-      truncated(element);
-    }
-    std::uint64_t value = 0;
-    for (int b = 0; b < property.countSize; ++b)
-    {
-      const int shift = 8 * (bigEndian ? property.countSize - 1 - b : b);
-      value |= static_cast<std::uint64_t>(bytes[b]) << shift;
-    }
-    const std::uint64_t signBit = std::uint64_t(1) << (8 * property.countSize - 1);
-    if (property.countSigned && (value & signBit) != 0)
-    {
-      fail("negative list length in the " + element.name + " elements");
-    }
-    return value;
-  };
-  const auto fileSize = static_cast<std::uint64_t>(std::filesystem::file_size(path));
-  for (const Element& element : elements)
-  {
-    const bool fixedSize = std::all_of(element.properties.begin(),
-      element.properties.end(),
-      [](const Property& p) { return p.countSize == 0; });
-    if (fixedSize)
-    {
-      // Rows of scalars: skip them all at once, after checking they fit in the file.
-      std::uint64_t rowSize = 0;
-      for (const Property& property : element.properties)
-      {
-        rowSize += static_cast<std::uint64_t>(property.size);
-      }
-      const auto position = static_cast<std::uint64_t>(in.tellg());
-      if (rowSize != 0 && element.count > (fileSize - position) / rowSize)
-      {
-        truncated(element);
-      }
-      in.seekg(static_cast<std::streamoff>(element.count * rowSize), std::ios::cur);
-      continue;
-    }
-    for (std::uint64_t i = 0; i < element.count; ++i)
-    {
-      for (const Property& property : element.properties)
-      {
-        const std::uint64_t items = property.countSize != 0 ? readCount(property, element) : 1;
-        const std::uint64_t bytes = items * static_cast<std::uint64_t>(property.size);
-        const auto position = static_cast<std::uint64_t>(in.tellg());
-        if (bytes > fileSize - position)
-        {
-          truncated(element);
-        }
-        in.seekg(static_cast<std::streamoff>(bytes), std::ios::cur);
-      }
-    }
-  }
-}
-
-/**
- * Checks the numbers of an OBJ file's v, vt, vn and f lines. vtkOBJReader reads a malformed
- * number as 0 without a word, which would silently move a vertex.
- */
-void checkObj(const std::string& path)
-{
-  std::ifstream in(path);
-  if (!in)
-  {
-    throw hair::Error(path + ": cannot open");
-  }
-  std::string line;
-  int lineNumber = 0;
-  while (std::getline(in, line))
-  {
-    ++lineNumber;
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    const bool isVertex = keyword == "v" || keyword == "vn" || keyword == "vt";
-    if (!isVertex && keyword != "f")
-    {
-      continue;
-    }
-    std::vector<std::string> tokens;
-    for (std::string token; words >> token;)
-    {
-      tokens.push_back(token);
-    }
-    const std::size_t needed = keyword == "vt" ? 1 : 3;
-    bool ok = tokens.size() >= needed;
-    for (const std::string& token : tokens)
-    {
-      if (isVertex)
-      {
-        ok = ok && isNumber(token);
-        continue;
-      }
-      // A face corner is v, v/vt, v//vn or v/vt/vn, each a non-zero integer (negative counts
-      // back from the latest vertex).
-      std::istringstream parts(token);
-      std::string part;
-      int index = 0;
-      while (ok && std::getline(parts, part, '/'))
-      {
-        const bool optional = index > 0 && part.empty();
-        char* end = nullptr;
-        const long value = std::strtol(part.c_str(), &end, 10);
-        ok = optional || (!part.empty() && end == part.c_str() + part.size() && value != 0);
-        ++index;
-      }
-      ok = ok && index >= 1 && index <= 3;
-    }
-    if (!ok)
-    {
-      throw hair::Error(
-        path + ": line " + std::to_string(lineNumber) + ": malformed '" + keyword + "' line");
-    }
-  }
-}
+using follicle::VtkErrorCollector;
 
 template<typename Reader>
 vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
 {
-  ErrorCollector errors;
+  VtkErrorCollector errors;
   errors.observe(reader);
   // The executive reports "Algorithm ... returned failure" on itself, not on the reader.
   errors.observe(reader->GetExecutive());
@@ -397,9 +54,10 @@ vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
   copy->ShallowCopy(output);
   return copy;
 }
-} // namespace
 
-hair::PolygonSoup readMeshFile(const std::string& path)
+/// The mesh in @p path as a checked soup (see the class description).
+/// @throws hair::Error "<path>: <problem>".
+hair::PolygonSoup readSoup(const std::string& path)
 {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -411,7 +69,7 @@ hair::PolygonSoup readMeshFile(const std::string& path)
     throw hair::Error(path + ": not a regular file");
   }
 
-  const std::string extension = lowerExtension(path);
+  const std::string extension = follicle::lowerExtension(path);
   hair::PolygonSoup soup;
   if (extension == ".off")
   {
@@ -422,12 +80,12 @@ hair::PolygonSoup readMeshFile(const std::string& path)
     vtkSmartPointer<vtkPolyData> polyData;
     if (extension == ".obj")
     {
-      checkObj(path);
+      follicle::checkObj(path);
       polyData = runReader(vtkSmartPointer<vtkOBJReader>::New().GetPointer(), path);
     }
     else if (extension == ".ply")
     {
-      checkPly(path);
+      follicle::checkPly(path);
       polyData = runReader(vtkSmartPointer<vtkPLYReader>::New().GetPointer(), path);
     }
     else if (extension == ".stl")
@@ -445,7 +103,7 @@ hair::PolygonSoup readMeshFile(const std::string& path)
       throw hair::Error(path + ": unknown mesh format '" + extension +
         "' (expected .obj, .ply, .stl, .vtp or .off)");
     }
-    soup = toPolygonSoup(polyData, path);
+    soup = follicle::toPolygonSoup(polyData, path);
   }
 
   soup.source = path;
@@ -457,7 +115,7 @@ hair::PolygonSoup readMeshFile(const std::string& path)
   {
     throw hair::Error(path + ": no polygons");
   }
-  // VTK's readers do not check these; a bad index would crash whoever uses the soup first.
+  // VTK's readers do not check these; a bad index would crash whoever uses the mesh first.
   for (std::size_t v = 0; v < soup.positions.size(); ++v)
   {
     const glm::vec3& p = soup.positions[v];
@@ -479,4 +137,66 @@ hair::PolygonSoup readMeshFile(const std::string& path)
   }
   return soup;
 }
-} // namespace follicle
+} // namespace
+
+vtkHairMeshReader::vtkHairMeshReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkHairMeshReader::~vtkHairMeshReader()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkHairMeshReader::CanReadFile(const char* fileName)
+{
+  std::error_code ec;
+  if (fileName == nullptr || !std::filesystem::is_regular_file(fileName, ec))
+  {
+    return 0;
+  }
+  const std::string extension = follicle::lowerExtension(fileName);
+  if (extension == ".ply")
+  {
+    return vtkPLYReader::CanReadFile(fileName) != 0 ? 1 : 0;
+  }
+  if (extension == ".vtp")
+  {
+    vtkNew<vtkXMLPolyDataReader> xml;
+    return xml->CanReadFile(fileName) != 0 ? 1 : 0;
+  }
+  return extension == ".obj" || extension == ".stl" || extension == ".off" ? 1 : 0;
+}
+
+int vtkHairMeshReader::RequestData(vtkInformation* /*request*/,
+  vtkInformationVector** /*inputVector*/,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->ErrorMessage.clear();
+  if (this->FileName == nullptr)
+  {
+    this->ErrorMessage = "no mesh file name given";
+    vtkErrorMacro(<< this->ErrorMessage);
+    return 0;
+  }
+  try
+  {
+    output->ShallowCopy(follicle::toPolyData(readSoup(this->FileName)));
+  }
+  catch (const hair::Error& error)
+  {
+    this->ErrorMessage = error.what();
+    vtkErrorMacro(<< this->ErrorMessage);
+    return 0;
+  }
+  return 1;
+}
+
+void vtkHairMeshReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName != nullptr ? this->FileName : "(none)") << "\n";
+  os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
+}

@@ -37,12 +37,14 @@
  *
  * Colours are display values and are shaded as they are (like VTK's own lighting).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include <vtkOpenGLActor.h>
 #include <vtkWeakPointer.h> // for AppliedMapper
 
 class vtkPolyDataMapper;
 
-class vtkHairStrandActor : public vtkOpenGLActor
+class VTKHAIRWIDGETS_EXPORT vtkHairStrandActor : public vtkOpenGLActor
 {
 public:
   static vtkHairStrandActor* New();

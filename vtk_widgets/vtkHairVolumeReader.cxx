@@ -1,199 +1,114 @@
 #include "vtkHairVolumeReader.h"
-#include "vtkHairReaderSupport.h"
 
-#include "hair/core/Error.h"
-#include "hair/io/AtomicFile.h"
+#include "FileExtension.h"
+#include "VtkErrorCollector.h"
 
-#include <glm/common.hpp>
-#include <glm/geometric.hpp>
-
-#include <vtkAlgorithm.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCellData.h>
-#include <vtkCommand.h>
-#include <vtkDataArray.h>
+#include <vtkDataObject.h>
+#include <vtkDataSet.h>
 #include <vtkExecutive.h>
-#include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkMatrix3x3.h>
+#include <vtkInformation.h>
+#include <vtkInformationDoubleVectorKey.h>
+#include <vtkInformationIntegerVectorKey.h>
+#include <vtkInformationVector.h>
 #include <vtkMetaImageReader.h>
-#include <vtkMetaImageWriter.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
-#include <vtkXMLImageDataWriter.h>
 #include <vtkXMLStructuredGridReader.h>
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <filesystem>
-#include <limits>
 #include <system_error>
 
-namespace follicle
-{
-namespace
-{
-using readers::ErrorCollector;
-using readers::lowerExtension;
+vtkStandardNewMacro(vtkHairVolumeReader);
 
-vtkDataArray* fieldArray(vtkDataSet* data, const std::string& source)
+vtkHairVolumeReader::vtkHairVolumeReader()
 {
-  vtkPointData* points = data->GetPointData();
-  vtkDataArray* array = points->GetScalars();
-  if (array == nullptr)
-  {
-    vtkDataArray* only = nullptr;
-    int candidates = 0;
-    for (int a = 0; a < points->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* candidate = points->GetArray(a);
-      if (candidate != nullptr && candidate->GetNumberOfComponents() == 1)
-      {
-        only = candidate;
-        ++candidates;
-      }
-    }
-    array = candidates == 1 ? only : nullptr;
-    if (array == nullptr)
-    {
-      if (candidates > 1)
-      {
-        throw hair::Error(source + ": " + std::to_string(candidates) +
-          " point arrays and none marked as the scalars: cannot tell which field to use");
-      }
-      throw hair::Error(source +
-        (data->GetCellData()->GetNumberOfArrays() > 0
-            ? ": has cell data only; Follicle needs a scalar field on the points"
-            : ": has no point scalars (no field to extract an isosurface from)"));
-    }
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    throw hair::Error(source + ": the point field '" +
-      std::string(array->GetName() != nullptr ? array->GetName() : "") + "' has " +
-      std::to_string(array->GetNumberOfComponents()) + " components; an isosurface needs one");
-  }
-  return array;
+  this->SetNumberOfInputPorts(0);
 }
 
-std::vector<float> readValues(vtkDataArray* array)
+vtkHairVolumeReader::~vtkHairVolumeReader()
 {
-  std::vector<float> values(static_cast<std::size_t>(array->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-  {
-    values[static_cast<std::size_t>(i)] = static_cast<float>(array->GetComponent(i, 0));
-  }
-  return values;
+  this->SetFileName(nullptr);
 }
 
-void checkDims(const int dims[3], const std::string& source)
+int vtkHairVolumeReader::CanReadFile(const char* fileName)
 {
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  std::error_code ec;
+  if (fileName == nullptr || !std::filesystem::is_regular_file(fileName, ec))
   {
-    throw hair::Error(source + ": is " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-      " x " + std::to_string(dims[2]) +
-      " points, not a 3D volume (an isosurface needs at least 2 points along each axis)");
+    return 0;
   }
+  const std::string extension = follicle::lowerExtension(fileName);
+  if (extension == ".vti")
+  {
+    vtkNew<vtkXMLImageDataReader> xml;
+    return xml->CanReadFile(fileName) != 0 ? 1 : 0;
+  }
+  if (extension == ".mha" || extension == ".mhd")
+  {
+    vtkNew<vtkMetaImageReader> meta;
+    return meta->CanReadFile(fileName) != 0 ? 1 : 0;
+  }
+  if (extension == ".vts")
+  {
+    vtkNew<vtkXMLStructuredGridReader> xml;
+    return xml->CanReadFile(fileName) != 0 ? 1 : 0;
+  }
+  return 0;
 }
 
-hair::HexMesh hexesOf(const int dims[3], std::vector<glm::dvec3> points, std::vector<float> values)
+int vtkHairVolumeReader::FillOutputPortInformation(int /*port*/, vtkInformation* info)
 {
-  hair::HexMesh mesh = hair::structuredGridToHexMesh(
-    { dims[0], dims[1], dims[2] }, std::move(points), std::move(values));
-  glm::dvec3 lo(std::numeric_limits<double>::infinity());
-  glm::dvec3 hi(-std::numeric_limits<double>::infinity());
-  for (const glm::dvec3& p : mesh.nodes)
-  {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  hair::mergeCoincidentNodes(mesh, 1e-9 * std::max(1e-300, glm::length(hi - lo)));
-  return mesh;
-}
-} // namespace
-
-hair::Volume toVolume(vtkDataSet* data, const std::string& source)
-{
-  hair::Volume volume;
-  volume.source = source;
-  if (auto* image = vtkImageData::SafeDownCast(data))
-  {
-    int dims[3];
-    image->GetDimensions(dims);
-    checkDims(dims, source);
-    std::vector<float> values = readValues(fieldArray(image, source));
-    vtkMatrix3x3* direction = image->GetDirectionMatrix();
-    bool identity = true;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        identity = identity && direction->GetElement(r, c) == (r == c ? 1.0 : 0.0);
-      }
-    }
-    if (identity)
-    {
-      hair::RegularGrid grid;
-      grid.dims = { dims[0], dims[1], dims[2] };
-      double origin[3];
-      double spacing[3];
-      int extent[6];
-      image->GetOrigin(origin);
-      image->GetSpacing(spacing);
-      image->GetExtent(extent);
-      for (int a = 0; a < 3; ++a)
-      {
-        grid.spacing[a] = spacing[a];
-        grid.origin[a] = origin[a] + extent[2 * static_cast<std::size_t>(a)] * spacing[a];
-      }
-      grid.values = std::move(values);
-      hair::validateField(grid, source);
-      volume.grid = std::move(grid);
-      return volume;
-    }
-    std::vector<glm::dvec3> points(static_cast<std::size_t>(image->GetNumberOfPoints()));
-    for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      image->GetPoint(i, p);
-      points[static_cast<std::size_t>(i)] = glm::dvec3(p[0], p[1], p[2]);
-    }
-    volume.hexes = hexesOf(dims, std::move(points), std::move(values));
-  }
-  else if (auto* structured = vtkStructuredGrid::SafeDownCast(data))
-  {
-    int dims[3];
-    structured->GetDimensions(dims);
-    checkDims(dims, source);
-    std::vector<float> values = readValues(fieldArray(structured, source));
-    std::vector<glm::dvec3> points(static_cast<std::size_t>(structured->GetNumberOfPoints()));
-    for (vtkIdType i = 0; i < structured->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      structured->GetPoint(i, p);
-      points[static_cast<std::size_t>(i)] = glm::dvec3(p[0], p[1], p[2]);
-    }
-    volume.hexes = hexesOf(dims, std::move(points), std::move(values));
-  }
-  else
-  {
-    throw hair::Error(source + ": is neither image data nor a structured grid");
-  }
-  hair::validateField(*volume.hexes, source);
-  return volume;
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataSet");
+  return 1;
 }
 
-hair::Volume readVolumeFile(const std::string& path)
+int vtkHairVolumeReader::RequestDataObject(vtkInformation* /*request*/,
+  vtkInformationVector** /*inputVector*/,
+  vtkInformationVector* outputVector)
 {
+  // The extension names the output's type: a structured grid for .vts, else image data.
+  const bool structured =
+    this->FileName != nullptr && follicle::lowerExtension(this->FileName) == ".vts";
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* current = vtkDataObject::GetData(outInfo);
+  if (current == nullptr || !current->IsA(structured ? "vtkStructuredGrid" : "vtkImageData"))
+  {
+    vtkSmartPointer<vtkDataSet> output;
+    if (structured)
+    {
+      output = vtkSmartPointer<vtkStructuredGrid>::New();
+    }
+    else
+    {
+      output = vtkSmartPointer<vtkImageData>::New();
+    }
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), output);
+  }
+  return 1;
+}
+
+int vtkHairVolumeReader::RequestInformation(vtkInformation* /*request*/,
+  vtkInformationVector** /*inputVector*/,
+  vtkInformationVector* outputVector)
+{
+  this->ErrorMessage.clear();
+  this->Reader = nullptr;
+  this->ReaderErrors.reset();
+  if (this->FileName == nullptr)
+  {
+    return this->Fail("no volume file name given");
+  }
+  const std::string path = this->FileName;
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
   {
-    throw hair::Error(path + ": no such file");
+    return this->Fail(path + ": no such file");
   }
-  const std::string extension = lowerExtension(path);
+  const std::string extension = follicle::lowerExtension(path);
   vtkSmartPointer<vtkAlgorithm> reader;
   if (extension == ".vti")
   {
@@ -207,7 +122,7 @@ hair::Volume readVolumeFile(const std::string& path)
     meta->SetFileName(path.c_str());
     if (meta->CanReadFile(path.c_str()) == 0)
     {
-      throw hair::Error(path + ": not a MetaImage file");
+      return this->Fail(path + ": not a MetaImage file");
     }
     reader = meta;
   }
@@ -219,79 +134,71 @@ hair::Volume readVolumeFile(const std::string& path)
   }
   else
   {
-    throw hair::Error(path + ": unknown volume format '" + extension +
+    return this->Fail(path + ": unknown volume format '" + extension +
       "' (Follicle reads .vti, .mha, .mhd and .vts)");
   }
-  ErrorCollector errors;
-  errors.observe(reader);
-  errors.observe(reader->GetExecutive());
-  reader->Update();
-  if (errors.failed())
+  this->ReaderErrors = std::make_unique<follicle::VtkErrorCollector>();
+  this->ReaderErrors->observe(reader);
+  // The executive reports "Algorithm ... returned failure" on itself, not on the reader.
+  this->ReaderErrors->observe(reader->GetExecutive());
+  reader->UpdateInformation();
+  if (this->ReaderErrors->failed())
   {
-    throw hair::Error(path + ": cannot read: " + errors.message());
+    return this->Fail(path + ": cannot read: " + this->ReaderErrors->message());
   }
-  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  // What the pipeline needs to know of the data before it is read: its extent and placement.
+  vtkInformation* from = reader->GetOutputInformation(0);
+  vtkInformation* to = outputVector->GetInformationObject(0);
+  if (from->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    to->CopyEntry(from, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  }
+  for (vtkInformationDoubleVectorKey* key :
+    { vtkDataObject::ORIGIN(), vtkDataObject::SPACING(), vtkDataObject::DIRECTION() })
+  {
+    if (from->Has(key))
+    {
+      to->CopyEntry(from, key);
+    }
+  }
+  this->Reader = reader;
+  return 1;
+}
+
+int vtkHairVolumeReader::RequestData(vtkInformation* /*request*/,
+  vtkInformationVector** /*inputVector*/,
+  vtkInformationVector* outputVector)
+{
+  if (this->Reader == nullptr)
+  {
+    return this->Fail(this->ErrorMessage.empty() ? "no volume read" : this->ErrorMessage);
+  }
+  const std::string path = this->FileName;
+  this->Reader->Update();
+  if (this->ReaderErrors->failed())
+  {
+    return this->Fail(path + ": cannot read: " + this->ReaderErrors->message());
+  }
+  vtkDataSet* data = vtkDataSet::SafeDownCast(this->Reader->GetOutputDataObject(0));
   if (data == nullptr || data->GetNumberOfPoints() == 0)
   {
-    throw hair::Error(path + ": the file holds no points");
+    return this->Fail(path + ": the file holds no points");
   }
-  return toVolume(data, path);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  output->ShallowCopy(data);
+  return 1;
 }
 
-vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid)
+int vtkHairVolumeReader::Fail(const std::string& message)
 {
-  hair::validateField(grid, "regular grid");
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(grid.dims[0], grid.dims[1], grid.dims[2]);
-  image->SetOrigin(grid.origin.x, grid.origin.y, grid.origin.z);
-  image->SetSpacing(grid.spacing.x, grid.spacing.y, grid.spacing.z);
-  auto values = vtkSmartPointer<vtkFloatArray>::New();
-  values->SetName("values");
-  values->SetNumberOfTuples(static_cast<vtkIdType>(grid.values.size()));
-  std::copy(grid.values.begin(), grid.values.end(), values->GetPointer(0));
-  image->GetPointData()->SetScalars(values);
-  return image;
+  this->ErrorMessage = message;
+  vtkErrorMacro(<< message);
+  return 0;
 }
 
-void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path)
+void vtkHairVolumeReader::PrintSelf(ostream& os, vtkIndent indent)
 {
-  const std::string extension = lowerExtension(path);
-  const vtkSmartPointer<vtkImageData> image = toImageData(grid);
-  if (extension == ".vti")
-  {
-    const std::filesystem::path temporary = hair::temporarySiblingPath(path);
-    auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
-    writer->SetFileName(temporary.string().c_str());
-    writer->SetInputData(image);
-    writer->SetDataModeToBinary();
-    ErrorCollector errors;
-    errors.observe(writer);
-    if (writer->Write() == 0 || errors.failed())
-    {
-      std::filesystem::remove(temporary);
-      throw hair::Error(path + ": cannot write the volume");
-    }
-    hair::replaceWithTemporary(temporary, path);
-  }
-  else if (extension == ".mha")
-  {
-    // MetaImage writes beside the file name it is given; no temporary name keeps the extension
-    // that picks the single-file format, so it is written in place.
-    auto writer = vtkSmartPointer<vtkMetaImageWriter>::New();
-    writer->SetFileName(path.c_str());
-    writer->SetCompression(false);
-    writer->SetInputData(image);
-    ErrorCollector errors;
-    errors.observe(writer);
-    writer->Write();
-    if (errors.failed() || !std::filesystem::exists(path))
-    {
-      throw hair::Error(path + ": cannot write the volume");
-    }
-  }
-  else
-  {
-    throw hair::Error(path + ": unknown volume format '" + extension + "' (write .vti or .mha)");
-  }
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName != nullptr ? this->FileName : "(none)") << "\n";
+  os << indent << "ErrorMessage: " << this->ErrorMessage << "\n";
 }
-} // namespace follicle

@@ -1,43 +1,83 @@
 #pragma once
 /**
- * @file vtkHairVolumeReader.h
- * @brief Reads and writes the scalar volumes Follicle extracts isosurfaces from.
+ * @class vtkHairVolumeReader
+ * @brief Reads a scalar volume Follicle extracts isosurfaces from.
+ *
+ * vtkHairVolumeReader is a source object that reads FileName, choosing the reader by its
+ * extension (case-insensitive):
+ * - .vti: vtkXMLImageDataReader, and .mha / .mhd: vtkMetaImageReader → vtkImageData;
+ * - .vts: vtkXMLStructuredGridReader → vtkStructuredGrid.
+ * The output is the data set as the file holds it (GetOutput() is a vtkDataSet of the type the
+ * extension names); follicle::toVolume turns it into a hair::Volume, and
+ * follicle::readVolumeFile does both.
+ *
+ * Any error event of the reader used counts as a failure, and so does a file without points.
+ * On failure the output is empty, the reader reports a VTK error and GetErrorMessage() holds one
+ * line naming the file and the problem: "<file>: <problem>".
  */
-#include "hair/iso/ScalarField.h"
+#include "vtkHairWidgetsModule.h" // for export macro
 
-#include <vtkSmartPointer.h>
+#include <vtkDataSetAlgorithm.h>
+#include <vtkSmartPointer.h> // for Reader
 
+#include <memory>
 #include <string>
-
-class vtkDataSet;
-class vtkImageData;
-class vtkStructuredGrid;
 
 namespace follicle
 {
-/**
- * Reads @p path, choosing the reader by its extension (case-insensitive):
- * - .vti: vtkXMLImageDataReader, and .mha / .mhd: vtkMetaImageReader → a regular grid (an image
- *   whose direction matrix is not the identity becomes hexahedra, so it keeps its placement);
- * - .vts: vtkXMLStructuredGridReader → a curvilinear grid as hexahedra; nodes closer than 1e-9
- *   of the grid's size are merged (the seam of a periodic grid).
- *
- * The field is the point scalars, else the only one-component point array; it is read as float.
- * Any error event of the reader counts as a failure.
- * @throws hair::Error "<path>: <problem>" for a missing file, an unknown extension, a reader
- * error, no point scalars (or only cell data, or several arrays and no scalars), a field with
- * more than one component, fewer than 2 points along an axis (not a 3D volume), or non-finite
- * values.
- */
-hair::Volume readVolumeFile(const std::string& path);
+class VtkErrorCollector;
+}
 
-/// The same as readVolumeFile, for a data set already in memory; @p source names it in errors.
-hair::Volume toVolume(vtkDataSet* data, const std::string& source);
+class VTKHAIRWIDGETS_EXPORT vtkHairVolumeReader : public vtkDataSetAlgorithm
+{
+public:
+  static vtkHairVolumeReader* New();
+  // clang-format off
+  vtkTypeMacro(vtkHairVolumeReader, vtkDataSetAlgorithm)
+    // clang-format on
+    void PrintSelf(ostream& os, vtkIndent indent) override;
 
-/// The regular grid as VTK image data with its values as the point scalars "values".
-vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid);
+  ///@{
+  /// The file to read.
+  vtkSetFilePathMacro(FileName);
+  vtkGetFilePathMacro(FileName);
+  ///@}
 
-/// Writes @p grid as .vti (binary XML) or .mha (MetaImage), by the extension, atomically.
-/// @throws hair::Error naming @p path when it cannot be written or the extension is unknown.
-void writeVolumeFile(const hair::RegularGrid& grid, const std::string& path);
-} // namespace follicle
+  /**
+   * 1 if @p fileName is a regular file whose extension names a format this reader reads and
+   * whose header the VTK reader for it accepts, else 0. The file is not read through.
+   */
+  static int CanReadFile(const char* fileName);
+
+  /// The last failure as "<file>: <problem>"; empty after a successful read.
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+protected:
+  vtkHairVolumeReader();
+  ~vtkHairVolumeReader() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestInformation(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+private:
+  vtkHairVolumeReader(const vtkHairVolumeReader&) = delete;
+  void operator=(const vtkHairVolumeReader&) = delete;
+
+  /// Records @p message (a whole "<file>: <problem>" line), reports it, returns 0.
+  int Fail(const std::string& message);
+
+  char* FileName = nullptr;
+  std::string ErrorMessage;
+  // The VTK reader for the current file, set up by RequestInformation, and what it reported
+  // (declared first: the reader, which calls it, goes first).
+  std::unique_ptr<follicle::VtkErrorCollector> ReaderErrors;
+  vtkSmartPointer<vtkAlgorithm> Reader;
+};

@@ -2,8 +2,8 @@
 
 #include "CommandLine.h"
 
-#include "vtkHairMeshReader.h"
-#include "vtkHairVolumeReader.h"
+#include "MeshFiles.h"
+#include "VolumeFiles.h"
 
 #include "hair/iso/Isosurface.h"
 

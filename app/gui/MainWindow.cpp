@@ -10,8 +10,8 @@
 #include "hair/io/StyleIO.h"
 #include "hair/iso/ScalarField.h"
 
-#include "vtkHairStrandIO.h"
-#include "vtkHairVolumeReader.h"
+#include "StrandFiles.h"
+#include "VolumeFiles.h"
 
 #include <QActionGroup>
 #include <QCloseEvent>

@@ -1,9 +1,10 @@
 // vtkHairStrandActor: flat and Kajiya-Kay strands, the wide-line (geometry shader) path, world
 // widths. These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".
 #include "vtkHairStrandActor.h"
+#include "GroomRendering.h"
+#include "OffscreenRender.h"
 #include "SmallLineWidthWindow.h"
 #include "TestScenes.h"
-#include "vtkHairRenderer.h"
 #include "vtkHairStrandSource.h"
 
 #include <gtest/gtest.h>
@@ -95,9 +96,7 @@ Rendered renderStrands(const hair::Groom& groom,
   vtkSmartPointer<vtkRenderWindow> window = smallLineWidthDriver
     ? vtkSmartPointer<vtkRenderWindow>(vtkSmartPointer<vtkFollicleSmallLineWidthWindow>::New())
     : vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(300, 300);
+  follicle::setUpOffscreen(window, 300, 300);
   window->AddRenderer(renderer);
   result.image = follicle::captureImage(window);
   result.renderedWidth = actor->GetRenderedLineWidth();
@@ -236,9 +235,7 @@ TEST(VtkHairStrandActor, RootToTipDarkensRootsInFlatMode)
 TEST(VtkHairStrandActor, PixelsPerWorldUnitFollowsTheCamera)
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetSize(200, 400);
+  vtkSmartPointer<vtkRenderWindow> window = follicle::makeOffscreenWindow(200, 400);
   window->AddRenderer(renderer);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetViewAngle(90.0);

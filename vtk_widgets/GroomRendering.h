@@ -1,17 +1,19 @@
 #pragma once
 /**
- * @file vtkHairRenderer.h
+ * @file GroomRendering.h
  * @brief Off-screen rendering of a groom on its surface, for the command-line tool and tests.
  *
  * Debian's VTK 9.1 is built for X only: even off-screen rendering needs an X server, so run
  * under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"` where there is no display. Without
- * DISPLAY these functions throw instead of letting VTK abort.
+ * DISPLAY these functions throw instead of letting VTK abort (OffscreenRender.h).
  */
+#include "vtkHairWidgetsModule.h" // for export macro
+
 #include "hair/surface/BoundingVolume.h"
 
 #include <vtkSmartPointer.h>
 
-#include <glm/vec2.hpp>
+#include <glm/vec2.hpp> // for RenderExtras::surfaceUVs
 
 #include <array>
 #include <optional>
@@ -19,31 +21,17 @@
 #include <vector>
 
 class vtkImageData;
-class vtkPolyData;
-class vtkRenderWindow;
 
 namespace hair
 {
 class Groom;
 class Image;
-struct ResolvedMapping;
 struct TriangleMesh;
 } // namespace hair
 
 namespace follicle
 {
-/**
- * @brief What renderToImage() and renderToPng() draw, and how.
- *
- * Views, for a model with Y up facing −X (as Follicle's default head does):
- * - "front": the camera on the −X side looking along +X, at the face;
- * - "back":  on the +X side looking along −X;
- * - "left":  on the +Z side looking along −Z, at the subject's left side;
- * - "right": on the −Z side looking along +Z, at the subject's right side;
- * - "top":   above (+Y) looking down −Y, with the face (−X) at the top of the image.
- * Y is up in every view but "top". The camera frames the bounding box of everything drawn,
- * centred on its centre; zoom > 1 then moves in (VTK's vtkCamera::Zoom).
- */
+/// How strands are shaded.
 enum class StrandShading
 {
   Flat,     ///< unlit, each strand in its colour (VTK's own lines)
@@ -51,8 +39,15 @@ enum class StrandShading
 };
 
 /// "flat" or "kajiya-kay"; nothing for anything else.
-std::optional<StrandShading> parseStrandShading(const std::string& name);
+VTKHAIRWIDGETS_EXPORT std::optional<StrandShading> parseStrandShading(const std::string& name);
 
+/**
+ * @brief What renderToImage() and renderToPng() draw, and how.
+ *
+ * The view is one of CameraViews.h's ("front", "back", "left", "right", "top"). The camera
+ * frames the bounding box of everything drawn, centred on its centre; zoom > 1 then moves in
+ * (VTK's vtkCamera::Zoom).
+ */
 struct RenderOptions
 {
   int width = 800;
@@ -84,32 +79,10 @@ struct RenderExtras
   /// A map to paint on the surface (the colour map: display RGB in [0, 1], row 0 at v = 0).
   /// Not owned; must outlive the call.
   const hair::Image* surfaceTexture = nullptr;
-  /// Its texture coordinates, one per surface vertex (see surfaceTextureCoordinates()).
+  /// Its texture coordinates, one per surface vertex (surfaceTextureCoordinates() of
+  /// SurfaceTexture.h).
   std::vector<glm::vec2> surfaceUVs;
 };
-
-/**
- * Per-vertex texture coordinates of @p mesh under @p mapping, to show a map on the surface:
- * the mesh's own UVs for explicit-UV and parametric mappings (empty if it has none), the
- * mapping's (u, v) for cylindrical and spherical ones. Per vertex, not per face: faces across
- * the u = 0/1 seam of a wrapping mapping interpolate u backwards across the whole map and show
- * a smeared strip there. Acceptable for a preview; growth uses the per-face, unwrapped UVs.
- */
-std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
-  const hair::ResolvedMapping& mapping);
-
-/// @p image (display values in [0, 1]; one channel is shown grey) as an 8-bit RGB
-/// vtkImageData; rows are bottom-up in both, so texture v = 0 is row 0 as in libhair.
-vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image);
-
-/// The unit sphere mapped onto @p volume (x → centre + axes · (radii ∘ x)), 32 × 16 facets.
-vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume);
-
-/**
- * Renders @p window once and returns a copy of its back buffer as RGB, rows bottom-up.
- * @p window should be off-screen with multisampling off, so pixels are stable for tests.
- */
-vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
 
 /**
  * Renders @p surface (smooth shaded, skin coloured, or textured) and @p groom (lines in their
@@ -122,22 +95,18 @@ vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
  * world width < 0, root-to-tip outside [0, 1], surface UVs not one per vertex) or no X
  * display.
  */
-vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
   const RenderExtras& extras = {});
 
-/// Writes @p image as an 8-bit PNG through a temporary sibling renamed over @p pngPath
-/// (hair/AtomicFile.h). @throws hair::Error naming the file when it cannot be written.
-void writePngAtomically(vtkImageData* image, const std::string& pngPath);
-
 /**
  * renderToImage(), written to @p pngPath as an 8-bit RGB PNG. The image goes to a temporary
- * sibling first and is then renamed over @p pngPath (hair/AtomicFile.h), so a reader never sees
- * a half-written file.
+ * sibling first and is then renamed over @p pngPath (hair/io/AtomicFile.h), so a reader never
+ * sees a half-written file.
  * @throws hair::Error as renderToImage(), or when the file cannot be written.
  */
-void renderToPng(const hair::TriangleMesh& surface,
+VTKHAIRWIDGETS_EXPORT void renderToPng(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
   const std::string& pngPath,

@@ -1,25 +1,22 @@
-#include "vtkHairRenderer.h"
+#include "GroomRendering.h"
 
-#include "vtkHairMeshConversion.h"
+#include "CameraViews.h"
+#include "MeshConversion.h"
+#include "OffscreenRender.h"
+#include "PngFile.h"
+#include "SurfaceTexture.h"
+#include "VolumeWireframe.h"
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
 #include "hair/core/Error.h"
 #include "hair/growth/Groom.h"
-#include "hair/io/AtomicFile.h"
-#include "hair/mapping/Mapping.h"
 #include "hair/style/Image.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCamera.h>
-#include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkMath.h>
-#include <vtkMatrix4x4.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -27,56 +24,15 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkTexture.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
-
-#include <glm/mat3x3.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <system_error>
 
 namespace follicle
 {
 namespace
 {
-struct ViewDirection
-{
-  std::array<double, 3> towardsCamera; ///< from the focal point to the camera
-  std::array<double, 3> up;
-};
-
-ViewDirection viewDirection(const std::string& view)
-{
-  if (view == "front")
-  {
-    return { { -1, 0, 0 }, { 0, 1, 0 } };
-  }
-  if (view == "back")
-  {
-    return { { 1, 0, 0 }, { 0, 1, 0 } };
-  }
-  if (view == "left")
-  {
-    return { { 0, 0, 1 }, { 0, 1, 0 } };
-  }
-  if (view == "right")
-  {
-    return { { 0, 0, -1 }, { 0, 1, 0 } };
-  }
-  if (view == "top")
-  {
-    return { { 0, 1, 0 }, { -1, 0, 0 } };
-  }
-  throw hair::Error("unknown view '" + view + "' (expected front, back, left, right or top)");
-}
-
 void checkOptions(const RenderOptions& options)
 {
   if (options.width <= 0 || options.height <= 0)
@@ -106,13 +62,7 @@ void checkOptions(const RenderOptions& options)
     throw hair::Error("light azimuth must be finite and elevation in [-90, 90] degrees");
   }
   viewDirection(options.view);
-  // VTK aborts the process when it cannot open a display; fail politely instead.
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw hair::Error("rendering needs an X display (VTK 9.1 on Debian has no EGL/OSMesa): "
-                      "run under xvfb-run -a -s \"-screen 0 1280x1024x24\"");
-  }
+  requireDisplay("rendering");
 }
 
 /// Grows @p bounds (xmin, xmax, ymin, ymax, zmin, zmax) to hold @p data's points.
@@ -133,54 +83,6 @@ void addBounds(vtkPolyData* data, double bounds[6], bool& any)
 }
 } // namespace
 
-vtkSmartPointer<vtkImageData> toVtkImage(const hair::Image& image)
-{
-  auto data = vtkSmartPointer<vtkImageData>::New();
-  data->SetDimensions(image.width(), image.height(), 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* out = static_cast<unsigned char*>(data->GetScalarPointer());
-  const int channels = image.channels();
-  for (int y = 0; y < image.height(); ++y)
-  {
-    for (int x = 0; x < image.width(); ++x)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const float value = image.at(x, y, channels >= 3 ? c : 0);
-        const float clamped = std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
-        *out++ = static_cast<unsigned char>(std::lround(clamped * 255.0f));
-      }
-    }
-  }
-  return data;
-}
-
-vtkSmartPointer<vtkPolyData> volumeWireframe(const hair::BoundingVolume& volume)
-{
-  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-  sphere->SetRadius(1.0);
-  sphere->SetThetaResolution(32);
-  sphere->SetPhiResolution(16);
-  auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      // glm is column-major: axes[column] is the unit axis that radii[column] scales.
-      matrix->SetElement(row, column, volume.axes[column][row] * volume.radii[column]);
-    }
-    matrix->SetElement(row, 3, volume.centre[row]);
-  }
-  auto transform = vtkSmartPointer<vtkTransform>::New();
-  transform->SetMatrix(matrix);
-  auto filter = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
-  filter->SetInputConnection(sphere->GetOutputPort());
-  filter->SetTransform(transform);
-  filter->Update();
-  vtkSmartPointer<vtkPolyData> output = filter->GetOutput();
-  return output;
-}
-
 std::optional<StrandShading> parseStrandShading(const std::string& name)
 {
   if (name == "flat")
@@ -192,23 +94,6 @@ std::optional<StrandShading> parseStrandShading(const std::string& name)
     return StrandShading::KajiyaKay;
   }
   return std::nullopt;
-}
-
-std::vector<glm::vec2> surfaceTextureCoordinates(const hair::TriangleMesh& mesh,
-  const hair::ResolvedMapping& mapping)
-{
-  if (mapping.kind == hair::MappingKind::ExplicitUV ||
-    mapping.kind == hair::MappingKind::Parametric)
-  {
-    return mesh.hasUVs() ? mesh.uvs : std::vector<glm::vec2>{};
-  }
-  std::vector<glm::vec2> uvs;
-  uvs.reserve(mesh.positions.size());
-  for (const glm::vec3& p : mesh.positions)
-  {
-    uvs.push_back(mapping.map(p));
-  }
-  return uvs;
 }
 
 vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
@@ -326,64 +211,12 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
 
   if (anyBounds)
   {
-    const ViewDirection direction = viewDirection(options.view);
-    const double centre[3] = {
-      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
-    };
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetFocalPoint(centre);
-    camera->SetPosition(centre[0] + direction.towardsCamera[0],
-      centre[1] + direction.towardsCamera[1],
-      centre[2] + direction.towardsCamera[2]);
-    camera->SetViewUp(direction.up[0], direction.up[1], direction.up[2]);
-    // ResetCamera keeps the view direction and moves back until the bounds fit.
-    renderer->ResetCamera(bounds);
-    camera->Zoom(options.zoom);
-    renderer->ResetCameraClippingRange(bounds);
+    frameBounds(renderer, bounds, viewDirection(options.view), options.zoom);
   }
 
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  // Multisampling makes edge pixels depend on the driver; image tests need them stable.
-  window->SetMultiSamples(0);
-  window->SetSize(options.width, options.height);
+  vtkSmartPointer<vtkRenderWindow> window = makeOffscreenWindow(options.width, options.height);
   window->AddRenderer(renderer);
   return captureImage(window);
-}
-
-vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window)
-{
-  window->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-
-void writePngAtomically(vtkImageData* image, const std::string& pngPath)
-{
-  const std::filesystem::path temporary = hair::temporarySiblingPath(pngPath);
-  bool failed = false;
-  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
-  callback->SetClientData(&failed);
-  callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void*)
-    { *static_cast<bool*>(clientData) = true; });
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->AddObserver(vtkCommand::ErrorEvent, callback);
-  writer->SetInputData(image);
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  std::error_code ec;
-  if (failed || writer->GetErrorCode() != 0 || !std::filesystem::exists(temporary, ec))
-  {
-    std::filesystem::remove(temporary, ec);
-    throw hair::Error(pngPath + ": cannot write the PNG");
-  }
-  hair::replaceWithTemporary(temporary, pngPath);
 }
 
 void renderToPng(const hair::TriangleMesh& surface,

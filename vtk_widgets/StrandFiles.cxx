@@ -1,91 +1,60 @@
-#include "vtkHairStrandIO.h"
+#include "StrandFiles.h"
 
+#include "FileExtension.h"
+#include "VtkErrorCollector.h"
 #include "vtkHairStrandSource.h"
+#include "vtkHairStrandWriter.h"
 
 #include "hair/core/Error.h"
-#include "hair/io/AtomicFile.h"
 #include "hair/io/StrandIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkFloatArray.h>
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkUnsignedIntArray.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
 namespace follicle
 {
-namespace
-{
-std::string extensionOf(const std::string& path)
-{
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(),
-    ext.end(),
-    ext.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-} // namespace
-
 void writeStrandsVtp(const hair::Groom& groom, const std::string& path)
 {
   vtkNew<vtkHairStrandSource> source;
   source->SetGroom(&groom);
+  source->StrandAttributesOn();
+  // A groom the source refuses (tiles whose node arrays do not match) is not written at all:
+  // the source runs first, so the file is only touched with its whole output.
+  VtkErrorCollector sourceErrors;
+  sourceErrors.observe(source);
+  sourceErrors.observe(source->GetExecutive());
   source->Update();
-  vtkNew<vtkPolyData> data;
-  data->ShallowCopy(source->GetOutput());
-
-  const std::size_t strands = groom.strandCount();
-  vtkNew<vtkFloatArray> lengths;
-  lengths->SetName("Length");
-  lengths->SetNumberOfValues(static_cast<vtkIdType>(strands));
-  vtkNew<vtkUnsignedIntArray> texels;
-  texels->SetName("Texel");
-  texels->SetNumberOfValues(static_cast<vtkIdType>(strands));
-  vtkNew<vtkFloatArray> colours;
-  colours->SetName("StrandColour");
-  colours->SetNumberOfComponents(3);
-  colours->SetNumberOfTuples(static_cast<vtkIdType>(strands));
-  vtkIdType s = 0;
-  for (const hair::StrandTile& tile : groom.tiles())
+  if (sourceErrors.failed())
   {
-    for (std::size_t i = 0; i < tile.strandCount(); ++i, ++s)
-    {
-      lengths->SetValue(s, tile.lengths[i]);
-      texels->SetValue(s, tile.texels[i]);
-      colours->SetTuple3(s, tile.colours[i].x, tile.colours[i].y, tile.colours[i].z);
-    }
+    throw hair::Error(path + ": cannot write the strands: " + sourceErrors.message());
   }
-  if (data->GetNumberOfCells() == static_cast<vtkIdType>(strands))
+  vtkNew<vtkHairStrandWriter> writer;
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  // The writer's own message says it all; keep VTK from printing it on stderr as well.
+  VtkErrorCollector writerErrors;
+  writerErrors.observe(writer);
+  writerErrors.observe(writer->GetExecutive());
+  writer->Write();
+  if (!writer->GetErrorMessage().empty())
   {
-    data->GetCellData()->AddArray(lengths);
-    data->GetCellData()->AddArray(texels);
-    data->GetCellData()->AddArray(colours);
+    throw hair::Error(writer->GetErrorMessage());
   }
-
-  const std::filesystem::path temporary = hair::temporarySiblingPath(path);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporary.string().c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary();
-  if (writer->Write() == 0)
+  if (writerErrors.failed())
   {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw hair::Error(path + ": cannot write the strands");
+    throw hair::Error(path + ": cannot write the strands: " + writerErrors.message());
   }
-  hair::replaceWithTemporary(temporary, path);
 }
 
 hair::Groom readStrandsVtp(const std::string& path)
@@ -117,8 +86,8 @@ hair::Groom readStrandsVtp(const std::string& path)
   std::vector<glm::vec3> nodes;
   nodes.reserve(static_cast<std::size_t>(strands * n));
   std::vector<glm::vec3> colours(static_cast<std::size_t>(strands), glm::vec3(0.5f));
-  vtkDataArray* strandColours = data->GetCellData()->GetArray("StrandColour");
-  vtkDataArray* pointColours = data->GetPointData()->GetArray("Colour");
+  vtkDataArray* strandColours = data->GetCellData()->GetArray(strand_arrays::kStrandColour);
+  vtkDataArray* pointColours = data->GetPointData()->GetArray(strand_arrays::kColour);
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
   for (vtkIdType s = 0; s < strands; ++s)
@@ -152,14 +121,14 @@ hair::Groom readStrandsVtp(const std::string& path)
   hair::Groom groom =
     hair::makeImportedGroom(static_cast<int>(n), std::move(nodes), std::move(colours));
   hair::StrandTile& tile = groom.tile(0);
-  if (vtkDataArray* lengths = data->GetCellData()->GetArray("Length"))
+  if (vtkDataArray* lengths = data->GetCellData()->GetArray(strand_arrays::kLength))
   {
     for (vtkIdType s = 0; s < strands && s < lengths->GetNumberOfTuples(); ++s)
     {
       tile.lengths[static_cast<std::size_t>(s)] = static_cast<float>(lengths->GetTuple1(s));
     }
   }
-  if (vtkDataArray* texels = data->GetCellData()->GetArray("Texel"))
+  if (vtkDataArray* texels = data->GetCellData()->GetArray(strand_arrays::kTexel))
   {
     for (vtkIdType s = 0; s < strands && s < texels->GetNumberOfTuples(); ++s)
     {
@@ -171,7 +140,7 @@ hair::Groom readStrandsVtp(const std::string& path)
 
 hair::Groom readStrandFile(const std::string& path)
 {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowerExtension(path);
   if (ext == ".vtp")
   {
     return readStrandsVtp(path);
@@ -185,7 +154,7 @@ hair::Groom readStrandFile(const std::string& path)
 
 void writeStrandFile(const hair::Groom& groom, const std::string& path, float width)
 {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowerExtension(path);
   hair::StrandWriteOptions options;
   options.rootWidth = width;
   options.tipWidth = width;
