@@ -22,9 +22,12 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_matrix.h>
 #include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
 #include "core/CgalHeadersEnd.h"
@@ -59,6 +62,40 @@ using SeamVertexMap = SurfaceMesh::Property_map<SmVertex, bool>;
 using SeamMesh = CGAL::Seam_mesh<SurfaceMesh, SeamEdgeMap, SeamVertexMap>;
 using UvMap = SurfaceMesh::Property_map<SmHalfedge, Point2>;
 namespace SMP = CGAL::Surface_mesh_parameterization;
+
+/**
+ * CGAL's Eigen SparseLU traits (ARAP's default), factoring each matrix once: ARAP's system matrix
+ * is the same in every local/global iteration, yet CGAL 5.5 solves it anew twice an iteration
+ * (u and v), and the factorisation is nearly all of ARAP's time. The matrix is recognised by its
+ * address, which holds within one parameterize call (a parameterizer is made per call).
+ */
+class FactorOnceSparseLu
+  : public CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+{
+  using Base =
+    CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+
+public:
+  using Base::linear_solver;
+
+  bool linear_solver(const Matrix& a, const Vector& b, Vector& x, NT& d)
+  {
+    d = 1.0;
+    if (factored_ != &a.eigen_object())
+    {
+      factored_ = nullptr;
+      if (!Base::factor(a, d))
+      {
+        return false;
+      }
+      factored_ = &a.eigen_object();
+    }
+    return Base::linear_solver(b, x);
+  }
+
+private:
+  const void* factored_ = nullptr;
+};
 
 SurfaceMesh toSurfaceMesh(const TriangleMesh& mesh)
 {
@@ -566,5 +603,97 @@ TriangleMesh computeAutoUvs(const TriangleMesh& mesh, AutoUvMethod method, AutoU
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   return out;
+}
+
+std::vector<glm::dvec2> flattenDisk(const TriangleMesh& disk,
+  AutoUvMethod method,
+  int arapIterations)
+{
+  if (disk.faces.empty())
+  {
+    throw Error("flattening: the chart has no faces");
+  }
+  SurfaceMesh sm = toSurfaceMesh(disk);
+  std::size_t used = 0;
+  for (const SmVertex v : sm.vertices())
+  {
+    used += sm.is_isolated(v) ? 0 : 1;
+  }
+  const auto [components, borders] = componentsAndBorders(sm);
+  const long euler = static_cast<long>(used) - static_cast<long>(sm.number_of_edges()) +
+    static_cast<long>(sm.number_of_faces());
+  if (components != 1 || borders != 1 || euler != 1)
+  {
+    throw Error("flattening: the chart is not a topological disk (" + std::to_string(components) +
+      " components, " + std::to_string(borders) + " borders, Euler characteristic " +
+      std::to_string(euler) + ")");
+  }
+  using VertexUvMap = SurfaceMesh::Property_map<SmVertex, Point2>;
+  VertexUvMap uvMap = sm.add_property_map<SmVertex, Point2>("v:uv", Point2(0.0, 0.0)).first;
+  const SmHalfedge border = CGAL::Polygon_mesh_processing::longest_border(sm).first;
+  // Two vertices pinned at (0, 0.5) and (1, 0.5): the extremes along the longest side of the
+  // bounding box (what CGAL's Two_vertices_parameterizer_3 picks by itself).
+  CGAL::Bbox_3 box;
+  for (const SmVertex v : sm.vertices())
+  {
+    box += sm.point(v).bbox();
+  }
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    if (box.max(a) - box.min(a) > box.max(axis) - box.min(axis))
+    {
+      axis = a;
+    }
+  }
+  SmVertex low = *sm.vertices().begin();
+  SmVertex high = low;
+  for (const SmVertex v : sm.vertices())
+  {
+    if (sm.point(v)[axis] < sm.point(low)[axis])
+    {
+      low = v;
+    }
+    if (sm.point(v)[axis] > sm.point(high)[axis])
+    {
+      high = v;
+    }
+  }
+  using Pins = SMP::Two_vertices_parameterizer_3<SurfaceMesh>;
+  SMP::Error_code status = SMP::OK;
+  if (method == AutoUvMethod::Lscm)
+  {
+    using Lscm = SMP::LSCM_parameterizer_3<SurfaceMesh, Pins>;
+    status = SMP::parameterize(sm, Lscm(Pins(low, high)), border, uvMap);
+  }
+  else
+  {
+    // Started from LSCM with the same pins. CGAL's λ weighs rigidity against similarity: 0 is
+    // ASAP (LSCM again), large is ARAP, which then keeps the surface's own scale.
+    using Arap = SMP::ARAP_parameterizer_3<SurfaceMesh, Pins, FactorOnceSparseLu>;
+    Arap parameterizer(Pins(low, high),
+      FactorOnceSparseLu(),
+      1000.0,
+      static_cast<unsigned int>(std::max(1, arapIterations)),
+      1e-4);
+    status = SMP::parameterize(sm, parameterizer, border, uvMap);
+  }
+  if (status != SMP::OK)
+  {
+    throw Error(std::string("flattening (") + autoUvMethodName(method) +
+      "): " + SMP::get_error_message(status));
+  }
+  std::vector<glm::dvec2> uvs(disk.positions.size(), glm::dvec2(0.0));
+  for (const SmVertex v : sm.vertices())
+  {
+    const Point2 uv = get(uvMap, v);
+    if (!std::isfinite(uv.x()) || !std::isfinite(uv.y()))
+    {
+      throw Error(std::string("flattening (") + autoUvMethodName(method) +
+        "): the solver gave non-finite coordinates");
+    }
+    uvs[v.idx()] = glm::dvec2(uv.x(), uv.y());
+  }
+  return uvs;
 }
 } // namespace hair

@@ -54,6 +54,15 @@ ResolvedMapping resolveMapping(const MappingParameters& parameters, const Triang
     }
     return m;
   }
+  if (m.kind == MappingKind::Atlas)
+  {
+    if (!mesh.hasUVs())
+    {
+      throw Error("mapping 'atlas' needs the atlas's mesh (computeAtlas), with its texture "
+                  "coordinates; this mesh has none");
+    }
+    return m;
+  }
   if (m.kind == MappingKind::Parametric)
   {
     return m; // (u, v) come from the surface itself
@@ -105,7 +114,8 @@ std::vector<FaceTexCoords> computeFaceTexCoords(const TriangleMesh& mesh,
   const ResolvedMapping& mapping)
 {
   std::vector<FaceTexCoords> result(mesh.faces.size());
-  if (mapping.kind == MappingKind::ExplicitUV || mapping.kind == MappingKind::Parametric)
+  if (mapping.kind == MappingKind::ExplicitUV || mapping.kind == MappingKind::Parametric ||
+    mapping.kind == MappingKind::Atlas)
   {
     if (!mesh.hasUVs())
     {

@@ -15,9 +15,12 @@
  */
 #include "hair/surface/TriangleMesh.h"
 
+#include <glm/vec2.hpp>
+
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hair
 {
@@ -53,4 +56,15 @@ struct AutoUvReport
 TriangleMesh computeAutoUvs(const TriangleMesh& mesh,
   AutoUvMethod method,
   AutoUvReport* report = nullptr);
+
+/**
+ * Texture coordinates of @p disk, a topological disk (one component, one border, Euler
+ * characteristic 1), with a free border and no seam: one uv per vertex, at the solver's own scale
+ * (ARAP's is about the surface's, LSCM's arbitrary), not normalised. What an atlas flattens each
+ * chart with. @p arapIterations: local/global iterations of ARAP (ignored for LSCM).
+ * Throws hair::Error when the mesh is not such a disk or the solver fails.
+ */
+std::vector<glm::dvec2> flattenDisk(const TriangleMesh& disk,
+  AutoUvMethod method,
+  int arapIterations = 10);
 } // namespace hair

@@ -7,11 +7,13 @@
  */
 #include "hair/style/StyleMaps.h"
 #include "hair/surface/BoundingVolume.h"
+#include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,7 +27,33 @@ enum class MappingKind
   Cylindrical, ///< u = angle around the axis, v = height along it
   Spherical,   ///< u = longitude around the axis, v = latitude from pole to pole
   ExplicitUV,  ///< the mesh's own per-vertex texture coordinates
-  Parametric   ///< a parametric surface's own (u, v)
+  Parametric,  ///< a parametric surface's own (u, v)
+  Atlas        ///< charts cut, flattened and packed for the surface (hair/mapping/Atlas.h)
+};
+
+/// How an atlas flattens its charts (CGAL's parameterizers, free border).
+enum class AtlasFlattening
+{
+  Lscm, ///< least-squares conformal: keeps angles, fast (the default)
+  Arap  ///< as-rigid-as-possible, started from LSCM: keeps areas better, about twice as slow
+};
+
+/**
+ * What an atlas is made with. Charts are split until their normals deviate at most maxNormalAngle
+ * from their mean and each flattens within maxStretch (Sander's L2 stretch); all get
+ * the same texels per unit area and are packed on a resolution × resolution grid with at least
+ * gutter empty texels between any two, so maps of that resolution (or a multiple) never share a
+ * texel between charts.
+ */
+struct AtlasParameters
+{
+  float maxStretch = 1.01f;                           ///< L2 stretch bound per chart, ≥ 1
+  float maxNormalAngle = 80.0f;                       ///< degrees a chart's normals may deviate
+  int gutter = 1;                                     ///< texels between charts, ≥ 1
+  int resolution = 256;                               ///< the packing grid, texels per side
+  AtlasFlattening flattening = AtlasFlattening::Lscm; ///< how charts are flattened
+
+  bool operator==(const AtlasParameters&) const = default;
 };
 
 /**
@@ -42,6 +70,20 @@ struct MappingParameters
   glm::vec3 front{ -1.0f, 0.0f, 0.0f };
   float heightMin = -1.0f; ///< cylindrical: v = 0 at this height along the axis
   float heightMax = 1.0f;  ///< cylindrical: v = 1 at this height
+  AtlasParameters atlas;   ///< atlas: how its charts are made
+};
+
+/**
+ * @class Atlas
+ * @brief An atlas as a style keeps it: the surface's faces, in the surface's order, on vertices
+ * split along chart borders, each with its uv in [0, 1]². Made by hair::computeAtlas, saved
+ * beside the style so that painted maps keep their meaning.
+ */
+struct Atlas
+{
+  AtlasParameters parameters; ///< what it was made with
+  TriangleMesh mesh;          ///< positions and normals of the surface, uvs of the charts
+  std::uint32_t charts = 0;
 };
 
 enum class DensityMode
@@ -113,10 +155,13 @@ struct Style
   ColourMap colour;
   CombMap comb;
   std::vector<SingleStrand> singleStrands;
+  /// The atlas the maps were painted on (mapping kind Atlas); null until made or loaded.
+  std::shared_ptr<const Atlas> atlas;
 
   std::string placementFile = "placement.png";
   std::string colourFile = "colour.png";
   std::string combFile = "comb.png";
+  std::string atlasFile = "atlas.off"; ///< the atlas mesh (STOFF: positions and uvs)
 };
 
 /// A style with uniform maps of @p resolution: no hair, brown colour, no combing.
