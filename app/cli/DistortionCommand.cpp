@@ -7,6 +7,7 @@
 #include "hair/growth/HairGrower.h"
 #include "hair/io/AtomicFile.h"
 #include "hair/io/MeshIO.h"
+#include "hair/mapping/Atlas.h"
 #include "hair/mapping/AutoUv.h"
 #include "hair/mapping/Distortion.h"
 #include "hair/mapping/Mapping.h"
@@ -83,7 +84,7 @@ Subject loadParametric(const std::string& name)
   return s;
 }
 
-const char* const kMappingNames = "cylindrical|spherical|uv|parametric|lscm|arap";
+const char* const kMappingNames = "cylindrical|spherical|uv|parametric|lscm|arap|atlas";
 
 /// The mesh whose texture coordinates are measured (the subject's, or one with auto UVs) and
 /// the resolved mapping.
@@ -92,7 +93,19 @@ struct Mapped
   hair::TriangleMesh mesh;
   hair::ResolvedMapping mapping;
   double milliseconds = 0.0; ///< computing automatic UVs
+  std::string note;          ///< what making them did, for stderr
 };
+
+std::string fixed(double v, int digits)
+{
+  if (!std::isfinite(v))
+  {
+    return "–";
+  }
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
 
 Mapped applyMapping(const Subject& subject, const std::string& name)
 {
@@ -122,6 +135,26 @@ Mapped applyMapping(const Subject& subject, const std::string& name)
     }
     parameters.kind = hair::MappingKind::Parametric;
     m.mesh = subject.mesh;
+  }
+  else if (name == "atlas" || name == "atlas-arap")
+  {
+    // atlas-arap: --compare's row of the atlas flattened with ARAP rather than LSCM.
+    hair::AtlasParameters atlasParameters;
+    if (name == "atlas-arap")
+    {
+      atlasParameters.flattening = hair::AtlasFlattening::Arap;
+    }
+    hair::AtlasReport report;
+    m.mesh = hair::computeAtlas(subject.mesh, atlasParameters, &report).mesh;
+    m.milliseconds = report.totalMs;
+    std::ostringstream note;
+    note << "atlas of " << report.charts << " charts, " << report.seamEdges
+         << " seam edges, packing share " << fixed(report.packedShare, 3) << ", in "
+         << fixed(report.totalMs, 0) << " ms (charting " << fixed(report.chartingMs, 0)
+         << ", flattening " << fixed(report.flatteningMs, 0) << ", packing "
+         << fixed(report.packingMs, 0) << ")";
+    m.note = note.str();
+    parameters.kind = hair::MappingKind::Atlas;
   }
   else if (const auto method = hair::parseAutoUvMethod(name))
   {
@@ -163,20 +196,11 @@ std::optional<HeatMapMetric> parseMetric(const std::string& name)
   return std::nullopt;
 }
 
-std::string fixed(double v, int digits)
-{
-  if (!std::isfinite(v))
-  {
-    return "–";
-  }
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << v;
-  return out.str();
-}
-
-/// Density RMSE (relative, per block of texels) of uniform fur on @p mesh under cylindrical
-/// mapping in @p mode, about 100,000 strands either way.
-hair::DensityStatistics uniformFurDensity(const hair::TriangleMesh& mesh, hair::DensityMode mode)
+/// Density RMSE (relative, per block of texels) of uniform fur on @p mesh under @p mapping
+/// (cylindrical or atlas) in @p mode, about 100,000 strands either way.
+hair::DensityStatistics uniformFurDensity(const hair::TriangleMesh& mesh,
+  hair::MappingKind mapping,
+  hair::DensityMode mode)
 {
   hair::Style style = hair::makeEmptyStyle(256);
   for (int y = 0; y < 256; ++y)
@@ -187,7 +211,7 @@ hair::DensityStatistics uniformFurDensity(const hair::TriangleMesh& mesh, hair::
       style.placement.image.at(x, y, 1) = 1.0f;
     }
   }
-  style.mapping.kind = hair::MappingKind::Cylindrical;
+  style.mapping.kind = mapping;
   style.growth.maxLength = 0.01f;
   style.growth.segments = 3;
   style.growth.densityMode = mode;
@@ -215,7 +239,7 @@ int runCompare(const DistortionArguments& a, bool quiet)
     throw hair::Error(outDir.string() + ": no such folder");
   }
   std::vector<Subject> subjects;
-  for (const char* file : { "bunny00.off", "head.off", "torus_quad.off" })
+  for (const char* file : { "bunny00.off", "head.off", "torus_quad.off", "nefertiti.off" })
   {
     subjects.push_back(loadMesh((meshDir / file).string(), true));
   }
@@ -243,13 +267,17 @@ int runCompare(const DistortionArguments& a, bool quiet)
       mappings.emplace_back("uv");
     }
     mappings.emplace_back("lscm");
-    mappings.emplace_back("arap");
-    if (subject.mesh.faces.size() > static_cast<std::size_t>(arapMaxFaces))
+    if (subject.mesh.faces.size() <= static_cast<std::size_t>(arapMaxFaces))
     {
-      mappings.pop_back();
+      mappings.emplace_back("arap");
+    }
+    else
+    {
       md << "| " << subject.name << " | arap | " << subject.mesh.faces.size()
          << " | skipped: more faces than --arap-max-faces ||||||||||||\n";
     }
+    mappings.emplace_back("atlas");
+    mappings.emplace_back("atlas-arap");
     for (const std::string& name : mappings)
     {
       std::optional<Mapped> mapped;
@@ -290,26 +318,33 @@ int runCompare(const DistortionArguments& a, bool quiet)
   }
   json << "]\n";
 
-  // The foundation's per-area density mode, measured: uniform fur on the cylindrical bunny.
+  // The density modes, measured: uniform fur on the bunny, cylindrical and on its atlas.
   const Subject& bunny = subjects.front();
   md << "\n| density mode on " << bunny.name
-     << " (cylindrical) | strands | block (texels) | "
+     << " | strands | block (texels) | "
         "relative RMSE of achieved vs requested density per unit area |\n| --- | ---: | ---: | "
         "---: |\n";
   std::ostringstream densityJson;
   densityJson << "{\n";
-  for (const hair::DensityMode mode : { hair::DensityMode::PerTexel, hair::DensityMode::PerArea })
+  bool firstDensity = true;
+  for (const hair::MappingKind kind : { hair::MappingKind::Cylindrical, hair::MappingKind::Atlas })
   {
-    const hair::DensityStatistics d = uniformFurDensity(bunny.mesh, mode);
-    const char* name = mode == hair::DensityMode::PerArea ? "per_area" : "per_texel";
-    md << "| " << name << " | "
-       << static_cast<long>(std::lround(d.achievedPerArea * hair::surfaceArea(bunny.mesh))) << " | "
-       << d.blockTexels << " | " << fixed(d.rmseRelative, 3) << " |\n";
-    densityJson << R"(  ")" << name << R"(": { "rmse_relative": )" << d.rmseRelative
-                << R"(, "block_texels": )" << d.blockTexels << R"(, "blocks": )" << d.blocks << " }"
-                << (mode == hair::DensityMode::PerTexel ? ",\n" : "\n");
+    for (const hair::DensityMode mode : { hair::DensityMode::PerTexel, hair::DensityMode::PerArea })
+    {
+      const hair::DensityStatistics d = uniformFurDensity(bunny.mesh, kind, mode);
+      // The cylindrical rows keep their names (per_texel, per_area); the atlas's are prefixed.
+      const std::string name = std::string(kind == hair::MappingKind::Atlas ? "atlas_" : "") +
+        (mode == hair::DensityMode::PerArea ? "per_area" : "per_texel");
+      md << "| " << name << (kind == hair::MappingKind::Atlas ? "" : " (cylindrical)") << " | "
+         << static_cast<long>(std::lround(d.achievedPerArea * hair::surfaceArea(bunny.mesh)))
+         << " | " << d.blockTexels << " | " << fixed(d.rmseRelative, 3) << " |\n";
+      densityJson << (firstDensity ? "" : ",\n") << R"(  ")" << name << R"(": { "rmse_relative": )"
+                  << d.rmseRelative << R"(, "block_texels": )" << d.blockTexels << R"(, "blocks": )"
+                  << d.blocks << " }";
+      firstDensity = false;
+    }
   }
-  densityJson << "}\n";
+  densityJson << "\n}\n";
   hair::writeFileAtomically(outDir / "density.json", densityJson.str());
   hair::writeFileAtomically(outDir / "distortion.md", md.str());
   hair::writeFileAtomically(outDir / "distortion.json", json.str());
@@ -333,7 +368,7 @@ int runDistortion(const DistortionArguments& a)
   }
   const std::string& mappingName = *a.mapping;
   if (mappingName != "cylindrical" && mappingName != "spherical" && mappingName != "uv" &&
-    mappingName != "parametric" && !hair::parseAutoUvMethod(mappingName))
+    mappingName != "parametric" && mappingName != "atlas" && !hair::parseAutoUvMethod(mappingName))
   {
     throw hair::Error("unknown mapping '" + mappingName + "'; expected " + kMappingNames);
   }
@@ -345,6 +380,10 @@ int runDistortion(const DistortionArguments& a)
 
   const Subject subject = a.mesh ? loadMesh(*a.mesh, quiet) : loadParametric(*a.surface);
   const Mapped mapped = applyMapping(subject, mappingName);
+  if (!quiet && !mapped.note.empty())
+  {
+    std::cerr << "follicle-cli: " << subject.name << ": " << mapped.note << '\n';
+  }
   const auto start = std::chrono::steady_clock::now();
   const hair::DistortionReport report = hair::computeDistortion(mapped.mesh, mapped.mapping);
   const double ms =
@@ -370,7 +409,7 @@ int runDistortion(const DistortionArguments& a)
     if (!mapped.mesh.hasUVs())
     {
       throw hair::Error(*path + ": mapping '" + mappingName +
-        "' gives no per-vertex texture coordinates to save; use lscm, arap or uv");
+        "' gives no per-vertex texture coordinates to save; use lscm, arap, atlas or uv");
     }
     hair::writeObj(mapped.mesh, *path);
   }
@@ -397,7 +436,8 @@ Command addDistortionCommand(CLI::App& cli)
     a->mapping,
     std::string(kMappingNames) +
       " (uv: the mesh's own texture coordinates; parametric: a --surface's own (u, v); lscm, "
-      "arap: automatic UVs, closed meshes cut along a seam first)");
+      "arap: automatic UVs, closed meshes cut along a seam first; atlas: charts of low stretch "
+      "packed with a gutter, default parameters)");
   app->add_option("--report",
     a->report,
     "write the summaries (area-weighted mean, 95th percentile, max) as JSON");
@@ -415,12 +455,12 @@ Command addDistortionCommand(CLI::App& cli)
   addViewOption(*app, a->view);
   app->add_option("--save-mesh",
     a->saveMesh,
-    "write the mesh with the mapping's texture coordinates as OBJ (lscm, arap, uv)");
+    "write the mesh with the mapping's texture coordinates as OBJ (lscm, arap, atlas, uv)");
   app->add_flag("--compare",
     a->compare,
-    "every mapping on bunny00.off, head.off, torus_quad.off (from --mesh-dir), the parametric "
-    "torus and sphere: writes distortion.md and distortion.json into --out-dir, with the bunny's "
-    "density RMSE per texel and per area");
+    "every mapping on bunny00.off, head.off, torus_quad.off, nefertiti.off (from --mesh-dir), "
+    "the parametric torus and sphere: writes distortion.md and distortion.json into --out-dir, "
+    "with the bunny's density RMSE per texel and per area (cylindrical and atlas)");
   app->add_option("--mesh-dir", a->meshDir, "--compare: the folder of the test meshes");
   app->add_option("--out-dir", a->outDir, "--compare: the folder to write into");
   app

@@ -172,6 +172,7 @@ struct GrowArguments
 {
   SurfaceArguments surface;
   std::optional<std::string> style;
+  std::optional<std::string> mapping;
   std::optional<std::uint64_t> seed;
   std::optional<double> time;
   int threads = 0;
@@ -217,6 +218,24 @@ int runGrow(const GrowArguments& a)
     style.growth.seed = *a.seed;
   }
   style.growth.time = static_cast<float>(a.time.value_or(style.growth.time));
+  if (a.mapping)
+  {
+    // The names the option accepts (checked when parsed), as a style file spells them.
+    const std::pair<const char*, hair::MappingKind> kinds[] = {
+      { "cylindrical", hair::MappingKind::Cylindrical },
+      { "spherical", hair::MappingKind::Spherical },
+      { "uv", hair::MappingKind::ExplicitUV },
+      { "parametric", hair::MappingKind::Parametric },
+      { "atlas", hair::MappingKind::Atlas },
+    };
+    for (const auto& [name, kind] : kinds)
+    {
+      if (*a.mapping == name)
+      {
+        style.mapping.kind = kind;
+      }
+    }
+  }
   const RenderOptions renderOptions = renderOptionsFor(a.renderArguments, style.appearance);
 
   const auto loadStart = std::chrono::steady_clock::now();
@@ -224,6 +243,16 @@ int runGrow(const GrowArguments& a)
   const hair::HairGrower grower = surface.makeGrower(style);
   progress("prepared " + surface.description() + " in " +
     std::to_string(static_cast<int>(millisecondsSince(loadStart))) + " ms");
+  if (grower.atlasComputed())
+  {
+    if (style.atlas)
+    {
+      std::cerr << "follicle-cli: warning: " << stylePath << ": its atlas (" << style.atlasFile
+                << ") was made for another surface or other parameters; made a new one, on which "
+                   "its maps do not line up\n";
+    }
+    progress("made an atlas of " + std::to_string(grower.atlas()->charts) + " charts");
+  }
 
   // The strand cap and the memory estimate, before anything is grown (doc/LIMITS.md).
   const hair::GrowthBudgetResult budget = hair::checkGrowthBudget(grower,
@@ -294,6 +323,12 @@ Command addGrowCommand(CLI::App& cli)
               "--style STYLE.json [OPTIONS]");
   addSurfaceOptions(*app, a->surface, true);
   app->add_option("--style", a->style, "the style (JSON naming its maps); required");
+  app
+    ->add_option("--mapping",
+      a->mapping,
+      "overrides the style's mapping kind (atlas: the style's atlas when it fits the surface, "
+      "else a new one)")
+    ->check(CLI::IsMember({ "cylindrical", "spherical", "uv", "parametric", "atlas" }));
   addSeedOption(*app, a->seed);
   app->add_option("--time", a->time, "growth time (length += growth rate x time)")
     ->check(CLI::NonNegativeNumber);

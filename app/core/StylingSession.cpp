@@ -16,14 +16,16 @@
 
 namespace follicle
 {
-std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
-  const hair::Style& style)
+std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style)
 {
-  if (surface.parametric)
+  auto grower = surface.parametric
+    ? std::make_unique<hair::HairGrower>(*surface.parametric, style, surface.atlas)
+    : std::make_unique<hair::HairGrower>(surface.mesh, style, surface.atlas);
+  if (grower->atlas())
   {
-    return std::make_unique<hair::HairGrower>(*surface.parametric, style);
+    surface.atlas = grower->atlas();
   }
-  return std::make_unique<hair::HairGrower>(surface.mesh, style);
+  return grower;
 }
 
 SessionSurface loadMeshSurface(const std::string& path)
@@ -74,6 +76,10 @@ void StylingSession::adopt(SessionSurface surface,
   hair::Groom groom)
 {
   auto brush = std::make_unique<hair::SurfaceBrush>(*grower);
+  if (grower->atlas())
+  {
+    style->atlas = grower->atlas(); // saved with the style: its maps are painted on it
+  }
   surface_ = std::move(surface);
   style_ = std::move(style);
   grower_ = std::move(grower);
@@ -98,6 +104,10 @@ void StylingSession::rebuild()
 {
   auto grower = makeGrower(surface_, *style_);
   auto brush = std::make_unique<hair::SurfaceBrush>(*grower);
+  if (grower->atlas())
+  {
+    style_->atlas = grower->atlas();
+  }
   groom_ = grower->grow(threads_);
   grower_ = std::move(grower);
   brush_ = std::move(brush);

@@ -31,6 +31,9 @@ struct SessionSurface
   hair::TriangleMesh mesh;                             ///< the prepared mesh (empty if parametric)
   std::string description;                             ///< file path or surface name
   std::string source; ///< what it was opened from, as LoadRequest::surfaceKey() writes it
+  /// The last atlas made for this surface, so that a style switched back to it, or a parameter
+  /// edit that rebuilds the grower, does not make it again (makeGrower keeps it).
+  std::shared_ptr<const hair::Atlas> atlas;
 };
 
 /// A point where the ray through the cursor met the surface (object space).
@@ -153,9 +156,12 @@ private:
   int threads_ = 0;
 };
 
-/// A grower for @p style on @p surface (both must outlive it).
-std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
-  const hair::Style& style);
+/**
+ * A grower for @p style on @p surface (both must outlive it). With the atlas mapping it grows on
+ * the surface's cached atlas when that was made with the style's parameters (else on the style's,
+ * else on a new one), and leaves the atlas it grew on in the surface's cache.
+ */
+std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style);
 /// Reads and prepares a mesh file (OBJ, PLY, STL, VTP, OFF).
 SessionSurface loadMeshSurface(const std::string& path);
 /// The isosurface at @p iso of the scalar volume in @p path (.vti, .mha, .vts), prepared as a

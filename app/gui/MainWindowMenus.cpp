@@ -266,7 +266,8 @@ void MainWindow::buildMappingMenu()
   for (const MappingEntry& m : { MappingEntry{ "&Cylindrical", hair::MappingKind::Cylindrical },
          MappingEntry{ "&Spherical", hair::MappingKind::Spherical },
          MappingEntry{ "Explicit &UV", hair::MappingKind::ExplicitUV },
-         MappingEntry{ "&Parametric", hair::MappingKind::Parametric } })
+         MappingEntry{ "&Parametric", hair::MappingKind::Parametric },
+         MappingEntry{ "&Atlas", hair::MappingKind::Atlas } })
   {
     QAction* a = mapping->addAction(tr(m.name));
     a->setCheckable(true);

@@ -3,6 +3,8 @@
 #include "ColourWheel.h"
 #include "SessionScene.h"
 
+#include "hair/mapping/Atlas.h"
+
 #include <QButtonGroup>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -10,6 +12,7 @@
 #include <QGroupBox>
 #include <QImage>
 #include <QLabel>
+#include <QPainter>
 #include <QPixmap>
 #include <QPushButton>
 #include <QSlider>
@@ -331,6 +334,13 @@ void ToolBox::showMaps(const hair::Style& style)
   const SurfaceLayer layers[3] = {
     SurfaceLayer::Placement, SurfaceLayer::Colour, SurfaceLayer::Comb
   };
+  // On an atlas the previews show its charts: their borders, thin, over the maps.
+  const bool charts = style.mapping.kind == hair::MappingKind::Atlas && style.atlas;
+  if (charts && bordersOf_ != style.atlas)
+  {
+    bordersOf_ = style.atlas;
+    borders_ = hair::atlasBorderSegments(style.atlas->mesh);
+  }
   for (int i = 0; i < 3; ++i)
   {
     const hair::Image image = displayImage(style, layers[i]);
@@ -339,7 +349,23 @@ void ToolBox::showMaps(const hair::Style& style)
       previews_[i]->clear();
       continue;
     }
-    previews_[i]->setPixmap(QPixmap::fromImage(previewImage(image)));
+    QImage preview = previewImage(image);
+    if (charts)
+    {
+      // Drawn at four times the label's size, so that the lines survive its scaling.
+      preview = preview.scaled(416, 416, Qt::KeepAspectRatio, Qt::FastTransformation);
+      QPainter painter(&preview);
+      painter.setRenderHint(QPainter::Antialiasing);
+      painter.setPen(QPen(QColor(255, 255, 255, 200), 2.0));
+      const double w = preview.width();
+      const double h = preview.height();
+      for (const auto& segment : borders_)
+      {
+        painter.drawLine(QPointF(segment[0].x * w, (1.0 - segment[0].y) * h),
+          QPointF(segment[1].x * w, (1.0 - segment[1].y) * h));
+      }
+    }
+    previews_[i]->setPixmap(QPixmap::fromImage(preview));
   }
 }
 } // namespace follicle::gui

@@ -11,6 +11,12 @@
 
 #include <QWidget>
 
+#include <glm/vec2.hpp>
+
+#include <array>
+#include <memory>
+#include <vector>
+
 class QButtonGroup;
 class QFormLayout;
 class QDoubleSpinBox;
@@ -81,6 +87,9 @@ private:
   QTimer* playTimer_ = nullptr;
   float maxTime_ = 1.0f;
   QLabel* previews_[3] = { nullptr, nullptr, nullptr };
+  /// The chart borders the previews draw (mapping kind Atlas), kept for the atlas they are of.
+  std::shared_ptr<const hair::Atlas> bordersOf_;
+  std::vector<std::array<glm::vec2, 2>> borders_;
   QWidget* maps_ = nullptr;
   QWidget* placementBox_ = nullptr;
   QWidget* colourBox_ = nullptr;

@@ -4,6 +4,7 @@
 #include "hair/core/Parallel.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Cantilever.h"
+#include "hair/mapping/Atlas.h"
 
 #include <glm/geometric.hpp>
 
@@ -227,7 +228,9 @@ struct StrandFactory
 };
 } // namespace
 
-HairGrower::HairGrower(const TriangleMesh& mesh, const Style& style)
+HairGrower::HairGrower(const TriangleMesh& mesh,
+  const Style& style,
+  std::shared_ptr<const Atlas> atlas)
   : style_(&style)
   , mesh_(mesh)
 {
@@ -236,17 +239,21 @@ HairGrower::HairGrower(const TriangleMesh& mesh, const Style& style)
   {
     mesh_.normals = computeVertexNormals(mesh_);
   }
+  useAtlas(std::move(atlas));
   mapping_ = resolveMapping(style.mapping, mesh_);
   prepareMesh();
   resolveVolume();
 }
 
-HairGrower::HairGrower(const ParametricSurface& surface, const Style& style)
+HairGrower::HairGrower(const ParametricSurface& surface,
+  const Style& style,
+  std::shared_ptr<const Atlas> atlas)
   : style_(&style)
   , parametric_(&surface)
   , analytic_(style.mapping.kind == MappingKind::Parametric)
   , mesh_(surface.tessellate())
 {
+  useAtlas(std::move(atlas));
   mapping_ = resolveMapping(style.mapping, mesh_);
   if (analytic_)
   {
@@ -267,6 +274,29 @@ HairGrower::HairGrower(const ParametricSurface& surface, const Style& style)
 }
 
 HairGrower::~HairGrower() = default;
+
+void HairGrower::useAtlas(std::shared_ptr<const Atlas> candidate)
+{
+  const MappingParameters& m = style_->mapping;
+  if (m.kind != MappingKind::Atlas)
+  {
+    return;
+  }
+  for (const std::shared_ptr<const Atlas>& a : { std::move(candidate), style_->atlas })
+  {
+    if (a && a->parameters == m.atlas && atlasFits(*a, mesh_))
+    {
+      atlas_ = a;
+      break;
+    }
+  }
+  if (!atlas_)
+  {
+    atlas_ = std::make_shared<const Atlas>(computeAtlas(mesh_, m.atlas));
+    atlasComputed_ = true;
+  }
+  mesh_ = atlasGrowthMesh(*atlas_, mesh_);
+}
 
 void HairGrower::prepareMesh()
 {

@@ -392,18 +392,26 @@ void writeObj(const TriangleMesh& mesh, const std::filesystem::path& file)
   writeFileAtomically(file, out);
 }
 
-void writeOff(const TriangleMesh& mesh, const std::filesystem::path& file)
+std::string offText(const TriangleMesh& mesh)
 {
-  validateMesh(mesh, file.string());
-  std::string out = "OFF\n" + std::to_string(mesh.positions.size()) + ' ' +
-    std::to_string(mesh.faces.size()) + " 0\n";
-  for (const glm::vec3& p : mesh.positions)
+  const bool uvs = mesh.hasUVs();
+  std::string out = std::string(uvs ? "STOFF\n" : "OFF\n") + std::to_string(mesh.positions.size()) +
+    ' ' + std::to_string(mesh.faces.size()) + " 0\n";
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i)
   {
+    const glm::vec3& p = mesh.positions[i];
     appendFloat(out, p.x);
     out += ' ';
     appendFloat(out, p.y);
     out += ' ';
     appendFloat(out, p.z);
+    if (uvs)
+    {
+      out += ' ';
+      appendFloat(out, mesh.uvs[i].x);
+      out += ' ';
+      appendFloat(out, mesh.uvs[i].y);
+    }
     out += '\n';
   }
   for (const auto& f : mesh.faces)
@@ -411,6 +419,12 @@ void writeOff(const TriangleMesh& mesh, const std::filesystem::path& file)
     out +=
       "3 " + std::to_string(f[0]) + ' ' + std::to_string(f[1]) + ' ' + std::to_string(f[2]) + '\n';
   }
-  writeFileAtomically(file, out);
+  return out;
+}
+
+void writeOff(const TriangleMesh& mesh, const std::filesystem::path& file)
+{
+  validateMesh(mesh, file.string());
+  writeFileAtomically(file, offText(mesh));
 }
 } // namespace hair

@@ -3,6 +3,8 @@
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
 #include "hair/io/ImageIO.h"
+#include "hair/io/MeshIO.h"
+#include "hair/mapping/Atlas.h"
 
 #include "io/ImageIOInternal.h"
 #include "io/Json.h"
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -267,11 +270,16 @@ private:
   std::string file_;
 };
 
-const std::array<std::pair<const char*, MappingKind>, 4> kMappingNames{ {
+const std::array<std::pair<const char*, MappingKind>, 5> kMappingNames{ {
   { "cylindrical", MappingKind::Cylindrical },
   { "spherical", MappingKind::Spherical },
   { "uv", MappingKind::ExplicitUV },
   { "parametric", MappingKind::Parametric },
+  { "atlas", MappingKind::Atlas },
+} };
+const std::array<std::pair<const char*, AtlasFlattening>, 2> kFlatteningNames{ {
+  { "lscm", AtlasFlattening::Lscm },
+  { "arap", AtlasFlattening::Arap },
 } };
 const std::array<std::pair<const char*, DensityMode>, 2> kDensityNames{ {
   { "per_texel", DensityMode::PerTexel },
@@ -303,6 +311,32 @@ const char* nameOf(Enum value, const std::array<std::pair<const char*, Enum>, N>
     }
   }
   return names[0].first;
+}
+
+/// mapping.atlas: what an atlas is made with (kept whatever the kind, as the volume's fields).
+void readAtlasParameters(const Reader& r, const Value& mapping, AtlasParameters& a)
+{
+  const Value* o = r.object(mapping, "atlas", "mapping");
+  if (o == nullptr)
+  {
+    return;
+  }
+  const std::string w = "mapping.atlas";
+  r.bounded(*o, "max_stretch", w, a.maxStretch, 1.0f, 100.0f);
+  r.bounded(*o, "max_normal_angle", w, a.maxNormalAngle, 0.0f, 180.0f, true);
+  if (const Value* gutter = Reader::member(*o, "gutter"))
+  {
+    a.gutter = static_cast<int>(r.integer(*gutter, w + ".gutter", 1, 64));
+  }
+  if (const Value* resolution = Reader::member(*o, "resolution"))
+  {
+    a.resolution = static_cast<int>(r.integer(*resolution, w + ".resolution", 16, 16384));
+  }
+  if (4 * a.gutter >= a.resolution)
+  {
+    r.fail(w + ".gutter", "must be below a quarter of the resolution");
+  }
+  r.enumeration(*o, "flattening", w, a.flattening, kFlatteningNames);
 }
 
 void readMapping(const Reader& r, const Value& doc, MappingParameters& m)
@@ -340,6 +374,7 @@ void readMapping(const Reader& r, const Value& doc, MappingParameters& m)
     m.heightMin = low;
     m.heightMax = high;
   }
+  readAtlasParameters(r, *o, m.atlas);
 }
 
 void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
@@ -679,6 +714,15 @@ Value toJson(const Reader& r, const Style& s)
   mapping.set("height_range",
     Value(json::Array{
       w.num(m.heightMin, "mapping.height_range"), w.num(m.heightMax, "mapping.height_range") }));
+  const AtlasParameters& a = m.atlas;
+  Value atlas;
+  atlas.set("file", Value(s.atlasFile));
+  atlas.set("max_stretch", w.num(a.maxStretch, "mapping.atlas.max_stretch"));
+  atlas.set("max_normal_angle", w.num(a.maxNormalAngle, "mapping.atlas.max_normal_angle"));
+  atlas.set("gutter", Value(a.gutter));
+  atlas.set("resolution", Value(a.resolution));
+  atlas.set("flattening", Value(nameOf(a.flattening, kFlatteningNames)));
+  mapping.set("atlas", std::move(atlas));
   doc.set("mapping", std::move(mapping));
 
   const GrowthParameters& g = s.growth;
@@ -783,6 +827,66 @@ void checkMap(const Reader& r, const std::string& where, const Image& image)
       where, "the map has " + std::to_string(image.channels()) + " channels; it needs 3 (RGB)");
   }
 }
+/// The style's atlas mesh, or null when the file is absent (the atlas is then made again when
+/// grown: the same surface and parameters give the same atlas).
+std::shared_ptr<const Atlas> readAtlas(const Reader& r,
+  const std::filesystem::path& file,
+  const std::string& name,
+  const AtlasParameters& parameters)
+{
+  const std::string where = "mapping.atlas.file";
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+  {
+    return nullptr;
+  }
+  PolygonSoup soup;
+  try
+  {
+    soup = readOff(file);
+  }
+  catch (const Error& e)
+  {
+    r.fail(where, e.what());
+  }
+  if (soup.uvs.empty())
+  {
+    r.fail(where,
+      "\"" + name +
+        "\" has no texture coordinates; an atlas is an STOFF mesh (x y z u v a vertex)");
+  }
+  auto atlas = std::make_shared<Atlas>();
+  atlas->parameters = parameters;
+  atlas->mesh.positions = std::move(soup.positions);
+  atlas->mesh.uvs = std::move(soup.uvs);
+  atlas->mesh.faces.reserve(soup.polygons.size());
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f)
+  {
+    const std::vector<std::uint32_t>& polygon = soup.polygons[f];
+    if (polygon.size() != 3)
+    {
+      r.fail(where,
+        "\"" + name + "\": face " + std::to_string(f) + " has " + std::to_string(polygon.size()) +
+          " vertices; an atlas has triangles only");
+    }
+    atlas->mesh.faces.push_back({ polygon[0], polygon[1], polygon[2] });
+  }
+  try
+  {
+    validateMesh(atlas->mesh, file.string());
+  }
+  catch (const Error& e)
+  {
+    r.fail(where, e.what());
+  }
+  if (atlas->mesh.faces.empty())
+  {
+    r.fail(where, "\"" + name + "\" has no faces");
+  }
+  const std::vector<std::uint32_t> chart = atlasChartOfFace(atlas->mesh);
+  atlas->charts = *std::max_element(chart.begin(), chart.end()) + 1;
+  return atlas;
+}
 } // namespace
 
 Style makeEmptyStyle(int resolution)
@@ -876,6 +980,23 @@ Style loadStyle(const std::filesystem::path& path)
   {
     style.comb.image = Image(width, height, 3, 0.0f, PixelEncoding::UInt8);
   }
+
+  // The atlas the maps were painted on, beside them.
+  if (const Value* mapping = r.object(doc, "mapping", ""))
+  {
+    if (const Value* atlas = r.object(*mapping, "atlas", "mapping"))
+    {
+      if (const auto file = r.string(*atlas, "file", "mapping.atlas"))
+      {
+        checkMapName(r, "mapping.atlas.file", *file);
+        style.atlasFile = *file;
+      }
+    }
+  }
+  if (style.mapping.kind == MappingKind::Atlas)
+  {
+    style.atlas = readAtlas(r, folder / style.atlasFile, style.atlasFile, style.mapping.atlas);
+  }
   return style;
 }
 
@@ -888,10 +1009,16 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   checkMapName(r, "maps.placement", style.placementFile);
   checkMapName(r, "maps.colour", style.colourFile);
   checkMapName(r, "maps.comb", style.combFile);
+  checkMapName(r, "mapping.atlas.file", style.atlasFile);
   if (style.placementFile == style.colourFile || style.placementFile == style.combFile ||
     style.colourFile == style.combFile)
   {
     r.fail("maps", "the three maps need three different file names");
+  }
+  if (style.atlasFile == style.placementFile || style.atlasFile == style.colourFile ||
+    style.atlasFile == style.combFile)
+  {
+    r.fail("mapping.atlas.file", "the atlas needs a file name of its own, not a map's");
   }
   checkMap(r, "maps.placement", style.placement.image);
   checkMap(r, "maps.colour", style.colour.image);
@@ -935,6 +1062,19 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     stage(style.placement.image, style.placementFile, "maps.placement");
     stage(style.colour.image, style.colourFile, "maps.colour");
     stage(encodeComb(style.comb.image), style.combFile, "maps.comb");
+    if (style.atlas)
+    {
+      // The atlas the maps were painted on: without it they would mean nothing on the surface.
+      const std::filesystem::path file = folder / style.atlasFile;
+      std::error_code ec;
+      if (file.has_parent_path())
+      {
+        std::filesystem::create_directories(file.parent_path(), ec);
+      }
+      const std::filesystem::path temporary = temporarySiblingPath(file);
+      writeTemporaryFile(temporary, offText(style.atlas->mesh), file);
+      written.emplace_back(temporary, file);
+    }
     const std::filesystem::path temporary = temporarySiblingPath(path);
     writeTemporaryFile(temporary, json::write(doc), path);
     written.emplace_back(temporary, path);

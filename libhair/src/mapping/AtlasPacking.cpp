@@ -338,7 +338,9 @@ public:
     return -1;
   }
 
-  /// -1 when @p r fits with its corner at (ox, oy), else the next ox worth trying on this row.
+  /// kFits when @p r fits with its corner at (ox, oy), else the next ox worth trying on this
+  /// row (corners may lie left of the grid, so any int can be one).
+  static constexpr int kFits = std::numeric_limits<int>::min();
   int conflict(const Raster& r, int ox, int oy) const
   {
     for (int j = 0; j < r.height; ++j)
@@ -366,7 +368,7 @@ public:
         }
       }
     }
-    return -1;
+    return kFits;
   }
 
   void place(const Raster& r, int ox, int oy)
@@ -433,7 +435,7 @@ bool tryPack(const std::vector<std::vector<glm::dvec2>>& oriented,
         while (ox <= xLast)
         {
           const int next = grid.conflict(r, ox, oy);
-          if (next < 0)
+          if (next == Occupancy::kFits)
           {
             here = true;
             break;

@@ -23,6 +23,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -52,10 +53,16 @@ public:
   static constexpr int kTileSize = 16;
 
   /// Grows on a triangle mesh with the style's mapping (parametric mapping needs UVs = params).
-  HairGrower(const TriangleMesh& mesh, const Style& style);
+  /// With the atlas mapping it grows on the first of @p atlas and the style's atlas that was
+  /// made with the style's atlas parameters for this mesh, else on a new one (atlasComputed()).
+  HairGrower(const TriangleMesh& mesh,
+    const Style& style,
+    std::shared_ptr<const Atlas> atlas = nullptr);
   /// Grows on a parametric surface: analytically with its own parameters, else on its
-  /// tessellation with the style's mapping.
-  HairGrower(const ParametricSurface& surface, const Style& style);
+  /// tessellation with the style's mapping (an atlas as for a mesh).
+  HairGrower(const ParametricSurface& surface,
+    const Style& style,
+    std::shared_ptr<const Atlas> atlas = nullptr);
 
   HairGrower(const HairGrower&) = delete;
   HairGrower& operator=(const HairGrower&) = delete;
@@ -91,6 +98,10 @@ public:
   const ResolvedMapping& mapping() const { return mapping_; }
   bool isAnalytic() const { return parametric_ != nullptr && analytic_; }
   const Style& style() const { return *style_; }
+  /// The atlas grown on (mapping kind Atlas), else null. displayMesh() is its growth mesh.
+  const std::shared_ptr<const Atlas>& atlas() const { return atlas_; }
+  /// True when no atlas given fitted the surface and the style's parameters, so one was made.
+  bool atlasComputed() const { return atlasComputed_; }
 
 private:
   /// What the paper pre-generates per face, in placement-texel units (u·width, v·height).
@@ -107,6 +118,8 @@ private:
   };
   void prepareMesh();
   void resolveVolume();
+  /// With the atlas mapping: picks or makes the atlas and grows on its mesh from then on.
+  void useAtlas(std::shared_ptr<const Atlas> candidate);
   void growTile(std::size_t tile, StrandTile& out) const;
   void growMeshTile(int tileX, int tileY) const;
   void growParametricTile(int tileX, int tileY) const;
@@ -119,6 +132,8 @@ private:
   TriangleMesh mesh_;
   ResolvedMapping mapping_;
   std::optional<BoundingVolume> volume_;
+  std::shared_ptr<const Atlas> atlas_;
+  bool atlasComputed_ = false;
   int width_ = 0;
   int height_ = 0;
   int tilesX_ = 0;

@@ -7,6 +7,7 @@
 #include "hair/surface/TriangleMesh.h"
 
 #include <filesystem>
+#include <string>
 
 namespace hair
 {
@@ -30,6 +31,10 @@ PolygonSoup readOff(const std::filesystem::path& file);
  */
 void writeObj(const TriangleMesh& mesh, const std::filesystem::path& file);
 
-/// Writes @p mesh as ASCII OFF (positions and triangles only), atomically like writeObj.
+/// @p mesh as ASCII OFF: positions and triangles, and per-vertex uvs (STOFF) when it has them;
+/// floats in their shortest form that reads back to the same float.
+std::string offText(const TriangleMesh& mesh);
+
+/// Writes offText(@p mesh) atomically like writeObj.
 void writeOff(const TriangleMesh& mesh, const std::filesystem::path& file);
 } // namespace hair
