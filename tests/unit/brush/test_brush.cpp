@@ -1,8 +1,11 @@
 // Brushes: footprints measured on the surface, stamps, stroke records, and regrowth after a
 // stamp equal to a full regrow.
+#include "AtlasSupport.h"
+
 #include "hair/brush/BrushStroke.h"
 #include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/HairGrower.h"
+#include "hair/mapping/Atlas.h"
 #include "hair/style/Style.h"
 #include "hair/surface/ParametricSurface.h"
 
@@ -11,6 +14,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
 
 namespace
 {
@@ -224,4 +231,275 @@ TEST(Brush, PaintedValuesAreWhatTheFileStores)
   const float code = std::round((comb + 1.0f) * 0.5f * 255.0f);
   EXPECT_EQ(comb, 2.0f * (code / 255.0f) - 1.0f);
   EXPECT_EQ(hair::storableValue(0.123456f, hair::PixelEncoding::Float, false), 0.123456f);
+}
+
+namespace
+{
+/// The head on its atlas (256² maps, uniform hair nowhere yet), and a point on one of its seams
+/// with the two charts that meet there.
+struct SeamFixture
+{
+  hair::TriangleMesh head;
+  hair::Style style;
+  glm::vec3 centre{ 0.0f };
+  std::uint32_t charts[2] = { 0, 0 };
+  float edge = 0.0f; ///< mean edge length
+};
+
+std::optional<SeamFixture> seamFixture()
+{
+  auto head = follicle::test::loadTestMesh("head.off");
+  if (!head)
+  {
+    return std::nullopt;
+  }
+  SeamFixture f;
+  f.head = std::move(*head);
+  f.style = hair::makeEmptyStyle(256);
+  f.style.mapping.kind = hair::MappingKind::Atlas;
+  f.style.growth.maxDensity = 4.0f;
+  f.style.growth.gravity = 0.0f;
+  f.style.growth.directionJitter = 0.0f;
+  f.style.growth.segments = 2;
+  f.style.atlas = std::make_shared<const hair::Atlas>(hair::computeAtlas(f.head, {}));
+  const std::vector<std::uint32_t> chart = hair::atlasChartOfFace(f.style.atlas->mesh);
+  std::map<std::uint32_t, std::size_t> size;
+  for (const std::uint32_t c : chart)
+  {
+    ++size[c];
+  }
+  double edges = 0.0;
+  for (const auto& t : f.head.faces)
+  {
+    edges += glm::length(f.head.positions[t[1]] - f.head.positions[t[0]]);
+  }
+  f.edge = static_cast<float>(edges / static_cast<double>(f.head.faces.size()));
+  // The first edge (in face order) between two charts of at least 100 faces each.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> faceOfEdge;
+  for (std::size_t i = 0; i < f.head.faces.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::uint32_t a = f.head.faces[i][c];
+      const std::uint32_t b = f.head.faces[i][(c + 1) % 3];
+      const auto other = faceOfEdge.find({ b, a });
+      if (other != faceOfEdge.end() && chart[other->second] != chart[i] && size[chart[i]] >= 100 &&
+        size[chart[other->second]] >= 100)
+      {
+        f.centre = 0.5f * (f.head.positions[a] + f.head.positions[b]);
+        f.charts[0] = chart[other->second];
+        f.charts[1] = chart[i];
+        return f;
+      }
+      faceOfEdge[{ a, b }] = i;
+    }
+  }
+  return std::nullopt;
+}
+
+/// Per chart: the strands whose roots lie on faces entirely within @p radius of @p centre, and the
+/// strands the placement map's density there requests.
+struct SideCounts
+{
+  std::map<std::uint32_t, double> achieved;
+  std::map<std::uint32_t, double> expected;
+  std::map<std::uint32_t, std::vector<std::uint32_t>> texels; ///< root texels, per chart
+};
+
+SideCounts countNear(const hair::HairGrower& grower,
+  const hair::Groom& groom,
+  const glm::vec3& centre,
+  float radius)
+{
+  const hair::TriangleMesh& mesh = grower.displayMesh();
+  const hair::Style& style = grower.style();
+  const int w = style.placement.width();
+  const int h = style.placement.height();
+  const std::vector<std::uint32_t> chart = hair::atlasChartOfFace(mesh);
+  std::vector<char> inside(mesh.faces.size(), 0);
+  SideCounts out;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    const auto& t = mesh.faces[f];
+    inside[f] = glm::length(mesh.positions[t[0]] - centre) < radius &&
+      glm::length(mesh.positions[t[1]] - centre) < radius &&
+      glm::length(mesh.positions[t[2]] - centre) < radius;
+    if (!inside[f])
+    {
+      continue;
+    }
+    // Expected: the texels' density times the face's share of each texel, sampled finely.
+    const glm::vec2 a = mesh.uvs[t[0]] * glm::vec2(w, h);
+    const glm::vec2 b = mesh.uvs[t[1]] * glm::vec2(w, h);
+    const glm::vec2 c = mesh.uvs[t[2]] * glm::vec2(w, h);
+    constexpr int kSteps = 64;
+    double sum = 0.0;
+    for (int i = 0; i < kSteps; ++i)
+    {
+      for (int j = 0; i + j < kSteps; ++j)
+      {
+        const float s = (static_cast<float>(i) + 1.0f / 3.0f) / kSteps;
+        const float r = (static_cast<float>(j) + 1.0f / 3.0f) / kSteps;
+        const glm::vec2 q = a + s * (b - a) + r * (c - a);
+        sum += style.placement.density(static_cast<int>(q.x), static_cast<int>(q.y));
+      }
+    }
+    const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+    out.expected[chart[f]] += style.growth.maxDensity * area * sum / (kSteps * (kSteps + 1) / 2.0);
+  }
+  const follicle::test::RootLocator locator(mesh, w, h);
+  const auto nodes = static_cast<std::size_t>(groom.nodesPerStrand());
+  for (std::size_t t = 0; t + 1 < groom.tileCount(); ++t)
+  {
+    const hair::StrandTile& tile = groom.tile(t);
+    for (std::size_t i = 0; i < tile.strandCount(); ++i)
+    {
+      const std::int64_t f = locator.locate(tile.nodes[i * nodes], tile.texels[i]);
+      if (f >= 0 && inside[static_cast<std::size_t>(f)])
+      {
+        out.achieved[chart[static_cast<std::size_t>(f)]] += 1.0;
+        out.texels[chart[static_cast<std::size_t>(f)]].push_back(tile.texels[i]);
+      }
+    }
+  }
+  return out;
+}
+} // namespace
+
+TEST(Brush, AStrokeAcrossAnAtlasSeamPaintsBothCharts)
+{
+  auto fixture = seamFixture();
+  if (!fixture)
+  {
+    GTEST_SKIP() << "no head.off (install libcgal-demo)";
+  }
+  SeamFixture& f = *fixture;
+  const hair::HairGrower grower(f.head, f.style);
+  ASSERT_FALSE(grower.atlasComputed());
+  const hair::SurfaceBrush brush(grower);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Placement;
+  settings.strength = 1.0f;
+  settings.falloff = 0.0f;
+  settings.density = 1.0f;
+  settings.length = 0.5f;
+  const float radius = 4.0f * f.edge;
+  const hair::BrushFootprint fp = brush.footprint(256, 256, f.centre, radius, settings.falloff);
+  // The footprint holds texels of both charts (an exact test of which texels their faces touch).
+  const std::vector<std::uint32_t> chart = hair::atlasChartOfFace(grower.displayMesh());
+  const auto touching = follicle::test::chartsPerTexel(grower.displayMesh(), chart, 256);
+  std::set<std::uint32_t> painted;
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    for (const std::uint32_t c : touching[tw.texel])
+    {
+      painted.insert(c);
+    }
+  }
+  EXPECT_TRUE(painted.count(f.charts[0]) && painted.count(f.charts[1]));
+  ASSERT_FALSE(hair::applyStamp(f.style, settings, fp).empty());
+
+  // Hair on both sides at the density asked, up to the seam: no bare strip along it.
+  const hair::Groom groom = grower.grow();
+  const SideCounts near = countNear(grower, groom, f.centre, 0.8f * radius);
+  for (const std::uint32_t c : f.charts)
+  {
+    const double e = near.expected.at(c);
+    EXPECT_GT(e, 100.0) << "chart " << c;
+    EXPECT_NEAR(near.achieved.at(c), e, 4.0 * std::sqrt(e) + 2.0) << "chart " << c;
+  }
+}
+
+TEST(Brush, ACombStrokeAcrossAnAtlasSeamCombsBothSidesAlike)
+{
+  auto fixture = seamFixture();
+  if (!fixture)
+  {
+    GTEST_SKIP() << "no head.off (install libcgal-demo)";
+  }
+  SeamFixture& f = *fixture;
+  for (int y = 0; y < 256; ++y)
+  {
+    for (int x = 0; x < 256; ++x)
+    {
+      f.style.placement.image.at(x, y, 0) = 1.0f;
+      f.style.placement.image.at(x, y, 1) = 1.0f;
+    }
+  }
+  f.style.growth.maxLength = f.edge;
+  const hair::HairGrower grower(f.head, f.style);
+  const hair::SurfaceBrush brush(grower);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Comb;
+  settings.strength = 1.0f;
+  settings.falloff = 0.0f;
+  settings.combStrength = 1.0f;
+  settings.combReferenceSpeed = 1.0f;
+  const float radius = 4.0f * f.edge;
+  // Combed along the surface: any tangent will do; take one across the head (Z), made tangent.
+  const hair::TriangleMesh& mesh = grower.displayMesh();
+  glm::vec3 normal(0.0f);
+  for (std::size_t i = 0; i < mesh.faces.size(); ++i)
+  {
+    const auto& t = mesh.faces[i];
+    if (glm::length((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f -
+          f.centre) < radius)
+    {
+      normal += mesh.normals[t[0]] + mesh.normals[t[1]] + mesh.normals[t[2]];
+    }
+  }
+  normal = glm::normalize(normal);
+  glm::vec3 along = glm::vec3(0.0f, 0.0f, 1.0f) - normal.z * normal;
+  if (glm::length(along) < 0.3f)
+  {
+    along = glm::vec3(1.0f, 0.0f, 0.0f) - normal.x * normal;
+  }
+  along = glm::normalize(along);
+  const hair::BrushFootprint fp = brush.footprint(256, 256, f.centre, radius, 0.0f);
+  ASSERT_FALSE(hair::applyStamp(f.style, settings, fp, along, 1.0f).empty());
+
+  const hair::Groom groom = grower.grow();
+  const SideCounts near = countNear(grower, groom, f.centre, 0.8f * radius);
+  // Both charts' texels under the roots hold the very same comb vector: the stroke's.
+  const glm::vec3 written = f.style.comb.vector(static_cast<int>(fp.texels.front().texel % 256),
+    static_cast<int>(fp.texels.front().texel / 256));
+  EXPECT_GT(glm::dot(written, along), 0.9f);
+  for (const std::uint32_t c : f.charts)
+  {
+    ASSERT_GT(near.texels.count(c), 0u) << "no strands on chart " << c;
+    EXPECT_GT(near.texels.at(c).size(), 50u);
+    for (const std::uint32_t texel : near.texels.at(c))
+    {
+      ASSERT_EQ(
+        f.style.comb.vector(static_cast<int>(texel % 256), static_cast<int>(texel / 256)), written)
+        << "chart " << c;
+    }
+  }
+  // And the strands there lean the same way on both sides.
+  std::map<std::uint32_t, std::pair<double, double>> lean; // sum of dot(direction, along), count
+  const follicle::test::RootLocator locator(mesh, 256, 256);
+  const std::vector<std::uint32_t> chart = hair::atlasChartOfFace(mesh);
+  for (std::size_t t = 0; t + 1 < groom.tileCount(); ++t)
+  {
+    const hair::StrandTile& tile = groom.tile(t);
+    for (std::size_t i = 0; i < tile.strandCount(); ++i)
+    {
+      const glm::vec3 root = tile.nodes[i * 3];
+      if (glm::length(root - f.centre) > 0.5f * radius)
+      {
+        continue;
+      }
+      const std::int64_t face = locator.locate(root, tile.texels[i]);
+      ASSERT_GE(face, 0);
+      const glm::vec3 direction = glm::normalize(tile.nodes[i * 3 + 1] - root);
+      auto& [sum, count] = lean[chart[static_cast<std::size_t>(face)]];
+      sum += glm::dot(direction, along);
+      count += 1.0;
+    }
+  }
+  const double a = lean[f.charts[0]].first / lean[f.charts[0]].second;
+  const double b = lean[f.charts[1]].first / lean[f.charts[1]].second;
+  EXPECT_GT(a, 0.5); // combed: about 45° towards the stroke
+  EXPECT_GT(b, 0.5);
+  EXPECT_NEAR(a, b, 0.05);
 }

@@ -1,7 +1,11 @@
 // Style files: parameter and map round trips, signed comb encodings, and every refusal.
+#include "AtlasSupport.h"
+
 #include "hair/core/Error.h"
+#include "hair/growth/HairGrower.h"
 #include "hair/io/ImageIO.h"
 #include "hair/io/StyleIO.h"
+#include "hair/mapping/Atlas.h"
 #include "hair/style/Style.h"
 
 #include <gtest/gtest.h>
@@ -406,6 +410,22 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
     { R"("single_strands": [5])", "single_strands[0]: expected an object, got a number" },
     { R"("name": 5)", "name: expected a string, got a number" },
     { R"("maps": {"colour": true})", "maps.colour: expected a string, got a boolean" },
+    { R"("mapping": {"atlas": {"max_stretch": 0.5}})",
+      "mapping.atlas.max_stretch: 0.5 is below the minimum 1" },
+    { R"("mapping": {"atlas": {"max_normal_angle": 0}})",
+      "mapping.atlas.max_normal_angle: 0 must be positive" },
+    { R"("mapping": {"atlas": {"gutter": 0}})", "mapping.atlas.gutter: 0 is outside [1, 64]" },
+    { R"("mapping": {"atlas": {"gutter": 1.5}})",
+      "mapping.atlas.gutter: expected an integer, got 1.5" },
+    { R"("mapping": {"atlas": {"resolution": 8}})",
+      "mapping.atlas.resolution: 8 is outside [16, 16384]" },
+    { R"("mapping": {"atlas": {"resolution": 32, "gutter": 8}})",
+      "mapping.atlas.gutter: must be below a quarter of the resolution" },
+    { R"("mapping": {"atlas": {"flattening": "mvc"}})",
+      "mapping.atlas.flattening: unknown value \"mvc\"" },
+    { R"("mapping": {"atlas": {"file": "../atlas.off"}})",
+      "mapping.atlas.file: \"../atlas.off\" leaves the style's folder" },
+    { R"("mapping": {"atlas": 2})", "mapping.atlas: expected an object, got a number" },
   };
   for (const Case& c : cases)
   {
@@ -546,3 +566,117 @@ TEST_F(StyleIOTest, SaveOverwritesAtomicallyWithoutLeftovers)
   EXPECT_EQ(entries, 4); // style.json + three maps, no temporaries
 }
 } // namespace
+
+TEST_F(StyleIOTest, AtlasParametersRoundTrip)
+{
+  hair::Style s = fullStyle(16, 16, hair::PixelEncoding::UInt8);
+  s.mapping.kind = hair::MappingKind::Atlas;
+  s.mapping.atlas.maxStretch = 1.0625f;
+  s.mapping.atlas.maxNormalAngle = 72.5f;
+  s.mapping.atlas.gutter = 3;
+  s.mapping.atlas.resolution = 512;
+  s.mapping.atlas.flattening = hair::AtlasFlattening::Arap;
+  s.atlasFile = "charts/atlas.off";
+  const fs::path p = dir_ / "atlas_style.json";
+  hair::saveStyle(s, p);
+  EXPECT_FALSE(fs::exists(dir_ / "charts/atlas.off")); // no atlas made yet: nothing to save
+  const hair::Style back = hair::loadStyle(p);
+  expectSameParameters(s, back);
+  EXPECT_EQ(back.mapping.atlas, s.mapping.atlas);
+  EXPECT_EQ(back.atlasFile, s.atlasFile);
+  EXPECT_FALSE(back.atlas);
+}
+
+TEST_F(StyleIOTest, AtlasIsSavedBesideTheStyleAndReloadsToIdenticalStrands)
+{
+  const auto head = follicle::test::loadTestMesh("head.off");
+  if (!head)
+  {
+    GTEST_SKIP() << "no head.off (install libcgal-demo)";
+  }
+  hair::Style style = hair::makeEmptyStyle(128);
+  // Painted: density and length vary over the map, the colour too.
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      style.placement.image.at(x, y, 0) = static_cast<float>((x * 7 + y * 3) % 256) / 255.0f;
+      style.placement.image.at(x, y, 1) = static_cast<float>((x + 2 * y) % 256) / 255.0f;
+      style.colour.image.at(x, y, 0) = static_cast<float>(x) / 255.0f;
+      style.colour.image.at(x, y, 1) = static_cast<float>(y) / 255.0f;
+      style.colour.image.at(x, y, 2) = 40.0f / 255.0f;
+    }
+  }
+  // Every map in an encoding that stores its values exactly (8-bit codes, a float comb: an 8-bit
+  // comb cannot store 0), so that only the atlas could change a strand.
+  style.comb.image = hair::Image(128, 128, 3, 0.0f, hair::PixelEncoding::Float);
+  style.combFile = "comb.exr";
+  style.mapping.kind = hair::MappingKind::Atlas;
+  style.mapping.atlas.resolution = 128;
+  style.growth.maxDensity = 3.0f;
+  style.growth.maxLength = 0.5f;
+  style.growth.segments = 4;
+  const hair::HairGrower before(*head, style);
+  ASSERT_TRUE(before.atlasComputed());
+  style.atlas = before.atlas();
+  const hair::Groom grown = before.grow();
+  ASSERT_GT(grown.strandCount(), 1000u);
+
+  const fs::path p = dir_ / "atlas_style.json";
+  hair::saveStyle(style, p);
+  ASSERT_TRUE(fs::exists(dir_ / "atlas.off"));
+  const auto sameStrands = [&](const hair::Groom& g)
+  {
+    ASSERT_EQ(g.tileCount(), grown.tileCount());
+    for (std::size_t t = 0; t < g.tileCount(); ++t)
+    {
+      ASSERT_EQ(g.tile(t).nodes, grown.tile(t).nodes) << "tile " << t;
+      ASSERT_EQ(g.tile(t).colours, grown.tile(t).colours) << "tile " << t;
+    }
+  };
+
+  // Read back: the very atlas (floats written exactly), grown on without being made again.
+  const hair::Style loaded = hair::loadStyle(p);
+  ASSERT_TRUE(loaded.atlas);
+  EXPECT_EQ(loaded.atlas->mesh.uvs, style.atlas->mesh.uvs);
+  EXPECT_EQ(loaded.atlas->mesh.faces, style.atlas->mesh.faces);
+  EXPECT_EQ(loaded.atlas->mesh.positions, style.atlas->mesh.positions);
+  EXPECT_EQ(loaded.atlas->charts, style.atlas->charts);
+  EXPECT_EQ(loaded.atlas->parameters, style.mapping.atlas);
+  const hair::HairGrower after(*head, loaded);
+  EXPECT_FALSE(after.atlasComputed());
+  sameStrands(after.grow());
+
+  // The atlas file lost: made again, the same, since it is deterministic.
+  fs::remove(dir_ / "atlas.off");
+  const hair::Style lost = hair::loadStyle(p);
+  EXPECT_FALSE(lost.atlas);
+  const hair::HairGrower again(*head, lost);
+  EXPECT_TRUE(again.atlasComputed());
+  sameStrands(again.grow());
+
+  // A corrupt atlas, or a mesh without uvs, is named.
+  const auto loadMessage = [&]
+  {
+    try
+    {
+      (void)hair::loadStyle(p);
+    }
+    catch (const hair::Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::ofstream(dir_ / "atlas.off") << "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_NE(loadMessage().find("mapping.atlas.file: " + (dir_ / "atlas.off").string() + ": line"),
+    std::string::npos)
+    << loadMessage();
+  std::ofstream(dir_ / "atlas.off", std::ios::trunc)
+    << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_NE(loadMessage().find("\"atlas.off\" has no texture coordinates"), std::string::npos)
+    << loadMessage();
+  std::ofstream(dir_ / "atlas.off", std::ios::trunc)
+    << "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 9\n";
+  EXPECT_NE(loadMessage().find("vertex 9"), std::string::npos) << loadMessage();
+}
