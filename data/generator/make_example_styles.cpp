@@ -5,7 +5,8 @@
 // there, and writes the texel. Parametric styles (sphere-hair, ellipsoid-long-hair, cylinder-fur,
 // torus-fur; grown with `follicle-cli grow --surface NAME`) are painted straight in the surface's
 // own (u, v) at its head-sized defaults (hair/ParametricSurface.h). With BUNNY.off (the Stanford
-// bunny, bunny00.off) it also paints bunny-fur the head's way, cylindrically about +Y.
+// bunny, bunny00.off) it also paints bunny-fur the head's way, cylindrically about +Y, and
+// bunny-atlas-fur, the same fur even over the bunny's atlas.
 // The output is deterministic: the same inputs give the same files, byte for byte.
 // Head frame (libcgal-demo's head.off): Y up, the face towards -X, eyes at y ≈ 12.65,
 // z ≈ ±2.0, chin at y ≈ 6, nose tip at (-7.3, 10.9, 0).
@@ -783,6 +784,32 @@ int main(int argc, char** argv)
       style.volume.kind = hair::VolumeKind::None;
       paint(style, castTexels(bunny, style.mapping, 256), bunnyFur, 256);
       save(style, "bunny-fur");
+
+      // The same fur, uniform, on the bunny's atlas (hair/mapping/Atlas.h): equal texels per
+      // unit area, so the paper's per-texel density is even over the ears too. The atlas is
+      // made when the style is grown (it is the same every time); its file is not kept here.
+      hair::Style even = hair::makeEmptyStyle(256);
+      defaults(even, "Even fur on the Stanford bunny's atlas");
+      even.mapping.kind = hair::MappingKind::Atlas;
+      even.growth.maxLength = 0.06f;
+      even.growth.maxDensity = 2.0f;
+      even.growth.stiffness = 10.0f;
+      even.growth.directionJitter = 0.3f;
+      even.volume.kind = hair::VolumeKind::None;
+      for (int y = 0; y < 256; ++y)
+      {
+        for (int x = 0; x < 256; ++x)
+        {
+          even.placement.image.at(x, y, 0) = 1.0f;
+          even.placement.image.at(x, y, 1) = 1.0f;
+          const glm::vec3 brown(0.55f, 0.38f, 0.22f);
+          for (int c = 0; c < 3; ++c)
+          {
+            even.colour.image.at(x, y, c) = std::round(brown[c] * 255.0f) / 255.0f;
+          }
+        }
+      }
+      save(even, "bunny-atlas-fur");
     }
   }
   catch (const hair::Error& e)

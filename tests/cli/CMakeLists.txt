@@ -127,6 +127,8 @@ expect_exit(distortion_unknown_mapping 1 "unknown mapping 'teapot'" distortion -
 expect_exit(distortion_missing_mesh 1 "no_such_mesh\\.off" distortion --mesh ${TMP}/no_such_mesh.off --mapping lscm)
 expect_exit(distortion_parametric_needs_surface 1 "needs --surface" distortion --mesh ${HEAD} --mapping parametric)
 expect_exit(distortion_uv_needs_uvs 1 "texture coordinates" distortion --mesh ${HEAD} --mapping uv)
+expect_exit(distortion_atlas 0 "atlas of [0-9]+ charts, [0-9]+ seam edges.*charting [0-9]+, flattening [0-9]+, packing [0-9]+"
+  distortion --mesh ${HEAD} --mapping atlas)
 expect_exit(distortion_missing_mapping 2 "--mapping" distortion --surface torus)
 expect_exit(distortion_bad_metric 2 "--metric" distortion --surface torus --mapping parametric --heatmap ${TMP}/x.png --metric colour)
 expect_exit(distortion_unwritable_report 1 "no_such_dir" distortion --surface torus --mapping parametric
@@ -162,3 +164,28 @@ add_test(NAME cli.auto_uv_saved_and_grown
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${TMP}/uv_style/style.json -DDIR=${TMP}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckAutoUvGrowth.cmake)
 set_tests_properties(cli.auto_uv_saved_and_grown PROPERTIES LABELS cli)
+add_test(NAME cli.atlas_saved_and_grown
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${TMP}/uv_style/style.json -DDIR=${TMP}
+    -DMAPPING=atlas -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckAutoUvGrowth.cmake)
+set_tests_properties(cli.atlas_saved_and_grown PROPERTIES LABELS cli)
+
+# Atlases (issue 17): grow --mapping atlas, answers to bad input, and even fur on the bunny's
+# atlas from four sides (short, on a light background, so that a seam growing too few or too many
+# strands would show as a line).
+add_test(NAME cli.grow_head_atlas
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE}
+    -DOUT=${TMP}/head_atlas_stats.json -DNODES=16 "-DEXTRA=--mapping;atlas"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
+set_tests_properties(cli.grow_head_atlas PROPERTIES LABELS cli)
+expect_exit(grow_unknown_mapping 2 "--mapping expects" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --mapping conical)
+file(MAKE_DIRECTORY ${TMP}/atlas_stubble)
+file(COPY ${PROJECT_SOURCE_DIR}/data/styles/bunny-atlas-fur/ DESTINATION ${TMP}/atlas_stubble)
+file(READ ${PROJECT_SOURCE_DIR}/data/styles/bunny-atlas-fur/style.json _atlas_style)
+string(REPLACE "\"max_length\": 0.06" "\"max_length\": 0.012" _atlas_style "${_atlas_style}")
+file(WRITE ${TMP}/atlas_stubble/style.json "${_atlas_style}")
+foreach(view front back left right)
+  follicle_add_image_test(NAME cli_atlas_bunny_${view}
+    COMMAND follicle-cli grow --mesh ${FOLLICLE_MESH_DIR}/bunny00.off --style ${TMP}/atlas_stubble/style.json
+      --render @OUTPUT@ --size 400x400 --view ${view} --zoom 1.3 --background 0.9,0.9,0.9 --quiet
+    THRESHOLD 0.15 LABELS cli)
+endforeach()

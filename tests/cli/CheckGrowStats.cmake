@@ -1,8 +1,10 @@
 # Grows a style with follicle-cli and checks the statistics it reports against each other:
 # the strand count matches the count the maps ask for (Poisson tolerance), no node penetrates
 # the bounding volume, and every strand has the style's node count.
-#   cmake -DCLI=... -DMESH=... -DSTYLE=... -DOUT=stats.json -DNODES=16 -P CheckGrowStats.cmake
+#   cmake -DCLI=... -DMESH=... -DSTYLE=... -DOUT=stats.json -DNODES=16 [-DEXTRA=arg;arg...]
+#     -P CheckGrowStats.cmake
 execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}" --stats "${OUT}" --quiet
+    ${EXTRA}
   RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "follicle-cli failed (${status}): ${err}")
