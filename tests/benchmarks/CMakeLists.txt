@@ -7,6 +7,11 @@ add_executable(bench_lab bench_lab.cpp)
 target_link_libraries(bench_lab PRIVATE Follicle::hair benchmark::benchmark follicle_warnings)
 target_compile_definitions(bench_lab PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 
+# Atlases (issue 17): the whole bunny, with charting, flattening and packing apart.
+add_executable(bench_atlas bench_atlas.cpp)
+target_link_libraries(bench_atlas PRIVATE Follicle::hair benchmark::benchmark follicle_warnings)
+target_compile_definitions(bench_atlas PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+
 # Rendering benchmarks: needs an X display (run under xvfb-run; see bench_render.cpp).
 if(FOLLICLE_BUILD_VTK)
   add_executable(bench_render bench_render.cpp)

@@ -217,6 +217,26 @@ TEST(MeshIO, WriteOffReadsBackExactly)
   }
 }
 
+TEST(MeshIO, WriteOffWithUvsIsStoffAndReadsBackExactly)
+{
+  hair::TriangleMesh mesh;
+  mesh.positions = { { 0.1f, 0.2f, 0.3f }, { 1.0f / 3.0f, 0.0f, -2.5e-7f }, { 0, 1, 1e6f } };
+  mesh.uvs = { { 0.0f, 1.0f / 7.0f }, { 0.999999f, 3e-8f }, { 0.5f, 0.25f } };
+  mesh.faces = { { 0, 1, 2 } };
+  EXPECT_EQ(hair::offText(mesh).substr(0, 6), "STOFF\n");
+  const std::filesystem::path file = outDir / "written_uv.off";
+  hair::writeOff(mesh, file);
+  const hair::PolygonSoup soup = hair::readOff(file);
+  ASSERT_EQ(soup.uvs.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i)
+  {
+    EXPECT_EQ(soup.positions[i], mesh.positions[i]);
+    EXPECT_EQ(soup.uvs[i], mesh.uvs[i]); // the atlas a style keeps, bit for bit
+  }
+  mesh.uvs.clear();
+  EXPECT_EQ(hair::offText(mesh).substr(0, 4), "OFF\n");
+}
+
 TEST(MeshIO, WriteObjWritesVerticesUVsNormalsAndFaces)
 {
   hair::TriangleMesh mesh;
