@@ -59,7 +59,7 @@ struct SurfaceData
   /// The face across edge c (corner c → corner c + 1), or -1 on a border or non-manifold edge.
   std::vector<std::array<std::int32_t, 3>> neighbour;
   /// The index of that edge in the neighbour.
-  std::vector<std::array<std::int8_t, 3>> neighbourEdge;
+  std::vector<std::array<std::uint8_t, 3>> neighbourEdge;
 };
 
 SurfaceData analyse(const TriangleMesh& mesh)
@@ -120,9 +120,9 @@ SurfaceData analyse(const TriangleMesh& mesh)
       const HalfEdge& x = edges[i];
       const HalfEdge& y = edges[i + 1];
       s.neighbour[x.face][x.edge] = static_cast<std::int32_t>(y.face);
-      s.neighbourEdge[x.face][x.edge] = static_cast<std::int8_t>(y.edge);
+      s.neighbourEdge[x.face][x.edge] = y.edge;
       s.neighbour[y.face][y.edge] = static_cast<std::int32_t>(x.face);
-      s.neighbourEdge[y.face][y.edge] = static_cast<std::int8_t>(x.edge);
+      s.neighbourEdge[y.face][y.edge] = x.edge;
     }
     i = j;
   }
@@ -337,7 +337,7 @@ LocalChart buildLocal(const TriangleMesh& mesh,
       continue;
     }
     ++loops;
-    std::uint32_t w = static_cast<std::uint32_t>(v);
+    auto w = static_cast<std::uint32_t>(v);
     while (!visited[w])
     {
       visited[w] = 1;
