@@ -76,6 +76,16 @@ set_tests_properties(bad_input.style_huge_density PROPERTIES
 refused(style_missing_file ${styles}/no_such_style.json "no such file"
   --surface sphere --style ${styles}/no_such_style.json)
 accepted(style_minimal_defaults "grew 0 strands" --surface sphere --style ${NO_HAIR})
+# Atlases: the style's atlas mesh broken, without uvs, bad parameters; made for another surface.
+refused(style_atlas_corrupt ${styles}/atlas_corrupt/style.json
+  "mapping\\.atlas\\.file: .*atlas\\.off: line 5" --surface sphere --style ${styles}/atlas_corrupt/style.json)
+refused(style_atlas_without_uvs ${styles}/atlas_without_uvs/style.json "has no texture coordinates"
+  --surface sphere --style ${styles}/atlas_without_uvs/style.json)
+refused(style_atlas_bad_gutter ${styles}/atlas_bad_gutter.json "mapping\\.atlas\\.gutter: 0 is outside"
+  --surface sphere --style ${styles}/atlas_bad_gutter.json)
+accepted(style_atlas_other_surface
+  "warning: .*its atlas \\(atlas\\.off\\) was made for another surface.*grew [1-9][0-9]* strands"
+  --surface sphere --style ${BAD}/maps/atlas_other_surface/style.json)
 
 # Limits: more strands than --max-strands are thinned with a warning (even with --quiet);
 # a growth that cannot fit in memory is refused before anything is grown.

@@ -86,6 +86,18 @@ style mixed_depths_and_sizes '{
   "mapping": { "kind": "parametric" },
   "growth": { "max_density": 2, "max_length": 2, "segments": 4 }
 }'
+# Not bad either: an atlas style whose atlas.off was made for another surface (one triangle):
+# growth makes a new atlas, with a warning that the maps will not line up on it.
+mk atlas_other_surface
+oiiotool --pattern constant:color=1,0.5,0 16x16 3 -d uint8 -o atlas_other_surface/placement.png
+style atlas_other_surface '{
+  "follicle_style": 1,
+  "maps": { "placement": "placement.png" },
+  "mapping": { "kind": "atlas", "atlas": { "resolution": 16 } },
+  "growth": { "max_density": 2, "max_length": 0.5, "segments": 4 }
+}'
+printf 'STOFF\n3 1 0\n0 0 0 0.1 0.1\n1 0 0 0.9 0.1\n0 1 0 0.1 0.9\n3 0 1 2\n' > atlas_other_surface/atlas.off
+
 rm -f /tmp/follicle_noise.png /tmp/follicle_noise.exr
 
 # Not bad: a uniform placement map (density 1, length 0.5) that grows hair on any mesh, so the

@@ -3,11 +3,14 @@
 // caller's objects from before the failed call are unchanged; every accepted input gives what
 // the catalogue says.
 #include "hair/core/Error.h"
+#include "hair/growth/HairGrower.h"
 #include "hair/io/ImageIO.h"
 #include "hair/io/MeshIO.h"
 #include "hair/io/StyleIO.h"
+#include "hair/mapping/Atlas.h"
 #include "hair/style/Style.h"
 #include "hair/surface/MeshPreparation.h"
+#include "hair/surface/ParametricSurface.h"
 
 #include <gtest/gtest.h>
 
@@ -255,6 +258,9 @@ TEST(BadInputs, StylesAreRefusedNamingFileFieldAndProblem)
     { "styles/duplicate_key.json", "duplicate key \"max_length\"" },
     { "styles/deep_nesting.json", "nesting deeper than 256 levels" },
     { "styles/no_such_style.json", "no such file" },
+    { "styles/atlas_corrupt/style.json", "mapping.atlas.file: " },
+    { "styles/atlas_without_uvs/style.json", "\"atlas.off\" has no texture coordinates" },
+    { "styles/atlas_bad_gutter.json", "mapping.atlas.gutter: 0 is outside [1, 64]" },
   };
   hair::Style current = goodStyle();
   const hair::Style before = current;
@@ -276,4 +282,17 @@ TEST(BadInputs, AMinimalStyleTakesTheDocumentedDefaults)
   EXPECT_EQ(s.volume.kind, hair::VolumeKind::None);
   EXPECT_EQ(s.placement.width(), 256);
   EXPECT_EQ(s.placement.density(0, 0), 0.0f);
+}
+
+TEST(BadInputs, AnAtlasMadeForAnotherSurfaceIsReplacedNotUsed)
+{
+  const hair::Style style = hair::loadStyle(kBad / "maps/atlas_other_surface/style.json");
+  ASSERT_TRUE(style.atlas);
+  EXPECT_EQ(style.atlas->mesh.faces.size(), 1u);
+  const hair::SphereSurface sphere(1.0f);
+  const hair::HairGrower grower(sphere, style);
+  EXPECT_TRUE(grower.atlasComputed());
+  ASSERT_TRUE(grower.atlas());
+  EXPECT_TRUE(hair::atlasFits(*grower.atlas(), sphere.tessellate()));
+  EXPECT_GT(grower.grow().strandCount(), 0u);
 }
