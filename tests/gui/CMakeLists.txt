@@ -18,7 +18,8 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     fasterDragCombsMore colourBrushRecoloursOnlyStrandsUnderIt undoRestoresAndRedoReapplies
     saveThenLoadGivesIdenticalStrands singleStrandIsPlacedAtTheHitPoint autosaveRecoversAfterACrash
     appKilledAfterAStrokeIsRecovered
-    statisticsPanelFollowsStrokes heatMapViewShowsDistortion badStyleKeepsTheSession
+    statisticsPanelFollowsStrokes heatMapViewShowsDistortion atlasMappingShowsItsChartsAndIsMadeOnce
+    badStyleKeepsTheSession
     fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120

@@ -5,12 +5,15 @@
 #include "ToolBox.h"
 
 #include "hair/growth/Groom.h"
+#include "hair/growth/HairGrower.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -677,6 +680,62 @@ private slots:
     QVERIFY(window_->view()->pickAt(window_->view()->widgetPositionOf({ -7.0f, 6.6f, 0.0f })));
     scene->setSurfaceLayer(follicle::SurfaceLayer::Skin, window_->session());
     QCOMPARE(window_->view()->renderer()->GetViewProps()->GetNumberOfItems(), propsBefore);
+  }
+
+  /// How many pixels of the named map preview are light (chart borders over an empty map).
+  int lightPreviewPixels(const char* name)
+  {
+    const auto* label = window_->findChild<QLabel*>(name);
+    if (label == nullptr)
+    {
+      return -1;
+    }
+    const QImage image = label->pixmap(Qt::ReturnByValue).toImage();
+    int light = 0;
+    for (int y = 0; y < image.height(); ++y)
+    {
+      for (int x = 0; x < image.width(); ++x)
+      {
+        light += qGray(image.pixel(x, y)) > 128 ? 1 : 0;
+      }
+    }
+    return light;
+  }
+
+  void chooseMapping(const QString& text)
+  {
+    for (QAction* action : window_->findChildren<QAction*>())
+    {
+      if (action->text() == text)
+      {
+        action->trigger();
+        QCoreApplication::processEvents();
+        return;
+      }
+    }
+    QFAIL(qPrintable("no menu entry " + text));
+  }
+
+  void atlasMappingShowsItsChartsAndIsMadeOnce()
+  {
+    open({}); // empty maps: a black placement preview
+    QCOMPARE(lightPreviewPixels("preview-placement"), 0);
+    chooseMapping(QStringLiteral("&Atlas"));
+    const follicle::StylingSession& session = window_->session();
+    QCOMPARE(session.style().mapping.kind, hair::MappingKind::Atlas);
+    QVERIFY(session.style().atlas != nullptr);
+    QCOMPARE(session.surface().atlas, session.style().atlas); // cached with the surface
+    QVERIFY(session.style().atlas->charts > 1);
+    // The previews draw the chart borders over the maps.
+    QVERIFY(lightPreviewPixels("preview-placement") > 100);
+    QVERIFY(lightPreviewPixels("preview-colour") > 100);
+    // Away and back: the same atlas, not made again.
+    const std::shared_ptr<const hair::Atlas> first = session.style().atlas;
+    chooseMapping(QStringLiteral("&Cylindrical"));
+    QCOMPARE(lightPreviewPixels("preview-placement"), 0);
+    chooseMapping(QStringLiteral("&Atlas"));
+    QCOMPARE(session.style().atlas, first);
+    QVERIFY(!session.grower().atlasComputed());
   }
 
   void badStyleKeepsTheSession()
