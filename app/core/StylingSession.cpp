@@ -16,11 +16,17 @@
 
 namespace follicle
 {
-std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style)
+std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
+  const hair::Style& style)
 {
-  auto grower = surface.parametric
+  return surface.parametric
     ? std::make_unique<hair::HairGrower>(*surface.parametric, style, surface.atlas)
     : std::make_unique<hair::HairGrower>(surface.mesh, style, surface.atlas);
+}
+
+std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style)
+{
+  auto grower = makeGrower(static_cast<const SessionSurface&>(surface), style);
   if (grower->atlas())
   {
     surface.atlas = grower->atlas();

@@ -162,6 +162,9 @@ private:
  * else on a new one), and leaves the atlas it grew on in the surface's cache.
  */
 std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style);
+/// The same without caching: the surface's cached atlas is used if it fits, never replaced.
+std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
+  const hair::Style& style);
 /// Reads and prepares a mesh file (OBJ, PLY, STL, VTP, OFF).
 SessionSurface loadMeshSurface(const std::string& path);
 /// The isosurface at @p iso of the scalar volume in @p path (.vti, .mha, .vts), prepared as a
