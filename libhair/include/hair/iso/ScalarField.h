@@ -1,9 +1,12 @@
 #pragma once
 /**
  * @file ScalarField.h
- * @brief Scalar fields that isosurfaces are extracted from: a regular grid, or trilinear
- * hexahedral elements (nodes + connectivity), which also holds curvilinear structured grids.
+ * @brief Scalar fields that isosurfaces are extracted from: a regular grid, trilinear
+ * hexahedral elements (nodes + connectivity), which also holds curvilinear structured grids, or
+ * unstructured finite elements of several kinds and orders (ElementMesh.h).
  */
+#include "hair/iso/ElementMesh.h"
+
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -89,13 +92,20 @@ std::size_t mergeCoincidentNodes(HexMesh& mesh, double tolerance);
 
 /**
  * @class Volume
- * @brief A scalar field read from a file: exactly one of grid and hexes is set.
+ * @brief A scalar field read from a file: exactly one of grid, hexes and elements is set.
  */
 struct Volume
 {
   std::string source; ///< file name, used in error messages
   std::optional<RegularGrid> grid;
   std::optional<HexMesh> hexes;
+  std::optional<ElementMesh> elements;
+
+  /// The field's values (one per grid point or node), or nullptr when none is set.
+  const std::vector<float>* values() const
+  {
+    return grid ? &grid->values : hexes ? &hexes->values : elements ? &elements->values : nullptr;
+  }
 };
 
 /// The smallest and largest finite value of the field (NaNs are skipped).
