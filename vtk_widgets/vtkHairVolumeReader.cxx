@@ -1,8 +1,10 @@
 #include "vtkHairVolumeReader.h"
 #include "vtkHairReaderSupport.h"
+#include "vtkHairUnstructuredVolume.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
+#include "hair/iso/VolumeFile.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -21,6 +23,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLStructuredGridReader.h>
@@ -30,6 +33,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <new>
 #include <system_error>
 
 namespace follicle
@@ -38,46 +42,6 @@ namespace
 {
 using readers::ErrorCollector;
 using readers::lowerExtension;
-
-vtkDataArray* fieldArray(vtkDataSet* data, const std::string& source)
-{
-  vtkPointData* points = data->GetPointData();
-  vtkDataArray* array = points->GetScalars();
-  if (array == nullptr)
-  {
-    vtkDataArray* only = nullptr;
-    int candidates = 0;
-    for (int a = 0; a < points->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* candidate = points->GetArray(a);
-      if (candidate != nullptr && candidate->GetNumberOfComponents() == 1)
-      {
-        only = candidate;
-        ++candidates;
-      }
-    }
-    array = candidates == 1 ? only : nullptr;
-    if (array == nullptr)
-    {
-      if (candidates > 1)
-      {
-        throw hair::Error(source + ": " + std::to_string(candidates) +
-          " point arrays and none marked as the scalars: cannot tell which field to use");
-      }
-      throw hair::Error(source +
-        (data->GetCellData()->GetNumberOfArrays() > 0
-            ? ": has cell data only; Follicle needs a scalar field on the points"
-            : ": has no point scalars (no field to extract an isosurface from)"));
-    }
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    throw hair::Error(source + ": the point field '" +
-      std::string(array->GetName() != nullptr ? array->GetName() : "") + "' has " +
-      std::to_string(array->GetNumberOfComponents()) + " components; an isosurface needs one");
-  }
-  return array;
-}
 
 std::vector<float> readValues(vtkDataArray* array)
 {
@@ -115,7 +79,7 @@ hair::HexMesh hexesOf(const int dims[3], std::vector<glm::dvec3> points, std::ve
 }
 } // namespace
 
-hair::Volume toVolume(vtkDataSet* data, const std::string& source)
+hair::Volume toVolume(vtkDataSet* data, const std::string& source, const std::string& array)
 {
   hair::Volume volume;
   volume.source = source;
@@ -124,7 +88,7 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
     int dims[3];
     image->GetDimensions(dims);
     checkDims(dims, source);
-    std::vector<float> values = readValues(fieldArray(image, source));
+    std::vector<float> values = readValues(pointField(image, source, array));
     vtkMatrix3x3* direction = image->GetDirectionMatrix();
     bool identity = true;
     for (int r = 0; r < 3; ++r)
@@ -168,7 +132,7 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
     int dims[3];
     structured->GetDimensions(dims);
     checkDims(dims, source);
-    std::vector<float> values = readValues(fieldArray(structured, source));
+    std::vector<float> values = readValues(pointField(structured, source, array));
     std::vector<glm::dvec3> points(static_cast<std::size_t>(structured->GetNumberOfPoints()));
     for (vtkIdType i = 0; i < structured->GetNumberOfPoints(); ++i)
     {
@@ -178,15 +142,20 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
     }
     volume.hexes = hexesOf(dims, std::move(points), std::move(values));
   }
+  else if (auto* unstructured = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    volume.elements = toElementMesh(unstructured, source, array);
+    return volume;
+  }
   else
   {
-    throw hair::Error(source + ": is neither image data nor a structured grid");
+    throw hair::Error(source + ": is neither image data nor a structured or unstructured grid");
   }
   hair::validateField(*volume.hexes, source);
   return volume;
 }
 
-hair::Volume readVolumeFile(const std::string& path)
+hair::Volume readVolumeFile(const std::string& path, const std::string& array)
 {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
@@ -194,6 +163,15 @@ hair::Volume readVolumeFile(const std::string& path)
     throw hair::Error(path + ": no such file");
   }
   const std::string extension = lowerExtension(path);
+  if (extension == ".vti" || extension == ".mha" || extension == ".mhd" || extension == ".vts" ||
+    extension == ".vtu" || extension == ".vtk")
+  {
+    hair::checkVolumeFile(path);
+  }
+  if (extension == ".vtu" || extension == ".vtk")
+  {
+    return readUnstructuredVolume(path, array);
+  }
   vtkSmartPointer<vtkAlgorithm> reader;
   if (extension == ".vti")
   {
@@ -220,12 +198,19 @@ hair::Volume readVolumeFile(const std::string& path)
   else
   {
     throw hair::Error(path + ": unknown volume format '" + extension +
-      "' (Follicle reads .vti, .mha, .mhd and .vts)");
+      "' (Follicle reads .vti, .mha, .mhd, .vts, .vtu and .vtk)");
   }
   ErrorCollector errors;
   errors.observe(reader);
   errors.observe(reader->GetExecutive());
-  reader->Update();
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw hair::Error(path + ": too large to read into this machine's memory");
+  }
   if (errors.failed())
   {
     throw hair::Error(path + ": cannot read: " + errors.message());
@@ -235,7 +220,7 @@ hair::Volume readVolumeFile(const std::string& path)
   {
     throw hair::Error(path + ": the file holds no points");
   }
-  return toVolume(data, path);
+  return toVolume(data, path, array);
 }
 
 vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid)

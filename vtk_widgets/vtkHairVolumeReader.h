@@ -20,19 +20,24 @@ namespace follicle
  * - .vti: vtkXMLImageDataReader, and .mha / .mhd: vtkMetaImageReader → a regular grid (an image
  *   whose direction matrix is not the identity becomes hexahedra, so it keeps its placement);
  * - .vts: vtkXMLStructuredGridReader → a curvilinear grid as hexahedra; nodes closer than 1e-9
- *   of the grid's size are merged (the seam of a periodic grid).
+ *   of the grid's size are merged (the seam of a periodic grid);
+ * - .vtu, and legacy .vtk: unstructured finite elements (readUnstructuredVolume,
+ *   vtkHairUnstructuredVolume.h); a legacy file may hold an image or a structured grid too.
  *
- * The field is the point scalars, else the only one-component point array; it is read as float.
- * Any error event of the reader counts as a failure.
- * @throws hair::Error "<path>: <problem>" for a missing file, an unknown extension, a reader
- * error, no point scalars (or only cell data, or several arrays and no scalars), a field with
- * more than one component, fewer than 2 points along an axis (not a 3D volume), or non-finite
- * values.
+ * The field is the point array named @p array, else the point scalars, else the only
+ * one-component point array (pointField); it is read as float. Before any reader allocates,
+ * the header's claimed size is checked against the file and the memory (hair::checkVolumeFile);
+ * any error event of the reader counts as a failure.
+ * @throws hair::Error "<path>: <problem>" for a missing file, an unknown extension, a header
+ * claiming more than the file holds or the machine has, a reader error, no point scalars (or
+ * only cell data, or several arrays and none named, or no array of that name), a field with
+ * more than one component, fewer than 2 points along an axis (not a 3D volume), a bad or
+ * degenerate cell, or non-finite values.
  */
-hair::Volume readVolumeFile(const std::string& path);
+hair::Volume readVolumeFile(const std::string& path, const std::string& array = {});
 
 /// The same as readVolumeFile, for a data set already in memory; @p source names it in errors.
-hair::Volume toVolume(vtkDataSet* data, const std::string& source);
+hair::Volume toVolume(vtkDataSet* data, const std::string& source, const std::string& array = {});
 
 /// The regular grid as VTK image data with its values as the point scalars "values".
 vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid);

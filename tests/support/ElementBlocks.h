@@ -348,6 +348,115 @@ inline hair::RegularGrid resampleBlock(const hair::ElementMesh& mesh,
   return grid;
 }
 /**
+ * A block of 7 × ny × nz unit cubes of every linear kind, so that each shares faces with the
+ * others: along x, hexahedra | pyramids + tetrahedra | Kuhn tetrahedra | wedges | Kuhn
+ * tetrahedra | pyramids + tetrahedra | hexahedra. A pyramid cube has a pyramid on the face that
+ * meets the hexahedra (apex at the cube's centre) and its five other faces' pyramids split into
+ * two tetrahedra each; wedge cubes are two prisms along x. Every square face split into
+ * triangles is split along the diagonal from its lowest to its highest corner, so the triangles
+ * of neighbouring cubes match. Node positions place(q), values value(q) at block coordinates q.
+ */
+inline hair::ElementMesh mixedBlock(int ny,
+  int nz,
+  const std::function<glm::dvec3(const glm::dvec3&)>& place,
+  const std::function<double(const glm::dvec3&)>& value)
+{
+  const int nx = 7;
+  hair::ElementMesh mesh;
+  const auto node = [&](const glm::dvec3& q)
+  {
+    mesh.nodes.push_back(place(q));
+    mesh.values.push_back(static_cast<float>(value(q)));
+    return static_cast<std::uint32_t>(mesh.nodes.size() - 1);
+  };
+  std::vector<std::uint32_t> corners;
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i)
+        corners.push_back(node(glm::dvec3(i, j, k)));
+  const auto id = [&](int i, int j, int k)
+  { return corners[static_cast<std::size_t>(i + (nx + 1) * (j + (ny + 1) * k))]; };
+  const auto kuhn = kuhnTetrahedra();
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+      {
+        const auto c = [&](int a, int b, int d) { return id(i + a, j + b, k + d); };
+        const int kind = i == 0 || i == 6 ? 0 : i == 1 || i == 5 ? 1 : i == 3 ? 3 : 2;
+        if (kind == 0)
+        {
+          const std::uint32_t hex[8] = {
+            c(0, 0, 0), c(1, 0, 0), c(1, 1, 0), c(0, 1, 0), c(0, 0, 1), c(1, 0, 1), c(1, 1, 1), c(0, 1, 1)
+          };
+          mesh.addCell(CellType::Hexahedron, hex);
+        }
+        else if (kind == 2)
+        {
+          for (const auto& tet : kuhn)
+          {
+            std::uint32_t t[4];
+            for (int v = 0; v < 4; ++v)
+            {
+              const glm::ivec3& o = tet[static_cast<std::size_t>(v)];
+              t[v] = c(o.x, o.y, o.z);
+            }
+            mesh.addCell(CellType::Tetra, t);
+          }
+        }
+        else if (kind == 3)
+        {
+          // Two prisms along x over the triangles (y, z) = (0,0),(1,0),(1,1) and (0,0),(1,1),(0,1).
+          const int tri[2][3][2] = { { { 0, 0 }, { 1, 0 }, { 1, 1 } }, { { 0, 0 }, { 1, 1 }, { 0, 1 } } };
+          for (const auto& t : tri)
+          {
+            const std::uint32_t wedge[6] = { c(0, t[0][0], t[0][1]),
+              c(0, t[1][0], t[1][1]),
+              c(0, t[2][0], t[2][1]),
+              c(1, t[0][0], t[0][1]),
+              c(1, t[1][0], t[1][1]),
+              c(1, t[2][0], t[2][1]) };
+            mesh.addCell(CellType::Wedge, wedge);
+          }
+        }
+        else
+        {
+          const std::uint32_t centre = node(glm::dvec3(i + 0.5, j + 0.5, k + 0.5));
+          const int base = i == 1 ? 0 : 1; // the x face meeting the hexahedra
+          // The six faces as (axis, side); each face's corners counter-clockwise in its two
+          // other axes, starting at its lowest corner.
+          for (int axis = 0; axis < 3; ++axis)
+            for (int side = 0; side < 2; ++side)
+            {
+              const int a1 = axis == 0 ? 1 : 0;
+              const int a2 = axis == 2 ? 1 : 2;
+              std::uint32_t quad[4];
+              const int du[4] = { 0, 1, 1, 0 };
+              const int dv[4] = { 0, 0, 1, 1 };
+              for (int v = 0; v < 4; ++v)
+              {
+                int o[3];
+                o[axis] = side;
+                o[a1] = du[v];
+                o[a2] = dv[v];
+                quad[v] = c(o[0], o[1], o[2]);
+              }
+              if (axis == 0 && side == base)
+              {
+                const std::uint32_t pyramid[5] = { quad[0], quad[1], quad[2], quad[3], centre };
+                mesh.addCell(CellType::Pyramid, pyramid);
+                continue;
+              }
+              const std::uint32_t t1[4] = { quad[0], quad[1], quad[2], centre };
+              const std::uint32_t t2[4] = { quad[0], quad[2], quad[3], centre };
+              mesh.addCell(CellType::Tetra, t1);
+              mesh.addCell(CellType::Tetra, t2);
+            }
+        }
+      }
+  return mesh;
+}
+
+/**
  * A block of tetrahedra made by elementBlock, its interpolant resampled on @p per samples per
  * cube edge as linear Kuhn tetrahedra (the finer Kuhn tetrahedra lie inside the coarse ones, so
  * the kinks between elements stay on the fine mesh's faces): the truth for tetrahedra, as

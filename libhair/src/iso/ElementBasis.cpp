@@ -311,16 +311,70 @@ const std::vector<double>& cached(std::map<int, std::vector<double>>& cache, int
 
 const CellForm& cellForm(CellType type, int order)
 {
-  static std::mutex mutex;
-  static std::map<std::pair<int, int>, CellForm> forms;
-  const std::lock_guard<std::mutex> lock(mutex);
-  const std::pair<int, int> key(static_cast<int>(type), order);
-  auto it = forms.find(key);
-  if (it == forms.end())
+  // Every type and order, built once: lookups take no lock.
+  struct Table
   {
-    it = forms.emplace(key, buildForm(type, order)).first;
+    CellForm forms[9][kMaxDegree + 1];
+    Table()
+    {
+      const CellType types[9] = { CellType::Tetra,
+        CellType::Hexahedron,
+        CellType::Wedge,
+        CellType::Pyramid,
+        CellType::QuadraticTetra,
+        CellType::QuadraticHexahedron,
+        CellType::TriquadraticHexahedron,
+        CellType::LagrangeTetrahedron,
+        CellType::LagrangeHexahedron };
+      for (int t = 0; t < 9; ++t)
+      {
+        for (int o = 1; o <= kMaxDegree; ++o)
+        {
+          const bool lagrange =
+            types[t] == CellType::LagrangeTetrahedron || types[t] == CellType::LagrangeHexahedron;
+          const int natural =
+            cellOrder(types[t], cellNodeParameters(types[t], lagrange ? o : 1).size());
+          if (lagrange || o == natural)
+          {
+            forms[t][o] = buildForm(types[t], lagrange ? o : natural);
+          }
+        }
+      }
+    }
+  };
+  static const Table table;
+  int t = 0;
+  switch (type)
+  {
+    case CellType::Tetra:
+      t = 0;
+      break;
+    case CellType::Hexahedron:
+      t = 1;
+      break;
+    case CellType::Wedge:
+      t = 2;
+      break;
+    case CellType::Pyramid:
+      t = 3;
+      break;
+    case CellType::QuadraticTetra:
+      t = 4;
+      break;
+    case CellType::QuadraticHexahedron:
+      t = 5;
+      break;
+    case CellType::TriquadraticHexahedron:
+      t = 6;
+      break;
+    case CellType::LagrangeTetrahedron:
+      t = 7;
+      break;
+    case CellType::LagrangeHexahedron:
+      t = 8;
+      break;
   }
-  return it->second;
+  return table.forms[t][std::clamp(order, 1, kMaxDegree)];
 }
 
 const std::vector<double>& bernsteinFromSamples(int p)

@@ -7,11 +7,13 @@
 #include "iso/ElementBasis.h"
 
 #include "hair/core/Error.h"
+#include "hair/core/Parallel.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -135,14 +137,26 @@ double det(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
   return glm::dot(a, glm::cross(b, c));
 }
 
-/// Jacobian determinants of the cell's geometry map at points that sample it: the corner
-/// tetrahedra of linear cells, a 3 × 3 × 3 lattice of higher-order ones (inside the cube for
-/// tetrahedra, whose collapsed map is singular on two faces).
-std::vector<double> jacobianSamples(const ElementMesh& mesh,
+/// A few numbers without allocating.
+struct Samples
+{
+  std::array<double, 27> values{};
+  int count = 0;
+  void push_back(double v) { values[static_cast<std::size_t>(count++)] = v; }
+  const double* begin() const { return values.data(); }
+  const double* end() const { return values.data() + count; }
+  double front() const { return values[0]; }
+};
+
+/// Jacobian determinants of the cell's geometry map at points that sample it: the corners of a
+/// hexahedron (its corner tetrahedra), a 3 × 3 × 3 lattice of wedges, pyramids (just inside
+/// their collapsed corners) and higher-order cells (inside the cube for tetrahedra, whose
+/// collapsed map is singular on two faces).
+Samples jacobianSamples(const ElementMesh& mesh,
   std::span<const std::uint32_t> cell,
   const detail::CellForm& form)
 {
-  std::vector<double> out;
+  Samples out;
   const auto x = [&](int m) { return mesh.nodes[cell[static_cast<std::size_t>(m)]]; };
   if (form.shape == detail::Shape::LinearTet)
   {
@@ -175,6 +189,26 @@ std::vector<double> jacobianSamples(const ElementMesh& mesh,
     };
     // Collapsed corners (wedges, pyramids) have a singular map there: sample just inside.
     const bool collapsed = c[2] == c[3] || c[4] == c[5];
+    if (!collapsed)
+    {
+      // At a corner the Jacobian's columns are the three edges leaving it (towards +r, +s,
+      // +t): its corner tetrahedron.
+      for (const auto& k : kCorner)
+      {
+        // VTK's corner index of the corner at bits (r, s, t).
+        constexpr int kIndex[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
+        const auto at = [&](int r, int s, int t) { return corner[kIndex[r + 2 * s + 4 * t]]; };
+        const glm::dvec3 o = at(k[0], k[1], k[2]);
+        const double sr = k[0] != 0 ? -1.0 : 1.0;
+        const double ss = k[1] != 0 ? -1.0 : 1.0;
+        const double st = k[2] != 0 ? -1.0 : 1.0;
+        out.push_back(sr * ss * st *
+          det(at(1 - k[0], k[1], k[2]) - o,
+            at(k[0], 1 - k[1], k[2]) - o,
+            at(k[0], k[1], 1 - k[2]) - o));
+      }
+      return out;
+    }
     const double lo = collapsed ? 0.02 : 0.0;
     const double hi = collapsed ? 0.98 : 1.0;
     for (const double t : { lo, 0.5, hi })
@@ -185,12 +219,8 @@ std::vector<double> jacobianSamples(const ElementMesh& mesh,
   }
   const int p = form.degree;
   const int n = p + 1;
-  std::vector<double> g[3];
+  std::array<double, detail::kMaxCoefficients> g[3]{};
   const int cube = n * n * n;
-  for (auto& component : g)
-  {
-    component.assign(static_cast<std::size_t>(cube), 0.0);
-  }
   if (form.shape == detail::Shape::Tensor)
   {
     for (int q = 0; q < cube; ++q)
@@ -356,6 +386,59 @@ std::vector<glm::dvec3> cellNodeParameters(CellType type, int order)
   return {};
 }
 
+namespace
+{
+/// The checks of one cell (validateField).
+void checkCell(const ElementMesh& mesh, std::size_t c, const std::string& source)
+{
+  const int vtkType = static_cast<int>(mesh.types[c]);
+  // The cell's name, for messages only (building it for every cell would cost more than the
+  // checks).
+  const auto name = [&]
+  { return "cell " + std::to_string(c) + " (" + cellTypeName(vtkType) + ")"; };
+  if (!isSupportedCellType(vtkType))
+  {
+    throw Error(source + ": " + name() + " is not a cell Follicle reads");
+  }
+  if (mesh.offsets[c + 1] < mesh.offsets[c])
+  {
+    throw Error(source + ": " + name() + " has a negative node count");
+  }
+  const std::span<const std::uint32_t> cell = mesh.cell(c);
+  const int order = cellOrder(mesh.types[c], cell.size());
+  if (order == 0)
+  {
+    throw Error(source + ": " + name() + " has " + std::to_string(cell.size()) +
+      " nodes, which makes no such cell" +
+      (mesh.types[c] == CellType::LagrangeHexahedron ||
+            mesh.types[c] == CellType::LagrangeTetrahedron
+          ? " of order 1 to " + std::to_string(kMaxLagrangeOrder)
+          : std::string()));
+  }
+  for (const std::uint32_t v : cell)
+  {
+    if (v >= mesh.nodes.size())
+    {
+      throw Error(source + ": " + name() + " refers to node " + std::to_string(v) + " of " +
+        std::to_string(mesh.nodes.size()));
+    }
+  }
+  const Samples dets = jacobianSamples(mesh, cell, detail::cellForm(mesh.types[c], order));
+  const double size = cellSize(mesh, cell);
+  const double tolerance = 1e-12 * size * size * size;
+  const bool positive = dets.front() > 0.0;
+  for (const double d : dets)
+  {
+    if (!(std::abs(d) > tolerance) || (d > 0.0) != positive)
+    {
+      throw Error(source + ": " + name() +
+        " is degenerate: its Jacobian vanishes or changes sign inside it (a flat, folded or "
+        "collapsed element)");
+    }
+  }
+}
+} // namespace
+
 void validateField(const ElementMesh& mesh, const std::string& source)
 {
   if (mesh.values.size() != mesh.nodes.size())
@@ -384,50 +467,33 @@ void validateField(const ElementMesh& mesh, const std::string& source)
       throw Error(source + ": value " + std::to_string(i) + " is not finite");
     }
   }
-  for (std::size_t c = 0; c < mesh.types.size(); ++c)
+  // Cells are checked in parallel blocks; the first bad cell (in order) is reported.
+  const std::size_t cells = mesh.types.size();
+  constexpr std::size_t kChunk = 8192;
+  const std::size_t chunks = (cells + kChunk - 1) / kChunk;
+  std::vector<std::string> failures(chunks);
+  parallelFor(chunks,
+    0,
+    [&](std::size_t chunk)
+    {
+      try
+      {
+        const std::size_t end = std::min(cells, (chunk + 1) * kChunk);
+        for (std::size_t c = chunk * kChunk; c < end; ++c)
+        {
+          checkCell(mesh, c, source);
+        }
+      }
+      catch (const Error& e)
+      {
+        failures[chunk] = e.what();
+      }
+    });
+  for (const std::string& failure : failures)
   {
-    const int vtkType = static_cast<int>(mesh.types[c]);
-    const std::string name = "cell " + std::to_string(c) + " (" + cellTypeName(vtkType) + ")";
-    if (!isSupportedCellType(vtkType))
+    if (!failure.empty())
     {
-      throw Error(source + ": " + name + " is not a cell Follicle reads");
-    }
-    if (mesh.offsets[c + 1] < mesh.offsets[c])
-    {
-      throw Error(source + ": " + name + " has a negative node count");
-    }
-    const std::span<const std::uint32_t> cell = mesh.cell(c);
-    const int order = cellOrder(mesh.types[c], cell.size());
-    if (order == 0)
-    {
-      throw Error(source + ": " + name + " has " + std::to_string(cell.size()) +
-        " nodes, which makes no such cell" +
-        (mesh.types[c] == CellType::LagrangeHexahedron ||
-              mesh.types[c] == CellType::LagrangeTetrahedron
-            ? " of order 1 to " + std::to_string(kMaxLagrangeOrder)
-            : std::string()));
-    }
-    for (const std::uint32_t v : cell)
-    {
-      if (v >= mesh.nodes.size())
-      {
-        throw Error(source + ": " + name + " refers to node " + std::to_string(v) + " of " +
-          std::to_string(mesh.nodes.size()));
-      }
-    }
-    const std::vector<double> dets =
-      jacobianSamples(mesh, cell, detail::cellForm(mesh.types[c], order));
-    const double size = cellSize(mesh, cell);
-    const double tolerance = 1e-12 * size * size * size;
-    const bool positive = dets.front() > 0.0;
-    for (const double d : dets)
-    {
-      if (!(std::abs(d) > tolerance) || (d > 0.0) != positive)
-      {
-        throw Error(source + ": " + name +
-          " is degenerate: its Jacobian vanishes or changes sign inside it (a flat, folded or "
-          "collapsed element)");
-      }
+      throw Error(failure);
     }
   }
 }

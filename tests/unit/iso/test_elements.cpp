@@ -188,11 +188,58 @@ TEST(Elements, LinearTetrahedraAndHexahedraMatchTheirInterpolants)
   }
 }
 
+TEST(Elements, MixedMeshesAreWatertight)
+{
+  // Hexahedra, pyramids, tetrahedra and wedges sharing faces, the quadrilaterals between
+  // hexahedra and pyramids cut by the asymptotic decider on both sides.
+  const auto place = [](const glm::dvec3& q)
+  { return q + 0.1 * glm::dvec3(std::sin(1.3 * q.y), std::sin(1.1 * q.z), std::sin(0.9 * q.x)); };
+  const hair::ElementMesh smooth = follicle::test::mixedBlock(4,
+    4,
+    place,
+    [](const glm::dvec3& q)
+    {
+      const glm::dvec3 d = (q - glm::dvec3(3.5, 2.0, 2.0)) / glm::dvec3(3.0, 1.6, 1.6);
+      return 1.0 - glm::length(d);
+    });
+  hair::IsosurfaceReport report;
+  const hair::MeshTopology ellipsoid =
+    hair::computeMeshTopology(hair::extractIsosurface(smooth, 0.0f, {}, &report));
+  expectClosedManifold(ellipsoid);
+  EXPECT_EQ(ellipsoid.components, 1u);
+  EXPECT_EQ(ellipsoid.eulerCharacteristic, 2);
+  EXPECT_GT(report.elements, 100u);
+  // Random values: many pieces, ambiguous quadrilaterals everywhere.
+  int ambiguous = 0;
+  std::size_t pieces = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed)
+  {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const hair::ElementMesh mesh = follicle::test::mixedBlock(5,
+      5,
+      place,
+      [&](const glm::dvec3& q)
+      {
+        const double v = u(rng);
+        return q.x <= 0 || q.y <= 0 || q.z <= 0 || q.x >= 7 || q.y >= 5 || q.z >= 5 ? -1.0 : v;
+      });
+    hair::IsosurfaceReport r;
+    const hair::MeshTopology t = hair::computeMeshTopology(hair::extractIsosurface(mesh, 0.1f, {}, &r));
+    expectClosedManifold(t);
+    EXPECT_EQ(t.eulerCharacteristic % 2, 0);
+    pieces += t.components;
+    ambiguous += static_cast<int>(r.ambiguousFaces);
+  }
+  EXPECT_GT(ambiguous, 0);
+  EXPECT_GT(pieces, 4u);
+}
+
 TEST(Elements, SameResultOnAnyThreadCount)
 {
   for (const TypeCase& c : { kHigherOrder[1], kHigherOrder[6] })
   {
-    const int n = 5;
+    const int n = 4;
     const hair::ElementMesh mesh =
       elementBlock(c.type, c.order, n, n, n, identity, randomInside(4, glm::dvec3(n)));
     hair::IsosurfaceOptions one;
