@@ -45,7 +45,8 @@ set(function_files
   StatisticsPlots   # strand statistics as histogram charts
   StrandFiles       # strands to and from .vtp, .hair, .obj, .usda
   SurfaceTexture    # a style map shown on the surface
-  VolumeFiles       # scalar volumes (.vti .mha .mhd .vts) <-> hair::Volume
+  UnstructuredGrids # finite-element meshes (.vtu, legacy .vtk) <-> hair::ElementMesh
+  VolumeFiles       # scalar volumes (.vti .mha .mhd .vts .vtu .vtk) <-> hair::Volume
   VolumeWireframe)  # the collision ellipsoid as polygons
 set(sources ${function_files})
 list(TRANSFORM sources APPEND .cxx)

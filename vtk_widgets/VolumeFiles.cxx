@@ -1,12 +1,14 @@
 #include "VolumeFiles.h"
 
 #include "vtkHairVolumeReader.h"
+#include "UnstructuredGrids.h"
 
 #include "FileExtension.h"
 #include "VtkErrorCollector.h"
 
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
+#include "hair/iso/VolumeFile.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -22,58 +24,20 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataWriter.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <new>
 #include <system_error>
 
 namespace follicle
 {
 namespace
 {
-
-vtkDataArray* fieldArray(vtkDataSet* data, const std::string& source)
-{
-  vtkPointData* points = data->GetPointData();
-  vtkDataArray* array = points->GetScalars();
-  if (array == nullptr)
-  {
-    vtkDataArray* only = nullptr;
-    int candidates = 0;
-    for (int a = 0; a < points->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* candidate = points->GetArray(a);
-      if (candidate != nullptr && candidate->GetNumberOfComponents() == 1)
-      {
-        only = candidate;
-        ++candidates;
-      }
-    }
-    array = candidates == 1 ? only : nullptr;
-    if (array == nullptr)
-    {
-      if (candidates > 1)
-      {
-        throw hair::Error(source + ": " + std::to_string(candidates) +
-          " point arrays and none marked as the scalars: cannot tell which field to use");
-      }
-      throw hair::Error(source +
-        (data->GetCellData()->GetNumberOfArrays() > 0
-            ? ": has cell data only; Follicle needs a scalar field on the points"
-            : ": has no point scalars (no field to extract an isosurface from)"));
-    }
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    throw hair::Error(source + ": the point field '" +
-      std::string(array->GetName() != nullptr ? array->GetName() : "") + "' has " +
-      std::to_string(array->GetNumberOfComponents()) + " components; an isosurface needs one");
-  }
-  return array;
-}
 
 std::vector<float> readValues(vtkDataArray* array)
 {
@@ -111,7 +75,7 @@ hair::HexMesh hexesOf(const int dims[3], std::vector<glm::dvec3> points, std::ve
 }
 } // namespace
 
-hair::Volume toVolume(vtkDataSet* data, const std::string& source)
+hair::Volume toVolume(vtkDataSet* data, const std::string& source, const std::string& array)
 {
   hair::Volume volume;
   volume.source = source;
@@ -120,7 +84,7 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
     int dims[3];
     image->GetDimensions(dims);
     checkDims(dims, source);
-    std::vector<float> values = readValues(fieldArray(image, source));
+    std::vector<float> values = readValues(pointField(image, source, array));
     vtkMatrix3x3* direction = image->GetDirectionMatrix();
     bool identity = true;
     for (int r = 0; r < 3; ++r)
@@ -164,7 +128,7 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
     int dims[3];
     structured->GetDimensions(dims);
     checkDims(dims, source);
-    std::vector<float> values = readValues(fieldArray(structured, source));
+    std::vector<float> values = readValues(pointField(structured, source, array));
     std::vector<glm::dvec3> points(static_cast<std::size_t>(structured->GetNumberOfPoints()));
     for (vtkIdType i = 0; i < structured->GetNumberOfPoints(); ++i)
     {
@@ -174,16 +138,39 @@ hair::Volume toVolume(vtkDataSet* data, const std::string& source)
     }
     volume.hexes = hexesOf(dims, std::move(points), std::move(values));
   }
+  else if (auto* unstructured = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    volume.elements = toElementMesh(unstructured, source, array);
+    return volume;
+  }
   else
   {
-    throw hair::Error(source + ": is neither image data nor a structured grid");
+    throw hair::Error(source + ": is neither image data nor a structured or unstructured grid");
   }
   hair::validateField(*volume.hexes, source);
   return volume;
 }
 
-hair::Volume readVolumeFile(const std::string& path)
+hair::Volume readVolumeFile(const std::string& path, const std::string& array)
 {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+  {
+    throw hair::Error(path + ": no such file");
+  }
+  const std::string extension = lowerExtension(path);
+  if (extension != ".vti" && extension != ".mha" && extension != ".mhd" && extension != ".vts" &&
+    extension != ".vtu" && extension != ".vtk")
+  {
+    throw hair::Error(path + ": unknown volume format '" + extension +
+      "' (Follicle reads .vti, .mha, .mhd, .vts, .vtu and .vtk)");
+  }
+  // Before any reader allocates what the header claims.
+  hair::checkVolumeFile(path);
+  if (extension == ".vtu" || extension == ".vtk")
+  {
+    return readUnstructuredVolume(path, array);
+  }
   vtkNew<vtkHairVolumeReader> reader;
   // The reader's own message says it all; keep VTK from printing it (and the executive's
   // "returned failure") on stderr as well.
@@ -191,7 +178,14 @@ hair::Volume readVolumeFile(const std::string& path)
   errors.observe(reader);
   errors.observe(reader->GetExecutive());
   reader->SetFileName(path.c_str());
-  reader->Update();
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw hair::Error(path + ": too large to read into this machine's memory");
+  }
   if (!reader->GetErrorMessage().empty())
   {
     throw hair::Error(reader->GetErrorMessage());
@@ -200,7 +194,7 @@ hair::Volume readVolumeFile(const std::string& path)
   {
     throw hair::Error(path + ": cannot read: " + errors.message());
   }
-  return toVolume(vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0)), path);
+  return toVolume(vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0)), path, array);
 }
 
 vtkSmartPointer<vtkImageData> toImageData(const hair::RegularGrid& grid)
