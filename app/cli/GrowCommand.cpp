@@ -151,7 +151,8 @@ RenderOptions renderOptionsFor(const RenderArguments& r,
   options.zoom = r.zoom;
   options.lineWidth = r.lineWidth;
   options.worldWidth = r.worldWidth.value_or(0.0);
-  options.shading = appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat;
+  options.shading =
+    appearance.shading == hair::ShadingModel::Flat ? StrandShading::Flat : StrandShading::KajiyaKay;
   if (r.shading)
   {
     options.shading = *parseStrandShading(*r.shading);

@@ -735,8 +735,9 @@ void MainWindow::sessionLoaded()
 {
   undo_->clear();
   const hair::Style& style = session_.style();
-  view_->scene()->setShading(
-    style.appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat,
+  view_->scene()->setShading(style.appearance.shading == hair::ShadingModel::Flat
+      ? StrandShading::Flat
+      : StrandShading::KajiyaKay,
     style.appearance.rootToTip);
   view_->sessionRebuilt();
   const float maxTime = std::max(1.0f, style.growth.time);

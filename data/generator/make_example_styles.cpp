@@ -659,7 +659,7 @@ int main(int argc, char** argv)
       fullBeard,
       [](hair::Style& s)
       {
-        s.appearance.kajiyaKay = true;
+        s.appearance.shading = hair::ShadingModel::KajiyaKay;
         s.appearance.rootToTip = 0.25f;
       });
     make("simple-beard", "Simple beard (placement and colour maps only)", simpleBeard, none);

@@ -386,13 +386,34 @@ void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
   {
     r.expect(*shading, json::Type::String, w + ".shading");
     const std::string& name = shading->asString();
-    if (name != "flat" && name != "kajiya-kay")
+    if (name != "flat" && name != "kajiya-kay" && name != "marschner")
     {
-      r.fail(w + ".shading", R"(expected "flat" or "kajiya-kay", got ")" + name + "\"");
+      r.fail(
+        w + ".shading", R"(expected "flat", "kajiya-kay" or "marschner", got ")" + name + "\"");
     }
-    a.kajiyaKay = name == "kajiya-kay";
+    a.shading = name == "marschner" ? ShadingModel::Marschner
+      : name == "kajiya-kay"        ? ShadingModel::KajiyaKay
+                                    : ShadingModel::Flat;
   }
   r.bounded(*o, "root_to_tip", w, a.rootToTip, 0.0f, 1.0f);
+  // The fibre (Chiang et al. 2016): Marschner shading and the path tracer.
+  if (const Value* source = Reader::member(*o, "colour_source"))
+  {
+    r.expect(*source, json::Type::String, w + ".colour_source");
+    const std::string& name = source->asString();
+    if (name != "map" && name != "melanin")
+    {
+      r.fail(w + ".colour_source", R"(expected "map" or "melanin", got ")" + name + "\"");
+    }
+    a.colourSource = name == "melanin" ? FibreColourSource::Melanin : FibreColourSource::ColourMap;
+  }
+  r.bounded(*o, "eumelanin", w, a.eumelanin, 0.0f, 50.0f);
+  r.bounded(*o, "pheomelanin", w, a.pheomelanin, 0.0f, 50.0f);
+  r.bounded(*o, "longitudinal_roughness", w, a.longitudinalRoughness, 0.01f, 1.0f);
+  r.bounded(*o, "azimuthal_roughness", w, a.azimuthalRoughness, 0.01f, 1.0f);
+  r.bounded(*o, "cuticle_tilt", w, a.cuticleTilt, 0.0f, 10.0f);
+  r.bounded(*o, "refractive_index", w, a.refractiveIndex, 1.0f, 3.0f);
+  a.shadows = r.boolean(*o, "shadows", w, a.shadows);
 }
 
 void readVolume(const Reader& r, const Value& doc, VolumeParameters& v)
@@ -700,8 +721,23 @@ Value toJson(const Reader& r, const Style& s)
   doc.set("growth", std::move(growth));
 
   Value appearance;
-  appearance.set("shading", Value(std::string(s.appearance.kajiyaKay ? "kajiya-kay" : "flat")));
-  appearance.set("root_to_tip", w.num(s.appearance.rootToTip, "appearance.root_to_tip"));
+  const AppearanceParameters& a = s.appearance;
+  appearance.set("shading",
+    Value(std::string(a.shading == ShadingModel::Marschner ? "marschner"
+        : a.shading == ShadingModel::KajiyaKay             ? "kajiya-kay"
+                                                           : "flat")));
+  appearance.set("root_to_tip", w.num(a.rootToTip, "appearance.root_to_tip"));
+  appearance.set("colour_source",
+    Value(std::string(a.colourSource == FibreColourSource::Melanin ? "melanin" : "map")));
+  appearance.set("eumelanin", w.num(a.eumelanin, "appearance.eumelanin"));
+  appearance.set("pheomelanin", w.num(a.pheomelanin, "appearance.pheomelanin"));
+  appearance.set(
+    "longitudinal_roughness", w.num(a.longitudinalRoughness, "appearance.longitudinal_roughness"));
+  appearance.set(
+    "azimuthal_roughness", w.num(a.azimuthalRoughness, "appearance.azimuthal_roughness"));
+  appearance.set("cuticle_tilt", w.num(a.cuticleTilt, "appearance.cuticle_tilt"));
+  appearance.set("refractive_index", w.num(a.refractiveIndex, "appearance.refractive_index"));
+  appearance.set("shadows", Value(a.shadows));
   doc.set("appearance", std::move(appearance));
 
   const VolumeParameters& v = s.volume;

@@ -76,8 +76,16 @@ hair::Style fullStyle(int w, int h, hair::PixelEncoding encoding)
   s.mapping.heightMax = 7.25f;
   s.growth.seed = 18446744073709551557ULL; // needs all 64 bits
   s.growth.densityMode = hair::DensityMode::PerArea;
-  s.appearance.kajiyaKay = true;
+  s.appearance.shading = hair::ShadingModel::Marschner;
   s.appearance.rootToTip = 0.35f;
+  s.appearance.colourSource = hair::FibreColourSource::Melanin;
+  s.appearance.eumelanin = 4.25f;
+  s.appearance.pheomelanin = 0.75f;
+  s.appearance.longitudinalRoughness = 0.15f;
+  s.appearance.azimuthalRoughness = 0.6f;
+  s.appearance.cuticleTilt = 3.5f;
+  s.appearance.refractiveIndex = 1.6f;
+  s.appearance.shadows = false;
   s.growth.maxDensity = 123.456f;
   s.growth.maxLength = 0.1f;
   s.growth.maxGrowthRate = 2.5f;
@@ -154,8 +162,16 @@ void expectSameParameters(const hair::Style& a, const hair::Style& b)
   EXPECT_EQ(a.volume.volume.centre, b.volume.volume.centre);
   EXPECT_EQ(a.volume.volume.radii, b.volume.volume.radii);
   EXPECT_EQ(a.volume.volume.axes, b.volume.volume.axes);
-  EXPECT_EQ(a.appearance.kajiyaKay, b.appearance.kajiyaKay);
+  EXPECT_EQ(a.appearance.shading, b.appearance.shading);
   EXPECT_EQ(a.appearance.rootToTip, b.appearance.rootToTip);
+  EXPECT_EQ(a.appearance.colourSource, b.appearance.colourSource);
+  EXPECT_EQ(a.appearance.eumelanin, b.appearance.eumelanin);
+  EXPECT_EQ(a.appearance.pheomelanin, b.appearance.pheomelanin);
+  EXPECT_EQ(a.appearance.longitudinalRoughness, b.appearance.longitudinalRoughness);
+  EXPECT_EQ(a.appearance.azimuthalRoughness, b.appearance.azimuthalRoughness);
+  EXPECT_EQ(a.appearance.cuticleTilt, b.appearance.cuticleTilt);
+  EXPECT_EQ(a.appearance.refractiveIndex, b.appearance.refractiveIndex);
+  EXPECT_EQ(a.appearance.shadows, b.appearance.shadows);
   EXPECT_EQ(a.singleStrands, b.singleStrands);
   EXPECT_EQ(a.placementFile, b.placementFile);
   EXPECT_EQ(a.colourFile, b.colourFile);
@@ -377,7 +393,15 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
       "growth.density_mode: unknown value \"lots\"; expected one of \"per_texel\", \"per_area\"" },
     { R"("growth": 3)", "growth: expected an object, got a number" },
     { R"("appearance": {"shading": "phong"})",
-      "appearance.shading: expected \"flat\" or \"kajiya-kay\", got \"phong\"" },
+      "appearance.shading: expected \"flat\", \"kajiya-kay\" or \"marschner\", got \"phong\"" },
+    { R"("appearance": {"colour_source": "dye"})",
+      "appearance.colour_source: expected \"map\" or \"melanin\", got \"dye\"" },
+    { R"("appearance": {"longitudinal_roughness": 0})",
+      "appearance.longitudinal_roughness: 0 is below the minimum 0.01" },
+    { R"("appearance": {"eumelanin": -1})", "appearance.eumelanin: -1 must not be negative" },
+    { R"("appearance": {"cuticle_tilt": 12})",
+      "appearance.cuticle_tilt: 12 is above the maximum 10" },
+    { R"("appearance": {"shadows": 1})", "appearance.shadows: expected a boolean, got a number" },
     { R"("appearance": {"root_to_tip": 1.5})",
       "appearance.root_to_tip: 1.5 is above the maximum 1" },
     { R"("mapping": {"axis": [0, 0, 0]})", "mapping.axis: must not be the zero vector" },

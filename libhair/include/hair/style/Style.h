@@ -83,11 +83,38 @@ struct VolumeParameters
   BoundingVolume volume;
 };
 
-/// How the style asks to be shown; renderers use these as defaults the user may override.
+/// How strands are lit on screen.
+enum class ShadingModel
+{
+  Flat,      ///< unlit, each strand in its colour
+  KajiyaKay, ///< Kajiya-Kay diffuse and highlight
+  Marschner  ///< R, TT and TRT lobes of a fibre (Chiang et al. 2016), with self-shadowing
+};
+
+/// Where a fibre's colour (its absorption) comes from, for Marschner shading and path tracing.
+enum class FibreColourSource
+{
+  ColourMap, ///< the colour map's value, converted to the absorption that gives that colour
+  Melanin    ///< the eumelanin and pheomelanin concentrations below, for every strand
+};
+
+/**
+ * How the style asks to be shown; renderers use these as defaults the user may override. The
+ * fibre terms are Chiang et al. 2016's (hair/render/HairBsdf.h), used by Marschner shading and
+ * by the path tracer.
+ */
 struct AppearanceParameters
 {
-  bool kajiyaKay = false; ///< lit with Kajiya-Kay rather than flat
+  ShadingModel shading = ShadingModel::Flat;
   float rootToTip = 0.0f; ///< 0..1: darker roots and lighter tips
+  FibreColourSource colourSource = FibreColourSource::ColourMap;
+  float eumelanin = 1.3f;             ///< concentration, 0..50 (brown-black hair is 1..8)
+  float pheomelanin = 0.2f;           ///< concentration, 0..50 (red hair)
+  float longitudinalRoughness = 0.3f; ///< βm in [0.01, 1]: width of the lobes along the fibre
+  float azimuthalRoughness = 0.3f;    ///< βn in [0.01, 1]: width of the lobes around it
+  float cuticleTilt = 2.0f;           ///< α in degrees, 0..10: shifts the lobes along the fibre
+  float refractiveIndex = 1.55f;      ///< η, 1..3
+  bool shadows = true;                ///< self-shadowing from the key light (Marschner)
 };
 
 /// A strand placed at an exact object-space point (eyelashes), kept beside the maps.
