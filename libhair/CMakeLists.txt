@@ -29,6 +29,13 @@ target_link_libraries(hair_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support glm::glm
 target_compile_definitions(hair_cgal PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 set_target_properties(hair_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# render/ is a library of its own, hair_render (below): it alone links Embree.
+file(GLOB_RECURSE HAIR_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp)
+file(GLOB_RECURSE HAIR_RENDER_HEADERS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/hair/render/*.h)
+list(REMOVE_ITEM HAIR_SOURCES ${HAIR_RENDER_SOURCES})
+list(REMOVE_ITEM HAIR_HEADERS ${HAIR_RENDER_HEADERS})
+
 add_library(hair ${HAIR_SOURCES} ${HAIR_HEADERS})
 add_library(Follicle::hair ALIAS hair)
 target_include_directories(hair PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -43,3 +50,14 @@ set_target_properties(hair PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # speculatively; libhair reads neither errno nor floating-point exception flags. Results stay
 # IEEE (no -ffast-math), so they are the same for any thread count.
 target_compile_options(hair PRIVATE -fno-math-errno -fno-trapping-math)
+
+# Rendering: the Chiang et al. 2016 hair BSDF, the cameras of the named views, the deep opacity
+# maps of interactive self-shadowing, and the path tracer on Embree 3 (libembree-dev), which only
+# src/render/PathTracer.cpp includes.
+find_package(embree 3.13 REQUIRED)
+add_library(hair_render ${HAIR_RENDER_SOURCES} ${HAIR_RENDER_HEADERS})
+add_library(Follicle::hair_render ALIAS hair_render)
+target_link_libraries(hair_render PUBLIC hair PRIVATE embree follicle_warnings)
+target_include_directories(hair_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(hair_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(hair_render PRIVATE -fno-math-errno -fno-trapping-math)

@@ -10,6 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   qtbase5-dev libqt5opengl5-dev
   libglm-dev libtbb-dev libcli11-dev
+  libembree-dev # the path tracer (libhair/src/render)
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   clang-tidy clang-format # scripts/clang-tidy.sh and scripts/check-format.sh, which CI runs

@@ -15,7 +15,7 @@ target_include_directories(follicle_test_support INTERFACE ${CMAKE_CURRENT_SOURC
 # unit/ mirrors libhair/src: one folder per concept.
 file(GLOB_RECURSE HAIR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hair_tests ${HAIR_TEST_SOURCES})
-target_link_libraries(hair_tests PRIVATE Follicle::hair GTest::gtest_main follicle_warnings
+target_link_libraries(hair_tests PRIVATE Follicle::hair Follicle::hair_render GTest::gtest_main follicle_warnings
   follicle_test_support)
 target_compile_definitions(hair_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 include(GoogleTest)
