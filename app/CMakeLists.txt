@@ -4,12 +4,14 @@ add_executable(follicle-cli
   cli/CommandLine.cpp
   cli/SurfaceSource.cpp
   cli/GrowCommand.cpp
+  cli/RenderArguments.cpp
+  cli/RenderCommand.cpp
   cli/IsoCommand.cpp
   cli/DistortionCommand.cpp
   cli/StatsCommand.cpp)
 target_include_directories(follicle-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 find_package(CLI11 2.1 REQUIRED)
-target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair CLI11::CLI11
+target_link_libraries(follicle-cli PRIVATE Follicle::vtk_widgets Follicle::hair Follicle::hair_render CLI11::CLI11
   follicle_warnings)
 target_compile_definitions(follicle-cli PRIVATE FOLLICLE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS follicle-cli MODULES ${VTK_LIBRARIES})

@@ -26,6 +26,7 @@ add_subdirectory(fuzz)
 
 if(FOLLICLE_BUILD_VTK)
   add_subdirectory(vtk)
+  add_subdirectory(render)
   add_subdirectory(cli)
   add_subdirectory(bad_inputs)
   if(FOLLICLE_BUILD_APP)

@@ -3,6 +3,7 @@
 #include "DistortionCommand.h"
 #include "GrowCommand.h"
 #include "IsoCommand.h"
+#include "RenderCommand.h"
 #include "StatsCommand.h"
 
 #include "hair/core/Error.h"
@@ -68,6 +69,7 @@ int main(int argc, char** argv)
   cli.fallthrough(false);
   std::vector<follicle::cli::Command> commands;
   commands.push_back(follicle::cli::addGrowCommand(cli));
+  commands.push_back(follicle::cli::addRenderCommand(cli));
   commands.push_back(follicle::cli::addDistortionCommand(cli));
   commands.push_back(follicle::cli::addStatsCommand(cli));
   commands.push_back(follicle::cli::addIsoCommand(cli));

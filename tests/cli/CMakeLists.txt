@@ -41,7 +41,7 @@ expect_exit(iso_without_volume 2 "--iso.*--volume" grow --mesh ${HEAD} --style $
 expect_exit(bad_light_elevation 2 "--light-elevation" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --light-elevation 95)
 
 # Every command has its own --help (exit 0, its options listed) and the tool a --version.
-foreach(command grow distortion stats iso)
+foreach(command grow render distortion stats iso)
   add_test(NAME cli.help_${command} COMMAND ${CLI} ${command} --help)
   set_tests_properties(cli.help_${command} PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "follicle-cli ${command} \\[OPTIONS\\].*--quiet")
@@ -79,6 +79,24 @@ follicle_add_image_test(NAME cli_head_full_beard
   COMMAND follicle-cli grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --render @OUTPUT@ --size 400x400
     --quiet
   THRESHOLD 0.15 LABELS cli)
+
+# The path tracer through the command line (issue 18): `render --renderer path`, and grow's
+# --render with it; the same --sampler-seed gives the same image on 1 and 2 threads.
+follicle_add_image_test(NAME cli_path_sphere_hair
+  COMMAND follicle-cli render --surface sphere
+    --style ${PROJECT_SOURCE_DIR}/data/styles/sphere-hair/style.json --renderer path --spp 8
+    --size 128x128 --out @OUTPUT@ --quiet
+  THRESHOLD 0.15 LABELS cli)
+add_test(NAME cli.path_same_image_any_threads
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DOUT=${TMP}/path_threads
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/sphere-hair/style.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPathThreads.cmake)
+set_tests_properties(cli.path_same_image_any_threads PROPERTIES LABELS cli)
+expect_exit(render_needs_out 2 "--out is required" render --mesh ${HEAD} --style ${DEFAULT_STYLE})
+expect_exit(bad_renderer 2 "--renderer" render --mesh ${HEAD} --style ${DEFAULT_STYLE}
+  --out ${TMP}/x.png --renderer raytracer)
+expect_exit(bad_spp 2 "--spp" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --render ${TMP}/x.png
+  --renderer path --spp 0)
 
 # Isosurfaces (issue 7): volumes made at test time by follicle_make_volume, never committed.
 add_executable(follicle_make_volume make_volume.cxx)

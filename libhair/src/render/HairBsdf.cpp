@@ -239,8 +239,12 @@ HairBsdf::Angles HairBsdf::anglesOf(const glm::vec3& wo) const
 std::array<glm::vec3, HairBsdf::kLobes + 1> HairBsdf::attenuations(float cosThetaO) const
 {
   const float cosThetaClamped = std::clamp(cosThetaO, 0.0f, 1.0f);
-  const Angles o =
-    anglesOf(glm::vec3(safeSqrt(1.0f - cosThetaClamped * cosThetaClamped), cosThetaClamped, 0.0f));
+  return attenuationsOf(
+    anglesOf(glm::vec3(safeSqrt(1.0f - cosThetaClamped * cosThetaClamped), cosThetaClamped, 0.0f)));
+}
+
+std::array<glm::vec3, HairBsdf::kLobes + 1> HairBsdf::attenuationsOf(const Angles& o) const
+{
   const float cosGammaO = safeSqrt(1.0f - h_ * h_);
   const float f = fresnelDielectric(o.cosThetaO * cosGammaO, fibre_.refractiveIndex);
   const glm::vec3& t = o.transmittance;
@@ -274,27 +278,37 @@ float HairBsdf::lobeDensity(const Angles& o,
 
 glm::vec3 HairBsdf::evaluate(const glm::vec3& wo, const glm::vec3& wi) const
 {
+  float pdf = 0.0f;
+  return evaluate(wo, wi, pdf);
+}
+
+glm::vec3 HairBsdf::evaluate(const glm::vec3& wo, const glm::vec3& wi, float& pdf) const
+{
   const Angles o = anglesOf(wo);
   const float sinThetaI = std::clamp(wi.x, -1.0f, 1.0f);
   const float cosThetaI = safeSqrt(1.0f - sinThetaI * sinThetaI);
   const float phi = std::atan2(wi.z, wi.y) - o.phiO;
-  const std::array<glm::vec3, kLobes + 1> a = attenuations(o.cosThetaO);
+  const std::array<glm::vec3, kLobes + 1> a = attenuationsOf(o);
+  const std::array<float, kLobes + 1> share = lobeProbabilities(a);
   glm::vec3 sum(0.0f);
+  pdf = 0.0f;
   for (int p = 0; p <= kLobes; ++p)
   {
-    sum += a[p] * lobeDensity(o, sinThetaI, cosThetaI, phi, p);
+    const float density = lobeDensity(o, sinThetaI, cosThetaI, phi, p);
+    sum += a[p] * density;
+    pdf += share[p] * density;
   }
   return sum;
 }
 
-std::array<float, HairBsdf::kLobes + 1> HairBsdf::lobeProbabilities(const Angles& o) const
+std::array<float, HairBsdf::kLobes + 1> HairBsdf::lobeProbabilities(
+  const std::array<glm::vec3, kLobes + 1>& attenuation)
 {
-  const std::array<glm::vec3, kLobes + 1> a = attenuations(o.cosThetaO);
   std::array<float, kLobes + 1> share{};
   float total = 0.0f;
   for (int p = 0; p <= kLobes; ++p)
   {
-    share[p] = average(a[p]);
+    share[p] = average(attenuation[p]);
     total += share[p];
   }
   for (float& s : share)
@@ -306,23 +320,23 @@ std::array<float, HairBsdf::kLobes + 1> HairBsdf::lobeProbabilities(const Angles
 
 float HairBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const
 {
-  const Angles o = anglesOf(wo);
-  const float sinThetaI = std::clamp(wi.x, -1.0f, 1.0f);
-  const float cosThetaI = safeSqrt(1.0f - sinThetaI * sinThetaI);
-  const float phi = std::atan2(wi.z, wi.y) - o.phiO;
-  const std::array<float, kLobes + 1> share = lobeProbabilities(o);
   float density = 0.0f;
-  for (int p = 0; p <= kLobes; ++p)
-  {
-    density += share[p] * lobeDensity(o, sinThetaI, cosThetaI, phi, p);
-  }
+  evaluate(wo, wi, density);
   return density;
+}
+
+HairBsdf HairBsdf::atOffset(float h) const
+{
+  HairBsdf other = *this;
+  other.h_ = std::clamp(h, -1.0f, 1.0f);
+  other.gammaO_ = safeAsin(other.h_);
+  return other;
 }
 
 HairBsdfSample HairBsdf::sample(const glm::vec3& wo, float uLobe, const glm::vec2& u) const
 {
   const Angles o = anglesOf(wo);
-  const std::array<float, kLobes + 1> share = lobeProbabilities(o);
+  const std::array<float, kLobes + 1> share = lobeProbabilities(attenuationsOf(o));
   // The lobe, and uLobe rescaled to [0, 1) within it for the azimuth.
   int p = 0;
   float below = 0.0f;
@@ -359,12 +373,7 @@ HairBsdfSample HairBsdf::sample(const glm::vec3& wo, float uLobe, const glm::vec
 
   HairBsdfSample s;
   s.wi = glm::vec3(sinThetaI, cosThetaI * std::cos(phiI), cosThetaI * std::sin(phiI));
-  s.pdf = 0.0f;
-  for (int q = 0; q <= kLobes; ++q)
-  {
-    s.pdf += share[q] * lobeDensity(o, sinThetaI, cosThetaI, dphi, q);
-  }
-  s.value = evaluate(wo, s.wi);
+  s.value = evaluate(wo, s.wi, s.pdf);
   return s;
 }
 

@@ -80,8 +80,14 @@ public:
   /// S(wo, wi) for unit @p wo and @p wi (see the file for the measure).
   glm::vec3 evaluate(const glm::vec3& wo, const glm::vec3& wi) const;
 
+  /// S(wo, wi) and, in @p pdf, the density sample() draws @p wi with: one pass for both.
+  glm::vec3 evaluate(const glm::vec3& wo, const glm::vec3& wi, float& pdf) const;
+
   /// The density sample() draws @p wi with, per unit solid angle.
   float pdf(const glm::vec3& wo, const glm::vec3& wi) const;
+
+  /// The same fibre seen at another offset @p h (cheaper than constructing it anew).
+  HairBsdf atOffset(float h) const;
 
   /**
    * Chooses wi: a lobe by its share of the attenuation (with @p uLobe), then θi from its M_p
@@ -100,8 +106,10 @@ public:
 private:
   struct Angles;
   Angles anglesOf(const glm::vec3& wo) const;
+  std::array<glm::vec3, kLobes + 1> attenuationsOf(const Angles& o) const;
   float lobeDensity(const Angles& o, float sinThetaI, float cosThetaI, float phi, int p) const;
-  std::array<float, kLobes + 1> lobeProbabilities(const Angles& o) const;
+  static std::array<float, kLobes + 1> lobeProbabilities(
+    const std::array<glm::vec3, kLobes + 1>& attenuation);
 
   FibreParameters fibre_;
   float h_ = 0.0f;
