@@ -15,7 +15,7 @@ file(GLOB_RECURSE HAIR_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inc
 # The few translation units that use CGAL compile apart: CGAL's flags (-frounding-math) must not
 # reach the growth kernels, and CGAL headers are slow, so they stay in as few files as possible.
 set(HAIR_CGAL_SOURCES)
-foreach(name surface/MeshPreparation surface/BoundingVolume mapping/AutoUv)
+foreach(name surface/MeshPreparation surface/BoundingVolume mapping/AutoUv analysis/InsideTest)
   list(APPEND HAIR_CGAL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
 endforeach()
 list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})

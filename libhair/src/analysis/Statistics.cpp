@@ -1,5 +1,7 @@
 #include "hair/analysis/Statistics.h"
 
+#include "hair/analysis/InsideTest.h"
+
 #include "hair/core/Parallel.h"
 #include "hair/mapping/Mapping.h"
 #include "hair/style/StyleMaps.h"
@@ -74,171 +76,9 @@ float strandCurvature(const glm::vec3* nodes, std::size_t n)
   return count ? sum / static_cast<float>(count) : 0.0f;
 }
 
-/**
- * Nearest face centroid to a point, through a uniform grid of cells about two faces wide:
- * gives the surface normal at a strand's root (roots lie on faces, so the 27 cells around the
- * root hold its face's centroid).
- */
-class FaceLocator
-{
-public:
-  explicit FaceLocator(const TriangleMesh& mesh)
-  {
-    const std::size_t n = mesh.faces.size();
-    centroids_.assign(n, glm::vec3(0.0f));
-    normals_.assign(n, glm::vec3(0.0f));
-    glm::vec3 lo(std::numeric_limits<float>::max());
-    glm::vec3 hi(-std::numeric_limits<float>::max());
-    double edge = 0.0;
-    for (std::size_t f = 0; f < n; ++f)
-    {
-      const auto& face = mesh.faces[f];
-      const glm::vec3 a = mesh.positions[face[0]];
-      const glm::vec3 b = mesh.positions[face[1]];
-      const glm::vec3 c = mesh.positions[face[2]];
-      centroids_[f] = (a + b + c) / 3.0f;
-      const glm::vec3 normal = glm::cross(b - a, c - a);
-      const float length = glm::length(normal);
-      normals_[f] = length > 0.0f ? normal / length : glm::vec3(0.0f);
-      lo = glm::min(lo, centroids_[f]);
-      hi = glm::max(hi, centroids_[f]);
-      edge += glm::length(b - a);
-    }
-    if (n == 0)
-    {
-      return;
-    }
-    cell_ = std::max(2.0f * static_cast<float>(edge / static_cast<double>(n)), 1e-6f);
-    origin_ = lo - glm::vec3(cell_);
-    const glm::vec3 extent = hi - origin_ + glm::vec3(cell_);
-    for (int k = 0; k < 3; ++k)
-    {
-      dims_[k] = std::clamp(static_cast<int>(extent[k] / cell_) + 1, 1, 512);
-    }
-    // Cells are at least cell_ wide; a clamped axis gets wider cells.
-    for (int k = 0; k < 3; ++k)
-    {
-      size_[k] = std::max(cell_, extent[k] / static_cast<float>(dims_[k]));
-    }
-    const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-    start_.assign(cells + 1, 0);
-    std::vector<std::uint32_t> cellOf(n);
-    for (std::size_t f = 0; f < n; ++f)
-    {
-      cellOf[f] = static_cast<std::uint32_t>(cellIndex(coordinates(centroids_[f])));
-      ++start_[cellOf[f] + 1];
-    }
-    for (std::size_t c = 0; c < cells; ++c)
-    {
-      start_[c + 1] += start_[c];
-    }
-    faces_.assign(n, 0u);
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t f = 0; f < n; ++f)
-    {
-      faces_[fill[cellOf[f]]++] = static_cast<std::uint32_t>(f);
-    }
-    // Centroids in cell order, so a cell's scan reads memory in sequence.
-    sorted_.assign(n, glm::vec3(0.0f));
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      sorted_[i] = centroids_[faces_[i]];
-    }
-  }
-
-  /// The normal of the face whose centroid is nearest to @p p among the 27 cells around it;
-  /// zero when none is there.
-  glm::vec3 normalNear(const glm::vec3& p) const
-  {
-    if (faces_.empty())
-    {
-      return glm::vec3(0.0f);
-    }
-    const glm::ivec3 c = coordinates(p);
-    float best = std::numeric_limits<float>::max();
-    std::uint32_t bestFace = std::numeric_limits<std::uint32_t>::max();
-    // The root's own cell first: when its nearest centroid is closer than every wall of the
-    // cell, no neighbour can hold a nearer one (the common case; cells are two faces wide).
-    const std::size_t own = cellIndex(c);
-    for (std::uint32_t i = start_[own]; i < start_[own + 1]; ++i)
-    {
-      const glm::vec3 d = sorted_[i] - p;
-      const float distance = glm::dot(d, d);
-      if (distance < best)
-      {
-        best = distance;
-        bestFace = i;
-      }
-    }
-    float wall = std::numeric_limits<float>::max();
-    for (int k = 0; k < 3; ++k)
-    {
-      const float lo = origin_[k] + static_cast<float>(c[k]) * size_[k];
-      wall = std::min(wall, std::min(p[k] - lo, lo + size_[k] - p[k]));
-    }
-    if (bestFace != std::numeric_limits<std::uint32_t>::max() && wall > 0.0f && best < wall * wall)
-    {
-      return normals_[faces_[bestFace]];
-    }
-    for (int z = std::max(0, c.z - 1); z <= std::min(dims_[2] - 1, c.z + 1); ++z)
-    {
-      for (int y = std::max(0, c.y - 1); y <= std::min(dims_[1] - 1, c.y + 1); ++y)
-      {
-        for (int x = std::max(0, c.x - 1); x <= std::min(dims_[0] - 1, c.x + 1); ++x)
-        {
-          const std::size_t cell = cellIndex({ x, y, z });
-          if (cell == own)
-          {
-            continue;
-          }
-          for (std::uint32_t i = start_[cell]; i < start_[cell + 1]; ++i)
-          {
-            const glm::vec3 d = sorted_[i] - p;
-            const float distance = glm::dot(d, d);
-            if (distance < best)
-            {
-              best = distance;
-              bestFace = i;
-            }
-          }
-        }
-      }
-    }
-    return bestFace == std::numeric_limits<std::uint32_t>::max() ? glm::vec3(0.0f)
-                                                                 : normals_[faces_[bestFace]];
-  }
-
-private:
-  glm::ivec3 coordinates(const glm::vec3& p) const
-  {
-    glm::ivec3 c;
-    for (int k = 0; k < 3; ++k)
-    {
-      c[k] =
-        std::clamp(static_cast<int>(std::floor((p[k] - origin_[k]) / size_[k])), 0, dims_[k] - 1);
-    }
-    return c;
-  }
-  std::size_t cellIndex(const glm::ivec3& c) const
-  {
-    return (static_cast<std::size_t>(c.z) * dims_[1] + static_cast<std::size_t>(c.y)) * dims_[0] +
-      static_cast<std::size_t>(c.x);
-  }
-
-  std::vector<glm::vec3> centroids_;
-  std::vector<glm::vec3> sorted_; ///< centroids_ in cell order (faces_)
-  std::vector<glm::vec3> normals_;
-  std::vector<std::uint32_t> start_;
-  std::vector<std::uint32_t> faces_;
-  glm::vec3 origin_{ 0.0f };
-  glm::vec3 size_{ 1.0f };
-  float cell_ = 1.0f;
-  glm::ivec3 dims_{ 1 };
-};
-
-/// Lengths, curvatures and (with @p locator) root angles of every strand, in tile order.
+/// Lengths, curvatures and (with @p grower) root angles of every strand, in tile order.
 void perStrandValues(const Groom& groom,
-  const FaceLocator* locator,
+  const HairGrower* grower,
   int threads,
   std::vector<float>& lengths,
   std::vector<float>& curvatures,
@@ -252,21 +92,24 @@ void perStrandValues(const Groom& groom,
   }
   lengths.assign(offset.back(), 0.0f);
   curvatures.assign(offset.back(), 0.0f);
-  angles.assign(locator ? offset.back() : 0, std::numeric_limits<float>::quiet_NaN());
+  angles.assign(grower ? offset.back() : 0, std::numeric_limits<float>::quiet_NaN());
   parallelFor(groom.tileCount(),
     threads,
     [&](std::size_t t)
     {
       const StrandTile& tile = groom.tile(t);
+      // The root's own face: growth places the tile's pores again and says which.
+      const std::vector<glm::vec3> normals =
+        grower && tile.strandCount() > 0 ? grower->rootNormals(t) : std::vector<glm::vec3>{};
       for (std::size_t s = 0; s < tile.strandCount(); ++s)
       {
         const std::size_t i = offset[t] + s;
         const glm::vec3* nodes = tile.nodes.data() + s * n;
         lengths[i] = tile.lengths[s];
         curvatures[i] = strandCurvature(nodes, n);
-        if (locator && n >= 2)
+        if (grower && n >= 2 && s < normals.size())
         {
-          const glm::vec3 normal = locator->normalNear(nodes[0]);
+          const glm::vec3 normal = normals[s];
           const glm::vec3 d = nodes[1] - nodes[0];
           const float length = glm::length(d);
           if (length > 0.0f && glm::dot(normal, normal) > 0.0f)
@@ -277,7 +120,7 @@ void perStrandValues(const Groom& groom,
         }
       }
     });
-  if (locator)
+  if (grower)
   {
     angles.erase(
       std::remove_if(angles.begin(), angles.end(), [](float a) { return std::isnan(a); }),
@@ -425,6 +268,59 @@ DensityStatistics densityStatistics(const Groom& groom,
   return d;
 }
 
+/// Nodes inside the surface, by the exact InsideTest, and inside the bounding volume where it
+/// applies; a node inside both counts once in penetratingNodes.
+void countPenetration(const Groom& groom,
+  const HairGrower& grower,
+  int threads,
+  GroomStatistics& s)
+{
+  const InsideTest test = grower.parametricSurface() ? InsideTest(*grower.parametricSurface())
+                                                     : InsideTest(grower.displayMesh());
+  const std::optional<BoundingVolume>& volume = grower.volume();
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  struct Counts
+  {
+    std::size_t surface = 0;
+    std::size_t volume = 0;
+    std::size_t either = 0;
+  };
+  std::vector<Counts> perTile(groom.tileCount());
+  parallelFor(groom.tileCount(),
+    threads,
+    [&](std::size_t t)
+    {
+      const StrandTile& tile = groom.tile(t);
+      Counts& c = perTile[t];
+      for (std::size_t strand = 0; strand < tile.strandCount(); ++strand)
+      {
+        const glm::vec3* nodes = tile.nodes.data() + strand * n;
+        // Where the volume applies along the strand (nodesInsideVolume's rule, node by node).
+        bool applies = volume && volume->level(nodes[0]) >= 1.0f;
+        for (std::size_t i = 1; i < n; ++i)
+        {
+          const bool inSurface = test.inside(nodes[i]);
+          bool inVolume = false;
+          if (volume)
+          {
+            const float level = volume->level(nodes[i]);
+            inVolume = applies && level < 1.0f - 1e-4f;
+            applies = applies || level >= 1.0f;
+          }
+          c.surface += inSurface ? 1 : 0;
+          c.volume += inVolume ? 1 : 0;
+          c.either += inSurface || inVolume ? 1 : 0;
+        }
+      }
+    });
+  for (const Counts& c : perTile)
+  {
+    s.insideSurfaceNodes += c.surface;
+    s.insideVolumeNodes += c.volume;
+    s.penetratingNodes += c.either;
+  }
+}
+
 std::string number(double v)
 {
   if (!std::isfinite(v))
@@ -463,21 +359,19 @@ GroomStatistics computeStatistics(const Groom& groom,
   s.strands = groom.strandCount();
   s.nodes = groom.nodeCount();
   s.singleStrands = groom.tileCount() ? groom.tile(groom.singleStrandTileIndex()).strandCount() : 0;
-  s.penetratingNodes = grower.countPenetratingNodes(groom);
+  if (options.penetration)
+  {
+    countPenetration(groom, grower, options.threads, s);
+  }
   s.expectedStrands = grower.expectedStrandCount();
   s.surfaceArea = surfaceArea(grower.displayMesh());
   s.memoryBytes = groom.memoryBytes();
 
-  std::optional<FaceLocator> locator;
-  if (options.roots)
-  {
-    locator.emplace(grower.displayMesh());
-  }
   std::vector<float> lengths;
   std::vector<float> curvatures;
   std::vector<float> angles;
   perStrandValues(
-    groom, locator ? &*locator : nullptr, options.threads, lengths, curvatures, angles);
+    groom, options.roots ? &grower : nullptr, options.threads, lengths, curvatures, angles);
   s.length = summarise(lengths, options.bins);
   s.curvature = summarise(curvatures, options.bins);
   s.rootAngle = summarise(angles, options.bins);
@@ -514,6 +408,8 @@ std::string statisticsToJson(const GroomStatistics& s)
       << "  \"nodes\": " << s.nodes << ",\n"
       << "  \"single_strands\": " << s.singleStrands << ",\n"
       << "  \"penetrating_nodes\": " << s.penetratingNodes << ",\n"
+      << "  \"inside_surface_nodes\": " << s.insideSurfaceNodes << ",\n"
+      << "  \"inside_volume_nodes\": " << s.insideVolumeNodes << ",\n"
       << "  \"length\": " << summaryJson(s.length) << ",\n"
       << "  \"root_angle_deg\": " << summaryJson(s.rootAngle) << ",\n"
       << "  \"curvature\": " << summaryJson(s.curvature) << ",\n"
@@ -549,6 +445,8 @@ std::string statisticsToCsv(const GroomStatistics& s)
   row("nodes", "count", std::to_string(s.nodes));
   row("single_strands", "count", std::to_string(s.singleStrands));
   row("penetrating_nodes", "count", std::to_string(s.penetratingNodes));
+  row("inside_surface_nodes", "count", std::to_string(s.insideSurfaceNodes));
+  row("inside_volume_nodes", "count", std::to_string(s.insideVolumeNodes));
   const auto summary = [&](const char* quantity, const LengthSummary& v)
   {
     row(quantity, "min", number(v.min));

@@ -97,82 +97,7 @@ SurfaceBrush::SurfaceBrush(const TriangleMesh& mesh,
     throw Error("brush: " + std::to_string(faceUVs_.size()) + " texture triangles for " +
       std::to_string(mesh_.faces.size()) + " faces");
   }
-  if (mesh_.faces.empty())
-  {
-    cellStart_.assign(2, 0);
-    return;
-  }
-  glm::vec3 lo(std::numeric_limits<float>::max());
-  glm::vec3 hi(std::numeric_limits<float>::lowest());
-  double meanEdge = 0.0;
-  for (const auto& f : mesh_.faces)
-  {
-    const glm::vec3& a = mesh_.positions[f[0]];
-    const glm::vec3& b = mesh_.positions[f[1]];
-    const glm::vec3& c = mesh_.positions[f[2]];
-    lo = glm::min(lo, glm::min(a, glm::min(b, c)));
-    hi = glm::max(hi, glm::max(a, glm::max(b, c)));
-    meanEdge += glm::length(b - a) + glm::length(c - b) + glm::length(a - c);
-  }
-  meanEdge /= 3.0 * static_cast<double>(mesh_.faces.size());
-  const glm::vec3 extent = glm::max(hi - lo, glm::vec3(1e-6f));
-  // Cells about two edges wide, and no more than ~ 4 cells per face in all.
-  float cell = std::max(static_cast<float>(2.0 * meanEdge), 1e-6f);
-  const double maxCells = 4.0 * static_cast<double>(mesh_.faces.size()) + 64.0;
-  while (static_cast<double>(std::ceil(extent.x / cell)) * std::ceil(extent.y / cell) *
-      std::ceil(extent.z / cell) >
-    maxCells)
-  {
-    cell *= 1.5f;
-  }
-  cellSize_ = cell;
-  gridOrigin_ = lo;
-  for (int a = 0; a < 3; ++a)
-  {
-    cells_[a] = std::max(1, static_cast<int>(std::ceil(extent[a] / cell)));
-  }
-  const std::size_t cellCount = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
-  const auto cellRange = [&](const glm::vec3& p, int axis)
-  { return std::clamp(static_cast<int>((p[axis] - lo[axis]) / cell), 0, cells_[axis] - 1); };
-  // Two passes (count, fill) over each face's box of cells: compressed rows, no per-cell vectors.
-  std::vector<std::uint32_t> counts(cellCount + 1, 0);
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    if (pass == 1)
-    {
-      cellStart_.assign(cellCount + 1, 0);
-      for (std::size_t i = 0; i < cellCount; ++i)
-      {
-        cellStart_[i + 1] = cellStart_[i] + counts[i];
-      }
-      cellFaces_.resize(cellStart_.back());
-      std::fill(counts.begin(), counts.end(), 0u);
-    }
-    for (std::uint32_t fi = 0; fi < mesh_.faces.size(); ++fi)
-    {
-      const auto& f = mesh_.faces[fi];
-      const glm::vec3& a = mesh_.positions[f[0]];
-      const glm::vec3& b = mesh_.positions[f[1]];
-      const glm::vec3& c = mesh_.positions[f[2]];
-      const glm::vec3 flo = glm::min(a, glm::min(b, c));
-      const glm::vec3 fhi = glm::max(a, glm::max(b, c));
-      for (int z = cellRange(flo, 2); z <= cellRange(fhi, 2); ++z)
-      {
-        for (int y = cellRange(flo, 1); y <= cellRange(fhi, 1); ++y)
-        {
-          for (int x = cellRange(flo, 0); x <= cellRange(fhi, 0); ++x)
-          {
-            const std::size_t id = (static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x;
-            if (pass == 1)
-            {
-              cellFaces_[cellStart_[id] + counts[id]] = fi;
-            }
-            ++counts[id];
-          }
-        }
-      }
-    }
-  }
+  grid_ = FaceGrid(mesh_);
 }
 
 SurfaceBrush::SurfaceBrush(const HairGrower& grower)
@@ -184,53 +109,11 @@ SurfaceBrush::SurfaceBrush(const HairGrower& grower)
 
 std::vector<std::uint32_t> SurfaceBrush::facesNear(const glm::vec3& centre, float radius) const
 {
-  std::vector<std::uint32_t> result;
   if (mesh_.faces.empty() || !(radius > 0.0f) || !std::isfinite(radius))
   {
-    return result;
+    return {};
   }
-  const glm::vec3 lo = centre - glm::vec3(radius);
-  const glm::vec3 hi = centre + glm::vec3(radius);
-  int from[3];
-  int to[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    const float l = (lo[a] - gridOrigin_[a]) / cellSize_;
-    const float h = (hi[a] - gridOrigin_[a]) / cellSize_;
-    if (h < 0.0f || l >= static_cast<float>(cells_[a]))
-    {
-      return result;
-    }
-    from[a] = std::clamp(static_cast<int>(l), 0, cells_[a] - 1);
-    to[a] = std::clamp(static_cast<int>(h), 0, cells_[a] - 1);
-  }
-  for (int z = from[2]; z <= to[2]; ++z)
-  {
-    for (int y = from[1]; y <= to[1]; ++y)
-    {
-      for (int x = from[0]; x <= to[0]; ++x)
-      {
-        const std::size_t id = (static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x;
-        for (std::uint32_t k = cellStart_[id]; k < cellStart_[id + 1]; ++k)
-        {
-          const std::uint32_t fi = cellFaces_[k];
-          const auto& f = mesh_.faces[fi];
-          const glm::vec3& a = mesh_.positions[f[0]];
-          const glm::vec3& b = mesh_.positions[f[1]];
-          const glm::vec3& c = mesh_.positions[f[2]];
-          const glm::vec3 flo = glm::min(a, glm::min(b, c));
-          const glm::vec3 fhi = glm::max(a, glm::max(b, c));
-          if (glm::all(glm::lessThanEqual(flo, hi)) && glm::all(glm::lessThanEqual(lo, fhi)))
-          {
-            result.push_back(fi);
-          }
-        }
-      }
-    }
-  }
-  std::sort(result.begin(), result.end());
-  result.erase(std::unique(result.begin(), result.end()), result.end());
-  return result;
+  return grid_.facesInBox(centre - glm::vec3(radius), centre + glm::vec3(radius));
 }
 
 BrushFootprint SurfaceBrush::footprint(int width,

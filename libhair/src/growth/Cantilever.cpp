@@ -1,5 +1,7 @@
 #include "hair/growth/Cantilever.h"
 
+#include "hair/surface/CollisionSurface.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -51,10 +53,136 @@ struct Collider
 };
 } // namespace
 
-float collisionLevel(const BoundingVolume& volume, const glm::vec3& root)
+std::size_t nodesInsideVolume(const BoundingVolume& volume,
+  const glm::vec3* nodes,
+  std::size_t count,
+  float slack)
 {
-  return std::min(1.0f, volume.level(root));
+  std::size_t inside = 0;
+  bool applies = count > 0 && volume.level(nodes[0]) >= 1.0f;
+  for (std::size_t i = 1; i < count; ++i)
+  {
+    const float level = volume.level(nodes[i]);
+    inside += applies && level < 1.0f - slack ? 1 : 0;
+    applies = applies || level >= 1.0f;
+  }
+  return inside;
 }
+
+namespace
+{
+/// The first sample inside the surface along the segment (previous, q], at most 1.5 voxels
+/// apart, or -1: a part thinner than the segment (an ear) lies across it.
+int firstInside(const DistanceFieldView& f, const glm::vec3& previous, const glm::vec3& q, int pieces)
+{
+  for (int k = 1; k < pieces; ++k)
+  {
+    const glm::vec3 x =
+      previous + (static_cast<float>(k) / static_cast<float>(pieces)) * (q - previous);
+    if (sampleDistanceField(f, x.x, x.y, x.z) < 0.0f)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
+
+glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
+{
+  const float length = glm::length(v);
+  return length > 1e-12f ? v / length : fallback;
+}
+
+/**
+ * The rare path of surface collision, one node: @p q, a segment @p step from @p previous, ends
+ * at least @p target from the surface (the field's value), keeping the segment's length. Turns
+ * a segment that would cross a thin part along it first. Returns whether q moved.
+ */
+bool settleOnSurface(const SurfaceCollider& c,
+  const glm::vec3& previous,
+  float step,
+  float target,
+  bool checkCrossing,
+  glm::vec3& q,
+  CollisionCounts& counts)
+{
+  const DistanceFieldView& f = c.field;
+  const auto phi = [&f](const glm::vec3& x) { return sampleDistanceField(f, x.x, x.y, x.z); };
+  const glm::vec3 original = q;
+  const glm::vec3 away = unitOr(distanceFieldGradient(f, previous), glm::vec3(0.0f, 0.0f, 1.0f));
+  if (checkCrossing)
+  {
+    const int pieces = std::min(16, static_cast<int>(std::ceil(step / (1.5f * f.voxel))));
+    int entry = firstInside(f, previous, q, pieces);
+    for (int round = 0; entry > 0 && round < 4; ++round)
+    {
+      // Turned into the tangent plane where it would enter the part, then further away from
+      // the surface at the node before: it drapes over the part instead of passing through.
+      const glm::vec3 before =
+        previous + (static_cast<float>(entry - 1) / static_cast<float>(pieces)) * (q - previous);
+      const glm::vec3 n = unitOr(distanceFieldGradient(f, before), away);
+      glm::vec3 d = q - previous;
+      const float into = glm::dot(d, n);
+      if (into < 0.0f)
+      {
+        d -= into * n;
+      }
+      d = unitOr(d, away) + static_cast<float>(round) * 0.5f * away;
+      q = previous + step * unitOr(d, away);
+      entry = firstInside(f, previous, q, pieces);
+      ++counts.draped;
+    }
+    if (entry > 0)
+    {
+      q = previous + step * away;
+    }
+  }
+  for (int round = 0; round < 4; ++round)
+  {
+    const float value = phi(q);
+    if (value >= target)
+    {
+      break;
+    }
+    const glm::vec3 g = distanceFieldGradient(f, q);
+    const float slope = glm::length(g);
+    if (slope > 0.25f && value > -0.999f * f.bandInside)
+    {
+      // Newton along the gradient, a little past the target so rounding does not leave it short.
+      q += ((target - value) / slope + 0.01f * f.voxel) * (g / slope);
+    }
+    else
+    {
+      // Deep inside (the field is flat at its band): out by the exact surface.
+      const SignedDistanceSample s = c.exact->exact(q);
+      q = s.closest + (target + f.voxel) * s.normal;
+      ++counts.exact;
+    }
+    q = previous + step * unitOr(q - previous, away);
+  }
+  if (phi(q) < target)
+  {
+    const glm::vec3 straight = previous + step * away;
+    if (phi(straight) >= phi(q))
+    {
+      q = straight;
+    }
+    if (phi(q) < 0.0f && c.exact)
+    {
+      const SignedDistanceSample s = c.exact->exact(q);
+      ++counts.exact;
+      if (s.distance < 0.0f)
+      {
+        q = s.closest + std::max(target, f.voxel) * s.normal; // out, at the cost of the length
+        ++counts.lengthBroken;
+      }
+    }
+  }
+  const bool moved = q != original;
+  counts.pushed += moved ? 1 : 0;
+  return moved;
+}
+} // namespace
 
 namespace
 {
@@ -122,12 +250,20 @@ inline void bendLanes(const float* c, const float* s, const float* k, float* cOu
 }
 } // namespace
 
+void growCantileverStrands(std::span<const StrandSeed> seeds,
+  const CantileverParameters& parameters,
+  glm::vec3* nodes)
+{
+  growCantileverStrands(seeds, parameters, nodes, nullptr);
+}
+
 // One clone per instruction set, picked at load time: 8 lanes fill one AVX register. Neither
 // clone contracts to FMA (ISO C++ mode), so both give the same bits.
 __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   std::span<const StrandSeed> seeds,
   const CantileverParameters& parameters,
-  glm::vec3* nodes)
+  glm::vec3* nodes,
+  CollisionCounts* countsOut)
 {
   const int segments = std::max(1, parameters.segments);
   const std::size_t nodesPerStrand = static_cast<std::size_t>(segments) + 1;
@@ -137,6 +273,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     ? glm::normalize(parameters.gravityDirection)
     : glm::vec3(0.0f);
   const bool bends = bendScale > 0.0f && glm::length(g) > 0.0f;
+  CollisionCounts counts;
 
   Collider collider{};
   if (parameters.volume != nullptr)
@@ -146,6 +283,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       1.0f / v.radii.x, 0, 0, 0, 1.0f / v.radii.y, 0, 0, 0, 1.0f / v.radii.z);
     collider = { inverseRadii * glm::transpose(v.axes), v.centre, &v };
   }
+  const SurfaceCollider* surface =
+    parameters.surface != nullptr && parameters.surface->field.valid() ? parameters.surface
+                                                                       : nullptr;
+  const DistanceFieldView field = surface ? surface->field : DistanceFieldView{};
+  // A segment can cross the surface only if the field's values at its ends add up to less than
+  // its length (the distance is 1-Lipschitz); only segments longer than 1.5 voxels can hide a
+  // part the field resolves between their ends.
+  const float fieldError = 0.8660254f * field.voxel * 1.0001f;
+  const float crossingMinimum = 1.5f * field.voxel;
 
   // The moment integrals of each half segment are the same for every strand.
   std::vector<float> halfMoments(2 * static_cast<std::size_t>(segments));
@@ -168,9 +314,10 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     alignas(32) float sHalf[kLanes];
     alignas(32) float bendCube[kLanes]; // w / EI × L³
     alignas(32) float step[kLanes];
-    alignas(32) float target[kLanes];
+    alignas(32) float armed[kLanes]; // 1: the volume applies to the lane (its strand left it)
     alignas(32) float kHalf[kLanes];
     alignas(32) float kFull[kLanes];
+    alignas(32) float phiBefore[kLanes]; // the field at each lane's previous node
     const auto setDirection = [&](int l, const glm::vec3& d)
     {
       const PlanarDirection planar = decompose(d, g, bends);
@@ -190,7 +337,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       setDirection(l, seed.direction);
       bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
-      target[l] = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
+      armed[l] = collider.volume && collider.level(seed.root) >= 1.0f ? 1.0f : 0.0f;
+      phiBefore[l] = 0.0f; // roots lie on the surface
     }
     for (int l = 0; l < used; ++l)
     {
@@ -228,6 +376,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         p.y[l] += step[l] * (cHalf[l] * g.y + sHalf[l] * e.y[l]);
         p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
       }
+      const std::size_t previousNode = static_cast<std::size_t>(i);
       if (collider.volume)
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
@@ -241,7 +390,9 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           const float qx = m[0][0] * rx + m[1][0] * ry + m[2][0] * rz;
           const float qy = m[0][1] * rx + m[1][1] * ry + m[2][1] * rz;
           const float qz = m[0][2] * rx + m[1][2] * ry + m[2][2] * rz;
-          inside[l] = qx * qx + qy * qy + qz * qz < target[l] ? 1.0f : 0.0f;
+          const float level = qx * qx + qy * qy + qz * qz;
+          inside[l] = armed[l] > 0.0f && level < 1.0f ? 1.0f : 0.0f;
+          armed[l] = armed[l] > 0.0f || level >= 1.0f ? 1.0f : 0.0f;
         }
         float anyInside = 0.0f;
         for (const float laneInside : inside)
@@ -255,28 +406,75 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             continue;
           }
           const glm::vec3 next(p.x[l], p.y[l], p.z[l]);
-          if (collider.level(next) >= target[l])
+          if (collider.level(next) >= 1.0f)
           {
             continue;
           }
           // Pushed out along the volume's normal, then back to the segment's length; a few
           // rounds settle it, and a final push guarantees no node stays inside.
-          const glm::vec3 previous = nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand +
-            static_cast<std::size_t>(i)];
+          const glm::vec3 previous =
+            nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q = next;
-          for (int round = 0; round < 3 && collider.level(q) < target[l]; ++round)
+          for (int round = 0; round < 3 && collider.level(q) < 1.0f; ++round)
           {
-            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+            q = collider.volume->pushOut(q, 1.00001f);
             q = previous + step[l] * glm::normalize(q - previous);
           }
-          if (collider.level(q) < target[l])
+          if (collider.level(q) < 1.0f)
           {
-            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+            q = collider.volume->pushOut(q, 1.00001f);
           }
           p.x[l] = q.x;
           p.y[l] = q.y;
           p.z[l] = q.z;
           setDirection(l, glm::normalize(q - previous)); // a new bending plane from here on
+        }
+      }
+      if (surface)
+      {
+        // The field at every lane in one vectorisable pass (gathers); a lane nearer the surface
+        // than its target, or whose segment could cross it, takes the rare path.
+        alignas(32) float phi[kLanes];
+        alignas(32) float target[kLanes];
+        alignas(32) float rare[kLanes];
+        const float k = static_cast<float>(i + 1);
+        for (int l = 0; l < kLanes; ++l)
+        {
+          phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
+          target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
+          const bool near = phi[l] < target[l];
+          const bool mayCross =
+            step[l] > crossingMinimum && phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
+          rare[l] = near || mayCross ? 1.0f : 0.0f;
+        }
+        float anyRare = 0.0f;
+        for (const float laneRare : rare)
+        {
+          anyRare += laneRare;
+        }
+        for (int l = 0; anyRare > 0.0f && l < used; ++l)
+        {
+          if (rare[l] == 0.0f)
+          {
+            continue;
+          }
+          const glm::vec3 previous =
+            nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
+          glm::vec3 q(p.x[l], p.y[l], p.z[l]);
+          const bool mayCross = step[l] > crossingMinimum &&
+            phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
+          if (settleOnSurface(*surface, previous, step[l], target[l], mayCross, q, counts))
+          {
+            p.x[l] = q.x;
+            p.y[l] = q.y;
+            p.z[l] = q.z;
+            setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
+            phi[l] = sampleDistanceField(field, q.x, q.y, q.z);
+          }
+        }
+        for (int l = 0; l < kLanes; ++l)
+        {
+          phiBefore[l] = phi[l];
         }
       }
       for (int l = 0; l < used; ++l)
@@ -285,6 +483,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           1] = glm::vec3(p.x[l], p.y[l], p.z[l]);
       }
     }
+  }
+  if (countsOut)
+  {
+    countsOut->pushed += counts.pushed;
+    countsOut->draped += counts.draped;
+    countsOut->exact += counts.exact;
+    countsOut->lengthBroken += counts.lengthBroken;
   }
 }
 } // namespace hair

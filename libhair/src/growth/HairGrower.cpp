@@ -4,8 +4,10 @@
 #include "hair/core/Parallel.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Cantilever.h"
+#include "hair/surface/FaceGrid.h"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <array>
@@ -149,6 +151,7 @@ struct TileScratch
   std::vector<StrandSeed> seeds;
   std::vector<glm::vec3> colours;
   std::vector<std::uint32_t> texels;
+  std::vector<glm::vec3> rootNormals; ///< the tangent plane's normal at each root
   // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
   std::vector<Candidate> candidates;
   std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
@@ -159,6 +162,7 @@ struct TileScratch
     seeds.clear();
     colours.clear();
     texels.clear();
+    rootNormals.clear();
     candidates.clear();
     candidateStart.assign(
       static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
@@ -178,12 +182,37 @@ void assignExact(std::vector<T>& target, const std::vector<T>& source)
   }
 }
 
+/// @p direction, raised to at least the angle whose sine is @p sine above the plane of unit
+/// normal @p n (a comb lays hair along the skin, never into it); unchanged when it is above.
+glm::vec3 limitRootAngle(const glm::vec3& direction, const glm::vec3& n, float sine, float cosine)
+{
+  const float up = glm::dot(direction, n);
+  if (!(sine > 0.0f) || up >= sine)
+  {
+    return direction;
+  }
+  glm::vec3 t = direction - up * n;
+  const float length = glm::length(t);
+  if (length > 1e-6f)
+  {
+    t /= length;
+  }
+  else
+  {
+    // Straight into the skin: any tangent will do, the same one every time.
+    t = glm::normalize(glm::cross(n, std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+  }
+  return cosine * t + sine * n;
+}
+
 /// Turns a pore into a strand: the per-strand random draws continue the pore's own stream.
 struct StrandFactory
 {
   const Style& style;
   int width;
   int height;
+  float minRootSine = 0.0f; ///< surface collision: sin and cos of the minimum root angle
+  float minRootCosine = 1.0f;
 
   /// Object-space length for placement texel (x, y) before per-strand jitter; ≤ 0: no hair.
   float baseLength(int x, int y) const
@@ -193,8 +222,11 @@ struct StrandFactory
       style.placement.growthRate(x, y) * g.maxGrowthRate * g.time;
   }
 
+  /// @p normal: the interpolated normal hair grows along; @p tangentNormal: the unit normal of
+  /// the surface's tangent plane at the root (the face's), which the root angle is measured from.
   void make(const glm::vec3& root,
     const glm::vec3& normal,
+    const glm::vec3& tangentNormal,
     glm::vec2 uv,
     float length,
     std::uint32_t texel,
@@ -209,6 +241,7 @@ struct StrandFactory
       normal + g.directionJitter * jitter + g.combScale * style.comb.sample(uv.x, uv.y);
     const float dirLength = glm::length(direction);
     direction = dirLength > 1e-6f ? direction / dirLength : normal;
+    direction = limitRootAngle(direction, tangentNormal, minRootSine, minRootCosine);
     const float strandLength = length * std::max(0.0f, 1.0f + g.lengthJitter * rng.symmetric());
     const float shade = 1.0f + g.colourJitter * rng.symmetric();
     const glm::vec3 tint{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
@@ -223,11 +256,27 @@ struct StrandFactory
     out.seeds.push_back({ root, direction, strandLength });
     out.colours.push_back(colour);
     out.texels.push_back(texel);
+    out.rootNormals.push_back(tangentNormal);
   }
 };
+
+/// The factory for @p style, limiting root angles when surface collision is on (@p collides).
+StrandFactory makeFactory(const Style& style, int width, int height, bool collides)
+{
+  StrandFactory factory{ style, width, height };
+  if (collides)
+  {
+    const float angle = glm::radians(style.collision.minRootAngle);
+    factory.minRootSine = std::sin(angle);
+    factory.minRootCosine = std::cos(angle);
+  }
+  return factory;
+}
 } // namespace
 
-HairGrower::HairGrower(const TriangleMesh& mesh, const Style& style)
+HairGrower::HairGrower(const TriangleMesh& mesh,
+  const Style& style,
+  std::shared_ptr<const CollisionSurface> collision)
   : style_(&style)
   , mesh_(mesh)
 {
@@ -239,9 +288,12 @@ HairGrower::HairGrower(const TriangleMesh& mesh, const Style& style)
   mapping_ = resolveMapping(style.mapping, mesh_);
   prepareMesh();
   resolveVolume();
+  resolveCollision(std::move(collision));
 }
 
-HairGrower::HairGrower(const ParametricSurface& surface, const Style& style)
+HairGrower::HairGrower(const ParametricSurface& surface,
+  const Style& style,
+  std::shared_ptr<const CollisionSurface> collision)
   : style_(&style)
   , parametric_(&surface)
   , analytic_(style.mapping.kind == MappingKind::Parametric)
@@ -264,6 +316,7 @@ HairGrower::HairGrower(const ParametricSurface& surface, const Style& style)
     prepareMesh();
   }
   resolveVolume();
+  resolveCollision(std::move(collision));
 }
 
 HairGrower::~HairGrower() = default;
@@ -412,6 +465,50 @@ void HairGrower::resolveVolume()
   }
 }
 
+glm::vec3 HairGrower::nearestFaceNormal(const glm::vec3& p) const
+{
+  float best = std::numeric_limits<float>::max();
+  glm::vec3 normal(0.0f, 0.0f, 1.0f);
+  for (const auto& f : mesh_.faces)
+  {
+    const glm::vec3 a = mesh_.positions[f[0]];
+    const glm::vec3 b = mesh_.positions[f[1]];
+    const glm::vec3 c = mesh_.positions[f[2]];
+    const glm::vec3 d = closestPointOnTriangle(p, a, b, c) - p;
+    const float distance = glm::dot(d, d);
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    if (distance < best && glm::dot(n, n) > 0.0f)
+    {
+      best = distance;
+      normal = glm::normalize(n);
+    }
+  }
+  return normal;
+}
+
+void HairGrower::resolveCollision(std::shared_ptr<const CollisionSurface> collision)
+{
+  const SurfaceCollisionParameters& c = style_->collision;
+  collider_ = SurfaceCollider{};
+  collision_.reset();
+  if (!c.enabled)
+  {
+    return;
+  }
+  if (!collision || !collision->serves(c.offset))
+  {
+    CollisionSurfaceOptions options;
+    options.offset = c.offset;
+    collision = parametric_ ? CollisionSurface::fromSurface(*parametric_, options)
+                            : CollisionSurface::fromMesh(mesh_, options);
+  }
+  collision_ = std::move(collision);
+  collider_.field = collision_->field().view();
+  collider_.exact = collision_.get();
+  collider_.offset = collision_->resolveOffset(c.offset);
+  collider_.rampSlope = std::sin(glm::radians(c.minRootAngle));
+}
+
 Groom HairGrower::grow(int threads) const
 {
   Groom groom(style_->growth.segments + 1, tilesX_, tilesY_, kTileSize);
@@ -500,19 +597,24 @@ TexelRect HairGrower::placementRectForMapRect(const TexelRect& rect, int width, 
     scaleUp(rect.y1, height, height_) };
 }
 
-void HairGrower::growTile(std::size_t tile, StrandTile& out) const
+void HairGrower::placeTile(std::size_t tile) const
 {
   TileScratch& scratch = tScratch;
   scratch.clear();
   if (tile == static_cast<std::size_t>(tilesX_) * tilesY_)
   {
+    const StrandFactory factory = makeFactory(*style_, width_, height_, collision_ != nullptr);
     for (const SingleStrand& s : style_->singleStrands)
     {
       const float len = glm::length(s.direction);
-      scratch.seeds.push_back(
-        { s.root, len > 0.0f ? s.direction / len : glm::vec3(0, 0, 1), s.length });
+      glm::vec3 direction = len > 0.0f ? s.direction / len : glm::vec3(0, 0, 1);
+      // The tangent plane at a point the user picked: the nearest face's.
+      glm::vec3 normal = collision_ ? collision_->exact(s.root).normal : nearestFaceNormal(s.root);
+      direction = limitRootAngle(direction, normal, factory.minRootSine, factory.minRootCosine);
+      scratch.seeds.push_back({ s.root, direction, s.length });
       scratch.colours.push_back(s.colour);
       scratch.texels.push_back(Groom::kSingleStrandTexel);
+      scratch.rootNormals.push_back(normal);
     }
   }
   else
@@ -528,6 +630,18 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out) const
       growMeshTile(tileX, tileY);
     }
   }
+}
+
+std::vector<glm::vec3> HairGrower::rootNormals(std::size_t tile) const
+{
+  placeTile(tile);
+  return tScratch.rootNormals;
+}
+
+void HairGrower::growTile(std::size_t tile, StrandTile& out) const
+{
+  placeTile(tile);
+  TileScratch& scratch = tScratch;
 
   const GrowthParameters& g = style_->growth;
   CantileverParameters cantilever;
@@ -536,6 +650,7 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out) const
   cantilever.gravity = g.gravity;
   cantilever.gravityDirection = g.gravityDirection;
   cantilever.volume = volume_ ? &*volume_ : nullptr;
+  cantilever.surface = collision_ ? &collider_ : nullptr;
 
   const std::size_t nodesPerStrand = static_cast<std::size_t>(g.segments) + 1;
   out.nodes.resize(scratch.seeds.size() * nodesPerStrand);
@@ -562,7 +677,7 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
 {
   TileScratch& scratch = tScratch;
   const GrowthParameters& g = style_->growth;
-  const StrandFactory factory{ *style_, width_, height_ };
+  const StrandFactory factory = makeFactory(*style_, width_, height_, collision_ != nullptr);
   const bool perArea = g.densityMode == DensityMode::PerArea;
   const int ty0 = tileY * kTileSize;
   const std::size_t tile = static_cast<std::size_t>(tileY) * tilesX_ + tileX;
@@ -659,7 +774,7 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
       normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
       // The strand's own draws continue the pore's stream after its two position draws.
       KeyedRandom rng(candidates[k].key, 2);
-      factory.make(root, normal, q * inverseSize, length, texel, rng, scratch);
+      factory.make(root, normal, r.faceNormal, q * inverseSize, length, texel, rng, scratch);
     }
   }
 }
@@ -668,7 +783,7 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
 {
   TileScratch& scratch = tScratch;
   const GrowthParameters& g = style_->growth;
-  const StrandFactory factory{ *style_, width_, height_ };
+  const StrandFactory factory = makeFactory(*style_, width_, height_, collision_ != nullptr);
   const float du = 1.0f / static_cast<float>(width_);
   const float dv = 1.0f / static_cast<float>(height_);
   for (int y = tileY * kTileSize; y < std::min(height_, (tileY + 1) * kTileSize); ++y)
@@ -692,7 +807,7 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
         const float rv = rng.uniform();
         const glm::vec2 uv((static_cast<float>(x) + ru) * du, (static_cast<float>(y) + rv) * dv);
         const SurfacePoint p = parametric_->evaluate(uv.x, uv.y);
-        factory.make(p.position, p.normal, uv, length, texel, rng, scratch);
+        factory.make(p.position, p.normal, p.normal, uv, length, texel, rng, scratch);
       }
     }
   }
@@ -753,26 +868,4 @@ double HairGrower::expectedStrandCount() const
   return total;
 }
 
-std::size_t HairGrower::countPenetratingNodes(const Groom& groom) const
-{
-  if (!volume_)
-  {
-    return 0;
-  }
-  std::size_t count = 0;
-  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
-  for (const StrandTile& tile : groom.tiles())
-  {
-    for (std::size_t s = 0; s < tile.strandCount(); ++s)
-    {
-      const glm::vec3* nodes = tile.nodes.data() + s * n;
-      const float target = collisionLevel(*volume_, nodes[0]) * (1.0f - 1e-4f);
-      for (std::size_t i = 1; i < n; ++i)
-      {
-        count += volume_->level(nodes[i]) < target ? 1 : 0;
-      }
-    }
-  }
-  return count;
-}
 } // namespace hair

@@ -462,6 +462,20 @@ void readVolume(const Reader& r, const Value& doc, VolumeParameters& v)
   }
 }
 
+void readCollision(const Reader& r, const Value& doc, SurfaceCollisionParameters& c)
+{
+  const Value* o = r.object(doc, "surface_collision", "");
+  if (o == nullptr)
+  {
+    return;
+  }
+  const std::string w = "surface_collision";
+  c.enabled = r.boolean(*o, "enabled", w, c.enabled);
+  r.bounded(*o, "offset", w, c.offset, 0.0f, std::numeric_limits<float>::infinity());
+  // 90° would leave only the normal, whatever the comb says.
+  r.bounded(*o, "min_root_angle", w, c.minRootAngle, 0.0f, 89.0f);
+}
+
 void readStrands(const Reader& r, const Value& doc, std::vector<SingleStrand>& strands)
 {
   const Value* list = Reader::member(doc, "single_strands");
@@ -520,6 +534,7 @@ Style readParameters(const Reader& r, const Value& doc)
   readGrowth(r, doc, style.growth);
   readAppearance(r, doc, style.appearance);
   readVolume(r, doc, style.volume);
+  readCollision(r, doc, style.collision);
   readStrands(r, doc, style.singleStrands);
   return style;
 }
@@ -730,6 +745,16 @@ Value toJson(const Reader& r, const Style& s)
         w.vec3(b.axes[2], "bounding_volume.axes") }));
   }
   doc.set("bounding_volume", std::move(volume));
+
+  const SurfaceCollisionParameters& c = s.collision;
+  Value collision;
+  collision.set("enabled", Value(c.enabled));
+  if (c.offset >= 0.0f)
+  {
+    collision.set("offset", w.num(c.offset, "surface_collision.offset")); // absent: the default
+  }
+  collision.set("min_root_angle", w.num(c.minRootAngle, "surface_collision.min_root_angle"));
+  doc.set("surface_collision", std::move(collision));
 
   Value strands{ json::Array{} };
   for (std::size_t i = 0; i < s.singleStrands.size(); ++i)

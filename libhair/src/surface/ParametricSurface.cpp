@@ -11,6 +11,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -67,6 +69,173 @@ SurfacePoint evaluateEllipsoid(const glm::dvec3& r, float u, float v)
   s.dPdv = glm::vec3(r * dUnitDv);
   return s;
 }
+
+/// The radial unit vector of p about the +Y axis, and the distance from the axis.
+glm::dvec3 radial(const glm::dvec3& p, double& rho)
+{
+  rho = std::sqrt(p.x * p.x + p.z * p.z);
+  return rho > 0.0 ? glm::dvec3(p.x / rho, 0.0, p.z / rho) : glm::dvec3(1.0, 0.0, 0.0);
+}
+
+SignedDistanceSample makeSample(double distance, const glm::dvec3& closest, const glm::dvec3& n)
+{
+  SignedDistanceSample s;
+  s.distance = static_cast<float>(distance);
+  s.closest = glm::vec3(closest);
+  s.normal = glm::vec3(n);
+  return s;
+}
+
+/// Bisection for the root s of sum (n_i / (s + r_i))^2 = 1 (Eberly, "Distance from a point to an
+/// ellipse, an ellipsoid, or a hyperellipsoid"), on [s0, s1]; a few dozen halvings reach double
+/// precision.
+double ellipsoidRoot(const std::array<double, 3>& r, const std::array<double, 3>& n, double g, int k)
+{
+  double length = 0.0;
+  for (int i = 0; i < k; ++i)
+  {
+    length = std::hypot(length, n[static_cast<std::size_t>(i)]);
+  }
+  double s0 = n[static_cast<std::size_t>(k - 1)] - 1.0; // r_{k-1} = 1
+  double s1 = g < 0.0 ? 0.0 : length - 1.0;
+  double s = 0.0;
+  for (int iteration = 0; iteration < 200; ++iteration)
+  {
+    s = 0.5 * (s0 + s1);
+    if (s == s0 || s == s1)
+    {
+      break;
+    }
+    double sum = -1.0;
+    for (int i = 0; i < k; ++i)
+    {
+      const double ratio = n[static_cast<std::size_t>(i)] / (s + r[static_cast<std::size_t>(i)]);
+      sum += ratio * ratio;
+    }
+    if (sum > 0.0)
+    {
+      s0 = s;
+    }
+    else if (sum < 0.0)
+    {
+      s1 = s;
+    }
+    else
+    {
+      break;
+    }
+  }
+  return s;
+}
+
+/**
+ * The closest point x of the ellipse or ellipsoid with semi-axes e (descending, k = 2 or 3) to
+ * y (all coordinates ≥ 0), by Eberly's robust method; lower-dimensional cases by recursion.
+ */
+void closestOnEllipsoid(const double* e, const double* y, double* x, int k)
+{
+  // A zero coordinate below the last: the closest point has it zero too, unless the point is
+  // near the centre of the remaining axes (handled below for the last axis).
+  if (y[k - 1] > 0.0)
+  {
+    for (int i = 0; i < k - 1; ++i)
+    {
+      if (!(y[i] > 0.0))
+      {
+        // Drop axis i: solve in the others.
+        double e2[3];
+        double y2[3];
+        double x2[3];
+        int m = 0;
+        for (int j = 0; j < k; ++j)
+        {
+          if (j != i)
+          {
+            e2[m] = e[j];
+            y2[m] = y[j];
+            ++m;
+          }
+        }
+        if (m == 1)
+        {
+          x2[0] = e2[0];
+        }
+        else
+        {
+          closestOnEllipsoid(e2, y2, x2, m);
+        }
+        m = 0;
+        for (int j = 0; j < k; ++j)
+        {
+          x[j] = j == i ? 0.0 : x2[m++];
+        }
+        return;
+      }
+    }
+    std::array<double, 3> z{};
+    std::array<double, 3> r{};
+    std::array<double, 3> n{};
+    double g = -1.0;
+    for (int i = 0; i < k; ++i)
+    {
+      const auto u = static_cast<std::size_t>(i);
+      z[u] = y[i] / e[i];
+      g += z[u] * z[u];
+      r[u] = (e[i] / e[k - 1]) * (e[i] / e[k - 1]);
+      n[u] = r[u] * z[u];
+    }
+    if (g == 0.0)
+    {
+      for (int i = 0; i < k; ++i)
+      {
+        x[i] = y[i];
+      }
+      return;
+    }
+    const double s = ellipsoidRoot(r, n, g, k);
+    for (int i = 0; i < k; ++i)
+    {
+      const auto u = static_cast<std::size_t>(i);
+      x[i] = r[u] * y[i] / (s + r[u]);
+    }
+    return;
+  }
+  // y on the plane of the smallest axis: the closest point is in that plane, or above the
+  // region of the plane that the ellipsoid's normal lines reach.
+  const double last = e[k - 1];
+  double discriminant = 1.0;
+  bool inside = true;
+  double xde[3] = { 0.0, 0.0, 0.0 };
+  for (int i = 0; i < k - 1; ++i)
+  {
+    const double numerator = e[i] * y[i];
+    const double denominator = e[i] * e[i] - last * last;
+    if (!(numerator < denominator))
+    {
+      inside = false;
+      break;
+    }
+    xde[i] = numerator / denominator;
+    discriminant -= xde[i] * xde[i];
+  }
+  if (inside && discriminant > 0.0)
+  {
+    for (int i = 0; i < k - 1; ++i)
+    {
+      x[i] = e[i] * xde[i];
+    }
+    x[k - 1] = last * std::sqrt(discriminant);
+    return;
+  }
+  if (k == 2)
+  {
+    x[0] = e[0];
+    x[1] = 0.0;
+    return;
+  }
+  closestOnEllipsoid(e, y, x, k - 1);
+  x[k - 1] = 0.0;
+}
 } // namespace
 
 SurfacePoint SphereSurface::evaluate(float u, float v) const
@@ -93,6 +262,71 @@ std::optional<BoundingVolume> EllipsoidSurface::exactVolume() const
   return volume;
 }
 
+SignedDistanceSample SphereSurface::signedDistance(const glm::vec3& p) const
+{
+  const glm::dvec3 q(p);
+  const double length = glm::length(q);
+  const glm::dvec3 n = length > 0.0 ? q / length : glm::dvec3(0.0, 1.0, 0.0);
+  return makeSample(length - radius_, n * static_cast<double>(radius_), n);
+}
+
+void SphereSurface::bounds(glm::vec3& lo, glm::vec3& hi) const
+{
+  lo = glm::vec3(-radius_);
+  hi = glm::vec3(radius_);
+}
+
+SignedDistanceSample EllipsoidSurface::signedDistance(const glm::vec3& p) const
+{
+  // Sort the axes descending, solve in the positive octant, map back.
+  std::array<int, 3> order{ 0, 1, 2 };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return radii_[a] > radii_[b]; });
+  double e[3];
+  double y[3];
+  double x[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    e[i] = radii_[order[static_cast<std::size_t>(i)]];
+    y[i] = std::abs(static_cast<double>(p[order[static_cast<std::size_t>(i)]]));
+  }
+  closestOnEllipsoid(e, y, x, 3);
+  glm::dvec3 closest(0.0);
+  glm::dvec3 gradient(0.0);
+  for (int i = 0; i < 3; ++i)
+  {
+    const int axis = order[static_cast<std::size_t>(i)];
+    const double sign = p[axis] < 0.0f ? -1.0 : 1.0;
+    closest[axis] = sign * x[i];
+    gradient[axis] = sign * x[i] / (e[i] * e[i]);
+  }
+  const glm::dvec3 q = glm::dvec3(p) / glm::dvec3(radii_);
+  const double distance = glm::length(glm::dvec3(p) - closest);
+  const double length = glm::length(gradient);
+  return makeSample(glm::dot(q, q) < 1.0 ? -distance : distance,
+    closest,
+    length > 0.0 ? gradient / length : glm::dvec3(0.0, 1.0, 0.0));
+}
+
+float EllipsoidSurface::distanceLowerBound(const glm::vec3& p) const
+{
+  // x -> x / radii shrinks distances by at most 1 / min radius, and maps the surface to the unit
+  // sphere: |d| >= min radius × | |p / radii| - 1 |.
+  const float k = glm::length(p / radii_);
+  return std::min({ radii_.x, radii_.y, radii_.z }) * std::abs(k - 1.0f) * (1.0f - 1e-5f);
+}
+
+bool EllipsoidSurface::contains(const glm::vec3& p) const
+{
+  const glm::dvec3 q = glm::dvec3(p) / glm::dvec3(radii_);
+  return glm::dot(q, q) < 1.0;
+}
+
+void EllipsoidSurface::bounds(glm::vec3& lo, glm::vec3& hi) const
+{
+  lo = -radii_;
+  hi = radii_;
+}
+
 SurfacePoint CylinderSurface::evaluate(float u, float v) const
 {
   const double phi = wrappedAngle(u);
@@ -106,6 +340,39 @@ SurfacePoint CylinderSurface::evaluate(float u, float v) const
   p.dPdu = glm::vec3(twoPi * r * glm::dvec3(-s, 0.0, -c));
   p.dPdv = glm::vec3(0.0f, height_, 0.0f);
   return p;
+}
+
+SignedDistanceSample CylinderSurface::signedDistance(const glm::vec3& p) const
+{
+  // The cylinder closed by its end discs: q = (distance from the axis - r, |y| - h / 2).
+  const glm::dvec3 point(p);
+  double rho = 0.0;
+  const glm::dvec3 e = radial(point, rho);
+  const double r = radius_;
+  const double half = 0.5 * static_cast<double>(height_);
+  const double side = p.y < 0.0f ? -1.0 : 1.0;
+  const double qx = rho - r;
+  const double qy = std::abs(point.y) - half;
+  const glm::dvec3 onSide = r * e + glm::dvec3(0.0, point.y, 0.0);
+  const glm::dvec3 onDisc(point.x, side * half, point.z);
+  const glm::dvec3 up(0.0, side, 0.0);
+  if (qx > 0.0 && qy > 0.0)
+  {
+    const glm::dvec3 rim = r * e + glm::dvec3(0.0, side * half, 0.0);
+    const double distance = glm::length(point - rim);
+    return makeSample(distance, rim, (point - rim) / distance);
+  }
+  if (qx > qy)
+  {
+    return makeSample(qx, onSide, e); // nearer the side (outside or in)
+  }
+  return makeSample(qy, onDisc, up);
+}
+
+void CylinderSurface::bounds(glm::vec3& lo, glm::vec3& hi) const
+{
+  lo = glm::vec3(-radius_, -0.5f * height_, -radius_);
+  hi = glm::vec3(radius_, 0.5f * height_, radius_);
 }
 
 SurfacePoint TorusSurface::evaluate(float u, float v) const
@@ -125,6 +392,25 @@ SurfacePoint TorusSurface::evaluate(float u, float v) const
   p.dPdu = glm::vec3(twoPi * ring * glm::dvec3(-sPhi, 0.0, -cPhi));
   p.dPdv = glm::vec3(twoPi * small * glm::dvec3(-sPsi * cPhi, cPsi, sPsi * sPhi));
   return p;
+}
+
+SignedDistanceSample TorusSurface::signedDistance(const glm::vec3& p) const
+{
+  const glm::dvec3 point(p);
+  double rho = 0.0;
+  const glm::dvec3 e = radial(point, rho);
+  const glm::dvec3 centre = static_cast<double>(majorRadius_) * e; // the tube's centre line
+  const glm::dvec3 w = point - centre;
+  const double length = glm::length(w);
+  const glm::dvec3 n = length > 0.0 ? w / length : e;
+  return makeSample(length - minorRadius_, centre + static_cast<double>(minorRadius_) * n, n);
+}
+
+void TorusSurface::bounds(glm::vec3& lo, glm::vec3& hi) const
+{
+  const float outer = majorRadius_ + minorRadius_;
+  lo = glm::vec3(-outer, -minorRadius_, -outer);
+  hi = glm::vec3(outer, minorRadius_, outer);
 }
 
 TriangleMesh ParametricSurface::tessellate(int segmentsU, int segmentsV) const

@@ -66,8 +66,12 @@ TEST(Statistics, PenetratingNodesAreCounted)
   const hair::HairGrower grower(sphere, style);
   hair::Groom groom = grower.grow();
   ASSERT_GT(groom.tile(0).strandCount(), 0u);
-  groom.tile(0).nodes[3] = glm::vec3(0.0f); // the centre of the volume
-  EXPECT_EQ(grower.countPenetratingNodes(groom), 1u);
+  groom.tile(0).nodes[3] = glm::vec3(0.0f); // the centre of the sphere and of the volume
+  groom.tile(0).nodes[5] = glm::vec3(0.0f, 10.0f, 0.0f) * 0.0f + glm::vec3(0.0f, 0.0f, 7.9f);
+  const hair::GroomStatistics s = hair::computeStatistics(groom, grower, 10);
+  EXPECT_EQ(s.insideSurfaceNodes, 2u);
+  EXPECT_EQ(s.insideVolumeNodes, 2u);
+  EXPECT_EQ(s.penetratingNodes, 2u);
 }
 
 TEST(Statistics, JsonNamesTheFieldsTheCliPromises)

@@ -158,18 +158,33 @@ TEST(Cantilever, NoNodeEntersTheVolume)
   EXPECT_GT(strands, 100);
 }
 
-TEST(Cantilever, RootInsideVolumeNeverSinksDeeper)
+TEST(Cantilever, StrandRootedInsideTheVolumeIsFreeUntilItLeavesIt)
 {
   const hair::BoundingVolume sphere = hair::BoundingVolume::sphere(glm::vec3(0), 1.0f);
   CantileverParameters p;
   p.gravity = 20.0f;
-  p.volume = &sphere;
   const glm::vec3 root(0.0f, 0.8f, 0.0f); // level 0.64, inside
-  const auto nodes = grow({ root, glm::normalize(glm::vec3(1, 0.2f, 0)), 1.0f }, p);
-  for (std::size_t i = 1; i < nodes.size(); ++i)
+  const StrandSeed seed{ root, glm::normalize(glm::vec3(1, 0.2f, 0)), 3.0f };
+  const auto free = grow(seed, p);
+  p.volume = &sphere;
+  const auto nodes = grow(seed, p);
+  // Until the strand first leaves the volume it grows as without one ...
+  std::size_t left = 0;
+  while (left < nodes.size() && sphere.level(free[left]) < 1.0f)
   {
-    EXPECT_GE(sphere.level(nodes[i]), 0.64f * (1.0f - 1e-4f));
+    EXPECT_EQ(nodes[left], free[left]) << "node " << left;
+    ++left;
   }
-  EXPECT_FLOAT_EQ(hair::collisionLevel(sphere, root), sphere.level(root));
+  ASSERT_LT(left, nodes.size());
+  // ... then it hangs over it, never back in, where without it it falls through.
+  bool throughWithout = false;
+  for (std::size_t i = left; i < nodes.size(); ++i)
+  {
+    EXPECT_GE(sphere.level(nodes[i]), 1.0f - 1e-4f) << "node " << i;
+    throughWithout = throughWithout || sphere.level(free[i]) < 0.99f;
+  }
+  EXPECT_TRUE(throughWithout);
+  EXPECT_EQ(hair::nodesInsideVolume(sphere, nodes.data(), nodes.size()), 0u);
+  EXPECT_GT(hair::nodesInsideVolume(sphere, free.data(), free.size()), 0u);
 }
 } // namespace

@@ -219,7 +219,6 @@ TEST(Growth, ParametricSphereGrowsAnalyticallyOnItsSurfaceWithoutPenetration)
       EXPECT_NEAR(glm::length(tile.nodes[s * n]), 8.0f, 1e-4f);
     }
   }
-  EXPECT_EQ(grower.countPenetratingNodes(groom), 0u);
   EXPECT_EQ(hair::computeStatistics(groom, grower).penetratingNodes, 0u);
 }
 

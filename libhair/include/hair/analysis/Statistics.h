@@ -2,7 +2,7 @@
 /**
  * @file Statistics.h
  * @brief What a groom holds, in numbers: counts, lengths, root angles, curvature, density
- * achieved vs requested per unit area, nodes inside the bounding volume, memory.
+ * achieved vs requested per unit area, nodes inside the surface or the bounding volume, memory.
  */
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
@@ -53,7 +53,8 @@ struct StatisticsOptions
   bool density = true;      ///< achieved vs requested density (DensityStatistics)
   bool faceDensity = false; ///< also DensityStatistics::faceRatio, for a heat map
   int densityBlock = 0;     ///< block side in texels (power of two); 0 = chosen for ~400 strands
-  bool roots = true;        ///< root angles to the surface normal (a face search per strand)
+  bool roots = true;        ///< root angles to the normal of the root's face
+  bool penetration = true;  ///< nodes inside the surface (InsideTest) and the bounding volume
   int threads = 0;          ///< 0 = all cores
 };
 
@@ -63,10 +64,17 @@ struct GroomStatistics
   std::size_t nodes = 0;
   std::size_t singleStrands = 0;
   LengthSummary length;
-  std::size_t penetratingNodes = 0; ///< nodes inside their strand's collision level
+  /// Nodes (roots excluded) inside the growth surface or inside the bounding volume, counted by
+  /// exact tests, not by the distance field collision uses (analysis/InsideTest.h).
+  std::size_t penetratingNodes = 0;
+  /// Nodes (roots excluded) inside the growth surface: its generalised winding number above ½.
+  std::size_t insideSurfaceNodes = 0;
+  /// Nodes inside the bounding volume where it applies: every node of a strand rooted outside
+  /// it, the nodes after a strand rooted inside has left it (growth/Cantilever.h).
+  std::size_t insideVolumeNodes = 0;
   double expectedStrands = 0.0;     ///< requested by the maps (integral of density)
   double surfaceArea = 0.0;
-  /// Angle between each strand's first segment and the surface normal at its root, degrees.
+  /// Angle between each strand's first segment and the normal of its root's face, degrees.
   LengthSummary rootAngle;
   /// Mean discrete curvature along each strand (Menger curvature of consecutive nodes, 1/unit).
   LengthSummary curvature;
@@ -88,6 +96,7 @@ GroomStatistics computeStatistics(const Groom& groom,
 GroomStatistics computeStrandStatistics(const Groom& groom, int bins = 20);
 
 /// The statistics as a JSON object (keys: strands, nodes, single_strands, penetrating_nodes,
+/// inside_surface_nodes, inside_volume_nodes,
 /// length {min, mean, max, histogram}, root_angle_deg {…}, curvature {…}, expected_strands,
 /// achieved_over_expected, surface_area, strands_per_area, density {mode, block_texels, blocks,
 /// requested_per_area, achieved_per_area, rmse_relative}, memory_bytes, bytes_per_strand,

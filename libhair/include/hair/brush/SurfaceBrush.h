@@ -10,6 +10,7 @@
  */
 #include "hair/growth/HairGrower.h"
 #include "hair/mapping/Mapping.h"
+#include "hair/surface/FaceGrid.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec3.hpp>
@@ -48,7 +49,8 @@ std::vector<TexelRect> rectsOfTexels(const std::vector<std::uint32_t>& texels, i
 
 /**
  * @class SurfaceBrush
- * @brief Per-face texture triangles of a mesh and a grid of its faces for radius queries.
+ * @brief Per-face texture triangles of a mesh and a grid of its faces (FaceGrid) for radius
+ * queries.
  *
  * Built once per surface and mapping (what HairGrower grows on: its displayMesh() and
  * mapping()); then footprint() is a few hundred microseconds for a brush a few texels wide.
@@ -83,11 +85,6 @@ private:
   TriangleMesh mesh_;
   std::vector<FaceTexCoords> faceUVs_;
   bool wrapsU_ = false;
-  // A uniform grid over the mesh's bounding box; each cell lists the faces whose boxes meet it.
-  glm::vec3 gridOrigin_{ 0.0f };
-  float cellSize_ = 1.0f;
-  int cells_[3] = { 1, 1, 1 };
-  std::vector<std::uint32_t> cellStart_; ///< CSR offsets, (#cells + 1)
-  std::vector<std::uint32_t> cellFaces_;
+  FaceGrid grid_; ///< the faces under a stamp
 };
 } // namespace hair

@@ -11,13 +11,32 @@
  * small loads the tip deflection tends to the textbook w L⁴ / (8 EI).
  */
 #include "hair/surface/BoundingVolume.h"
+#include "hair/surface/DistanceField.h"
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <span>
 
 namespace hair
 {
+class CollisionSurface;
+
+/**
+ * Collision with the growth surface. A node nearer the surface than its target is moved out
+ * along the field's gradient, then back to its segment's length from the node before (the
+ * paper's push-out); node k's target is min(offset, k × segment × rampSlope), so a strand leaving
+ * the skin at the minimum root angle is never pushed. A segment that would cross a part thinner
+ * than itself (an ear) is turned along that part's surface instead: the strand drapes over it.
+ */
+struct SurfaceCollider
+{
+  DistanceFieldView field;
+  const CollisionSurface* exact = nullptr; ///< where the field's gradient is no guide (deep inside)
+  float offset = 0.0f;
+  float rampSlope = 0.0f; ///< sin(minimum root angle)
+};
+
 /// Where one strand starts and how long it is.
 struct StrandSeed
 {
@@ -32,19 +51,43 @@ struct CantileverParameters
   float stiffness = 1.0f;                          ///< EI
   float gravity = 1.0f;                            ///< weight per unit length w
   glm::vec3 gravityDirection{ 0.0f, -1.0f, 0.0f }; ///< unit
-  const BoundingVolume* volume = nullptr;          ///< collide with it when set
+  /// Collide with it when set. A strand rooted inside the volume is free of it until it has
+  /// left it; from then on, as a strand rooted outside, no node enters it.
+  const BoundingVolume* volume = nullptr;
+  const SurfaceCollider* surface = nullptr; ///< collide with the growth surface when set
 };
 
 /**
  * Grows the strands of @p seeds. Output @p nodes: (#seeds × (segments + 1)), root first, every
  * segment of length L / segments (to float rounding) except where a collision push could not
- * keep it: a node never ends inside the volume's level set through its root, or the volume
- * itself when the root is outside.
+ * keep it (a node that no turn of its segment gets out of the surface is placed out of it).
  */
 void growCantileverStrands(std::span<const StrandSeed> seeds,
   const CantileverParameters& parameters,
   glm::vec3* nodes);
 
-/// The level a strand rooted at @p root must stay at or above: min(1, level(root)).
-float collisionLevel(const BoundingVolume& volume, const glm::vec3& root);
+/**
+ * The nodes of one strand (@p nodes, @p count of them, root first) inside @p volume where it
+ * applies: every node of a strand rooted outside it, and the nodes after a strand rooted inside
+ * has first left it. The root is not counted; @p slack is the relative level tolerance.
+ */
+std::size_t nodesInsideVolume(const BoundingVolume& volume,
+  const glm::vec3* nodes,
+  std::size_t count,
+  float slack = 1e-4f);
+
+/// Counts of what collision did, for tests and statistics (optional).
+struct CollisionCounts
+{
+  std::size_t pushed = 0;      ///< nodes moved out of the surface's clearance
+  std::size_t draped = 0;      ///< segments turned so as not to cross a thin part
+  std::size_t exact = 0;       ///< nodes that needed the exact surface
+  std::size_t lengthBroken = 0; ///< nodes placed out of the surface at the cost of their segment
+};
+
+/// As above, adding what collision did to @p counts.
+void growCantileverStrands(std::span<const StrandSeed> seeds,
+  const CantileverParameters& parameters,
+  glm::vec3* nodes,
+  CollisionCounts* counts);
 } // namespace hair

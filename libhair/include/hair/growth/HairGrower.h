@@ -7,13 +7,17 @@
  * positions drawn from a counter-based RNG keyed by the seed and the texel (and the face in
  * per-area density mode); pores outside the face are discarded. Each pore becomes a strand:
  * initial direction = interpolated normal + random jitter + comb vector, shaped by the
- * cantilever model, pushed out of the bounding volume. All randomness is keyed, so growing a
- * tile alone gives bit-identical strands to growing everything, for any thread count.
+ * cantilever model, kept out of the bounding volume and off the surface itself (surface
+ * collision: the initial direction at least the minimum root angle above the root's face, then
+ * every node the style's clearance away). All randomness is keyed, so growing a tile alone gives
+ * bit-identical strands to growing everything, for any thread count.
  */
+#include "hair/growth/Cantilever.h"
 #include "hair/growth/Groom.h"
 #include "hair/mapping/Mapping.h"
 #include "hair/style/Style.h"
 #include "hair/surface/BoundingVolume.h"
+#include "hair/surface/CollisionSurface.h"
 #include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
@@ -23,6 +27,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -52,10 +57,16 @@ public:
   static constexpr int kTileSize = 16;
 
   /// Grows on a triangle mesh with the style's mapping (parametric mapping needs UVs = params).
-  HairGrower(const TriangleMesh& mesh, const Style& style);
+  /// With surface collision on, @p collision is what strands collide with: built from this mesh
+  /// earlier (CollisionSurface::fromMesh), or null to build it here.
+  HairGrower(const TriangleMesh& mesh,
+    const Style& style,
+    std::shared_ptr<const CollisionSurface> collision = nullptr);
   /// Grows on a parametric surface: analytically with its own parameters, else on its
-  /// tessellation with the style's mapping.
-  HairGrower(const ParametricSurface& surface, const Style& style);
+  /// tessellation with the style's mapping. @p collision: CollisionSurface::fromSurface of it.
+  HairGrower(const ParametricSurface& surface,
+    const Style& style,
+    std::shared_ptr<const CollisionSurface> collision = nullptr);
 
   HairGrower(const HairGrower&) = delete;
   HairGrower& operator=(const HairGrower&) = delete;
@@ -82,13 +93,24 @@ public:
 
   /// Expected number of map strands for the current maps (integral of the requested density).
   double expectedStrandCount() const;
-  /// Nodes (root excluded) that lie inside their strand's collision level. 0 without a volume.
-  std::size_t countPenetratingNodes(const Groom& groom) const;
+  /**
+   * The unit normal of the surface's tangent plane at each root of tile @p tile, in the tile's
+   * strand order: the face the pore lies on (mesh), the surface's own normal (analytic growth),
+   * the nearest face for a single strand. Places the pores again, without growing the strands.
+   */
+  std::vector<glm::vec3> rootNormals(std::size_t tile) const;
+
+  /// What strands collide with (null when the style turns surface collision off).
+  const std::shared_ptr<const CollisionSurface>& collisionSurface() const { return collision_; }
+  /// The clearance surface collision keeps (the style's, or the surface's default); 0 when off.
+  float collisionOffset() const { return collider_.offset; }
 
   /// The mesh hair grows on (the tessellation for a parametric surface) and its mapping.
   const TriangleMesh& displayMesh() const { return mesh_; }
   const std::optional<BoundingVolume>& volume() const { return volume_; }
   const ResolvedMapping& mapping() const { return mapping_; }
+  /// The parametric surface grown on (analytically or on its tessellation); null for a mesh.
+  const ParametricSurface* parametricSurface() const { return parametric_; }
   bool isAnalytic() const { return parametric_ != nullptr && analytic_; }
   const Style& style() const { return *style_; }
 
@@ -107,6 +129,11 @@ private:
   };
   void prepareMesh();
   void resolveVolume();
+  void resolveCollision(std::shared_ptr<const CollisionSurface> collision);
+  /// Places tile @p tile's pores into the thread's scratch (seeds, colours, texels, normals).
+  void placeTile(std::size_t tile) const;
+  /// The normal of the face of the display mesh nearest @p p (single strands without collision).
+  glm::vec3 nearestFaceNormal(const glm::vec3& p) const;
   void growTile(std::size_t tile, StrandTile& out) const;
   void growMeshTile(int tileX, int tileY) const;
   void growParametricTile(int tileX, int tileY) const;
@@ -119,6 +146,8 @@ private:
   TriangleMesh mesh_;
   ResolvedMapping mapping_;
   std::optional<BoundingVolume> volume_;
+  std::shared_ptr<const CollisionSurface> collision_;
+  SurfaceCollider collider_;
   int width_ = 0;
   int height_ = 0;
   int tilesX_ = 0;

@@ -83,6 +83,18 @@ struct VolumeParameters
   BoundingVolume volume;
 };
 
+/// Collision with the growth surface itself (doc/STYLE_FORMAT.md, `surface_collision`).
+struct SurfaceCollisionParameters
+{
+  bool enabled = true;
+  /// Clearance kept between the strands and the surface, world units; below 0: the default,
+  /// kDefaultCollisionOffset (surface/CollisionSurface.h) times the bounding-box diagonal.
+  float offset = -1.0f;
+  /// The initial direction is at least this many degrees above the root's tangent plane, and a
+  /// strand nears the surface no faster than at this slope until it is `offset` away.
+  float minRootAngle = 5.0f;
+};
+
 /// How the style asks to be shown; renderers use these as defaults the user may override.
 struct AppearanceParameters
 {
@@ -108,6 +120,7 @@ struct Style
   GrowthParameters growth;
   MappingParameters mapping;
   VolumeParameters volume;
+  SurfaceCollisionParameters collision;
   AppearanceParameters appearance;
   PlacementMap placement;
   ColourMap colour;

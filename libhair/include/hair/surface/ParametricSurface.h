@@ -7,10 +7,12 @@
  * is for display and for mappings other than their own parameters.
  */
 #include "hair/surface/BoundingVolume.h"
+#include "hair/surface/SignedDistance.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +41,18 @@ public:
   virtual SurfacePoint evaluate(float u, float v) const = 0;
   /// The collision volume that fits this surface exactly, if it is an ellipsoid.
   virtual std::optional<BoundingVolume> exactVolume() const { return std::nullopt; }
+  /// Exact signed distance to the surface, negative inside (an open cylinder is closed by its
+  /// end discs, as an open mesh is by caps), with the closest point and the outward normal.
+  virtual SignedDistanceSample signedDistance(const glm::vec3& p) const = 0;
+  /// A lower bound of |signedDistance(p)| that costs less (the exact value where that is cheap).
+  virtual float distanceLowerBound(const glm::vec3& p) const
+  {
+    return std::abs(signedDistance(p).distance);
+  }
+  /// Whether @p p lies inside (exactly, as signedDistance's sign).
+  virtual bool contains(const glm::vec3& p) const { return signedDistance(p).distance < 0.0f; }
+  /// Corners of an axis-aligned box holding the surface.
+  virtual void bounds(glm::vec3& lo, glm::vec3& hi) const = 0;
   virtual bool wrapsU() const { return true; }
   virtual bool wrapsV() const { return false; }
 
@@ -59,6 +73,8 @@ public:
   }
   std::string name() const override { return "sphere"; }
   SurfacePoint evaluate(float u, float v) const override;
+  SignedDistanceSample signedDistance(const glm::vec3& p) const override;
+  void bounds(glm::vec3& lo, glm::vec3& hi) const override;
   std::optional<BoundingVolume> exactVolume() const override;
 
 private:
@@ -75,6 +91,10 @@ public:
   }
   std::string name() const override { return "ellipsoid"; }
   SurfacePoint evaluate(float u, float v) const override;
+  SignedDistanceSample signedDistance(const glm::vec3& p) const override;
+  float distanceLowerBound(const glm::vec3& p) const override;
+  bool contains(const glm::vec3& p) const override;
+  void bounds(glm::vec3& lo, glm::vec3& hi) const override;
   std::optional<BoundingVolume> exactVolume() const override;
 
 private:
@@ -92,6 +112,8 @@ public:
   }
   std::string name() const override { return "cylinder"; }
   SurfacePoint evaluate(float u, float v) const override;
+  SignedDistanceSample signedDistance(const glm::vec3& p) const override;
+  void bounds(glm::vec3& lo, glm::vec3& hi) const override;
 
 private:
   float radius_;
@@ -109,6 +131,8 @@ public:
   }
   std::string name() const override { return "torus"; }
   SurfacePoint evaluate(float u, float v) const override;
+  SignedDistanceSample signedDistance(const glm::vec3& p) const override;
+  void bounds(glm::vec3& lo, glm::vec3& hi) const override;
   bool wrapsV() const override { return true; }
   float majorRadius() const { return majorRadius_; }
   float minorRadius() const { return minorRadius_; }

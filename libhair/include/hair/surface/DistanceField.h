@@ -1,0 +1,133 @@
+#pragma once
+/**
+ * @file DistanceField.h
+ * @brief A narrow-band signed distance field on a dense grid, sampled trilinearly: what surface
+ * collision asks for every node of every strand.
+ *
+ * Grid points hold the exact signed distance to the surface, clamped to the band
+ * [-bandInside, bandOutside]; the sign is exact too (a mesh: the winding count of the closed mesh
+ * along each grid column; a parametric surface: its own distance). The signed distance d is
+ * 1-Lipschitz and trilinear weights are a convex combination of the corners, so the sampled value
+ * φ satisfies |φ(p) - d(p)| ≤ √3 / 2 × voxelSize wherever |d| stays inside the band
+ * (errorBound()): a node with φ above that is outside, certainly.
+ */
+#include "hair/surface/TriangleMesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace hair
+{
+class ParametricSurface;
+
+/// What the growth kernel reads: the raw grid, by value.
+struct DistanceFieldView
+{
+  const float* values = nullptr; ///< nx × ny × nz, x fastest
+  int nx = 0;
+  int ny = 0;
+  int nz = 0;
+  glm::vec3 origin{ 0.0f }; ///< position of grid point (0, 0, 0)
+  float voxel = 1.0f;
+  float inverseVoxel = 1.0f;
+  float bandOutside = 0.0f;
+  float bandInside = 0.0f;
+  bool valid() const { return values != nullptr; }
+};
+
+/// How fine and how wide the field is.
+struct DistanceFieldOptions
+{
+  std::size_t maxVoxels = 6000000; ///< the grid's size (4 bytes a voxel) is at most this
+  float bandOutside = 0.0f;        ///< world units; 0: 1.5 voxels
+  float bandInside = 0.0f;         ///< world units; 0: 1.5 voxels
+  int threads = 0;                 ///< 0 = all cores
+};
+
+/**
+ * @class DistanceField
+ * @brief The grid covers the surface's bounding box grown by the outer band and a voxel, so a
+ * point outside the grid is farther than the band: sample() gives bandOutside there.
+ */
+class DistanceField
+{
+public:
+  DistanceField() = default;
+  /// The field of a closed mesh wound outward (capOpenBorders closes an open one).
+  static DistanceField fromClosedMesh(const TriangleMesh& closed,
+    const DistanceFieldOptions& options = {});
+  /// The field of a parametric surface from its exact signed distance.
+  static DistanceField fromSurface(const ParametricSurface& surface,
+    const DistanceFieldOptions& options = {});
+
+  bool empty() const { return values_.empty(); }
+  DistanceFieldView view() const;
+  float voxelSize() const { return voxel_; }
+  float bandOutside() const { return bandOutside_; }
+  float bandInside() const { return bandInside_; }
+  /// How far the sampled value may be from the true signed distance: √3 / 2 voxels.
+  float errorBound() const { return 0.8660254f * voxel_ * 1.0001f; }
+  /// Grid points per axis.
+  int size(int axis) const { return dims_[static_cast<std::size_t>(axis)]; }
+
+  /// The trilinear sample at @p p (bandOutside outside the grid).
+  float sample(const glm::vec3& p) const;
+  /// The gradient of the trilinear interpolant at @p p (not normalised; zero where flat).
+  glm::vec3 gradient(const glm::vec3& p) const;
+  /// The value stored at grid point (i, j, k).
+  float at(int i, int j, int k) const;
+
+  std::size_t memoryBytes() const { return values_.capacity() * sizeof(float); }
+
+private:
+  void allocate(const glm::vec3& lo, const glm::vec3& hi, const DistanceFieldOptions& options);
+
+  std::vector<float> values_;
+  std::array<int, 3> dims_{ 0, 0, 0 };
+  glm::vec3 origin_{ 0.0f };
+  float voxel_ = 1.0f;
+  float bandOutside_ = 0.0f;
+  float bandInside_ = 0.0f;
+};
+
+/// The gradient of @p v's trilinear interpolant at @p p (DistanceField::gradient).
+glm::vec3 distanceFieldGradient(const DistanceFieldView& v, const glm::vec3& p);
+
+/// Trilinear sample of @p v at @p p, the same arithmetic as the growth kernel's.
+inline float sampleDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+{
+  const auto axis = [&v](float p, float o, int n, int& i, float& f)
+  {
+    float g = (p - o) * v.inverseVoxel;
+    const float top = static_cast<float>(n - 1);
+    g = g < 0.0f ? 0.0f : (g > top ? top : g);
+    int k = static_cast<int>(g);
+    k = k > n - 2 ? n - 2 : k;
+    i = k;
+    f = g - static_cast<float>(k);
+  };
+  int ix = 0;
+  int iy = 0;
+  int iz = 0;
+  float fx = 0.0f;
+  float fy = 0.0f;
+  float fz = 0.0f;
+  axis(px, v.origin.x, v.nx, ix, fx);
+  axis(py, v.origin.y, v.ny, iy, fy);
+  axis(pz, v.origin.z, v.nz, iz, fz);
+  const int sx = 1;
+  const int sy = v.nx;
+  const int sz = v.nx * v.ny;
+  const float* c = v.values + (iz * v.ny + iy) * v.nx + ix;
+  const float c00 = c[0] + fx * (c[sx] - c[0]);
+  const float c10 = c[sy] + fx * (c[sy + sx] - c[sy]);
+  const float c01 = c[sz] + fx * (c[sz + sx] - c[sz]);
+  const float c11 = c[sz + sy] + fx * (c[sz + sy + sx] - c[sz + sy]);
+  const float c0 = c00 + fy * (c10 - c00);
+  const float c1 = c01 + fy * (c11 - c01);
+  return c0 + fz * (c1 - c0);
+}
+} // namespace hair

@@ -1,0 +1,509 @@
+#include "hair/surface/DistanceField.h"
+
+#include "hair/core/Error.h"
+#include "hair/core/Parallel.h"
+#include "hair/surface/FaceGrid.h"
+#include "hair/surface/ParametricSurface.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace hair
+{
+namespace
+{
+/// 2D orientation of (u, v, p), evaluated for the edge in a canonical order (lexicographic by
+/// position) so that the two faces of an edge compute it identically; a zero is decided as for
+/// p moved by (ε, ε²) (simulation of simplicity), so every column crosses a closed surface
+/// consistently even through edges and vertices. Returns the sign for the edge as given (u, v).
+int edgeSide(const glm::dvec2& u, const glm::dvec2& v, const glm::dvec2& p)
+{
+  const bool swapped = v.x < u.x || (v.x == u.x && v.y < u.y);
+  const glm::dvec2 a = swapped ? v : u;
+  const glm::dvec2 b = swapped ? u : v;
+  const double e = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+  int sign = 0;
+  if (e != 0.0)
+  {
+    sign = e > 0.0 ? 1 : -1;
+  }
+  else if (a.y != b.y)
+  {
+    sign = a.y > b.y ? 1 : -1; // d e / d p.x = a.y - b.y
+  }
+  else
+  {
+    sign = b.x > a.x ? 1 : -1; // d e / d p.y = b.x - a.x (a != b: the face is not degenerate)
+  }
+  return swapped ? -sign : sign;
+}
+
+/// One crossing of a grid column with the surface: where, and +1 entering / -1 leaving upwards.
+struct Crossing
+{
+  float z;
+  int delta;
+};
+} // namespace
+
+void DistanceField::allocate(const glm::vec3& lo,
+  const glm::vec3& hi,
+  const DistanceFieldOptions& options)
+{
+  if (!(glm::all(glm::lessThanEqual(lo, hi))) || !std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y +
+                                                     hi.z))
+  {
+    throw Error("distance field: the surface has no finite bounding box");
+  }
+  const std::size_t budget = std::max<std::size_t>(options.maxVoxels, 64);
+  glm::vec3 extent = glm::max(hi - lo, glm::vec3(1e-6f * (1.0f + glm::length(hi - lo))));
+  // The margin (outer band and a voxel) depends on the voxel size: two rounds settle it.
+  float voxel = std::cbrt(extent.x * extent.y * extent.z / static_cast<float>(budget));
+  for (int round = 0; round < 3; ++round)
+  {
+    const float outside = options.bandOutside > 0.0f ? options.bandOutside : 1.5f * voxel;
+    const glm::vec3 box = extent + glm::vec3(2.0f * (outside + 2.0f * voxel));
+    voxel = std::cbrt(box.x * box.y * box.z / static_cast<float>(budget));
+    // Very flat boxes: at least 2 points an axis.
+    voxel = std::min(voxel, std::max({ box.x, box.y, box.z }) / 2.0f);
+  }
+  for (;;)
+  {
+    bandOutside_ = options.bandOutside > 0.0f ? options.bandOutside : 1.5f * voxel;
+    bandInside_ = options.bandInside > 0.0f ? options.bandInside : 1.5f * voxel;
+    const float margin = bandOutside_ + 1.5f * voxel;
+    const glm::vec3 start = lo - glm::vec3(margin);
+    std::size_t total = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      dims_[static_cast<std::size_t>(a)] =
+        std::max(2, static_cast<int>(std::ceil((extent[a] + 2.0f * margin) / voxel)) + 1);
+      total *= static_cast<std::size_t>(dims_[static_cast<std::size_t>(a)]);
+    }
+    if (total <= budget || voxel > std::max({ extent.x, extent.y, extent.z }))
+    {
+      origin_ = start;
+      voxel_ = voxel;
+      values_.assign(total, bandOutside_);
+      return;
+    }
+    voxel *= 1.02f; // rounding up the dimensions went over the budget
+  }
+}
+
+DistanceFieldView DistanceField::view() const
+{
+  DistanceFieldView v;
+  v.values = values_.empty() ? nullptr : values_.data();
+  v.nx = dims_[0];
+  v.ny = dims_[1];
+  v.nz = dims_[2];
+  v.origin = origin_;
+  v.voxel = voxel_;
+  v.inverseVoxel = 1.0f / voxel_;
+  v.bandOutside = bandOutside_;
+  v.bandInside = bandInside_;
+  return v;
+}
+
+float DistanceField::at(int i, int j, int k) const
+{
+  return values_[(static_cast<std::size_t>(k) * static_cast<std::size_t>(dims_[1]) +
+                   static_cast<std::size_t>(j)) *
+      static_cast<std::size_t>(dims_[0]) +
+    static_cast<std::size_t>(i)];
+}
+
+float DistanceField::sample(const glm::vec3& p) const
+{
+  if (values_.empty())
+  {
+    return std::numeric_limits<float>::max();
+  }
+  return sampleDistanceField(view(), p.x, p.y, p.z);
+}
+
+glm::vec3 DistanceField::gradient(const glm::vec3& p) const
+{
+  return values_.empty() ? glm::vec3(0.0f) : distanceFieldGradient(view(), p);
+}
+
+glm::vec3 distanceFieldGradient(const DistanceFieldView& v, const glm::vec3& p)
+{
+  const std::array<int, 3> dims{ v.nx, v.ny, v.nz };
+  std::array<int, 3> i{};
+  glm::vec3 f(0.0f);
+  for (int a = 0; a < 3; ++a)
+  {
+    const auto u = static_cast<std::size_t>(a);
+    const float top = static_cast<float>(dims[u] - 1);
+    const float g = std::clamp((p[a] - v.origin[a]) * v.inverseVoxel, 0.0f, top);
+    i[u] = std::min(static_cast<int>(g), dims[u] - 2);
+    f[a] = g - static_cast<float>(i[u]);
+  }
+  const float* base = v.values + (i[2] * v.ny + i[1]) * v.nx + i[0];
+  const auto at = [&](int x, int y, int z) { return base[(z * v.ny + y) * v.nx + x]; };
+  const auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
+  // ∂/∂x of the trilinear interpolant: the x-differences, interpolated in y and z; alike for y, z.
+  const float dx = lerp(lerp(at(1, 0, 0) - at(0, 0, 0), at(1, 1, 0) - at(0, 1, 0), f.y),
+    lerp(at(1, 0, 1) - at(0, 0, 1), at(1, 1, 1) - at(0, 1, 1), f.y),
+    f.z);
+  const float dy = lerp(lerp(at(0, 1, 0) - at(0, 0, 0), at(1, 1, 0) - at(1, 0, 0), f.x),
+    lerp(at(0, 1, 1) - at(0, 0, 1), at(1, 1, 1) - at(1, 0, 1), f.x),
+    f.z);
+  const float dz = lerp(lerp(at(0, 0, 1) - at(0, 0, 0), at(1, 0, 1) - at(1, 0, 0), f.x),
+    lerp(at(0, 1, 1) - at(0, 1, 0), at(1, 1, 1) - at(1, 1, 0), f.x),
+    f.y);
+  return glm::vec3(dx, dy, dz) * v.inverseVoxel;
+}
+
+DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
+  const DistanceFieldOptions& options)
+{
+  DistanceField field;
+  if (closed.faces.empty())
+  {
+    throw Error("distance field: the surface has no faces");
+  }
+  glm::vec3 lo(std::numeric_limits<float>::max());
+  glm::vec3 hi(std::numeric_limits<float>::lowest());
+  for (const auto& f : closed.faces)
+  {
+    for (const std::uint32_t v : f)
+    {
+      lo = glm::min(lo, closed.positions[v]);
+      hi = glm::max(hi, closed.positions[v]);
+    }
+  }
+  field.allocate(lo, hi, options);
+  const int nx = field.dims_[0];
+  const int ny = field.dims_[1];
+  const int nz = field.dims_[2];
+  const float h = field.voxel_;
+  const glm::vec3 origin = field.origin_;
+  const float reach = std::max(field.bandOutside_, field.bandInside_);
+  const std::size_t slice = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+
+  // Squared unsigned distances within the band, into values_ (+∞ where no face is near). Each
+  // face visits, row by row, only the grid points near its prism: within the band of its plane
+  // and of the planes through its edges, whose limits are linear along a row. Slabs of z planes
+  // run in parallel, each face in every slab it reaches, faces in spatial order so that the rows
+  // they write stay in cache; the minimum does not depend on the order.
+  std::vector<float>& distance = field.values_;
+  std::fill(distance.begin(), distance.end(), std::numeric_limits<float>::infinity());
+  const int slabs = std::max(1, std::min(nz, 4 * defaultThreadCount()));
+  const int slabDepth = (nz + slabs - 1) / slabs;
+  struct Face
+  {
+    glm::vec3 a, b, c;
+    glm::vec3 n;                   // unit normal (zero when degenerate)
+    std::array<glm::vec3, 3> edge; // b - a, c - b, a - c
+    std::array<float, 3> inverseEdge; // 1 / |edge|², 0 when degenerate
+    std::array<glm::vec3, 3> inward;  // unit, in the face's plane, towards its inside
+    glm::vec3 lo, hi;              // bounding box grown by the band
+    glm::vec3 centre;              // of the bounding sphere grown by the band, in grid units
+    float radius;
+    bool planar;                   // false: degenerate, only its edges count
+  };
+  std::vector<Face> faces(closed.faces.size());
+  std::vector<std::vector<std::uint32_t>> slabFaces(static_cast<std::size_t>(slabs));
+  std::vector<std::uint64_t> order(closed.faces.size());
+  const float coarse = 8.0f * h;
+  for (std::uint32_t fi = 0; fi < closed.faces.size(); ++fi)
+  {
+    const auto& t = closed.faces[fi];
+    Face& f = faces[fi];
+    f.a = closed.positions[t[0]];
+    f.b = closed.positions[t[1]];
+    f.c = closed.positions[t[2]];
+    const glm::vec3 cross = glm::cross(f.b - f.a, f.c - f.a);
+    const float area = glm::length(cross);
+    f.n = area > 0.0f ? cross / area : glm::vec3(0.0f);
+    f.planar = area > 0.0f;
+    f.edge = { f.b - f.a, f.c - f.b, f.a - f.c };
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const float l2 = glm::dot(f.edge[k], f.edge[k]);
+      f.inverseEdge[k] = l2 > 0.0f ? 1.0f / l2 : 0.0f;
+      const glm::vec3 m = glm::cross(f.n, f.edge[k]); // inward for a counter-clockwise face
+      const float ml = glm::length(m);
+      f.inward[k] = ml > 0.0f ? m / ml : glm::vec3(0.0f);
+    }
+    f.lo = glm::min(f.a, glm::min(f.b, f.c)) - glm::vec3(reach);
+    f.hi = glm::max(f.a, glm::max(f.b, f.c)) + glm::vec3(reach);
+    const glm::vec3 centre = (f.a + f.b + f.c) / 3.0f - origin;
+    f.centre = centre / h;
+    f.radius = (std::sqrt(std::max({ glm::dot(f.a - origin - centre, f.a - origin - centre),
+                  glm::dot(f.b - origin - centre, f.b - origin - centre),
+                  glm::dot(f.c - origin - centre, f.c - origin - centre) })) *
+                   1.0001f +
+                 reach) /
+      h;
+    const auto key = [&](float v) { return static_cast<std::uint64_t>(std::max(0.0f, v / coarse)); };
+    order[fi] = (key(centre.y) << 42) | (key(centre.z) << 21) | key(centre.x);
+    const int z0 = std::max(0, static_cast<int>(std::ceil((f.lo.z - origin.z) / h)));
+    const int z1 = std::min(nz - 1, static_cast<int>(std::floor((f.hi.z - origin.z) / h)));
+    for (int s = z0 / slabDepth; z0 <= z1 && s <= std::min(slabs - 1, z1 / slabDepth); ++s)
+    {
+      slabFaces[static_cast<std::size_t>(s)].push_back(fi);
+    }
+  }
+  for (auto& list : slabFaces)
+  {
+    std::sort(list.begin(),
+      list.end(),
+      [&](std::uint32_t l, std::uint32_t r)
+      { return order[l] < order[r] || (order[l] == order[r] && l < r); });
+  }
+  const float reach2 = reach * reach;
+  parallelFor(static_cast<std::size_t>(slabs),
+    options.threads,
+    [&](std::size_t s)
+    {
+      const int zFrom = static_cast<int>(s) * slabDepth;
+      const int zTo = std::min(nz - 1, zFrom + slabDepth - 1);
+      for (const std::uint32_t fi : slabFaces[s])
+      {
+        const Face& f = faces[fi];
+        const int z0 = std::max(zFrom, static_cast<int>(std::ceil((f.lo.z - origin.z) / h)));
+        const int z1 = std::min(zTo, static_cast<int>(std::floor((f.hi.z - origin.z) / h)));
+        const int y0 = std::max(0, static_cast<int>(std::ceil((f.lo.y - origin.y) / h)));
+        const int y1 = std::min(ny - 1, static_cast<int>(std::floor((f.hi.y - origin.y) / h)));
+        const int xLo = std::max(0, static_cast<int>(std::ceil((f.lo.x - origin.x) / h)));
+        const int xHi = std::min(nx - 1, static_cast<int>(std::floor((f.hi.x - origin.x) / h)));
+        for (int z = z0; z <= z1; ++z)
+        {
+          for (int y = y0; y <= y1; ++y)
+          {
+            const glm::vec3 p0 =
+              origin + glm::vec3(0.0f, static_cast<float>(y) * h, static_cast<float>(z) * h);
+            // The ball around the face, then each limit l(x) = l0 + slope x >= -reach (|plane| <
+            // reach: two of them) bounds x.
+            const float dy = static_cast<float>(y) - f.centre.y;
+            const float dz = static_cast<float>(z) - f.centre.z;
+            const float rx2 = f.radius * f.radius - dy * dy - dz * dz;
+            if (rx2 < 0.0f)
+            {
+              continue;
+            }
+            const float rx = std::sqrt(rx2);
+            float from = std::max(static_cast<float>(xLo), f.centre.x - rx);
+            float to = std::min(static_cast<float>(xHi), f.centre.x + rx);
+            const auto limit = [&](float l0, float slope)
+            {
+              if (std::abs(slope) > 1e-7f)
+              {
+                const float x = (-reach - l0) / slope;
+                if (slope > 0.0f)
+                {
+                  from = std::max(from, x - 1.0f);
+                }
+                else
+                {
+                  to = std::min(to, x + 1.0f);
+                }
+              }
+              else if (l0 < -reach)
+              {
+                to = -1.0f;
+              }
+            };
+            const float plane0 = glm::dot(p0 - f.a, f.n);
+            limit(plane0, f.n.x * h);
+            limit(-plane0, -f.n.x * h);
+            limit(glm::dot(p0 - f.a, f.inward[0]), f.inward[0].x * h);
+            limit(glm::dot(p0 - f.b, f.inward[1]), f.inward[1].x * h);
+            limit(glm::dot(p0 - f.c, f.inward[2]), f.inward[2].x * h);
+            const int x0 = std::max(xLo, static_cast<int>(std::ceil(from)));
+            const int x1 = std::min(xHi, static_cast<int>(std::floor(to)));
+            if (x0 > x1)
+            {
+              continue;
+            }
+            float* row = distance.data() + static_cast<std::size_t>(z) * slice +
+              static_cast<std::size_t>(y) * static_cast<std::size_t>(nx);
+            // Branch-free: inside the prism the plane's distance, else the nearest edge's.
+            for (int x = x0; x <= x1; ++x)
+            {
+              const glm::vec3 p(p0.x + static_cast<float>(x) * h, p0.y, p0.z);
+              const glm::vec3 pa = p - f.a;
+              const glm::vec3 pb = p - f.b;
+              const glm::vec3 pc = p - f.c;
+              const float plane = glm::dot(pa, f.n);
+              const bool inside = f.planar && glm::dot(pa, f.inward[0]) >= 0.0f &&
+                glm::dot(pb, f.inward[1]) >= 0.0f && glm::dot(pc, f.inward[2]) >= 0.0f;
+              const auto segment = [](const glm::vec3& d, const glm::vec3& e, float inverse)
+              {
+                float t = glm::dot(d, e) * inverse;
+                t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+                const glm::vec3 r = d - t * e;
+                return glm::dot(r, r);
+              };
+              const float e0 = segment(pa, f.edge[0], f.inverseEdge[0]);
+              const float e1 = segment(pb, f.edge[1], f.inverseEdge[1]);
+              const float e2 = segment(pc, f.edge[2], f.inverseEdge[2]);
+              const float edges = e0 < e1 ? (e0 < e2 ? e0 : e2) : (e1 < e2 ? e1 : e2);
+              float d2 = inside ? plane * plane : edges;
+              d2 = d2 < reach2 ? d2 : std::numeric_limits<float>::infinity();
+              row[x] = d2 < row[x] ? d2 : row[x];
+            }
+          }
+        }
+      }
+    });
+
+  // The sign: along each grid column (x, y), the winding count of the closed surface below each
+  // grid point, from the faces the column passes through (compressed rows by column).
+  struct ColumnHit
+  {
+    std::uint32_t column;
+    Crossing crossing;
+  };
+  std::vector<ColumnHit> hits;
+  hits.reserve(closed.faces.size() * 2);
+  for (const auto& f : closed.faces)
+  {
+    const glm::dvec3 a(closed.positions[f[0]]);
+    const glm::dvec3 b(closed.positions[f[1]]);
+    const glm::dvec3 c(closed.positions[f[2]]);
+    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (area == 0.0)
+    {
+      continue; // seen edge-on from above: its neighbours take the columns
+    }
+    const int orientation = area > 0.0 ? 1 : -1;
+    const auto first = [&](double v, double o, int n)
+    { return std::clamp(static_cast<int>(std::floor((v - o) / h)), 0, n - 1); };
+    const auto last = [&](double v, double o, int n)
+    { return std::clamp(static_cast<int>(std::ceil((v - o) / h)), 0, n - 1); };
+    const int x0 = first(std::min({ a.x, b.x, c.x }), origin.x, nx);
+    const int x1 = last(std::max({ a.x, b.x, c.x }), origin.x, nx);
+    const int y0 = first(std::min({ a.y, b.y, c.y }), origin.y, ny);
+    const int y1 = last(std::max({ a.y, b.y, c.y }), origin.y, ny);
+    const glm::dvec2 a2(a);
+    const glm::dvec2 b2(b);
+    const glm::dvec2 c2(c);
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        // Grid coordinates as the samples see them (float), then exact in double.
+        const glm::dvec2 p(static_cast<double>(origin.x + static_cast<float>(x) * h),
+          static_cast<double>(origin.y + static_cast<float>(y) * h));
+        if (edgeSide(a2, b2, p) != orientation || edgeSide(b2, c2, p) != orientation ||
+          edgeSide(c2, a2, p) != orientation)
+        {
+          continue;
+        }
+        // z of the face above (x, y), by its plane.
+        const double w0 = ((b2.x - p.x) * (c2.y - p.y) - (b2.y - p.y) * (c2.x - p.x)) / area;
+        const double w1 = ((c2.x - p.x) * (a2.y - p.y) - (c2.y - p.y) * (a2.x - p.x)) / area;
+        const double z = w0 * a.z + w1 * b.z + (1.0 - w0 - w1) * c.z;
+        // Wound outward: a face seen counter-clockwise from above (+z) faces up, so the column
+        // leaves the inside going up through it.
+        hits.push_back({ static_cast<std::uint32_t>(y * nx + x),
+          { static_cast<float>(z), -orientation } });
+      }
+    }
+  }
+  std::vector<std::uint32_t> start(slice + 1, 0);
+  for (const ColumnHit& hit : hits)
+  {
+    ++start[hit.column + 1];
+  }
+  for (std::size_t i = 0; i < slice; ++i)
+  {
+    start[i + 1] += start[i];
+  }
+  std::vector<Crossing> crossings(hits.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const ColumnHit& hit : hits)
+    {
+      crossings[fill[hit.column]++] = hit.crossing;
+    }
+  }
+  const float inside = field.bandInside_;
+  const float outside = field.bandOutside_;
+  parallelFor(static_cast<std::size_t>(ny),
+    options.threads,
+    [&](std::size_t y)
+    {
+      // The row's columns side by side, z outermost, so the grid is written in memory order.
+      const std::size_t row = y * static_cast<std::size_t>(nx);
+      std::vector<std::uint32_t> next(static_cast<std::size_t>(nx));
+      std::vector<int> winding(static_cast<std::size_t>(nx), 0);
+      for (int x = 0; x < nx; ++x)
+      {
+        const std::size_t column = row + static_cast<std::size_t>(x);
+        std::sort(crossings.data() + start[column],
+          crossings.data() + start[column + 1],
+          [](const Crossing& l, const Crossing& r)
+          { return l.z < r.z || (l.z == r.z && l.delta < r.delta); });
+        next[static_cast<std::size_t>(x)] = start[column];
+      }
+      for (int z = 0; z < nz; ++z)
+      {
+        const float pz = origin.z + static_cast<float>(z) * h;
+        float* value = distance.data() + static_cast<std::size_t>(z) * slice + row;
+        for (std::size_t x = 0; x < static_cast<std::size_t>(nx); ++x)
+        {
+          const std::uint32_t end = start[row + x + 1];
+          while (next[x] != end && crossings[next[x]].z < pz)
+          {
+            winding[x] += crossings[next[x]++].delta;
+          }
+          const float d = std::sqrt(value[x]); // squared until here
+          value[x] = winding[x] > 0 ? -std::min(d, inside) : std::min(d, outside);
+        }
+      }
+    });
+  return field;
+}
+
+DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
+  const DistanceFieldOptions& options)
+{
+  DistanceField field;
+  glm::vec3 lo(0.0f);
+  glm::vec3 hi(0.0f);
+  surface.bounds(lo, hi);
+  field.allocate(lo, hi, options);
+  const int nx = field.dims_[0];
+  const int ny = field.dims_[1];
+  const int nz = field.dims_[2];
+  const float h = field.voxel_;
+  const float reach = std::max(field.bandOutside_, field.bandInside_);
+  parallelFor(static_cast<std::size_t>(nz),
+    options.threads,
+    [&](std::size_t z)
+    {
+      for (int y = 0; y < ny; ++y)
+      {
+        for (int x = 0; x < nx; ++x)
+        {
+          const glm::vec3 p = field.origin_ +
+            glm::vec3(static_cast<float>(x) * h,
+              static_cast<float>(y) * h,
+              static_cast<float>(z) * h);
+          // Far from the surface only the side counts, and costs less than the distance.
+          const float d = surface.distanceLowerBound(p) >= reach
+            ? (surface.contains(p) ? -reach : reach)
+            : surface.signedDistance(p).distance;
+          const std::size_t index =
+            (z * static_cast<std::size_t>(ny) + static_cast<std::size_t>(y)) *
+              static_cast<std::size_t>(nx) +
+            static_cast<std::size_t>(x);
+          field.values_[index] =
+            d < 0.0f ? -std::min(-d, field.bandInside_) : std::min(d, field.bandOutside_);
+        }
+      }
+    });
+  return field;
+}
+} // namespace hair
