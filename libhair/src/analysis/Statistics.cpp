@@ -1,6 +1,7 @@
 #include "hair/analysis/Statistics.h"
 
 #include "hair/analysis/InsideTest.h"
+#include "hair/growth/Cantilever.h"
 
 #include "hair/core/Parallel.h"
 #include "hair/mapping/Mapping.h"
@@ -296,7 +297,7 @@ void countPenetration(const Groom& groom,
       {
         const glm::vec3* nodes = tile.nodes.data() + strand * n;
         // Where the volume applies along the strand (nodesInsideVolume's rule, node by node).
-        bool applies = volume && volume->level(nodes[0]) >= 1.0f;
+        bool applies = volume && volume->level(nodes[0]) >= kRootOnVolume;
         for (std::size_t i = 1; i < n; ++i)
         {
           const bool inSurface = test.inside(nodes[i]);

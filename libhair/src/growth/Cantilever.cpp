@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace hair
@@ -50,6 +51,17 @@ struct Collider
     const glm::vec3 q = toUnit * (p - centre);
     return glm::dot(q, q);
   }
+  /// level() spelt out, the same arithmetic, for the vectorised passes over lanes.
+  float levelOf(float x, float y, float z) const
+  {
+    const float rx = x - centre.x;
+    const float ry = y - centre.y;
+    const float rz = z - centre.z;
+    const float qx = toUnit[0][0] * rx + toUnit[1][0] * ry + toUnit[2][0] * rz;
+    const float qy = toUnit[0][1] * rx + toUnit[1][1] * ry + toUnit[2][1] * rz;
+    const float qz = toUnit[0][2] * rx + toUnit[1][2] * ry + toUnit[2][2] * rz;
+    return qx * qx + qy * qy + qz * qz;
+  }
 };
 } // namespace
 
@@ -59,7 +71,7 @@ std::size_t nodesInsideVolume(const BoundingVolume& volume,
   float slack)
 {
   std::size_t inside = 0;
-  bool applies = count > 0 && volume.level(nodes[0]) >= 1.0f;
+  bool applies = count > 0 && volume.level(nodes[0]) >= kRootOnVolume;
   for (std::size_t i = 1; i < count; ++i)
   {
     const float level = volume.level(nodes[i]);
@@ -87,6 +99,34 @@ int firstInside(const DistanceFieldView& f, const glm::vec3& previous, const glm
   return -1;
 }
 
+/**
+ * A lower bound of the surface's distance at @p q from the grid alone: a grid point c holds the
+ * exact distance d(c) (clamped to the band: never more), and the distance is 1-Lipschitz, so
+ * d(q) ≥ d(c) - |q - c|. Grid points along the way out @p n give nearly d(q) where the surface is
+ * smooth: what settles most nodes too near it for the interpolation's error bound.
+ */
+float lipschitzBound(const DistanceFieldView& f, const glm::vec3& q, const glm::vec3& n)
+{
+  float best = -std::numeric_limits<float>::max();
+  for (const float reach : { 0.75f, 1.25f })
+  {
+    const glm::vec3 g = (q + reach * f.voxel * n - f.origin) * f.inverseVoxel;
+    const int x = static_cast<int>(std::lround(g.x));
+    const int y = static_cast<int>(std::lround(g.y));
+    const int z = static_cast<int>(std::lround(g.z));
+    if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz)
+    {
+      continue;
+    }
+    const glm::vec3 c = f.origin +
+      f.voxel * glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+    const float value = f.values[(z * f.ny + y) * f.nx + x];
+    // A little below the bound: the grid point's position is rounded, so is |q - c|.
+    best = std::max(best, value - glm::length(q - c) * (1.0f + 1e-5f) - 1e-6f * f.voxel);
+  }
+  return best;
+}
+
 glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
 {
   const float length = glm::length(v);
@@ -95,13 +135,16 @@ glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
 
 /**
  * The rare path of surface collision, one node: @p q, a segment @p step from @p previous, ends
- * at least @p target from the surface (the field's value), keeping the segment's length. Turns
- * a segment that would cross a thin part along it first. Returns whether q moved.
+ * at least @p target from the surface, keeping the segment's length. The field settles a node
+ * whose value is at least its error bound @p certain beyond zero; nearer, the exact surface does
+ * (the first nodes of a strand that leaves the skin at a low angle). Turns a segment that would
+ * cross a thin part along it first. Returns whether q moved.
  */
 bool settleOnSurface(const SurfaceCollider& c,
   const glm::vec3& previous,
   float step,
   float target,
+  float certain,
   bool checkCrossing,
   glm::vec3& q,
   CollisionCounts& counts)
@@ -137,43 +180,57 @@ bool settleOnSurface(const SurfaceCollider& c,
       q = previous + step * away;
     }
   }
-  for (int round = 0; round < 4; ++round)
+  const float sure = std::max(target, certain);
+  bool settled = false;
+  for (int round = 0; round < 5 && !settled; ++round)
   {
     const float value = phi(q);
-    if (value >= target)
+    if (value >= sure)
     {
+      settled = true;
       break;
     }
+    glm::vec3 out(0.0f);
     const glm::vec3 g = distanceFieldGradient(f, q);
     const float slope = glm::length(g);
-    if (slope > 0.25f && value > -0.999f * f.bandInside)
+    if (value >= target && slope > 0.0f && lipschitzBound(f, q, g / slope) >= target)
     {
-      // Newton along the gradient, a little past the target so rounding does not leave it short.
-      q += ((target - value) / slope + 0.01f * f.voxel) * (g / slope);
+      settled = true;
+      break;
+    }
+    if (value >= target || !(slope > 0.25f && value > -0.999f * f.bandInside))
+    {
+      // Too near for the field to tell, or deep inside where it is flat: the exact surface.
+      const SignedDistanceSample s = c.exact->exact(q, std::abs(value) + certain);
+      ++counts.exact;
+      if (s.distance >= target)
+      {
+        settled = true;
+        break;
+      }
+      out = s.closest + (target + 0.01f * f.voxel) * s.normal;
     }
     else
     {
-      // Deep inside (the field is flat at its band): out by the exact surface.
-      const SignedDistanceSample s = c.exact->exact(q);
-      q = s.closest + (target + f.voxel) * s.normal;
-      ++counts.exact;
+      // Newton along the gradient, a little past the target so rounding does not leave it short.
+      out = q + ((target - value) / slope + 0.01f * f.voxel) * (g / slope);
     }
-    q = previous + step * unitOr(q - previous, away);
+    q = previous + step * unitOr(out - previous, away);
   }
-  if (phi(q) < target)
+  if (!settled)
   {
     const glm::vec3 straight = previous + step * away;
     if (phi(straight) >= phi(q))
     {
       q = straight;
     }
-    if (phi(q) < 0.0f && c.exact)
+    if (phi(q) < certain)
     {
       const SignedDistanceSample s = c.exact->exact(q);
       ++counts.exact;
       if (s.distance < 0.0f)
       {
-        q = s.closest + std::max(target, f.voxel) * s.normal; // out, at the cost of the length
+        q = s.closest + std::max(target, 0.01f * f.voxel) * s.normal; // out, at a cost
         ++counts.lengthBroken;
       }
     }
@@ -337,7 +394,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       setDirection(l, seed.direction);
       bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
-      armed[l] = collider.volume && collider.level(seed.root) >= 1.0f ? 1.0f : 0.0f;
+      armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
       phiBefore[l] = 0.0f; // roots lie on the surface
     }
     for (int l = 0; l < used; ++l)
@@ -381,18 +438,10 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
         alignas(32) float inside[kLanes];
-        const glm::mat3& m = collider.toUnit;
         for (int l = 0; l < kLanes; ++l)
         {
-          const float rx = p.x[l] - collider.centre.x;
-          const float ry = p.y[l] - collider.centre.y;
-          const float rz = p.z[l] - collider.centre.z;
-          const float qx = m[0][0] * rx + m[1][0] * ry + m[2][0] * rz;
-          const float qy = m[0][1] * rx + m[1][1] * ry + m[2][1] * rz;
-          const float qz = m[0][2] * rx + m[1][2] * ry + m[2][2] * rz;
-          const float level = qx * qx + qy * qy + qz * qz;
+          const float level = collider.levelOf(p.x[l], p.y[l], p.z[l]);
           inside[l] = armed[l] > 0.0f && level < 1.0f ? 1.0f : 0.0f;
-          armed[l] = armed[l] > 0.0f || level >= 1.0f ? 1.0f : 0.0f;
         }
         float anyInside = 0.0f;
         for (const float laneInside : inside)
@@ -442,7 +491,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         {
           phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
-          const bool near = phi[l] < target[l];
+          // Settled by the field when at least its target and its error bound away.
+          const bool near = phi[l] < target[l] || phi[l] < fieldError;
           const bool mayCross =
             step[l] > crossingMinimum && phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
           rare[l] = near || mayCross ? 1.0f : 0.0f;
@@ -463,7 +513,21 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = step[l] > crossingMinimum &&
             phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
-          if (settleOnSurface(*surface, previous, step[l], target[l], mayCross, q, counts))
+          bool moved =
+            settleOnSurface(*surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
+          // The surface pushed it into the volume: out of that, and off the surface again,
+          // until both hold (where the volume meets the skin, both push outwards).
+          for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;
+               ++round)
+          {
+            for (int volumeRound = 0; volumeRound < 3 && collider.level(q) < 1.0f; ++volumeRound)
+            {
+              q = collider.volume->pushOut(q, 1.00001f);
+              q = previous + step[l] * glm::normalize(q - previous);
+            }
+            settleOnSurface(*surface, previous, step[l], target[l], fieldError, true, q, counts);
+          }
+          if (moved)
           {
             p.x[l] = q.x;
             p.y[l] = q.y;
@@ -475,6 +539,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         for (int l = 0; l < kLanes; ++l)
         {
           phiBefore[l] = phi[l];
+        }
+      }
+      if (collider.volume)
+      {
+        // Where the node ended (after both collisions): once out, the volume applies.
+        for (int l = 0; l < kLanes; ++l)
+        {
+          armed[l] = armed[l] > 0.0f || collider.levelOf(p.x[l], p.y[l], p.z[l]) >= 1.0f ? 1.0f
+                                                                                         : 0.0f;
         }
       }
       for (int l = 0; l < used; ++l)

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 namespace hair
 {
@@ -516,6 +517,25 @@ Groom HairGrower::grow(int threads) const
   return groom;
 }
 
+Groom HairGrower::grow(int threads, CollisionCounts& counts) const
+{
+  Groom groom(style_->growth.segments + 1, tilesX_, tilesY_, kTileSize);
+  std::mutex mutex;
+  parallelFor(groom.tileCount(),
+    threads,
+    [&](std::size_t i)
+    {
+      CollisionCounts tile;
+      growTile(i, groom.tile(i), &tile);
+      const std::lock_guard lock(mutex);
+      counts.pushed += tile.pushed;
+      counts.draped += tile.draped;
+      counts.exact += tile.exact;
+      counts.lengthBroken += tile.lengthBroken;
+    });
+  return groom;
+}
+
 Groom HairGrower::emptyGroom() const
 {
   return { style_->growth.segments + 1, tilesX_, tilesY_, kTileSize };
@@ -638,7 +658,7 @@ std::vector<glm::vec3> HairGrower::rootNormals(std::size_t tile) const
   return tScratch.rootNormals;
 }
 
-void HairGrower::growTile(std::size_t tile, StrandTile& out) const
+void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* counts) const
 {
   placeTile(tile);
   TileScratch& scratch = tScratch;
@@ -658,7 +678,7 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out) const
   {
     out.nodes.shrink_to_fit();
   }
-  growCantileverStrands(scratch.seeds, cantilever, out.nodes.data());
+  growCantileverStrands(scratch.seeds, cantilever, out.nodes.data(), counts);
   assignExact(out.colours, scratch.colours);
   assignExact(out.texels, scratch.texels);
   out.lengths.resize(scratch.seeds.size());

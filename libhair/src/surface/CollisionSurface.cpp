@@ -79,9 +79,9 @@ std::shared_ptr<const CollisionSurface> CollisionSurface::fromSurface(
   return surface;
 }
 
-SignedDistanceSample CollisionSurface::exact(const glm::vec3& p) const
+SignedDistanceSample CollisionSurface::exact(const glm::vec3& p, float within) const
 {
-  return parametric_ ? parametric_->signedDistance(p) : mesh_.sample(p);
+  return parametric_ ? parametric_->signedDistance(p) : mesh_.sample(p, within);
 }
 
 float CollisionSurface::defaultOffset() const

@@ -260,6 +260,60 @@ ClosestFace FaceGrid::closest(const glm::vec3& p, float maxDistance) const
   const float limitSquared = std::isfinite(maxDistance) ? maxDistance * maxDistance
                                                         : std::numeric_limits<float>::max();
   best.distanceSquared = limitSquared;
+  const auto test = [&](std::uint32_t fi)
+  {
+    const auto& t = corners_[fi];
+    // The box's distance bounds the triangle's from below: most faces stop here.
+    const glm::vec3 flo = glm::min(t[0], glm::min(t[1], t[2]));
+    const glm::vec3 fhi = glm::max(t[0], glm::max(t[1], t[2]));
+    const glm::vec3 outside = glm::max(glm::max(flo - p, p - fhi), glm::vec3(0.0f));
+    if (glm::dot(outside, outside) >= best.distanceSquared)
+    {
+      return;
+    }
+    TriangleFeature feature = TriangleFeature::Face;
+    const glm::vec3 q = closestPointOnTriangle(p, t[0], t[1], t[2], &feature);
+    const glm::vec3 d = q - p;
+    const float distanceSquared = glm::dot(d, d);
+    if (distanceSquared < best.distanceSquared ||
+      (distanceSquared == best.distanceSquared && fi < best.face))
+    {
+      best.face = fi;
+      best.point = q;
+      best.distanceSquared = distanceSquared;
+      best.feature = feature;
+    }
+  };
+  if (maxDistance < 0.5f * cellSize_)
+  {
+    // A short reach: every face within it is listed in the (at most 8) cells its box meets.
+    const glm::vec3 lo = p - glm::vec3(maxDistance);
+    const glm::vec3 hi = p + glm::vec3(maxDistance);
+    if (glm::any(glm::greaterThan(lo, upper_)) || glm::any(glm::lessThan(hi, origin_)))
+    {
+      best.distanceSquared = std::numeric_limits<float>::max();
+      return best;
+    }
+    for (int z = cellOf(lo.z, 2); z <= cellOf(hi.z, 2); ++z)
+    {
+      for (int y = cellOf(lo.y, 1); y <= cellOf(hi.y, 1); ++y)
+      {
+        for (int x = cellOf(lo.x, 0); x <= cellOf(hi.x, 0); ++x)
+        {
+          const std::size_t id = cellIndex(x, y, z);
+          for (std::uint32_t k = cellStart_[id]; k < cellStart_[id + 1]; ++k)
+          {
+            test(cellFaces_[k]);
+          }
+        }
+      }
+    }
+    if (!best.found())
+    {
+      best.distanceSquared = std::numeric_limits<float>::max();
+    }
+    return best;
+  }
   const std::array<int, 3> c{ cellOf(p.x, 0), cellOf(p.y, 1), cellOf(p.z, 2) };
   const int maxRing = std::max({ cells_[0], cells_[1], cells_[2] });
   for (int ring = 0; ring <= maxRing; ++ring)
@@ -286,28 +340,7 @@ ClosestFace FaceGrid::closest(const glm::vec3& p, float maxDistance) const
           const std::size_t id = cellIndex(x, y, z);
           for (std::uint32_t k = cellStart_[id]; k < cellStart_[id + 1]; ++k)
           {
-            const std::uint32_t fi = cellFaces_[k];
-            const auto& t = corners_[fi];
-            // The box's distance bounds the triangle's from below: most faces stop here.
-            const glm::vec3 flo = glm::min(t[0], glm::min(t[1], t[2]));
-            const glm::vec3 fhi = glm::max(t[0], glm::max(t[1], t[2]));
-            const glm::vec3 outside = glm::max(glm::max(flo - p, p - fhi), glm::vec3(0.0f));
-            if (glm::dot(outside, outside) >= best.distanceSquared)
-            {
-              continue;
-            }
-            TriangleFeature feature = TriangleFeature::Face;
-            const glm::vec3 q = closestPointOnTriangle(p, t[0], t[1], t[2], &feature);
-            const glm::vec3 d = q - p;
-            const float distanceSquared = glm::dot(d, d);
-            if (distanceSquared < best.distanceSquared ||
-              (distanceSquared == best.distanceSquared && fi < best.face))
-            {
-              best.face = fi;
-              best.point = q;
-              best.distanceSquared = distanceSquared;
-              best.feature = feature;
-            }
+            test(cellFaces_[k]);
           }
         }
       }

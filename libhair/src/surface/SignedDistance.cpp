@@ -144,10 +144,14 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& closed)
   }
 }
 
-SignedDistanceSample MeshSignedDistance::sample(const glm::vec3& p) const
+SignedDistanceSample MeshSignedDistance::sample(const glm::vec3& p, float within) const
 {
   SignedDistanceSample s;
-  const ClosestFace hit = grid_.closest(p);
+  ClosestFace hit = grid_.closest(p, within);
+  if (!hit.found() && std::isfinite(within))
+  {
+    hit = grid_.closest(p);
+  }
   if (!hit.found())
   {
     s.distance = std::numeric_limits<float>::max();

@@ -163,8 +163,9 @@ TEST(Cantilever, StrandRootedInsideTheVolumeIsFreeUntilItLeavesIt)
   const hair::BoundingVolume sphere = hair::BoundingVolume::sphere(glm::vec3(0), 1.0f);
   CantileverParameters p;
   p.gravity = 20.0f;
-  const glm::vec3 root(0.0f, 0.8f, 0.0f); // level 0.64, inside
-  const StrandSeed seed{ root, glm::normalize(glm::vec3(1, 0.2f, 0)), 3.0f };
+  const glm::vec3 root(0.0f, 0.9f, 0.0f); // level 0.81, inside
+  const StrandSeed seed{ root, glm::vec3(0, 1, 0), 2.0f };
+  p.gravityDirection = glm::normalize(glm::vec3(0.3f, -1.0f, 0.0f)); // up, over and down again
   const auto free = grow(seed, p);
   p.volume = &sphere;
   const auto nodes = grow(seed, p);

@@ -51,8 +51,8 @@ struct CantileverParameters
   float stiffness = 1.0f;                          ///< EI
   float gravity = 1.0f;                            ///< weight per unit length w
   glm::vec3 gravityDirection{ 0.0f, -1.0f, 0.0f }; ///< unit
-  /// Collide with it when set. A strand rooted inside the volume is free of it until it has
-  /// left it; from then on, as a strand rooted outside, no node enters it.
+  /// Collide with it when set. A strand rooted inside the volume (below kRootOnVolume) is free of
+  /// it until it has left it; from then on, as a strand rooted outside, no node enters it.
   const BoundingVolume* volume = nullptr;
   const SurfaceCollider* surface = nullptr; ///< collide with the growth surface when set
 };
@@ -65,6 +65,10 @@ struct CantileverParameters
 void growCantileverStrands(std::span<const StrandSeed> seeds,
   const CantileverParameters& parameters,
   glm::vec3* nodes);
+
+/// A root at this level or above lies on the volume (a fitted parametric surface's roots, to
+/// rounding): the volume applies to its strand from the start.
+inline constexpr float kRootOnVolume = 1.0f - 1e-4f;
 
 /**
  * The nodes of one strand (@p nodes, @p count of them, root first) inside @p volume where it

@@ -75,6 +75,8 @@ public:
 
   /// Grows every tile and the single strands. @p threads 0 = all cores.
   Groom grow(int threads = 0) const;
+  /// As grow(), adding to @p counts what surface collision did (tests, benchmarks).
+  Groom grow(int threads, CollisionCounts& counts) const;
   /// A groom of the right shape with no strands: regrowTiles() over all its tiles, in any
   /// batches, then equals grow() (how long growth reports progress and stops when cancelled).
   Groom emptyGroom() const;
@@ -134,7 +136,7 @@ private:
   void placeTile(std::size_t tile) const;
   /// The normal of the face of the display mesh nearest @p p (single strands without collision).
   glm::vec3 nearestFaceNormal(const glm::vec3& p) const;
-  void growTile(std::size_t tile, StrandTile& out) const;
+  void growTile(std::size_t tile, StrandTile& out, CollisionCounts* counts = nullptr) const;
   void growMeshTile(int tileX, int tileY) const;
   void growParametricTile(int tileX, int tileY) const;
   /// Expected strands of texel (x, y) of a parametric surface grown on its own parameters.

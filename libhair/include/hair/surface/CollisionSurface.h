@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 
 namespace hair
@@ -45,8 +46,10 @@ public:
   static std::shared_ptr<const CollisionSurface> fromSurface(const ParametricSurface& surface,
     const CollisionSurfaceOptions& options = {});
 
-  /// The exact signed distance at @p p (negative inside), its closest point and the way out.
-  SignedDistanceSample exact(const glm::vec3& p) const;
+  /// The exact signed distance at @p p (negative inside), its closest point and the way out;
+  /// @p within: a distance the surface is known to be nearer than (a faster search).
+  SignedDistanceSample exact(const glm::vec3& p,
+    float within = std::numeric_limits<float>::infinity()) const;
   const DistanceField& field() const { return field_; }
   /// The diagonal of the surface's bounding box.
   float diagonal() const { return diagonal_; }

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace hair
@@ -58,8 +59,10 @@ public:
   /// @p closed: a mesh without borders (capOpenBorders), faces wound outward.
   explicit MeshSignedDistance(const TriangleMesh& closed);
 
-  /// Signed distance at @p p, its closest point and the way out.
-  SignedDistanceSample sample(const glm::vec3& p) const;
+  /// Signed distance at @p p, its closest point and the way out. @p within: a distance the
+  /// surface is known to be nearer than (searching less of the grid); beyond it, a full search.
+  SignedDistanceSample sample(const glm::vec3& p,
+    float within = std::numeric_limits<float>::infinity()) const;
 
   const FaceGrid& grid() const { return grid_; }
   std::size_t memoryBytes() const;
