@@ -23,6 +23,7 @@
 // clang-format on
 
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numbers>
 
@@ -80,30 +81,43 @@ InsideTest::InsideTest(const TriangleMesh& mesh)
     triangles_.push_back({ glm::dvec3(closed_.positions[f[0]]),
       glm::dvec3(closed_.positions[f[1]]),
       glm::dvec3(closed_.positions[f[2]]) });
+    Box box{ glm::vec3(std::numeric_limits<float>::max()),
+      glm::vec3(std::numeric_limits<float>::lowest()) };
     for (const std::uint32_t v : f)
     {
-      lo_ = glm::min(lo_, closed_.positions[v]);
-      hi_ = glm::max(hi_, closed_.positions[v]);
+      box.lo = glm::min(box.lo, closed_.positions[v]);
+      box.hi = glm::max(box.hi, closed_.positions[v]);
     }
+    boxes_.push_back(box);
+    lo_ = glm::min(lo_, box.lo);
+    hi_ = glm::max(hi_, box.hi);
   }
-  // A ball around the caps bounds their winding number far from them: |w| ≤ area / (4π d²).
-  if (triangles_.size() > ownFaces_)
+  // The caps, loop by loop: each loop's fan shares its centre vertex, the first of its faces.
+  for (std::size_t f = ownFaces_; f < closed_.faces.size(); ++f)
   {
-    glm::dvec3 lo(std::numeric_limits<double>::max());
-    glm::dvec3 hi(std::numeric_limits<double>::lowest());
-    for (std::size_t f = ownFaces_; f < triangles_.size(); ++f)
+    if (caps_.empty() || closed_.faces[f][0] != closed_.faces[caps_.back().first][0])
+    {
+      caps_.push_back({ f, f, glm::dvec3(0.0), glm::dvec3(0.0), 0.0, 0.0 });
+    }
+    Cap& cap = caps_.back();
+    cap.end = f + 1;
+    const auto& t = triangles_[f];
+    const glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+    cap.normal += n; // Newell's normal of the loop
+    cap.area += 0.5 * glm::length(n);
+    cap.centre = t[0];
+  }
+  for (Cap& cap : caps_)
+  {
+    const double length = glm::length(cap.normal);
+    cap.normal = length > 0.0 ? cap.normal / length : glm::dvec3(0.0, 0.0, 1.0);
+    for (std::size_t f = cap.first; f < cap.end; ++f)
     {
       for (const glm::dvec3& v : triangles_[f])
       {
-        lo = glm::min(lo, v);
-        hi = glm::max(hi, v);
+        cap.halfThickness = std::max(cap.halfThickness, std::abs(glm::dot(v - cap.centre, cap.normal)));
       }
-      capArea_ += 0.5 *
-        glm::length(glm::cross(triangles_[f][1] - triangles_[f][0],
-          triangles_[f][2] - triangles_[f][0]));
     }
-    capCentre_ = 0.5 * (lo + hi);
-    capRadius_ = 0.5 * glm::length(hi - lo);
   }
 }
 
@@ -126,15 +140,16 @@ int InsideTest::closedWinding(const glm::vec3& p) const
   const Point3 p3(p.x, p.y, p.z);
   for (const std::uint32_t f : grid_.column(p.x, p.y))
   {
-    const auto& t = triangles_[f];
-    if (std::max({ t[0].z, t[1].z, t[2].z }) < static_cast<double>(p.z) ||
-      std::min({ t[0].x, t[1].x, t[2].x }) > static_cast<double>(p.x) ||
-      std::max({ t[0].x, t[1].x, t[2].x }) < static_cast<double>(p.x) ||
-      std::min({ t[0].y, t[1].y, t[2].y }) > static_cast<double>(p.y) ||
-      std::max({ t[0].y, t[1].y, t[2].y }) < static_cast<double>(p.y))
+    const Box& box = boxes_[f];
+    if (box.hi.z < p.z)
+    {
+      break; // highest first: this face and all after it lie below the point
+    }
+    if (box.lo.x > p.x || box.hi.x < p.x || box.lo.y > p.y || box.hi.y < p.y)
     {
       continue;
     }
+    const auto& t = triangles_[f];
     const Point2 a(t[0].x, t[0].y);
     const Point2 b(t[1].x, t[1].y);
     const Point2 c(t[2].x, t[2].y);
@@ -229,11 +244,21 @@ bool InsideTest::inside(const glm::vec3& p) const
     return parametric_->contains(p);
   }
   const int closed = closedWinding(p);
-  if (triangles_.size() > ownFaces_)
+  if (!caps_.empty())
   {
-    // Far from the caps their winding number is small: it cannot move the count across ½.
-    const double d = glm::length(glm::dvec3(p) - capCentre_) - capRadius_;
-    if (!(d > 0.0) || capArea_ / (4.0 * std::numbers::pi * d * d) >= 0.25)
+    // Seen from outside its slab, a cap lies in one half of the sphere of directions: its winding
+    // number is below ½ and cannot move a whole count across ½. With several caps, only as long
+    // as their sum stays below ½ (area / (4π d²) bounds each from afar).
+    bool far = true;
+    double bound = 0.0;
+    for (const Cap& cap : caps_)
+    {
+      const double d = std::abs(glm::dot(glm::dvec3(p) - cap.centre, cap.normal));
+      far = far && d > cap.halfThickness * (1.0 + 1e-9) + 1e-12;
+      const double gap = d - cap.halfThickness;
+      bound += gap > 0.0 ? std::min(0.5, cap.area / (4.0 * std::numbers::pi * gap * gap)) : 0.5;
+    }
+    if (!far || (caps_.size() > 1 && bound >= 0.5))
     {
       return static_cast<double>(closed) - capWinding(p) > 0.5;
     }

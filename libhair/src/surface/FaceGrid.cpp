@@ -194,6 +194,18 @@ FaceGrid::FaceGrid(const TriangleMesh& mesh)
       }
     }
   }
+  // Highest first: a ray going up from a point stops looking at the first face below it.
+  for (std::size_t i = 0; i < columns; ++i)
+  {
+    std::sort(columnFaces_.begin() + columnStart_[i],
+      columnFaces_.begin() + columnStart_[i + 1],
+      [this](std::uint32_t a, std::uint32_t b)
+      {
+        const float za = std::max({ corners_[a][0].z, corners_[a][1].z, corners_[a][2].z });
+        const float zb = std::max({ corners_[b][0].z, corners_[b][1].z, corners_[b][2].z });
+        return za > zb || (za == zb && a < b);
+      });
+  }
 }
 
 std::span<const std::uint32_t> FaceGrid::column(float x, float y) const

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <utility>
 
 namespace hair
 {
@@ -31,56 +31,91 @@ CappedMesh capOpenBorders(const TriangleMesh& mesh)
   out.mesh.positions = mesh.positions;
   out.mesh.faces = mesh.faces;
   out.ownFaces = mesh.faces.size();
-  // Directed edges; a border edge (a, b) has no twin (b, a). Its cap face holds (b, a).
-  std::unordered_map<std::uint64_t, int> directed;
+  // Vertices at one position are one vertex here (a UV seam duplicates them, and is no border).
+  std::vector<std::uint32_t> order(mesh.positions.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  const auto less = [&](std::uint32_t a, std::uint32_t b)
+  {
+    const glm::vec3& p = mesh.positions[a];
+    const glm::vec3& q = mesh.positions[b];
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && (p.z < q.z || (p.z == q.z && a < b)))));
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> weld(mesh.positions.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    const bool same = k > 0 && mesh.positions[order[k]] == mesh.positions[order[k - 1]];
+    weld[order[k]] = same ? weld[order[k - 1]] : order[k];
+  }
+  for (auto& f : out.mesh.faces)
+  {
+    f = { weld[f[0]], weld[f[1]], weld[f[2]] };
+  }
+  // Directed edges, sorted: a border edge (a, b) has no twin (b, a). Its cap face holds (b, a).
+  std::vector<std::uint64_t> directed;
   directed.reserve(mesh.faces.size() * 3);
   for (const auto& f : mesh.faces)
   {
-    for (int k = 0; k < 3; ++k)
+    for (std::size_t k = 0; k < 3; ++k)
     {
-      ++directed[edgeKey(f[static_cast<std::size_t>(k)], f[static_cast<std::size_t>((k + 1) % 3)])];
+      directed.push_back(edgeKey(weld[f[k]], weld[f[(k + 1) % 3]]));
     }
   }
-  // Cap edges b -> a, as outgoing lists per vertex (several where loops touch at a vertex).
-  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> outgoing;
-  std::vector<std::uint32_t> starts;
-  for (const auto& f : mesh.faces)
+  std::vector<std::uint64_t> sorted = directed;
+  std::sort(sorted.begin(), sorted.end());
+  // Cap edges b -> a as (b, a) pairs, sorted by b: the outgoing cap edges of each vertex.
+  std::vector<std::uint64_t> capEdges;
+  for (const std::uint64_t e : directed)
   {
-    for (int k = 0; k < 3; ++k)
+    const auto a = static_cast<std::uint32_t>(e >> 32);
+    const auto b = static_cast<std::uint32_t>(e & 0xffffffffu);
+    if (!std::binary_search(sorted.begin(), sorted.end(), edgeKey(b, a)))
     {
-      const std::uint32_t a = f[static_cast<std::size_t>(k)];
-      const std::uint32_t b = f[static_cast<std::size_t>((k + 1) % 3)];
-      if (directed.find(edgeKey(b, a)) == directed.end())
+      capEdges.push_back(edgeKey(b, a));
+    }
+  }
+  if (capEdges.empty())
+  {
+    return out;
+  }
+  std::sort(capEdges.begin(), capEdges.end());
+  std::vector<char> used(capEdges.size(), 0);
+  const auto nextUnused = [&](std::uint32_t v) -> std::size_t
+  {
+    auto it = std::lower_bound(capEdges.begin(), capEdges.end(), edgeKey(v, 0));
+    for (; it != capEdges.end() && static_cast<std::uint32_t>(*it >> 32) == v; ++it)
+    {
+      const auto i = static_cast<std::size_t>(it - capEdges.begin());
+      if (!used[i])
       {
-        outgoing[b].push_back(a);
-        starts.push_back(b);
+        return i;
       }
     }
-  }
-  for (const std::uint32_t start : starts)
+    return capEdges.size();
+  };
+  for (std::size_t startEdge = 0; startEdge < capEdges.size(); ++startEdge)
   {
-    auto it = outgoing.find(start);
-    if (it == outgoing.end() || it->second.empty())
+    if (used[startEdge])
     {
-      continue; // already part of a walked loop
+      continue;
     }
+    const auto start = static_cast<std::uint32_t>(capEdges[startEdge] >> 32);
     std::vector<std::uint32_t> loop;
     std::uint32_t v = start;
-    while (true)
+    std::size_t edge = startEdge;
+    while (edge < capEdges.size())
     {
-      auto next = outgoing.find(v);
-      if (next == outgoing.end() || next->second.empty())
-      {
-        break;
-      }
+      used[edge] = 1;
       loop.push_back(v);
-      const std::uint32_t w = next->second.back();
-      next->second.pop_back();
-      v = w;
+      v = static_cast<std::uint32_t>(capEdges[edge] & 0xffffffffu);
       if (v == start)
       {
         break;
       }
+      edge = nextUnused(v);
     }
     if (loop.size() < 3 || v != start)
     {
@@ -111,7 +146,8 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& closed)
   faceNormals_.assign(nf, glm::vec3(0.0f));
   edgeNormals_.assign(nf, { glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f) });
   vertexNormals_.assign(closed.positions.size(), glm::vec3(0.0f));
-  std::unordered_map<std::uint64_t, glm::vec3> edgeSum;
+  // Edge pseudo-normals: the sum of the faces' normals on each (undirected) edge.
+  std::vector<std::pair<std::uint64_t, glm::vec3>> edgeSum;
   edgeSum.reserve(nf * 3);
   for (std::size_t f = 0; f < nf; ++f)
   {
@@ -129,7 +165,23 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& closed)
     {
       const std::uint32_t u = t[static_cast<std::size_t>(k)];
       const std::uint32_t v = t[static_cast<std::size_t>((k + 1) % 3)];
-      edgeSum[edgeKey(std::min(u, v), std::max(u, v))] += faceNormals_[f];
+      edgeSum.emplace_back(edgeKey(std::min(u, v), std::max(u, v)), faceNormals_[f]);
+    }
+  }
+  std::sort(edgeSum.begin(),
+    edgeSum.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Summed in place: each run of one key adds up into its first entry.
+  std::vector<std::pair<std::uint64_t, glm::vec3>> sums;
+  for (const auto& entry : edgeSum)
+  {
+    if (sums.empty() || sums.back().first != entry.first)
+    {
+      sums.push_back(entry);
+    }
+    else
+    {
+      sums.back().second += entry.second;
     }
   }
   for (std::size_t f = 0; f < nf; ++f)
@@ -139,7 +191,12 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& closed)
     {
       const std::uint32_t u = t[static_cast<std::size_t>(k)];
       const std::uint32_t v = t[static_cast<std::size_t>((k + 1) % 3)];
-      edgeNormals_[f][static_cast<std::size_t>(k)] = edgeSum[edgeKey(std::min(u, v), std::max(u, v))];
+      const std::uint64_t key = edgeKey(std::min(u, v), std::max(u, v));
+      const auto it = std::lower_bound(sums.begin(),
+        sums.end(),
+        key,
+        [](const auto& entry, std::uint64_t k2) { return entry.first < k2; });
+      edgeNormals_[f][static_cast<std::size_t>(k)] = it->second;
     }
   }
 }

@@ -53,13 +53,27 @@ private:
 
   const ParametricSurface* parametric_ = nullptr;
   std::vector<std::array<glm::dvec3, 3>> triangles_; ///< the closed mesh's faces, in double
+  struct Box
+  {
+    glm::vec3 lo, hi;
+  };
+  std::vector<Box> boxes_; ///< each face's bounding box
   std::size_t ownFaces_ = 0;                         ///< faces before this index are the mesh's
   FaceGrid grid_;                                    ///< over the closed mesh
   glm::vec3 lo_{ 0.0f };
   glm::vec3 hi_{ 0.0f };
-  glm::dvec3 capCentre_{ 0.0 }; ///< a ball holding every cap face
-  double capRadius_ = 0.0;
-  double capArea_ = 0.0;
+  /// One cap: its faces [first, end), and a slab holding them (a point outside it sees the whole
+  /// cap on one side: less than half the sphere of directions, winding number below ½).
+  struct Cap
+  {
+    std::size_t first = 0;
+    std::size_t end = 0;
+    glm::dvec3 centre{ 0.0 };
+    glm::dvec3 normal{ 0.0 };
+    double halfThickness = 0.0;
+    double area = 0.0;
+  };
+  std::vector<Cap> caps_;
   TriangleMesh closed_;
   mutable std::unique_ptr<Exact> exact_;
 };

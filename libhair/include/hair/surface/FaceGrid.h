@@ -65,7 +65,8 @@ public:
   std::vector<std::uint32_t> facesInBox(const glm::vec3& lo, const glm::vec3& hi) const;
 
   /// Faces whose bounding boxes meet the column of cells over (@p x, @p y), all heights, each
-  /// once (what a vertical ray through the point can hit). Empty outside the grid.
+  /// once (what a vertical ray through the point can hit), highest point first (descending z).
+  /// Empty outside the grid.
   std::span<const std::uint32_t> column(float x, float y) const;
 
   /// The closest point of the mesh to @p p among faces within @p maxDistance (none beyond).

@@ -31,18 +31,20 @@ struct SignedDistanceSample
   glm::vec3 normal{ 0.0f, 0.0f, 1.0f }; ///< unit, outward: the way out from the query point
 };
 
-/// A mesh closed by caps: the mesh's own faces first (same indices), then the caps' faces.
+/// A mesh closed by caps: the mesh's own faces first (in their order), then the caps' faces.
 struct CappedMesh
 {
-  TriangleMesh mesh;          ///< positions: the mesh's, then one centroid per capped loop
+  /// Positions: the mesh's, then one centroid per capped loop; faces refer to one vertex per
+  /// position (coincident vertices, as along a UV seam, are welded).
+  TriangleMesh mesh;
   std::size_t ownFaces = 0;   ///< faces [0, ownFaces) are the input's; the rest are caps
   std::size_t loops = 0;      ///< open border loops capped
 };
 
 /**
- * Closes every open border loop of @p mesh (edges used by one face) with a fan of triangles from
- * the loop's centroid, wound like the mesh (each border edge then has a face on both sides).
- * Vertices where several loops meet are walked loop by loop. A closed mesh comes back unchanged.
+ * Closes every open border loop of @p mesh (edges used by one face, once coincident vertices are
+ * welded) with a fan of triangles from the loop's centroid, wound like the mesh (each border
+ * edge then has a face on both sides). Vertices where several loops meet are walked loop by loop.
  */
 CappedMesh capOpenBorders(const TriangleMesh& mesh);
 
