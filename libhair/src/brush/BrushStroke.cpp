@@ -212,17 +212,33 @@ std::vector<TexelRect> applyStamp(Style& style,
     }
     const float w = strength * tw.weight;
     bool any = false;
+    glm::vec3 next(0.0f);
+    if (settings.kind == BrushKind::Comb)
+    {
+      // The comb adds: the stroke's speed sets how much a stamp adds towards its direction, so
+      // a slower stroke combs on more gently and never takes combing away. At most length 1.
+      const glm::vec3 value(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2));
+      next = value + w * target;
+      const float length = glm::length(next);
+      if (length > 1.0f)
+      {
+        next /= length;
+      }
+    }
     // The eraser moves density only; length and growth rate stay for the next placement.
     const int channels = settings.kind == BrushKind::Eraser ? 1 : 3;
     for (int c = 0; c < channels; ++c)
     {
       float& value = image.at(x, y, c);
       // Stored as the file will store it, so that saving and loading changes nothing.
-      const float next =
-        storableValue(value + w * (target[c] - value), image.encoding(), signedVector);
-      if (next != value)
+      const float stored = storableValue(settings.kind == BrushKind::Comb
+          ? next[c]
+          : value + w * (target[c] - value),
+        image.encoding(),
+        signedVector);
+      if (stored != value)
       {
-        value = next;
+        value = stored;
         any = true;
       }
     }

@@ -225,3 +225,51 @@ TEST(Brush, PaintedValuesAreWhatTheFileStores)
   EXPECT_EQ(comb, 2.0f * (code / 255.0f) - 1.0f);
   EXPECT_EQ(hair::storableValue(0.123456f, hair::PixelEncoding::Float, false), 0.123456f);
 }
+
+TEST(Brush, SlowCombStrokeAfterAFastOneNeverUncombs)
+{
+  Fixture f;
+  const hair::HairGrower grower(f.mesh, f.style);
+  const hair::SurfaceBrush brush(grower);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Comb;
+  settings.strength = 0.8f;
+  const hair::BrushFootprint fp = brush.footprint(128, 128, { -5.0f, 0.0f, 0.0f }, 0.6f, 0.0f);
+  ASSERT_FALSE(fp.empty());
+  const std::uint32_t t = fp.texels.front().texel;
+  const auto comb = [&]
+  {
+    const int x = static_cast<int>(t % 128);
+    const int y = static_cast<int>(t / 128);
+    return glm::vec3(f.style.comb.image.at(x, y, 0),
+      f.style.comb.image.at(x, y, 1),
+      f.style.comb.image.at(x, y, 2));
+  };
+  const glm::vec3 up(0.0f, 1.0f, 0.0f);
+  // Fast stamps comb the texel nearly all the way (the 0.98) ...
+  for (int i = 0; i < 6; ++i)
+  {
+    hair::applyStamp(f.style, settings, fp, up, 4.0f * settings.combReferenceSpeed);
+  }
+  const float combed = comb().y;
+  EXPECT_GT(combed, 0.97f);
+  EXPECT_LE(glm::length(comb()), 1.0f + 1e-2f);
+  // ... and six slow stamps the same way never take any of it back.
+  float before = combed;
+  for (int i = 0; i < 6; ++i)
+  {
+    hair::applyStamp(f.style, settings, fp, up, 0.05f * settings.combReferenceSpeed);
+    EXPECT_GE(comb().y, before) << "slow stamp " << i;
+    before = comb().y;
+  }
+  // A slow stamp adds a little, where the texel has room for it.
+  hair::Style fresh = f.style;
+  fresh.comb.image = hair::Image(128, 128, 3, 0.0f, hair::PixelEncoding::Float);
+  hair::applyStamp(fresh, settings, fp, up, 0.2f * settings.combReferenceSpeed);
+  const int x = static_cast<int>(t % 128);
+  const int y = static_cast<int>(t / 128);
+  EXPECT_NEAR(fresh.comb.image.at(x, y, 1), 0.8f * settings.combStrength * 0.2f, 1e-4f);
+  // The other way round, a fast stroke does turn the comb back: it still responds.
+  hair::applyStamp(f.style, settings, fp, -up, 4.0f * settings.combReferenceSpeed);
+  EXPECT_LT(comb().y, combed);
+}

@@ -45,9 +45,10 @@ struct BrushSettings
   float length = 0.5f;
   float growthRate = 0.0f;
   glm::vec3 colour{ 0.25f, 0.17f, 0.1f }; ///< colour brush, display RGB 0..1
-  float combStrength = 0.6f;              ///< comb brush: magnitude at the reference cursor speed
-  /// Cursor speed (object-space units per second) at which the comb writes combStrength;
-  /// slower strokes comb less, faster ones more (up to a comb vector of length 1).
+  float combStrength = 0.6f; ///< comb brush: what a stamp adds at the reference cursor speed
+  /// Cursor speed (object-space units per second) at which a comb stamp adds combStrength;
+  /// slower strokes add less, faster ones more. Stamps add up, to a comb vector of length 1 at
+  /// most: a slow stroke never takes away what a fast one combed.
   float combReferenceSpeed = 10.0f;
 };
 
@@ -99,7 +100,8 @@ float storableValue(float value, PixelEncoding encoding, bool signedVector);
 /**
  * Applies one stamp of @p settings over @p footprint to its map of @p style. @p combDirection
  * (unit, tangent to the surface; comb brush only) and @p cursorSpeed (object units per second)
- * give the comb's target vector: direction × min(1, combStrength × speed / reference speed).
+ * give what a comb stamp adds, times strength and falloff: direction × min(1, combStrength ×
+ * speed / reference speed); the texel's comb vector is then cut to length 1 if longer.
  * @return the rects of texels that changed, in the painted map's texels (for regrowth).
  */
 std::vector<TexelRect> applyStamp(Style& style,
