@@ -404,6 +404,198 @@ void orientOutward(Mesh& mesh, MeshPreparationReport& report)
   }
   mesh.remove_property_map(componentMap);
 }
+/**
+ * The fast path, for the common clean file (a scanned bunny): no duplicate points, every edge
+ * shared by exactly two faces in opposite directions (closed, consistently oriented), every
+ * vertex's faces one fan. Then there is nothing to repair, orient consistently or fill, and
+ * CGAL's halfedge mesh is not needed: each component is turned outward by the sign of its
+ * volume (exact for a closed surface) and the faces are kept as they are. False, with @p out
+ * untouched, when any condition fails (CGAL's path then handles the file).
+ */
+bool prepareClosedMesh(const PolygonSoup& soup,
+  const std::vector<Triangle>& triangles,
+  const MeshPreparationOptions& options,
+  TriangleMesh& out,
+  MeshPreparationReport& report)
+{
+  if (!soup.uvs.empty() || options.remeshEdgeLength > 0.0)
+  {
+    return false;
+  }
+  const std::size_t nv = soup.positions.size();
+  // No two vertices at one position (CGAL's repair would merge them).
+  std::vector<std::uint32_t> order(nv);
+  for (std::uint32_t i = 0; i < nv; ++i)
+  {
+    order[i] = i;
+  }
+  const auto byPosition = [&](std::uint32_t a, std::uint32_t b)
+  {
+    const glm::vec3& p = soup.positions[a];
+    const glm::vec3& q = soup.positions[b];
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.z < q.z)));
+  };
+  std::sort(order.begin(), order.end(), byPosition);
+  for (std::size_t k = 1; k < nv; ++k)
+  {
+    if (soup.positions[order[k]] == soup.positions[order[k - 1]])
+    {
+      return false;
+    }
+  }
+  // Directed edges e = 3 f + k, from corner k of face f to the next: each used once, each with
+  // its twin (the same edge the other way), found by sorting both ways and merging.
+  const std::size_t ne = triangles.size() * 3;
+  const auto from = [&](std::size_t e) { return triangles[e / 3][e % 3]; };
+  const auto to = [&](std::size_t e) { return triangles[e / 3][(e % 3 + 1) % 3]; };
+  const auto key = [](std::uint32_t a, std::uint32_t b)
+  { return (static_cast<std::uint64_t>(a) << 32) | b; };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> forward(ne);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> backward(ne);
+  for (std::size_t e = 0; e < ne; ++e)
+  {
+    forward[e] = { key(from(e), to(e)), static_cast<std::uint32_t>(e) };
+    backward[e] = { key(to(e), from(e)), static_cast<std::uint32_t>(e) };
+  }
+  std::sort(forward.begin(), forward.end());
+  std::sort(backward.begin(), backward.end());
+  std::vector<std::uint32_t> twin(ne);
+  for (std::size_t i = 0; i < ne; ++i)
+  {
+    if (forward[i].first != backward[i].first || (i > 0 && forward[i].first == forward[i - 1].first))
+    {
+      // An edge used twice the same way (inconsistent or non-manifold), or one without its twin
+      // (a border, a face turned the other way): then the sorted lists differ somewhere.
+      return false;
+    }
+    twin[backward[i].second] = forward[i].second;
+  }
+  // Each vertex's faces form one fan: turning around it across twin edges meets them all.
+  std::vector<std::uint32_t> incident(nv, 0);
+  for (const Triangle& t : triangles)
+  {
+    for (const std::uint32_t v : t)
+    {
+      ++incident[v];
+    }
+  }
+  std::vector<char> walked(nv, 0);
+  for (std::size_t e0 = 0; e0 < ne; ++e0)
+  {
+    const std::uint32_t v = from(e0);
+    if (walked[v])
+    {
+      continue;
+    }
+    walked[v] = 1;
+    std::uint32_t count = 0;
+    std::size_t e = e0;
+    do
+    {
+      // e leaves v; its twin arrives at v, and the edge after the twin leaves v again.
+      const std::size_t t = twin[e];
+      e = 3 * (t / 3) + (t % 3 + 1) % 3;
+      ++count;
+    } while (e != e0 && count <= incident[v]);
+    if (count != incident[v])
+    {
+      return false; // several fans meet at v (CGAL's orientation would split it)
+    }
+  }
+  // Components by union-find across edges; each turned outward by the sign of its volume.
+  std::vector<std::uint32_t> parent(triangles.size());
+  for (std::uint32_t f = 0; f < parent.size(); ++f)
+  {
+    parent[f] = f;
+  }
+  const auto root = [&](std::uint32_t f)
+  {
+    while (parent[f] != f)
+    {
+      parent[f] = parent[parent[f]];
+      f = parent[f];
+    }
+    return f;
+  };
+  for (std::size_t e = 0; e < ne; ++e)
+  {
+    parent[root(static_cast<std::uint32_t>(e / 3))] = root(twin[e] / 3);
+  }
+  std::vector<double> volume(triangles.size(), 0.0);
+  for (std::uint32_t f = 0; f < triangles.size(); ++f)
+  {
+    const glm::dvec3 a(soup.positions[triangles[f][0]]);
+    const glm::dvec3 b(soup.positions[triangles[f][1]]);
+    const glm::dvec3 c(soup.positions[triangles[f][2]]);
+    volume[root(f)] += glm::dot(a, glm::cross(b, c)); // six times the signed volume
+  }
+  std::size_t components = 0;
+  for (std::uint32_t f = 0; f < triangles.size(); ++f)
+  {
+    components += root(f) == f ? 1 : 0;
+  }
+  report.components = components;
+  // Export: the vertices faces use, in their order, and the faces, turned where needed.
+  std::vector<std::uint32_t> index(nv, std::numeric_limits<std::uint32_t>::max());
+  std::vector<char> usedVertex(nv, 0);
+  for (const Triangle& t : triangles)
+  {
+    for (const std::uint32_t v : t)
+    {
+      usedVertex[v] = 1;
+    }
+  }
+  out = TriangleMesh{};
+  for (std::uint32_t v = 0; v < nv; ++v)
+  {
+    if (usedVertex[v])
+    {
+      index[v] = static_cast<std::uint32_t>(out.positions.size());
+      out.positions.push_back(soup.positions[v]);
+    }
+  }
+  out.faces.reserve(triangles.size());
+  for (std::uint32_t f = 0; f < triangles.size(); ++f)
+  {
+    const Triangle& t = triangles[f];
+    const bool flip = options.orientOutward && volume[root(f)] < 0.0;
+    report.flipped = report.flipped || flip;
+    out.faces.push_back(flip ? Triangle{ index[t[0]], index[t[2]], index[t[1]] }
+                             : Triangle{ index[t[0]], index[t[1]], index[t[2]] });
+  }
+  out.normals = computeVertexNormals(out);
+  if (soup.normals.size() == nv)
+  {
+    // The file's normals, where they agree with the outward faces (as the CGAL path keeps them).
+    std::vector<glm::vec3> normals;
+    std::size_t agreeing = 0;
+    bool usable = true;
+    for (std::uint32_t v = 0; v < nv && usable; ++v)
+    {
+      if (!usedVertex[v])
+      {
+        continue;
+      }
+      const float length = glm::length(soup.normals[v]);
+      usable = std::isfinite(length) && length > 0.0f;
+      if (usable)
+      {
+        normals.push_back(soup.normals[v] / length);
+        agreeing += glm::dot(normals.back(), out.normals[normals.size() - 1]) > 0.0f ? 1 : 0;
+      }
+    }
+    if (usable && 10 * agreeing >= 9 * normals.size())
+    {
+      out.normals = std::move(normals);
+    }
+    else
+    {
+      report.warnings.emplace_back("the file's normals are unusable (zero, non-finite or against "
+                                   "the outward faces): computed from the faces instead");
+    }
+  }
+  return true;
+}
 } // namespace
 
 TriangleMesh prepareMesh(const PolygonSoup& soup,
@@ -456,6 +648,20 @@ TriangleMesh prepareMesh(const PolygonSoup& soup,
   {
     throw Error(
       source + ": no faces (all " + std::to_string(soup.polygons.size()) + " are degenerate)");
+  }
+
+  {
+    TriangleMesh closed;
+    tell(options, "checking " + plural(triangles.size(), "triangle") + " for a closed surface");
+    if (prepareClosedMesh(soup, triangles, options, closed, report))
+    {
+      validateMesh(closed, source);
+      if (reportOut)
+      {
+        *reportOut = std::move(report);
+      }
+      return closed;
+    }
   }
 
   Mesh mesh;
