@@ -16,14 +16,32 @@
 
 namespace follicle
 {
-std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
-  const hair::Style& style)
+SessionSurface SessionSurface::share() const
 {
+  SessionSurface copy;
+  copy.parametric = parametric;
+  copy.mesh = mesh;
+  copy.description = description;
+  copy.collision = collision;
+  return copy;
+}
+
+std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style)
+{
+  const hair::SurfaceCollisionParameters& c = style.collision;
+  if (c.enabled && (!surface.collision || !surface.collision->serves(c.offset)))
+  {
+    hair::CollisionSurfaceOptions options;
+    options.offset = c.offset;
+    surface.collision = surface.parametric
+      ? hair::CollisionSurface::fromSurface(*surface.parametric, options)
+      : hair::CollisionSurface::fromMesh(surface.mesh, options);
+  }
   if (surface.parametric)
   {
-    return std::make_unique<hair::HairGrower>(*surface.parametric, style);
+    return std::make_unique<hair::HairGrower>(*surface.parametric, style, surface.collision);
   }
-  return std::make_unique<hair::HairGrower>(surface.mesh, style);
+  return std::make_unique<hair::HairGrower>(surface.mesh, style, surface.collision);
 }
 
 SessionSurface loadMeshSurface(const std::string& path)

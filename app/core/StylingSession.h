@@ -24,12 +24,18 @@
 
 namespace follicle
 {
-/// The surface a session grows on: a prepared mesh, or a parametric surface.
+/// The surface a session grows on: a prepared mesh, or a parametric surface, and what strands
+/// collide with on it, built once (with the first style that asks for surface collision) and
+/// kept while styles change.
 struct SessionSurface
 {
-  std::unique_ptr<hair::ParametricSurface> parametric; ///< null for a mesh
-  hair::TriangleMesh mesh;                             ///< the prepared mesh (empty if parametric)
-  std::string description;                             ///< file path or surface name
+  std::shared_ptr<const hair::ParametricSurface> parametric; ///< null for a mesh
+  hair::TriangleMesh mesh;    ///< the prepared mesh (empty if parametric)
+  std::string description;    ///< file path or surface name
+  std::shared_ptr<const hair::CollisionSurface> collision; ///< null until a style needs it
+
+  /// The same surface, sharing the parametric surface and the collision surface (not rebuilt).
+  SessionSurface share() const;
 };
 
 /// A point where the ray through the cursor met the surface (object space).
@@ -152,9 +158,10 @@ private:
   int threads_ = 0;
 };
 
-/// A grower for @p style on @p surface (both must outlive it).
-std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
-  const hair::Style& style);
+/// A grower for @p style on @p surface (both must outlive it). Builds the surface's collision
+/// surface when the style asks for surface collision and it has none that serves the style's
+/// clearance yet, and keeps it in @p surface for the next style.
+std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style);
 /// Reads and prepares a mesh file (OBJ, PLY, STL, VTP, OFF).
 SessionSurface loadMeshSurface(const std::string& path);
 /// The isosurface at @p iso of the scalar volume in @p path (.vti, .mha, .vts), prepared as a

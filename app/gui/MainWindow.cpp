@@ -95,6 +95,15 @@ QAction* addEntry(QMenu* menu,
   return action;
 }
 
+/// What MainWindow remembers of a request's surface: a mesh path, "surface:NAME" or
+/// "volume:ISO@PATH" (surfaceRequest reads it back).
+QString surfaceKey(const OpenRequest& request)
+{
+  return !request.volume.isEmpty()
+    ? QString("volume:%1@%2").arg(request.iso, 0, 'g', 9).arg(request.volume)
+    : (request.mesh.isEmpty() ? "surface:" + request.surface : request.mesh);
+}
+
 /// The surface part of an OpenRequest from what MainWindow remembers of it: a mesh path,
 /// "surface:NAME" or "volume:ISO@PATH".
 OpenRequest surfaceRequest(const QString& remembered)
@@ -130,15 +139,22 @@ struct LoadResult
 };
 
 /// Loads and grows off the GUI thread, tile batch by tile batch, so it reports and cancels.
+/// @p same: the session's surface when the request names it again (a style opened on it), shared
+/// rather than read, prepared and given a distance field again.
 std::shared_ptr<LoadResult> loadAndGrow(const OpenRequest& request,
   const std::shared_ptr<std::atomic<int>>& progress,
   const std::shared_ptr<std::atomic<bool>>& cancel,
-  int threads)
+  int threads,
+  const std::shared_ptr<SessionSurface>& same)
 {
   auto result = std::make_shared<LoadResult>();
   try
   {
-    if (!request.volume.isEmpty())
+    if (same)
+    {
+      result->surface = same->share();
+    }
+    else if (!request.volume.isEmpty())
     {
       result->surface = loadVolumeSurface(request.volume.toStdString(), request.iso);
     }
@@ -691,9 +707,7 @@ void MainWindow::open(const OpenRequest& request, const std::function<void(bool)
         session_.setStylePath(request.style.isEmpty()
             ? std::filesystem::path()
             : std::filesystem::path(request.style.toStdString()));
-        meshPath_ = !request.volume.isEmpty()
-          ? QString("volume:%1@%2").arg(request.iso, 0, 'g', 9).arg(request.volume)
-          : (request.mesh.isEmpty() ? "surface:" + request.surface : request.mesh);
+        meshPath_ = surfaceKey(request);
         if (!request.mesh.isEmpty())
         {
           addRecent(request.mesh);
@@ -710,8 +724,13 @@ void MainWindow::open(const OpenRequest& request, const std::function<void(bool)
         done(ok);
       }
     });
-  watcher->setFuture(QtConcurrent::run([request, progress, cancel, threads]
-    { return loadAndGrow(request, progress, cancel, threads); }));
+  std::shared_ptr<SessionSurface> same;
+  if (session_.ready() && surfaceKey(request) == meshPath_)
+  {
+    same = std::make_shared<SessionSurface>(session_.surface().share());
+  }
+  watcher->setFuture(QtConcurrent::run([request, progress, cancel, threads, same]
+    { return loadAndGrow(request, progress, cancel, threads, same); }));
 }
 
 bool MainWindow::openAndWait(const OpenRequest& request)

@@ -104,8 +104,7 @@ void StatisticsPanel::refresh(const StylingSession& session)
             "<tr><td>nodes</td><td align=right>%3</td></tr>"
             "<tr><td>expected by the maps</td><td align=right>%4</td></tr>"
             "<tr><td>length min / mean / max</td><td align=right>%5 / %6 / %7</td></tr>"
-            "<tr><td>root angle mean</td><td align=right>%8°</td></tr>"
-            "<tr><td>nodes inside the volume</td><td align=right>%9</td></tr>")
+            "<tr><td>root angle mean</td><td align=right>%8°</td></tr>")
       .arg(count(s.strands),
         count(s.singleStrands),
         count(s.nodes),
@@ -113,8 +112,12 @@ void StatisticsPanel::refresh(const StylingSession& session)
       .arg(s.length.min, 0, 'f', 2)
       .arg(s.length.mean, 0, 'f', 2)
       .arg(s.length.max, 0, 'f', 2)
-      .arg(s.rootAngle.mean, 0, 'f', 1)
-      .arg(count(s.penetratingNodes));
+      .arg(s.rootAngle.mean, 0, 'f', 1);
+  // Counted by exact tests, not by the field collision uses: what is really inside.
+  text += QString("<tr><td>nodes inside the surface</td><td align=right>%1</td></tr>"
+                  "<tr><td>nodes inside the volume</td><td align=right>%2</td></tr>"
+                  "<tr><td>penetrating nodes</td><td align=right>%3</td></tr>")
+            .arg(count(s.insideSurfaceNodes), count(s.insideVolumeNodes), count(s.penetratingNodes));
   if (s.density.blocks > 0)
   {
     text += QString("<tr><td>density achieved / requested</td><td align=right>%1 / %2</td></tr>"

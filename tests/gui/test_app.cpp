@@ -10,6 +10,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QSignalSpy>
@@ -442,6 +443,33 @@ private slots:
     panel->refresh(window_->session());
     QCOMPARE(panel->statistics().strands, window_->session().groom().strandCount());
     QVERIFY(panel->statistics().strands < before);
+    // The panel shows what is inside the surface and the volume, counted exactly: the full
+    // beard with surface collision has nothing inside its head.
+    const auto* numbers = panel->findChild<QLabel*>("statistics-numbers");
+    QVERIFY(numbers != nullptr);
+    QVERIFY(numbers->text().contains("nodes inside the surface"));
+    QVERIFY(numbers->text().contains("nodes inside the volume"));
+    QVERIFY(numbers->text().contains("penetrating nodes"));
+    QCOMPARE(panel->statistics().insideSurfaceNodes, std::size_t{ 0 });
+    QCOMPARE(panel->statistics().penetratingNodes, std::size_t{ 0 });
+    QVERIFY(window_->session().grower().collisionSurface() != nullptr);
+  }
+
+  void styleChangeKeepsTheSurfaceAndItsDistanceField()
+  {
+    open(kBeard);
+    const auto collision = window_->session().grower().collisionSurface();
+    QVERIFY(collision != nullptr);
+    // Another style on the same head: neither prepared nor given a distance field again.
+    QVERIFY(window_->openAndWait(
+      headWith(QStringLiteral(FOLLICLE_DATA_DIR "/styles/swept-beard/style.json"))));
+    QCOMPARE(window_->session().grower().collisionSurface().get(), collision.get());
+    QCOMPARE(window_->session().surface().collision.get(), collision.get());
+    // A new style and a rebuilt grower (a mapping change) keep it too.
+    window_->session().setStyle(hair::makeEmptyStyle(64));
+    QCOMPARE(window_->session().grower().collisionSurface().get(), collision.get());
+    window_->session().rebuild();
+    QCOMPARE(window_->session().grower().collisionSurface().get(), collision.get());
   }
 
   void heatMapViewShowsDistortion()
