@@ -31,6 +31,10 @@ LoadOutcome endedWithout(LoadStatus status, std::string error = {})
 
 SessionSurface loadSurface(const LoadRequest& request)
 {
+  if (request.sameSurface && request.sameSurface->source == request.surfaceKey())
+  {
+    return request.sameSurface->share();
+  }
   SessionSurface surface;
   if (!request.volume.empty())
   {

@@ -29,6 +29,10 @@ struct LoadRequest
   std::string mesh;
   std::string surface; ///< a parametric surface's name
   std::string style;
+  /// The session's surface when the request names it again (a style opened on it): shared, not
+  /// read, prepared and given a distance field again. Ignored when its source is not this
+  /// request's surfaceKey().
+  std::shared_ptr<const SessionSurface> sameSurface;
 
   /// The surface as one string (recovery files, reopening): the mesh path, "surface:NAME" or
   /// "volume:ISO@PATH"; what SessionSurface::source holds after a load.

@@ -16,16 +16,38 @@
 
 namespace follicle
 {
+SessionSurface SessionSurface::share() const
+{
+  SessionSurface copy;
+  copy.parametric = parametric;
+  copy.mesh = mesh;
+  copy.description = description;
+  copy.source = source;
+  copy.atlas = atlas;
+  copy.collision = collision;
+  return copy;
+}
+
 std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
   const hair::Style& style)
 {
   return surface.parametric
-    ? std::make_unique<hair::HairGrower>(*surface.parametric, style, surface.atlas)
-    : std::make_unique<hair::HairGrower>(surface.mesh, style, surface.atlas);
+    ? std::make_unique<hair::HairGrower>(
+        *surface.parametric, style, surface.atlas, surface.collision)
+    : std::make_unique<hair::HairGrower>(surface.mesh, style, surface.atlas, surface.collision);
 }
 
 std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style)
 {
+  const hair::SurfaceCollisionParameters& c = style.collision;
+  if (c.enabled && (!surface.collision || !surface.collision->serves(c.offset)))
+  {
+    hair::CollisionSurfaceOptions options;
+    options.offset = c.offset;
+    surface.collision = surface.parametric
+      ? hair::CollisionSurface::fromSurface(*surface.parametric, options)
+      : hair::CollisionSurface::fromMesh(surface.mesh, options);
+  }
   auto grower = makeGrower(static_cast<const SessionSurface&>(surface), style);
   if (grower->atlas())
   {

@@ -24,16 +24,23 @@
 
 namespace follicle
 {
-/// The surface a session grows on: a prepared mesh, or a parametric surface.
+/// The surface a session grows on: a prepared mesh, or a parametric surface, and what strands
+/// collide with on it, built once (with the first style that asks for surface collision) and
+/// kept while styles change.
 struct SessionSurface
 {
-  std::unique_ptr<hair::ParametricSurface> parametric; ///< null for a mesh
-  hair::TriangleMesh mesh;                             ///< the prepared mesh (empty if parametric)
-  std::string description;                             ///< file path or surface name
+  std::shared_ptr<const hair::ParametricSurface> parametric; ///< null for a mesh
+  hair::TriangleMesh mesh;    ///< the prepared mesh (empty if parametric)
+  std::string description;    ///< file path or surface name
   std::string source; ///< what it was opened from, as LoadRequest::surfaceKey() writes it
   /// The last atlas made for this surface, so that a style switched back to it, or a parameter
   /// edit that rebuilds the grower, does not make it again (makeGrower keeps it).
   std::shared_ptr<const hair::Atlas> atlas;
+  std::shared_ptr<const hair::CollisionSurface> collision; ///< null until a style needs it
+
+  /// The same surface, sharing the parametric surface, the atlas and the collision surface (not
+  /// rebuilt).
+  SessionSurface share() const;
 };
 
 /// A point where the ray through the cursor met the surface (object space).
@@ -159,10 +166,13 @@ private:
 /**
  * A grower for @p style on @p surface (both must outlive it). With the atlas mapping it grows on
  * the surface's cached atlas when that was made with the style's parameters (else on the style's,
- * else on a new one), and leaves the atlas it grew on in the surface's cache.
+ * else on a new one), and leaves the atlas it grew on in the surface's cache. Builds the
+ * surface's collision surface when the style asks for surface collision and it has none that
+ * serves the style's clearance yet, and keeps it in @p surface for the next style.
  */
 std::unique_ptr<hair::HairGrower> makeGrower(SessionSurface& surface, const hair::Style& style);
-/// The same without caching: the surface's cached atlas is used if it fits, never replaced.
+/// The same without caching: the surface's cached atlas and collision surface are used if they
+/// fit, never replaced.
 std::unique_ptr<hair::HairGrower> makeGrower(const SessionSurface& surface,
   const hair::Style& style);
 /// Reads and prepares a mesh file (OBJ, PLY, STL, VTP, OFF).

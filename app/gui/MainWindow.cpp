@@ -216,8 +216,15 @@ void MainWindow::afterChange()
 
 // --- Loading -------------------------------------------------------------------------------
 
-void MainWindow::open(const LoadRequest& request, const std::function<void(LoadStatus)>& done)
+void MainWindow::open(const LoadRequest& asked, const std::function<void(LoadStatus)>& done)
 {
+  LoadRequest request = asked;
+  // A style opened on the session's own surface shares it (and its distance field and atlas)
+  // rather than reading, preparing and measuring it again.
+  if (session_.ready() && session_.surface().source == request.surfaceKey())
+  {
+    request.sameSurface = std::make_shared<const SessionSurface>(session_.surface().share());
+  }
   if (!loader_->start(request, options_.threads))
   {
     if (done)

@@ -1,10 +1,13 @@
 #include "hair/growth/Cantilever.h"
 
+#include "hair/surface/CollisionSurface.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace hair
@@ -48,13 +51,195 @@ struct Collider
     const glm::vec3 q = toUnit * (p - centre);
     return glm::dot(q, q);
   }
+  /// level() spelt out, the same arithmetic, for the vectorised passes over lanes.
+  float levelOf(float x, float y, float z) const
+  {
+    const float rx = x - centre.x;
+    const float ry = y - centre.y;
+    const float rz = z - centre.z;
+    const float qx = toUnit[0][0] * rx + toUnit[1][0] * ry + toUnit[2][0] * rz;
+    const float qy = toUnit[0][1] * rx + toUnit[1][1] * ry + toUnit[2][1] * rz;
+    const float qz = toUnit[0][2] * rx + toUnit[1][2] * ry + toUnit[2][2] * rz;
+    return qx * qx + qy * qy + qz * qz;
+  }
 };
 } // namespace
 
-float collisionLevel(const BoundingVolume& volume, const glm::vec3& root)
+std::size_t nodesInsideVolume(const BoundingVolume& volume,
+  const glm::vec3* nodes,
+  std::size_t count,
+  float slack)
 {
-  return std::min(1.0f, volume.level(root));
+  std::size_t inside = 0;
+  bool applies = count > 0 && volume.level(nodes[0]) >= kRootOnVolume;
+  for (std::size_t i = 1; i < count; ++i)
+  {
+    const float level = volume.level(nodes[i]);
+    inside += applies && level < 1.0f - slack ? 1 : 0;
+    applies = applies || level >= 1.0f;
+  }
+  return inside;
 }
+
+namespace
+{
+/// The first sample inside the surface along the segment (previous, q], at most 1.5 voxels
+/// apart, or -1: a part thinner than the segment (an ear) lies across it.
+int firstInside(const DistanceFieldView& f, const glm::vec3& previous, const glm::vec3& q, int pieces)
+{
+  for (int k = 1; k < pieces; ++k)
+  {
+    const glm::vec3 x =
+      previous + (static_cast<float>(k) / static_cast<float>(pieces)) * (q - previous);
+    if (sampleDistanceField(f, x.x, x.y, x.z) < 0.0f)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
+
+/**
+ * A lower bound of the surface's distance at @p q from the grid alone: a grid point c holds the
+ * exact distance d(c) (clamped to the band: never more), and the distance is 1-Lipschitz, so
+ * d(q) ≥ d(c) - |q - c|. Grid points along the way out @p n give nearly d(q) where the surface is
+ * smooth: what settles most nodes too near it for the interpolation's error bound.
+ */
+float lipschitzBound(const DistanceFieldView& f, const glm::vec3& q, const glm::vec3& n)
+{
+  float best = -std::numeric_limits<float>::max();
+  for (const float reach : { 0.75f, 1.25f })
+  {
+    const glm::vec3 g = (q + reach * f.voxel * n - f.origin) * f.inverseVoxel;
+    const int x = static_cast<int>(std::lround(g.x));
+    const int y = static_cast<int>(std::lround(g.y));
+    const int z = static_cast<int>(std::lround(g.z));
+    if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz)
+    {
+      continue;
+    }
+    const glm::vec3 c = f.origin +
+      f.voxel * glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+    const float value = f.values[(z * f.ny + y) * f.nx + x];
+    // A little below the bound: the grid point's position is rounded, so is |q - c|.
+    best = std::max(best, value - glm::length(q - c) * (1.0f + 1e-5f) - 1e-6f * f.voxel);
+  }
+  return best;
+}
+
+glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
+{
+  const float length = glm::length(v);
+  return length > 1e-12f ? v / length : fallback;
+}
+
+/**
+ * The rare path of surface collision, one node: @p q, a segment @p step from @p previous, ends
+ * at least @p target from the surface, keeping the segment's length. The field settles a node
+ * whose value is at least its error bound @p certain beyond zero; nearer, the exact surface does
+ * (the first nodes of a strand that leaves the skin at a low angle). Turns a segment that would
+ * cross a thin part along it first. Returns whether q moved.
+ */
+bool settleOnSurface(const SurfaceCollider& c,
+  const glm::vec3& previous,
+  float step,
+  float target,
+  float certain,
+  bool checkCrossing,
+  glm::vec3& q,
+  CollisionCounts& counts)
+{
+  const DistanceFieldView& f = c.field;
+  const auto phi = [&f](const glm::vec3& x) { return sampleDistanceField(f, x.x, x.y, x.z); };
+  const glm::vec3 original = q;
+  const glm::vec3 away = unitOr(distanceFieldGradient(f, previous), glm::vec3(0.0f, 0.0f, 1.0f));
+  if (checkCrossing)
+  {
+    const int pieces = std::min(16, static_cast<int>(std::ceil(step / (1.5f * f.voxel))));
+    int entry = firstInside(f, previous, q, pieces);
+    for (int round = 0; entry > 0 && round < 4; ++round)
+    {
+      // Turned into the tangent plane where it would enter the part, then further away from
+      // the surface at the node before: it drapes over the part instead of passing through.
+      const glm::vec3 before =
+        previous + (static_cast<float>(entry - 1) / static_cast<float>(pieces)) * (q - previous);
+      const glm::vec3 n = unitOr(distanceFieldGradient(f, before), away);
+      glm::vec3 d = q - previous;
+      const float into = glm::dot(d, n);
+      if (into < 0.0f)
+      {
+        d -= into * n;
+      }
+      d = unitOr(d, away) + static_cast<float>(round) * 0.5f * away;
+      q = previous + step * unitOr(d, away);
+      entry = firstInside(f, previous, q, pieces);
+      ++counts.draped;
+    }
+    if (entry > 0)
+    {
+      q = previous + step * away;
+    }
+  }
+  const float sure = std::max(target, certain);
+  bool settled = false;
+  for (int round = 0; round < 5 && !settled; ++round)
+  {
+    const float value = phi(q);
+    if (value >= sure)
+    {
+      settled = true;
+      break;
+    }
+    glm::vec3 out(0.0f);
+    const glm::vec3 g = distanceFieldGradient(f, q);
+    const float slope = glm::length(g);
+    if (value >= target && slope > 0.0f && lipschitzBound(f, q, g / slope) >= target)
+    {
+      settled = true;
+      break;
+    }
+    if (value >= target || !(slope > 0.25f && value > -0.999f * f.bandInside))
+    {
+      // Too near for the field to tell, or deep inside where it is flat: the exact surface.
+      const SignedDistanceSample s = c.exact->exact(q, std::abs(value) + certain);
+      ++counts.exact;
+      if (s.distance >= target)
+      {
+        settled = true;
+        break;
+      }
+      out = s.closest + (target + 0.01f * f.voxel) * s.normal;
+    }
+    else
+    {
+      // Newton along the gradient, a little past the target so rounding does not leave it short.
+      out = q + ((target - value) / slope + 0.01f * f.voxel) * (g / slope);
+    }
+    q = previous + step * unitOr(out - previous, away);
+  }
+  if (!settled)
+  {
+    const glm::vec3 straight = previous + step * away;
+    if (phi(straight) >= phi(q))
+    {
+      q = straight;
+    }
+    if (phi(q) < certain)
+    {
+      const SignedDistanceSample s = c.exact->exact(q);
+      ++counts.exact;
+      if (s.distance < 0.0f)
+      {
+        q = s.closest + std::max(target, 0.01f * f.voxel) * s.normal; // out, at a cost
+        ++counts.lengthBroken;
+      }
+    }
+  }
+  const bool moved = q != original;
+  counts.pushed += moved ? 1 : 0;
+  return moved;
+}
+} // namespace
 
 namespace
 {
@@ -122,12 +307,20 @@ inline void bendLanes(const float* c, const float* s, const float* k, float* cOu
 }
 } // namespace
 
+void growCantileverStrands(std::span<const StrandSeed> seeds,
+  const CantileverParameters& parameters,
+  glm::vec3* nodes)
+{
+  growCantileverStrands(seeds, parameters, nodes, nullptr);
+}
+
 // One clone per instruction set, picked at load time: 8 lanes fill one AVX register. Neither
 // clone contracts to FMA (ISO C++ mode), so both give the same bits.
 __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   std::span<const StrandSeed> seeds,
   const CantileverParameters& parameters,
-  glm::vec3* nodes)
+  glm::vec3* nodes,
+  CollisionCounts* countsOut)
 {
   const int segments = std::max(1, parameters.segments);
   const std::size_t nodesPerStrand = static_cast<std::size_t>(segments) + 1;
@@ -137,6 +330,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     ? glm::normalize(parameters.gravityDirection)
     : glm::vec3(0.0f);
   const bool bends = bendScale > 0.0f && glm::length(g) > 0.0f;
+  CollisionCounts counts;
 
   Collider collider{};
   if (parameters.volume != nullptr)
@@ -146,6 +340,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       1.0f / v.radii.x, 0, 0, 0, 1.0f / v.radii.y, 0, 0, 0, 1.0f / v.radii.z);
     collider = { inverseRadii * glm::transpose(v.axes), v.centre, &v };
   }
+  const SurfaceCollider* surface =
+    parameters.surface != nullptr && parameters.surface->field.valid() ? parameters.surface
+                                                                       : nullptr;
+  const DistanceFieldView field = surface ? surface->field : DistanceFieldView{};
+  // A segment can cross the surface only if the field's values at its ends add up to less than
+  // its length (the distance is 1-Lipschitz); only segments longer than 1.5 voxels can hide a
+  // part the field resolves between their ends.
+  const float fieldError = 0.8660254f * field.voxel * 1.0001f;
+  const float crossingMinimum = 1.5f * field.voxel;
 
   // The moment integrals of each half segment are the same for every strand.
   std::vector<float> halfMoments(2 * static_cast<std::size_t>(segments));
@@ -168,9 +371,10 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     alignas(32) float sHalf[kLanes];
     alignas(32) float bendCube[kLanes]; // w / EI × L³
     alignas(32) float step[kLanes];
-    alignas(32) float target[kLanes];
+    alignas(32) float armed[kLanes]; // 1: the volume applies to the lane (its strand left it)
     alignas(32) float kHalf[kLanes];
     alignas(32) float kFull[kLanes];
+    alignas(32) float phiBefore[kLanes]; // the field at each lane's previous node
     const auto setDirection = [&](int l, const glm::vec3& d)
     {
       const PlanarDirection planar = decompose(d, g, bends);
@@ -190,7 +394,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       setDirection(l, seed.direction);
       bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
-      target[l] = collider.volume ? std::min(1.0f, collider.level(seed.root)) : 0.0f;
+      armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
+      phiBefore[l] = 0.0f; // roots lie on the surface
     }
     for (int l = 0; l < used; ++l)
     {
@@ -228,20 +433,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         p.y[l] += step[l] * (cHalf[l] * g.y + sHalf[l] * e.y[l]);
         p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
       }
+      const std::size_t previousNode = static_cast<std::size_t>(i);
       if (collider.volume)
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
         alignas(32) float inside[kLanes];
-        const glm::mat3& m = collider.toUnit;
         for (int l = 0; l < kLanes; ++l)
         {
-          const float rx = p.x[l] - collider.centre.x;
-          const float ry = p.y[l] - collider.centre.y;
-          const float rz = p.z[l] - collider.centre.z;
-          const float qx = m[0][0] * rx + m[1][0] * ry + m[2][0] * rz;
-          const float qy = m[0][1] * rx + m[1][1] * ry + m[2][1] * rz;
-          const float qz = m[0][2] * rx + m[1][2] * ry + m[2][2] * rz;
-          inside[l] = qx * qx + qy * qy + qz * qz < target[l] ? 1.0f : 0.0f;
+          const float level = collider.levelOf(p.x[l], p.y[l], p.z[l]);
+          inside[l] = armed[l] > 0.0f && level < 1.0f ? 1.0f : 0.0f;
         }
         float anyInside = 0.0f;
         for (const float laneInside : inside)
@@ -255,28 +455,99 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             continue;
           }
           const glm::vec3 next(p.x[l], p.y[l], p.z[l]);
-          if (collider.level(next) >= target[l])
+          if (collider.level(next) >= 1.0f)
           {
             continue;
           }
           // Pushed out along the volume's normal, then back to the segment's length; a few
           // rounds settle it, and a final push guarantees no node stays inside.
-          const glm::vec3 previous = nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand +
-            static_cast<std::size_t>(i)];
+          const glm::vec3 previous =
+            nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q = next;
-          for (int round = 0; round < 3 && collider.level(q) < target[l]; ++round)
+          for (int round = 0; round < 3 && collider.level(q) < 1.0f; ++round)
           {
-            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+            q = collider.volume->pushOut(q, 1.00001f);
             q = previous + step[l] * glm::normalize(q - previous);
           }
-          if (collider.level(q) < target[l])
+          if (collider.level(q) < 1.0f)
           {
-            q = collider.volume->pushOut(q, target[l] * 1.00001f);
+            q = collider.volume->pushOut(q, 1.00001f);
           }
           p.x[l] = q.x;
           p.y[l] = q.y;
           p.z[l] = q.z;
           setDirection(l, glm::normalize(q - previous)); // a new bending plane from here on
+        }
+      }
+      if (surface)
+      {
+        // The field at every lane in one vectorisable pass (gathers); a lane nearer the surface
+        // than its target, or whose segment could cross it, takes the rare path.
+        alignas(32) float phi[kLanes];
+        alignas(32) float target[kLanes];
+        alignas(32) float rare[kLanes];
+        const float k = static_cast<float>(i + 1);
+        for (int l = 0; l < kLanes; ++l)
+        {
+          phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
+          target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
+          // Settled by the field when at least its target and its error bound away.
+          const bool near = phi[l] < target[l] || phi[l] < fieldError;
+          const bool mayCross =
+            step[l] > crossingMinimum && phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
+          rare[l] = near || mayCross ? 1.0f : 0.0f;
+        }
+        float anyRare = 0.0f;
+        for (const float laneRare : rare)
+        {
+          anyRare += laneRare;
+        }
+        for (int l = 0; anyRare > 0.0f && l < used; ++l)
+        {
+          if (rare[l] == 0.0f)
+          {
+            continue;
+          }
+          const glm::vec3 previous =
+            nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
+          glm::vec3 q(p.x[l], p.y[l], p.z[l]);
+          const bool mayCross = step[l] > crossingMinimum &&
+            phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
+          bool moved =
+            settleOnSurface(*surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
+          // The surface pushed it into the volume: out of that, and off the surface again,
+          // until both hold (where the volume meets the skin, both push outwards).
+          for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;
+               ++round)
+          {
+            for (int volumeRound = 0; volumeRound < 3 && collider.level(q) < 1.0f; ++volumeRound)
+            {
+              q = collider.volume->pushOut(q, 1.00001f);
+              q = previous + step[l] * glm::normalize(q - previous);
+            }
+            settleOnSurface(*surface, previous, step[l], target[l], fieldError, true, q, counts);
+          }
+          if (moved)
+          {
+            p.x[l] = q.x;
+            p.y[l] = q.y;
+            p.z[l] = q.z;
+            setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
+            phi[l] = sampleDistanceField(field, q.x, q.y, q.z);
+          }
+        }
+        for (int l = 0; l < kLanes; ++l)
+        {
+          phiBefore[l] = phi[l];
+        }
+      }
+      if (collider.volume)
+      {
+        // Where the node ended (after both collisions): once out, the volume applies.
+        for (int l = 0; l < kLanes; ++l)
+        {
+          armed[l] = armed[l] > 0.0f || collider.levelOf(p.x[l], p.y[l], p.z[l]) >= 1.0f ? 1.0f
+                                                                                         : 0.0f;
         }
       }
       for (int l = 0; l < used; ++l)
@@ -285,6 +556,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           1] = glm::vec3(p.x[l], p.y[l], p.z[l]);
       }
     }
+  }
+  if (countsOut)
+  {
+    countsOut->pushed += counts.pushed;
+    countsOut->draped += counts.draped;
+    countsOut->exact += counts.exact;
+    countsOut->lengthBroken += counts.lengthBroken;
   }
 }
 } // namespace hair
