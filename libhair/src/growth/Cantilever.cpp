@@ -374,7 +374,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     alignas(32) float armed[kLanes]; // 1: the volume applies to the lane (its strand left it)
     alignas(32) float kHalf[kLanes];
     alignas(32) float kFull[kLanes];
-    alignas(32) float phiBefore[kLanes]; // the field at each lane's previous node
+    alignas(32) float clearBefore[kLanes]; // a lower bound of each lane's previous node's distance
     const auto setDirection = [&](int l, const glm::vec3& d)
     {
       const PlanarDirection planar = decompose(d, g, bends);
@@ -395,7 +395,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
-      phiBefore[l] = 0.0f; // roots lie on the surface
+      clearBefore[l] = 0.0f; // roots lie on the surface
     }
     for (int l = 0; l < used; ++l)
     {
@@ -484,18 +484,33 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         // The field at every lane in one vectorisable pass (gathers); a lane nearer the surface
         // than its target, or whose segment could cross it, takes the rare path.
         alignas(32) float phi[kLanes];
+        alignas(32) float clear[kLanes];
         alignas(32) float target[kLanes];
         alignas(32) float rare[kLanes];
+        alignas(32) float cross[kLanes];
         const float k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
           phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
+          // A lower bound of the distance to a thin part (an ear): the field's, beyond its band
+          // the far blocks', and the distance to the nearest block a thin part may lie in.
+          clear[l] = phi[l] - fieldError;
+          const float far = farBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
+          clear[l] = far > clear[l] ? far : clear[l];
+          const float thin = thinBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
+          clear[l] = thin > clear[l] ? thin : clear[l];
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
           // Settled by the field when at least its target and its error bound away.
           const bool near = phi[l] < target[l] || phi[l] < fieldError;
-          const bool mayCross =
-            step[l] > crossingMinimum && phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
-          rare[l] = near || mayCross ? 1.0f : 0.0f;
+          // The segment cannot cross a thin part when balls free of one around its ends cover it
+          // (a thicker part it cannot cross without a node landing inside).
+          const bool mayCross = step[l] > crossingMinimum && clearBefore[l] + clear[l] < step[l];
+          cross[l] = mayCross ? 1.0f : 0.0f;
+          rare[l] = near ? 1.0f : 0.0f;
+        }
+        for (int l = 0; l < kLanes; ++l)
+        {
+          rare[l] = rare[l] > 0.0f || cross[l] > 0.0f ? 1.0f : 0.0f;
         }
         float anyRare = 0.0f;
         for (const float laneRare : rare)
@@ -511,8 +526,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           const glm::vec3 previous =
             nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
-          const bool mayCross = step[l] > crossingMinimum &&
-            phiBefore[l] + phi[l] < step[l] + 2.0f * fieldError;
+          const bool mayCross = cross[l] > 0.0f;
           bool moved =
             settleOnSurface(*surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
@@ -534,11 +548,14 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             p.z[l] = q.z;
             setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
             phi[l] = sampleDistanceField(field, q.x, q.y, q.z);
+            clear[l] = std::max({ phi[l] - fieldError,
+              farBoundDistanceField(field, q.x, q.y, q.z),
+              thinBoundDistanceField(field, q.x, q.y, q.z) });
           }
         }
         for (int l = 0; l < kLanes; ++l)
         {
-          phiBefore[l] = phi[l];
+          clearBefore[l] = clear[l];
         }
       }
       if (collider.volume)

@@ -96,6 +96,193 @@ void DistanceField::allocate(const glm::vec3& lo,
   }
 }
 
+namespace
+{
+/// Chessboard rings of a block grid: breadth first over the 26 neighbours from the blocks whose
+/// ring is 0, through the blocks @p passable allows (all when null); the rest stay `unknown`.
+void chessboardRings(const std::array<int, 3>& dims,
+  std::vector<int>& rings,
+  const std::vector<char>* passable)
+{
+  const int unknown = std::numeric_limits<int>::max();
+  const auto index = [&](int x, int y, int z)
+  {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims[1]) +
+             static_cast<std::size_t>(y)) *
+      static_cast<std::size_t>(dims[0]) +
+      static_cast<std::size_t>(x);
+  };
+  std::vector<std::size_t> frontier;
+  for (std::size_t b = 0; b < rings.size(); ++b)
+  {
+    if (rings[b] == 0)
+    {
+      frontier.push_back(b);
+    }
+  }
+  for (int ring = 1; !frontier.empty(); ++ring)
+  {
+    std::vector<std::size_t> next;
+    for (const std::size_t b : frontier)
+    {
+      const int x = static_cast<int>(b % static_cast<std::size_t>(dims[0]));
+      const int y =
+        static_cast<int>((b / static_cast<std::size_t>(dims[0])) % static_cast<std::size_t>(dims[1]));
+      const int z =
+        static_cast<int>(b / (static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1])));
+      for (int dz = -1; dz <= 1; ++dz)
+      {
+        for (int dy = -1; dy <= 1; ++dy)
+        {
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            const int nx = x + dx;
+            const int ny = y + dy;
+            const int nz = z + dz;
+            if (nx < 0 || ny < 0 || nz < 0 || nx >= dims[0] || ny >= dims[1] || nz >= dims[2])
+            {
+              continue;
+            }
+            const std::size_t n = index(nx, ny, nz);
+            if (rings[n] == unknown && (passable == nullptr || (*passable)[n]))
+            {
+              rings[n] = ring;
+              next.push_back(n);
+            }
+          }
+        }
+      }
+    }
+    frontier = std::move(next);
+  }
+}
+} // namespace
+
+void DistanceField::buildFarBound()
+{
+  // Block (bx, by, bz) holds the grid points kFarBlock × (bx, by, bz) ... + kFarBlock (shared
+  // corners included, so every cell of the grid lies in one block). A block the band reaches (a
+  // value inside the band) may hold the surface; the others are at least k - 1 blocks from any
+  // surface point, k their chessboard distance in blocks to a block that may.
+  for (int a = 0; a < 3; ++a)
+  {
+    const auto u = static_cast<std::size_t>(a);
+    farDims_[u] = std::max(1, (dims_[u] - 1 + kFarBlock - 1) / kFarBlock);
+  }
+  const std::size_t blocks =
+    static_cast<std::size_t>(farDims_[0]) * static_cast<std::size_t>(farDims_[1]) *
+    static_cast<std::size_t>(farDims_[2]);
+  const int unknown = std::numeric_limits<int>::max();
+  const auto blockIndex = [&](int x, int y, int z)
+  {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(farDims_[1]) +
+             static_cast<std::size_t>(y)) *
+      static_cast<std::size_t>(farDims_[0]) +
+      static_cast<std::size_t>(x);
+  };
+  std::vector<int> rings(blocks, unknown);
+  std::vector<float> highest(blocks, -std::numeric_limits<float>::max());
+  for (int k = 0; k < dims_[2]; ++k)
+  {
+    const int z0 = std::max(0, (k - 1) / kFarBlock);
+    const int z1 = std::min(farDims_[2] - 1, k / kFarBlock);
+    for (int j = 0; j < dims_[1]; ++j)
+    {
+      const int y0 = std::max(0, (j - 1) / kFarBlock);
+      const int y1 = std::min(farDims_[1] - 1, j / kFarBlock);
+      for (int i = 0; i < dims_[0]; ++i)
+      {
+        const float v = at(i, j, k);
+        const bool band = v < bandOutside_ && v > -bandInside_;
+        // The point is a corner of the blocks around it.
+        for (int z = z0; z <= z1; ++z)
+        {
+          for (int y = y0; y <= y1; ++y)
+          {
+            for (int x = std::max(0, (i - 1) / kFarBlock); x <= std::min(farDims_[0] - 1, i / kFarBlock); ++x)
+            {
+              const std::size_t b = blockIndex(x, y, z);
+              highest[b] = std::max(highest[b], v);
+              rings[b] = band ? 0 : rings[b];
+            }
+          }
+        }
+      }
+    }
+  }
+  // The thin parts: blocks of the surface without a block two rings deep inside near them.
+  std::vector<char> deep(blocks, 0);
+  std::vector<int> depth(blocks, unknown);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    deep[b] = rings[b] != 0 && highest[b] <= -bandInside_ ? 1 : 0;
+    depth[b] = rings[b] == 0 ? 0 : unknown;
+  }
+  chessboardRings(farDims_, depth, &deep);
+  std::vector<int> thinRings(blocks, unknown);
+  thinBlocks_ = 0;
+  for (int z = 0; z < farDims_[2]; ++z)
+  {
+    for (int y = 0; y < farDims_[1]; ++y)
+    {
+      for (int x = 0; x < farDims_[0]; ++x)
+      {
+        if (rings[blockIndex(x, y, z)] != 0)
+        {
+          continue;
+        }
+        bool thick = false;
+        for (int dz = -2; dz <= 2 && !thick; ++dz)
+        {
+          for (int dy = -2; dy <= 2 && !thick; ++dy)
+          {
+            for (int dx = -2; dx <= 2 && !thick; ++dx)
+            {
+              const int nx = x + dx;
+              const int ny = y + dy;
+              const int nz = z + dz;
+              thick = nx >= 0 && ny >= 0 && nz >= 0 && nx < farDims_[0] && ny < farDims_[1] &&
+                nz < farDims_[2] && depth[blockIndex(nx, ny, nz)] != unknown &&
+                depth[blockIndex(nx, ny, nz)] >= 2;
+            }
+          }
+        }
+        if (!thick)
+        {
+          thinRings[blockIndex(x, y, z)] = 0;
+          ++thinBlocks_;
+        }
+      }
+    }
+  }
+  chessboardRings(farDims_, rings, nullptr);
+  chessboardRings(farDims_, thinRings, nullptr);
+  const float block = static_cast<float>(kFarBlock) * voxel_;
+  const auto bound = [&](int ring)
+  {
+    // No block to be near (an empty grid, no thin part): nothing is.
+    return ring == unknown ? std::numeric_limits<float>::max()
+                           : static_cast<float>(std::max(0, ring - 1)) * block;
+  };
+  far_.assign(blocks, 0.0f);
+  thin_.assign(blocks, 0.0f);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    far_[b] = bound(rings[b]);
+    thin_[b] = bound(thinRings[b]);
+  }
+}
+
+float DistanceField::thinBound(const glm::vec3& p) const
+{
+  return thin_.empty() ? 0.0f : thinBoundDistanceField(view(), p.x, p.y, p.z);
+}
+
+float DistanceField::farBound(const glm::vec3& p) const
+{
+  return far_.empty() ? 0.0f : farBoundDistanceField(view(), p.x, p.y, p.z);
+}
+
 DistanceFieldView DistanceField::view() const
 {
   DistanceFieldView v;
@@ -108,6 +295,12 @@ DistanceFieldView DistanceField::view() const
   v.inverseVoxel = 1.0f / voxel_;
   v.bandOutside = bandOutside_;
   v.bandInside = bandInside_;
+  v.far = far_.empty() ? nullptr : far_.data();
+  v.thin = thin_.empty() ? nullptr : thin_.data();
+  v.fx = farDims_[0];
+  v.fy = farDims_[1];
+  v.fz = farDims_[2];
+  v.inverseBlock = 1.0f / (static_cast<float>(kFarBlock) * voxel_);
   return v;
 }
 
@@ -463,6 +656,7 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
         }
       }
     });
+  field.buildFarBound();
   return field;
 }
 
@@ -504,6 +698,7 @@ DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
         }
       }
     });
+  field.buildFarBound();
   return field;
 }
 } // namespace hair

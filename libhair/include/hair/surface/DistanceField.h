@@ -35,8 +35,21 @@ struct DistanceFieldView
   float inverseVoxel = 1.0f;
   float bandOutside = 0.0f;
   float bandInside = 0.0f;
+  /// Beyond the band: per block of kFarBlock³ voxels, a lower bound of the distance of any of its
+  /// points to the surface (0 for blocks the band reaches).
+  const float* far = nullptr;
+  /// Per block, a lower bound of the distance of its points to any thin part of the body (one
+  /// a long segment could pass through with both ends outside).
+  const float* thin = nullptr;
+  int fx = 0;
+  int fy = 0;
+  int fz = 0;
+  float inverseBlock = 1.0f;
   bool valid() const { return values != nullptr; }
 };
+
+/// Voxels per side of the blocks of the far-field bound.
+inline constexpr int kFarBlock = 4;
 
 /// How fine and how wide the field is.
 struct DistanceFieldOptions
@@ -80,12 +93,34 @@ public:
   /// The value stored at grid point (i, j, k).
   float at(int i, int j, int k) const;
 
-  std::size_t memoryBytes() const { return values_.capacity() * sizeof(float); }
+  /// A lower bound of the unsigned distance to the surface at @p p, also far beyond the band.
+  float farBound(const glm::vec3& p) const;
+  /**
+   * A lower bound of the distance from @p p to the thin parts of the body: blocks of the surface
+   * with no block at least two blocks deep inside within two blocks of them (parts thinner than
+   * about (4 × kFarBlock + 3) voxels, which a segment longer than them could cross with both
+   * its ends outside: an ear). Where the body is thicker, a segment crossing it leaves a node
+   * inside, and collision sees that.
+   */
+  float thinBound(const glm::vec3& p) const;
+  /// Blocks flagged thin (for tests and the report).
+  std::size_t thinBlocks() const { return thinBlocks_; }
+
+  std::size_t memoryBytes() const
+  {
+    return (values_.capacity() + far_.capacity() + thin_.capacity()) * sizeof(float);
+  }
 
 private:
   void allocate(const glm::vec3& lo, const glm::vec3& hi, const DistanceFieldOptions& options);
+  /// Marks the blocks the band reaches and counts, block by block, how far the others are.
+  void buildFarBound();
 
   std::vector<float> values_;
+  std::vector<float> far_;
+  std::vector<float> thin_;
+  std::size_t thinBlocks_ = 0;
+  std::array<int, 3> farDims_{ 0, 0, 0 };
   std::array<int, 3> dims_{ 0, 0, 0 };
   glm::vec3 origin_{ 0.0f };
   float voxel_ = 1.0f;
@@ -95,6 +130,36 @@ private:
 
 /// The gradient of @p v's trilinear interpolant at @p p (DistanceField::gradient).
 glm::vec3 distanceFieldGradient(const DistanceFieldView& v, const glm::vec3& p);
+
+/// DistanceField::farBound of @p v at @p p, the same arithmetic as the growth kernel's.
+inline float farBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+{
+  const auto cell = [&v](float p, float o, int n)
+  {
+    const float g = (p - o) * v.inverseBlock;
+    const float top = static_cast<float>(n - 1);
+    return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
+  };
+  const int x = cell(px, v.origin.x, v.fx);
+  const int y = cell(py, v.origin.y, v.fy);
+  const int z = cell(pz, v.origin.z, v.fz);
+  return v.far[(z * v.fy + y) * v.fx + x];
+}
+
+/// DistanceField::thinBound of @p v at @p p.
+inline float thinBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+{
+  const auto cell = [&v](float p, float o, int n)
+  {
+    const float g = (p - o) * v.inverseBlock;
+    const float top = static_cast<float>(n - 1);
+    return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
+  };
+  const int x = cell(px, v.origin.x, v.fx);
+  const int y = cell(py, v.origin.y, v.fy);
+  const int z = cell(pz, v.origin.z, v.fz);
+  return v.thin[(z * v.fy + y) * v.fx + x];
+}
 
 /// Trilinear sample of @p v at @p p, the same arithmetic as the growth kernel's.
 inline float sampleDistanceField(const DistanceFieldView& v, float px, float py, float pz)
