@@ -1,9 +1,12 @@
-// Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block.
+// Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block, each with
+// surface collision on (the default) and off in the same run; the collision surface's build and
+// memory.
 // Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
 //      --benchmark_report_aggregates_only=true   (quote the medians)
 #include "hair/growth/HairGrower.h"
 #include "hair/io/MeshIO.h"
 #include "hair/style/Style.h"
+#include "hair/surface/CollisionSurface.h"
 #include "hair/surface/MeshPreparation.h"
 
 #include <benchmark/benchmark.h>
@@ -18,7 +21,7 @@ namespace
 /// A style that grows about @p strands strands on @p mesh: image-driven density and length,
 /// comb, cantilever bend and collision with the fitted ellipsoid (all of the work a real
 /// groom does).
-hair::Style benchmarkStyle(const hair::TriangleMesh& mesh, double strands)
+hair::Style benchmarkStyle(const hair::TriangleMesh& mesh, double strands, bool collision = true)
 {
   hair::Style style;
   const int size = 256;
@@ -41,6 +44,7 @@ hair::Style benchmarkStyle(const hair::TriangleMesh& mesh, double strands)
   style.growth.stiffness = 4.0f;
   style.volume.kind = hair::VolumeKind::Fitted;
   style.volume.fitScale = 0.85f;
+  style.collision.enabled = collision;
   style.growth.maxDensity = 1.0f;
   const hair::HairGrower probe(mesh, style);
   style.growth.maxDensity = static_cast<float>(strands / probe.expectedStrandCount());
@@ -81,10 +85,13 @@ void fullGrow(benchmark::State& state, const std::string& meshName, double stran
 }
 
 /// A full regrow of an existing groom (memory reused), as after a global change in a session.
-void fullRegrow(benchmark::State& state, const std::string& meshName, double strands)
+void fullRegrow(benchmark::State& state,
+  const std::string& meshName,
+  double strands,
+  bool collision = true)
 {
   const hair::TriangleMesh& m = mesh(meshName);
-  const hair::Style style = benchmarkStyle(m, strands);
+  const hair::Style style = benchmarkStyle(m, strands, collision);
   const hair::HairGrower grower(m, style);
   const int threads = static_cast<int>(state.range(0));
   hair::Groom groom = grower.grow(threads);
@@ -96,6 +103,20 @@ void fullRegrow(benchmark::State& state, const std::string& meshName, double str
   state.counters["strands"] = static_cast<double>(groom.strandCount());
   state.counters["strands_per_s"] = benchmark::Counter(
     static_cast<double>(groom.strandCount()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+/// The collision surface of a prepared mesh: its distance field and face grid, from scratch.
+void buildCollisionSurface(benchmark::State& state, const std::string& meshName)
+{
+  const hair::TriangleMesh& m = mesh(meshName);
+  std::size_t bytes = 0;
+  for (auto _ : state)
+  {
+    const auto surface = hair::CollisionSurface::fromMesh(m);
+    bytes = surface->memoryBytes();
+    benchmark::DoNotOptimize(surface);
+  }
+  state.counters["MiB"] = static_cast<double>(bytes) / (1024.0 * 1024.0);
 }
 
 void regrowBlock(benchmark::State& state, const std::string& meshName)
@@ -136,6 +157,16 @@ void registerAll()
       [name](benchmark::State& s) { fullRegrow(s, name, 100000); })
       ->Arg(1)
       ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+    benchmark::RegisterBenchmark(("FullRegrow100kNoSurfaceCollision/" + name).c_str(),
+      [name](benchmark::State& s) { fullRegrow(s, name, 100000, false); })
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+    benchmark::RegisterBenchmark(("CollisionSurfaceBuild/" + name).c_str(),
+      [name](benchmark::State& s) { buildCollisionSurface(s, name); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
     benchmark::RegisterBenchmark(
