@@ -2,7 +2,8 @@
 // surface collision on (the default) and off in the same run; the collision surface's build and
 // memory.
 // Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
-//      --benchmark_report_aggregates_only=true   (quote the medians)
+//      --benchmark_report_aggregates_only=true   (quote the medians; the CPU column is the
+//      whole process's, all threads, which a loaded machine distorts less than the wall time)
 #include "hair/growth/HairGrower.h"
 #include "hair/io/MeshIO.h"
 #include "hair/style/Style.h"
@@ -152,22 +153,26 @@ void registerAll()
       ->Arg(1)
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
     benchmark::RegisterBenchmark(("FullRegrow100k/" + name).c_str(),
       [name](benchmark::State& s) { fullRegrow(s, name, 100000); })
       ->Arg(1)
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
     benchmark::RegisterBenchmark(("FullRegrow100kNoSurfaceCollision/" + name).c_str(),
       [name](benchmark::State& s) { fullRegrow(s, name, 100000, false); })
       ->Arg(1)
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
     benchmark::RegisterBenchmark(("CollisionSurfaceBuild/" + name).c_str(),
       [name](benchmark::State& s) { buildCollisionSurface(s, name); })
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
     benchmark::RegisterBenchmark(
       ("Regrow16x16/" + name).c_str(), [name](benchmark::State& s) { regrowBlock(s, name); })
@@ -183,6 +188,7 @@ void registerAll()
       [strands](benchmark::State& s) { fullRegrow(s, "bunny00.off", strands); })
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
   }
 }

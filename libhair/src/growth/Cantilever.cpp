@@ -85,7 +85,10 @@ namespace
 {
 /// The first sample inside the surface along the segment (previous, q], at most 1.5 voxels
 /// apart, or -1: a part thinner than the segment (an ear) lies across it.
-int firstInside(const DistanceFieldView& f, const glm::vec3& previous, const glm::vec3& q, int pieces)
+int firstInside(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
 {
   for (int k = 1; k < pieces; ++k)
   {
@@ -259,6 +262,11 @@ inline float minf(float a, float b)
   return a < b ? a : b;
 }
 
+inline float maxf(float a, float b)
+{
+  return a > b ? a : b;
+}
+
 /**
  * Bending only turns a strand towards gravity, so between collisions it stays in the plane of
  * its direction and gravity g: its direction is c·g + s·e, with e the unit vector of that plane
@@ -395,7 +403,11 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       bendCube[l] = bendScale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
-      clearBefore[l] = 0.0f; // roots lie on the surface
+      // Roots lie on the surface, but maybe far from any thin part it has (an ear): only those
+      // can be crossed with both ends of a segment outside.
+      clearBefore[l] = surface && field.thin != nullptr
+        ? thinBoundDistanceField(field, seed.root.x, seed.root.y, seed.root.z)
+        : 0.0f;
     }
     for (int l = 0; l < used; ++l)
     {
@@ -491,17 +503,23 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         const float k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
-          phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
-          // A lower bound of the distance to a thin part (an ear): the field's, beyond its band
-          // the far blocks', and the distance to the nearest block a thin part may lie in.
-          clear[l] = phi[l] - fieldError;
+          // Lower bounds of the distance to the surface (far; 0 inside the body) and to a thin
+          // part (an ear), per block of the field: small arrays that stay in cache.
           const float far = farBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
-          clear[l] = far > clear[l] ? far : clear[l];
           const float thin = thinBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
-          clear[l] = thin > clear[l] ? thin : clear[l];
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
-          // Settled by the field when at least its target and its error bound away.
-          const bool near = phi[l] < target[l] || phi[l] < fieldError;
+          clear[l] = far > thin ? far : thin;
+          // Most nodes are well away from the skin: the block bound settles them, and the fine
+          // field (tens of MiB, a cache miss per read) is read only for the others.
+          const bool distant = far >= maxf(target[l], fieldError) + fieldError;
+          bool near = false;
+          if (!distant)
+          {
+            phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
+            clear[l] = phi[l] - fieldError > clear[l] ? phi[l] - fieldError : clear[l];
+            // Settled by the field when at least its target and its error bound away.
+            near = phi[l] < target[l] || phi[l] < fieldError;
+          }
           // The segment cannot cross a thin part when balls free of one around its ends cover it
           // (a thicker part it cannot cross without a node landing inside).
           const bool mayCross = step[l] > crossingMinimum && clearBefore[l] + clear[l] < step[l];
@@ -527,8 +545,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = cross[l] > 0.0f;
-          bool moved =
-            settleOnSurface(*surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
+          bool moved = settleOnSurface(
+            *surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
           // until both hold (where the volume meets the skin, both push outwards).
           for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;
@@ -563,8 +581,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         // Where the node ended (after both collisions): once out, the volume applies.
         for (int l = 0; l < kLanes; ++l)
         {
-          armed[l] = armed[l] > 0.0f || collider.levelOf(p.x[l], p.y[l], p.z[l]) >= 1.0f ? 1.0f
-                                                                                         : 0.0f;
+          armed[l] =
+            armed[l] > 0.0f || collider.levelOf(p.x[l], p.y[l], p.z[l]) >= 1.0f ? 1.0f : 0.0f;
         }
       }
       for (int l = 0; l < used; ++l)

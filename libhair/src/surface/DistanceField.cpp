@@ -55,8 +55,8 @@ void DistanceField::allocate(const glm::vec3& lo,
   const glm::vec3& hi,
   const DistanceFieldOptions& options)
 {
-  if (!(glm::all(glm::lessThanEqual(lo, hi))) || !std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y +
-                                                     hi.z))
+  if (!(glm::all(glm::lessThanEqual(lo, hi))) ||
+    !std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z))
   {
     throw Error("distance field: the surface has no finite bounding box");
   }
@@ -126,10 +126,10 @@ void chessboardRings(const std::array<int, 3>& dims,
     for (const std::size_t b : frontier)
     {
       const int x = static_cast<int>(b % static_cast<std::size_t>(dims[0]));
-      const int y =
-        static_cast<int>((b / static_cast<std::size_t>(dims[0])) % static_cast<std::size_t>(dims[1]));
-      const int z =
-        static_cast<int>(b / (static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1])));
+      const int y = static_cast<int>(
+        (b / static_cast<std::size_t>(dims[0])) % static_cast<std::size_t>(dims[1]));
+      const int z = static_cast<int>(
+        b / (static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1])));
       for (int dz = -1; dz <= 1; ++dz)
       {
         for (int dy = -1; dy <= 1; ++dy)
@@ -169,9 +169,8 @@ void DistanceField::buildFarBound()
     const auto u = static_cast<std::size_t>(a);
     farDims_[u] = std::max(1, (dims_[u] - 1 + kFarBlock - 1) / kFarBlock);
   }
-  const std::size_t blocks =
-    static_cast<std::size_t>(farDims_[0]) * static_cast<std::size_t>(farDims_[1]) *
-    static_cast<std::size_t>(farDims_[2]);
+  const std::size_t blocks = static_cast<std::size_t>(farDims_[0]) *
+    static_cast<std::size_t>(farDims_[1]) * static_cast<std::size_t>(farDims_[2]);
   const int unknown = std::numeric_limits<int>::max();
   const auto blockIndex = [&](int x, int y, int z)
   {
@@ -199,7 +198,9 @@ void DistanceField::buildFarBound()
         {
           for (int y = y0; y <= y1; ++y)
           {
-            for (int x = std::max(0, (i - 1) / kFarBlock); x <= std::min(farDims_[0] - 1, i / kFarBlock); ++x)
+            for (int x = std::max(0, (i - 1) / kFarBlock);
+                 x <= std::min(farDims_[0] - 1, i / kFarBlock);
+                 ++x)
             {
               const std::size_t b = blockIndex(x, y, z);
               highest[b] = std::max(highest[b], v);
@@ -268,7 +269,8 @@ void DistanceField::buildFarBound()
   thin_.assign(blocks, 0.0f);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    far_[b] = bound(rings[b]);
+    // Inside the body the bound is 0: a node there is never taken for one far outside.
+    far_[b] = rings[b] != 0 && highest[b] <= -bandInside_ ? 0.0f : bound(rings[b]);
     thin_[b] = bound(thinRings[b]);
   }
 }
@@ -394,14 +396,14 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
   struct Face
   {
     glm::vec3 a, b, c;
-    glm::vec3 n;                   // unit normal (zero when degenerate)
-    std::array<glm::vec3, 3> edge; // b - a, c - b, a - c
+    glm::vec3 n;                      // unit normal (zero when degenerate)
+    std::array<glm::vec3, 3> edge;    // b - a, c - b, a - c
     std::array<float, 3> inverseEdge; // 1 / |edge|², 0 when degenerate
     std::array<glm::vec3, 3> inward;  // unit, in the face's plane, towards its inside
-    glm::vec3 lo, hi;              // bounding box grown by the band
-    glm::vec3 centre;              // of the bounding sphere grown by the band, in grid units
+    glm::vec3 lo, hi;                 // bounding box grown by the band
+    glm::vec3 centre;                 // of the bounding sphere grown by the band, in grid units
     float radius;
-    bool planar;                   // false: degenerate, only its edges count
+    bool planar; // false: degenerate, only its edges count
   };
   std::vector<Face> faces(closed.faces.size());
   std::vector<std::vector<std::uint32_t>> slabFaces(static_cast<std::size_t>(slabs));
@@ -437,7 +439,8 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
                    1.0001f +
                  reach) /
       h;
-    const auto key = [&](float v) { return static_cast<std::uint64_t>(std::max(0.0f, v / coarse)); };
+    const auto key = [&](float v)
+    { return static_cast<std::uint64_t>(std::max(0.0f, v / coarse)); };
     order[fi] = (key(centre.y) << 42) | (key(centre.z) << 21) | key(centre.x);
     const int z0 = std::max(0, static_cast<int>(std::ceil((f.lo.z - origin.z) / h)));
     const int z1 = std::min(nz - 1, static_cast<int>(std::floor((f.hi.z - origin.z) / h)));
@@ -599,8 +602,8 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
         const double z = w0 * a.z + w1 * b.z + (1.0 - w0 - w1) * c.z;
         // Wound outward: a face seen counter-clockwise from above (+z) faces up, so the column
         // leaves the inside going up through it.
-        hits.push_back({ static_cast<std::uint32_t>(y * nx + x),
-          { static_cast<float>(z), -orientation } });
+        hits.push_back(
+          { static_cast<std::uint32_t>(y * nx + x), { static_cast<float>(z), -orientation } });
       }
     }
   }
@@ -682,9 +685,8 @@ DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
         for (int x = 0; x < nx; ++x)
         {
           const glm::vec3 p = field.origin_ +
-            glm::vec3(static_cast<float>(x) * h,
-              static_cast<float>(y) * h,
-              static_cast<float>(z) * h);
+            glm::vec3(
+              static_cast<float>(x) * h, static_cast<float>(y) * h, static_cast<float>(z) * h);
           // Far from the surface only the side counts, and costs less than the distance.
           const float d = surface.distanceLowerBound(p) >= reach
             ? (surface.contains(p) ? -reach : reach)

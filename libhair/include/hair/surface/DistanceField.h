@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -36,7 +37,7 @@ struct DistanceFieldView
   float bandOutside = 0.0f;
   float bandInside = 0.0f;
   /// Beyond the band: per block of kFarBlock³ voxels, a lower bound of the distance of any of its
-  /// points to the surface (0 for blocks the band reaches).
+  /// points to the surface (0 for blocks the band reaches and for blocks inside the body).
   const float* far = nullptr;
   /// Per block, a lower bound of the distance of its points to any thin part of the body (one
   /// a long segment could pass through with both ends outside).
@@ -93,7 +94,8 @@ public:
   /// The value stored at grid point (i, j, k).
   float at(int i, int j, int k) const;
 
-  /// A lower bound of the unsigned distance to the surface at @p p, also far beyond the band.
+  /// A lower bound of the distance to the surface at @p p, also far beyond the band, where @p p
+  /// is outside the body (0 inside it).
   float farBound(const glm::vec3& p) const;
   /**
    * A lower bound of the distance from @p p to the thin parts of the body: blocks of the surface
@@ -131,8 +133,16 @@ private:
 /// The gradient of @p v's trilinear interpolant at @p p (DistanceField::gradient).
 glm::vec3 distanceFieldGradient(const DistanceFieldView& v, const glm::vec3& p);
 
-/// DistanceField::farBound of @p v at @p p, the same arithmetic as the growth kernel's.
-inline float farBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+/**
+ * A block bound of @p table (DistanceFieldView::far or ::thin) at @p p. Outside the grid's box it
+ * grows with the distance to the box: the surface lies inside the box, and for a point c of a
+ * convex box nearest p and any s in it, |p - s|² ≥ |p - c|² + |c - s|².
+ */
+inline float blockBoundDistanceField(const DistanceFieldView& v,
+  const float* table,
+  float px,
+  float py,
+  float pz)
 {
   const auto cell = [&v](float p, float o, int n)
   {
@@ -140,25 +150,33 @@ inline float farBoundDistanceField(const DistanceFieldView& v, float px, float p
     const float top = static_cast<float>(n - 1);
     return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
   };
+  const auto beyond = [&v](float p, float o, int n)
+  {
+    const float hi = o + v.voxel * static_cast<float>(n - 1);
+    return p < o ? o - p : (p > hi ? p - hi : 0.0f);
+  };
   const int x = cell(px, v.origin.x, v.fx);
   const int y = cell(py, v.origin.y, v.fy);
   const int z = cell(pz, v.origin.z, v.fz);
-  return v.far[(z * v.fy + y) * v.fx + x];
+  const float bound = table[(z * v.fy + y) * v.fx + x];
+  const float bx = beyond(px, v.origin.x, v.nx);
+  const float by = beyond(py, v.origin.y, v.ny);
+  const float bz = beyond(pz, v.origin.z, v.nz);
+  const float outside = bx * bx + by * by + bz * bz;
+  // A little below the exact value: the square root rounds.
+  return outside > 0.0f ? std::sqrt(outside + bound * bound) * (1.0f - 1e-6f) : bound;
+}
+
+/// DistanceField::farBound of @p v at @p p, the same arithmetic as the growth kernel's.
+inline float farBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+{
+  return blockBoundDistanceField(v, v.far, px, py, pz);
 }
 
 /// DistanceField::thinBound of @p v at @p p.
 inline float thinBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
 {
-  const auto cell = [&v](float p, float o, int n)
-  {
-    const float g = (p - o) * v.inverseBlock;
-    const float top = static_cast<float>(n - 1);
-    return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
-  };
-  const int x = cell(px, v.origin.x, v.fx);
-  const int y = cell(py, v.origin.y, v.fy);
-  const int z = cell(pz, v.origin.z, v.fz);
-  return v.thin[(z * v.fy + y) * v.fx + x];
+  return blockBoundDistanceField(v, v.thin, px, py, pz);
 }
 
 /// Trilinear sample of @p v at @p p, the same arithmetic as the growth kernel's.
