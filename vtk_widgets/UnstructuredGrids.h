@@ -48,7 +48,8 @@ VTKHAIRWIDGETS_EXPORT hair::ElementMesh toElementMesh(vtkUnstructuredGrid* grid,
 
 /// An element mesh as an unstructured grid: its values as the point scalars @p name, and each
 /// of @p extra (one value per node) as a further point array.
-VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(const hair::ElementMesh& mesh,
+VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(
+  const hair::ElementMesh& mesh,
   const std::string& name = "values",
   const std::vector<std::pair<std::string, const std::vector<float>*>>& extra = {});
 
@@ -66,5 +67,6 @@ VTKHAIRWIDGETS_EXPORT void writeUnstructuredGrid(const hair::ElementMesh& mesh,
  * @throws hair::Error naming @p path: a reader error, a data set of another kind, an empty
  * grid, and what toElementMesh and pointField refuse.
  */
-VTKHAIRWIDGETS_EXPORT hair::Volume readUnstructuredVolume(const std::string& path, const std::string& array = {});
+VTKHAIRWIDGETS_EXPORT hair::Volume readUnstructuredVolume(const std::string& path,
+  const std::string& array = {});
 } // namespace follicle

@@ -1,7 +1,7 @@
 #include "VolumeFiles.h"
 
-#include "vtkHairVolumeReader.h"
 #include "UnstructuredGrids.h"
+#include "vtkHairVolumeReader.h"
 
 #include "FileExtension.h"
 #include "VtkErrorCollector.h"

@@ -34,7 +34,8 @@ struct GrowArguments
   bool quiet = false;
 };
 
-/// The options saying what to grow: surface, style, mapping, seed, time, threads, strand and memory caps.
+/// The options saying what to grow: surface, style, mapping, seed, time, threads, strand and memory
+/// caps.
 void addGrowInputOptions(CLI::App& app, GrowArguments& arguments);
 
 /// Grows and writes what @p arguments ask for; the exit status.

@@ -7,6 +7,8 @@
 #include "hair/render/Camera.h"
 #include "hair/render/PathTracer.h"
 
+#include "SurfaceTexture.h"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

@@ -30,9 +30,9 @@ namespace follicle
 struct SessionSurface
 {
   std::shared_ptr<const hair::ParametricSurface> parametric; ///< null for a mesh
-  hair::TriangleMesh mesh;    ///< the prepared mesh (empty if parametric)
-  std::string description;    ///< file path or surface name
-  std::string source; ///< what it was opened from, as LoadRequest::surfaceKey() writes it
+  hair::TriangleMesh mesh; ///< the prepared mesh (empty if parametric)
+  std::string description; ///< file path or surface name
+  std::string source;      ///< what it was opened from, as LoadRequest::surfaceKey() writes it
   /// The last atlas made for this surface, so that a style switched back to it, or a parameter
   /// edit that rebuilds the grower, does not make it again (makeGrower keeps it).
   std::shared_ptr<const hair::Atlas> atlas;

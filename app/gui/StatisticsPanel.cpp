@@ -114,10 +114,11 @@ void StatisticsPanel::refresh(const StylingSession& session)
       .arg(s.length.max, 0, 'f', 2)
       .arg(s.rootAngle.mean, 0, 'f', 1);
   // Counted by exact tests, not by the field collision uses: what is really inside.
-  text += QString("<tr><td>nodes inside the surface</td><td align=right>%1</td></tr>"
-                  "<tr><td>nodes inside the volume</td><td align=right>%2</td></tr>"
-                  "<tr><td>penetrating nodes</td><td align=right>%3</td></tr>")
-            .arg(count(s.insideSurfaceNodes), count(s.insideVolumeNodes), count(s.penetratingNodes));
+  text +=
+    QString("<tr><td>nodes inside the surface</td><td align=right>%1</td></tr>"
+            "<tr><td>nodes inside the volume</td><td align=right>%2</td></tr>"
+            "<tr><td>penetrating nodes</td><td align=right>%3</td></tr>")
+      .arg(count(s.insideSurfaceNodes), count(s.insideVolumeNodes), count(s.penetratingNodes));
   if (s.density.blocks > 0)
   {
     text += QString("<tr><td>density achieved / requested</td><td align=right>%1 / %2</td></tr>"

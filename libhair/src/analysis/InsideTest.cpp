@@ -115,7 +115,8 @@ InsideTest::InsideTest(const TriangleMesh& mesh)
     {
       for (const glm::dvec3& v : triangles_[f])
       {
-        cap.halfThickness = std::max(cap.halfThickness, std::abs(glm::dot(v - cap.centre, cap.normal)));
+        cap.halfThickness =
+          std::max(cap.halfThickness, std::abs(glm::dot(v - cap.centre, cap.normal)));
       }
     }
   }
@@ -165,11 +166,10 @@ int InsideTest::closedWinding(const glm::vec3& p) const
     {
       continue; // the ray misses the face
     }
-    const CGAL::Orientation side =
-      CGAL::orientation(Point3(t[0].x, t[0].y, t[0].z),
-        Point3(t[1].x, t[1].y, t[1].z),
-        Point3(t[2].x, t[2].y, t[2].z),
-        p3);
+    const CGAL::Orientation side = CGAL::orientation(Point3(t[0].x, t[0].y, t[0].z),
+      Point3(t[1].x, t[1].y, t[1].z),
+      Point3(t[2].x, t[2].y, t[2].z),
+      p3);
     if (side == CGAL::COPLANAR)
     {
       ray.onSurface = true;

@@ -271,10 +271,7 @@ DensityStatistics densityStatistics(const Groom& groom,
 
 /// Nodes inside the surface, by the exact InsideTest, and inside the bounding volume where it
 /// applies; a node inside both counts once in penetratingNodes.
-void countPenetration(const Groom& groom,
-  const HairGrower& grower,
-  int threads,
-  GroomStatistics& s)
+void countPenetration(const Groom& groom, const HairGrower& grower, int threads, GroomStatistics& s)
 {
   const InsideTest test = grower.parametricSurface() ? InsideTest(*grower.parametricSurface())
                                                      : InsideTest(grower.displayMesh());

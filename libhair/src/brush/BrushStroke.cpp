@@ -231,11 +231,10 @@ std::vector<TexelRect> applyStamp(Style& style,
     {
       float& value = image.at(x, y, c);
       // Stored as the file will store it, so that saving and loading changes nothing.
-      const float stored = storableValue(settings.kind == BrushKind::Comb
-          ? next[c]
-          : value + w * (target[c] - value),
-        image.encoding(),
-        signedVector);
+      const float stored =
+        storableValue(settings.kind == BrushKind::Comb ? next[c] : value + w * (target[c] - value),
+          image.encoding(),
+          signedVector);
       if (stored != value)
       {
         value = stored;

@@ -202,7 +202,8 @@ glm::vec3 limitRootAngle(const glm::vec3& direction, const glm::vec3& n, float s
   else
   {
     // Straight into the skin: any tangent will do, the same one every time.
-    t = glm::normalize(glm::cross(n, std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    t =
+      glm::normalize(glm::cross(n, std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
   }
   return cosine * t + sine * n;
 }

@@ -750,14 +750,14 @@ Value toJson(const Reader& r, const Style& s)
   mapping.set("height_range",
     Value(json::Array{
       w.num(m.heightMin, "mapping.height_range"), w.num(m.heightMax, "mapping.height_range") }));
-  const AtlasParameters& a = m.atlas;
+  const AtlasParameters& at = m.atlas;
   Value atlas;
   atlas.set("file", Value(s.atlasFile));
-  atlas.set("max_stretch", w.num(a.maxStretch, "mapping.atlas.max_stretch"));
-  atlas.set("max_normal_angle", w.num(a.maxNormalAngle, "mapping.atlas.max_normal_angle"));
-  atlas.set("gutter", Value(a.gutter));
-  atlas.set("resolution", Value(a.resolution));
-  atlas.set("flattening", Value(nameOf(a.flattening, kFlatteningNames)));
+  atlas.set("max_stretch", w.num(at.maxStretch, "mapping.atlas.max_stretch"));
+  atlas.set("max_normal_angle", w.num(at.maxNormalAngle, "mapping.atlas.max_normal_angle"));
+  atlas.set("gutter", Value(at.gutter));
+  atlas.set("resolution", Value(at.resolution));
+  atlas.set("flattening", Value(nameOf(at.flattening, kFlatteningNames)));
   mapping.set("atlas", std::move(atlas));
   doc.set("mapping", std::move(mapping));
 

@@ -121,7 +121,8 @@ FaceGrid::FaceGrid(const TriangleMesh& mesh)
   upper_ = hi;
   for (int a = 0; a < 3; ++a)
   {
-    cells_[static_cast<std::size_t>(a)] = std::max(1, static_cast<int>(std::ceil(extent[a] / cell)));
+    cells_[static_cast<std::size_t>(a)] =
+      std::max(1, static_cast<int>(std::ceil(extent[a] / cell)));
   }
   const std::size_t cellCount = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
   // Two passes (count, fill) over each face's box of cells: compressed rows, no per-cell vectors.
@@ -269,8 +270,8 @@ ClosestFace FaceGrid::closest(const glm::vec3& p, float maxDistance) const
   {
     return best;
   }
-  const float limitSquared = std::isfinite(maxDistance) ? maxDistance * maxDistance
-                                                        : std::numeric_limits<float>::max();
+  const float limitSquared =
+    std::isfinite(maxDistance) ? maxDistance * maxDistance : std::numeric_limits<float>::max();
   best.distanceSquared = limitSquared;
   const auto test = [&](std::uint32_t fi)
   {

@@ -462,7 +462,8 @@ bool prepareClosedMesh(const PolygonSoup& soup,
   std::vector<std::uint32_t> twin(ne);
   for (std::size_t i = 0; i < ne; ++i)
   {
-    if (forward[i].first != backward[i].first || (i > 0 && forward[i].first == forward[i - 1].first))
+    if (forward[i].first != backward[i].first ||
+      (i > 0 && forward[i].first == forward[i - 1].first))
     {
       // An edge used twice the same way (inconsistent or non-manifold), or one without its twin
       // (a border, a face turned the other way): then the sorted lists differ somewhere.

@@ -89,7 +89,10 @@ SignedDistanceSample makeSample(double distance, const glm::dvec3& closest, cons
 /// Bisection for the root s of sum (n_i / (s + r_i))^2 = 1 (Eberly, "Distance from a point to an
 /// ellipse, an ellipsoid, or a hyperellipsoid"), on [s0, s1]; a few dozen halvings reach double
 /// precision.
-double ellipsoidRoot(const std::array<double, 3>& r, const std::array<double, 3>& n, double g, int k)
+double ellipsoidRoot(const std::array<double, 3>& r,
+  const std::array<double, 3>& n,
+  double g,
+  int k)
 {
   double length = 0.0;
   for (int i = 0; i < k; ++i)

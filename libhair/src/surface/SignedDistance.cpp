@@ -41,7 +41,8 @@ CappedMesh capOpenBorders(const TriangleMesh& mesh)
   {
     const glm::vec3& p = mesh.positions[a];
     const glm::vec3& q = mesh.positions[b];
-    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && (p.z < q.z || (p.z == q.z && a < b)))));
+    return p.x < q.x ||
+      (p.x == q.x && (p.y < q.y || (p.y == q.y && (p.z < q.z || (p.z == q.z && a < b)))));
   };
   std::sort(order.begin(), order.end(), less);
   std::vector<std::uint32_t> weld(mesh.positions.size());
@@ -168,9 +169,8 @@ MeshSignedDistance::MeshSignedDistance(const TriangleMesh& closed)
       edgeSum.emplace_back(edgeKey(std::min(u, v), std::max(u, v)), faceNormals_[f]);
     }
   }
-  std::sort(edgeSum.begin(),
-    edgeSum.end(),
-    [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(
+    edgeSum.begin(), edgeSum.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   // Summed in place: each run of one key adds up into its first entry.
   std::vector<std::pair<std::uint64_t, glm::vec3>> sums;
   for (const auto& entry : edgeSum)
@@ -260,7 +260,8 @@ SignedDistanceSample MeshSignedDistance::sample(const glm::vec3& p, float within
 std::size_t MeshSignedDistance::memoryBytes() const
 {
   return grid_.memoryBytes() + faces_.capacity() * sizeof(faces_[0]) +
-    faceNormals_.capacity() * sizeof(glm::vec3) + edgeNormals_.capacity() * sizeof(edgeNormals_[0]) +
+    faceNormals_.capacity() * sizeof(glm::vec3) +
+    edgeNormals_.capacity() * sizeof(edgeNormals_[0]) +
     vertexNormals_.capacity() * sizeof(glm::vec3);
 }
 } // namespace hair

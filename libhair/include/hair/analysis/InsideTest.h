@@ -57,9 +57,9 @@ private:
   {
     glm::vec3 lo, hi;
   };
-  std::vector<Box> boxes_; ///< each face's bounding box
-  std::size_t ownFaces_ = 0;                         ///< faces before this index are the mesh's
-  FaceGrid grid_;                                    ///< over the closed mesh
+  std::vector<Box> boxes_;   ///< each face's bounding box
+  std::size_t ownFaces_ = 0; ///< faces before this index are the mesh's
+  FaceGrid grid_;            ///< over the closed mesh
   glm::vec3 lo_{ 0.0f };
   glm::vec3 hi_{ 0.0f };
   /// One cap: its faces [first, end), and a slab holding them (a point outside it sees the whole

@@ -72,7 +72,7 @@ struct GroomStatistics
   /// Nodes inside the bounding volume where it applies: every node of a strand rooted outside
   /// it, the nodes after a strand rooted inside has left it (growth/Cantilever.h).
   std::size_t insideVolumeNodes = 0;
-  double expectedStrands = 0.0;     ///< requested by the maps (integral of density)
+  double expectedStrands = 0.0; ///< requested by the maps (integral of density)
   double surfaceArea = 0.0;
   /// Angle between each strand's first segment and the normal of its root's face, degrees.
   LengthSummary rootAngle;

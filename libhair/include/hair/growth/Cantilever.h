@@ -83,9 +83,9 @@ std::size_t nodesInsideVolume(const BoundingVolume& volume,
 /// Counts of what collision did, for tests and statistics (optional).
 struct CollisionCounts
 {
-  std::size_t pushed = 0;      ///< nodes moved out of the surface's clearance
-  std::size_t draped = 0;      ///< segments turned so as not to cross a thin part
-  std::size_t exact = 0;       ///< nodes that needed the exact surface
+  std::size_t pushed = 0;       ///< nodes moved out of the surface's clearance
+  std::size_t draped = 0;       ///< segments turned so as not to cross a thin part
+  std::size_t exact = 0;        ///< nodes that needed the exact surface
   std::size_t lengthBroken = 0; ///< nodes placed out of the surface at the cost of their segment
 };
 

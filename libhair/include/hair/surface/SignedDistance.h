@@ -26,8 +26,8 @@ namespace hair
 /// The signed distance at a point and where it was measured.
 struct SignedDistanceSample
 {
-  float distance = 0.0f;         ///< signed: negative inside
-  glm::vec3 closest{ 0.0f };     ///< nearest point of the surface
+  float distance = 0.0f;                ///< signed: negative inside
+  glm::vec3 closest{ 0.0f };            ///< nearest point of the surface
   glm::vec3 normal{ 0.0f, 0.0f, 1.0f }; ///< unit, outward: the way out from the query point
 };
 
@@ -37,8 +37,8 @@ struct CappedMesh
   /// Positions: the mesh's, then one centroid per capped loop; faces refer to one vertex per
   /// position (coincident vertices, as along a UV seam, are welded).
   TriangleMesh mesh;
-  std::size_t ownFaces = 0;   ///< faces [0, ownFaces) are the input's; the rest are caps
-  std::size_t loops = 0;      ///< open border loops capped
+  std::size_t ownFaces = 0; ///< faces [0, ownFaces) are the input's; the rest are caps
+  std::size_t loops = 0;    ///< open border loops capped
 };
 
 /**
