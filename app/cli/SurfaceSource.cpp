@@ -28,11 +28,17 @@ void addSurfaceOptions(CLI::App& app, SurfaceArguments& arguments, bool volumes)
   {
     CLI::Option* volume = app.add_option("--volume",
       arguments.volume,
-      "grow on the isosurface of a volume (.vti, .mha/.mhd, .vts) ...");
+      "grow on the isosurface of a volume (.vti, .mha/.mhd, .vts, .vtu, .vtk) ...");
     CLI::Option* iso = app.add_option(
       "--iso", arguments.iso, "... at this value (values at or above it are inside)");
     volume->needs(iso);
     iso->needs(volume);
+    app
+      .add_option("--array",
+        arguments.array,
+        "the volume's point array to take the isosurface of (default: its point scalars)")
+      ->type_name("NAME")
+      ->needs(volume);
     iso->check(CLI::Validator(
       [](const std::string& text)
       {
@@ -83,12 +89,14 @@ SurfaceSource SurfaceSource::fromMeshFile(const std::string& path,
 
 SurfaceSource SurfaceSource::fromVolumeFile(const std::string& path,
   float iso,
+  const std::string& array,
   const hair::MeshPreparationOptions& options,
   bool quiet)
 {
   // The isosurface has no UVs: the style's cylindrical or spherical mapping applies, as for an
   // OFF mesh. It goes through the same preparation as a mesh file.
-  const hair::TriangleMesh surface = hair::extractIsosurface(follicle::readVolumeFile(path), iso);
+  const hair::TriangleMesh surface =
+    hair::extractIsosurface(follicle::readVolumeFile(path, array), iso);
   const hair::PolygonSoup soup = hair::toPolygonSoup(surface, path);
   SurfaceSource source;
   hair::MeshPreparationReport report;
@@ -130,8 +138,11 @@ SurfaceSource SurfaceSource::open(const SurfaceArguments& arguments, bool quiet)
   }
   if (arguments.volume)
   {
-    return fromVolumeFile(
-      *arguments.volume, static_cast<float>(*arguments.iso), preparation, quiet);
+    return fromVolumeFile(*arguments.volume,
+      static_cast<float>(*arguments.iso),
+      arguments.array.value_or(std::string()),
+      preparation,
+      quiet);
   }
   return fromParametric(*arguments.surface);
 }

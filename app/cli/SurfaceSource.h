@@ -28,14 +28,15 @@ struct SurfaceArguments
   std::optional<std::string> surface;
   std::optional<std::string> volume;
   std::optional<double> iso;
+  std::optional<std::string> array; ///< the volume's point array (--array NAME)
   double remesh = 0.0;
 
   /// How many of --mesh, --surface and --volume were given.
   int sourceCount() const;
 };
 
-/// Adds `--mesh FILE` and `--surface NAME`; with @p volumes also `--volume FILE --iso VALUE`
-/// and `--remesh L`.
+/// Adds `--mesh FILE` and `--surface NAME`; with @p volumes also `--volume FILE --iso VALUE`,
+/// `--array NAME` and `--remesh L`.
 void addSurfaceOptions(CLI::App& app, SurfaceArguments& arguments, bool volumes);
 
 /**
@@ -49,9 +50,11 @@ public:
   static SurfaceSource fromMeshFile(const std::string& path,
     const hair::MeshPreparationOptions& options,
     bool quiet);
-  /// The isosurface at @p iso of a volume file (.vti, .mha, .vts), prepared like a mesh file.
+  /// The isosurface at @p iso of a volume file (.vti, .mha, .vts, .vtu, .vtk), its point array
+  /// @p array (empty: the scalars), prepared like a mesh file.
   static SurfaceSource fromVolumeFile(const std::string& path,
     float iso,
+    const std::string& array,
     const hair::MeshPreparationOptions& options,
     bool quiet);
   /// One of the parametric surfaces by name.

@@ -87,8 +87,15 @@ target_link_libraries(follicle_make_volume PRIVATE Follicle::vtk_widgets follicl
 vtk_module_autoinit(TARGETS follicle_make_volume MODULES ${VTK_LIBRARIES})
 set(VOLUMES ${TMP}/volumes)
 file(MAKE_DIRECTORY ${VOLUMES})
+set(FE_VOLUMES "")
+foreach(volume triquadratic.vtu mixed.vtu two-arrays.vtu cell-data.vtu bad-cell.vtu
+    degenerate.vtu heart-healthy.vtu heart-infarct.vtu lagrange-tet.vtk huge-vtu.vtu huge-vtk.vtk
+    huge-vti.vti huge-mha.mha)
+  string(REGEX REPLACE "\\.[a-z]+$" "" kind ${volume})
+  string(APPEND FE_VOLUMES " && $<TARGET_FILE:follicle_make_volume> ${kind} ${volume}")
+endforeach()
 add_test(NAME cli.make_volumes COMMAND ${CMAKE_COMMAND} -E chdir ${VOLUMES} sh -c
-  "$<TARGET_FILE:follicle_make_volume> blobs blobs.vti && $<TARGET_FILE:follicle_make_volume> blobs blobs.mha && $<TARGET_FILE:follicle_make_volume> ventricle ventricle.vts && $<TARGET_FILE:follicle_make_volume> flat flat.vti")
+  "$<TARGET_FILE:follicle_make_volume> blobs blobs.vti && $<TARGET_FILE:follicle_make_volume> blobs blobs.mha && $<TARGET_FILE:follicle_make_volume> ventricle ventricle.vts && $<TARGET_FILE:follicle_make_volume> flat flat.vti${FE_VOLUMES}")
 set_tests_properties(cli.make_volumes PROPERTIES FIXTURES_SETUP iso_volumes LABELS cli)
 function(expect_iso_exit name status regex)
   expect_exit(${name} ${status} ${regex} ${ARGN})
@@ -108,6 +115,57 @@ expect_iso_exit(grow_volume_outside_range 1 "blobs\\.vti: isovalue -3 is outside
   grow --volume ${VOLUMES}/blobs.vti --iso -3 --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
 expect_iso_exit(grow_volume_without_iso 2 "--iso"
   grow --volume ${VOLUMES}/blobs.vti --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
+
+# Finite elements (issue 19): .vtu and legacy .vtk, higher-order and mixed cells, closed.
+foreach(volume triquadratic.vtu mixed.vtu lagrange-tet.vtk)
+  string(REGEX REPLACE "[.-]" "_" name ${volume})
+  expect_iso_exit(iso_${name} 0 "1 components, Euler characteristic 2, 0 boundary edges"
+    iso --volume ${VOLUMES}/${volume} --iso 0 --out ${TMP}/${name}_iso.ply)
+endforeach()
+# --array NAME picks the field (two-arrays.vtu: "values", a sphere, and "pressure", constant
+# 0.5, neither marked as the scalars); a missing array names the file and lists the arrays;
+# cell data is refused.
+expect_iso_exit(iso_named_array 0 "two-arrays\\.vtu at 0\\.2: .* 1 components, Euler characteristic 2, 0 boundary edges"
+  iso --volume ${VOLUMES}/two-arrays.vtu --array values --iso 0.2 --out ${TMP}/named_array.obj)
+expect_iso_exit(iso_other_named_array 1 "two-arrays\\.vtu: isovalue 0\\.2 is outside the field's range \\(0\\.5"
+  iso --volume ${VOLUMES}/two-arrays.vtu --array pressure --iso 0.2 --out ${TMP}/x.obj)
+expect_iso_exit(iso_array_not_named 1 "two-arrays\\.vtu: 2 point arrays \\(values, pressure\\).*--array NAME"
+  iso --volume ${VOLUMES}/two-arrays.vtu --iso 0.2 --out ${TMP}/x.obj)
+expect_iso_exit(iso_missing_array 1 "two-arrays\\.vtu: has no point array 'strain' \\(its point arrays: values, pressure\\)"
+  iso --volume ${VOLUMES}/two-arrays.vtu --array strain --iso 0.2 --out ${TMP}/x.obj)
+expect_iso_exit(iso_cell_data_array 1 "cell-data\\.vtu: 'cell_strain' is cell data"
+  iso --volume ${VOLUMES}/cell-data.vtu --array cell_strain --iso 0.2 --out ${TMP}/x.obj)
+expect_iso_exit(iso_cell_data_only 1 "cell-data\\.vtu: has cell data only \\(cell_strain\\)"
+  iso --volume ${VOLUMES}/cell-data.vtu --iso 0.2 --out ${TMP}/x.obj)
+expect_iso_exit(grow_volume_named_array 0 "prepared isosurface 0\\.2.* of .*two-arrays\\.vtu"
+  grow --volume ${VOLUMES}/two-arrays.vtu --array values --iso 0.2 --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
+expect_iso_exit(grow_volume_missing_array 1 "two-arrays\\.vtu: has no point array 'strain' \\(its point arrays: values, pressure\\)"
+  grow --volume ${VOLUMES}/two-arrays.vtu --array strain --iso 0.2 --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
+expect_iso_exit(grow_volume_cell_data 1 "cell-data\\.vtu: 'cell_strain' is cell data"
+  grow --volume ${VOLUMES}/cell-data.vtu --array cell_strain --iso 0.2 --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json)
+expect_exit(grow_array_without_volume 2 "--array requires --volume"
+  grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --array values)
+# Bad cells and volumes whose headers claim more than they hold.
+expect_iso_exit(iso_bad_cell 1 "bad-cell\\.vtu: cell 8 is a cell of VTK type 26"
+  iso --volume ${VOLUMES}/bad-cell.vtu --iso 0 --out ${TMP}/x.obj)
+expect_iso_exit(iso_degenerate_cell 1 "degenerate\\.vtu: cell [0-9]+ \\(hexahedron\\) is degenerate"
+  iso --volume ${VOLUMES}/degenerate.vtu --iso 0 --out ${TMP}/x.obj)
+foreach(volume huge-mha.mha huge-vti.vti huge-vtu.vtu huge-vtk.vtk)
+  string(REGEX REPLACE "[.-]" "_" name ${volume})
+  string(REPLACE "." "\\." pattern ${volume})
+  expect_iso_exit(iso_${name} 1 "${pattern}: its .* header claims"
+    iso --volume ${VOLUMES}/${volume} --iso 0 --out ${TMP}/x.obj)
+endforeach()
+# The left ventricle: strain surfaces of both hearts, coloured by another array; E_cc = 0
+# (stretched tissue) only in the infarct.
+expect_iso_exit(iso_heart_infarct_strain 0 "heart-infarct\\.vtu at -0\\.2: .* 1 components, Euler characteristic -1"
+  iso --volume ${VOLUMES}/heart-infarct.vtu --iso -0.2 --color-by radial_strain --out ${TMP}/heart_infarct_iso.vtp)
+expect_iso_exit(iso_heart_healthy_strain 0 "heart-healthy\\.vtu at -0\\.2: .* 1 components, Euler characteristic 0"
+  iso --volume ${VOLUMES}/heart-healthy.vtu --array circumferential_strain --iso -0.2 --color-by radial_strain --out ${TMP}/heart_healthy_iso.vtp)
+expect_iso_exit(iso_heart_healthy_not_stretched 1 "heart-healthy\\.vtu: isovalue 0 is outside the field's range"
+  iso --volume ${VOLUMES}/heart-healthy.vtu --iso 0 --out ${TMP}/x.vtp)
+expect_iso_exit(iso_color_by_missing 1 "heart-healthy\\.vtu: has no point array 'stress'"
+  iso --volume ${VOLUMES}/heart-healthy.vtu --iso -0.2 --color-by stress --out ${TMP}/x.vtp)
 
 # Fur grown on the isosurface of the metaballs, end to end, against its baseline.
 follicle_add_image_test(NAME cli_isosurface_blobs_fur

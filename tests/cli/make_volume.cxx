@@ -4,24 +4,42 @@
 //              grid (.vts), its θ seam duplicated, with a smooth bump in the wall; iso 0.5
 //   flat       a 2D image (16 x 16 x 1), which is no volume
 //   empty      a 3D image without point data
+// Finite elements (.vtu, or .vtk for a legacy file), each a closed surface at iso 0:
+//   triquadratic   a sphere-like field in 3 x 3 x 3 triquadratic hexahedra
+//   lagrange-tet   the same in cubic Lagrange tetrahedra (six per cube)
+//   mixed          an ellipsoid-like field in hexahedra, pyramids, tetrahedra and wedges
+//   heart-healthy, heart-infarct   the left ventricle (tests/support/HeartModel.h): point
+//                  arrays circumferential_strain (the scalars), radial_strain and depth
+// Bad inputs: two-arrays (two point arrays, no scalars), cell-data (a cell array only),
+//   bad-cell (a quadratic wedge), degenerate (a flat hexahedron), and files whose headers claim
+//   far more than they hold: huge-mha (DimSize 100000^3), huge-vti (WholeExtent), huge-vtu
+//   (NumberOfPoints), huge-vtk (legacy POINTS)
 #include "vtkHairVolumeReader.h"
 
 #include "hair/core/Error.h"
 
+#include "ElementBlocks.h"
+#include "HeartModel.h"
 #include "ProlateShell.h"
+#include "vtkHairUnstructuredVolume.h"
 
+#include <vtkCellData.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLStructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -42,13 +60,43 @@ double blobs(const glm::dvec3& p)
   }
   return f;
 }
+
+double sphereLike(const glm::dvec3& q)
+{
+  // Centred in the 3 x 3 x 3 block, wavy enough that no element holds a flat piece.
+  const glm::dvec3 d = q - glm::dvec3(1.5);
+  return 1.1 - glm::length(d) + 0.15 * std::sin(2.0 * q.x) * std::cos(1.7 * q.y);
+}
+
+/// Writes @p grid as .vtu (XML, binary) or .vtk (legacy, ASCII) by the extension.
+int writeGrid(vtkUnstructuredGrid* grid, const std::string& out)
+{
+  if (out.size() > 4 && out.substr(out.size() - 4) == ".vtk")
+  {
+    vtkNew<vtkUnstructuredGridWriter> writer;
+    writer->SetFileName(out.c_str());
+    writer->SetInputData(grid);
+    return writer->Write() != 0 ? 0 : 1;
+  }
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(out.c_str());
+  writer->SetInputData(grid);
+  return writer->Write() != 0 ? 0 : 1;
+}
+
+int writeText(const std::string& out, const std::string& text)
+{
+  std::ofstream file(out, std::ios::binary);
+  file << text;
+  return file ? 0 : 1;
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
   if (argc != 3)
   {
-    std::cerr << "usage: follicle_make_volume blobs|ventricle|flat|empty OUT\n";
+    std::cerr << "usage: follicle_make_volume KIND OUT (the kinds: see make_volume.cxx)\n";
     return 2;
   }
   const std::string kind = argv[1];
@@ -93,6 +141,118 @@ int main(int argc, char** argv)
       writer->SetFileName(out.c_str());
       writer->SetInputData(grid);
       return writer->Write() != 0 ? 0 : 1;
+    }
+    else if (kind == "triquadratic" || kind == "lagrange-tet" || kind == "mixed")
+    {
+      using follicle::test::elementBlock;
+      const auto identity = [](const glm::dvec3& q) { return q; };
+      const auto field = [](const glm::dvec3& q, std::size_t) { return sphereLike(q); };
+      const hair::ElementMesh mesh = kind == "triquadratic"
+        ? elementBlock(hair::CellType::TriquadraticHexahedron, 2, 3, 3, 3, identity, field)
+        : kind == "lagrange-tet"
+        ? elementBlock(hair::CellType::LagrangeTetrahedron, 3, 3, 3, 3, identity, field)
+        : follicle::test::mixedBlock(4,
+            4,
+            identity,
+            [](const glm::dvec3& q) {
+              return 1.0 - glm::length((q - glm::dvec3(3.5, 2.0, 2.0)) / glm::dvec3(3.0, 1.6, 1.6));
+            });
+      return writeGrid(follicle::toUnstructuredGrid(mesh), out);
+    }
+    else if (kind == "heart-healthy" || kind == "heart-infarct")
+    {
+      std::vector<float> radial;
+      std::vector<float> depth;
+      const hair::ElementMesh mesh =
+        follicle::test::heartMesh(kind == "heart-infarct", &radial, &depth);
+      follicle::writeUnstructuredGrid(
+        mesh, out, "circumferential_strain", { { "radial_strain", &radial }, { "depth", &depth } });
+      return 0;
+    }
+    else if (kind == "two-arrays" || kind == "cell-data" || kind == "bad-cell" ||
+      kind == "degenerate")
+    {
+      hair::ElementMesh mesh = follicle::test::elementBlock(
+        hair::CellType::Hexahedron,
+        1,
+        2,
+        2,
+        2,
+        [](const glm::dvec3& q) { return q; },
+        [](const glm::dvec3& q, std::size_t) { return 1.0 - glm::length(q - glm::dvec3(1.0)); });
+      if (kind == "degenerate")
+      {
+        // Cell 5's top face pushed onto its bottom: a flat hexahedron.
+        const auto cell = mesh.cell(5);
+        for (int c = 4; c < 8; ++c)
+        {
+          mesh.nodes[cell[static_cast<std::size_t>(c)]].z =
+            mesh.nodes[cell[static_cast<std::size_t>(c - 4)]].z;
+        }
+      }
+      const vtkSmartPointer<vtkUnstructuredGrid> grid = follicle::toUnstructuredGrid(mesh);
+      if (kind == "two-arrays" || kind == "cell-data")
+      {
+        vtkNew<vtkFloatArray> other;
+        other->SetName(kind == "two-arrays" ? "pressure" : "cell_strain");
+        other->SetNumberOfTuples(
+          kind == "two-arrays" ? grid->GetNumberOfPoints() : grid->GetNumberOfCells());
+        other->Fill(0.5);
+        const vtkSmartPointer<vtkDataArray> values = grid->GetPointData()->GetScalars();
+        if (kind == "two-arrays")
+        {
+          grid->GetPointData()->SetScalars(nullptr);
+          grid->GetPointData()->AddArray(values);
+          grid->GetPointData()->AddArray(other);
+        }
+        else
+        {
+          grid->GetPointData()->RemoveArray("values");
+          grid->GetCellData()->AddArray(other);
+        }
+      }
+      if (kind == "bad-cell")
+      {
+        // A quadratic wedge (VTK type 26) over the first 15 nodes.
+        vtkIdType ids[15];
+        for (vtkIdType i = 0; i < 15; ++i)
+        {
+          ids[i] = i;
+        }
+        grid->InsertNextCell(26, 15, ids);
+      }
+      return writeGrid(grid, out);
+    }
+    else if (kind == "huge-mha")
+    {
+      return writeText(out,
+        "ObjectType = Image\nNDims = 3\nBinaryData = True\nCompressedData = False\n"
+        "DimSize = 100000 100000 100000\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"
+        "0123456789abcdef");
+    }
+    else if (kind == "huge-vti")
+    {
+      return writeText(out,
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\">\n"
+        "  <ImageData WholeExtent=\"0 99999 0 99999 0 99999\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+        "    <Piece Extent=\"0 99999 0 99999 0 99999\">\n"
+        "      <PointData Scalars=\"v\"><DataArray type=\"Float32\" Name=\"v\" format=\"ascii\">0 1"
+        "</DataArray></PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n");
+    }
+    else if (kind == "huge-vtu")
+    {
+      return writeText(out,
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+        "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"900000000\" "
+        "NumberOfCells=\"800000000\">\n"
+        "      <Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0"
+        "</DataArray></Points>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+    }
+    else if (kind == "huge-vtk")
+    {
+      return writeText(out,
+        "# vtk DataFile Version 3.0\nclaims far more than it holds\nASCII\n"
+        "DATASET UNSTRUCTURED_GRID\nPOINTS 2000000000 float\n0 0 0\n");
     }
     else if (kind == "flat" || kind == "empty")
     {

@@ -531,6 +531,9 @@ double serendipityFaceCentre(const double corners[4], const double mids[4])
 
 double evalBernstein(const double* b, int p, int dims, const double* x, double* gradient)
 {
+  static constexpr double kBinomial[kMaxN][kMaxN] = {
+    { 1, 0, 0, 0 }, { 1, 1, 0, 0 }, { 1, 2, 1, 0 }, { 1, 3, 3, 1 }
+  };
   const int n = p + 1;
   double basis[3][kMaxN];
   double derivative[3][kMaxN];
@@ -538,15 +541,24 @@ double evalBernstein(const double* b, int p, int dims, const double* x, double* 
   {
     const double t = x[d];
     const double u = 1.0 - t;
+    double tp[kMaxN];
+    double up[kMaxN];
+    tp[0] = 1.0;
+    up[0] = 1.0;
+    for (int i = 1; i < n; ++i)
+    {
+      tp[i] = tp[i - 1] * t;
+      up[i] = up[i - 1] * u;
+    }
     // B_i^p(t) and its derivative p (B_{i-1}^{p-1} − B_i^{p-1}).
     double lower[kMaxN] = {};
     for (int i = 0; i < p; ++i)
     {
-      lower[i] = binomial(p - 1, i) * std::pow(t, i) * std::pow(u, p - 1 - i);
+      lower[i] = kBinomial[p - 1][i] * tp[i] * up[p - 1 - i];
     }
     for (int i = 0; i < n; ++i)
     {
-      basis[d][i] = binomial(p, i) * std::pow(t, i) * std::pow(u, p - i);
+      basis[d][i] = kBinomial[p][i] * tp[i] * up[p - i];
       derivative[d][i] = p * ((i > 0 ? lower[i - 1] : 0.0) - (i < p ? lower[i] : 0.0));
     }
   }
