@@ -545,7 +545,9 @@ struct Range
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  bool strictlyOneSigned(double eps) const { return lo > eps || hi < -eps; }
+  /// Ties count as inside: coefficients all ≥ 0 make f ≥ 0, wholly inside, even where the
+  /// level set touches (a field whose level set lies in a face is no crossing of it).
+  bool strictlyOneSigned(double eps) const { return lo >= 0.0 || hi < -eps; }
   bool monotone(double eps) const { return (lo >= -eps && hi > eps) || (hi <= eps && lo < -eps); }
 };
 
