@@ -58,6 +58,30 @@ inline glm::dvec3 heartPosition(const HeartPoint& h)
   return { x, -z, y };
 }
 
+/// Wall coordinates of a world point, inverting heartPosition from the foci (model (x, y, z)
+/// = world (x, z, −y); foci at model z = ±1): cosh λ = (r₁ + r₂)/2, cos μ = (r₂ − r₁)/2.
+inline HeartPoint heartWallPoint(const glm::dvec3& world)
+{
+  const glm::dvec3 m(world.x, world.z, -world.y);
+  const double r1 = glm::length(m - glm::dvec3(0.0, 0.0, 1.0));
+  const double r2 = glm::length(m - glm::dvec3(0.0, 0.0, -1.0));
+  const double lambda = std::acosh(std::max(1.0, 0.5 * (r1 + r2)));
+  const double mu = std::acos(std::clamp(0.5 * (r2 - r1), -1.0, 1.0));
+  double theta = std::atan2(m.y, m.x);
+  theta += theta < 0.0 ? 2.0 * std::numbers::pi : 0.0;
+  return { (lambda - kHeartLambdaEndo) / (kHeartLambdaEpi - kHeartLambdaEndo), mu, theta };
+}
+
+/// How far a wall point is from the wall's boundary (in depth and in μ over its range).
+inline double heartBoundaryDistance(const HeartPoint& h)
+{
+  const double muRange = kHeartMuBase - kHeartMuApex;
+  return std::min({ std::abs(h.depth),
+    std::abs(1.0 - h.depth),
+    std::abs(h.mu - kHeartMuApex) / muRange,
+    std::abs(kHeartMuBase - h.mu) / muRange });
+}
+
 /// The infarct's weight at a point: 1 at its core, 0 outside its border zone.
 inline double infarctWeight(const HeartPoint& h)
 {

@@ -26,34 +26,6 @@ namespace
 {
 using follicle::test::HeartPoint;
 
-/// Wall coordinates of a world point, inverting heartPosition from the foci (model (x, y, z)
-/// = world (x, z, −y); foci at model z = ±1): cosh λ = (r₁ + r₂)/2, cos μ = (r₂ − r₁)/2.
-HeartPoint wallPoint(const glm::dvec3& world)
-{
-  const glm::dvec3 m(world.x, world.z, -world.y);
-  const double r1 = glm::length(m - glm::dvec3(0, 0, 1));
-  const double r2 = glm::length(m - glm::dvec3(0, 0, -1));
-  const double lambda = std::acosh(std::max(1.0, 0.5 * (r1 + r2)));
-  const double mu = std::acos(std::clamp(0.5 * (r2 - r1), -1.0, 1.0));
-  double theta = std::atan2(m.y, m.x);
-  theta += theta < 0.0 ? 2.0 * std::numbers::pi : 0.0;
-  return { (lambda - follicle::test::kHeartLambdaEndo) /
-      (follicle::test::kHeartLambdaEpi - follicle::test::kHeartLambdaEndo),
-    mu,
-    theta };
-}
-
-/// How far a wall point is from the wall's boundary (in depth and in μ over its range).
-double boundaryDistance(const HeartPoint& h)
-{
-  using namespace follicle::test;
-  const double muRange = kHeartMuBase - kHeartMuApex;
-  return std::min({ std::abs(h.depth),
-    std::abs(1.0 - h.depth),
-    std::abs(h.mu - kHeartMuApex) / muRange,
-    std::abs(kHeartMuBase - h.mu) / muRange });
-}
-
 struct Boundary
 {
   std::vector<std::vector<std::uint32_t>> loops; ///< vertex chains of boundary edges
@@ -131,15 +103,17 @@ void expectSoundSurface(const hair::TriangleMesh& mesh, float iso, bool infarct,
   {
     for (const std::uint32_t v : loop)
     {
-      worstBoundary = std::max(worstBoundary, boundaryDistance(wallPoint(mesh.positions[v])));
+      worstBoundary = std::max(worstBoundary,
+        follicle::test::heartBoundaryDistance(follicle::test::heartWallPoint(mesh.positions[v])));
     }
   }
   EXPECT_LT(worstBoundary, 2e-3) << "a boundary edge inside the wall: a hole";
   double worstLevel = 0.0;
   for (const glm::vec3& p : mesh.positions)
   {
-    worstLevel = std::max(
-      worstLevel, std::abs(follicle::test::circumferentialStrain(wallPoint(p), infarct) - iso));
+    worstLevel = std::max(worstLevel,
+      std::abs(
+        follicle::test::circumferentialStrain(follicle::test::heartWallPoint(p), infarct) - iso));
   }
   EXPECT_LT(worstLevel, tolerance) << "vertices off the model's level set";
 }
@@ -179,7 +153,7 @@ TEST(Heart, MidWallStrainSurfaceHasAHoleOnlyWhereTheInfarctIs)
     double deepest = 0.0;
     for (const std::uint32_t v : loop)
     {
-      const HeartPoint p = wallPoint(s.positions[v]);
+      const HeartPoint p = follicle::test::heartWallPoint(s.positions[v]);
       lowest = std::min(lowest, follicle::test::infarctWeight(p));
       deepest = std::max(deepest, std::abs(p.depth));
     }
@@ -205,7 +179,8 @@ TEST(Heart, MidWallStrainSurfaceHasAHoleOnlyWhereTheInfarctIs)
     const hair::TriangleMesh& m = which == 0 ? h : s;
     for (const auto& f : m.faces)
     {
-      const double w = follicle::test::infarctWeight(wallPoint(centroid(m, f)));
+      const double w =
+        follicle::test::infarctWeight(follicle::test::heartWallPoint(centroid(m, f)));
       const double a = faceArea(m, f);
       (which == 0 ? healthyFar : infarctFar) += w < 1e-3 ? a : 0.0;
       (which == 0 ? healthyCore : infarctCore) += w > 0.5 ? a : 0.0;
@@ -232,7 +207,7 @@ TEST(Heart, StretchedTissueOnlyInTheInfarct)
   double lowest = 1.0;
   for (const glm::vec3& p : s.positions)
   {
-    lowest = std::min(lowest, follicle::test::infarctWeight(wallPoint(p)));
+    lowest = std::min(lowest, follicle::test::infarctWeight(follicle::test::heartWallPoint(p)));
   }
   EXPECT_GT(lowest, 0.3);
 }
