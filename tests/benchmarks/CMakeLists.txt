@@ -18,6 +18,11 @@ if(FOLLICLE_BUILD_VTK)
   target_link_libraries(bench_isosurface PRIVATE Follicle::vtk_widgets benchmark::benchmark
     follicle_warnings follicle_test_support)
   vtk_module_autoinit(TARGETS bench_isosurface MODULES ${VTK_LIBRARIES})
+  # Finite elements: 1M linear hexahedra against vtkContourFilter; higher-order triangles/s.
+  add_executable(bench_elements bench_elements.cpp)
+  target_link_libraries(bench_elements PRIVATE Follicle::vtk_widgets benchmark::benchmark
+    follicle_warnings follicle_test_support)
+  vtk_module_autoinit(TARGETS bench_elements MODULES ${VTK_LIBRARIES})
 endif()
 
 # The styling app's stroke: pick + stamp + regrow + render-data update per stamp (X display).
