@@ -253,7 +253,8 @@ CellForm buildForm(CellType type, int order)
     const int i = static_cast<int>(std::lround(q.x * p));
     const int j = static_cast<int>(std::lround(q.y * p));
     const int k = static_cast<int>(std::lround(q.z * p));
-    form.latticeNode[static_cast<std::size_t>(i + n * (j + n * k))] = m;
+    const int index = i + n * (j + n * k);
+    form.latticeNode[static_cast<std::size_t>(index)] = m;
   }
   // Lattice values as combinations of the node values: the nodes themselves, or (serendipity)
   // the shape functions at the missing lattice points.
@@ -266,9 +267,10 @@ CellForm buildForm(CellType type, int order)
       lattice[static_cast<std::size_t>(l) * form.nodeCount + node] = 1.0;
       continue;
     }
+    const int layer = l / (n * n); // the lattice index along z (integer division)
     const std::array<double, 3> x = { static_cast<double>(l % n) / p,
       static_cast<double>((l / n) % n) / p,
-      static_cast<double>(l / (n * n)) / p };
+      static_cast<double>(layer) / p };
     const std::array<double, 20> s = serendipityBasis(x, params);
     for (int m = 0; m < 20; ++m)
     {
@@ -460,7 +462,8 @@ const std::vector<double>& simplexToCube(int p)
       {
         const double r = static_cast<double>(l % n) / p;
         const double s = static_cast<double>((l / n) % n) / p;
-        const double t = static_cast<double>(l / (n * n)) / p;
+        const int layer = l / (n * n); // the lattice index along t (integer division)
+        const double t = static_cast<double>(layer) / p;
         const double x[3] = { r * (1.0 - s) * (1.0 - t), s * (1.0 - t), t };
         for (int m = 0; m < count; ++m)
         {
@@ -501,7 +504,8 @@ const std::vector<double>& triangleToSquare(int p)
       for (int l = 0; l < square; ++l)
       {
         const double u = static_cast<double>(l % n) / p;
-        const double v = static_cast<double>(l / n) / p;
+        const int row = l / n; // the lattice index along v (integer division)
+        const double v = static_cast<double>(row) / p;
         const double x[3] = { u * (1.0 - v), v, 0.0 };
         for (int m = 0; m < count; ++m)
         {

@@ -350,7 +350,8 @@ int cellOrder(CellType type, std::size_t nodeCount)
     case CellType::LagrangeHexahedron:
       for (int p = 1; p <= kMaxLagrangeOrder; ++p)
       {
-        if (nodeCount == static_cast<std::size_t>((p + 1) * (p + 1) * (p + 1)))
+        const int cube = (p + 1) * (p + 1) * (p + 1);
+        if (nodeCount == static_cast<std::size_t>(cube))
         {
           return p;
         }

@@ -51,6 +51,12 @@ constexpr int kLevels = 8;
 constexpr int kSpan = 1 << kLevels;
 constexpr std::size_t kBlock = 512;
 
+/// A non-negative int index as a container index.
+constexpr std::size_t toIndex(int i)
+{
+  return static_cast<std::size_t>(i);
+}
+
 // ---- Vertex keys, blocks and the merge ------------------------------------------------------
 
 enum Kind : std::uint64_t
@@ -790,7 +796,7 @@ FaceAnalysis analyseFace(Fn&& fn, int p, double eps)
     for (int j = 0; j < side; ++j)
       for (int i = 0; i < side; ++i)
       {
-        samples[static_cast<std::size_t>(i + side * j)] = fn(i, j, side - 1);
+        samples[toIndex(i + side * j)] = fn(i, j, side - 1);
       }
     bool simple = true;
     for (int sj = 0; sj < squares && simple; ++sj)
@@ -800,8 +806,7 @@ FaceAnalysis analyseFace(Fn&& fn, int p, double eps)
         for (int b = 0; b < n; ++b)
           for (int a = 0; a < n; ++a)
           {
-            lattice[a + n * b] =
-              samples[static_cast<std::size_t>((si * p + a) + side * (sj * p + b))];
+            lattice[a + n * b] = samples[toIndex((si * p + a) + side * (sj * p + b))];
           }
         double c[kMaxN * kMaxN];
         for (int qb = 0; qb < n; ++qb)
@@ -861,7 +866,7 @@ FaceAnalysis analyseFace(Fn&& fn, int p, double eps)
     // Marching squares: crossing segments are nodes; each sub-square with two crossings joins
     // them (a monotone sub-square cannot have four).
     const auto corner = [&](int i, int j)
-    { return samples[static_cast<std::size_t>(i * p + side * (j * p))] >= 0.0; };
+    { return samples[toIndex(i * p + side * (j * p))] >= 0.0; };
     // Segment ids: horizontal (i, j) → i + squares·j; vertical → offset + j + squares·i.
     const int offset = squares * (squares + 1);
     const auto horizontal = [&](int i, int j) { return i + squares * j; };
@@ -1276,7 +1281,7 @@ public:
     FaceAnalysis face;
     if (coordinate == 0 || coordinate == kSpan)
     {
-      const CubeFace& f = faces_[static_cast<std::size_t>(2 * axis + (coordinate != 0 ? 1 : 0))];
+      const CubeFace& f = faces_[toIndex(2 * axis + (coordinate != 0 ? 1 : 0))];
       if (f.kind != CubeFace::Real)
       {
         out.ok = true; // a segment or a point of the mesh: no curve of its own
@@ -1433,7 +1438,7 @@ private:
     // The node at each lattice point (−1: a serendipity centre).
     const auto nodeAt = [&](int i, int j, int k) -> std::int64_t
     {
-      const int m = form_.latticeNode[static_cast<std::size_t>(i + n_ * (j + n_ * k))];
+      const int m = form_.latticeNode[toIndex(i + n_ * (j + n_ * k))];
       return m < 0 ? -1 : static_cast<std::int64_t>(cell[static_cast<std::size_t>(m)]);
     };
     for (int corner = 0; corner < 8; ++corner)
@@ -1462,7 +1467,7 @@ private:
     for (int axis = 0; axis < 3; ++axis)
       for (int side = 0; side < 2; ++side)
       {
-        CubeFace& f = faces_[static_cast<std::size_t>(2 * axis + side)];
+        CubeFace& f = faces_[toIndex(2 * axis + side)];
         f.kind = CubeFace::Real;
         std::int64_t lattice[kMaxN][kMaxN]; // [b][c]
         for (int c = 0; c <= p_; ++c)
@@ -1534,9 +1539,9 @@ private:
           };
           values[0][4] = centre(values[0]);
           carried[4] = centre(carried);
-          for (int a = 0; a < 3; ++a)
+          for (auto& g : geometry)
           {
-            geometry[a][4] = centre(geometry[a]);
+            g[4] = centre(g);
           }
         }
         toBernstein2D(values[0], p_, f.field);
@@ -1857,7 +1862,7 @@ private:
     if (count == 1)
     {
       const int axis = flags == 1 ? 0 : flags == 2 ? 1 : 2;
-      const CubeFace& f = faces_[static_cast<std::size_t>(2 * axis + (P[axis] != 0 ? 1 : 0))];
+      const CubeFace& f = faces_[toIndex(2 * axis + (P[axis] != 0 ? 1 : 0))];
       if (f.kind == CubeFace::ToPoint)
       {
         return ctx_.value(f.node);
@@ -1928,8 +1933,8 @@ private:
     else if (b1 || b2)
     {
       const int faceAxis = b1 ? o1 : o2;
-      const CubeFace& f = faces_[static_cast<std::size_t>(
-        2 * faceAxis + (P[static_cast<std::size_t>(faceAxis)] != 0 ? 1 : 0))];
+      const CubeFace& f =
+        faces_[toIndex(2 * faceAxis + (P[static_cast<std::size_t>(faceAxis)] != 0 ? 1 : 0))];
       x = f.kind == CubeFace::ToEdge
         ? edgeCrossing(edges_[static_cast<std::size_t>(f.edge)], lo, axis, piece)
         : faceCrossing(f, faceAxis, lo, axis, piece);
@@ -2312,7 +2317,7 @@ private:
         const std::uint32_t key = nodeKey(child, level + 1);
         if (tree.divided.count(key) != 0)
         {
-          stack.push_back({ child, level + 1 });
+          stack.emplace_back(child, level + 1);
         }
         else if (tree.leafIndex.count(key) != 0)
         {

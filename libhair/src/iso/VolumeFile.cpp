@@ -67,7 +67,7 @@ std::uint64_t count(const std::string& text, const std::string& path, const std:
     {
       throw Error(path + ": the header's " + what + " '" + text + "' is not a size");
     }
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
+    const auto digit = static_cast<std::uint64_t>(c - '0');
     if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10)
     {
       throw Error(path + ": the header's " + what + " '" + text + "' is too large");
@@ -240,8 +240,9 @@ std::uint64_t extentPoints(const std::string& extent, const std::string& path)
     try
     {
       std::size_t used = 0;
-      lo = std::stoll(w[static_cast<std::size_t>(2 * a)], &used);
-      hi = std::stoll(w[static_cast<std::size_t>(2 * a + 1)], &used);
+      const std::size_t first = 2 * static_cast<std::size_t>(a);
+      lo = std::stoll(w[first], &used);
+      hi = std::stoll(w[first + 1], &used);
     }
     catch (const std::exception&)
     {
