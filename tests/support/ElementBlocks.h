@@ -385,9 +385,14 @@ inline hair::ElementMesh mixedBlock(int ny,
         const int kind = i == 0 || i == 6 ? 0 : i == 1 || i == 5 ? 1 : i == 3 ? 3 : 2;
         if (kind == 0)
         {
-          const std::uint32_t hex[8] = {
-            c(0, 0, 0), c(1, 0, 0), c(1, 1, 0), c(0, 1, 0), c(0, 0, 1), c(1, 0, 1), c(1, 1, 1), c(0, 1, 1)
-          };
+          const std::uint32_t hex[8] = { c(0, 0, 0),
+            c(1, 0, 0),
+            c(1, 1, 0),
+            c(0, 1, 0),
+            c(0, 0, 1),
+            c(1, 0, 1),
+            c(1, 1, 1),
+            c(0, 1, 1) };
           mesh.addCell(CellType::Hexahedron, hex);
         }
         else if (kind == 2)
@@ -406,7 +411,8 @@ inline hair::ElementMesh mixedBlock(int ny,
         else if (kind == 3)
         {
           // Two prisms along x over the triangles (y, z) = (0,0),(1,0),(1,1) and (0,0),(1,1),(0,1).
-          const int tri[2][3][2] = { { { 0, 0 }, { 1, 0 }, { 1, 1 } }, { { 0, 0 }, { 1, 1 }, { 0, 1 } } };
+          const int tri[2][3][2] = { { { 0, 0 }, { 1, 0 }, { 1, 1 } },
+            { { 0, 0 }, { 1, 1 }, { 0, 1 } } };
           for (const auto& t : tri)
           {
             const std::uint32_t wedge[6] = { c(0, t[0][0], t[0][1]),

@@ -225,7 +225,8 @@ TEST(Elements, MixedMeshesAreWatertight)
         return q.x <= 0 || q.y <= 0 || q.z <= 0 || q.x >= 7 || q.y >= 5 || q.z >= 5 ? -1.0 : v;
       });
     hair::IsosurfaceReport r;
-    const hair::MeshTopology t = hair::computeMeshTopology(hair::extractIsosurface(mesh, 0.1f, {}, &r));
+    const hair::MeshTopology t =
+      hair::computeMeshTopology(hair::extractIsosurface(mesh, 0.1f, {}, &r));
     expectClosedManifold(t);
     EXPECT_EQ(t.eulerCharacteristic % 2, 0);
     pieces += t.components;
