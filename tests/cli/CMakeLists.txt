@@ -166,6 +166,15 @@ expect_iso_exit(iso_heart_healthy_not_stretched 1 "heart-healthy\\.vtu: isovalue
   iso --volume ${VOLUMES}/heart-healthy.vtu --iso 0 --out ${TMP}/x.vtp)
 expect_iso_exit(iso_color_by_missing 1 "heart-healthy\\.vtu: has no point array 'stress'"
   iso --volume ${VOLUMES}/heart-healthy.vtu --iso -0.2 --color-by stress --out ${TMP}/x.vtp)
+# The infarcted heart's strain surface E_cc = -0.1 (a ring around the infarct, the background
+# seen through it), coloured by radial strain, against its baseline (the healthy heart's
+# surface has no ring: error 1444 against it).
+follicle_add_image_test(NAME cli_heart_infarct_strain
+  COMMAND follicle-cli iso --volume ${VOLUMES}/heart-infarct.vtu --iso -0.1
+    --color-by radial_strain --color-range -0.05,0.35 --out ${TMP}/heart_infarct_render.vtp
+    --render @OUTPUT@ --size 320x320 --view left --quiet
+  THRESHOLD 0.15 LABELS cli)
+set_tests_properties(cli_heart_infarct_strain PROPERTIES FIXTURES_REQUIRED iso_volumes)
 
 # Fur grown on the isosurface of the metaballs, end to end, against its baseline.
 follicle_add_image_test(NAME cli_isosurface_blobs_fur
