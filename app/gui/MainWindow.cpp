@@ -388,7 +388,7 @@ void MainWindow::openVolumeDialog()
     return;
   }
   const QString path = QFileDialog::getOpenFileName(
-    this, tr("Open volume"), {}, tr("Scalar volumes (*.vti *.mha *.mhd *.vts)"));
+    this, tr("Open volume"), {}, tr("Scalar volumes (*.vti *.mha *.mhd *.vts *.vtu *.vtk)"));
   if (path.isEmpty())
   {
     return;
@@ -398,7 +398,7 @@ void MainWindow::openVolumeDialog()
   try
   {
     const hair::Volume volume = readVolumeFile(path.toStdString());
-    range = hair::valueRange(volume.grid ? volume.grid->values : volume.hexes->values);
+    range = hair::valueRange(*volume.values()); // grid, hexahedra or finite elements
   }
   catch (const std::exception& e)
   {

@@ -38,6 +38,13 @@ add_test(NAME gui.screenshot_volume_with_style
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_volume.png --size 800x600)
 set_tests_properties(gui.screenshot_volume_with_style PROPERTIES LABELS gui TIMEOUT 120
   FIXTURES_REQUIRED iso_volumes FAIL_REGULAR_EXPRESSION "invalid style override|[Cc]annot open")
+# Finite elements (issue 19): the infarcted heart's strain isosurface from a .vtu.
+add_test(NAME gui.screenshot_heart_volume
+  COMMAND follicle --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/heart-infarct.vtu --iso -0.2
+    --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json
+    --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_heart.png --size 800x600)
+set_tests_properties(gui.screenshot_heart_volume PROPERTIES LABELS gui TIMEOUT 120
+  FIXTURES_REQUIRED iso_volumes FAIL_REGULAR_EXPRESSION "invalid style override|[Cc]annot open")
 
 # Issue 13: a start-up mesh that cannot be opened ends the app with status 1 and one line on
 # stderr naming the file (it exited 0, silently). XDG_RUNTIME_DIR: Qt warns without one.
