@@ -253,7 +253,8 @@ CellForm buildForm(CellType type, int order)
     const int i = static_cast<int>(std::lround(q.x * p));
     const int j = static_cast<int>(std::lround(q.y * p));
     const int k = static_cast<int>(std::lround(q.z * p));
-    form.latticeNode[static_cast<std::size_t>(i + n * (j + n * k))] = m;
+    const int index = i + n * (j + n * k);
+    form.latticeNode[static_cast<std::size_t>(index)] = m;
   }
   // Lattice values as combinations of the node values: the nodes themselves, or (serendipity)
   // the shape functions at the missing lattice points.
@@ -266,9 +267,10 @@ CellForm buildForm(CellType type, int order)
       lattice[static_cast<std::size_t>(l) * form.nodeCount + node] = 1.0;
       continue;
     }
+    const int layer = l / (n * n); // the lattice index along z (integer division)
     const std::array<double, 3> x = { static_cast<double>(l % n) / p,
       static_cast<double>((l / n) % n) / p,
-      static_cast<double>(l / (n * n)) / p };
+      static_cast<double>(layer) / p };
     const std::array<double, 20> s = serendipityBasis(x, params);
     for (int m = 0; m < 20; ++m)
     {
@@ -460,7 +462,8 @@ const std::vector<double>& simplexToCube(int p)
       {
         const double r = static_cast<double>(l % n) / p;
         const double s = static_cast<double>((l / n) % n) / p;
-        const double t = static_cast<double>(l / (n * n)) / p;
+        const int layer = l / (n * n); // the lattice index along t (integer division)
+        const double t = static_cast<double>(layer) / p;
         const double x[3] = { r * (1.0 - s) * (1.0 - t), s * (1.0 - t), t };
         for (int m = 0; m < count; ++m)
         {
@@ -501,7 +504,8 @@ const std::vector<double>& triangleToSquare(int p)
       for (int l = 0; l < square; ++l)
       {
         const double u = static_cast<double>(l % n) / p;
-        const double v = static_cast<double>(l / n) / p;
+        const int row = l / n; // the lattice index along v (integer division)
+        const double v = static_cast<double>(row) / p;
         const double x[3] = { u * (1.0 - v), v, 0.0 };
         for (int m = 0; m < count; ++m)
         {
@@ -531,6 +535,9 @@ double serendipityFaceCentre(const double corners[4], const double mids[4])
 
 double evalBernstein(const double* b, int p, int dims, const double* x, double* gradient)
 {
+  static constexpr double kBinomial[kMaxN][kMaxN] = {
+    { 1, 0, 0, 0 }, { 1, 1, 0, 0 }, { 1, 2, 1, 0 }, { 1, 3, 3, 1 }
+  };
   const int n = p + 1;
   double basis[3][kMaxN];
   double derivative[3][kMaxN];
@@ -538,15 +545,24 @@ double evalBernstein(const double* b, int p, int dims, const double* x, double* 
   {
     const double t = x[d];
     const double u = 1.0 - t;
+    double tp[kMaxN];
+    double up[kMaxN];
+    tp[0] = 1.0;
+    up[0] = 1.0;
+    for (int i = 1; i < n; ++i)
+    {
+      tp[i] = tp[i - 1] * t;
+      up[i] = up[i - 1] * u;
+    }
     // B_i^p(t) and its derivative p (B_{i-1}^{p-1} − B_i^{p-1}).
     double lower[kMaxN] = {};
     for (int i = 0; i < p; ++i)
     {
-      lower[i] = binomial(p - 1, i) * std::pow(t, i) * std::pow(u, p - 1 - i);
+      lower[i] = kBinomial[p - 1][i] * tp[i] * up[p - 1 - i];
     }
     for (int i = 0; i < n; ++i)
     {
-      basis[d][i] = binomial(p, i) * std::pow(t, i) * std::pow(u, p - i);
+      basis[d][i] = kBinomial[p][i] * tp[i] * up[p - i];
       derivative[d][i] = p * ((i > 0 ? lower[i - 1] : 0.0) - (i < p ? lower[i] : 0.0));
     }
   }
