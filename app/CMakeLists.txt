@@ -20,7 +20,10 @@ find_package(Threads REQUIRED)
 add_library(follicle_core STATIC
   core/StylingSession.cpp core/StylingSession.h
   core/SessionLoader.cpp core/SessionLoader.h
-  core/SessionScene.cpp core/SessionScene.h)
+  core/SessionScene.cpp core/SessionScene.h
+  core/StrokeSampler.cpp core/StrokeSampler.h
+  core/StyleParameters.cpp core/StyleParameters.h
+  core/FrameTiming.cpp core/FrameTiming.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(follicle_core PUBLIC Follicle::vtk_widgets Follicle::hair Threads::Threads
   PRIVATE follicle_warnings)

@@ -7,9 +7,13 @@
 #include "vtkHairTiledStrands.h"
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkMath.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -18,11 +22,14 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTexture.h>
 
+#include "hair/growth/Groom.h"
 #include "hair/mapping/Distortion.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace follicle
 {
@@ -71,6 +78,10 @@ SessionScene::SessionScene(vtkRenderer* renderer)
   , volume_(vtkSmartPointer<vtkActor>::New())
   , brushCircle_(vtkSmartPointer<vtkActor>::New())
   , brushSource_(vtkSmartPointer<vtkRegularPolygonSource>::New())
+  , mirrorCircle_(vtkSmartPointer<vtkActor>::New())
+  , mirrorSource_(vtkSmartPointer<vtkRegularPolygonSource>::New())
+  , highlight_(vtkSmartPointer<vtkActor>::New())
+  , highlightData_(vtkSmartPointer<vtkPolyData>::New())
   , picker_(vtkSmartPointer<vtkHairBrushPicker>::New())
 {
   surface_->GetProperty()->SetColor(kSkin[0], kSkin[1], kSkin[2]);
@@ -88,17 +99,37 @@ SessionScene::SessionScene(vtkRenderer* renderer)
   volume_->VisibilityOff();
   renderer_->AddActor(volume_);
 
-  brushSource_->GeneratePolygonOff();
-  brushSource_->SetNumberOfSides(48);
-  auto brushMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  brushMapper->SetInputConnection(brushSource_->GetOutputPort());
-  brushCircle_->SetMapper(brushMapper);
-  brushCircle_->GetProperty()->SetColor(1.0, 0.85, 0.2);
-  brushCircle_->GetProperty()->LightingOff();
-  brushCircle_->GetProperty()->SetLineWidth(2.0f);
-  brushCircle_->PickableOff();
-  brushCircle_->VisibilityOff();
-  renderer_->AddActor(brushCircle_);
+  for (auto [circle, source] : { std::pair{ brushCircle_.Get(), brushSource_.Get() },
+         std::pair{ mirrorCircle_.Get(), mirrorSource_.Get() } })
+  {
+    source->GeneratePolygonOff();
+    source->SetNumberOfSides(48);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(source->GetOutputPort());
+    circle->SetMapper(mapper);
+    circle->GetProperty()->SetColor(1.0, 0.85, 0.2);
+    circle->GetProperty()->LightingOff();
+    circle->GetProperty()->SetLineWidth(2.0f);
+    circle->PickableOff();
+    circle->VisibilityOff();
+    renderer_->AddActor(circle);
+  }
+  // The mirror image is drawn thinner and paler: it follows, it does not lead.
+  mirrorCircle_->GetProperty()->SetLineWidth(1.0f);
+  mirrorCircle_->GetProperty()->SetOpacity(0.6);
+
+  auto highlightMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  highlightMapper->SetInputData(highlightData_);
+  highlightMapper->ScalarVisibilityOff();
+  highlight_->SetMapper(highlightMapper);
+  highlight_->GetProperty()->SetColor(0.3, 1.0, 1.0);
+  highlight_->GetProperty()->LightingOff();
+  highlight_->GetProperty()->SetLineWidth(4.0f);
+  highlight_->GetProperty()->SetPointSize(9.0f);
+  highlight_->GetProperty()->SetRenderPointsAsSpheres(true);
+  highlight_->PickableOff();
+  highlight_->VisibilityOff();
+  renderer_->AddActor(highlight_);
 }
 
 SessionScene::~SessionScene()
@@ -112,6 +143,8 @@ SessionScene::~SessionScene()
   renderer_->RemoveActor(surface_);
   renderer_->RemoveActor(volume_);
   renderer_->RemoveActor(brushCircle_);
+  renderer_->RemoveActor(mirrorCircle_);
+  renderer_->RemoveActor(highlight_);
 }
 
 void SessionScene::rebuild(const StylingSession& session)
@@ -241,19 +274,98 @@ std::optional<SurfaceHit> SessionScene::pick(double x, double y) const
   return hit;
 }
 
-void SessionScene::showBrush(const SurfaceHit& hit, float radius)
+void SessionScene::showBrush(const SurfaceHit& hit,
+  float radius,
+  const std::optional<SurfaceHit>& mirrored)
 {
-  // Lifted off the surface a little so that the circle is not hidden by the skin.
-  const glm::vec3 centre = hit.position + hit.normal * (0.02f * radius);
-  brushSource_->SetCenter(centre.x, centre.y, centre.z);
-  brushSource_->SetNormal(hit.normal.x, hit.normal.y, hit.normal.z);
-  brushSource_->SetRadius(radius);
+  const auto place = [radius](vtkRegularPolygonSource* source, const SurfaceHit& at)
+  {
+    // Lifted off the surface a little so that the circle is not hidden by the skin.
+    const glm::vec3 centre = at.position + at.normal * (0.02f * radius);
+    source->SetCenter(centre.x, centre.y, centre.z);
+    source->SetNormal(at.normal.x, at.normal.y, at.normal.z);
+    source->SetRadius(radius);
+  };
+  place(brushSource_, hit);
   brushCircle_->VisibilityOn();
+  if (mirrored)
+  {
+    place(mirrorSource_, *mirrored);
+  }
+  mirrorCircle_->SetVisibility(mirrored.has_value());
 }
 
 void SessionScene::hideBrush()
 {
   brushCircle_->VisibilityOff();
+  mirrorCircle_->VisibilityOff();
+}
+
+bool SessionScene::brushShown() const
+{
+  return brushCircle_->GetVisibility() != 0;
+}
+
+void SessionScene::setBrushColour(const glm::vec3& colour)
+{
+  for (vtkActor* circle : { brushCircle_.Get(), mirrorCircle_.Get() })
+  {
+    circle->GetProperty()->SetColor(colour.x, colour.y, colour.z);
+  }
+}
+
+double SessionScene::worldPerPixel(const glm::vec3& point) const
+{
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  const int* size = renderer_->GetSize();
+  const double pixels = std::max(1, size[1]);
+  if (camera->GetParallelProjection())
+  {
+    return 2.0 * camera->GetParallelScale() / pixels;
+  }
+  double position[3];
+  double direction[3];
+  camera->GetPosition(position);
+  camera->GetDirectionOfProjection(direction);
+  const double depth = (point.x - position[0]) * direction[0] +
+    (point.y - position[1]) * direction[1] + (point.z - position[2]) * direction[2];
+  const double halfAngle = 0.5 * camera->GetViewAngle() * vtkMath::Pi() / 180.0;
+  return 2.0 * std::max(depth, 1e-9) * std::tan(halfAngle) / pixels;
+}
+
+void SessionScene::setHighlightedStrand(const StylingSession& session,
+  std::optional<std::size_t> index)
+{
+  highlighted_.reset();
+  highlight_->VisibilityOff();
+  if (!index || !session.ready())
+  {
+    return;
+  }
+  const hair::Groom& groom = session.groom();
+  const hair::StrandTile& tile = groom.tile(groom.singleStrandTileIndex());
+  if (*index >= tile.strandCount())
+  {
+    return;
+  }
+  const int nodes = groom.nodesPerStrand();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  lines->InsertNextCell(nodes);
+  for (int k = 0; k < nodes; ++k)
+  {
+    const glm::vec3& p = tile.nodes[*index * static_cast<std::size_t>(nodes) + k];
+    lines->InsertCellPoint(points->InsertNextPoint(p.x, p.y, p.z));
+  }
+  verts->InsertNextCell(1);
+  verts->InsertCellPoint(0);
+  highlightData_->SetPoints(points);
+  highlightData_->SetLines(lines);
+  highlightData_->SetVerts(verts);
+  highlightData_->Modified();
+  highlight_->VisibilityOn();
+  highlighted_ = index;
 }
 
 void SessionScene::setShading(StrandShading shading, double rootToTip)

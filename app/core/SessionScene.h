@@ -61,9 +61,22 @@ public:
   /// Where the ray through display pixel (x, y) (origin bottom left) meets the surface.
   std::optional<SurfaceHit> pick(double x, double y) const;
 
-  /// The brush circle at @p hit of @p radius, or hidden.
-  void showBrush(const SurfaceHit& hit, float radius);
+  /// The brush circle at @p hit of @p radius, and its mirror image at @p mirrored (if any), or
+  /// hidden.
+  void showBrush(const SurfaceHit& hit,
+    float radius,
+    const std::optional<SurfaceHit>& mirrored = std::nullopt);
   void hideBrush();
+  bool brushShown() const;
+  /// The brush circle's colour (each tool has its own look), RGB in [0, 1].
+  void setBrushColour(const glm::vec3& colour);
+  /// Object units per display pixel at @p point (what a screen-space brush radius is).
+  double worldPerPixel(const glm::vec3& point) const;
+
+  /// Highlights single strand @p index of @p session (or none): a bright, wide line over it and
+  /// a dot at its root.
+  void setHighlightedStrand(const StylingSession& session, std::optional<std::size_t> index);
+  std::optional<std::size_t> highlightedStrand() const { return highlighted_; }
 
   void setShading(StrandShading shading, double rootToTip);
   void setSurfaceLayer(SurfaceLayer layer, const StylingSession& session);
@@ -92,6 +105,11 @@ private:
   vtkSmartPointer<vtkProp> legend_;
   vtkSmartPointer<vtkActor> brushCircle_;
   vtkSmartPointer<vtkRegularPolygonSource> brushSource_;
+  vtkSmartPointer<vtkActor> mirrorCircle_;
+  vtkSmartPointer<vtkRegularPolygonSource> mirrorSource_;
+  vtkSmartPointer<vtkActor> highlight_;
+  vtkSmartPointer<vtkPolyData> highlightData_;
+  std::optional<std::size_t> highlighted_;
   vtkSmartPointer<vtkHairBrushPicker> picker_;
   SurfaceLayer layer_ = SurfaceLayer::Skin;
   bool showVolume_ = false;

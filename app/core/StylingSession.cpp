@@ -80,7 +80,8 @@ void StylingSession::adopt(SessionSurface surface,
   brush_ = std::move(brush);
   groom_ = std::move(groom);
   recorder_ = hair::StrokeRecorder{};
-  lastStampPosition_.reset();
+  strokeMirror_.reset();
+  measureSurface();
   modified_ = false;
   ++changeCount_;
 }
@@ -101,6 +102,7 @@ void StylingSession::rebuild()
   groom_ = grower->grow(threads_);
   grower_ = std::move(grower);
   brush_ = std::move(brush);
+  measureSurface();
   touch();
 }
 
@@ -119,62 +121,78 @@ void StylingSession::beginStroke()
 {
   strokeSettings_ = settings_;
   recorder_.begin(*style_, hair::paintedMap(strokeSettings_.kind));
-  lastStampPosition_.reset();
-  strokeDirection_ = glm::vec3(0.0f);
+  strokeMirror_ = mirrorPlane(mirror_);
 }
 
-StampResult StylingSession::stamp(const SurfaceHit& hit, double seconds)
+StampResult StylingSession::stamp(const StrokeStamp& stamp)
+{
+  return stamps({ stamp });
+}
+
+StampResult StylingSession::stamps(const std::vector<StrokeStamp>& stamps)
 {
   StampResult result;
-  if (!recorder_.active() || !grower_)
+  if (!recorder_.active() || !grower_ || stamps.empty())
   {
     return result;
   }
+  std::vector<hair::TexelRect> rects;
+  for (const StrokeStamp& s : stamps)
+  {
+    paint(s.hit, s.direction, s.speed, rects, result);
+    if (strokeMirror_)
+    {
+      if (const std::optional<SurfaceHit> image =
+            mirrored(s.hit, *strokeMirror_, strokeSettings_.radius))
+      {
+        paint(*image, strokeMirror_->vector(s.direction), s.speed, rects, result);
+      }
+    }
+  }
+  if (rects.empty())
+  {
+    return result;
+  }
+  result.tiles = regrowForRects(hair::paintedMap(strokeSettings_.kind), rects);
+  touch();
+  return result;
+}
+
+void StylingSession::paint(const SurfaceHit& hit,
+  const glm::vec3& direction,
+  float speed,
+  std::vector<hair::TexelRect>& rects,
+  StampResult& result)
+{
   const hair::BrushSettings& s = strokeSettings_;
-  glm::vec3 direction(0.0f);
-  float speed = 0.0f;
+  glm::vec3 along(0.0f);
   if (s.kind == hair::BrushKind::Comb)
   {
-    if (!lastStampPosition_)
+    // The stroke's direction in the tangent plane: a stamp without one does not comb.
+    const float normalLength = glm::length(hit.normal);
+    const glm::vec3 n = normalLength > 0.0f ? hit.normal / normalLength : glm::vec3(0.0f);
+    const glm::vec3 tangent = direction - glm::dot(direction, n) * n;
+    const float length = glm::length(tangent);
+    if (!(length > 1e-6f))
     {
-      // The first event of a comb stroke has no motion yet: remember where it started.
-      lastStampPosition_ = hit.position;
-      lastStampTime_ = seconds;
-      return result;
+      return;
     }
-    const glm::vec3 motion = hit.position - *lastStampPosition_;
-    const glm::vec3 n = glm::length(hit.normal) > 0.0f ? glm::normalize(hit.normal) : glm::vec3(0);
-    const glm::vec3 tangent = motion - glm::dot(motion, n) * n;
-    // Events closer than a few milliseconds apart are one motion, not an infinite speed.
-    const double dt = std::max(seconds - lastStampTime_, 0.004);
-    speed = static_cast<float>(glm::length(motion) / dt);
-    direction = glm::length(tangent) > 1e-9f ? glm::normalize(tangent) : glm::vec3(0.0f);
-    lastStampPosition_ = hit.position;
-    lastStampTime_ = seconds;
-    if (direction == glm::vec3(0.0f))
-    {
-      return result;
-    }
+    along = tangent / length;
   }
   const hair::MapKind map = hair::paintedMap(s.kind);
   const hair::Image& image = hair::mapImage(*style_, map);
   const hair::BrushFootprint footprint =
     brush_->footprint(image.width(), image.height(), hit.position, s.radius, s.falloff);
-  result.texels = footprint.texels.size();
+  ++result.stamps;
+  result.texels += footprint.texels.size();
   if (footprint.empty())
   {
-    return result;
+    return;
   }
   recorder_.touch(footprint);
-  const std::vector<hair::TexelRect> rects =
-    hair::applyStamp(*style_, s, footprint, direction, speed);
-  if (rects.empty())
-  {
-    return result;
-  }
-  result.tiles = regrowForRects(map, rects);
-  touch();
-  return result;
+  const std::vector<hair::TexelRect> changed =
+    hair::applyStamp(*style_, s, footprint, along, speed);
+  rects.insert(rects.end(), changed.begin(), changed.end());
 }
 
 SessionEdit StylingSession::endStroke()
@@ -185,12 +203,213 @@ SessionEdit StylingSession::endStroke()
     return edit;
   }
   hair::MapEdit map = recorder_.finish();
-  lastStampPosition_.reset();
+  strokeMirror_.reset();
   if (!map.empty())
   {
     edit.label = std::string(hair::brushName(strokeSettings_.kind)) + " stroke";
     edit.map = std::move(map);
   }
+  return edit;
+}
+
+glm::vec3 MirrorPlane::point(const glm::vec3& p) const
+{
+  return p - 2.0f * glm::dot(p - origin, normal) * normal;
+}
+
+glm::vec3 MirrorPlane::vector(const glm::vec3& v) const
+{
+  return v - 2.0f * glm::dot(v, normal) * normal;
+}
+
+std::optional<MirrorPlane> StylingSession::mirrorPlane(MirrorMode mode) const
+{
+  MirrorPlane plane;
+  plane.origin = surfaceCentre_;
+  switch (mode)
+  {
+    case MirrorMode::Off:
+      return std::nullopt;
+    case MirrorMode::X:
+      plane.normal = { 1.0f, 0.0f, 0.0f };
+      return plane;
+    case MirrorMode::Y:
+      plane.normal = { 0.0f, 1.0f, 0.0f };
+      return plane;
+    case MirrorMode::Z:
+      plane.normal = { 0.0f, 0.0f, 1.0f };
+      return plane;
+    case MirrorMode::Mapping:
+      break;
+  }
+  if (!grower_)
+  {
+    return std::nullopt;
+  }
+  // The plane holding the mapping's axis and front (left and right of a face that looks along
+  // front), through the mapping's centre; for uv and parametric mappings, through the
+  // surface's centre with the style's axis and front.
+  const hair::ResolvedMapping& m = grower_->mapping();
+  if (m.kind == hair::MappingKind::Cylindrical || m.kind == hair::MappingKind::Spherical)
+  {
+    plane.origin = m.centre;
+    plane.normal = glm::normalize(m.side);
+    return plane;
+  }
+  const hair::MappingParameters& p = style_->mapping;
+  const glm::vec3 side = glm::cross(p.axis, p.front);
+  if (!(glm::length(side) > 1e-6f))
+  {
+    return std::nullopt;
+  }
+  plane.normal = glm::normalize(side);
+  return plane;
+}
+
+namespace
+{
+/// The point of triangle (a, b, c) closest to @p p (Ericson, Real-Time Collision Detection 5.1.5).
+glm::vec3 closestOnTriangle(const glm::vec3& p,
+  const glm::vec3& a,
+  const glm::vec3& b,
+  const glm::vec3& c)
+{
+  const glm::vec3 ab = b - a;
+  const glm::vec3 ac = c - a;
+  const glm::vec3 ap = p - a;
+  const float d1 = glm::dot(ab, ap);
+  const float d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0f && d2 <= 0.0f)
+  {
+    return a;
+  }
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp);
+  const float d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0f && d4 <= d3)
+  {
+    return b;
+  }
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f)
+  {
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp);
+  const float d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0f && d5 <= d6)
+  {
+    return c;
+  }
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f)
+  {
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f)
+  {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const float denominator = 1.0f / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+} // namespace
+
+std::optional<SurfaceHit> StylingSession::mirrored(const SurfaceHit& hit,
+  const MirrorPlane& plane,
+  float reach) const
+{
+  if (!brush_)
+  {
+    return std::nullopt;
+  }
+  const glm::vec3 image = plane.point(hit.position);
+  const hair::TriangleMesh& mesh = brush_->mesh();
+  std::optional<SurfaceHit> best;
+  float bestDistance = reach;
+  for (const std::uint32_t f : brush_->facesNear(image, reach))
+  {
+    const auto& t = mesh.faces[f];
+    const glm::vec3 q =
+      closestOnTriangle(image, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]);
+    const float d = glm::length(q - image);
+    if (d <= bestDistance)
+    {
+      bestDistance = d;
+      best = SurfaceHit{ f, q, glm::normalize(plane.vector(hit.normal)) };
+    }
+  }
+  return best;
+}
+
+void StylingSession::measureSurface()
+{
+  const hair::TriangleMesh& mesh = grower_->displayMesh();
+  if (mesh.positions.empty())
+  {
+    surfaceSize_ = 1.0f;
+    surfaceCentre_ = glm::vec3(0.0f);
+    return;
+  }
+  glm::vec3 lo = mesh.positions.front();
+  glm::vec3 hi = lo;
+  for (const glm::vec3& p : mesh.positions)
+  {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  surfaceSize_ = std::max(glm::length(hi - lo), 1e-6f);
+  surfaceCentre_ = 0.5f * (lo + hi);
+}
+
+ParameterScope StylingSession::setParameters(const StyleParameters& parameters)
+{
+  const StyleParameters before = parametersOf(*style_);
+  const ParameterScope scope = scopeOf(before, parameters);
+  switch (scope)
+  {
+    case ParameterScope::Unchanged:
+      return scope;
+    case ParameterScope::Appearance:
+      setParametersOf(*style_, parameters);
+      break;
+    case ParameterScope::Growth:
+      setParametersOf(*style_, parameters);
+      regrowAll();
+      break;
+    case ParameterScope::Grower:
+      setParametersOf(*style_, parameters);
+      try
+      {
+        rebuild();
+      }
+      catch (...)
+      {
+        // A mapping or volume the surface cannot take: rebuild() built nothing; the grower
+        // and groom are those of the old parameters.
+        setParametersOf(*style_, before);
+        throw;
+      }
+      break;
+  }
+  touch();
+  return scope;
+}
+
+SessionEdit StylingSession::editParameters(const StyleParameters& after, const std::string& label)
+{
+  SessionEdit edit;
+  const StyleParameters before = parametersOf(*style_);
+  if (scopeOf(before, after) == ParameterScope::Unchanged)
+  {
+    return edit;
+  }
+  setParameters(after);
+  edit.label = label;
+  edit.parametersBefore = before;
+  edit.parametersAfter = after;
   return edit;
 }
 
@@ -251,23 +470,27 @@ std::optional<std::size_t> StylingSession::nearestSingleStrand(const glm::vec3& 
   return best;
 }
 
-std::vector<std::size_t> StylingSession::apply(const SessionEdit& edit, bool undo)
+EditResult StylingSession::apply(const SessionEdit& edit, bool undo)
 {
-  std::vector<std::size_t> tiles;
+  EditResult result;
+  if (edit.parametersBefore && edit.parametersAfter)
+  {
+    result.scope = setParameters(undo ? *edit.parametersBefore : *edit.parametersAfter);
+  }
   if (edit.map)
   {
     const std::vector<hair::TexelRect> rects = hair::applyEdit(*style_, *edit.map, undo);
-    tiles = regrowForRects(edit.map->map, rects);
+    result.tiles = regrowForRects(edit.map->map, rects);
   }
   if (edit.strandsBefore && edit.strandsAfter)
   {
     style_->singleStrands = undo ? *edit.strandsBefore : *edit.strandsAfter;
     const std::size_t single = groom_.singleStrandTileIndex();
     grower_->regrowTiles(groom_, { single }, threads_);
-    tiles.push_back(single);
+    result.tiles.push_back(single);
   }
   touch();
-  return tiles;
+  return result;
 }
 
 void StylingSession::setGrowthTime(float time)

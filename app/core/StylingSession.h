@@ -5,6 +5,8 @@
  * and the per-stroke edits that undo and redo — without Qt and without VTK, so that tests and
  * benchmarks drive exactly what the app runs.
  */
+#include "StyleParameters.h"
+
 #include "hair/brush/BrushStroke.h"
 #include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/Groom.h"
@@ -41,21 +43,61 @@ struct SurfaceHit
   glm::vec3 normal{ 0.0f, 0.0f, 1.0f };
 };
 
-/// One undoable change: a stroke's map texels, or the list of single strands.
+/// One stamp of a stroke, as StrokeSampler spaces them along its path.
+struct StrokeStamp
+{
+  SurfaceHit hit;
+  double seconds = 0.0;
+  glm::vec3 direction{ 0.0f }; ///< unit, along the path on the surface; zero where it has none
+  float speed = 0.0f;          ///< object units per second, measured over the path
+};
+
+/// One undoable change: a stroke's map texels, the list of single strands, or the style's
+/// parameters.
 struct SessionEdit
 {
   std::string label;
   std::optional<hair::MapEdit> map;
   std::optional<std::vector<hair::SingleStrand>> strandsBefore;
   std::optional<std::vector<hair::SingleStrand>> strandsAfter;
-  bool empty() const { return !map && !strandsBefore; }
+  std::optional<StyleParameters> parametersBefore;
+  std::optional<StyleParameters> parametersAfter;
+  bool empty() const { return !map && !strandsBefore && !parametersBefore; }
 };
 
-/// What one stamp did, for the status bar and the benchmark.
+/// What undoing or redoing an edit regrew: tiles, and for parameters how much.
+struct EditResult
+{
+  std::vector<std::size_t> tiles;                   ///< tiles regrown in place
+  ParameterScope scope = ParameterScope::Unchanged; ///< Growth: all tiles; Grower: rebuilt
+};
+
+/// What one stamp (or one event's stamps) did, for the status bar and the benchmark.
 struct StampResult
 {
   std::vector<std::size_t> tiles; ///< tiles regrown (ascending)
-  std::size_t texels = 0;         ///< texels under the brush
+  std::size_t texels = 0;         ///< texels under the brush (mirrored stamps included)
+  std::size_t stamps = 0;         ///< stamps applied (mirrored stamps included)
+};
+
+/// Where a brush's mirror image goes: none, across the plane of the mapping's axis and front
+/// (through its centre), or across a plane normal to X, Y or Z through the surface's centre.
+enum class MirrorMode
+{
+  Off,
+  Mapping,
+  X,
+  Y,
+  Z
+};
+
+/// A plane: points p with dot(p - origin, normal) = 0 (normal unit).
+struct MirrorPlane
+{
+  glm::vec3 origin{ 0.0f };
+  glm::vec3 normal{ 0.0f, 0.0f, 1.0f };
+  glm::vec3 point(const glm::vec3& p) const;
+  glm::vec3 vector(const glm::vec3& v) const;
 };
 
 /**
@@ -105,18 +147,46 @@ public:
   /// Bumped by every change of the style: what autosave compares.
   std::uint64_t changeCount() const { return changeCount_; }
 
-  /// Starts a stroke with the current brush settings.
+  /// Starts a stroke with the current brush settings and mirror.
   void beginStroke();
   bool inStroke() const { return recorder_.active(); }
   /**
-   * One stamp at @p hit at time @p seconds (any clock; only differences count): paints the
-   * brush's map, regrows the tiles of the changed texels. The comb brush takes its direction
-   * from the motion since the last stamp projected onto the tangent plane, and its amount from
-   * the speed of that motion.
+   * Paints @p stamps (one event's, spaced along the stroke by StrokeSampler) into the brush's
+   * map, each mirrored too when a mirror is on, then regrows the tiles of every changed texel
+   * once. The comb takes each stamp's direction projected onto the tangent plane and its amount
+   * from the stamp's speed; a stamp without a direction does not comb.
    */
-  StampResult stamp(const SurfaceHit& hit, double seconds);
+  StampResult stamps(const std::vector<StrokeStamp>& stamps);
+  /// One stamp (stamps() of one).
+  StampResult stamp(const StrokeStamp& stamp);
   /// Ends the stroke: its edit (empty if it changed nothing), to push on an undo stack.
   SessionEdit endStroke();
+
+  /// The mirror every brush stroke is painted with (taken at beginStroke()).
+  void setMirror(MirrorMode mode) { mirror_ = mode; }
+  MirrorMode mirror() const { return mirror_; }
+  /// The plane of @p mode for this surface and mapping (none for Off, or a mapping without an
+  /// axis and front).
+  std::optional<MirrorPlane> mirrorPlane(MirrorMode mode) const;
+  /// @p hit mirrored by @p plane and moved onto the surface (the closest point within
+  /// @p reach of the mirrored point), or none when the surface is not that near.
+  std::optional<SurfaceHit> mirrored(const SurfaceHit& hit,
+    const MirrorPlane& plane,
+    float reach) const;
+
+  /// The diagonal of the surface's bounding box: what brush sizes are relative to.
+  float surfaceSize() const { return surfaceSize_; }
+  /// The centre of the surface's bounding box.
+  glm::vec3 surfaceCentre() const { return surfaceCentre_; }
+
+  /**
+   * Sets the style's parameters (the Style panel): what changed is regrown — all tiles for
+   * growth parameters, a new grower for the mapping or the bounding volume, nothing for the
+   * appearance. A mapping the surface cannot take throws hair::Error and changes nothing.
+   */
+  ParameterScope setParameters(const StyleParameters& parameters);
+  /// The edit that setParameters(@p after) makes, applied (empty if nothing changes).
+  SessionEdit editParameters(const StyleParameters& after, const std::string& label);
 
   /// Places a single strand at @p hit along the normal, of the brush's length and colour.
   SessionEdit addSingleStrand(const SurfaceHit& hit);
@@ -125,8 +195,8 @@ public:
   /// The single strand whose root is nearest @p point within @p maxDistance, if any.
   std::optional<std::size_t> nearestSingleStrand(const glm::vec3& point, float maxDistance) const;
 
-  /// Undoes (@p undo) or redoes @p edit; returns the tiles regrown.
-  std::vector<std::size_t> apply(const SessionEdit& edit, bool undo);
+  /// Undoes (@p undo) or redoes @p edit; returns what was regrown.
+  EditResult apply(const SessionEdit& edit, bool undo);
 
   /// Sets the growth time and regrows every tile.
   void setGrowthTime(float time);
@@ -135,6 +205,13 @@ private:
   std::vector<std::size_t> regrowForRects(hair::MapKind map,
     const std::vector<hair::TexelRect>& rects);
   void touch();
+  void measureSurface();
+  /// Paints one stamp of the stroke (no regrowth); adds its changed rects to @p rects.
+  void paint(const SurfaceHit& hit,
+    const glm::vec3& direction,
+    float speed,
+    std::vector<hair::TexelRect>& rects,
+    StampResult& result);
 
   SessionSurface surface_;
   std::unique_ptr<hair::Style> style_;
@@ -144,9 +221,10 @@ private:
   hair::BrushSettings settings_;
   hair::BrushSettings strokeSettings_;
   hair::StrokeRecorder recorder_;
-  std::optional<glm::vec3> lastStampPosition_;
-  double lastStampTime_ = 0.0;
-  glm::vec3 strokeDirection_{ 0.0f };
+  MirrorMode mirror_ = MirrorMode::Off;
+  std::optional<MirrorPlane> strokeMirror_;
+  float surfaceSize_ = 1.0f;
+  glm::vec3 surfaceCentre_{ 0.0f };
   std::filesystem::path stylePath_;
   bool modified_ = false;
   std::uint64_t changeCount_ = 0;

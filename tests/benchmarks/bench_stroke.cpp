@@ -1,14 +1,17 @@
-// The styling app's stroke benchmark (issue 4): a recorded 100-stamp stroke across the chin of
-// the default head with the default full beard (~107,000 strands), replayed stamp by stamp
-// through what the app runs — pick (vtkHairBrushPicker) + stamp (hair::SurfaceBrush) + regrow
-// of the changed tiles + rebuild of the changed render chunks (vtkHairTiledStrands) — the GL
-// draw excluded. Counters: the share of the groom's points re-built (re-uploaded) per stamp.
-// Frames: the full groom and the painting preview, drawn at 1000 × 800 on llvmpipe.
+// The styling app's stroke benchmark (issues 4 and 13): a recorded 100-stamp stroke across the
+// chin of the default head with the default full beard (~107,000 strands), replayed stamp by
+// stamp through what the app runs — pick (vtkHairBrushPicker) + stamp (hair::SurfaceBrush) +
+// regrow of the changed tiles + rebuild of the changed render chunks (vtkHairTiledStrands) — the
+// GL draw excluded. Counters: the share of the groom's points re-built (re-uploaded) per stamp.
+// A fast stroke (0.1 s, six mouse events) through the StrokeSampler that spaces its stamps
+// along the path, as the app paints it. Frames: the full groom and the painting preview, drawn
+// at 1000 × 800 on llvmpipe.
 //
 // Needs an X display:
 //   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/release/tests/benchmarks/bench_stroke
 //     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "SessionScene.h"
+#include "StrokeSampler.h"
 #include "StylingSession.h"
 
 #include "vtkHairTiledStrands.h"
@@ -22,6 +25,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+
+#include <glm/geometric.hpp>
 
 #include <array>
 #include <cstdio>
@@ -91,13 +96,21 @@ void replayStroke(benchmark::State& state, hair::BrushKind kind)
   double seconds = 0.0;
   long long rebuilt = 0;
   long long stamps = 0;
+  std::optional<glm::vec3> previous;
   b.session.beginStroke();
   for (auto _ : state)
   {
     const auto& at = b.stroke[stamp % b.stroke.size()];
     if (const std::optional<follicle::SurfaceHit> hit = b.scene->pick(at[0], at[1]))
     {
-      const follicle::StampResult r = b.session.stamp(*hit, seconds);
+      // One stamp per recorded point, along the stroke at a steady 10 units a second.
+      follicle::StrokeStamp s{ *hit, seconds, glm::vec3(0.0f), 10.0f };
+      if (previous && glm::length(hit->position - *previous) > 0.0f)
+      {
+        s.direction = glm::normalize(hit->position - *previous);
+      }
+      previous = hit->position;
+      const follicle::StampResult r = b.session.stamp(s);
       b.scene->tilesChanged(r.tiles);
       rebuilt += b.scene->strands()->UpdateChunks();
     }
@@ -108,6 +121,7 @@ void replayStroke(benchmark::State& state, hair::BrushKind kind)
       state.PauseTiming();
       b.session.endStroke(); // a new stroke every 100 stamps, as the recording has
       b.session.beginStroke();
+      previous.reset();
       state.ResumeTiming();
     }
   }
@@ -137,6 +151,68 @@ void BM_StampColour(benchmark::State& state)
   replayStroke(state, hair::BrushKind::Colour);
 }
 
+/**
+ * A fast stroke, as a person paints it: 0.1 s, six mouse events 20 ms apart, across the chin
+ * and up the left cheek; the StrokeSampler picks between the events and spaces the stamps every
+ * quarter radius along the path. One iteration: the whole stroke, each event's stamps regrown
+ * and their chunks rebuilt (as the app does before it draws a frame), then its undo record.
+ */
+void fastStroke(benchmark::State& state, hair::BrushKind kind)
+{
+  Bench& b = bench();
+  hair::BrushSettings& s = b.session.brushSettings();
+  s = hair::BrushSettings{};
+  s.kind = kind;
+  s.radius = 0.8f;
+  s.strength = 0.5f;
+  s.colour = { 0.8f, 0.2f, 0.1f };
+  b.scene->setPreview(true);
+  b.scene->strands()->UpdateChunks();
+  follicle::StrokeSampler sampler([&b](double x, double y) { return b.scene->pick(x, y); });
+  std::size_t stamps = 0;
+  std::size_t picks = 0;
+  std::size_t strokes = 0;
+  for (auto _ : state)
+  {
+    b.session.beginStroke();
+    const auto paint = [&](const std::vector<follicle::StrokeStamp>& spaced)
+    {
+      const follicle::StampResult r = b.session.stamps(spaced);
+      b.scene->tilesChanged(r.tiles);
+      b.scene->strands()->UpdateChunks();
+      stamps += spaced.size();
+    };
+    for (int event = 0; event <= 5; ++event)
+    {
+      const auto& at = b.stroke[static_cast<std::size_t>(event) * 99 / 5];
+      const double seconds = 0.02 * event;
+      paint(event == 0
+          ? sampler.begin(at[0], at[1], seconds, s.radius, kind == hair::BrushKind::Comb)
+          : sampler.moveTo(at[0], at[1], seconds));
+    }
+    paint(sampler.end());
+    picks += sampler.picks();
+    b.session.endStroke();
+    ++strokes;
+  }
+  b.scene->setPreview(false);
+  b.scene->strands()->UpdateChunks();
+  state.counters["stamps_per_stroke"] =
+    strokes > 0 ? static_cast<double>(stamps) / static_cast<double>(strokes) : 0.0;
+  state.counters["picks_per_stroke"] =
+    strokes > 0 ? static_cast<double>(picks) / static_cast<double>(strokes) : 0.0;
+  state.counters["path_length"] = sampler.pathLength();
+}
+
+void BM_FastStrokePlacement(benchmark::State& state)
+{
+  fastStroke(state, hair::BrushKind::Placement);
+}
+void BM_FastStrokeComb(benchmark::State& state)
+{
+  fastStroke(state, hair::BrushKind::Comb);
+}
+
 /// One frame of the groom: state.range(0) 1 = the painting preview, 0 = every strand.
 void BM_Frame(benchmark::State& state)
 {
@@ -158,6 +234,8 @@ void BM_Frame(benchmark::State& state)
 BENCHMARK(BM_StampPlacement)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_StampComb)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_StampColour)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
+BENCHMARK(BM_FastStrokePlacement)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
+BENCHMARK(BM_FastStrokeComb)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
 BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
 
 int main(int argc, char** argv)

@@ -1,7 +1,7 @@
 # GUI tests: Qt Test driving the real main window under Xvfb (scripts/test.sh runs ctest inside
 # one xvfb-run), and a screenshot of the window against its baseline. Also the app's session
 # layer without Qt (app/core's SessionLoader), which the app drives.
-add_executable(app_core_tests test_session_loader.cpp)
+add_executable(app_core_tests test_session_loader.cpp test_session_core.cpp)
 target_link_libraries(app_core_tests PRIVATE follicle_core GTest::gtest_main follicle_warnings)
 target_compile_definitions(app_core_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 vtk_module_autoinit(TARGETS app_core_tests MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,107 @@
+#include "StyleParameters.h"
+
+namespace follicle
+{
+namespace
+{
+/// Exact comparison, field by field (floats compared bitwise-equal as values: what regrowth
+/// depends on).
+struct Differences
+{
+  std::vector<std::string> growth;
+  std::vector<std::string> grower;
+  std::vector<std::string> appearance;
+
+  template<typename T>
+  void check(std::vector<std::string>& list, const char* name, const T& a, const T& b)
+  {
+    if (!(a == b))
+    {
+      list.emplace_back(name);
+    }
+  }
+};
+
+Differences differences(const StyleParameters& a, const StyleParameters& b)
+{
+  Differences d;
+  const hair::GrowthParameters& g = a.growth;
+  const hair::GrowthParameters& h = b.growth;
+  d.check(d.growth, "growth.seed", g.seed, h.seed);
+  d.check(d.growth, "growth.density_mode", g.densityMode, h.densityMode);
+  d.check(d.growth, "growth.max_density", g.maxDensity, h.maxDensity);
+  d.check(d.growth, "growth.max_length", g.maxLength, h.maxLength);
+  d.check(d.growth, "growth.max_growth_rate", g.maxGrowthRate, h.maxGrowthRate);
+  d.check(d.growth, "growth.time", g.time, h.time);
+  d.check(d.growth, "growth.segments", g.segments, h.segments);
+  d.check(d.growth, "growth.stiffness", g.stiffness, h.stiffness);
+  d.check(d.growth, "growth.gravity", g.gravity, h.gravity);
+  d.check(d.growth, "growth.gravity_direction", g.gravityDirection, h.gravityDirection);
+  d.check(d.growth, "growth.direction_jitter", g.directionJitter, h.directionJitter);
+  d.check(d.growth, "growth.length_jitter", g.lengthJitter, h.lengthJitter);
+  d.check(d.growth, "growth.colour_jitter", g.colourJitter, h.colourJitter);
+  d.check(d.growth, "growth.comb_scale", g.combScale, h.combScale);
+
+  const hair::MappingParameters& m = a.mapping;
+  const hair::MappingParameters& n = b.mapping;
+  d.check(d.grower, "mapping.kind", m.kind, n.kind);
+  d.check(d.grower, "mapping.fit_to_surface", m.fitToSurface, n.fitToSurface);
+  d.check(d.grower, "mapping.centre", m.centre, n.centre);
+  d.check(d.grower, "mapping.axis", m.axis, n.axis);
+  d.check(d.grower, "mapping.front", m.front, n.front);
+  d.check(d.grower, "mapping.height_range", m.heightMin, n.heightMin);
+  if (m.heightMin == n.heightMin)
+  {
+    d.check(d.grower, "mapping.height_range", m.heightMax, n.heightMax);
+  }
+
+  const hair::VolumeParameters& v = a.volume;
+  const hair::VolumeParameters& w = b.volume;
+  d.check(d.grower, "bounding_volume.kind", v.kind, w.kind);
+  d.check(d.grower, "bounding_volume.fit_scale", v.fitScale, w.fitScale);
+  d.check(d.grower, "bounding_volume.centre", v.volume.centre, w.volume.centre);
+  d.check(d.grower, "bounding_volume.radii", v.volume.radii, w.volume.radii);
+  d.check(d.grower, "bounding_volume.axes", v.volume.axes, w.volume.axes);
+
+  d.check(d.appearance, "appearance.shading", a.appearance.kajiyaKay, b.appearance.kajiyaKay);
+  d.check(d.appearance, "appearance.root_to_tip", a.appearance.rootToTip, b.appearance.rootToTip);
+  return d;
+}
+} // namespace
+
+StyleParameters parametersOf(const hair::Style& style)
+{
+  return { style.growth, style.mapping, style.volume, style.appearance };
+}
+
+void setParametersOf(hair::Style& style, const StyleParameters& parameters)
+{
+  style.growth = parameters.growth;
+  style.mapping = parameters.mapping;
+  style.volume = parameters.volume;
+  style.appearance = parameters.appearance;
+}
+
+ParameterScope scopeOf(const StyleParameters& before, const StyleParameters& after)
+{
+  const Differences d = differences(before, after);
+  if (!d.grower.empty())
+  {
+    return ParameterScope::Grower;
+  }
+  if (!d.growth.empty())
+  {
+    return ParameterScope::Growth;
+  }
+  return d.appearance.empty() ? ParameterScope::Unchanged : ParameterScope::Appearance;
+}
+
+std::vector<std::string> changedFields(const StyleParameters& before, const StyleParameters& after)
+{
+  Differences d = differences(before, after);
+  std::vector<std::string> all = std::move(d.growth);
+  all.insert(all.end(), d.grower.begin(), d.grower.end());
+  all.insert(all.end(), d.appearance.begin(), d.appearance.end());
+  return all;
+}
+} // namespace follicle
