@@ -104,13 +104,13 @@ void replayStroke(benchmark::State& state, hair::BrushKind kind)
     if (const std::optional<follicle::SurfaceHit> hit = b.scene->pick(at[0], at[1]))
     {
       // One stamp per recorded point, along the stroke at a steady 10 units a second.
-      follicle::StrokeStamp s{ *hit, seconds, glm::vec3(0.0f), 10.0f };
+      follicle::StrokeStamp one{ *hit, seconds, glm::vec3(0.0f), 10.0f };
       if (previous && glm::length(hit->position - *previous) > 0.0f)
       {
-        s.direction = glm::normalize(hit->position - *previous);
+        one.direction = glm::normalize(hit->position - *previous);
       }
       previous = hit->position;
-      const follicle::StampResult r = b.session.stamp(s);
+      const follicle::StampResult r = b.session.stamp(one);
       b.scene->tilesChanged(r.tiles);
       rebuilt += b.scene->strands()->UpdateChunks();
     }
