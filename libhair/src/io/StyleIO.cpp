@@ -879,6 +879,12 @@ Style loadStyle(const std::filesystem::path& path)
   return style;
 }
 
+void checkStyleParameters(const Style& style, const std::string& source)
+{
+  const Reader r(source);
+  (void)readParameters(r, toJson(r, style));
+}
+
 void saveStyle(const Style& style, const std::filesystem::path& path)
 {
   const Reader r(path.string());

@@ -546,3 +546,39 @@ TEST_F(StyleIOTest, SaveOverwritesAtomicallyWithoutLeftovers)
   EXPECT_EQ(entries, 4); // style.json + three maps, no temporaries
 }
 } // namespace
+
+TEST(StyleParameterCheck, RefusesWhatAFileWouldBeRefusedForAndNamesTheField)
+{
+  hair::Style style = hair::makeEmptyStyle(16);
+  EXPECT_NO_THROW(hair::checkStyleParameters(style, "the Style panel"));
+  const auto refused = [](const hair::Style& s, const std::string& field)
+  {
+    try
+    {
+      hair::checkStyleParameters(s, "the Style panel");
+    }
+    catch (const hair::Error& e)
+    {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("the Style panel: " + field), std::string::npos) << message;
+      return true;
+    }
+    return false;
+  };
+  hair::Style s = style;
+  s.growth.stiffness = 0.0f;
+  EXPECT_TRUE(refused(s, "growth.stiffness"));
+  s = style;
+  s.growth.gravityDirection = glm::vec3(0.0f);
+  EXPECT_TRUE(refused(s, "growth.gravity_direction"));
+  s = style;
+  s.growth.lengthJitter = 1.5f;
+  EXPECT_TRUE(refused(s, "growth.length_jitter"));
+  s = style;
+  s.mapping.axis = glm::vec3(0.0f);
+  EXPECT_TRUE(refused(s, "mapping.axis"));
+  s = style;
+  s.volume.kind = hair::VolumeKind::Explicit;
+  s.volume.volume.axes[0] = glm::vec3(2.0f, 0.0f, 0.0f);
+  EXPECT_TRUE(refused(s, "bounding_volume.axes"));
+}
