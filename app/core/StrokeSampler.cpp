@@ -167,7 +167,7 @@ void StrokeSampler::visit(const std::optional<SurfaceHit>& hit,
   if (!last_)
   {
     last_ = PathPoint{ *hit, seconds, length_ };
-    emit(*hit, seconds, out);
+    placeStamp(*hit, seconds, out);
     sinceStamp_ = 0.0;
     return;
   }
@@ -179,7 +179,7 @@ void StrokeSampler::visit(const std::optional<SurfaceHit>& hit,
   {
     covered += distance_ - sinceStamp_;
     const double t = std::min(1.0, covered / d);
-    emit(between(from.hit, *hit, static_cast<float>(t)),
+    placeStamp(between(from.hit, *hit, static_cast<float>(t)),
       from.seconds + t * (seconds - from.seconds),
       out);
     sinceStamp_ = 0.0;
@@ -189,7 +189,7 @@ void StrokeSampler::visit(const std::optional<SurfaceHit>& hit,
   last_ = to;
 }
 
-void StrokeSampler::emit(const SurfaceHit& hit, double seconds, std::vector<StrokeStamp>& out)
+void StrokeSampler::placeStamp(const SurfaceHit& hit, double seconds, std::vector<StrokeStamp>& out)
 {
   StrokeStamp stamp;
   stamp.hit = hit;

@@ -93,7 +93,7 @@ private:
   /// Adds samples_ to the history, then stamps along them.
   void walk(std::vector<StrokeStamp>& out);
   void visit(const std::optional<SurfaceHit>& hit, double seconds, std::vector<StrokeStamp>& out);
-  void emit(const SurfaceHit& hit, double seconds, std::vector<StrokeStamp>& out);
+  void placeStamp(const SurfaceHit& hit, double seconds, std::vector<StrokeStamp>& out);
   /// Path length per second over the speed window before @p seconds.
   float speedAt(double seconds) const;
 
