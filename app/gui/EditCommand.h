@@ -13,13 +13,14 @@ namespace follicle::gui
 {
 /**
  * @class EditCommand
- * @brief Undoes and redoes a SessionEdit; the first redo() (when pushed) does nothing, since
- * the stroke is already on the model. @p applied tells the view which tiles were regrown.
+ * @brief Undoes and redoes a SessionEdit (a stroke, a strand, a change of the style's
+ * parameters); the first redo() (when pushed) does nothing, since the edit is already on the
+ * model. @p applied tells the window what was regrown (tiles, or all of it for parameters).
  */
 class EditCommand : public QUndoCommand
 {
 public:
-  using Applied = std::function<void(const std::vector<std::size_t>& tiles)>;
+  using Applied = std::function<void(const EditResult& result)>;
   EditCommand(StylingSession& session, SessionEdit edit, Applied applied)
     : QUndoCommand(QString::fromStdString(edit.label))
     , session_(session)

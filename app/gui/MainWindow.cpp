@@ -5,6 +5,7 @@
 #include "EditCommand.h"
 #include "RecentFiles.h"
 #include "StatisticsPanel.h"
+#include "StylePanel.h"
 #include "ToolBox.h"
 
 #include "hair/io/StyleIO.h"
@@ -21,6 +22,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QLabel>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QProgressDialog>
@@ -30,6 +32,7 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <iostream>
 
 namespace follicle::gui
@@ -66,6 +69,18 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
   statisticsDock->setWidget(statistics_);
   addDockWidget(Qt::RightDockWidgetArea, statisticsDock);
   statisticsDock->hide(); // View > Statistics
+  stylePanel_ = new StylePanel(this);
+  auto* styleDock = new QDockWidget(tr("Style"), this);
+  styleDock->setObjectName("style");
+  auto* styleScroll = new QScrollArea(styleDock);
+  styleScroll->setWidget(stylePanel_);
+  styleScroll->setWidgetResizable(true);
+  styleDock->setWidget(styleScroll);
+  // Beside the toolbox, as a tab: the view keeps its width; View > Style Panel raises it.
+  addDockWidget(Qt::LeftDockWidgetArea, styleDock);
+  tabifyDockWidget(dock, styleDock);
+  dock->raise();
+  connect(stylePanel_, &StylePanel::edited, this, &MainWindow::editParameters);
   statisticsTimer_ = new QTimer(this);
   statisticsTimer_->setSingleShot(true);
   statisticsTimer_->setInterval(150);
@@ -117,6 +132,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
       timer.start();
       session_.setGrowthTime(time);
       view_->groomChanged();
+      stylePanel_->showParameters(parametersOf(session_.style()));
       lastUpdateMs_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
       updateStatus();
       updateTitle();
@@ -135,7 +151,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
         previewTimer_->start();
       }
     });
-  connect(view_, &ModelView::frameRendered, this, [this](double) { updateStatus(); });
+  connect(view_, &ModelView::frameShown, this, &MainWindow::updateStatus);
   connect(undo_, &QUndoStack::cleanChanged, this, [this](bool) { updateTitle(); });
 
   // Map previews are redrawn at most ten times a second while painting.
@@ -186,24 +202,105 @@ void MainWindow::showError(const QString& title, const QString& message)
 void MainWindow::applyToolSettings()
 {
   session_.brushSettings() = toolBox_->settings();
+  session_.setMirror(toolBox_->mirror());
+  view_->setBrushSize(toolBox_->brushSize());
   view_->setTool(toolBox_->tool());
+  view_->brushChanged();
+  if (toolLabel_)
+  {
+    toolLabel_->setText(toolBox_->toolName());
+  }
 }
 
 void MainWindow::onEdit(const SessionEdit& edit)
 {
-  undo_->push(new EditCommand(
-    session_, edit, [this](const std::vector<std::size_t>& tiles) { afterTiles(tiles); }));
+  undo_->push(
+    new EditCommand(session_, edit, [this](const EditResult& result) { afterEdit(result); }));
   toolBox_->showMaps(session_.style());
   view_->mapsChanged();
   afterChange();
 }
 
-void MainWindow::afterTiles(const std::vector<std::size_t>& tiles)
+void MainWindow::afterEdit(const EditResult& result)
 {
-  view_->tilesChanged(tiles);
+  switch (result.scope)
+  {
+    case ParameterScope::Grower:
+      view_->sessionRebuilt(false); // a new grower: every actor anew, the camera kept
+      break;
+    case ParameterScope::Growth:
+      view_->groomChanged();
+      break;
+    case ParameterScope::Appearance:
+    case ParameterScope::Unchanged:
+      break;
+  }
+  if (result.scope != ParameterScope::Unchanged)
+  {
+    const hair::Style& style = session_.style();
+    view_->scene()->setShading(
+      style.appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat,
+      style.appearance.rootToTip);
+    showStyle();
+  }
+  if (!result.tiles.empty())
+  {
+    view_->tilesChanged(result.tiles);
+  }
   view_->mapsChanged();
+  view_->requestRender();
   toolBox_->showMaps(session_.style());
   afterChange();
+}
+
+void MainWindow::editParameters(const StyleParameters& parameters, const QString& field)
+{
+  if (!session_.ready() || loader_->busy() || session_.inStroke())
+  {
+    stylePanel_->showParameters(parametersOf(session_.style()));
+    return;
+  }
+  const StyleParameters before = parametersOf(session_.style());
+  hair::Style probe = session_.style();
+  setParametersOf(probe, parameters);
+  SessionEdit edit;
+  try
+  {
+    // The file format's own rules, so that the panel refuses what a file could not hold.
+    hair::checkStyleParameters(probe, "Style panel");
+    edit = session_.editParameters(parameters, tr("Change %1").arg(field).toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    const QString message = QString::fromStdString(e.what());
+    std::cerr << "follicle: refused: " << message.toStdString() << '\n';
+    stylePanel_->showParameters(before);
+    stylePanel_->setMessage(message);
+    statusBar()->showMessage(message, 8000); // seen even when the Style tab is not raised
+    return;
+  }
+  if (edit.empty())
+  {
+    return;
+  }
+  EditResult result;
+  result.scope = scopeOf(before, parameters);
+  undo_->push(new EditCommand(session_, edit, [this](const EditResult& r) { afterEdit(r); }));
+  afterEdit(result);
+  statusBar()->showMessage(tr("%1 changed; regrown.").arg(field), 3000);
+}
+
+void MainWindow::showStyle()
+{
+  const hair::Style& style = session_.style();
+  stylePanel_->showParameters(parametersOf(style));
+  toolBox_->setModelScale(session_.surfaceSize(), style.growth.maxLength);
+  toolBox_->setGrowthTime(
+    style.growth.time, std::max(1.0f, style.growth.time), style.growth.maxGrowthRate > 0.0f);
+  for (QAction* a : mappingGroup_->actions())
+  {
+    a->setChecked(a->data().toInt() == static_cast<int>(style.mapping.kind));
+  }
 }
 
 void MainWindow::afterChange()
@@ -323,13 +420,9 @@ void MainWindow::sessionLoaded()
     style.appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat,
     style.appearance.rootToTip);
   view_->sessionRebuilt();
-  const float maxTime = std::max(1.0f, style.growth.time);
-  toolBox_->setGrowthTime(style.growth.time, maxTime);
+  stylePanel_->setMessage({});
+  showStyle();
   toolBox_->showMaps(style);
-  for (QAction* a : mappingGroup_->actions())
-  {
-    a->setChecked(a->data().toInt() == static_cast<int>(style.mapping.kind));
-  }
   autosave_->markSaved();
   updateStatus();
   updateTitle();
@@ -474,27 +567,12 @@ void MainWindow::setMapping(hair::MappingKind kind)
   {
     return;
   }
-  const hair::MappingKind previous = session_.style().mapping.kind;
-  session_.mutableStyle().mapping.kind = kind;
-  try
-  {
-    session_.rebuild();
-  }
-  catch (const std::exception& e)
-  {
-    session_.mutableStyle().mapping.kind = previous;
-    session_.rebuild();
-    showError(tr("Cannot change the mapping"), QString::fromStdString(e.what()));
-  }
-  // Edits were recorded against the old mapping's tiles; they still hold (texel values), but
-  // regrowing them needs the new grower, which apply() uses: keep the stack.
-  sessionLoaded();
-  session_.setModified(true);
-  updateTitle();
-  for (QAction* a : mappingGroup_->actions())
-  {
-    a->setChecked(a->data().toInt() == static_cast<int>(session_.style().mapping.kind));
-  }
+  // As the Style panel's mapping.kind: one undoable edit, refused with a message when the
+  // surface cannot take the mapping.
+  StyleParameters parameters = parametersOf(session_.style());
+  parameters.mapping.kind = kind;
+  editParameters(parameters, QStringLiteral("mapping.kind"));
+  showStyle();
 }
 
 // --- Saving and exporting ------------------------------------------------------------------

@@ -27,6 +27,7 @@ class Autosave;
 class BackgroundLoader;
 class RecentFiles;
 class StatisticsPanel;
+class StylePanel;
 class ToolBox;
 
 /// Where the window starts and what it may do (from the command line).
@@ -81,6 +82,7 @@ public:
   ModelView* view() const { return view_; }
   ToolBox* toolBox() const { return toolBox_; }
   StatisticsPanel* statisticsPanel() const { return statistics_; }
+  StylePanel* stylePanel() const { return stylePanel_; }
   QUndoStack* undoStack() const { return undo_; }
   /// Messages go only to stderr, not also to dialogs (tests, --screenshot); no questions.
   void setQuiet(bool quiet) { quiet_ = quiet; }
@@ -105,7 +107,13 @@ private:
 
   void applyToolSettings();
   void onEdit(const SessionEdit& edit);
-  void afterTiles(const std::vector<std::size_t>& tiles);
+  /// What an undo, a redo or a parameter edit regrew: tiles, every tile, or a new grower.
+  void afterEdit(const EditResult& result);
+  /// A Style-panel change: checked by the format's rules, then one undoable edit that regrows
+  /// what it affects; a refused value is named in the panel and the panel shows the style again.
+  void editParameters(const StyleParameters& parameters, const QString& field);
+  /// The toolbox's and the Style panel's views of the style (sizes, growth time, parameters).
+  void showStyle();
   void afterChange();
   void showProgress();
   void closeProgress();
@@ -146,6 +154,8 @@ private:
   QTimer* previewTimer_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   QTimer* statisticsTimer_ = nullptr;
+  StylePanel* stylePanel_ = nullptr;
+  QLabel* toolLabel_ = nullptr;
   QLabel* strandsLabel_ = nullptr;
   QLabel* updateLabel_ = nullptr;
   QLabel* fpsLabel_ = nullptr;

@@ -17,6 +17,8 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include <chrono>
+
 namespace follicle::gui
 {
 namespace
@@ -232,6 +234,19 @@ void MainWindow::buildViewMenu()
     toggle->setShortcut(QKeySequence(tr("Ctrl+I")));
     view->addAction(toggle);
   }
+  if (auto* dock = findChild<QDockWidget*>("style"))
+  {
+    QAction* show = view->addAction(tr("St&yle Panel"));
+    show->setShortcut(QKeySequence(tr("Ctrl+Shift+Y")));
+    connect(show,
+      &QAction::triggered,
+      this,
+      [dock]
+      {
+        dock->show();
+        dock->raise();
+      });
+  }
   QAction* strands = view->addAction(tr("Show S&trands"));
   strands->setCheckable(true);
   strands->setChecked(true);
@@ -308,6 +323,12 @@ void MainWindow::showShortcuts()
 
 void MainWindow::buildStatusBar()
 {
+  // The active tool, on the left where messages do not cover it for long: visible however the
+  // toolbox is scrolled.
+  toolLabel_ = new QLabel(this);
+  toolLabel_->setObjectName("tool-label");
+  toolLabel_->setText(toolBox_->toolName());
+  statusBar()->addWidget(toolLabel_);
   strandsLabel_ = new QLabel(this);
   strandsLabel_->setMinimumWidth(260);
   updateLabel_ = new QLabel(this);
@@ -327,7 +348,15 @@ void MainWindow::updateStatus()
   updateLabel_->setVisible(showTimings_);
   fpsLabel_->setVisible(showTimings_);
   updateLabel_->setText(tr("last update %1 ms").arg(lastUpdateMs_, 0, 'f', 1));
-  const double frame = view_->lastFrameMilliseconds();
-  fpsLabel_->setText(frame > 0.0 ? tr("%1 fps").arg(1000.0 / frame, 0, 'f', 1) : tr("– fps"));
+  // What the screen got: input to the frame on screen, and frames on screen per second.
+  const FrameTiming& timing = view_->timing();
+  const double now =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+  const double fps = timing.framesPerSecond(now);
+  const std::optional<double> latency = timing.lastLatency();
+  fpsLabel_->setText(tr("input to screen %1, %2 fps")
+                       .arg(latency ? tr("%1 ms").arg(*latency, 0, 'f', 0) : tr("–"))
+                       .arg(fps, 0, 'f', 1));
 }
 } // namespace follicle::gui

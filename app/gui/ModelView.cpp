@@ -3,7 +3,10 @@
 #include "vtkHairBrushInteractorStyle.h"
 #include "vtkHairTiledStrands.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
+#include <QTimer>
+#include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -14,11 +17,10 @@
 
 #include <glm/geometric.hpp>
 
-#include <QTimer>
-
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <ostream>
 
 namespace follicle::gui
 {
@@ -44,13 +46,34 @@ double nowMs()
     std::chrono::steady_clock::now().time_since_epoch())
     .count();
 }
+
+/// The wheel is quiet this long before the full groom is drawn again.
+constexpr int kWheelIdleMs = 250;
 } // namespace
+
+glm::vec3 brushLook(hair::BrushKind kind, const glm::vec3& colour)
+{
+  switch (kind)
+  {
+    case hair::BrushKind::Placement:
+      return { 0.35f, 0.95f, 0.35f };
+    case hair::BrushKind::Colour:
+      // The colour it paints, lifted a little so that a dark brown still shows on the skin.
+      return glm::mix(colour, glm::vec3(1.0f), 0.25f);
+    case hair::BrushKind::Comb:
+      return { 0.3f, 0.75f, 1.0f };
+    case hair::BrushKind::Eraser:
+      return { 1.0f, 0.3f, 0.3f };
+  }
+  return { 1.0f, 0.85f, 0.2f };
+}
 
 ModelView::ModelView(QWidget* parent)
   : QVTKOpenGLNativeWidget(parent)
   , window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New())
   , renderer_(vtkSmartPointer<vtkRenderer>::New())
   , style_(vtkSmartPointer<vtkHairBrushInteractorStyle>::New())
+  , wheelIdle_(new QTimer(this))
 {
   setRenderWindow(window_);
   window_->AddRenderer(renderer_);
@@ -59,6 +82,8 @@ ModelView::ModelView(QWidget* parent)
   renderer_->SetBackground2(0.22, 0.22, 0.26);
   renderer_->GradientBackgroundOn();
   scene_ = std::make_unique<SessionScene>(renderer_);
+  sampler_ =
+    std::make_unique<StrokeSampler>([this](double x, double y) { return scene_->pick(x, y); });
   window_->GetInteractor()->SetInteractorStyle(style_);
   style_->SetDefaultRenderer(renderer_);
 
@@ -84,17 +109,55 @@ ModelView::ModelView(QWidget* parent)
       const int* p = static_cast<int*>(callData);
       onHover(p[0], p[1]);
     });
-  auto start = std::make_shared<double>(0.0);
-  observe(renderer_, vtkCommand::StartEvent, [start](void*) { *start = nowMs(); });
-  observe(renderer_,
-    vtkCommand::EndEvent,
-    [this, start](void*)
+  // The camera's drags (rotate, pan, dolly): the preview while they last, then the full groom.
+  observe(style_,
+    vtkCommand::StartInteractionEvent,
+    [this](void*)
     {
-      lastFrameMs_ = nowMs() - *start;
-      emit frameRendered(lastFrameMs_);
+      cameraMoving_ = true;
+      trace("camera-start");
+      updatePreview();
+    });
+  observe(style_, vtkCommand::InteractionEvent, [this](void*) { followCursor(); });
+  observe(style_,
+    vtkCommand::EndInteractionEvent,
+    [this](void*)
+    {
+      cameraMoving_ = false;
+      trace("camera-end");
+      updatePreview();
+      followCursor();
+      requestRender();
+    });
+  // A render answers the input that asked for it: its latency runs from that input.
+  observe(renderer_,
+    vtkCommand::StartEvent,
+    [this](void*)
+    {
+      frameHasPreview_ = scene_->strands()->GetPreview();
+      if (input_)
+      {
+        timing_.input(input_->first, input_->second);
+        input_.reset();
+      }
+    });
+  connect(this, &QOpenGLWidget::frameSwapped, this, &ModelView::onFrameSwapped);
+
+  wheelIdle_->setSingleShot(true);
+  wheelIdle_->setInterval(kWheelIdleMs);
+  connect(wheelIdle_,
+    &QTimer::timeout,
+    this,
+    [this]
+    {
+      wheelTurning_ = false;
+      trace("wheel-end");
+      updatePreview();
+      requestRender();
     });
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
+  setDefaultCursor(Qt::CrossCursor);
 }
 
 ModelView::~ModelView()
@@ -107,27 +170,39 @@ void ModelView::setSession(StylingSession* session)
   session_ = session;
 }
 
-void ModelView::sessionRebuilt()
+void ModelView::sessionRebuilt(bool resetCamera)
 {
   if (!session_ || !session_->ready())
   {
     return;
   }
   scene_->rebuild(*session_);
-  selected_.reset();
-  resetCamera();
+  select(std::nullopt);
+  if (resetCamera)
+  {
+    this->resetCamera();
+  }
+  brushChanged();
   requestRender();
 }
 
 void ModelView::groomChanged()
 {
   scene_->groomChanged();
+  if (selected_ && session_)
+  {
+    select(selected_);
+  }
   requestRender();
 }
 
 void ModelView::tilesChanged(const std::vector<std::size_t>& tiles)
 {
   scene_->tilesChanged(tiles);
+  if (selected_ && session_)
+  {
+    select(selected_); // the strand may have moved, or gone (an undone placement)
+  }
   requestRender();
 }
 
@@ -148,7 +223,46 @@ void ModelView::setTool(Tool tool)
   {
     scene_->hideBrush();
   }
+  switch (tool)
+  {
+    case Tool::Brush:
+      setDefaultCursor(Qt::CrossCursor);
+      break;
+    case Tool::Strand:
+      setDefaultCursor(Qt::PointingHandCursor);
+      break;
+    case Tool::Navigate:
+      setDefaultCursor(Qt::OpenHandCursor);
+      break;
+  }
+  brushChanged();
+  followCursor();
   requestRender();
+}
+
+void ModelView::setBrushSize(const BrushSize& size)
+{
+  brushSize_ = size;
+  followCursor();
+}
+
+float ModelView::radiusAt(const SurfaceHit& hit) const
+{
+  if (brushSize_.mode == BrushSize::Mode::Screen)
+  {
+    return static_cast<float>(brushSize_.pixels * scene_->worldPerPixel(hit.position));
+  }
+  return session_ ? session_->brushSettings().radius : 1.0f;
+}
+
+void ModelView::brushChanged()
+{
+  if (session_)
+  {
+    const hair::BrushSettings& s = session_->brushSettings();
+    scene_->setBrushColour(brushLook(s.kind, s.colour));
+  }
+  followCursor();
 }
 
 void ModelView::resetCamera()
@@ -159,6 +273,7 @@ void ModelView::resetCamera()
   camera->SetViewUp(0.0, 1.0, 0.0);
   renderer_->ResetCamera();
   renderer_->ResetCameraClippingRange();
+  followCursor(); // the brush stays under the cursor, not where the old view put it
 }
 
 void ModelView::requestRender()
@@ -178,6 +293,18 @@ void ModelView::renderNow()
   window_->Render();
 }
 
+bool ModelView::largeGroom() const
+{
+  return session_ && session_->ready() && session_->groom().strandCount() > previewThreshold_;
+}
+
+void ModelView::updatePreview()
+{
+  const bool preview =
+    largeGroom() && (cameraMoving_ || wheelTurning_ || (session_ && session_->inStroke()));
+  scene_->setPreview(preview);
+}
+
 bool ModelView::event(QEvent* event)
 {
   switch (event->type())
@@ -185,9 +312,42 @@ bool ModelView::event(QEvent* event)
     case QEvent::MouseButtonPress:
     case QEvent::MouseButtonRelease:
     case QEvent::MouseMove:
+    {
+      auto* mouse = static_cast<QMouseEvent*>(event);
       // VTK's events carry no time; the comb's speed needs the cursor's own.
-      eventSeconds_ = static_cast<double>(static_cast<QMouseEvent*>(event)->timestamp()) / 1000.0;
+      eventSeconds_ = static_cast<double>(mouse->timestamp()) / 1000.0;
+      cursor_ = mouse->localPos();
+      if (!input_)
+      {
+        input_ = { mouse->timestamp(), nowMs() }; // the earliest input the next frame answers
+      }
       break;
+    }
+    case QEvent::Leave:
+      cursor_.reset();
+      if (tool_ == Tool::Brush && !style_->IsPainting())
+      {
+        scene_->hideBrush();
+        requestRender();
+      }
+      break;
+    case QEvent::Wheel:
+    {
+      // Coalesced: every click that arrived while a frame was drawn makes one zoom, one frame.
+      auto* wheel = static_cast<QWheelEvent*>(event);
+      if (!input_)
+      {
+        input_ = { wheel->timestamp(), nowMs() };
+      }
+      pendingWheel_ += static_cast<double>(wheel->angleDelta().y()) / 120.0;
+      if (!wheelScheduled_)
+      {
+        wheelScheduled_ = true;
+        QTimer::singleShot(0, this, [this] { applyWheel(); });
+      }
+      event->accept();
+      return true;
+    }
     case QEvent::KeyPress:
     {
       auto* key = static_cast<QKeyEvent*>(event);
@@ -201,7 +361,42 @@ bool ModelView::event(QEvent* event)
     default:
       break;
   }
-  return QVTKOpenGLNativeWidget::event(event);
+  const bool handled = QVTKOpenGLNativeWidget::event(event);
+  if (input_ && !renderPending_)
+  {
+    input_.reset(); // an input that asked for no frame (a hover in the navigate tool)
+  }
+  return handled;
+}
+
+void ModelView::applyWheel()
+{
+  wheelScheduled_ = false;
+  const double steps = pendingWheel_;
+  pendingWheel_ = 0.0;
+  if (steps == 0.0)
+  {
+    return;
+  }
+  trace("wheel", steps);
+  wheelTurning_ = true;
+  updatePreview();
+  wheelIdle_->start();
+  // As vtkInteractorStyleTrackballCamera zooms for one notch, to the power of the notches.
+  const double factor =
+    std::pow(1.1, 0.2 * style_->GetMotionFactor() * style_->GetMouseWheelMotionFactor() * steps);
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  if (camera->GetParallelProjection())
+  {
+    camera->SetParallelScale(camera->GetParallelScale() / factor);
+  }
+  else
+  {
+    camera->Dolly(factor);
+  }
+  renderer_->ResetCameraClippingRange();
+  followCursor();
+  renderNow();
 }
 
 void ModelView::onStrokeStart(int x, int y)
@@ -218,31 +413,38 @@ void ModelView::onStrokeStart(int x, int y)
       return;
     }
     // Near an existing strand's root: select it; elsewhere: place a new one.
-    const float reach = 0.5f * session_->brushSettings().radius;
+    const float reach = 0.5f * radiusAt(*hit);
     if (auto near = session_->nearestSingleStrand(hit->position, reach))
     {
-      selected_ = near;
+      select(near);
       emit selectionChanged();
+      requestRender();
       return;
     }
     SessionEdit edit = session_->addSingleStrand(*hit);
-    selected_ = session_->style().singleStrands.size() - 1;
     tilesChanged({ session_->groom().singleStrandTileIndex() });
+    select(session_->style().singleStrands.size() - 1);
     emit selectionChanged();
     emit strandsChanged();
     emit editMade(edit);
     return;
   }
-  session_->beginStroke();
-  if (session_->groom().strandCount() > previewThreshold_)
+  // The radius of a screen-space brush is fixed at the press, where it presses.
+  if (brushSize_.mode == BrushSize::Mode::Screen && hit)
   {
-    scene_->setPreview(true);
+    session_->brushSettings().radius = radiusAt(*hit);
   }
-  lastHit_.reset();
+  const float radius = session_->brushSettings().radius;
+  session_->beginStroke();
+  trace("stroke-start");
+  updatePreview();
+  applyStamps(sampler_->begin(
+    x, y, eventSeconds_, radius, session_->brushSettings().kind == hair::BrushKind::Comb));
   if (hit)
   {
-    stampAt(*hit, eventSeconds_);
+    showBrushAt(*hit, radius);
   }
+  requestRender();
 }
 
 void ModelView::onStrokeMove(int x, int y)
@@ -251,50 +453,45 @@ void ModelView::onStrokeMove(int x, int y)
   {
     return;
   }
-  const std::optional<SurfaceHit> hit = scene_->pick(x, y);
-  if (!hit)
+  applyStamps(sampler_->moveTo(x, y, eventSeconds_));
+  if (const std::optional<SurfaceHit> hit = scene_->pick(x, y))
+  {
+    showBrushAt(*hit, session_->brushSettings().radius);
+  }
+  else
   {
     scene_->hideBrush();
-    requestRender();
-    return;
-  }
-  stampAt(*hit, eventSeconds_);
-}
-
-void ModelView::stampAt(const SurfaceHit& hit, double seconds)
-{
-  const double started = nowMs();
-  const float radius = session_->brushSettings().radius;
-  std::vector<std::size_t> tiles;
-  // Sub-stamps every half radius along a jump, so that a fast stroke leaves no gaps; they
-  // interpolate the hit (a chord below the surface is close enough for a brush ball).
-  if (lastHit_)
-  {
-    const float distance = glm::length(hit.position - lastHit_->position);
-    const int steps = std::min(64, static_cast<int>(std::floor(distance / (0.5f * radius))));
-    for (int i = 1; i <= steps; ++i)
-    {
-      const float t = static_cast<float>(i) / static_cast<float>(steps + 1);
-      SurfaceHit between = hit;
-      between.position = lastHit_->position + t * (hit.position - lastHit_->position);
-      between.normal = glm::normalize(lastHit_->normal + t * (hit.normal - lastHit_->normal));
-      const double at = lastHitSeconds_ + t * (seconds - lastHitSeconds_);
-      const StampResult r = session_->stamp(between, at);
-      tiles.insert(tiles.end(), r.tiles.begin(), r.tiles.end());
-    }
-  }
-  const StampResult result = session_->stamp(hit, seconds);
-  tiles.insert(tiles.end(), result.tiles.begin(), result.tiles.end());
-  lastHit_ = hit;
-  lastHitSeconds_ = seconds;
-  scene_->showBrush(hit, radius);
-  if (!tiles.empty())
-  {
-    scene_->tilesChanged(tiles);
-    lastStampMs_ = nowMs() - started;
-    emit strandsChanged();
   }
   requestRender();
+}
+
+void ModelView::applyStamps(const std::vector<StrokeStamp>& stamps)
+{
+  if (stamps.empty())
+  {
+    return;
+  }
+  const double started = nowMs();
+  const StampResult result = session_->stamps(stamps);
+  if (!result.tiles.empty())
+  {
+    scene_->tilesChanged(result.tiles);
+    // The chunks' polylines now, rather than in the render: the stamp's whole cost.
+    scene_->strands()->UpdateChunks();
+    lastStampMs_ = nowMs() - started;
+    trace("stamps", static_cast<double>(stamps.size()));
+    emit strandsChanged();
+  }
+}
+
+void ModelView::showBrushAt(const SurfaceHit& hit, float radius)
+{
+  std::optional<SurfaceHit> image;
+  if (const std::optional<MirrorPlane> plane = session_->mirrorPlane(session_->mirror()))
+  {
+    image = session_->mirrored(hit, *plane, radius);
+  }
+  scene_->showBrush(hit, radius, image);
 }
 
 void ModelView::onStrokeEnd()
@@ -303,9 +500,10 @@ void ModelView::onStrokeEnd()
   {
     return;
   }
+  applyStamps(sampler_->end());
   SessionEdit edit = session_->endStroke();
-  scene_->setPreview(false);
-  lastHit_.reset();
+  trace("stroke-end");
+  updatePreview();
   requestRender();
   if (!edit.empty())
   {
@@ -321,13 +519,47 @@ void ModelView::onHover(int x, int y)
   }
   if (const std::optional<SurfaceHit> hit = scene_->pick(x, y))
   {
-    scene_->showBrush(*hit, session_->brushSettings().radius);
+    showBrushAt(*hit, radiusAt(*hit));
   }
   else
   {
     scene_->hideBrush();
   }
   requestRender();
+}
+
+void ModelView::followCursor()
+{
+  if (!session_ || !session_->ready() || tool_ != Tool::Brush || style_->IsPainting())
+  {
+    return;
+  }
+  if (!cursor_)
+  {
+    scene_->hideBrush();
+    return;
+  }
+  if (const std::optional<SurfaceHit> hit = pickAt(*cursor_))
+  {
+    showBrushAt(*hit, radiusAt(*hit));
+  }
+  else
+  {
+    scene_->hideBrush();
+  }
+}
+
+void ModelView::select(std::optional<std::size_t> strand)
+{
+  if (strand && session_ && *strand >= session_->style().singleStrands.size())
+  {
+    strand.reset();
+  }
+  selected_ = strand;
+  if (session_)
+  {
+    scene_->setHighlightedStrand(*session_, selected_);
+  }
 }
 
 void ModelView::deleteSelectedStrand()
@@ -337,13 +569,37 @@ void ModelView::deleteSelectedStrand()
     return;
   }
   SessionEdit edit = session_->removeSingleStrand(*selected_);
-  selected_.reset();
+  select(std::nullopt);
   tilesChanged({ session_->groom().singleStrandTileIndex() });
   emit selectionChanged();
   emit strandsChanged();
   if (!edit.empty())
   {
     emit editMade(edit);
+  }
+}
+
+void ModelView::onFrameSwapped()
+{
+  const double now = nowMs();
+  const std::optional<double> latency = timing_.frameShown(now);
+  if (frameHasPreview_)
+  {
+    ++previewFrames_;
+  }
+  if (trace_)
+  {
+    *trace_ << "frame," << now << ',' << (latency ? *latency : -1.0) << ','
+            << (frameHasPreview_ ? 1 : 0) << ',' << scene_->strands()->GetShownPoints() << '\n';
+  }
+  emit frameShown();
+}
+
+void ModelView::trace(const char* what, double value)
+{
+  if (trace_)
+  {
+    *trace_ << what << ',' << nowMs() << ',' << value << '\n';
   }
 }
 

@@ -4,6 +4,7 @@
 #include "SessionScene.h"
 
 #include <QButtonGroup>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -42,6 +43,19 @@ constexpr ToolEntry kTools[] = {
   { "Navigate", "N", Tool::Navigate, hair::BrushKind::Placement },
 };
 
+struct MirrorEntry
+{
+  const char* label;
+  MirrorMode mode;
+};
+constexpr MirrorEntry kMirrors[] = {
+  { "Off", MirrorMode::Off },
+  { "Left / right (mapping)", MirrorMode::Mapping },
+  { "Across X", MirrorMode::X },
+  { "Across Y", MirrorMode::Y },
+  { "Across Z", MirrorMode::Z },
+};
+
 QImage previewImage(const hair::Image& image)
 {
   QImage out(image.width(), image.height(), QImage::Format_RGB888);
@@ -68,7 +82,21 @@ ToolBox::ToolBox(QWidget* parent)
   : QWidget(parent)
 {
   auto* layout = new QVBoxLayout(this);
+  buildToolGroup(layout);
+  buildBrushGroup(layout);
+  buildPlacementGroup(layout);
+  buildColourGroup(layout);
+  buildCombGroup(layout);
+  buildGrowthGroup(layout);
+  buildMapPreviews();
+  layout->addStretch(1);
+  updateEnabled();
+  showSize();
+  showLength();
+}
 
+void ToolBox::buildToolGroup(QVBoxLayout* layout)
+{
   auto* toolBox = new QGroupBox(tr("Tool"), this);
   auto* toolGrid = new QGridLayout(toolBox);
   tools_ = new QButtonGroup(this);
@@ -99,25 +127,53 @@ ToolBox::ToolBox(QWidget* parent)
       emit toolChanged();
     });
   layout->addWidget(toolBox);
+}
 
+void ToolBox::buildBrushGroup(QVBoxLayout* layout)
+{
   auto* brushBox = new QGroupBox(tr("Brush"), this);
   auto* brushForm = new QFormLayout(brushBox);
+  sizeMode_ = new QComboBox(brushBox);
+  sizeMode_->setObjectName("size-mode");
+  sizeMode_->addItem(tr("% of the model"));
+  sizeMode_->addItem(tr("pixels on screen"));
+  sizeMode_->setToolTip(tr("A radius relative to the model's size (its bounding box), or a "
+                           "fixed size on screen whatever the zoom"));
+  connect(sizeMode_,
+    qOverload<int>(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      size_.mode = index == 0 ? BrushSize::Mode::Model : BrushSize::Mode::Screen;
+      showSize();
+      emit settingsChanged();
+    });
   radius_ = new QDoubleSpinBox(brushBox);
   radius_->setObjectName("radius");
-  radius_->setRange(0.01, 100.0);
   radius_->setDecimals(2);
-  radius_->setSingleStep(0.1);
-  radius_->setValue(settings_.radius);
-  radius_->setToolTip(tr("Radius on the model ([ and ] to change)"));
+  radius_->setKeyboardTracking(false);
+  radius_->setToolTip(tr("Brush radius ([ and ] to change)"));
   connect(radius_,
     qOverload<double>(&QDoubleSpinBox::valueChanged),
     this,
     [this](double v)
     {
-      settings_.radius = static_cast<float>(v);
+      if (size_.mode == BrushSize::Mode::Model)
+      {
+        size_.fraction = v / 100.0;
+      }
+      else
+      {
+        size_.pixels = v;
+      }
+      showSize();
       emit settingsChanged();
     });
+  radiusUnits_ = new QLabel(brushBox);
+  radiusUnits_->setObjectName("radius-units");
+  brushForm->addRow(tr("Size"), sizeMode_);
   brushForm->addRow(tr("Radius"), radius_);
+  brushForm->addRow(QString(), radiusUnits_);
   strength_ = addSlider(brushForm,
     tr("Strength"),
     settings_.strength,
@@ -126,8 +182,28 @@ ToolBox::ToolBox(QWidget* parent)
     tr("Falloff"),
     settings_.falloff,
     [](hair::BrushSettings& s, float v) { s.falloff = v; });
+  mirrorBox_ = new QComboBox(brushBox);
+  mirrorBox_->setObjectName("mirror");
+  for (const MirrorEntry& m : kMirrors)
+  {
+    mirrorBox_->addItem(tr(m.label), static_cast<int>(m.mode));
+  }
+  mirrorBox_->setToolTip(tr("Paint every stroke mirrored too: left and right of the mapping's "
+                            "front (a face), or across a plane through the model's centre"));
+  connect(mirrorBox_,
+    qOverload<int>(&QComboBox::activated),
+    this,
+    [this](int index)
+    {
+      mirror_ = kMirrors[index].mode;
+      emit settingsChanged();
+    });
+  brushForm->addRow(tr("Mirror"), mirrorBox_);
   layout->addWidget(brushBox);
+}
 
+void ToolBox::buildPlacementGroup(QVBoxLayout* layout)
+{
   auto* placement = new QGroupBox(tr("Placement brush"), this);
   placementBox_ = placement;
   auto* placementForm = new QFormLayout(placement);
@@ -139,12 +215,19 @@ ToolBox::ToolBox(QWidget* parent)
     tr("Length"),
     settings_.length,
     [](hair::BrushSettings& s, float v) { s.length = v; });
+  connect(length_, &QSlider::valueChanged, this, [this] { showLength(); });
+  lengthUnits_ = new QLabel(placement);
+  lengthUnits_->setObjectName("length-units");
+  placementForm->addRow(QString(), lengthUnits_);
   growthRate_ = addSlider(placementForm,
     tr("Growth rate"),
     settings_.growthRate,
     [](hair::BrushSettings& s, float v) { s.growthRate = v; });
   layout->addWidget(placement);
+}
 
+void ToolBox::buildColourGroup(QVBoxLayout* layout)
+{
   auto* colour = new QGroupBox(tr("Colour brush"), this);
   colourBox_ = colour;
   auto* colourLayout = new QVBoxLayout(colour);
@@ -161,7 +244,10 @@ ToolBox::ToolBox(QWidget* parent)
       emit settingsChanged();
     });
   layout->addWidget(colour);
+}
 
+void ToolBox::buildCombGroup(QVBoxLayout* layout)
+{
   auto* comb = new QGroupBox(tr("Comb brush"), this);
   combBox_ = comb;
   auto* combForm = new QFormLayout(comb);
@@ -171,7 +257,10 @@ ToolBox::ToolBox(QWidget* parent)
     [](hair::BrushSettings& s, float v) { s.combStrength = v; });
   combForm->addRow(new QLabel(tr("Faster strokes comb more."), comb));
   layout->addWidget(comb);
+}
 
+void ToolBox::buildGrowthGroup(QVBoxLayout* layout)
+{
   auto* growth = new QGroupBox(tr("Growth over time"), this);
   auto* growthLayout = new QGridLayout(growth);
   time_ = new QSlider(Qt::Horizontal, growth);
@@ -179,7 +268,11 @@ ToolBox::ToolBox(QWidget* parent)
   time_->setRange(0, kSliderSteps);
   time_->setToolTip(tr("Growth time: length grows by the growth-rate map"));
   play_ = new QPushButton(tr("Play"), growth);
+  play_->setObjectName("play");
   play_->setCheckable(true);
+  timeNote_ = new QLabel(growth);
+  timeNote_->setObjectName("time-note");
+  timeNote_->setWordWrap(true);
   playTimer_ = new QTimer(this);
   playTimer_->setInterval(40);
   connect(time_,
@@ -195,6 +288,7 @@ ToolBox::ToolBox(QWidget* parent)
       {
         time_->setValue(0);
       }
+      play_->setText(on ? tr("Pause") : tr("Play"));
       on ? playTimer_->start() : playTimer_->stop();
     });
   connect(playTimer_,
@@ -211,8 +305,12 @@ ToolBox::ToolBox(QWidget* parent)
     });
   growthLayout->addWidget(time_, 0, 0);
   growthLayout->addWidget(play_, 0, 1);
+  growthLayout->addWidget(timeNote_, 1, 0, 1, 2);
   layout->addWidget(growth);
+}
 
+void ToolBox::buildMapPreviews()
+{
   auto* maps = new QWidget(this);
   maps_ = maps;
   auto* mapGrid = new QGridLayout(maps);
@@ -227,8 +325,6 @@ ToolBox::ToolBox(QWidget* parent)
     mapGrid->addWidget(previews_[i], 0, i);
     mapGrid->addWidget(new QLabel(tr(names[i]), maps), 1, i, Qt::AlignHCenter);
   }
-  layout->addStretch(1);
-  updateEnabled();
 }
 
 QSlider* ToolBox::addSlider(QFormLayout* form,
@@ -252,6 +348,74 @@ QSlider* ToolBox::addSlider(QFormLayout* form,
   return slider;
 }
 
+hair::BrushSettings ToolBox::settings() const
+{
+  hair::BrushSettings s = settings_;
+  // A screen-space radius becomes object units where a stroke presses (ModelView); until then
+  // the model-relative radius stands for it.
+  s.radius = static_cast<float>(size_.fraction * static_cast<double>(surfaceSize_));
+  return s;
+}
+
+void ToolBox::showSize()
+{
+  const QSignalBlocker block(radius_);
+  sizeMode_->setCurrentIndex(size_.mode == BrushSize::Mode::Model ? 0 : 1);
+  if (size_.mode == BrushSize::Mode::Model)
+  {
+    radius_->setRange(0.05, 50.0);
+    radius_->setSingleStep(0.25);
+    radius_->setSuffix(tr(" %"));
+    radius_->setValue(100.0 * size_.fraction);
+    radiusUnits_->setText(tr("= %1 units on the model")
+                            .arg(size_.fraction * static_cast<double>(surfaceSize_), 0, 'g', 3));
+  }
+  else
+  {
+    radius_->setRange(2.0, 1000.0);
+    radius_->setSingleStep(2.0);
+    radius_->setSuffix(tr(" px"));
+    radius_->setValue(size_.pixels);
+    radiusUnits_->setText(tr("the size on the model follows the zoom"));
+  }
+}
+
+void ToolBox::showLength()
+{
+  lengthUnits_->setText(tr("= %1 units (max length %2)")
+                          .arg(static_cast<double>(settings_.length * maxLength_), 0, 'g', 3)
+                          .arg(static_cast<double>(maxLength_), 0, 'g', 3));
+}
+
+void ToolBox::setModelScale(float surfaceSize, float maxLength)
+{
+  surfaceSize_ = std::max(surfaceSize, 1e-6f);
+  maxLength_ = maxLength;
+  showSize();
+  showLength();
+  emit settingsChanged();
+}
+
+void ToolBox::setBrushSize(const BrushSize& size)
+{
+  size_ = size;
+  showSize();
+  emit settingsChanged();
+}
+
+void ToolBox::setMirror(MirrorMode mode)
+{
+  mirror_ = mode;
+  for (int i = 0; i < static_cast<int>(std::size(kMirrors)); ++i)
+  {
+    if (kMirrors[i].mode == mode)
+    {
+      mirrorBox_->setCurrentIndex(i);
+    }
+  }
+  emit settingsChanged();
+}
+
 void ToolBox::updateEnabled()
 {
   const bool brush = tool_ == Tool::Brush;
@@ -265,7 +429,9 @@ void ToolBox::updateEnabled()
 void ToolBox::setSettings(const hair::BrushSettings& settings)
 {
   settings_ = settings;
-  radius_->setValue(settings.radius);
+  size_.mode = BrushSize::Mode::Model;
+  size_.fraction = static_cast<double>(settings.radius) / static_cast<double>(surfaceSize_);
+  showSize();
   strength_->setValue(static_cast<int>(std::lround(settings.strength * kSliderSteps)));
   falloff_->setValue(static_cast<int>(std::lround(settings.falloff * kSliderSteps)));
   density_->setValue(static_cast<int>(std::lround(settings.density * kSliderSteps)));
@@ -275,6 +441,7 @@ void ToolBox::setSettings(const hair::BrushSettings& settings)
   wheel_->setColour(QColor::fromRgbF(settings.colour.x, settings.colour.y, settings.colour.z));
   // The sliders round to their steps: keep the exact values asked for.
   settings_ = settings;
+  showLength();
   selectBrush(settings.kind);
   emit settingsChanged();
 }
@@ -313,17 +480,46 @@ void ToolBox::selectTool(Tool tool)
   emit toolChanged();
 }
 
-void ToolBox::scaleRadius(double factor)
+QString ToolBox::toolName() const
 {
-  radius_->setValue(std::clamp(radius_->value() * factor, radius_->minimum(), radius_->maximum()));
+  for (const ToolEntry& t : kTools)
+  {
+    if (t.tool == tool_ && (tool_ != Tool::Brush || t.brush == settings_.kind))
+    {
+      const QString what = tool_ == Tool::Brush ? tr("%1 brush").arg(tr(t.label))
+        : tool_ == Tool::Strand                 ? tr("Single strands")
+                                                : tr("Navigate");
+      return tr("%1 (%2)").arg(what, t.key);
+    }
+  }
+  return {};
 }
 
-void ToolBox::setGrowthTime(float time, float maxTime)
+void ToolBox::scaleRadius(double factor)
+{
+  if (size_.mode == BrushSize::Mode::Model)
+  {
+    size_.fraction = std::clamp(size_.fraction * factor, 0.0005, 0.5);
+  }
+  else
+  {
+    size_.pixels = std::clamp(size_.pixels * factor, 2.0, 1000.0);
+  }
+  showSize();
+  emit settingsChanged();
+}
+
+void ToolBox::setGrowthTime(float time, float maxTime, bool grows)
 {
   maxTime_ = std::max(maxTime, 1e-3f);
   const QSignalBlocker block(time_);
   time_->setValue(
     static_cast<int>(std::lround(std::clamp(time / maxTime_, 0.0f, 1.0f) * kSliderSteps)));
+  timeNote_->setText(grows ? tr("time %1 of %2")
+                               .arg(static_cast<double>(time), 0, 'g', 3)
+                               .arg(static_cast<double>(maxTime_), 0, 'g', 3)
+                           : tr("This style does not grow with time: set its maximum growth "
+                                "rate in the Style panel."));
 }
 
 void ToolBox::showMaps(const hair::Style& style)

@@ -1,8 +1,10 @@
 #pragma once
 /**
  * @file ToolBox.h
- * @brief The dock on the left: tool, brush size, strength and falloff, each brush's values,
- * the growth-time slider and live previews of the three maps.
+ * @brief The dock on the left: tool, brush size (relative to the model or on screen), strength,
+ * falloff and mirror, each brush's values, the growth-time slider and live previews of the three
+ * maps. Each group is built by a function of its own (buildToolGroup(), buildBrushGroup(), ...),
+ * so that a group can be added without touching the others.
  */
 #include "ModelView.h"
 
@@ -12,12 +14,14 @@
 #include <QWidget>
 
 class QButtonGroup;
+class QComboBox;
 class QFormLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QSlider;
 class QTimer;
+class QVBoxLayout;
 
 namespace follicle::gui
 {
@@ -35,23 +39,38 @@ public:
 
   /// The tool and, for the brush tool, which brush.
   Tool tool() const { return tool_; }
-  const hair::BrushSettings& settings() const { return settings_; }
-  /// Sets the controls (signals are emitted as if the user had changed them).
+  /// The brush's settings, its radius in object units (for a model-relative size).
+  hair::BrushSettings settings() const;
+  /// Sets the controls (signals are emitted as if the user had changed them). The radius is in
+  /// object units; it becomes a model-relative size.
   void setSettings(const hair::BrushSettings& settings);
   void selectBrush(hair::BrushKind kind);
   void selectTool(Tool tool);
-  /// Grows or shrinks the radius by @p factor (the [ and ] keys).
+  /// Grows or shrinks the radius by @p factor (the [ and ] keys), whichever way it is given.
   void scaleRadius(double factor);
+  const BrushSize& brushSize() const { return size_; }
+  void setBrushSize(const BrushSize& size);
+  /// Where strokes are mirrored.
+  MirrorMode mirror() const { return mirror_; }
+  void setMirror(MirrorMode mode);
 
-  /// The growth time range of the slider, and its value (no signal).
-  void setGrowthTime(float time, float maxTime);
+  /// The surface's size (bounding-box diagonal) and the style's maximum length: what the
+  /// relative radius and the painted length are shown against in object units.
+  void setModelScale(float surfaceSize, float maxLength);
+
+  /// The growth time range of the slider, and its value (no signal). @p grows: whether the
+  /// style grows with time at all (max_growth_rate > 0); if not, the slider says so.
+  void setGrowthTime(float time, float maxTime, bool grows = true);
   /// Redraws the map previews from @p style.
   void showMaps(const hair::Style& style);
+  /// The tool in words, as the status bar shows it ("Comb brush (B)").
+  QString toolName() const;
 
   ColourWheel* colourWheel() const { return wheel_; }
   /// The three map previews, for the window to place (a dock of their own).
   QWidget* mapPreviews() const { return maps_; }
   QSlider* timeSlider() const { return time_; }
+  QPushButton* playButton() const { return play_; }
 
 signals:
   void toolChanged();
@@ -59,25 +78,44 @@ signals:
   void growthTimeChanged(float time);
 
 private:
+  void buildToolGroup(QVBoxLayout* layout);
+  void buildBrushGroup(QVBoxLayout* layout);
+  void buildPlacementGroup(QVBoxLayout* layout);
+  void buildColourGroup(QVBoxLayout* layout);
+  void buildCombGroup(QVBoxLayout* layout);
+  void buildGrowthGroup(QVBoxLayout* layout);
+  void buildMapPreviews();
   QSlider* addSlider(QFormLayout* form,
     const QString& label,
     float value,
     void (*apply)(hair::BrushSettings&, float));
   void updateEnabled();
+  /// Shows the size control for the size's mode and the radius in object units.
+  void showSize();
+  void showLength();
 
   Tool tool_ = Tool::Brush;
   hair::BrushSettings settings_;
+  BrushSize size_;
+  MirrorMode mirror_ = MirrorMode::Off;
+  float surfaceSize_ = 24.134f; ///< the default head's diagonal until a surface is shown
+  float maxLength_ = 1.0f;
   QButtonGroup* tools_ = nullptr;
+  QComboBox* sizeMode_ = nullptr;
   QDoubleSpinBox* radius_ = nullptr;
+  QLabel* radiusUnits_ = nullptr;
+  QComboBox* mirrorBox_ = nullptr;
   QSlider* strength_ = nullptr;
   QSlider* falloff_ = nullptr;
   QSlider* density_ = nullptr;
   QSlider* length_ = nullptr;
+  QLabel* lengthUnits_ = nullptr;
   QSlider* growthRate_ = nullptr;
   QSlider* combStrength_ = nullptr;
   ColourWheel* wheel_ = nullptr;
   QSlider* time_ = nullptr;
   QPushButton* play_ = nullptr;
+  QLabel* timeNote_ = nullptr;
   QTimer* playTimer_ = nullptr;
   float maxTime_ = 1.0f;
   QLabel* previews_[3] = { nullptr, nullptr, nullptr };

@@ -1,0 +1,558 @@
+#include "StylePanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#ifndef GLM_ENABLE_EXPERIMENTAL
+#define GLM_ENABLE_EXPERIMENTAL
+#endif
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtx/euler_angles.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace follicle::gui
+{
+namespace
+{
+/// Spin boxes reach past the format's limits on purpose: a value the format refuses is typed,
+/// then refused with the format's own message (checkStyleParameters), rather than clamped
+/// silently.
+constexpr double kLarge = 1e6;
+
+QDoubleSpinBox* makeNumber(QWidget* parent, double low, double high, int decimals)
+{
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(low, high);
+  box->setDecimals(decimals);
+  box->setSingleStep(std::pow(10.0, -std::min(decimals, 2)));
+  box->setKeyboardTracking(false); // a value when entered, not per keystroke
+  box->setAccelerated(true);
+  // The wide range would make a wide box: the panel's width decides instead.
+  box->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  box->setMinimumWidth(56);
+  return box;
+}
+
+float toFloat(double v)
+{
+  return static_cast<float>(v);
+}
+} // namespace
+
+glm::vec3 eulerDegrees(const glm::mat3& axes)
+{
+  float x = 0.0f;
+  float y = 0.0f;
+  float z = 0.0f;
+  glm::extractEulerAngleXYZ(glm::mat4(axes), x, y, z);
+  return glm::degrees(glm::vec3(x, y, z));
+}
+
+glm::mat3 axesFromEulerDegrees(const glm::vec3& degrees)
+{
+  const glm::vec3 r = glm::radians(degrees);
+  return glm::mat3(glm::eulerAngleXYZ(r.x, r.y, r.z));
+}
+
+StylePanel::StylePanel(QWidget* parent)
+  : QWidget(parent)
+{
+  auto* layout = new QVBoxLayout(this);
+  buildGrowth(layout);
+  buildMapping(layout);
+  buildAppearance(layout);
+  buildVolume(layout);
+  message_ = new QLabel(this);
+  message_->setObjectName("style-message");
+  message_->setWordWrap(true);
+  message_->setStyleSheet("color: #e05050;");
+  message_->hide();
+  layout->addWidget(message_);
+  layout->addStretch(1);
+  showParameters(shown_);
+}
+
+void StylePanel::showParameters(const StyleParameters& parameters)
+{
+  shown_ = parameters;
+  for (const std::function<void()>& refresh : refresh_)
+  {
+    refresh();
+  }
+  // Fields the style ignores as it stands are greyed out (a fitted mapping's centre, ...).
+  const auto enable = [this](const char* prefix, bool on)
+  {
+    for (QWidget* w : findChildren<QWidget*>(QRegularExpression(
+           QStringLiteral("^%1").arg(QRegularExpression::escape(QString::fromLatin1(prefix))))))
+    {
+      w->setEnabled(on);
+    }
+  };
+  const bool fitted = shown_.mapping.fitToSurface;
+  enable("mapping.centre", !fitted);
+  enable("mapping.height_range", !fitted && shown_.mapping.kind == hair::MappingKind::Cylindrical);
+  enable("bounding_volume.fit_scale", shown_.volume.kind == hair::VolumeKind::Fitted);
+  const bool explicitVolume = shown_.volume.kind == hair::VolumeKind::Explicit;
+  enable("bounding_volume.centre", explicitVolume);
+  enable("bounding_volume.radii", explicitVolume);
+  enable("bounding_volume.axes", explicitVolume);
+}
+
+void StylePanel::setMessage(const QString& message)
+{
+  message_->setText(message);
+  message_->setVisible(!message.isEmpty());
+}
+
+void StylePanel::change(const char* field, const std::function<void(StyleParameters&)>& edit)
+{
+  StyleParameters changed = shown_;
+  edit(changed);
+  setMessage({});
+  emit edited(changed, QString::fromLatin1(field));
+}
+
+void StylePanel::addNumber(QFormLayout* form,
+  const QString& label,
+  const char* field,
+  double low,
+  double high,
+  int decimals,
+  Read read,
+  Apply apply)
+{
+  QDoubleSpinBox* box = makeNumber(this, low, high, decimals);
+  box->setObjectName(field);
+  box->setToolTip(QString::fromLatin1(field));
+  refresh_.emplace_back(
+    [this, box, read]
+    {
+      const QSignalBlocker block(box);
+      box->setValue(read(shown_));
+    });
+  connect(box,
+    qOverload<double>(&QDoubleSpinBox::valueChanged),
+    this,
+    [this, field, apply](double v) { change(field, [&](StyleParameters& p) { apply(p, v); }); });
+  form->addRow(label, box);
+}
+
+void StylePanel::addInteger(QFormLayout* form,
+  const QString& label,
+  const char* field,
+  int low,
+  int high,
+  Read read,
+  Apply apply)
+{
+  auto* box = new QSpinBox(this);
+  box->setRange(low, high);
+  box->setKeyboardTracking(false);
+  box->setObjectName(field);
+  box->setToolTip(QString::fromLatin1(field));
+  refresh_.emplace_back(
+    [this, box, read]
+    {
+      const QSignalBlocker block(box);
+      box->setValue(static_cast<int>(read(shown_)));
+    });
+  connect(box,
+    qOverload<int>(&QSpinBox::valueChanged),
+    this,
+    [this, field, apply](int v)
+    { change(field, [&](StyleParameters& p) { apply(p, static_cast<double>(v)); }); });
+  form->addRow(label, box);
+}
+
+void StylePanel::addChoice(QFormLayout* form,
+  const QString& label,
+  const char* field,
+  const QStringList& choices,
+  Read read,
+  Apply apply)
+{
+  auto* box = new QComboBox(this);
+  box->addItems(choices);
+  box->setObjectName(field);
+  box->setToolTip(QString::fromLatin1(field));
+  refresh_.emplace_back(
+    [this, box, read]
+    {
+      const QSignalBlocker block(box);
+      box->setCurrentIndex(static_cast<int>(read(shown_)));
+    });
+  connect(box,
+    qOverload<int>(&QComboBox::activated),
+    this,
+    [this, field, apply](int index)
+    { change(field, [&](StyleParameters& p) { apply(p, static_cast<double>(index)); }); });
+  form->addRow(label, box);
+}
+
+void StylePanel::addCheck(QFormLayout* form,
+  const QString& label,
+  const char* field,
+  Read read,
+  Apply apply)
+{
+  auto* box = new QCheckBox(this);
+  box->setObjectName(field);
+  box->setToolTip(QString::fromLatin1(field));
+  refresh_.emplace_back(
+    [this, box, read]
+    {
+      const QSignalBlocker block(box);
+      box->setChecked(read(shown_) != 0.0);
+    });
+  connect(box,
+    &QCheckBox::toggled,
+    this,
+    [this, field, apply](bool on)
+    { change(field, [&](StyleParameters& p) { apply(p, on ? 1.0 : 0.0); }); });
+  form->addRow(label, box);
+}
+
+void StylePanel::addVector(QFormLayout* form,
+  const QString& label,
+  const char* field,
+  double low,
+  double high,
+  int decimals,
+  std::function<glm::vec3(const StyleParameters&)> read,
+  std::function<void(StyleParameters&, const glm::vec3&)> apply)
+{
+  auto* row = new QWidget(this);
+  auto* layout = new QHBoxLayout(row);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  for (int c = 0; c < 3; ++c)
+  {
+    QDoubleSpinBox* box = makeNumber(row, low, high, decimals);
+    box->setObjectName(QString("%1.%2").arg(field).arg("xyz"[c]));
+    box->setToolTip(QString("%1 %2").arg(field).arg("xyz"[c]));
+    box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    box->setMinimumWidth(44);
+    layout->addWidget(box);
+    refresh_.emplace_back(
+      [this, box, read, c]
+      {
+        const QSignalBlocker block(box);
+        box->setValue(static_cast<double>(read(shown_)[c]));
+      });
+    connect(box,
+      qOverload<double>(&QDoubleSpinBox::valueChanged),
+      this,
+      [this, field, read, apply, c](double v)
+      {
+        change(field,
+          [&](StyleParameters& p)
+          {
+            glm::vec3 value = read(p);
+            value[c] = toFloat(v);
+            apply(p, value);
+          });
+      });
+  }
+  form->addRow(label, row);
+}
+
+void StylePanel::addSeed(QFormLayout* form)
+{
+  // A 64-bit seed does not fit a spin box: a line edit that takes an unsigned integer.
+  auto* edit = new QLineEdit(this);
+  edit->setObjectName("growth.seed");
+  edit->setToolTip("growth.seed");
+  refresh_.emplace_back(
+    [this, edit]
+    {
+      const QSignalBlocker block(edit);
+      edit->setText(QString::number(static_cast<qulonglong>(shown_.growth.seed)));
+    });
+  connect(edit,
+    &QLineEdit::editingFinished,
+    this,
+    [this, edit]
+    {
+      bool ok = false;
+      const qulonglong seed = edit->text().trimmed().toULongLong(&ok);
+      if (!ok)
+      {
+        setMessage(
+          tr("growth.seed: \"%1\" is not a whole number from 0 to 2^64 - 1").arg(edit->text()));
+        edit->setText(QString::number(static_cast<qulonglong>(shown_.growth.seed)));
+        return;
+      }
+      if (seed != shown_.growth.seed)
+      {
+        change("growth.seed", [seed](StyleParameters& p) { p.growth.seed = seed; });
+      }
+    });
+  form->addRow(tr("Seed"), edit);
+}
+
+void StylePanel::buildGrowth(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Growth"), this);
+  auto* form = new QFormLayout(box);
+  addNumber(
+    form,
+    tr("Max length"),
+    "growth.max_length",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxLength); },
+    [](StyleParameters& p, double v) { p.growth.maxLength = toFloat(v); });
+  addNumber(
+    form,
+    tr("Max density"),
+    "growth.max_density",
+    -kLarge,
+    kLarge,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxDensity); },
+    [](StyleParameters& p, double v) { p.growth.maxDensity = toFloat(v); });
+  addChoice(
+    form,
+    tr("Density per"),
+    "growth.density_mode",
+    { tr("texel"), tr("unit area") },
+    [](const StyleParameters& p)
+    { return p.growth.densityMode == hair::DensityMode::PerTexel ? 0.0 : 1.0; },
+    [](StyleParameters& p, double v) {
+      p.growth.densityMode = v == 0.0 ? hair::DensityMode::PerTexel : hair::DensityMode::PerArea;
+    });
+  addNumber(
+    form,
+    tr("Max growth rate"),
+    "growth.max_growth_rate",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxGrowthRate); },
+    [](StyleParameters& p, double v) { p.growth.maxGrowthRate = toFloat(v); });
+  addInteger(
+    form,
+    tr("Segments"),
+    "growth.segments",
+    0,
+    10000,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.segments); },
+    [](StyleParameters& p, double v) { p.growth.segments = static_cast<int>(v); });
+  addNumber(
+    form,
+    tr("Stiffness"),
+    "growth.stiffness",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.stiffness); },
+    [](StyleParameters& p, double v) { p.growth.stiffness = toFloat(v); });
+  addNumber(
+    form,
+    tr("Gravity"),
+    "growth.gravity",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.gravity); },
+    [](StyleParameters& p, double v) { p.growth.gravity = toFloat(v); });
+  addVector(
+    form,
+    tr("Gravity direction"),
+    "growth.gravity_direction",
+    -kLarge,
+    kLarge,
+    2,
+    [](const StyleParameters& p) { return p.growth.gravityDirection; },
+    [](StyleParameters& p, const glm::vec3& v) { p.growth.gravityDirection = v; });
+  addNumber(
+    form,
+    tr("Direction jitter"),
+    "growth.direction_jitter",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.directionJitter); },
+    [](StyleParameters& p, double v) { p.growth.directionJitter = toFloat(v); });
+  addNumber(
+    form,
+    tr("Length jitter"),
+    "growth.length_jitter",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.lengthJitter); },
+    [](StyleParameters& p, double v) { p.growth.lengthJitter = toFloat(v); });
+  addNumber(
+    form,
+    tr("Colour jitter"),
+    "growth.colour_jitter",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.colourJitter); },
+    [](StyleParameters& p, double v) { p.growth.colourJitter = toFloat(v); });
+  addNumber(
+    form,
+    tr("Comb scale"),
+    "growth.comb_scale",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.combScale); },
+    [](StyleParameters& p, double v) { p.growth.combScale = toFloat(v); });
+  addSeed(form);
+  layout->addWidget(box);
+}
+
+void StylePanel::buildMapping(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Mapping"), this);
+  auto* form = new QFormLayout(box);
+  addChoice(
+    form,
+    tr("Kind"),
+    "mapping.kind",
+    { tr("cylindrical"), tr("spherical"), tr("uv"), tr("parametric") },
+    [](const StyleParameters& p) { return static_cast<double>(p.mapping.kind); },
+    [](StyleParameters& p, double v) { p.mapping.kind = static_cast<hair::MappingKind>(v); });
+  addCheck(
+    form,
+    tr("Fit to surface"),
+    "mapping.fit_to_surface",
+    [](const StyleParameters& p) { return p.mapping.fitToSurface ? 1.0 : 0.0; },
+    [](StyleParameters& p, double v) { p.mapping.fitToSurface = v != 0.0; });
+  addVector(
+    form,
+    tr("Centre"),
+    "mapping.centre",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return p.mapping.centre; },
+    [](StyleParameters& p, const glm::vec3& v) { p.mapping.centre = v; });
+  addVector(
+    form,
+    tr("Axis"),
+    "mapping.axis",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return p.mapping.axis; },
+    [](StyleParameters& p, const glm::vec3& v) { p.mapping.axis = v; });
+  addVector(
+    form,
+    tr("Front"),
+    "mapping.front",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return p.mapping.front; },
+    [](StyleParameters& p, const glm::vec3& v) { p.mapping.front = v; });
+  addNumber(
+    form,
+    tr("Height min"),
+    "mapping.height_range.min",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.mapping.heightMin); },
+    [](StyleParameters& p, double v) { p.mapping.heightMin = toFloat(v); });
+  addNumber(
+    form,
+    tr("Height max"),
+    "mapping.height_range.max",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.mapping.heightMax); },
+    [](StyleParameters& p, double v) { p.mapping.heightMax = toFloat(v); });
+  layout->addWidget(box);
+}
+
+void StylePanel::buildAppearance(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Appearance"), this);
+  auto* form = new QFormLayout(box);
+  addChoice(
+    form,
+    tr("Shading"),
+    "appearance.shading",
+    { tr("flat"), tr("kajiya-kay") },
+    [](const StyleParameters& p) { return p.appearance.kajiyaKay ? 1.0 : 0.0; },
+    [](StyleParameters& p, double v) { p.appearance.kajiyaKay = v != 0.0; });
+  addNumber(
+    form,
+    tr("Root to tip"),
+    "appearance.root_to_tip",
+    -kLarge,
+    kLarge,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.rootToTip); },
+    [](StyleParameters& p, double v) { p.appearance.rootToTip = toFloat(v); });
+  layout->addWidget(box);
+}
+
+void StylePanel::buildVolume(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Bounding volume (collision)"), this);
+  auto* form = new QFormLayout(box);
+  addChoice(
+    form,
+    tr("Kind"),
+    "bounding_volume.kind",
+    { tr("none"), tr("fitted"), tr("ellipsoid") },
+    [](const StyleParameters& p) { return static_cast<double>(p.volume.kind); },
+    [](StyleParameters& p, double v) { p.volume.kind = static_cast<hair::VolumeKind>(v); });
+  addNumber(
+    form,
+    tr("Fit scale"),
+    "bounding_volume.fit_scale",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.volume.fitScale); },
+    [](StyleParameters& p, double v) { p.volume.fitScale = toFloat(v); });
+  addVector(
+    form,
+    tr("Centre"),
+    "bounding_volume.centre",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return p.volume.volume.centre; },
+    [](StyleParameters& p, const glm::vec3& v) { p.volume.volume.centre = v; });
+  addVector(
+    form,
+    tr("Radii"),
+    "bounding_volume.radii",
+    -kLarge,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return p.volume.volume.radii; },
+    [](StyleParameters& p, const glm::vec3& v) { p.volume.volume.radii = v; });
+  addVector(
+    form,
+    tr("Axes (X-Y-Z °)"),
+    "bounding_volume.axes",
+    -360.0,
+    360.0,
+    1,
+    [](const StyleParameters& p) { return eulerDegrees(p.volume.volume.axes); },
+    [](StyleParameters& p, const glm::vec3& v) { p.volume.volume.axes = axesFromEulerDegrees(v); });
+  layout->addWidget(box);
+}
+} // namespace follicle::gui
