@@ -19,7 +19,10 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     saveThenLoadGivesIdenticalStrands singleStrandIsPlacedAtTheHitPoint autosaveRecoversAfterACrash
     appKilledAfterAStrokeIsRecovered
     statisticsPanelFollowsStrokes heatMapViewShowsDistortion badStyleKeepsTheSession
-    fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports)
+    fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports
+    fastStrokePaintsAContinuousBand slowThenFastCombLaysTipsAlongTheStroke
+    mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes playTogglesToPauseAndGrows
+    statusBarShowsTheToolAndBrushesFollowTheModel)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

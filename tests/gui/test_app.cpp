@@ -2,15 +2,19 @@
 #include "MainWindow.h"
 #include "ModelView.h"
 #include "StatisticsPanel.h"
+#include "StylePanel.h"
 #include "ToolBox.h"
 
 #include "hair/growth/Groom.h"
+#include "hair/growth/HairGrower.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -20,6 +24,8 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -253,6 +259,73 @@ DialogScript::Step chooseFile(const QString& path)
     returnThroughWindow(name);
     return true;
   };
+}
+
+/// The placement map's density at surface point @p p (through the grower's mapping).
+float densityAt(const follicle::StylingSession& session, const glm::vec3& p)
+{
+  const glm::vec2 uv = session.grower().mapping().map(p);
+  const hair::Image& image = session.style().placement.image;
+  return image.at(hair::texelIndex(uv.x, image.width()), hair::texelIndex(uv.y, image.height()), 0);
+}
+
+/// Mean root-to-tip displacement along @p along of the map strands rooted within @p radius of
+/// @p at, relative to @p reference (the same strands' tips before); also the tips that lie on
+/// the inner side of the surface at their nearest mesh vertex (its area-weighted normal).
+struct TipShift
+{
+  float along = 0.0f;
+  int strands = 0;
+  int inside = 0;
+};
+TipShift tipShift(const follicle::StylingSession& session,
+  const hair::Groom& reference,
+  const glm::vec3& at,
+  float radius,
+  const glm::vec3& along)
+{
+  TipShift shift;
+  const hair::Groom& groom = session.groom();
+  const hair::TriangleMesh& mesh = session.grower().displayMesh();
+  const std::vector<glm::vec3> normals = hair::computeVertexNormals(mesh);
+  const int nodes = groom.nodesPerStrand();
+  for (std::size_t t = 0; t + 1 < groom.tileCount(); ++t)
+  {
+    const hair::StrandTile& tile = groom.tile(t);
+    const hair::StrandTile& before = reference.tile(t);
+    if (tile.strandCount() != before.strandCount())
+    {
+      continue;
+    }
+    for (std::size_t s = 0; s < tile.strandCount(); ++s)
+    {
+      const glm::vec3 root = tile.nodes[s * nodes];
+      if (glm::length(root - at) >= radius)
+      {
+        continue;
+      }
+      const glm::vec3 tip = tile.nodes[s * nodes + nodes - 1];
+      shift.along += glm::dot(tip - before.nodes[s * nodes + nodes - 1], along);
+      ++shift.strands;
+      std::size_t nearest = 0;
+      for (std::size_t v = 1; v < mesh.positions.size(); ++v)
+      {
+        if (glm::length(mesh.positions[v] - tip) < glm::length(mesh.positions[nearest] - tip))
+        {
+          nearest = v;
+        }
+      }
+      if (glm::dot(tip - mesh.positions[nearest], normals[nearest]) < 0.0f)
+      {
+        ++shift.inside;
+      }
+    }
+  }
+  if (shift.strands > 0)
+  {
+    shift.along /= static_cast<float>(shift.strands);
+  }
+  return shift;
 }
 
 float distanceToPath(const glm::vec3& p, const std::vector<glm::vec3>& path)
@@ -862,6 +935,238 @@ private slots:
     };
     sameArrays(app->GetPointData(), expected->GetPointData());
     sameArrays(app->GetCellData(), expected->GetCellData());
+  }
+
+  void fastStrokePaintsAContinuousBand()
+  {
+    // Issue 13: a 0.1 s stroke was one stamp per mouse event, blobs with gaps between. Here the
+    // whole stroke is two events 4.4 units (5.5 radii) apart, 0.1 s: the map is painted all the
+    // way along the path between them.
+    open({});
+    const float radius = 0.8f;
+    useBrush(hair::BrushKind::Placement, radius, 1.0f);
+    const std::vector<glm::vec3> ends = chinPath(2);
+    drag(ends, 100);
+    QCOMPARE(window_->undoStack()->count(), 1);
+    ModelView* view = window_->view();
+    const QPointF a = view->widgetPositionOf(ends.front());
+    const QPointF b = view->widgetPositionOf(ends.back());
+    int picked = 0;
+    int unpainted = 0;
+    QString gaps;
+    for (int i = 0; i <= 60; ++i)
+    {
+      const double t = i / 60.0;
+      const std::optional<SurfaceHit> hit = view->pickAt(a + t * (b - a));
+      if (!hit)
+      {
+        continue;
+      }
+      ++picked;
+      const float density = densityAt(window_->session(), hit->position);
+      if (density < 0.5f)
+      {
+        ++unpainted;
+        gaps += QString(" %1:%2").arg(t, 0, 'f', 2).arg(density, 0, 'f', 2);
+      }
+    }
+    QVERIFY(picked > 50);
+    QVERIFY2(unpainted == 0, qPrintable("gaps along the path:" + gaps));
+    // And the band is a band: the map is unpainted a few radii off the path.
+    const std::optional<SurfaceHit> off =
+      view->pickAt(view->widgetPositionOf(ends.front() + glm::vec3(0.0f, 3.0f * radius, 2.2f)));
+    QVERIFY(off);
+    QCOMPARE(densityAt(window_->session(), off->position), 0.0f);
+  }
+
+  void slowThenFastCombLaysTipsAlongTheStroke()
+  {
+    // A slow comb stroke left to right across the chin (screen +X, the head's +Z), then a fast
+    // one: the tips under it move along the stroke, more after the fast one (strokes
+    // accumulate, none un-combs), and stay on the skin's outer side.
+    open(kBeard);
+    const glm::vec3 centre =
+      window_->view()->pickAt(window_->view()->widgetPositionOf({ -7.0f, 6.6f, 0.0f }))->position;
+    const hair::Groom original = window_->session().groom();
+    const glm::vec3 along(0.0f, 0.0f, 1.0f);
+    const TipShift before = tipShift(window_->session(), original, centre, 0.6f, along);
+    useBrush(hair::BrushKind::Comb, 1.2f, 0.5f);
+    hair::BrushSettings s = window_->toolBox()->settings();
+    s.combStrength = 0.3f;
+    window_->toolBox()->setSettings(s);
+    drag(chinPath(12), 120); // slow: 1.3 s
+    const TipShift slow = tipShift(window_->session(), original, centre, 0.6f, along);
+    drag(chinPath(12), 10); // fast: 0.11 s
+    const TipShift fast = tipShift(window_->session(), original, centre, 0.6f, along);
+    QVERIFY(slow.strands > 20);
+    QCOMPARE(fast.strands, slow.strands);
+    const QString report = QString("slow %1, then fast %2 (inside: before %3, slow %4, fast %5)")
+                             .arg(slow.along)
+                             .arg(fast.along)
+                             .arg(before.inside)
+                             .arg(slow.inside)
+                             .arg(fast.inside);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(slow.along > 0.05f, qPrintable(report));
+    QVERIFY2(fast.along > slow.along + 0.05f, qPrintable(report));
+    QVERIFY2(before.inside == 0 && slow.inside == 0 && fast.inside == 0, qPrintable(report));
+    QCOMPARE(window_->undoStack()->count(), 2);
+  }
+
+  void mirroredStrokePaintsAMirroredMap()
+  {
+    // A placement stroke on the right of the chin with the mirror on (left / right of the
+    // mapping's front): the same texels are painted on the left, column x as column W-1-x
+    // (the cylindrical mapping's u = 0.5 faces the front).
+    open({});
+    useBrush(hair::BrushKind::Placement, 0.7f, 1.0f);
+    window_->toolBox()->setMirror(follicle::MirrorMode::Mapping);
+    QCOMPARE(window_->session().mirror(), follicle::MirrorMode::Mapping);
+    std::vector<glm::vec3> path;
+    for (int i = 0; i < 8; ++i)
+    {
+      path.emplace_back(
+        -7.0f, 6.0f + 0.3f * static_cast<float>(i), 1.2f + 0.25f * static_cast<float>(i));
+    }
+    drag(path, 30);
+    const hair::Image& map = window_->session().style().placement.image;
+    const int w = map.width();
+    int right = 0;
+    int left = 0;
+    int matched = 0;
+    for (int y = 0; y < map.height(); ++y)
+    {
+      for (int x = 0; x < w; ++x)
+      {
+        const bool here = map.at(x, y, 0) > 0.5f;
+        const bool there = map.at(w - 1 - x, y, 0) > 0.5f;
+        if (here)
+        {
+          (x < w / 2 ? left : right) += 1;
+          matched += there ? 1 : 0;
+        }
+      }
+    }
+    const QString report =
+      QString("left %1, right %2, mirrored %3").arg(left).arg(right).arg(matched);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(left > 20 && right > 20, qPrintable(report));
+    // The head is not exactly symmetric and the image is placed on its surface: nearly all.
+    QVERIFY2(matched >= 0.85 * (left + right), qPrintable(report));
+    QVERIFY2(std::abs(left - right) <= 0.15 * (left + right), qPrintable(report));
+
+    // Without the mirror the same stroke paints one side only.
+    window_->undoStack()->undo();
+    window_->toolBox()->setMirror(follicle::MirrorMode::Off);
+    drag(path, 30);
+    int painted[2] = { 0, 0 };
+    for (int y = 0; y < map.height(); ++y)
+    {
+      for (int x = 0; x < w; ++x)
+      {
+        painted[x < w / 2 ? 0 : 1] += map.at(x, y, 0) > 0.5f ? 1 : 0;
+      }
+    }
+    QVERIFY2((painted[0] == 0) != (painted[1] == 0),
+      qPrintable(QString("%1 %2").arg(painted[0]).arg(painted[1])));
+  }
+
+  void stylePanelMaxLengthRegrowsAndUndoes()
+  {
+    open(kBeard);
+    const hair::Groom original = window_->session().groom();
+    const float maxLength = window_->session().style().growth.maxLength;
+    auto* box = window_->stylePanel()->findChild<QDoubleSpinBox*>("growth.max_length");
+    QVERIFY(box);
+    QCOMPARE(box->value(), static_cast<double>(maxLength));
+    // Typed as a person would: select the field's text, type, Return.
+    QTest::mouseClick(box->findChild<QLineEdit*>(), Qt::LeftButton);
+    box->selectAll();
+    QTest::keyClicks(box, "4.5");
+    QCOMPARE(window_->session().style().growth.maxLength, maxLength); // not per keystroke
+    QTest::keyClick(box, Qt::Key_Return);
+    QTRY_COMPARE(window_->session().style().growth.maxLength, 4.5f);
+    const hair::Groom longer = window_->session().groom();
+    QVERIFY(!longer.identical(original));
+    QCOMPARE(longer.strandCount(), original.strandCount());
+    float before = 0.0f;
+    float after = 0.0f;
+    for (std::size_t t = 0; t + 1 < original.tileCount(); ++t)
+    {
+      for (float l : original.tile(t).lengths)
+      {
+        before = std::max(before, l);
+      }
+      for (float l : longer.tile(t).lengths)
+      {
+        after = std::max(after, l);
+      }
+    }
+    QVERIFY2(after > before * 1.3f, qPrintable(QString("%1 -> %2").arg(before).arg(after)));
+    QCOMPARE(window_->undoStack()->count(), 1);
+    window_->undoStack()->undo();
+    QVERIFY(window_->session().groom().identical(original));
+    QCOMPARE(window_->session().style().growth.maxLength, maxLength);
+    QCOMPARE(box->value(), static_cast<double>(maxLength)); // the panel follows the undo
+    window_->undoStack()->redo();
+    QVERIFY(window_->session().groom().identical(longer));
+
+    // A value the format refuses is refused with its message; nothing changes.
+    auto* stiffness = window_->stylePanel()->findChild<QDoubleSpinBox*>("growth.stiffness");
+    QVERIFY(stiffness);
+    const double oldStiffness = stiffness->value();
+    stiffness->setValue(0.0);
+    auto* message = window_->stylePanel()->findChild<QLabel*>("style-message");
+    QVERIFY(message);
+    QVERIFY2(message->text().contains("growth.stiffness"), qPrintable(message->text()));
+    QCOMPARE(stiffness->value(), oldStiffness);
+    QCOMPARE(window_->undoStack()->count(), 1);
+    QVERIFY(window_->session().groom().identical(longer));
+  }
+
+  void playTogglesToPauseAndGrows()
+  {
+    // The beard does not grow with time (max_growth_rate 0): the Style panel makes it grow,
+    // then Play plays and reads Pause.
+    open(kBeard);
+    auto* rate = window_->stylePanel()->findChild<QDoubleSpinBox*>("growth.max_growth_rate");
+    QVERIFY(rate);
+    rate->setValue(0.5);
+    QCOMPARE(window_->session().style().growth.maxGrowthRate, 0.5f);
+    QPushButton* play = window_->toolBox()->playButton();
+    QCOMPARE(play->text(), QString("Play"));
+    QTest::mouseClick(play, Qt::LeftButton);
+    QCOMPARE(play->text(), QString("Pause"));
+    QTRY_VERIFY(window_->session().style().growth.time > 0.0f);
+    QTest::mouseClick(play, Qt::LeftButton);
+    QCOMPARE(play->text(), QString("Play"));
+  }
+
+  void statusBarShowsTheToolAndBrushesFollowTheModel()
+  {
+    open(kBeard);
+    auto* label = window_->statusBar()->findChild<QLabel*>("tool-label");
+    QVERIFY(label);
+    window_->toolBox()->selectBrush(hair::BrushKind::Comb);
+    QVERIFY2(label->text().contains("Comb"), qPrintable(label->text()));
+    window_->toolBox()->selectTool(follicle::gui::Tool::Navigate);
+    QVERIFY2(label->text().contains("Navigate"), qPrintable(label->text()));
+    window_->toolBox()->selectBrush(hair::BrushKind::Placement);
+    // The default radius is relative to the model: the same fraction of the bunny's size as of
+    // the head's (issue 13: 0.8 units on both, whatever the model's size).
+    const float head = window_->session().brushSettings().radius;
+    const float headSize = window_->session().surfaceSize();
+    QVERIFY(clickMenu("Tools", "Larger Brush"));
+    QCOMPARE(window_->session().brushSettings().radius, head * 1.2f);
+    follicle::LoadRequest bunny;
+    bunny.mesh = FOLLICLE_MESH_DIR "/bunny00.off";
+    QVERIFY2(window_->openAndWait(bunny), qPrintable(window_->lastError()));
+    const float bunnySize = window_->session().surfaceSize();
+    QVERIFY2(bunnySize < 0.2f * headSize,
+      qPrintable(QString("bunny %1, head %2").arg(bunnySize).arg(headSize)));
+    const float radius = window_->session().brushSettings().radius;
+    QVERIFY2(std::abs(radius / bunnySize - 1.2f * head / headSize) < 1e-4f,
+      qPrintable(QString("radius %1 on the bunny (size %2)").arg(radius).arg(bunnySize)));
   }
 };
 
