@@ -6,7 +6,7 @@ namespace follicle
 {
 void FrameTiming::input(std::uint64_t eventMs, double nowMs)
 {
-  const double event = static_cast<double>(eventMs);
+  const auto event = static_cast<double>(eventMs);
   const double offset = nowMs - event;
   // A clock that jumped (or an event from another source) would give an input in the future:
   // the offset is kept the smallest, so every input is at most now.

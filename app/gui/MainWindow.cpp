@@ -264,6 +264,8 @@ void MainWindow::editParameters(const StyleParameters& parameters, const QString
   hair::Style probe = session_.style();
   setParametersOf(probe, parameters);
   SessionEdit edit;
+  QElapsedTimer timer;
+  timer.start();
   try
   {
     // The file format's own rules, so that the panel refuses what a file could not hold.
@@ -283,6 +285,7 @@ void MainWindow::editParameters(const StyleParameters& parameters, const QString
   {
     return;
   }
+  lastUpdateMs_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   EditResult result;
   result.scope = scopeOf(before, parameters);
   undo_->push(new EditCommand(session_, edit, [this](const EditResult& r) { afterEdit(r); }));

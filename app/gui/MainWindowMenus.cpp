@@ -355,8 +355,8 @@ void MainWindow::updateStatus()
       .count();
   const double fps = timing.framesPerSecond(now);
   const std::optional<double> latency = timing.lastLatency();
-  fpsLabel_->setText(tr("input to screen %1, %2 fps")
-                       .arg(latency ? tr("%1 ms").arg(*latency, 0, 'f', 0) : tr("–"))
-                       .arg(fps, 0, 'f', 1));
+  fpsLabel_->setText(tr("input to screen %1, %2")
+                       .arg(latency ? tr("%1 ms").arg(*latency, 0, 'f', 0) : tr("–"),
+                         fps > 0.0 ? tr("%1 fps").arg(fps, 0, 'f', 1) : tr("– fps")));
 }
 } // namespace follicle::gui

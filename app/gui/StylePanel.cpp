@@ -63,23 +63,25 @@ glm::vec3 eulerDegrees(const glm::mat3& axes)
 glm::mat3 axesFromEulerDegrees(const glm::vec3& degrees)
 {
   const glm::vec3 r = glm::radians(degrees);
-  return glm::mat3(glm::eulerAngleXYZ(r.x, r.y, r.z));
+  const glm::mat3 axes(glm::eulerAngleXYZ(r.x, r.y, r.z));
+  return axes;
 }
 
 StylePanel::StylePanel(QWidget* parent)
   : QWidget(parent)
 {
   auto* layout = new QVBoxLayout(this);
-  buildGrowth(layout);
-  buildMapping(layout);
-  buildAppearance(layout);
-  buildVolume(layout);
+  // A refused value is named at the top, where it is seen whatever field was edited.
   message_ = new QLabel(this);
   message_->setObjectName("style-message");
   message_->setWordWrap(true);
   message_->setStyleSheet("color: #e05050;");
   message_->hide();
   layout->addWidget(message_);
+  buildGrowth(layout);
+  buildMapping(layout);
+  buildAppearance(layout);
+  buildVolume(layout);
   layout->addStretch(1);
   showParameters(shown_);
 }
@@ -130,7 +132,7 @@ void StylePanel::addNumber(QFormLayout* form,
   double low,
   double high,
   int decimals,
-  Read read,
+  const Read& read,
   Apply apply)
 {
   QDoubleSpinBox* box = makeNumber(this, low, high, decimals);
@@ -154,7 +156,7 @@ void StylePanel::addInteger(QFormLayout* form,
   const char* field,
   int low,
   int high,
-  Read read,
+  const Read& read,
   Apply apply)
 {
   auto* box = new QSpinBox(this);
@@ -180,7 +182,7 @@ void StylePanel::addChoice(QFormLayout* form,
   const QString& label,
   const char* field,
   const QStringList& choices,
-  Read read,
+  const Read& read,
   Apply apply)
 {
   auto* box = new QComboBox(this);
@@ -204,7 +206,7 @@ void StylePanel::addChoice(QFormLayout* form,
 void StylePanel::addCheck(QFormLayout* form,
   const QString& label,
   const char* field,
-  Read read,
+  const Read& read,
   Apply apply)
 {
   auto* box = new QCheckBox(this);

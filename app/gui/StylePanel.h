@@ -61,22 +61,26 @@ private:
     double low,
     double high,
     int decimals,
-    Read read,
+    const Read& read,
     Apply apply);
   void addInteger(QFormLayout* form,
     const QString& label,
     const char* field,
     int low,
     int high,
-    Read read,
+    const Read& read,
     Apply apply);
   void addChoice(QFormLayout* form,
     const QString& label,
     const char* field,
     const QStringList& choices,
-    Read read,
+    const Read& read,
     Apply apply);
-  void addCheck(QFormLayout* form, const QString& label, const char* field, Read read, Apply apply);
+  void addCheck(QFormLayout* form,
+    const QString& label,
+    const char* field,
+    const Read& read,
+    Apply apply);
   /// A vector as three numbers in a row.
   void addVector(QFormLayout* form,
     const QString& label,
