@@ -11,6 +11,7 @@
 #include "hair/style/Style.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
@@ -1111,6 +1112,19 @@ private slots:
     window_->undoStack()->redo();
     QVERIFY(window_->session().groom().identical(longer));
 
+    // A new mapping (a new grower) from the panel's list, by keyboard: undone bit for bit.
+    auto* mapping = window_->stylePanel()->findChild<QComboBox*>("mapping.kind");
+    QVERIFY(mapping);
+    QCOMPARE(mapping->currentIndex(), 0); // cylindrical
+    QTest::keyClick(mapping, Qt::Key_Down);
+    QCOMPARE(window_->session().style().mapping.kind, hair::MappingKind::Spherical);
+    QCOMPARE(window_->undoStack()->count(), 2);
+    QVERIFY(!window_->session().groom().identical(longer));
+    window_->undoStack()->undo();
+    QCOMPARE(window_->session().style().mapping.kind, hair::MappingKind::Cylindrical);
+    QCOMPARE(mapping->currentIndex(), 0);
+    QVERIFY(window_->session().groom().identical(longer));
+
     // A value the format refuses is refused with its message; nothing changes.
     auto* stiffness = window_->stylePanel()->findChild<QDoubleSpinBox*>("growth.stiffness");
     QVERIFY(stiffness);
@@ -1120,7 +1134,8 @@ private slots:
     QVERIFY(message);
     QVERIFY2(message->text().contains("growth.stiffness"), qPrintable(message->text()));
     QCOMPARE(stiffness->value(), oldStiffness);
-    QCOMPARE(window_->undoStack()->count(), 1);
+    QCOMPARE(window_->undoStack()->count(), 2); // nothing pushed: the mapping still redoes
+    QCOMPARE(window_->undoStack()->index(), 1);
     QVERIFY(window_->session().groom().identical(longer));
   }
 
