@@ -1001,6 +1001,7 @@ private slots:
     const TipShift fast = tipShift(window_->session(), original, centre, 0.6f, along);
     QVERIFY(slow.strands > 20);
     QCOMPARE(fast.strands, slow.strands);
+    QCOMPARE(window_->session().groom().strandCount(), original.strandCount()); // none added
     const QString report = QString("slow %1, then fast %2 (inside: before %3, slow %4, fast %5)")
                              .arg(slow.along)
                              .arg(fast.along)
