@@ -47,7 +47,8 @@ const char* const kShortcuts = R"(<h3>Tools</h3>
 <tr><td><b>Ctrl+Shift+O</b></td><td>open mesh</td></tr>
 <tr><td><b>Ctrl+S</b> / <b>Ctrl+Shift+S</b></td><td>save style / save as</td></tr>
 <tr><td><b>Ctrl+E</b></td><td>export strands</td></tr>
-<tr><td><b>Ctrl+Z</b> / <b>Ctrl+Shift+Z</b></td><td>undo / redo a stroke</td></tr>
+<tr><td><b>Ctrl+Z</b> / <b>Ctrl+Shift+Z</b></td><td>undo / redo a stroke or a parameter change</td></tr>
+<tr><td><b>Ctrl+Shift+Y</b></td><td>the Style panel (every parameter of the style)</td></tr>
 <tr><td><b>F1</b></td><td>this list</td></tr>
 </table>)";
 

@@ -34,6 +34,7 @@
 #include <QUndoStack>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -46,6 +47,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <functional>
@@ -1183,6 +1185,57 @@ private slots:
     const float radius = window_->session().brushSettings().radius;
     QVERIFY2(std::abs(radius / bunnySize - 1.2f * head / headSize) < 1e-4f,
       qPrintable(QString("radius %1 on the bunny (size %2)").arg(radius).arg(bunnySize)));
+  }
+
+  void screenSizedBrushKeepsItsSizeOnScreen()
+  {
+    // A brush of 40 pixels: its object radius at a press spans 40 pixels on screen, measured by
+    // projecting the hit and a point one radius to the camera's right; zoomed in twice as
+    // close, the object radius halves. A stroke paints with the radius taken at its press.
+    open(kBeard);
+    ModelView* view = window_->view();
+    follicle::gui::BrushSize size;
+    size.mode = follicle::gui::BrushSize::Mode::Screen;
+    size.pixels = 40.0;
+    window_->toolBox()->setBrushSize(size);
+    QCOMPARE(view->brushSize().mode, follicle::gui::BrushSize::Mode::Screen);
+    const glm::vec3 chin(-7.0f, 6.6f, 0.0f);
+    const auto onScreen = [view](const SurfaceHit& hit, float radius)
+    {
+      double up[3];
+      double direction[3];
+      view->renderer()->GetActiveCamera()->GetViewUp(up);
+      view->renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
+      const glm::vec3 right = glm::normalize(glm::cross(
+        glm::vec3(direction[0], direction[1], direction[2]), glm::vec3(up[0], up[1], up[2])));
+      const QPointF a = view->widgetPositionOf(hit.position);
+      const QPointF b = view->widgetPositionOf(hit.position + radius * right);
+      return std::hypot(b.x() - a.x(), b.y() - a.y()) * view->devicePixelRatioF();
+    };
+    const std::optional<SurfaceHit> hit = view->pickAt(view->widgetPositionOf(chin));
+    QVERIFY(hit);
+    const float radius = view->radiusAt(*hit);
+    QVERIFY2(std::abs(onScreen(*hit, radius) - 40.0) < 2.0,
+      qPrintable(QString("%1 px").arg(onScreen(*hit, radius))));
+    view->renderer()->GetActiveCamera()->Dolly(2.0);
+    view->renderer()->ResetCameraClippingRange();
+    view->renderNow();
+    const std::optional<SurfaceHit> closer = view->pickAt(view->widgetPositionOf(chin));
+    QVERIFY(closer);
+    const float closerRadius = view->radiusAt(*closer);
+    QVERIFY2(std::abs(onScreen(*closer, closerRadius) - 40.0) < 2.0,
+      qPrintable(QString("%1 px").arg(onScreen(*closer, closerRadius))));
+    QVERIFY2(closerRadius < 0.6f * radius,
+      qPrintable(QString("%1 then %2").arg(radius).arg(closerRadius)));
+    useBrush(hair::BrushKind::Colour, 0.8f, 1.0f); // radius given in units: back to the model
+    QCOMPARE(view->brushSize().mode, follicle::gui::BrushSize::Mode::Model);
+    window_->toolBox()->setBrushSize(size);
+    drag({ chin, chin + glm::vec3(0.0f, 0.0f, 0.5f) }, 30);
+    QVERIFY2(
+      std::abs(window_->session().brushSettings().radius - closerRadius) < 0.02f * closerRadius,
+      qPrintable(QString("%1, expected %2")
+                   .arg(window_->session().brushSettings().radius)
+                   .arg(closerRadius)));
   }
 };
 
