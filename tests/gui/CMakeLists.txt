@@ -22,7 +22,8 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports
     fastStrokePaintsAContinuousBand slowThenFastCombLaysTipsAlongTheStroke
     mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes playTogglesToPauseAndGrows
-    statusBarShowsTheToolAndBrushesFollowTheModel screenSizedBrushKeepsItsSizeOnScreen)
+    statusBarShowsTheToolAndBrushesFollowTheModel screenSizedBrushKeepsItsSizeOnScreen
+    cameraDragDrawsThePreviewThenTheGroom)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

@@ -4,6 +4,7 @@
 #include "StatisticsPanel.h"
 #include "StylePanel.h"
 #include "ToolBox.h"
+#include "vtkHairTiledStrands.h"
 
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
@@ -1236,6 +1237,49 @@ private slots:
       qPrintable(QString("%1, expected %2")
                    .arg(window_->session().brushSettings().radius)
                    .arg(closerRadius)));
+  }
+
+  void cameraDragDrawsThePreviewThenTheGroom()
+  {
+    // A right-button drag rotates the camera: on a groom above the preview threshold (the beard,
+    // 107k strands) the frames drawn while it lasts are the preview, and the full groom is
+    // drawn once it ends.
+    open(kBeard);
+    ModelView* view = window_->view();
+    QVERIFY(window_->session().groom().strandCount() > 100000);
+    double before[3];
+    view->renderer()->GetActiveCamera()->GetPosition(before);
+    const std::uint64_t previews = view->previewFramesShown();
+    const QPointF start(view->width() / 2.0, view->height() / 2.0);
+    clock_ += 100;
+    send(view, QEvent::MouseMove, start, Qt::NoButton, Qt::NoButton, clock_);
+    send(view, QEvent::MouseButtonPress, start, Qt::RightButton, Qt::RightButton, clock_);
+    for (int i = 1; i <= 8; ++i)
+    {
+      clock_ += 40;
+      send(view,
+        QEvent::MouseMove,
+        start + QPointF(15.0 * i, 0.0),
+        Qt::NoButton,
+        Qt::RightButton,
+        clock_);
+      QTest::qWait(40);
+    }
+    QTRY_VERIFY(view->previewFramesShown() > previews);
+    QVERIFY(view->scene()->strands()->GetPreview());
+    const std::uint64_t framesBeforeRelease = view->framesShown();
+    send(view,
+      QEvent::MouseButtonRelease,
+      start + QPointF(120.0, 0.0),
+      Qt::RightButton,
+      Qt::NoButton,
+      clock_ + 5);
+    QVERIFY(!view->scene()->strands()->GetPreview());
+    QTRY_VERIFY(view->framesShown() > framesBeforeRelease);
+    double after[3];
+    view->renderer()->GetActiveCamera()->GetPosition(after);
+    QVERIFY(glm::length(
+              glm::dvec3(after[0] - before[0], after[1] - before[1], after[2] - before[2])) > 1.0);
   }
 };
 
