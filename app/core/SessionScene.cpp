@@ -306,6 +306,26 @@ bool SessionScene::brushShown() const
   return brushCircle_->GetVisibility() != 0;
 }
 
+std::optional<glm::vec3> SessionScene::brushCentre() const
+{
+  if (brushCircle_->GetVisibility() == 0)
+  {
+    return std::nullopt;
+  }
+  const double* c = brushSource_->GetCenter();
+  return glm::vec3(c[0], c[1], c[2]);
+}
+
+std::optional<glm::vec3> SessionScene::mirrorBrushCentre() const
+{
+  if (mirrorCircle_->GetVisibility() == 0)
+  {
+    return std::nullopt;
+  }
+  const double* c = mirrorSource_->GetCenter();
+  return glm::vec3(c[0], c[1], c[2]);
+}
+
 void SessionScene::setBrushColour(const glm::vec3& colour)
 {
   for (vtkActor* circle : { brushCircle_.Get(), mirrorCircle_.Get() })

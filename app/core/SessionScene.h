@@ -68,6 +68,10 @@ public:
     const std::optional<SurfaceHit>& mirrored = std::nullopt);
   void hideBrush();
   bool brushShown() const;
+  /// Where the brush circle is (its centre, lifted a little off the surface), while shown; and
+  /// its mirror image's.
+  std::optional<glm::vec3> brushCentre() const;
+  std::optional<glm::vec3> mirrorBrushCentre() const;
   /// The brush circle's colour (each tool has its own look), RGB in [0, 1].
   void setBrushColour(const glm::vec3& colour);
   /// Object units per display pixel at @p point (what a screen-space brush radius is).
