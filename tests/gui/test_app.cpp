@@ -659,8 +659,10 @@ private slots:
     send(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, clock_ + 50);
     send(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, clock_ + 55);
     QVERIFY(view->selectedStrand().has_value());
+    QCOMPARE(view->scene()->highlightedStrand(), std::optional<std::size_t>(0)); // drawn apart
     view->deleteSelectedStrand();
     QCOMPARE(window_->session().style().singleStrands.size(), std::size_t(0));
+    QVERIFY(!view->scene()->highlightedStrand().has_value());
     window_->undoStack()->undo();
     QCOMPARE(window_->session().style().singleStrands.size(), std::size_t(1));
   }
@@ -1280,6 +1282,51 @@ private slots:
     view->renderer()->GetActiveCamera()->GetPosition(after);
     QVERIFY(glm::length(
               glm::dvec3(after[0] - before[0], after[1] - before[1], after[2] - before[2])) > 1.0);
+  }
+
+  void brushBallFollowsTheCameraUnderTheCursor()
+  {
+    // Issue 13: after Home the brush ball stayed where the old view had put it. The cursor
+    // rests over the view; the camera turns, then View > Reset Camera: the ball is where the
+    // cursor's ray meets the surface now, and with the mirror on its image is across the face.
+    open(kBeard);
+    window_->toolBox()->setMirror(follicle::MirrorMode::Mapping);
+    ModelView* view = window_->view();
+    const QPointF at = QPointF(view->widgetPositionOf({ -7.0f, 6.6f, 1.5f }).toPoint());
+    clock_ += 100;
+    send(view, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, clock_);
+    const std::optional<glm::vec3> first = view->scene()->brushCentre();
+    QVERIFY(first);
+    QVERIFY(glm::length(*first - view->pickAt(at)->position) < 0.05f);
+    const std::optional<glm::vec3> image = view->scene()->mirrorBrushCentre();
+    QVERIFY(image);
+    QVERIFY2(image->z < -1.0f && std::abs(image->y - first->y) < 0.3f,
+      qPrintable(QString("%1 %2 %3").arg(image->x).arg(image->y).arg(image->z)));
+    // Turned, the cursor moves a pixel: the ball goes to what is under it in this view.
+    view->renderer()->GetActiveCamera()->Azimuth(35.0);
+    view->renderer()->ResetCameraClippingRange();
+    view->renderNow();
+    send(view, QEvent::MouseMove, at + QPointF(1.0, 0.0), Qt::NoButton, Qt::NoButton, clock_ + 20);
+    send(view, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton, clock_ + 40);
+    const std::optional<glm::vec3> turned = view->scene()->brushCentre();
+    QVERIFY(turned);
+    QVERIFY2(glm::length(*turned - *first) > 0.5f,
+      qPrintable(QString::number(glm::length(*turned - *first))));
+    // Home (View > Reset Camera), the cursor still: the ball is back under it.
+    QAction* home = nullptr;
+    for (QAction* menu : window_->menuBar()->actions())
+    {
+      if (menu->menu() && !home)
+      {
+        home = actionNamed(menu->menu()->actions(), "Reset Camera");
+      }
+    }
+    QVERIFY(home);
+    home->trigger();
+    const std::optional<glm::vec3> back = view->scene()->brushCentre();
+    QVERIFY(back);
+    QVERIFY2(glm::length(*back - *first) < 0.05f,
+      qPrintable(QString::number(glm::length(*back - *first))));
   }
 };
 
