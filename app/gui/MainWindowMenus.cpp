@@ -17,6 +17,8 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include <chrono>
+
 namespace follicle::gui
 {
 namespace
@@ -45,7 +47,8 @@ const char* const kShortcuts = R"(<h3>Tools</h3>
 <tr><td><b>Ctrl+Shift+O</b></td><td>open mesh</td></tr>
 <tr><td><b>Ctrl+S</b> / <b>Ctrl+Shift+S</b></td><td>save style / save as</td></tr>
 <tr><td><b>Ctrl+E</b></td><td>export strands</td></tr>
-<tr><td><b>Ctrl+Z</b> / <b>Ctrl+Shift+Z</b></td><td>undo / redo a stroke</td></tr>
+<tr><td><b>Ctrl+Z</b> / <b>Ctrl+Shift+Z</b></td><td>undo / redo a stroke or a parameter change</td></tr>
+<tr><td><b>Ctrl+Shift+Y</b></td><td>the Style panel (every parameter of the style)</td></tr>
 <tr><td><b>F1</b></td><td>this list</td></tr>
 </table>)";
 
@@ -232,6 +235,19 @@ void MainWindow::buildViewMenu()
     toggle->setShortcut(QKeySequence(tr("Ctrl+I")));
     view->addAction(toggle);
   }
+  if (auto* dock = findChild<QDockWidget*>("style"))
+  {
+    QAction* show = view->addAction(tr("St&yle Panel"));
+    show->setShortcut(QKeySequence(tr("Ctrl+Shift+Y")));
+    connect(show,
+      &QAction::triggered,
+      this,
+      [dock]
+      {
+        dock->show();
+        dock->raise();
+      });
+  }
   QAction* strands = view->addAction(tr("Show S&trands"));
   strands->setCheckable(true);
   strands->setChecked(true);
@@ -309,6 +325,12 @@ void MainWindow::showShortcuts()
 
 void MainWindow::buildStatusBar()
 {
+  // The active tool, on the left where messages do not cover it for long: visible however the
+  // toolbox is scrolled.
+  toolLabel_ = new QLabel(this);
+  toolLabel_->setObjectName("tool-label");
+  toolLabel_->setText(toolBox_->toolName());
+  statusBar()->addWidget(toolLabel_);
   strandsLabel_ = new QLabel(this);
   strandsLabel_->setMinimumWidth(260);
   updateLabel_ = new QLabel(this);
@@ -328,7 +350,15 @@ void MainWindow::updateStatus()
   updateLabel_->setVisible(showTimings_);
   fpsLabel_->setVisible(showTimings_);
   updateLabel_->setText(tr("last update %1 ms").arg(lastUpdateMs_, 0, 'f', 1));
-  const double frame = view_->lastFrameMilliseconds();
-  fpsLabel_->setText(frame > 0.0 ? tr("%1 fps").arg(1000.0 / frame, 0, 'f', 1) : tr("– fps"));
+  // What the screen got: input to the frame on screen, and frames on screen per second.
+  const FrameTiming& timing = view_->timing();
+  const double now =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+  const double fps = timing.framesPerSecond(now);
+  const std::optional<double> latency = timing.lastLatency();
+  fpsLabel_->setText(tr("input to screen %1, %2")
+                       .arg(latency ? tr("%1 ms").arg(*latency, 0, 'f', 0) : tr("–"),
+                         fps > 0.0 ? tr("%1 fps").arg(fps, 0, 'f', 1) : tr("– fps")));
 }
 } // namespace follicle::gui

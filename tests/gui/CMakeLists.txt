@@ -2,7 +2,7 @@
 # (FOLLICLE_RUN_WITH_XVFB, tests/CMakeLists.txt), and a screenshot of the window against its
 # baseline. Also the app's session layer without Qt (app/core's SessionLoader), which the app
 # drives.
-add_executable(app_core_tests test_session_loader.cpp)
+add_executable(app_core_tests test_session_loader.cpp test_session_core.cpp)
 target_link_libraries(app_core_tests PRIVATE follicle_core GTest::gtest_main follicle_warnings)
 target_compile_definitions(app_core_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
 vtk_module_autoinit(TARGETS app_core_tests MODULES ${VTK_LIBRARIES})
@@ -22,7 +22,11 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     appKilledAfterAStrokeIsRecovered
     statisticsPanelFollowsStrokes styleChangeKeepsTheSurfaceAndItsDistanceField
     heatMapViewShowsDistortion atlasMappingShowsItsChartsAndIsMadeOnce badStyleKeepsTheSession
-    fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports)
+    fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports
+    fastStrokePaintsAContinuousBand slowThenFastCombLaysTipsAlongTheStroke
+    mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes playTogglesToPauseAndGrows
+    statusBarShowsTheToolAndBrushesFollowTheModel screenSizedBrushKeepsItsSizeOnScreen
+    cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

@@ -720,3 +720,39 @@ TEST_F(StyleIOTest, AtlasIsSavedBesideTheStyleAndReloadsToIdenticalStrands)
     << "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 9\n";
   EXPECT_NE(loadMessage().find("vertex 9"), std::string::npos) << loadMessage();
 }
+
+TEST(StyleParameterCheck, RefusesWhatAFileWouldBeRefusedForAndNamesTheField)
+{
+  hair::Style style = hair::makeEmptyStyle(16);
+  EXPECT_NO_THROW(hair::checkStyleParameters(style, "the Style panel"));
+  const auto refused = [](const hair::Style& s, const std::string& field)
+  {
+    try
+    {
+      hair::checkStyleParameters(s, "the Style panel");
+    }
+    catch (const hair::Error& e)
+    {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("the Style panel: " + field), std::string::npos) << message;
+      return true;
+    }
+    return false;
+  };
+  hair::Style s = style;
+  s.growth.stiffness = 0.0f;
+  EXPECT_TRUE(refused(s, "growth.stiffness"));
+  s = style;
+  s.growth.gravityDirection = glm::vec3(0.0f);
+  EXPECT_TRUE(refused(s, "growth.gravity_direction"));
+  s = style;
+  s.growth.lengthJitter = 1.5f;
+  EXPECT_TRUE(refused(s, "growth.length_jitter"));
+  s = style;
+  s.mapping.axis = glm::vec3(0.0f);
+  EXPECT_TRUE(refused(s, "mapping.axis"));
+  s = style;
+  s.volume.kind = hair::VolumeKind::Explicit;
+  s.volume.volume.axes[0] = glm::vec3(2.0f, 0.0f, 0.0f);
+  EXPECT_TRUE(refused(s, "bounding_volume.axes"));
+}
