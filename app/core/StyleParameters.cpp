@@ -54,6 +54,7 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   {
     d.check(d.grower, "mapping.height_range", m.heightMax, n.heightMax);
   }
+  d.check(d.grower, "mapping.atlas", m.atlas, n.atlas);
 
   const hair::VolumeParameters& v = a.volume;
   const hair::VolumeParameters& w = b.volume;
@@ -63,15 +64,35 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   d.check(d.grower, "bounding_volume.radii", v.volume.radii, w.volume.radii);
   d.check(d.grower, "bounding_volume.axes", v.volume.axes, w.volume.axes);
 
-  d.check(d.appearance, "appearance.shading", a.appearance.kajiyaKay, b.appearance.kajiyaKay);
-  d.check(d.appearance, "appearance.root_to_tip", a.appearance.rootToTip, b.appearance.rootToTip);
+  const hair::SurfaceCollisionParameters& c = a.collision;
+  const hair::SurfaceCollisionParameters& e = b.collision;
+  d.check(d.grower, "surface_collision.enabled", c.enabled, e.enabled);
+  d.check(d.grower, "surface_collision.offset", c.offset, e.offset);
+  d.check(d.grower, "surface_collision.min_root_angle", c.minRootAngle, e.minRootAngle);
+
+  const hair::AppearanceParameters& p = a.appearance;
+  const hair::AppearanceParameters& q = b.appearance;
+  d.check(d.appearance, "appearance.shading", p.shading, q.shading);
+  d.check(d.appearance, "appearance.root_to_tip", p.rootToTip, q.rootToTip);
+  d.check(d.appearance, "appearance.colour_source", p.colourSource, q.colourSource);
+  d.check(d.appearance, "appearance.eumelanin", p.eumelanin, q.eumelanin);
+  d.check(d.appearance, "appearance.pheomelanin", p.pheomelanin, q.pheomelanin);
+  d.check(d.appearance,
+    "appearance.longitudinal_roughness",
+    p.longitudinalRoughness,
+    q.longitudinalRoughness);
+  d.check(
+    d.appearance, "appearance.azimuthal_roughness", p.azimuthalRoughness, q.azimuthalRoughness);
+  d.check(d.appearance, "appearance.cuticle_tilt", p.cuticleTilt, q.cuticleTilt);
+  d.check(d.appearance, "appearance.refractive_index", p.refractiveIndex, q.refractiveIndex);
+  d.check(d.appearance, "appearance.shadows", p.shadows, q.shadows);
   return d;
 }
 } // namespace
 
 StyleParameters parametersOf(const hair::Style& style)
 {
-  return { style.growth, style.mapping, style.volume, style.appearance };
+  return { style.growth, style.mapping, style.volume, style.collision, style.appearance };
 }
 
 void setParametersOf(hair::Style& style, const StyleParameters& parameters)
@@ -79,6 +100,7 @@ void setParametersOf(hair::Style& style, const StyleParameters& parameters)
   style.growth = parameters.growth;
   style.mapping = parameters.mapping;
   style.volume = parameters.volume;
+  style.collision = parameters.collision;
   style.appearance = parameters.appearance;
 }
 

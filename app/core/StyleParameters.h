@@ -17,6 +17,7 @@ struct StyleParameters
   hair::GrowthParameters growth;
   hair::MappingParameters mapping;
   hair::VolumeParameters volume;
+  hair::SurfaceCollisionParameters collision;
   hair::AppearanceParameters appearance;
 };
 
@@ -26,7 +27,7 @@ enum class ParameterScope
   Unchanged,  ///< nothing changed
   Appearance, ///< only how the strands are drawn
   Growth,     ///< every tile regrows on the same grower
-  Grower      ///< a new grower (mapping, bounding volume): regrown from scratch
+  Grower      ///< a new grower (mapping, bounding volume, surface collision): regrown from scratch
 };
 
 StyleParameters parametersOf(const hair::Style& style);

@@ -238,8 +238,9 @@ void MainWindow::afterEdit(const EditResult& result)
   if (result.scope != ParameterScope::Unchanged)
   {
     const hair::Style& style = session_.style();
-    view_->scene()->setShading(
-      style.appearance.kajiyaKay ? StrandShading::KajiyaKay : StrandShading::Flat,
+    view_->scene()->setShading(style.appearance.shading == hair::ShadingModel::Flat
+        ? StrandShading::Flat
+        : StrandShading::KajiyaKay,
       style.appearance.rootToTip);
     showStyle();
   }

@@ -493,9 +493,12 @@ void StylePanel::buildAppearance(QVBoxLayout* layout)
     form,
     tr("Shading"),
     "appearance.shading",
-    { tr("flat"), tr("kajiya-kay") },
-    [](const StyleParameters& p) { return p.appearance.kajiyaKay ? 1.0 : 0.0; },
-    [](StyleParameters& p, double v) { p.appearance.kajiyaKay = v != 0.0; });
+    // Marschner is the path tracer's (follicle-cli --renderer path); the view shows it lit with
+    // Kajiya-Kay.
+    { tr("flat"), tr("kajiya-kay"), tr("marschner") },
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.shading); },
+    [](StyleParameters& p, double v)
+    { p.appearance.shading = static_cast<hair::ShadingModel>(static_cast<int>(v)); });
   addNumber(
     form,
     tr("Root to tip"),

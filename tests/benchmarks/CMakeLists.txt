@@ -25,7 +25,8 @@ if(FOLLICLE_BUILD_VTK)
   vtk_module_autoinit(TARGETS bench_isosurface MODULES ${VTK_LIBRARIES})
   # Finite elements: 1M linear hexahedra against vtkContourFilter; higher-order triangles/s.
   add_executable(bench_elements bench_elements.cpp)
-  target_link_libraries(bench_elements PRIVATE Follicle::vtk_widgets benchmark::benchmark
+  target_link_libraries(bench_elements PRIVATE Follicle::vtkHairWidgets VTK::FiltersCore VTK::IOXML
+    benchmark::benchmark
     follicle_warnings follicle_test_support)
   vtk_module_autoinit(TARGETS bench_elements MODULES ${VTK_LIBRARIES})
 endif()
