@@ -82,6 +82,7 @@ StylePanel::StylePanel(QWidget* parent)
   buildMapping(layout);
   buildAppearance(layout);
   buildVolume(layout);
+  buildSurfaceCollision(layout);
   layout->addStretch(1);
   showParameters(shown_);
 }
@@ -558,6 +559,38 @@ void StylePanel::buildVolume(QVBoxLayout* layout)
     1,
     [](const StyleParameters& p) { return eulerDegrees(p.volume.volume.axes); },
     [](StyleParameters& p, const glm::vec3& v) { p.volume.volume.axes = axesFromEulerDegrees(v); });
+  layout->addWidget(box);
+}
+
+void StylePanel::buildSurfaceCollision(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Surface collision"), this);
+  auto* form = new QFormLayout(box);
+  addCheck(
+    form,
+    tr("Enabled"),
+    "surface_collision.enabled",
+    [](const StyleParameters& p) { return p.collision.enabled ? 1.0 : 0.0; },
+    [](StyleParameters& p, double v) { p.collision.enabled = v != 0.0; });
+  // Below 0: the default clearance, a fraction of the surface's bounding-box diagonal.
+  addNumber(
+    form,
+    tr("Offset (< 0: default)"),
+    "surface_collision.offset",
+    -kLarge,
+    kLarge,
+    4,
+    [](const StyleParameters& p) { return static_cast<double>(p.collision.offset); },
+    [](StyleParameters& p, double v) { p.collision.offset = toFloat(v); });
+  addNumber(
+    form,
+    tr("Min root angle (°)"),
+    "surface_collision.min_root_angle",
+    -kLarge,
+    kLarge,
+    1,
+    [](const StyleParameters& p) { return static_cast<double>(p.collision.minRootAngle); },
+    [](StyleParameters& p, double v) { p.collision.minRootAngle = toFloat(v); });
   layout->addWidget(box);
 }
 } // namespace follicle::gui

@@ -54,6 +54,7 @@ private:
   void buildMapping(QVBoxLayout* layout);
   void buildAppearance(QVBoxLayout* layout);
   void buildVolume(QVBoxLayout* layout);
+  void buildSurfaceCollision(QVBoxLayout* layout);
 
   void addNumber(QFormLayout* form,
     const QString& label,

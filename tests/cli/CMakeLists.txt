@@ -264,7 +264,7 @@ add_test(NAME cli.grow_head_atlas
     -DOUT=${TMP}/head_atlas_stats.json -DNODES=16 "-DEXTRA=--mapping;atlas"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
 set_tests_properties(cli.grow_head_atlas PROPERTIES LABELS cli)
-expect_exit(grow_unknown_mapping 2 "--mapping expects" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --mapping conical)
+expect_exit(grow_unknown_mapping 2 "--mapping: conical not in" grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --mapping conical)
 file(MAKE_DIRECTORY ${TMP}/atlas_stubble)
 file(COPY ${PROJECT_SOURCE_DIR}/data/styles/bunny-atlas-fur/ DESTINATION ${TMP}/atlas_stubble)
 file(READ ${PROJECT_SOURCE_DIR}/data/styles/bunny-atlas-fur/style.json _atlas_style)

@@ -48,7 +48,8 @@ set_tests_properties(gui.screenshot_volume_with_style PROPERTIES LABELS gui TIME
   FIXTURES_REQUIRED iso_volumes FAIL_REGULAR_EXPRESSION "invalid style override|[Cc]annot open")
 # Finite elements (issue 19): the infarcted heart's strain isosurface from a .vtu.
 add_test(NAME gui.screenshot_heart_volume
-  COMMAND follicle --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/heart-infarct.vtu --iso -0.2
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} $<TARGET_FILE:follicle>
+    --volume ${CMAKE_BINARY_DIR}/tests/cli/volumes/heart-infarct.vtu --iso -0.2
     --style ${PROJECT_SOURCE_DIR}/data/styles/bunny-fur/style.json
     --screenshot ${CMAKE_BINARY_DIR}/tests/Testing/Temporary/gui_heart.png --size 800x600)
 set_tests_properties(gui.screenshot_heart_volume PROPERTIES LABELS gui TIMEOUT 120
