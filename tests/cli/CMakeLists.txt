@@ -80,6 +80,14 @@ follicle_add_image_test(NAME cli_head_full_beard
     --quiet
   THRESHOLD 0.15 LABELS cli)
 
+# The swept beard seen from the right (issue 12): surface collision keeps the combed strands out
+# of the cheek, which is covered (without it a quarter of the nodes were inside the face and the
+# cheek showed bald skin).
+follicle_add_image_test(NAME cli_swept_beard_right
+  COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/swept-beard/style.json
+    --render @OUTPUT@ --view right --size 400x400 --quiet
+  THRESHOLD 0.15 LABELS cli)
+
 # The path tracer through the command line (issue 18): `render --renderer path`, and grow's
 # --render with it; the same --sampler-seed gives the same image on 1 and 2 threads.
 follicle_add_image_test(NAME cli_path_sphere_hair
