@@ -32,6 +32,10 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")
 endforeach()
 
+# Threshold 1.0, above the default 0.15: the window holds Qt's widgets and text (antialiased
+# glyphs, slider handles, the status bar's counts), which move by a pixel between runs; that is
+# far below what a missing groom or dock gives (the head's region blanked: error 3950; the
+# toolbox painted over: 54687).
 follicle_add_image_test(NAME gui_main_window
   COMMAND follicle --screenshot @OUTPUT@ --size 1100x760
   THRESHOLD 1.0
