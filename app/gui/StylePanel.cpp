@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -31,9 +32,42 @@ namespace
 /// silently.
 constexpr double kLarge = 1e6;
 
+/**
+ * Keeps the wheel for scrolling the panel: a field takes wheel steps only once it has the focus
+ * (clicked or tabbed to). Qt's spin and combo boxes take them under the cursor, so scrolling
+ * through the panel edited whatever field passed under it (and regrew the groom).
+ */
+class WheelOnlyWhenFocused : public QObject
+{
+public:
+  using QObject::QObject;
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override
+  {
+    if (event->type() == QEvent::Wheel)
+    {
+      const auto* widget = qobject_cast<QWidget*>(watched);
+      if (widget != nullptr && !widget->hasFocus())
+      {
+        event->ignore(); // ignored: Qt hands it on to the parents, up to the scroll area
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+void keepWheelForScrolling(QWidget* field)
+{
+  field->setFocusPolicy(Qt::StrongFocus);
+  field->installEventFilter(new WheelOnlyWhenFocused(field));
+}
+
 QDoubleSpinBox* makeNumber(QWidget* parent, double low, double high, int decimals)
 {
   auto* box = new QDoubleSpinBox(parent);
+  keepWheelForScrolling(box);
   box->setRange(low, high);
   box->setDecimals(decimals);
   box->setSingleStep(std::pow(10.0, -std::min(decimals, 2)));
@@ -161,6 +195,7 @@ void StylePanel::addInteger(QFormLayout* form,
   Apply apply)
 {
   auto* box = new QSpinBox(this);
+  keepWheelForScrolling(box);
   box->setRange(low, high);
   box->setKeyboardTracking(false);
   box->setObjectName(field);
@@ -187,6 +222,7 @@ void StylePanel::addChoice(QFormLayout* form,
   Apply apply)
 {
   auto* box = new QComboBox(this);
+  keepWheelForScrolling(box);
   box->addItems(choices);
   box->setObjectName(field);
   box->setToolTip(QString::fromLatin1(field));

@@ -24,7 +24,8 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     heatMapViewShowsDistortion atlasMappingShowsItsChartsAndIsMadeOnce badStyleKeepsTheSession
     fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports
     fastStrokePaintsAContinuousBand slowThenFastCombLaysTipsAlongTheStroke
-    mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes playTogglesToPauseAndGrows
+    mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes
+    wheelOverAStylePanelFieldEditsNothing playTogglesToPauseAndGrows
     statusBarShowsTheToolAndBrushesFollowTheModel screenSizedBrushKeepsItsSizeOnScreen
     cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})

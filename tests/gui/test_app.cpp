@@ -35,6 +35,7 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QWheelEvent>
 
 #include <vtkCamera.h>
 #include <vtkCellData.h>
@@ -1160,6 +1161,40 @@ private slots:
     }
     QVERIFY2((painted[0] == 0) != (painted[1] == 0),
       qPrintable(QString("%1 %2").arg(painted[0]).arg(painted[1])));
+  }
+
+  /// Scrolling the Style panel with the wheel edits nothing: a field takes wheel steps only once
+  /// it has the focus (Qt's spin boxes take them under the cursor).
+  void wheelOverAStylePanelFieldEditsNothing()
+  {
+    open(kBeard);
+    const auto wheelOver = [](QWidget* widget)
+    {
+      const QPoint centre(widget->width() / 2, widget->height() / 2);
+      QWheelEvent wheel(QPointF(centre),
+        QPointF(widget->mapToGlobal(centre)),
+        QPoint(),
+        QPoint(0, 120),
+        Qt::NoButton,
+        Qt::NoModifier,
+        Qt::NoScrollPhase,
+        false);
+      QApplication::sendEvent(widget, &wheel);
+    };
+    // The same wheel event steps a plain spin box here: the event itself works.
+    QDoubleSpinBox plain;
+    plain.setRange(0.0, 10.0);
+    plain.setValue(1.0);
+    wheelOver(&plain);
+    QVERIFY(plain.value() != 1.0);
+
+    auto* box = window_->stylePanel()->findChild<QDoubleSpinBox*>("growth.max_length");
+    QVERIFY(box);
+    box->clearFocus();
+    const double before = box->value();
+    wheelOver(box);
+    QCOMPARE(box->value(), before);
+    QCOMPARE(window_->undoStack()->count(), 0);
   }
 
   void stylePanelMaxLengthRegrowsAndUndoes()
