@@ -145,10 +145,11 @@ void closestOnEllipsoid(const double* e, const double* y, double* x, int k)
     {
       if (!(y[i] > 0.0))
       {
-        // Drop axis i: solve in the others.
-        double e2[3];
-        double y2[3];
-        double x2[3];
+        // Drop axis i: solve in the others. (Zeroed: GCC's sanitizer builds cannot see that the
+        // loop below fills the first k - 1 entries and warn.)
+        double e2[3] = { 0.0, 0.0, 0.0 };
+        double y2[3] = { 0.0, 0.0, 0.0 };
+        double x2[3] = { 0.0, 0.0, 0.0 };
         int m = 0;
         for (int j = 0; j < k; ++j)
         {
