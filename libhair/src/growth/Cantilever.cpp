@@ -445,7 +445,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         p.y[l] += step[l] * (cHalf[l] * g.y + sHalf[l] * e.y[l]);
         p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
       }
-      const std::size_t previousNode = static_cast<std::size_t>(i);
+      const auto previousNode = static_cast<std::size_t>(i);
       if (collider.volume)
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
@@ -500,7 +500,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         alignas(32) float target[kLanes];
         alignas(32) float rare[kLanes];
         alignas(32) float cross[kLanes];
-        const float k = static_cast<float>(i + 1);
+        const auto k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
           // Lower bounds of the distance to the surface (far; 0 inside the body) and to a thin

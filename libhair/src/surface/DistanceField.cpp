@@ -336,12 +336,12 @@ glm::vec3 distanceFieldGradient(const DistanceFieldView& v, const glm::vec3& p)
   for (int a = 0; a < 3; ++a)
   {
     const auto u = static_cast<std::size_t>(a);
-    const float top = static_cast<float>(dims[u] - 1);
+    const auto top = static_cast<float>(dims[u] - 1);
     const float g = std::clamp((p[a] - v.origin[a]) * v.inverseVoxel, 0.0f, top);
     i[u] = std::min(static_cast<int>(g), dims[u] - 2);
     f[a] = g - static_cast<float>(i[u]);
   }
-  const float* base = v.values + (i[2] * v.ny + i[1]) * v.nx + i[0];
+  const float* base = v.values + static_cast<std::ptrdiff_t>((i[2] * v.ny + i[1]) * v.nx + i[0]);
   const auto at = [&](int x, int y, int z) { return base[(z * v.ny + y) * v.nx + x]; };
   const auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
   // ∂/∂x of the trilinear interpolant: the x-differences, interpolated in y and z; alike for y, z.

@@ -363,14 +363,15 @@ ClosestFace FaceGrid::closest(const glm::vec3& p, float maxDistance) const
     bool all = true;
     for (std::size_t a = 0; a < 3; ++a)
     {
+      const auto axis = static_cast<glm::length_t>(a);
       if (from[a] > 0)
       {
-        gap = std::min(gap, p[a] - (origin_[a] + static_cast<float>(from[a]) * cellSize_));
+        gap = std::min(gap, p[axis] - (origin_[axis] + static_cast<float>(from[a]) * cellSize_));
         all = false;
       }
       if (to[a] < cells_[a] - 1)
       {
-        gap = std::min(gap, origin_[a] + static_cast<float>(to[a] + 1) * cellSize_ - p[a]);
+        gap = std::min(gap, origin_[axis] + static_cast<float>(to[a] + 1) * cellSize_ - p[axis]);
         all = false;
       }
     }

@@ -97,7 +97,10 @@ struct PathTraceStatistics
   double buildSeconds = 0.0;  ///< the Embree scene
   double renderSeconds = 0.0; ///< tracing and shading
   std::uint64_t rays() const { return cameraRays + extensionRays + shadowRays; }
-  double raysPerSecond() const { return renderSeconds > 0.0 ? rays() / renderSeconds : 0.0; }
+  double raysPerSecond() const
+  {
+    return renderSeconds > 0.0 ? static_cast<double>(rays()) / renderSeconds : 0.0;
+  }
 };
 
 /**

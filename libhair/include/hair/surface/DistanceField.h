@@ -147,7 +147,7 @@ inline float blockBoundDistanceField(const DistanceFieldView& v,
   const auto cell = [&v](float p, float o, int n)
   {
     const float g = (p - o) * v.inverseBlock;
-    const float top = static_cast<float>(n - 1);
+    const auto top = static_cast<float>(n - 1);
     return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
   };
   const auto beyond = [&v](float p, float o, int n)
@@ -185,7 +185,7 @@ inline float sampleDistanceField(const DistanceFieldView& v, float px, float py,
   const auto axis = [&v](float p, float o, int n, int& i, float& f)
   {
     float g = (p - o) * v.inverseVoxel;
-    const float top = static_cast<float>(n - 1);
+    const auto top = static_cast<float>(n - 1);
     g = g < 0.0f ? 0.0f : (g > top ? top : g);
     int k = static_cast<int>(g);
     k = k > n - 2 ? n - 2 : k;
@@ -204,7 +204,7 @@ inline float sampleDistanceField(const DistanceFieldView& v, float px, float py,
   const int sx = 1;
   const int sy = v.nx;
   const int sz = v.nx * v.ny;
-  const float* c = v.values + (iz * v.ny + iy) * v.nx + ix;
+  const float* c = v.values + static_cast<std::ptrdiff_t>((iz * v.ny + iy) * v.nx + ix);
   const float c00 = c[0] + fx * (c[sx] - c[0]);
   const float c10 = c[sy] + fx * (c[sy + sx] - c[sy]);
   const float c01 = c[sz] + fx * (c[sz + sx] - c[sz]);
