@@ -1,6 +1,7 @@
 #include "StylingSession.h"
 
 #include "hair/core/Error.h"
+#include "hair/surface/FaceGrid.h"
 #include "hair/surface/MeshPreparation.h"
 
 #include "hair/iso/Isosurface.h"
@@ -304,57 +305,6 @@ std::optional<MirrorPlane> StylingSession::mirrorPlane(MirrorMode mode) const
   return plane;
 }
 
-namespace
-{
-/// The point of triangle (a, b, c) closest to @p p (Ericson, Real-Time Collision Detection 5.1.5).
-glm::vec3 closestOnTriangle(const glm::vec3& p,
-  const glm::vec3& a,
-  const glm::vec3& b,
-  const glm::vec3& c)
-{
-  const glm::vec3 ab = b - a;
-  const glm::vec3 ac = c - a;
-  const glm::vec3 ap = p - a;
-  const float d1 = glm::dot(ab, ap);
-  const float d2 = glm::dot(ac, ap);
-  if (d1 <= 0.0f && d2 <= 0.0f)
-  {
-    return a;
-  }
-  const glm::vec3 bp = p - b;
-  const float d3 = glm::dot(ab, bp);
-  const float d4 = glm::dot(ac, bp);
-  if (d3 >= 0.0f && d4 <= d3)
-  {
-    return b;
-  }
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0f && d1 >= 0.0f && d3 <= 0.0f)
-  {
-    return a + (d1 / (d1 - d3)) * ab;
-  }
-  const glm::vec3 cp = p - c;
-  const float d5 = glm::dot(ab, cp);
-  const float d6 = glm::dot(ac, cp);
-  if (d6 >= 0.0f && d5 <= d6)
-  {
-    return c;
-  }
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0f && d2 >= 0.0f && d6 <= 0.0f)
-  {
-    return a + (d2 / (d2 - d6)) * ac;
-  }
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0.0f && (d4 - d3) >= 0.0f && (d5 - d6) >= 0.0f)
-  {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const float denominator = 1.0f / (va + vb + vc);
-  return a + ab * (vb * denominator) + ac * (vc * denominator);
-}
-} // namespace
-
 std::optional<SurfaceHit> StylingSession::mirrored(const SurfaceHit& hit,
   const MirrorPlane& plane,
   float reach) const
@@ -370,8 +320,8 @@ std::optional<SurfaceHit> StylingSession::mirrored(const SurfaceHit& hit,
   for (const std::uint32_t f : brush_->facesNear(image, reach))
   {
     const auto& t = mesh.faces[f];
-    const glm::vec3 q =
-      closestOnTriangle(image, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]);
+    const glm::vec3 q = hair::closestPointOnTriangle(
+      image, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]);
     const float d = glm::length(q - image);
     if (d <= bestDistance)
     {
