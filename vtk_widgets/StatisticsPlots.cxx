@@ -19,31 +19,48 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <numeric>
 
 namespace follicle
 {
+namespace
+{
+/// @p v with 3 significant digits.
+std::string shortNumber(double v)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
+  return buffer;
+}
+
+Histogram histogramOf(const char* name,
+  const std::string& title,
+  const char* xLabel,
+  const hair::LengthSummary& v)
+{
+  const std::size_t n = std::accumulate(v.histogram.begin(), v.histogram.end(), std::size_t{ 0 });
+  const double binWidth =
+    v.histogram.empty() ? 0.0 : (v.max - v.min) / static_cast<double>(v.histogram.size());
+  // What a reader of the plot needs to weigh it: how many strands, their mean, the bins' width.
+  const std::string caption = title + "\nN = " + std::to_string(n) +
+    ", mean = " + shortNumber(v.mean) + ", bin width = " + shortNumber(binWidth);
+  return { name, caption, xLabel, v.min, v.max, v.histogram };
+}
+} // namespace
+
 std::vector<Histogram> statisticsHistograms(const hair::GroomStatistics& s)
 {
   std::vector<Histogram> out;
-  out.push_back({ "length",
-    "Strand length",
-    "length (object units)",
-    s.length.min,
-    s.length.max,
-    s.length.histogram });
-  out.push_back({ "root_angle",
-    "Root direction to the surface normal",
-    "angle (degrees)",
-    s.rootAngle.min,
-    s.rootAngle.max,
-    s.rootAngle.histogram });
-  out.push_back({ "curvature",
-    "Mean curvature along strands",
-    "curvature (1 / object unit)",
-    s.curvature.min,
-    s.curvature.max,
-    s.curvature.histogram });
+  out.push_back(histogramOf("length", "Strand length", "length (object units)", s.length));
+  if (s.hasRootAngles)
+  {
+    out.push_back(histogramOf(
+      "root_angle", "Root direction to the surface normal", "angle (degrees)", s.rootAngle));
+  }
+  out.push_back(histogramOf(
+    "curvature", "Mean curvature along strands", "curvature (1 / object unit)", s.curvature));
   return out;
 }
 
@@ -98,9 +115,10 @@ std::vector<std::string> writeStatisticsPlots(const hair::GroomStatistics& stati
   int height)
 {
   std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
   if (!std::filesystem::is_directory(folder, ec))
   {
-    throw hair::Error(folder + ": no such folder for the plots");
+    throw hair::Error(folder + ": cannot make the folder for the plots");
   }
   std::vector<std::string> written;
   for (const Histogram& h : statisticsHistograms(statistics))

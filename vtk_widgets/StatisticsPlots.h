@@ -35,7 +35,8 @@ struct Histogram
   std::vector<std::size_t> counts;
 };
 
-/// The histograms of @p statistics: strand length, root angle to the normal, curvature.
+/// The histograms of @p statistics: strand length, root angle to the normal (only where it was
+/// measured), curvature; each title states N, the mean and the bin width.
 VTKHAIRWIDGETS_EXPORT std::vector<Histogram> statisticsHistograms(
   const hair::GroomStatistics& statistics);
 
@@ -49,7 +50,7 @@ VTKHAIRWIDGETS_EXPORT vtkSmartPointer<vtkImageData> renderHistogram(const Histog
   int height = 400);
 
 /**
- * Writes `<name>.png` for every histogram of @p statistics into @p folder (which must exist),
+ * Writes `<name>.png` for every histogram of @p statistics into @p folder (made if missing),
  * atomically; returns the paths written.
  * @throws hair::Error naming the folder or file on failure.
  */

@@ -263,7 +263,8 @@ namespace
 {
 /**
  * The per-strand arrays of a strand file, for @p tiles with every @p stride-th strand kept:
- * Length (float), Texel (unsigned int) and StrandColour (float RGB, the exact linear colour).
+ * Length (float), Texel (unsigned int), StrandColour (float RGB, the exact colour) and RootUV
+ * (float pair; NaN where the tile has none).
  */
 void addStrandAttributes(vtkCellData* cells,
   const std::vector<const hair::StrandTile*>& tiles,
@@ -280,20 +281,30 @@ void addStrandAttributes(vtkCellData* cells,
   colours->SetName(follicle::strand_arrays::kStrandColour);
   colours->SetNumberOfComponents(3);
   colours->SetNumberOfTuples(strandCount);
+  vtkNew<vtkFloatArray> rootUvs;
+  rootUvs->SetName(follicle::strand_arrays::kRootUv);
+  rootUvs->SetNumberOfComponents(2);
+  rootUvs->SetNumberOfTuples(strandCount);
+  const float unknown = std::numeric_limits<float>::quiet_NaN();
   vtkIdType out = 0;
   for (const hair::StrandTile* tile : tiles)
   {
+    const bool hasUvs = tile->rootUvs.size() == tile->strandCount();
     for (std::size_t s = 0; s < tile->strandCount(); s += stride, ++out)
     {
       lengths->SetValue(out, tile->lengths[s]);
       texels->SetValue(out, tile->texels[s]);
       const float rgb[3] = { tile->colours[s].x, tile->colours[s].y, tile->colours[s].z };
       colours->SetTypedTuple(out, rgb);
+      const float uv[2] = { hasUvs ? tile->rootUvs[s].x : unknown,
+        hasUvs ? tile->rootUvs[s].y : unknown };
+      rootUvs->SetTypedTuple(out, uv);
     }
   }
   cells->AddArray(lengths);
   cells->AddArray(texels);
   cells->AddArray(colours);
+  cells->AddArray(rootUvs);
 }
 } // namespace
 

@@ -13,8 +13,9 @@
  * - point data "StrandParameter": float, normalised arc length, 0 at the root and 1 at the tip;
  * - cell data "StrandId": vtkIdType, the strand's index in this output;
  * - with StrandAttributes on, also what a strand file keeps of each strand (vtkHairStrandWriter):
- *   cell data "Length" (float), "Texel" (unsigned int; 4294967295 for single strands) and
- *   "StrandColour" (float RGB, the exact linear colour).
+ *   cell data "Length" (float), "Texel" (unsigned int; 4294967295 for single strands),
+ *   "StrandColour" (float RGB, the exact colour) and "RootUV" (float pair, the root's texture
+ *   coordinates; NaN for single strands and strands read without them).
  * The names are the constants of follicle::strand_arrays, below.
  *
  * The source keeps a pointer, not a copy: the groom must outlive the source's updates. The
@@ -54,6 +55,10 @@ inline constexpr const char* kStrandId = "StrandId";               ///< cell dat
 inline constexpr const char* kLength = "Length";                   ///< cell data, float
 inline constexpr const char* kTexel = "Texel";                     ///< cell data, uint
 inline constexpr const char* kStrandColour = "StrandColour";       ///< cell data, float RGB
+inline constexpr const char* kRootUv = "RootUV";                   ///< cell data, float uv
+inline constexpr const char* kWidth = "Width";   ///< point data, float (strand files only)
+inline constexpr const char* kUnits = "Units";   ///< field data, string (strand files only)
+inline constexpr const char* kUpAxis = "UpAxis"; ///< field data, string (strand files only)
 } // namespace follicle::strand_arrays
 
 class VTKHAIRWIDGETS_EXPORT vtkHairStrandSource : public vtkPolyDataAlgorithm

@@ -12,11 +12,9 @@
 #include "hair/style/Style.h"
 
 #include "GroomRendering.h"
-#include "vtkHairStrandSource.h"
+#include "StrandFiles.h"
 
 #include <CLI/CLI.hpp>
-#include <vtkNew.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <array>
@@ -30,23 +28,6 @@ namespace follicle::cli
 {
 namespace
 {
-void writeStrands(const hair::Groom& groom, const std::string& path)
-{
-  vtkNew<vtkHairStrandSource> source;
-  source->SetGroom(&groom);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  const std::filesystem::path temporary = hair::temporarySiblingPath(path);
-  writer->SetFileName(temporary.string().c_str());
-  writer->SetInputConnection(source->GetOutputPort());
-  writer->SetDataModeToBinary();
-  if (writer->Write() == 0)
-  {
-    std::filesystem::remove(temporary);
-    throw hair::Error(path + ": cannot write the strands");
-  }
-  hair::replaceWithTemporary(temporary, path);
-}
-
 double millisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -74,6 +55,10 @@ int runGrow(const GrowArguments& a)
     }
   };
 
+  if (const auto& out = a.out)
+  {
+    checkStrandWritePath(*out); // before any work: a typo must not cost a growth
+  }
   const std::string& stylePath = requiredOption(a.style, "--style");
   hair::Style style = hair::loadStyle(stylePath);
   if (a.seed)
@@ -146,7 +131,10 @@ int runGrow(const GrowArguments& a)
   }
   if (const auto& out = a.out)
   {
-    writeStrands(groom, *out);
+    const hair::TriangleMesh& mesh = grower.displayMesh();
+    writeStrandFile(groom,
+      *out,
+      resolveExportOptions(a.exportArguments, style.exports, hair::pointsDiagonal(mesh.positions)));
     progress("wrote strands to " + *out);
   }
   if (const auto& render = a.render)
@@ -196,7 +184,11 @@ Command addGrowCommand(CLI::App& cli)
   app->footer("usage: follicle-cli grow (--mesh FILE | --surface NAME | --volume FILE --iso VALUE) "
               "--style STYLE.json [OPTIONS]");
   addGrowInputOptions(*app, *a);
-  app->add_option("--out", a->out, "write the strands as VTK polylines (.vtp)");
+  app->add_option("--out",
+    a->out,
+    "write the strands: .vtp (VTK polylines, every array), .hair (cyHair), .obj (polylines) or "
+    ".usda (USD BasisCurves)");
+  addExportOptions(*app, a->exportArguments);
   app->add_option("--stats", a->stats, "write strand statistics (.json)");
   app->add_option("--render", a->render, "render the groom on the surface (.png)");
   addRenderOptions(*app, a->renderArguments);

@@ -4,6 +4,7 @@
  * @brief `follicle-cli grow`: a surface and a style in; strands, statistics and a render out.
  */
 #include "CommandLine.h"
+#include "ExportArguments.h"
 #include "RenderArguments.h"
 #include "SurfaceSource.h"
 
@@ -28,6 +29,7 @@ struct GrowArguments
   double maxMemoryGiB =
     static_cast<double>(hair::kDefaultGrowthMemoryLimit) / (1024.0 * 1024.0 * 1024.0);
   std::optional<std::string> out;
+  ExportArguments exportArguments; ///< how --out writes
   std::optional<std::string> stats;
   std::optional<std::string> render;
   RenderArguments renderArguments;

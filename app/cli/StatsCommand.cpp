@@ -1,6 +1,7 @@
 #include "StatsCommand.h"
 
 #include "CommandLine.h"
+#include "ExportArguments.h"
 #include "SurfaceSource.h"
 
 #include "hair/analysis/Statistics.h"
@@ -35,10 +36,11 @@ struct StatsArguments
   int threads = 0;
   std::optional<std::string> json;
   std::optional<std::string> csv;
+  std::optional<std::string> strandsCsv;
   std::optional<std::string> plots;
   std::optional<std::string> densityHeatmap;
   std::optional<std::string> exportPath;
-  double width = 0.01;
+  ExportArguments exportArguments;
   int bins = 20;
   bool quiet = false;
 };
@@ -48,7 +50,6 @@ int runStats(const StatsArguments& a)
   const bool quiet = a.quiet;
   const int threads = a.threads;
   const int bins = a.bins;
-  const double width = a.width;
   if (a.surface.sourceCount() + (a.strands ? 1 : 0) != 1)
   {
     throw UsageError{ "give exactly one of --mesh FILE, --surface NAME and --strands FILE" };
@@ -60,9 +61,17 @@ int runStats(const StatsArguments& a)
       std::cerr << "follicle-cli: " << line << '\n';
     }
   };
+  if (const auto& path = a.exportPath)
+  {
+    checkStrandWritePath(*path); // before any work
+  }
 
   hair::GroomStatistics statistics;
   hair::Groom groom;
+  hair::StrandTable table;
+  hair::ExportParameters exportSettings;
+  float modelDiagonal = 0.0f;
+  std::vector<float> fileWidths; ///< per node, from a strand file that has them
   if (const auto& strands = a.strands)
   {
     if (a.style || a.densityHeatmap)
@@ -71,9 +80,30 @@ int runStats(const StatsArguments& a)
         "--style and --density-heatmap need a surface (--mesh or --surface), not --strands"
       };
     }
-    groom = readStrandFile(*strands);
+    hair::StrandData data = readStrandFile(*strands);
+    groom = std::move(data.groom);
+    fileWidths = std::move(data.widths);
     statistics = hair::computeStrandStatistics(groom, bins);
+    if (a.strandsCsv)
+    {
+      table = hair::computeStrandTable(groom, nullptr, threads);
+    }
+    if (data.units)
+    {
+      exportSettings.units = *data.units;
+    }
+    if (data.up)
+    {
+      exportSettings.up = *data.up;
+    }
+    modelDiagonal = hair::groomDiagonal(groom);
     progress("read " + std::to_string(groom.strandCount()) + " strands from " + *strands);
+    if (data.resampledStrands > 0 || data.droppedStrands > 0)
+    {
+      progress(std::to_string(data.resampledStrands) +
+        " strands resampled by arc length to the most points of any, " +
+        std::to_string(data.droppedStrands) + " strands of fewer than two points left out");
+    }
   }
   else
   {
@@ -107,6 +137,12 @@ int runStats(const StatsArguments& a)
     options.faceDensity = a.densityHeatmap.has_value();
     statistics = hair::computeStatistics(groom, grower, options);
     statistics.growMilliseconds = growMs;
+    if (a.strandsCsv)
+    {
+      table = hair::computeStrandTable(groom, &grower, threads);
+    }
+    exportSettings = style.exports;
+    modelDiagonal = hair::pointsDiagonal(grower.displayMesh().positions);
     progress("grew " + std::to_string(groom.strandCount()) + " strands on " +
       surface.description() + "; density RMSE " + std::to_string(statistics.density.rmseRelative));
     if (const auto& path = a.densityHeatmap)
@@ -125,12 +161,14 @@ int runStats(const StatsArguments& a)
     }
   }
 
+  const hair::StrandWriteOptions writeOptions =
+    resolveExportOptions(a.exportArguments, exportSettings, modelDiagonal);
   const std::string json = hair::statisticsToJson(statistics);
   if (const auto& path = a.json)
   {
     hair::writeFileAtomically(*path, json);
   }
-  else if (!a.csv)
+  else if (!a.csv && !a.strandsCsv)
   {
     std::cout << json;
   }
@@ -138,19 +176,50 @@ int runStats(const StatsArguments& a)
   {
     hair::writeFileAtomically(*path, hair::statisticsToCsv(statistics));
   }
+  if (const auto& path = a.strandsCsv)
+  {
+    // Widths: the file's own, else what an export would write.
+    const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+    for (std::size_t s = 0; s < table.width.size(); ++s)
+    {
+      table.width[s] =
+        fileWidths.size() == table.width.size() * n ? fileWidths[s * n] : writeOptions.rootWidth;
+    }
+    hair::writeFileAtomically(*path, hair::strandTableToCsv(table));
+    progress("wrote " + std::to_string(table.length.size()) + " strand rows to " + *path);
+  }
+  // A failed output never stops the others: each failure is reported, the rest written, and
+  // the exit status says something failed.
+  int status = 0;
   if (const auto& folder = a.plots)
   {
-    for (const std::string& written : writeStatisticsPlots(statistics, *folder))
+    try
     {
-      progress("wrote " + written);
+      for (const std::string& written : writeStatisticsPlots(statistics, *folder))
+      {
+        progress("wrote " + written);
+      }
+    }
+    catch (const hair::Error& e)
+    {
+      std::cerr << "follicle-cli: error: the plots were not written: " << e.what() << '\n';
+      status = 1;
     }
   }
   if (const auto& path = a.exportPath)
   {
-    writeStrandFile(groom, *path, static_cast<float>(width));
-    progress("wrote strands to " + *path);
+    try
+    {
+      writeStrandFile(groom, *path, writeOptions);
+      progress("wrote strands to " + *path);
+    }
+    catch (const hair::Error& e)
+    {
+      std::cerr << "follicle-cli: error: " << e.what() << '\n';
+      status = 1;
+    }
   }
-  return 0;
+  return status;
 }
 } // namespace
 
@@ -161,10 +230,13 @@ Command addStatsCommand(CLI::App& cli)
     "stats", "strand statistics (JSON, CSV, plots) of a grown style or a strand file; export");
   app->footer(
     "usage: follicle-cli stats (--mesh FILE | --surface NAME) --style STYLE.json [OPTIONS]\n"
-    "       follicle-cli stats --strands FILE.vtp|FILE.hair [OPTIONS]");
+    "       follicle-cli stats --strands FILE.vtp|.hair|.obj|.usda|.data [OPTIONS]");
   addSurfaceOptions(*app, a->surface, false);
   app->add_option("--style", a->style, "the style to grow (with --mesh or --surface)");
-  app->add_option("--strands", a->strands, "read strands from a file instead (.vtp, .hair)");
+  app->add_option("--strands",
+    a->strands,
+    "read strands from a file instead: .vtp, .hair (cyHair), .obj, .usda or .data "
+    "(USC-HairSalon)");
   addSeedOption(*app, a->seed);
   app->add_option("--density-mode", a->densityMode, "per_texel|per_area (overrides the style's)")
     ->check(CLI::IsMember({ "per_texel", "per_area" }));
@@ -177,9 +249,14 @@ Command addStatsCommand(CLI::App& cli)
   addThreadsOption(*app, a->threads);
   app->add_option("--json", a->json, "write the statistics as JSON (default: to standard output)");
   app->add_option("--csv", a->csv, "write them as CSV rows quantity,statistic,value");
+  app->add_option("--strands-csv",
+    a->strandsCsv,
+    "write one CSV row per strand: id, length, root angle, curvature, root UV, texel, width");
   app
-    ->add_option(
-      "--plots", a->plots, "write length.png, root_angle.png and curvature.png histograms into DIR")
+    ->add_option("--plots",
+      a->plots,
+      "write length.png, root_angle.png (with a surface) and curvature.png histograms into DIR "
+      "(made if missing)")
     ->type_name("DIR");
   app->add_option("--density-heatmap",
     a->densityHeatmap,
@@ -188,8 +265,7 @@ Command addStatsCommand(CLI::App& cli)
     a->exportPath,
     "write the strands: .vtp (all arrays), .hair (cyHair), .obj (polylines) or .usda (USD "
     "BasisCurves)");
-  app->add_option("--width", a->width, "strand width for .hair and .usda (default 0.01)")
-    ->check(CLI::PositiveNumber);
+  addExportOptions(*app, a->exportArguments);
   app->add_option("--bins", a->bins, "histogram bins (default 20)")->check(CLI::Range(1, 10000));
   app->add_flag("--quiet", a->quiet, "no progress on stderr");
   return { app, [a] { return runStats(*a); } };

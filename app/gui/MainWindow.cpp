@@ -646,7 +646,10 @@ bool MainWindow::exportStrands(const QString& path)
 {
   try
   {
-    writeStrandFile(session_.groom(), path.toStdString());
+    // The style's export settings: units, up axis, widths (by default a share of the model's size).
+    const hair::StrandWriteOptions options = hair::strandWriteOptions(
+      session_.style().exports, hair::pointsDiagonal(session_.grower().displayMesh().positions));
+    writeStrandFile(session_.groom(), path.toStdString(), options);
   }
   catch (const std::exception& e)
   {

@@ -232,13 +232,29 @@ follicle_add_image_test(NAME cli_distortion_heatmap_torus
   THRESHOLD 0.15 LABELS cli)
 
 # Strand statistics and interchange: export, read back, compare; bad input.
-foreach(format hair vtp)
+foreach(format hair vtp obj usda)
   add_test(NAME cli.stats_roundtrip_${format}
     COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE} -DDIR=${TMP} -DFORMAT=${format}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckStrandRoundTrip.cmake)
   set_tests_properties(cli.stats_roundtrip_${format} PROPERTIES LABELS cli)
 endforeach()
 expect_exit(stats_missing_strands 1 "no_such\\.hair" stats --strands ${TMP}/no_such.hair)
+# An unknown extension for --out is refused before any work: nothing is read, prepared or grown.
+add_test(NAME cli.grow_unknown_out_format
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_STDERR=x\\.xyz.*known: \\.vtp \\.hair \\.obj \\.usda"
+    "-DFORBID_STDERR=prepared|grew" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake --
+    ${CLI} grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --out ${TMP}/x.xyz)
+set_tests_properties(cli.grow_unknown_out_format PROPERTIES LABELS cli)
+# grow --out writes every format, with the units and up axis asked for.
+add_test(NAME cli.grow_out_usda_units
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE} -DDIR=${TMP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowOutUnits.cmake)
+set_tests_properties(cli.grow_out_usda_units PROPERTIES LABELS cli)
+# A failed plot never stops the other outputs: the export is written, the status says it failed.
+add_test(NAME cli.stats_failed_plot_keeps_export
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE} -DDIR=${TMP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckFailedPlotKeepsExport.cmake)
+set_tests_properties(cli.stats_failed_plot_keeps_export PROPERTIES LABELS cli)
 expect_exit(stats_unknown_strand_format 1 "\\.abc" stats --strands ${TMP}/strands.abc)
 expect_exit(stats_unknown_export_format 1 "\\.abc" stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --export ${TMP}/strands.abc --quiet)
 expect_exit(stats_bad_density_mode 2 "--density-mode" stats --mesh ${HEAD} --style ${DEFAULT_STYLE} --density-mode lots)

@@ -1,5 +1,6 @@
-# Grows a style, exports the strands (FORMAT: vtp or hair), reads them back with `stats
-# --strands` and checks that the counts and the length summary survive.
+# Grows a style, exports the strands (FORMAT: vtp, hair, obj or usda), reads them back with
+# `stats --strands` and checks that the counts and the length summary survive, that what a
+# strand file cannot tell is null (never 0), and that the per-strand table has a row a strand.
 #   cmake -DCLI=... -DMESH=... -DSTYLE=... -DDIR=... -DFORMAT=hair -P CheckStrandRoundTrip.cmake
 set(strands "${DIR}/roundtrip.${FORMAT}")
 execute_process(COMMAND "${CLI}" stats --mesh "${MESH}" --style "${STYLE}" --json "${DIR}/grown_${FORMAT}.json"
@@ -8,7 +9,8 @@ execute_process(COMMAND "${CLI}" stats --mesh "${MESH}" --style "${STYLE}" --jso
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "follicle-cli stats (grow) failed (${status}): ${err}")
 endif()
-execute_process(COMMAND "${CLI}" stats --strands "${strands}" --json "${DIR}/read_${FORMAT}.json" --quiet
+execute_process(COMMAND "${CLI}" stats --strands "${strands}" --json "${DIR}/read_${FORMAT}.json"
+    --strands-csv "${DIR}/read_${FORMAT}_strands.csv" --csv "${DIR}/read_${FORMAT}.csv" --quiet
   RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "follicle-cli stats (read) failed (${status}): ${err}")
@@ -30,4 +32,30 @@ endif()
 file(STRINGS "${DIR}/grown_${FORMAT}.csv" rows REGEX "^density,rmse_relative,")
 if(NOT rows)
   message(FATAL_ERROR "the CSV has no density RMSE row")
+endif()
+# Measured on the surface when grown; unknown (null) when read from a file.
+foreach(key root_angle_deg surface_area density penetrating_nodes expected_strands)
+  string(JSON t TYPE "${grown}" ${key})
+  if(t STREQUAL "NULL")
+    message(FATAL_ERROR "grown: ${key} is null")
+  endif()
+  string(JSON t TYPE "${read}" ${key})
+  if(NOT t STREQUAL "NULL")
+    message(FATAL_ERROR "read from ${FORMAT}: ${key} is ${t}, not null: a strand file cannot tell it")
+  endif()
+endforeach()
+file(STRINGS "${DIR}/read_${FORMAT}.csv" rows REGEX "^(root_angle_deg|surface_area|density),")
+if(rows)
+  message(FATAL_ERROR "the CSV of a strand file has rows it cannot know: ${rows}")
+endif()
+file(STRINGS "${DIR}/read_${FORMAT}_strands.csv" table)
+list(LENGTH table count)
+string(JSON n GET "${grown}" strands)
+math(EXPR expected "${n} + 1")
+if(NOT count EQUAL expected)
+  message(FATAL_ERROR "per-strand CSV: ${count} lines for ${n} strands")
+endif()
+list(GET table 0 header)
+if(NOT header STREQUAL "id,length,root_angle_deg,curvature,root_u,root_v,texel,width")
+  message(FATAL_ERROR "per-strand CSV header: ${header}")
 endif()

@@ -20,6 +20,7 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
@@ -33,6 +34,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -94,6 +96,9 @@ hair::Groom sampleGroom()
       tile->texels.push_back(tile == &groom.tile(0) ? static_cast<std::uint32_t>(10 + s)
                                                     : hair::Groom::kSingleStrandTexel);
       tile->lengths.push_back(1.0f + 0.125f * s);
+      tile->rootUvs.push_back(tile == &groom.tile(0)
+          ? glm::vec2(0.25f * static_cast<float>(s), 0.75f)
+          : glm::vec2(std::numeric_limits<float>::quiet_NaN()));
     }
   }
   return groom;
@@ -155,6 +160,11 @@ TEST(VtkPlots, HistogramsOfTheStatisticsRender)
   const std::vector<follicle::Histogram> histograms = follicle::statisticsHistograms(s);
   ASSERT_EQ(histograms.size(), 3u);
   EXPECT_EQ(histograms[0].counts, s.length.histogram);
+  // Each plot states N, the mean and the bin width.
+  EXPECT_NE(histograms[0].title.find("N = 19, mean = 1, bin width = 0.2"), std::string::npos)
+    << histograms[0].title;
+  EXPECT_NE(histograms[1].title.find("N = 9, mean = 10, bin width = 10"), std::string::npos)
+    << histograms[1].title;
   const auto image = follicle::renderHistogram(histograms[0], 320, 200);
   EXPECT_GT(distinctColours(image), 3u); // white, bars, axes and text
   const std::vector<std::string> written =
@@ -164,15 +174,38 @@ TEST(VtkPlots, HistogramsOfTheStatisticsRender)
   {
     EXPECT_GT(std::filesystem::file_size(file), 1000u) << file;
   }
-  EXPECT_THROW(
-    follicle::writeStatisticsPlots(s, outputPath("no_such_folder/deeper").string()), hair::Error);
+  // A missing folder is made; a file in the way of the folder is an error naming it.
+  const auto made = outputPath("plots_made/deeper");
+  std::filesystem::remove_all(outputPath("plots_made"));
+  EXPECT_EQ(follicle::writeStatisticsPlots(s, made.string()).size(), 3u);
+  const auto blocked = outputPath("plots_blocked");
+  std::filesystem::remove_all(blocked);
+  std::ofstream(blocked) << "a file";
+  try
+  {
+    follicle::writeStatisticsPlots(s, (blocked / "inside").string());
+    ADD_FAILURE() << "plots written under a file";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("plots_blocked"), std::string::npos) << e.what();
+  }
+  // Strands from a file have no root angles: no root-angle plot, rather than an empty one.
+  s.hasRootAngles = false;
+  const std::vector<follicle::Histogram> withoutRoots = follicle::statisticsHistograms(s);
+  ASSERT_EQ(withoutRoots.size(), 2u);
+  EXPECT_EQ(withoutRoots[1].name, "curvature");
 }
 
 TEST(VtkStrandIO, VtpRoundTripsWithEveryArray)
 {
   const hair::Groom groom = sampleGroom();
   const auto path = outputPath("strands_roundtrip.vtp");
-  follicle::writeStrandsVtp(groom, path.string());
+  hair::StrandWriteOptions options;
+  options.rootWidth = 0.04f;
+  options.tipWidth = 0.01f;
+  options.units = hair::LengthUnit::Millimetre;
+  follicle::writeStrandsVtp(groom, path.string(), options);
 
   // VTK's own reader sees the source's arrays and the extra ones.
   auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
@@ -182,19 +215,39 @@ TEST(VtkStrandIO, VtpRoundTripsWithEveryArray)
   EXPECT_EQ(data->GetNumberOfLines(), 6);
   for (const char* name : { follicle::strand_arrays::kColour,
          follicle::strand_arrays::kTangent,
-         follicle::strand_arrays::kStrandParameter })
+         follicle::strand_arrays::kStrandParameter,
+         follicle::strand_arrays::kWidth })
   {
     EXPECT_NE(data->GetPointData()->GetArray(name), nullptr) << name;
   }
   for (const char* name : { follicle::strand_arrays::kStrandId,
          follicle::strand_arrays::kLength,
          follicle::strand_arrays::kTexel,
-         follicle::strand_arrays::kStrandColour })
+         follicle::strand_arrays::kStrandColour,
+         follicle::strand_arrays::kRootUv })
   {
     EXPECT_NE(data->GetCellData()->GetArray(name), nullptr) << name;
   }
+  // Widths root to tip, and root UVs, as VTK reads them.
+  vtkDataArray* widths = data->GetPointData()->GetArray(follicle::strand_arrays::kWidth);
+  ASSERT_NE(widths, nullptr);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(3)), 0.04f);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(4)), 0.025f);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(5)), 0.01f);
+  vtkDataArray* uvs = data->GetCellData()->GetArray(follicle::strand_arrays::kRootUv);
+  ASSERT_NE(uvs, nullptr);
+  EXPECT_EQ(uvs->GetComponent(2, 0), 0.5);
+  EXPECT_EQ(uvs->GetComponent(2, 1), 0.75);
+  EXPECT_TRUE(std::isnan(uvs->GetComponent(4, 0))); // a single strand
 
-  const hair::Groom back = follicle::readStrandFile(path.string());
+  const hair::StrandData read = follicle::readStrandFile(path.string());
+  const hair::Groom& back = read.groom;
+  EXPECT_EQ(read.units, hair::LengthUnit::Millimetre);
+  EXPECT_EQ(read.up, hair::UpAxis::Y);
+  ASSERT_EQ(read.widths.size(), 18u);
+  EXPECT_FLOAT_EQ(read.widths[2], 0.01f);
+  ASSERT_TRUE(read.hasRootUvs);
+  EXPECT_EQ(back.tile(0).rootUvs[1], glm::vec2(0.25f, 0.75f));
   ASSERT_EQ(back.strandCount(), groom.strandCount());
   EXPECT_EQ(back.nodesPerStrand(), 3);
   std::vector<glm::vec3> nodes;
@@ -213,7 +266,70 @@ TEST(VtkStrandIO, VtpRoundTripsWithEveryArray)
   EXPECT_EQ(back.tile(0).texels, texels);
   EXPECT_EQ(back.tile(0).colours, colours);
   EXPECT_THROW(follicle::readStrandFile(outputPath("missing.vtp").string()), hair::Error);
-  EXPECT_THROW(follicle::writeStrandFile(groom, outputPath("strands.abc").string()), hair::Error);
+  try
+  {
+    follicle::writeStrandFile(groom, outputPath("strands.abc").string());
+    ADD_FAILURE() << "an unknown extension was written";
+  }
+  catch (const hair::Error& e)
+  {
+    // The message names the extensions known.
+    EXPECT_NE(std::string(e.what()).find(".vtp .hair .obj .usda"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(outputPath("strands.abc")));
+}
+
+// One writer, one reader, every format: counts, points (each format keeps floats exactly:
+// binary, or shortest round-trip text), widths, colours (USD's linear ones to 1e-5) and root
+// UVs where the format has them.
+TEST(VtkStrandIO, EveryFormatRoundTripsThroughTheOneWriterAndReader)
+{
+  const hair::Groom groom = sampleGroom();
+  hair::StrandWriteOptions options;
+  options.rootWidth = 0.02f;
+  options.tipWidth = 0.01f;
+  std::vector<glm::vec3> nodes;
+  std::vector<glm::vec3> colours;
+  std::vector<glm::vec2> uvs;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    nodes.insert(nodes.end(), tile.nodes.begin(), tile.nodes.end());
+    colours.insert(colours.end(), tile.colours.begin(), tile.colours.end());
+    uvs.insert(uvs.end(), tile.rootUvs.begin(), tile.rootUvs.end());
+  }
+  for (const std::string ext : { ".vtp", ".hair", ".obj", ".usda" })
+  {
+    const auto path = outputPath("every_format" + ext);
+    follicle::writeStrandFile(groom, path.string(), options);
+    const hair::StrandData back = follicle::readStrandFile(path.string());
+    ASSERT_EQ(back.groom.strandCount(), groom.strandCount()) << ext;
+    ASSERT_EQ(back.groom.nodesPerStrand(), groom.nodesPerStrand()) << ext;
+    EXPECT_EQ(back.groom.tile(0).nodes, nodes) << ext;
+    if (ext != ".obj") // OBJ lines carry no widths or colours
+    {
+      ASSERT_EQ(back.widths.size(), nodes.size()) << ext;
+      EXPECT_FLOAT_EQ(back.widths[0], 0.02f) << ext;
+      EXPECT_FLOAT_EQ(back.widths[1], 0.015f) << ext;
+      EXPECT_FLOAT_EQ(back.widths[2], 0.01f) << ext;
+      ASSERT_TRUE(back.hasColours) << ext;
+      for (std::size_t s = 0; s < colours.size(); ++s)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          EXPECT_NEAR(back.groom.tile(0).colours[s][c], colours[s][c], 1e-5f) << ext << s;
+        }
+      }
+    }
+    if (ext == ".vtp" || ext == ".usda")
+    {
+      ASSERT_TRUE(back.hasRootUvs) << ext;
+      for (std::size_t s = 0; s < uvs.size(); ++s)
+      {
+        const glm::vec2 uv = back.groom.tile(0).rootUvs[s];
+        EXPECT_TRUE(std::isnan(uvs[s].x) ? std::isnan(uv.x) : uv == uvs[s]) << ext << s;
+      }
+    }
+  }
 }
 
 // The strand writer against VTK's own: the same bytes as vtkXMLPolyDataWriter (binary) writes
@@ -245,10 +361,26 @@ TEST(VtkStrandIO, WriterWritesWhatVtksXmlWriterWrites)
   EXPECT_EQ(cells->GetArray(follicle::strand_arrays::kTexel)->GetTuple1(1), 11.0);
   EXPECT_EQ(cells->GetArray(follicle::strand_arrays::kTexel)->GetTuple1(3),
     static_cast<double>(hair::Groom::kSingleStrandTexel));
-  // writeStrandsVtp is this pipeline.
+  // writeStrandsVtp is this pipeline, with the strand file's widths and frame added.
   const auto viaFunction = outputPath("strands_writer_function.vtp");
   follicle::writeStrandsVtp(groom, viaFunction.string());
-  EXPECT_EQ(fileBytes(viaFunction), fileBytes(path));
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(viaFunction.c_str());
+  reader->Update();
+  vtkPolyData* written = reader->GetOutput();
+  ASSERT_EQ(written->GetNumberOfPoints(), source->GetOutput()->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < written->GetNumberOfPoints(); ++i)
+  {
+    double a[3];
+    double b[3];
+    written->GetPoint(i, a);
+    source->GetOutput()->GetPoint(i, b);
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[1], b[1]);
+    EXPECT_EQ(a[2], b[2]);
+  }
+  EXPECT_NE(written->GetPointData()->GetArray(follicle::strand_arrays::kWidth), nullptr);
+  EXPECT_NE(written->GetFieldData()->GetAbstractArray(follicle::strand_arrays::kUnits), nullptr);
 
   // Without StrandAttributes (the default) a view's source has no per-strand file arrays.
   vtkNew<vtkHairStrandSource> view;

@@ -16,8 +16,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 namespace hair
 {
@@ -121,12 +124,14 @@ void perStrandValues(const Groom& groom,
         }
       }
     });
-  if (grower)
-  {
-    angles.erase(
-      std::remove_if(angles.begin(), angles.end(), [](float a) { return std::isnan(a); }),
-      angles.end());
-  }
+}
+
+/// @p values without its NaNs (the strands whose value is unknown).
+std::vector<float> known(std::vector<float> values)
+{
+  values.erase(std::remove_if(values.begin(), values.end(), [](float a) { return std::isnan(a); }),
+    values.end());
+  return values;
 }
 
 DensityStatistics densityStatistics(const Groom& groom,
@@ -330,16 +335,6 @@ std::string number(double v)
   return { buffer, result.ptr };
 }
 
-std::string summaryJson(const LengthSummary& s)
-{
-  std::string out = "{ \"min\": " + number(s.min) + ", \"mean\": " + number(s.mean) +
-    ", \"max\": " + number(s.max) + ", \"histogram\": [";
-  for (std::size_t i = 0; i < s.histogram.size(); ++i)
-  {
-    out += (i ? ", " : "") + std::to_string(s.histogram[i]);
-  }
-  return out + "] }";
-}
 } // namespace
 
 GroomStatistics computeStatistics(const Groom& groom, const HairGrower& grower, int bins)
@@ -372,11 +367,14 @@ GroomStatistics computeStatistics(const Groom& groom,
     groom, options.roots ? &grower : nullptr, options.threads, lengths, curvatures, angles);
   s.length = summarise(lengths, options.bins);
   s.curvature = summarise(curvatures, options.bins);
-  s.rootAngle = summarise(angles, options.bins);
+  s.rootAngle = summarise(known(std::move(angles)), options.bins);
+  s.hasRootAngles = options.roots;
+  s.hasPenetration = options.penetration;
   if (options.density)
   {
     s.density = densityStatistics(groom, grower, options);
   }
+  s.hasDensity = options.density;
   return s;
 }
 
@@ -392,45 +390,108 @@ GroomStatistics computeStrandStatistics(const Groom& groom, int bins)
   perStrandValues(groom, nullptr, 0, lengths, curvatures, angles);
   s.length = summarise(lengths, bins);
   s.curvature = summarise(curvatures, bins);
-  s.rootAngle = summarise({}, bins);
+  s.hasSurface = false;
+  s.hasRootAngles = false;
+  s.hasPenetration = false;
+  s.hasDensity = false;
   return s;
+}
+
+StrandTable computeStrandTable(const Groom& groom, const HairGrower* grower, int threads)
+{
+  StrandTable table;
+  perStrandValues(groom, grower, threads, table.length, table.curvature, table.rootAngle);
+  if (!grower)
+  {
+    table.rootAngle.assign(table.length.size(), std::numeric_limits<float>::quiet_NaN());
+  }
+  const glm::vec2 unknown(std::numeric_limits<float>::quiet_NaN());
+  for (const StrandTile& tile : groom.tiles())
+  {
+    const bool uvs = tile.rootUvs.size() == tile.strandCount();
+    for (std::size_t s = 0; s < tile.strandCount(); ++s)
+    {
+      table.rootUv.push_back(uvs ? tile.rootUvs[s] : unknown);
+      table.texel.push_back(tile.texels[s]);
+    }
+  }
+  table.width.assign(table.length.size(), std::numeric_limits<float>::quiet_NaN());
+  return table;
+}
+
+std::string strandTableToCsv(const StrandTable& table)
+{
+  std::string out = "id,length,root_angle_deg,curvature,root_u,root_v,texel,width\n";
+  out.reserve(table.length.size() * 64 + out.size());
+  const auto value = [](float v) { return std::isnan(v) ? std::string() : number(v); };
+  for (std::size_t i = 0; i < table.length.size(); ++i)
+  {
+    const std::uint32_t texel = table.texel[i];
+    out += std::to_string(i) + ',' + value(table.length[i]) + ',' + value(table.rootAngle[i]) +
+      ',' + value(table.curvature[i]) + ',' + value(table.rootUv[i].x) + ',' +
+      value(table.rootUv[i].y) + ',' +
+      (texel == Groom::kSingleStrandTexel ? std::string() : std::to_string(texel)) + ',' +
+      value(i < table.width.size() ? table.width[i] : std::numeric_limits<float>::quiet_NaN()) +
+      '\n';
+  }
+  return out;
 }
 
 std::string statisticsToJson(const GroomStatistics& s)
 {
+  using Json = nlohmann::ordered_json;
   const std::size_t mapStrands = s.strands - s.singleStrands;
   const DensityStatistics& d = s.density;
-  std::ostringstream out;
-  out << "{\n"
-      << "  \"strands\": " << s.strands << ",\n"
-      << "  \"nodes\": " << s.nodes << ",\n"
-      << "  \"single_strands\": " << s.singleStrands << ",\n"
-      << "  \"penetrating_nodes\": " << s.penetratingNodes << ",\n"
-      << "  \"inside_surface_nodes\": " << s.insideSurfaceNodes << ",\n"
-      << "  \"inside_volume_nodes\": " << s.insideVolumeNodes << ",\n"
-      << "  \"length\": " << summaryJson(s.length) << ",\n"
-      << "  \"root_angle_deg\": " << summaryJson(s.rootAngle) << ",\n"
-      << "  \"curvature\": " << summaryJson(s.curvature) << ",\n"
-      << "  \"expected_strands\": " << number(s.expectedStrands) << ",\n"
-      << "  \"achieved_over_expected\": "
-      << number(s.expectedStrands > 0 ? static_cast<double>(mapStrands) / s.expectedStrands : 0.0)
-      << ",\n"
-      << "  \"surface_area\": " << number(s.surfaceArea) << ",\n"
-      << "  \"strands_per_area\": "
-      << number(s.surfaceArea > 0 ? static_cast<double>(s.strands) / s.surfaceArea : 0.0) << ",\n"
-      << R"(  "density": { "mode": ")" << (d.perAreaMode ? "per_area" : "per_texel")
-      << R"(", "block_texels": )" << d.blockTexels << ", \"blocks\": " << d.blocks
-      << ", \"requested_per_area\": " << number(d.requestedPerArea)
-      << ", \"achieved_per_area\": " << number(d.achievedPerArea)
-      << ", \"rmse_relative\": " << number(d.rmseRelative) << " },\n"
-      << "  \"memory_bytes\": " << s.memoryBytes << ",\n"
-      << "  \"bytes_per_strand\": "
-      << number(
-           s.strands ? static_cast<double>(s.memoryBytes) / static_cast<double>(s.strands) : 0.0)
-      << ",\n"
-      << "  \"grow_ms\": " << number(s.growMilliseconds) << "\n"
-      << "}\n";
-  return out.str();
+  // A value is null where it could not be measured (strands from a file know no surface).
+  const auto orNull = [](bool known, auto value) { return known ? Json(value) : Json(nullptr); };
+  const auto summary = [](const LengthSummary& v)
+  {
+    Json o = Json::object();
+    const std::size_t n = std::accumulate(v.histogram.begin(), v.histogram.end(), std::size_t{ 0 });
+    o["count"] = n;
+    o["min"] = n ? Json(v.min) : Json(nullptr);
+    o["mean"] = n ? Json(v.mean) : Json(nullptr);
+    o["max"] = n ? Json(v.max) : Json(nullptr);
+    o["bin_width"] = n && !v.histogram.empty()
+      ? Json((v.max - v.min) / static_cast<float>(v.histogram.size()))
+      : Json(nullptr);
+    o["histogram"] = v.histogram;
+    return o;
+  };
+  Json j = Json::object();
+  j["strands"] = s.strands;
+  j["nodes"] = s.nodes;
+  j["single_strands"] = orNull(s.hasSurface, s.singleStrands);
+  j["penetrating_nodes"] = orNull(s.hasPenetration, s.penetratingNodes);
+  j["inside_surface_nodes"] = orNull(s.hasPenetration, s.insideSurfaceNodes);
+  j["inside_volume_nodes"] = orNull(s.hasPenetration, s.insideVolumeNodes);
+  j["length"] = summary(s.length);
+  j["root_angle_deg"] = s.hasRootAngles ? summary(s.rootAngle) : Json(nullptr);
+  j["curvature"] = summary(s.curvature);
+  j["expected_strands"] = orNull(s.hasSurface, s.expectedStrands);
+  j["achieved_over_expected"] = orNull(s.hasSurface && s.expectedStrands > 0,
+    s.expectedStrands > 0 ? static_cast<double>(mapStrands) / s.expectedStrands : 0.0);
+  j["surface_area"] = orNull(s.hasSurface, s.surfaceArea);
+  j["strands_per_area"] = orNull(s.hasSurface && s.surfaceArea > 0,
+    s.surfaceArea > 0 ? static_cast<double>(s.strands) / s.surfaceArea : 0.0);
+  if (s.hasDensity)
+  {
+    j["density"] = { { "mode", d.perAreaMode ? "per_area" : "per_texel" },
+      { "block_texels", d.blockTexels },
+      { "blocks", d.blocks },
+      { "requested_per_area", d.requestedPerArea },
+      { "achieved_per_area", d.achievedPerArea },
+      { "rmse_relative", d.rmseRelative } };
+  }
+  else
+  {
+    j["density"] = nullptr;
+  }
+  j["memory_bytes"] = s.memoryBytes;
+  j["bytes_per_strand"] =
+    s.strands ? static_cast<double>(s.memoryBytes) / static_cast<double>(s.strands) : 0.0;
+  j["grow_ms"] = orNull(s.hasSurface, s.growMilliseconds);
+  return j.dump(2) + '\n';
 }
 
 std::string statisticsToCsv(const GroomStatistics& s)
@@ -441,15 +502,25 @@ std::string statisticsToCsv(const GroomStatistics& s)
   { out << quantity << ',' << statistic << ',' << value << '\n'; };
   row("strands", "count", std::to_string(s.strands));
   row("nodes", "count", std::to_string(s.nodes));
-  row("single_strands", "count", std::to_string(s.singleStrands));
-  row("penetrating_nodes", "count", std::to_string(s.penetratingNodes));
-  row("inside_surface_nodes", "count", std::to_string(s.insideSurfaceNodes));
-  row("inside_volume_nodes", "count", std::to_string(s.insideVolumeNodes));
+  if (s.hasSurface)
+  {
+    row("single_strands", "count", std::to_string(s.singleStrands));
+  }
+  if (s.hasPenetration)
+  {
+    row("penetrating_nodes", "count", std::to_string(s.penetratingNodes));
+    row("inside_surface_nodes", "count", std::to_string(s.insideSurfaceNodes));
+    row("inside_volume_nodes", "count", std::to_string(s.insideVolumeNodes));
+  }
   const auto summary = [&](const char* quantity, const LengthSummary& v)
   {
     row(quantity, "min", number(v.min));
     row(quantity, "mean", number(v.mean));
     row(quantity, "max", number(v.max));
+    if (!v.histogram.empty())
+    {
+      row(quantity, "bin_width", number((v.max - v.min) / static_cast<float>(v.histogram.size())));
+    }
     for (std::size_t i = 0; i < v.histogram.size(); ++i)
     {
       const std::string bin = "bin_" + std::to_string(i);
@@ -457,17 +528,29 @@ std::string statisticsToCsv(const GroomStatistics& s)
     }
   };
   summary("length", s.length);
-  summary("root_angle_deg", s.rootAngle);
+  if (s.hasRootAngles)
+  {
+    summary("root_angle_deg", s.rootAngle);
+  }
   summary("curvature", s.curvature);
-  row("expected_strands", "count", number(s.expectedStrands));
-  row("surface_area", "value", number(s.surfaceArea));
-  row("density", "mode", s.density.perAreaMode ? "per_area" : "per_texel");
-  row("density", "block_texels", std::to_string(s.density.blockTexels));
-  row("density", "requested_per_area", number(s.density.requestedPerArea));
-  row("density", "achieved_per_area", number(s.density.achievedPerArea));
-  row("density", "rmse_relative", number(s.density.rmseRelative));
+  if (s.hasSurface)
+  {
+    row("expected_strands", "count", number(s.expectedStrands));
+    row("surface_area", "value", number(s.surfaceArea));
+  }
+  if (s.hasDensity)
+  {
+    row("density", "mode", s.density.perAreaMode ? "per_area" : "per_texel");
+    row("density", "block_texels", std::to_string(s.density.blockTexels));
+    row("density", "requested_per_area", number(s.density.requestedPerArea));
+    row("density", "achieved_per_area", number(s.density.achievedPerArea));
+    row("density", "rmse_relative", number(s.density.rmseRelative));
+  }
   row("memory_bytes", "count", std::to_string(s.memoryBytes));
-  row("grow_ms", "value", number(s.growMilliseconds));
+  if (s.hasSurface)
+  {
+    row("grow_ms", "value", number(s.growMilliseconds));
+  }
   return out.str();
 }
 } // namespace hair

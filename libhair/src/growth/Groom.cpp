@@ -30,7 +30,7 @@ std::size_t Groom::memoryBytes() const
   {
     bytes += tile.nodes.capacity() * sizeof(glm::vec3) +
       tile.colours.capacity() * sizeof(glm::vec3) + tile.texels.capacity() * sizeof(std::uint32_t) +
-      tile.lengths.capacity() * sizeof(float);
+      tile.lengths.capacity() * sizeof(float) + tile.rootUvs.capacity() * sizeof(glm::vec2);
   }
   return bytes;
 }
@@ -56,7 +56,8 @@ bool Groom::identical(const Groom& other) const
     const StrandTile& a = tiles_[i];
     const StrandTile& b = other.tiles_[i];
     if (!sameBits(a.nodes, b.nodes) || !sameBits(a.colours, b.colours) ||
-      !sameBits(a.texels, b.texels) || !sameBits(a.lengths, b.lengths))
+      !sameBits(a.texels, b.texels) || !sameBits(a.lengths, b.lengths) ||
+      !sameBits(a.rootUvs, b.rootUvs))
     {
       return false;
     }

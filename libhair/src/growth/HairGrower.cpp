@@ -153,6 +153,7 @@ struct TileScratch
   std::vector<StrandSeed> seeds;
   std::vector<glm::vec3> colours;
   std::vector<std::uint32_t> texels;
+  std::vector<glm::vec2> rootUvs;
   std::vector<glm::vec3> rootNormals; ///< the tangent plane's normal at each root
   // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
   std::vector<Candidate> candidates;
@@ -164,6 +165,7 @@ struct TileScratch
     seeds.clear();
     colours.clear();
     texels.clear();
+    rootUvs.clear();
     rootNormals.clear();
     candidates.clear();
     candidateStart.assign(
@@ -259,6 +261,7 @@ struct StrandFactory
     out.seeds.push_back({ root, direction, strandLength });
     out.colours.push_back(colour);
     out.texels.push_back(texel);
+    out.rootUvs.push_back(uv);
     out.rootNormals.push_back(tangentNormal);
   }
 };
@@ -663,6 +666,7 @@ void HairGrower::placeTile(std::size_t tile) const
       scratch.seeds.push_back({ s.root, direction, s.length });
       scratch.colours.push_back(s.colour);
       scratch.texels.push_back(Groom::kSingleStrandTexel);
+      scratch.rootUvs.emplace_back(std::numeric_limits<float>::quiet_NaN());
       scratch.rootNormals.push_back(normal);
     }
   }
@@ -710,6 +714,7 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
   growCantileverStrands(scratch.seeds, cantilever, out.nodes.data(), counts);
   assignExact(out.colours, scratch.colours);
   assignExact(out.texels, scratch.texels);
+  assignExact(out.rootUvs, scratch.rootUvs);
   out.lengths.resize(scratch.seeds.size());
   for (std::size_t i = 0; i < scratch.seeds.size(); ++i)
   {

@@ -1,8 +1,10 @@
 #include "hair/io/StrandIO.h"
 
+#include "hair/core/ColourSpace.h"
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -11,10 +13,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <limits>
+#include <map>
 #include <string>
+#include <string_view>
 
 namespace hair
 {
@@ -29,17 +34,21 @@ constexpr std::uint32_t kHasThickness = 1u << 2;
 constexpr std::uint32_t kHasTransparency = 1u << 3;
 constexpr std::uint32_t kHasColour = 1u << 4;
 constexpr std::size_t kHeaderSize = 128;
+constexpr std::size_t kInfoSize = 88;
 
-/// Calls @p visit(nodes, colour) for every strand in the groom's order.
+/// Calls @p visit(nodes, colour, rootUv) for every strand in the groom's order; rootUv is NaN
+/// where the tile has none.
 template<class Visit>
 void forEachStrand(const Groom& groom, Visit&& visit)
 {
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  const glm::vec2 unknown(std::numeric_limits<float>::quiet_NaN());
   for (const StrandTile& tile : groom.tiles())
   {
+    const bool uvs = tile.rootUvs.size() == tile.strandCount();
     for (std::size_t s = 0; s < tile.strandCount(); ++s)
     {
-      visit(tile.nodes.data() + s * n, tile.colours[s]);
+      visit(tile.nodes.data() + s * n, tile.colours[s], uvs ? tile.rootUvs[s] : unknown);
     }
   }
 }
@@ -62,6 +71,10 @@ T readAt(const std::string& data, std::size_t offset)
 
 std::string number(float v)
 {
+  if (std::isnan(v))
+  {
+    return "nan";
+  }
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
   return { buffer, result.ptr };
@@ -71,6 +84,12 @@ float widthAt(const StrandWriteOptions& options, std::size_t i, std::size_t n)
 {
   const float t = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
   return options.rootWidth + (options.tipWidth - options.rootWidth) * t;
+}
+
+std::string frameText(const StrandWriteOptions& options)
+{
+  return std::string("units ") + lengthUnitName(options.units) + ", up " +
+    (options.up == UpAxis::Z ? "z" : "y");
 }
 
 std::string readWholeFile(const std::filesystem::path& file)
@@ -94,7 +113,127 @@ std::string readWholeFile(const std::filesystem::path& file)
   }
   return data;
 }
+
+bool finite(const glm::vec3& p)
+{
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+/// Point @p t ∈ [0, 1] of the way along a polyline by arc length; @p cumulative: arc length at
+/// each point (shape: #points).
+template<class T>
+T alongPolyline(const T* values, const std::vector<double>& cumulative, double t)
+{
+  const std::size_t n = cumulative.size();
+  const double target = t * cumulative.back();
+  const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
+  std::size_t i = static_cast<std::size_t>(it - cumulative.begin());
+  if (i == 0)
+  {
+    return values[0];
+  }
+  if (i >= n)
+  {
+    return values[n - 1];
+  }
+  const double span = cumulative[i] - cumulative[i - 1];
+  const float f = span > 0.0 ? static_cast<float>((target - cumulative[i - 1]) / span) : 0.0f;
+  return values[i - 1] + (values[i] - values[i - 1]) * f;
+}
 } // namespace
+
+StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float modelDiagonal)
+{
+  StrandWriteOptions options;
+  options.rootWidth = parameters.width > 0.0f
+    ? parameters.width
+    : kDefaultWidthFraction * std::max(modelDiagonal, 0.0f);
+  if (!(options.rootWidth > 0.0f))
+  {
+    options.rootWidth = kDefaultWidthFraction; // an empty model: any positive width will do
+  }
+  options.tipWidth = options.rootWidth * parameters.tipShare;
+  options.units = parameters.units;
+  options.up = parameters.up;
+  return options;
+}
+
+float pointsDiagonal(std::span<const glm::vec3> points)
+{
+  glm::vec3 lo(std::numeric_limits<float>::max());
+  glm::vec3 hi(std::numeric_limits<float>::lowest());
+  for (const glm::vec3& p : points)
+  {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return lo.x <= hi.x ? glm::length(hi - lo) : 0.0f;
+}
+
+float groomDiagonal(const Groom& groom)
+{
+  glm::vec3 lo(std::numeric_limits<float>::max());
+  glm::vec3 hi(std::numeric_limits<float>::lowest());
+  for (const StrandTile& tile : groom.tiles())
+  {
+    for (const glm::vec3& p : tile.nodes)
+    {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  return lo.x <= hi.x ? glm::length(hi - lo) : 0.0f;
+}
+
+const char* lengthUnitName(LengthUnit units)
+{
+  switch (units)
+  {
+    case LengthUnit::Metre:
+      return "m";
+    case LengthUnit::Centimetre:
+      return "cm";
+    case LengthUnit::Millimetre:
+      return "mm";
+    case LengthUnit::Unit:
+      break;
+  }
+  return "unit";
+}
+
+std::optional<LengthUnit> parseLengthUnit(const std::string& name)
+{
+  for (const LengthUnit u :
+    { LengthUnit::Unit, LengthUnit::Metre, LengthUnit::Centimetre, LengthUnit::Millimetre })
+  {
+    if (name == lengthUnitName(u))
+    {
+      return u;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<double> metresPerUnit(LengthUnit units)
+{
+  switch (units)
+  {
+    case LengthUnit::Metre:
+      return 1.0;
+    case LengthUnit::Centimetre:
+      return 0.01;
+    case LengthUnit::Millimetre:
+      return 0.001;
+    case LengthUnit::Unit:
+      break;
+  }
+  return std::nullopt;
+}
+
+glm::vec3 toExportFrame(const glm::vec3& p, UpAxis up)
+{
+  return up == UpAxis::Z ? glm::vec3(p.x, -p.z, p.y) : p;
+}
 
 Groom makeImportedGroom(int nodesPerStrand,
   std::vector<glm::vec3> nodes,
@@ -119,6 +258,93 @@ Groom makeImportedGroom(int nodesPerStrand,
   return groom;
 }
 
+StrandData importPolylines(const std::string& file,
+  const std::vector<std::size_t>& counts,
+  const std::vector<glm::vec3>& points,
+  std::vector<glm::vec3> colours,
+  const std::vector<float>& widths)
+{
+  StrandData data;
+  data.hasColours = !colours.empty();
+  if (colours.empty())
+  {
+    colours.assign(counts.size(), glm::vec3(0.5f));
+  }
+  std::size_t n = 0;
+  std::size_t total = 0;
+  for (const std::size_t c : counts)
+  {
+    n = std::max(n, c);
+    total += c;
+  }
+  if (total != points.size() || colours.size() != counts.size() ||
+    (!widths.empty() && widths.size() != total))
+  {
+    throw Error(file + ": the strand arrays disagree in size");
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (!finite(points[i]))
+    {
+      throw Error(file + ": point " + std::to_string(i) + " is not finite");
+    }
+  }
+  if (n < 2)
+  {
+    throw Error(file + ": no strand has two points");
+  }
+  std::vector<glm::vec3> nodes;
+  std::vector<glm::vec3> kept;
+  nodes.reserve(counts.size() * n);
+  kept.reserve(counts.size());
+  if (!widths.empty())
+  {
+    data.widths.reserve(counts.size() * n);
+  }
+  std::vector<double> cumulative;
+  std::size_t start = 0;
+  for (std::size_t s = 0; s < counts.size(); start += counts[s], ++s)
+  {
+    const std::size_t c = counts[s];
+    if (c < 2)
+    {
+      ++data.droppedStrands;
+      continue;
+    }
+    kept.push_back(colours[s]);
+    if (c == n)
+    {
+      nodes.insert(nodes.end(),
+        points.begin() + static_cast<std::ptrdiff_t>(start),
+        points.begin() + static_cast<std::ptrdiff_t>(start + c));
+      if (!widths.empty())
+      {
+        data.widths.insert(data.widths.end(),
+          widths.begin() + static_cast<std::ptrdiff_t>(start),
+          widths.begin() + static_cast<std::ptrdiff_t>(start + c));
+      }
+      continue;
+    }
+    ++data.resampledStrands;
+    cumulative.assign(c, 0.0);
+    for (std::size_t i = 1; i < c; ++i)
+    {
+      cumulative[i] = cumulative[i - 1] + glm::length(points[start + i] - points[start + i - 1]);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double t = static_cast<double>(i) / static_cast<double>(n - 1);
+      nodes.push_back(alongPolyline(points.data() + start, cumulative, t));
+      if (!widths.empty())
+      {
+        data.widths.push_back(alongPolyline(widths.data() + start, cumulative, t));
+      }
+    }
+  }
+  data.groom = makeImportedGroom(static_cast<int>(n), std::move(nodes), std::move(kept));
+  return data;
+}
+
 void writeCyHair(const Groom& groom,
   const std::filesystem::path& file,
   const StrandWriteOptions& options)
@@ -134,6 +360,11 @@ void writeCyHair(const Groom& groom,
   {
     throw Error(file.string() + ": too many points for cyHair's 32-bit counts");
   }
+  glm::dvec3 colourSum(0.0);
+  forEachStrand(groom, [&](const glm::vec3*, const glm::vec3& c, glm::vec2) { colourSum += c; });
+  const glm::vec3 meanColour =
+    strands > 0 ? glm::vec3(colourSum / static_cast<double>(strands)) : glm::vec3(0.5f);
+
   std::string out;
   out.reserve(kHeaderSize + strands * (2 + n * 28));
   out.append("HAIR", 4);
@@ -141,31 +372,32 @@ void writeCyHair(const Groom& groom,
   append(out, static_cast<std::uint32_t>(strands * n));
   append(out, kHasSegments | kHasPoints | kHasThickness | kHasColour);
   append(out, static_cast<std::uint32_t>(n > 0 ? n - 1 : 0));
-  append(out, options.rootWidth);
-  append(out, 1.0f); // default transparency: none is stored
+  append(out, options.rootWidth); // default thickness
+  append(out, 0.0f);              // default transparency: the reference's 0, opaque
   for (int c = 0; c < 3; ++c)
   {
-    append(out, 0.5f);
+    append(out, meanColour[c]);
   }
-  std::array<char, 88> info{};
-  const char text[] = "Follicle strands (Baker & King hair from texture maps)";
-  std::memcpy(info.data(), text, std::min(sizeof(text), info.size() - 1));
+  std::array<char, kInfoSize> info{};
+  const std::string text = "Follicle strands; " + frameText(options);
+  std::memcpy(info.data(), text.data(), std::min(text.size(), info.size() - 1));
   out.append(info.data(), info.size());
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&)
+    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
     { append(out, static_cast<std::uint16_t>(n > 0 ? n - 1 : 0)); });
   forEachStrand(groom,
-    [&](const glm::vec3* nodes, const glm::vec3&)
+    [&](const glm::vec3* nodes, const glm::vec3&, glm::vec2)
     {
       for (std::size_t i = 0; i < n; ++i)
       {
-        append(out, nodes[i].x);
-        append(out, nodes[i].y);
-        append(out, nodes[i].z);
+        const glm::vec3 p = toExportFrame(nodes[i], options.up);
+        append(out, p.x);
+        append(out, p.y);
+        append(out, p.z);
       }
     });
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&)
+    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
     {
       for (std::size_t i = 0; i < n; ++i)
       {
@@ -173,7 +405,7 @@ void writeCyHair(const Groom& groom,
       }
     });
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3& colour)
+    [&](const glm::vec3*, const glm::vec3& colour, glm::vec2)
     {
       for (std::size_t i = 0; i < n; ++i)
       {
@@ -185,7 +417,7 @@ void writeCyHair(const Groom& groom,
   writeFileAtomically(file, out);
 }
 
-Groom readCyHair(const std::filesystem::path& file)
+StrandData readCyHair(const std::filesystem::path& file)
 {
   const std::string data = readWholeFile(file);
   const std::string name = file.string();
@@ -197,6 +429,7 @@ Groom readCyHair(const std::filesystem::path& file)
   const auto points = readAt<std::uint32_t>(data, 8);
   const auto flags = readAt<std::uint32_t>(data, 12);
   const auto defaultSegments = readAt<std::uint32_t>(data, 16);
+  const auto defaultThickness = readAt<float>(data, 20);
   const glm::vec3 defaultColour(
     readAt<float>(data, 28), readAt<float>(data, 32), readAt<float>(data, 36));
   if (!(flags & kHasPoints))
@@ -215,27 +448,20 @@ Groom readCyHair(const std::filesystem::path& file)
       " points need " + std::to_string(expected) + " bytes, the file has " +
       std::to_string(data.size()));
   }
-  std::uint32_t segments = defaultSegments;
-  if (strands > 0 && (flags & kHasSegments))
+  std::vector<std::size_t> counts(strands);
+  std::uint64_t total = 0;
+  for (std::uint32_t s = 0; s < strands; ++s)
   {
-    segments = readAt<std::uint16_t>(data, kHeaderSize);
-    for (std::uint32_t s = 1; s < strands; ++s)
-    {
-      if (readAt<std::uint16_t>(data, kHeaderSize + 2ull * s) != segments)
-      {
-        throw Error(name + ": strand " + std::to_string(s) + " has " +
-          std::to_string(readAt<std::uint16_t>(data, kHeaderSize + 2ull * s)) +
-          " segments, strand 0 has " + std::to_string(segments) +
-          "; only strands of one segment count can be read");
-      }
-    }
+    const std::uint32_t segments = (flags & kHasSegments)
+      ? readAt<std::uint16_t>(data, kHeaderSize + 2ull * s)
+      : defaultSegments;
+    counts[s] = static_cast<std::size_t>(segments) + 1;
+    total += counts[s];
   }
-  const std::uint64_t n = static_cast<std::uint64_t>(segments) + 1;
-  if (strands > 0 && n * strands != points)
+  if (total != points)
   {
-    throw Error(name + ": " + std::to_string(strands) + " strands of " + std::to_string(segments) +
-      " segments make " + std::to_string(n * strands) + " points, the header says " +
-      std::to_string(points));
+    throw Error(name + ": the strands' segment counts make " + std::to_string(total) +
+      " points, the header says " + std::to_string(points));
   }
   std::vector<glm::vec3> nodes(points);
   std::size_t offset = kHeaderSize + segmentBytes;
@@ -244,55 +470,191 @@ Groom readCyHair(const std::filesystem::path& file)
     nodes[i] = glm::vec3(readAt<float>(data, offset),
       readAt<float>(data, offset + 4),
       readAt<float>(data, offset + 8));
-    if (!std::isfinite(nodes[i].x) || !std::isfinite(nodes[i].y) || !std::isfinite(nodes[i].z))
+  }
+  std::vector<float> widths(points, defaultThickness);
+  if (flags & kHasThickness)
+  {
+    for (std::uint32_t i = 0; i < points; ++i, offset += 4)
     {
-      throw Error(name + ": point " + std::to_string(i) + " is not finite");
+      widths[i] = readAt<float>(data, offset);
     }
   }
-  offset += (flags & kHasThickness) ? 4ull * points : 0;
   offset += (flags & kHasTransparency) ? 4ull * points : 0;
   std::vector<glm::vec3> colours(strands, defaultColour);
   if (flags & kHasColour)
   {
-    for (std::uint32_t s = 0; s < strands; ++s)
+    std::size_t at = offset;
+    for (std::uint32_t s = 0; s < strands; at += 12ull * counts[s], ++s)
     {
-      const std::size_t at = offset + 12ull * s * n; // the root's colour
+      // The root's colour stands for the strand's.
       colours[s] = glm::vec3(
         readAt<float>(data, at), readAt<float>(data, at + 4), readAt<float>(data, at + 8));
     }
   }
-  return makeImportedGroom(static_cast<int>(n), std::move(nodes), std::move(colours));
+  StrandData result = importPolylines(name, counts, nodes, std::move(colours), widths);
+  result.hasColours = (flags & kHasColour) != 0;
+  const std::string info(data.data() + 40, strnlen(data.data() + 40, kInfoSize));
+  for (const LengthUnit u : { LengthUnit::Metre, LengthUnit::Centimetre, LengthUnit::Millimetre })
+  {
+    if (info.find(std::string("units ") + lengthUnitName(u) + ",") != std::string::npos)
+    {
+      result.units = u;
+    }
+  }
+  if (info.find("up z") != std::string::npos)
+  {
+    result.up = UpAxis::Z;
+  }
+  else if (info.find("up y") != std::string::npos)
+  {
+    result.up = UpAxis::Y;
+  }
+  return result;
 }
 
-void writeObjPolylines(const Groom& groom, const std::filesystem::path& file)
+void writeObjPolylines(const Groom& groom,
+  const std::filesystem::path& file,
+  const StrandWriteOptions& options)
 {
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   std::string out;
-  out.reserve(groom.strandCount() * n * 40);
+  out.reserve(groom.strandCount() * n * 48);
   out += "# Follicle strands: " + std::to_string(groom.strandCount()) + " polylines of " +
-    std::to_string(n) + " nodes\n";
+    std::to_string(n) + " nodes; " + frameText(options) + "\n";
   forEachStrand(groom,
-    [&](const glm::vec3* nodes, const glm::vec3&)
+    [&](const glm::vec3* nodes, const glm::vec3&, glm::vec2)
     {
       for (std::size_t i = 0; i < n; ++i)
       {
-        out +=
-          "v " + number(nodes[i].x) + ' ' + number(nodes[i].y) + ' ' + number(nodes[i].z) + '\n';
+        const glm::vec3 p = toExportFrame(nodes[i], options.up);
+        out += "v " + number(p.x) + ' ' + number(p.y) + ' ' + number(p.z) + '\n';
       }
     });
   std::size_t base = 1;
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&)
+    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
     {
-      out += 'l';
-      for (std::size_t i = 0; i < n; ++i)
+      if (options.objSegments)
       {
-        out += ' ' + std::to_string(base + i);
+        for (std::size_t i = 0; i + 1 < n; ++i)
+        {
+          out += "l " + std::to_string(base + i) + ' ' + std::to_string(base + i + 1) + '\n';
+        }
       }
-      out += '\n';
+      else
+      {
+        out += 'l';
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          out += ' ' + std::to_string(base + i);
+        }
+        out += '\n';
+      }
       base += n;
     });
   writeFileAtomically(file, out);
+}
+
+StrandData readObjPolylines(const std::filesystem::path& file)
+{
+  const std::string text = readWholeFile(file);
+  const std::string name = file.string();
+  std::vector<glm::vec3> vertices;
+  std::vector<std::vector<std::size_t>> strands;
+  std::size_t lineNumber = 0;
+  std::size_t at = 0;
+  const auto fail = [&](const std::string& problem)
+  { throw Error(name + ":" + std::to_string(lineNumber) + ": " + problem); };
+  while (at < text.size())
+  {
+    ++lineNumber;
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos)
+    {
+      end = text.size();
+    }
+    std::string_view line(text.data() + at, end - at);
+    at = end + 1;
+    if (line.size() < 2 || (line[0] != 'v' && line[0] != 'l') || line[1] != ' ')
+    {
+      continue; // comments, vt, vn, groups, faces: not strands
+    }
+    const char kind = line[0];
+    std::string copy(line.substr(2));
+    const char* p = copy.c_str();
+    if (kind == 'v')
+    {
+      glm::vec3 v;
+      for (int c = 0; c < 3; ++c)
+      {
+        char* next = nullptr;
+        v[c] = std::strtof(p, &next);
+        if (next == p)
+        {
+          fail("a vertex needs three numbers");
+        }
+        p = next;
+      }
+      vertices.push_back(v);
+      continue;
+    }
+    std::vector<std::size_t> indices;
+    while (true)
+    {
+      while (*p == ' ' || *p == '\t' || *p == '\r')
+      {
+        ++p;
+      }
+      if (*p == '\0')
+      {
+        break;
+      }
+      char* next = nullptr;
+      const long index = std::strtol(p, &next, 10);
+      if (next == p)
+      {
+        fail("bad index in a line element");
+      }
+      p = next;
+      while (*p != '\0' && *p != ' ' && *p != '\t' && *p != '\r')
+      {
+        ++p; // a "/vt" part
+      }
+      const long resolved = index < 0 ? static_cast<long>(vertices.size()) + index + 1 : index;
+      if (resolved < 1 || resolved > static_cast<long>(vertices.size()))
+      {
+        fail("index " + std::to_string(index) + " names no vertex defined before it");
+      }
+      indices.push_back(static_cast<std::size_t>(resolved - 1));
+    }
+    if (indices.size() < 2)
+    {
+      continue;
+    }
+    if (!strands.empty() && strands.back().back() == indices.front())
+    {
+      strands.back().insert(strands.back().end(), indices.begin() + 1, indices.end());
+    }
+    else
+    {
+      strands.push_back(std::move(indices));
+    }
+  }
+  if (strands.empty())
+  {
+    throw Error(name + ": no line elements ('l'): not a strand file");
+  }
+  std::vector<std::size_t> counts;
+  std::vector<glm::vec3> points;
+  for (const auto& strand : strands)
+  {
+    counts.push_back(strand.size());
+    for (const std::size_t i : strand)
+    {
+      points.push_back(vertices[i]);
+    }
+  }
+  return importPolylines(name, counts, points, {}, {});
 }
 
 void writeUsda(const Groom& groom,
@@ -300,15 +662,47 @@ void writeUsda(const Groom& groom,
   const StrandWriteOptions& options)
 {
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  bool hasUvs = groom.strandCount() > 0;
+  for (const StrandTile& tile : groom.tiles())
+  {
+    hasUvs = hasUvs && tile.rootUvs.size() == tile.strandCount();
+  }
+  glm::vec3 lo(std::numeric_limits<float>::max());
+  glm::vec3 hi(std::numeric_limits<float>::lowest());
+  forEachStrand(groom,
+    [&](const glm::vec3* nodes, const glm::vec3&, glm::vec2)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const glm::vec3 p = toExportFrame(nodes[i], options.up);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    });
+  // The extent bounds the curves with their widths (UsdGeomCurves::ComputeExtent).
+  const float pad = 0.5f * std::max(options.rootWidth, options.tipWidth);
+  lo -= glm::vec3(pad);
+  hi += glm::vec3(pad);
+  const auto triple = [](const glm::vec3& v)
+  { return '(' + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ')'; };
+
   std::string out;
-  out.reserve(groom.strandCount() * n * 48 + 1024);
-  out +=
-    "#usda 1.0\n(\n    defaultPrim = \"Hair\"\n    upAxis = \"Y\"\n    metersPerUnit = 1\n)\n\n";
+  out.reserve(groom.strandCount() * n * 56 + 1024);
+  out += "#usda 1.0\n(\n    defaultPrim = \"Hair\"\n";
+  if (const std::optional<double> metres = metresPerUnit(options.units))
+  {
+    out += "    metersPerUnit = " + number(static_cast<float>(*metres)) + '\n';
+  }
+  out += std::string("    upAxis = \"") + (options.up == UpAxis::Z ? "Z" : "Y") + "\"\n)\n\n";
   out += "def BasisCurves \"Hair\"\n{\n    uniform token type = \"linear\"\n";
+  if (groom.strandCount() > 0)
+  {
+    out += "    float3[] extent = [" + triple(lo) + ", " + triple(hi) + "]\n";
+  }
   out += "    int[] curveVertexCounts = [";
   bool first = true;
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&)
+    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
     {
       out += (first ? "" : ", ") + std::to_string(n);
       first = false;
@@ -316,19 +710,18 @@ void writeUsda(const Groom& groom,
   out += "]\n    point3f[] points = [";
   first = true;
   forEachStrand(groom,
-    [&](const glm::vec3* nodes, const glm::vec3&)
+    [&](const glm::vec3* nodes, const glm::vec3&, glm::vec2)
     {
       for (std::size_t i = 0; i < n; ++i)
       {
-        out += (first ? "(" : ", (") + number(nodes[i].x) + ", " + number(nodes[i].y) + ", " +
-          number(nodes[i].z) + ')';
+        out += (first ? "" : ", ") + triple(toExportFrame(nodes[i], options.up));
         first = false;
       }
     });
   out += "]\n    float[] widths = [";
   first = true;
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&)
+    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
     {
       for (std::size_t i = 0; i < n; ++i)
       {
@@ -339,12 +732,233 @@ void writeUsda(const Groom& groom,
   out += "] (\n        interpolation = \"varying\"\n    )\n    color3f[] primvars:displayColor = [";
   first = true;
   forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3& c)
+    [&](const glm::vec3*, const glm::vec3& c, glm::vec2)
     {
-      out += (first ? "(" : ", (") + number(c.x) + ", " + number(c.y) + ", " + number(c.z) + ')';
+      out += (first ? "" : ", ") + triple(linearFromSrgb(c));
       first = false;
     });
-  out += "] (\n        interpolation = \"uniform\"\n    )\n}\n";
+  out += "] (\n        interpolation = \"uniform\"\n    )\n";
+  if (hasUvs)
+  {
+    out += "    texCoord2f[] primvars:st = [";
+    first = true;
+    forEachStrand(groom,
+      [&](const glm::vec3*, const glm::vec3&, glm::vec2 uv)
+      {
+        out += (first ? "(" : ", (") + number(uv.x) + ", " + number(uv.y) + ')';
+        first = false;
+      });
+    out += "] (\n        interpolation = \"uniform\"\n    )\n";
+  }
+  out += "}\n";
   writeFileAtomically(file, out);
+}
+
+namespace
+{
+/// The numbers of the array that follows @p key in @p text ("key = [ … ]"), parentheses and
+/// commas skipped; nullopt when the key is absent.
+std::optional<std::vector<float>> usdaArray(const std::string& text,
+  const std::string& key,
+  const std::string& file)
+{
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos)
+  {
+    return std::nullopt;
+  }
+  const std::size_t open = text.find('[', at + key.size());
+  const std::size_t close = open == std::string::npos ? open : text.find(']', open);
+  if (open == std::string::npos || close == std::string::npos)
+  {
+    throw Error(file + ": " + key + " has no [ … ] array");
+  }
+  std::vector<float> values;
+  std::size_t i = open + 1;
+  while (i < close)
+  {
+    const char c = text[i];
+    if (c == ' ' || c == ',' || c == '(' || c == ')' || c == '\n' || c == '\t' || c == '\r')
+    {
+      ++i;
+      continue;
+    }
+    char* end = nullptr;
+    const float v = std::strtof(text.c_str() + i, &end);
+    if (end == text.c_str() + i)
+    {
+      throw Error(file + ": bad number in " + key);
+    }
+    values.push_back(v);
+    i = static_cast<std::size_t>(end - text.c_str());
+  }
+  return values;
+}
+} // namespace
+
+StrandData readUsda(const std::filesystem::path& file)
+{
+  const std::string name = file.string();
+  std::string text = readWholeFile(file);
+  if (text.rfind("#usda", 0) != 0)
+  {
+    throw Error(name + ": not a USD ASCII layer (no '#usda' header)");
+  }
+  const std::size_t prim = text.find("def BasisCurves");
+  if (prim == std::string::npos)
+  {
+    throw Error(name + ": no BasisCurves prim");
+  }
+  const std::string header = text.substr(0, prim);
+  text = text.substr(prim);
+  const auto counts = usdaArray(text, "curveVertexCounts", name);
+  const auto points = usdaArray(text, "point3f[] points", name);
+  if (!counts || !points)
+  {
+    throw Error(name + ": the BasisCurves prim has no curveVertexCounts or points");
+  }
+  std::vector<std::size_t> sizes;
+  std::size_t total = 0;
+  for (const float c : *counts)
+  {
+    if (!(c >= 0.0f) || c != std::floor(c))
+    {
+      throw Error(name + ": curveVertexCounts holds a value that is not a count");
+    }
+    sizes.push_back(static_cast<std::size_t>(c));
+    total += sizes.back();
+  }
+  if (3 * total != points->size())
+  {
+    throw Error(name + ": curveVertexCounts add up to " + std::to_string(total) +
+      " points, the points array has " + std::to_string(points->size() / 3));
+  }
+  std::vector<glm::vec3> nodes(total);
+  for (std::size_t i = 0; i < total; ++i)
+  {
+    nodes[i] = { (*points)[3 * i], (*points)[3 * i + 1], (*points)[3 * i + 2] };
+  }
+  std::vector<float> widths;
+  if (auto w = usdaArray(text, "float[] widths", name))
+  {
+    if (w->size() == total)
+    {
+      widths = std::move(*w);
+    }
+    else if (w->size() == 1)
+    {
+      widths.assign(total, w->front()); // constant
+    }
+    else
+    {
+      throw Error(name + ": widths has " + std::to_string(w->size()) + " values for " +
+        std::to_string(total) + " points");
+    }
+  }
+  std::vector<glm::vec3> colours;
+  if (auto c = usdaArray(text, "primvars:displayColor", name))
+  {
+    if (c->size() != 3 * sizes.size())
+    {
+      throw Error(name + ": displayColor needs one colour per curve (uniform)");
+    }
+    for (std::size_t s = 0; s < sizes.size(); ++s)
+    {
+      colours.push_back(srgbFromLinear({ (*c)[3 * s], (*c)[3 * s + 1], (*c)[3 * s + 2] }));
+    }
+  }
+  std::vector<glm::vec2> uvs;
+  if (auto st = usdaArray(text, "primvars:st", name))
+  {
+    if (st->size() != 2 * sizes.size())
+    {
+      throw Error(name + ": primvars:st needs one coordinate pair per curve (uniform)");
+    }
+    for (std::size_t s = 0; s < sizes.size(); ++s)
+    {
+      uvs.emplace_back((*st)[2 * s], (*st)[2 * s + 1]);
+    }
+  }
+  StrandData result = importPolylines(name, sizes, nodes, std::move(colours), widths);
+  if (!uvs.empty() && result.droppedStrands == 0)
+  {
+    result.groom.tile(0).rootUvs = std::move(uvs);
+    result.hasRootUvs = true;
+  }
+  if (header.find("upAxis = \"Z\"") != std::string::npos)
+  {
+    result.up = UpAxis::Z;
+  }
+  else if (header.find("upAxis = \"Y\"") != std::string::npos)
+  {
+    result.up = UpAxis::Y;
+  }
+  if (const std::size_t m = header.find("metersPerUnit = "); m != std::string::npos)
+  {
+    const double metres = std::strtod(header.c_str() + m + 16, nullptr);
+    for (const LengthUnit u : { LengthUnit::Metre, LengthUnit::Centimetre, LengthUnit::Millimetre })
+    {
+      if (std::abs(metres - *metresPerUnit(u)) <= 1e-9 * metres)
+      {
+        result.units = u;
+      }
+    }
+  }
+  return result;
+}
+
+StrandData readHairSalonData(const std::filesystem::path& file)
+{
+  const std::string data = readWholeFile(file);
+  const std::string name = file.string();
+  if (data.size() < 4)
+  {
+    throw Error(name + ": too short for a USC-HairSalon strand file (no strand count)");
+  }
+  const auto strands = readAt<std::int32_t>(data, 0);
+  if (strands < 0)
+  {
+    throw Error(name + ": negative strand count " + std::to_string(strands));
+  }
+  // Walk the counts first: every size is checked against the file before allocating.
+  std::vector<std::size_t> counts;
+  std::size_t offset = 4;
+  std::size_t total = 0;
+  for (std::int32_t s = 0; s < strands; ++s)
+  {
+    if (offset + 4 > data.size())
+    {
+      throw Error(
+        name + ": the file ends at strand " + std::to_string(s) + " of " + std::to_string(strands));
+    }
+    const auto count = readAt<std::int32_t>(data, offset);
+    if (count < 0 || static_cast<std::uint64_t>(count) * 12 > data.size() - offset - 4)
+    {
+      throw Error(name + ": strand " + std::to_string(s) + " claims " + std::to_string(count) +
+        " points, more than the file holds");
+    }
+    counts.push_back(static_cast<std::size_t>(count));
+    total += counts.back();
+    offset += 4 + 12 * counts.back();
+  }
+  if (offset != data.size())
+  {
+    throw Error(name + ": " + std::to_string(data.size() - offset) +
+      " bytes after the last strand: not a USC-HairSalon file");
+  }
+  std::vector<glm::vec3> points;
+  points.reserve(total);
+  offset = 4;
+  for (const std::size_t c : counts)
+  {
+    offset += 4;
+    for (std::size_t i = 0; i < c; ++i, offset += 12)
+    {
+      points.emplace_back(readAt<float>(data, offset),
+        readAt<float>(data, offset + 4),
+        readAt<float>(data, offset + 8));
+    }
+  }
+  return importPolylines(name, counts, points, {}, {});
 }
 } // namespace hair

@@ -451,6 +451,32 @@ void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
   a.shadows = r.boolean(*o, "shadows", w, a.shadows);
 }
 
+const std::array<std::pair<const char*, LengthUnit>, 4> kUnitNames{ {
+  { "unit", LengthUnit::Unit },
+  { "m", LengthUnit::Metre },
+  { "cm", LengthUnit::Centimetre },
+  { "mm", LengthUnit::Millimetre },
+} };
+
+const std::array<std::pair<const char*, UpAxis>, 2> kUpNames{ {
+  { "y", UpAxis::Y },
+  { "z", UpAxis::Z },
+} };
+
+void readExport(const Reader& r, const Value& doc, ExportParameters& e)
+{
+  const Value* o = r.object(doc, "export", "");
+  if (o == nullptr)
+  {
+    return;
+  }
+  const std::string w = "export";
+  r.enumeration(*o, "units", w, e.units, kUnitNames);
+  r.enumeration(*o, "up", w, e.up, kUpNames);
+  r.bounded(*o, "width", w, e.width, 0.0f, std::numeric_limits<float>::max());
+  r.bounded(*o, "tip_share", w, e.tipShare, 0.0f, 1.0f);
+}
+
 void readVolume(const Reader& r, const Value& doc, VolumeParameters& v)
 {
   const Value* o = r.object(doc, "bounding_volume", "");
@@ -589,6 +615,7 @@ Style readParameters(const Reader& r, const Value& doc)
   readMapping(r, doc, style.mapping);
   readGrowth(r, doc, style.growth);
   readAppearance(r, doc, style.appearance);
+  readExport(r, doc, style.exports);
   readVolume(r, doc, style.volume);
   readCollision(r, doc, style.collision);
   readStrands(r, doc, style.singleStrands);
@@ -798,6 +825,13 @@ Value toJson(const Reader& r, const Style& s)
   appearance.set("refractive_index", w.num(a.refractiveIndex, "appearance.refractive_index"));
   appearance.set("shadows", Value(a.shadows));
   doc.set("appearance", std::move(appearance));
+
+  Value exports;
+  exports.set("units", Value(nameOf(s.exports.units, kUnitNames)));
+  exports.set("up", Value(nameOf(s.exports.up, kUpNames)));
+  exports.set("width", w.num(s.exports.width, "export.width"));
+  exports.set("tip_share", w.num(s.exports.tipShare, "export.tip_share"));
+  doc.set("export", std::move(exports));
 
   const VolumeParameters& v = s.volume;
   const BoundingVolume& b = v.volume;

@@ -157,28 +157,6 @@ glm::vec3 absorptionFromColour(const glm::vec3& linearColour, float betaN)
   return sigma;
 }
 
-glm::vec3 linearFromSrgb(const glm::vec3& srgb)
-{
-  glm::vec3 out;
-  for (int c = 0; c < 3; ++c)
-  {
-    const float v = std::clamp(srgb[c], 0.0f, 1.0f);
-    out[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-  }
-  return out;
-}
-
-glm::vec3 srgbFromLinear(const glm::vec3& linear)
-{
-  glm::vec3 out;
-  for (int c = 0; c < 3; ++c)
-  {
-    const float v = std::clamp(linear[c], 0.0f, 1.0f);
-    out[c] = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-  }
-  return out;
-}
-
 /// What every lobe needs of wo.
 struct HairBsdf::Angles
 {

@@ -5,6 +5,7 @@
 #include "hair/surface/ParametricSurface.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -79,21 +80,92 @@ TEST(Statistics, JsonNamesTheFieldsTheCliPromises)
   hair::GroomStatistics s;
   s.strands = 10;
   s.nodes = 160;
-  s.length.histogram = { 4, 6 };
+  s.length = { 1.0f, 1.5f, 2.0f, { 4, 6 } };
   s.growMilliseconds = 1.5;
-  const std::string json = hair::statisticsToJson(s);
-  for (const char* key : { "\"strands\": 10",
-         "\"nodes\": 160",
-         "\"penetrating_nodes\"",
-         "\"length\"",
-         "\"min\"",
-         "\"mean\"",
-         "\"max\"",
-         "\"histogram\": [4, 6]",
-         "\"grow_ms\": 1.5" })
+  const nlohmann::json json = nlohmann::json::parse(hair::statisticsToJson(s));
+  EXPECT_EQ(json.at("strands"), 10);
+  EXPECT_EQ(json.at("nodes"), 160);
+  EXPECT_EQ(json.at("penetrating_nodes"), 0);
+  EXPECT_EQ(json.at("length").at("count"), 10);
+  EXPECT_EQ(json.at("length").at("min"), 1.0);
+  EXPECT_EQ(json.at("length").at("mean"), 1.5);
+  EXPECT_EQ(json.at("length").at("max"), 2.0);
+  EXPECT_EQ(json.at("length").at("bin_width"), 0.5);
+  EXPECT_EQ(json.at("length").at("histogram"), nlohmann::json::array({ 4, 6 }));
+  EXPECT_EQ(json.at("grow_ms"), 1.5);
+  EXPECT_TRUE(json.at("density").is_object());
+}
+
+// Strands read from a file know no surface: what cannot be measured is null, never 0.
+TEST(Statistics, StrandFileStatisticsAreNullWhereUnknown)
+{
+  const hair::Style style = sphereStyle();
+  const hair::SphereSurface sphere(8.0f);
+  const hair::HairGrower grower(sphere, style);
+  const hair::Groom groom = grower.grow();
+  ASSERT_GT(groom.strandCount(), 10u);
+  const hair::GroomStatistics s = hair::computeStrandStatistics(groom, 8);
+  const nlohmann::json json = nlohmann::json::parse(hair::statisticsToJson(s));
+  for (const char* key : { "root_angle_deg",
+         "surface_area",
+         "strands_per_area",
+         "expected_strands",
+         "achieved_over_expected",
+         "penetrating_nodes",
+         "inside_surface_nodes",
+         "density",
+         "grow_ms" })
   {
-    EXPECT_NE(json.find(key), std::string::npos) << key;
+    EXPECT_TRUE(json.at(key).is_null()) << key << " = " << json.at(key);
   }
+  EXPECT_EQ(json.at("strands"), groom.strandCount());
+  EXPECT_GT(json.at("length").at("mean").get<double>(), 0.0);
+  EXPECT_GT(json.at("curvature").at("count").get<std::size_t>(), 0u);
+  const std::string csv = hair::statisticsToCsv(s);
+  EXPECT_EQ(csv.find("root_angle_deg"), std::string::npos);
+  EXPECT_EQ(csv.find("surface_area"), std::string::npos);
+  EXPECT_NE(csv.find("length,mean,"), std::string::npos);
+
+  // The same groom with its grower: everything is measured.
+  const nlohmann::json full =
+    nlohmann::json::parse(hair::statisticsToJson(hair::computeStatistics(groom, grower, 8)));
+  EXPECT_GT(full.at("root_angle_deg").at("count").get<std::size_t>(), 0u);
+  EXPECT_GT(full.at("surface_area").get<double>(), 0.0);
+  EXPECT_TRUE(full.at("density").is_object());
+}
+
+TEST(Statistics, StrandTableHasARowPerStrandWithRootUvs)
+{
+  const hair::Style style = sphereStyle();
+  const hair::SphereSurface sphere(8.0f);
+  const hair::HairGrower grower(sphere, style);
+  const hair::Groom groom = grower.grow();
+  const hair::StrandTable table = hair::computeStrandTable(groom, &grower);
+  ASSERT_EQ(table.length.size(), groom.strandCount());
+  ASSERT_EQ(table.rootUv.size(), groom.strandCount());
+  std::size_t row = 0;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    for (std::size_t s = 0; s < tile.strandCount(); ++s, ++row)
+    {
+      EXPECT_EQ(table.length[row], tile.lengths[s]);
+      EXPECT_EQ(table.texel[row], tile.texels[s]);
+      if (tile.texels[s] == hair::Groom::kSingleStrandTexel)
+      {
+        EXPECT_TRUE(std::isnan(table.rootUv[row].x)); // at a point, not on the map
+        continue;
+      }
+      // The root UV lies in the texel the strand was grown from (32 × 32 placement map).
+      const auto x = static_cast<std::uint32_t>(table.rootUv[row].x * 32.0f);
+      const auto y = static_cast<std::uint32_t>(table.rootUv[row].y * 32.0f);
+      EXPECT_EQ(std::min(y, 31u) * 32u + std::min(x, 31u), tile.texels[s]) << row;
+      EXPECT_FALSE(std::isnan(table.rootAngle[row]));
+    }
+  }
+  const std::string csv = hair::strandTableToCsv(table);
+  EXPECT_EQ(csv.rfind("id,length,root_angle_deg,curvature,root_u,root_v,texel,width\n", 0), 0u);
+  EXPECT_EQ(
+    static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), groom.strandCount() + 1);
 }
 } // namespace
 

@@ -77,6 +77,10 @@ hair::Style fullStyle(int w, int h, hair::PixelEncoding encoding)
   s.appearance.cuticleTilt = 3.5f;
   s.appearance.refractiveIndex = 1.6f;
   s.appearance.shadows = false;
+  s.exports.units = hair::LengthUnit::Millimetre;
+  s.exports.up = hair::UpAxis::Z;
+  s.exports.width = 0.0625f;
+  s.exports.tipShare = 0.3f;
   s.growth.maxDensity = 123.456f;
   s.growth.maxLength = 0.1f;
   s.growth.maxGrowthRate = 2.5f;
@@ -163,6 +167,10 @@ void expectSameParameters(const hair::Style& a, const hair::Style& b)
   EXPECT_EQ(a.appearance.cuticleTilt, b.appearance.cuticleTilt);
   EXPECT_EQ(a.appearance.refractiveIndex, b.appearance.refractiveIndex);
   EXPECT_EQ(a.appearance.shadows, b.appearance.shadows);
+  EXPECT_EQ(a.exports.units, b.exports.units);
+  EXPECT_EQ(a.exports.up, b.exports.up);
+  EXPECT_EQ(a.exports.width, b.exports.width);
+  EXPECT_EQ(a.exports.tipShare, b.exports.tipShare);
   EXPECT_EQ(a.singleStrands, b.singleStrands);
   EXPECT_EQ(a.placementFile, b.placementFile);
   EXPECT_EQ(a.colourFile, b.colourFile);
@@ -393,6 +401,12 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
     { R"("appearance": {"cuticle_tilt": 12})",
       "appearance.cuticle_tilt: 12 is above the maximum 10" },
     { R"("appearance": {"shadows": 1})", "appearance.shadows: expected a boolean, got a number" },
+    { R"("export": {"units": "inch"})",
+      "export.units: unknown value \"inch\"; expected one of \"unit\", \"m\", \"cm\", \"mm\"" },
+    { R"("export": {"up": "x"})",
+      "export.up: unknown value \"x\"; expected one of \"y\", \"z\"" },
+    { R"("export": {"width": -1})", "export.width: -1 must not be negative" },
+    { R"("export": {"tip_share": 2})", "export.tip_share: 2 is above the maximum 1" },
     { R"("appearance": {"root_to_tip": 1.5})",
       "appearance.root_to_tip: 1.5 is above the maximum 1" },
     { R"("mapping": {"axis": [0, 0, 0]})", "mapping.axis: must not be the zero vector" },

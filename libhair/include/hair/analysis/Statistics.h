@@ -81,7 +81,32 @@ struct GroomStatistics
   DensityStatistics density;
   std::size_t memoryBytes = 0;
   double growMilliseconds = 0.0; ///< filled in by the caller that timed the growth
+  /// What was measured: strands read from a file know no surface, maps, density, root faces or
+  /// inside; their quantities are reported as unknown (JSON null, no CSV row), never as 0.
+  bool hasSurface = true;
+  bool hasRootAngles = true;
+  bool hasPenetration = true;
+  bool hasDensity = true;
 };
+
+/// One row per strand, in the groom's order; every vector has shape #strands. NaN (and, for
+/// texels, Groom::kSingleStrandTexel) where a value is unknown.
+struct StrandTable
+{
+  std::vector<float> length;
+  std::vector<float> rootAngle; ///< degrees to the normal of the root's face
+  std::vector<float> curvature; ///< mean Menger curvature, 1/unit
+  std::vector<glm::vec2> rootUv;
+  std::vector<std::uint32_t> texel;
+  std::vector<float> width; ///< root width, object units; filled in by the caller that knows it
+};
+
+/// The per-strand values of @p groom; root angles need @p grower (null: strands from a file).
+StrandTable computeStrandTable(const Groom& groom, const HairGrower* grower, int threads = 0);
+
+/// CSV with header `id,length,root_angle_deg,curvature,root_u,root_v,texel,width`; unknown
+/// values are empty fields.
+std::string strandTableToCsv(const StrandTable& table);
 
 /// Computes the statistics of @p groom grown by @p grower. @p bins: histogram bins (≥ 1).
 GroomStatistics computeStatistics(const Groom& groom, const HairGrower& grower, int bins = 20);
@@ -92,15 +117,16 @@ GroomStatistics computeStatistics(const Groom& groom,
   const StatisticsOptions& options);
 
 /// Counts, lengths and curvature of strands read from a file (no surface, no maps): density,
-/// root angles and penetration stay zero.
+/// root angles and penetration are marked unknown (GroomStatistics::hasSurface false).
 GroomStatistics computeStrandStatistics(const Groom& groom, int bins = 20);
 
 /// The statistics as a JSON object (keys: strands, nodes, single_strands, penetrating_nodes,
 /// inside_surface_nodes, inside_volume_nodes,
-/// length {min, mean, max, histogram}, root_angle_deg {…}, curvature {…}, expected_strands,
+/// length {count, min, mean, max, bin_width, histogram}, root_angle_deg {…}, curvature {…},
+/// expected_strands,
 /// achieved_over_expected, surface_area, strands_per_area, density {mode, block_texels, blocks,
 /// requested_per_area, achieved_per_area, rmse_relative}, memory_bytes, bytes_per_strand,
-/// grow_ms).
+/// grow_ms); null for what was not measured.
 std::string statisticsToJson(const GroomStatistics& statistics);
 
 /// The same numbers as CSV rows `quantity,statistic,value` (histogram bins as bin_0, bin_1, …).

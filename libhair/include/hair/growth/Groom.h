@@ -6,6 +6,7 @@
  * The texel is the unit of work: a tile holds every strand whose pore lies in its texels, in a
  * canonical order, so regrowing a tile alone gives exactly what a full regrow gives.
  */
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstddef>
@@ -22,7 +23,11 @@ struct StrandTile
   std::vector<glm::vec3> colours;    ///< #strands, display RGB (sRGB) in [0, 1]
   std::vector<std::uint32_t> texels; ///< #strands, placement texel y * width + x
   std::vector<float> lengths;        ///< #strands, object-space length
-  std::uint64_t revision = 0;        ///< bumped whenever the tile is regrown
+  /// #strands, or empty when unknown (strands read from a file without them): each root's
+  /// texture coordinates in [0, 1]² (u in [0, 1) where the mapping wraps), NaN for single
+  /// strands, which sit at points, not on the map.
+  std::vector<glm::vec2> rootUvs;
+  std::uint64_t revision = 0; ///< bumped whenever the tile is regrown
 
   std::size_t strandCount() const { return colours.size(); }
   void clear()
@@ -31,6 +36,7 @@ struct StrandTile
     colours.clear();
     texels.clear();
     lengths.clear();
+    rootUvs.clear();
   }
 };
 

@@ -1,59 +1,145 @@
 #pragma once
 /**
  * @file StrandIO.h
- * @brief Strands in interchange formats: Cem Yuksel's cyHair `.hair` (read and write), OBJ
- * polylines and USD ASCII `.usda` BasisCurves (write). VTK `.vtp` lives in vtkHairWidgets
- * (StrandFiles.h). Alembic is not packaged in Debian 12 and is not offered.
+ * @brief Strands in interchange formats, written and read back: Cem Yuksel's cyHair `.hair`,
+ * OBJ polylines, USD ASCII `.usda` BasisCurves, and (read only) the USC-HairSalon `.data` of
+ * published hair models. VTK `.vtp` lives in vtkHairWidgets (StrandFiles.h), which also picks the
+ * format by extension. Alembic is not packaged in Debian 12 and is not offered.
  *
  * Every writer replaces its file atomically (hair/AtomicFile.h). Strands are written in the
- * groom's order: tile by tile, the single strands last.
+ * groom's order: tile by tile, the single strands last. A model's units are a claim written
+ * into the file (USD `metersPerUnit`, the cyHair info text, an OBJ comment), never a rescaling;
+ * the up axis Z turns the points +90° about X.
  */
 #include "hair/growth/Groom.h"
+#include "hair/style/Style.h"
 
 #include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
 
 namespace hair
 {
-/// How thick written strands are (world units) — cyHair thickness, USD widths.
+/// Default root width: this share of the model's bounding-box diagonal (about 70 µm on a head).
+inline constexpr float kDefaultWidthFraction = 2.0e-4f;
+
+/// How strands are written.
 struct StrandWriteOptions
 {
-  float rootWidth = 0.01f;
-  float tipWidth = 0.01f; ///< linear from root to tip
+  float rootWidth = 0.01f; ///< object units
+  float tipWidth = 0.01f;  ///< linear from root to tip
+  LengthUnit units = LengthUnit::Unit;
+  UpAxis up = UpAxis::Y;
+  bool objSegments = false; ///< OBJ: one 2-index `l` line per segment instead of one per strand
+};
+
+/// The options a style's export settings give for a model whose bounding-box diagonal is
+/// @p modelDiagonal (the default width is kDefaultWidthFraction of it).
+StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float modelDiagonal);
+
+/// The diagonal of the box around every node of @p groom (0 when it is empty).
+float groomDiagonal(const Groom& groom);
+/// The diagonal of the box around @p points (0 when empty): a model's size, from its vertices.
+float pointsDiagonal(std::span<const glm::vec3> points);
+
+/// "unit", "m", "cm", "mm".
+const char* lengthUnitName(LengthUnit units);
+/// The unit named so, or nullopt.
+std::optional<LengthUnit> parseLengthUnit(const std::string& name);
+/// Metres per unit of @p units; nullopt for LengthUnit::Unit (no claim).
+std::optional<double> metresPerUnit(LengthUnit units);
+
+/// A point as written with up axis @p up: (x, y, z), or (x, −z, y) for Z up.
+glm::vec3 toExportFrame(const glm::vec3& p, UpAxis up);
+
+/// Strands read from a file, and what the file said about them.
+struct StrandData
+{
+  Groom groom; ///< one tile; every strand has the same node count (see resampledStrands)
+  /// Width per node (#strands × nodes per strand), empty when the file has none.
+  std::vector<float> widths;
+  bool hasColours = false;         ///< false: the groom's colours are the format's default
+  bool hasRootUvs = false;         ///< true: the groom's tile has rootUvs
+  std::optional<LengthUnit> units; ///< what the file claims, when it does
+  std::optional<UpAxis> up;
+  /// Strands of other node counts than the most, resampled by arc length to it.
+  std::size_t resampledStrands = 0;
+  std::size_t droppedStrands = 0; ///< strands of fewer than two points, left out
 };
 
 /**
- * @brief Writes cyHair: the 128-byte header ("HAIR", strand and point counts, array flags
- * segments | points | thickness | colour, defaults, info text), then the segments (uint16 per
- * strand), points (float xyz), thickness (float per point) and colour (float rgb per point)
- * arrays, little-endian. Throws hair::Error naming the file when it cannot be written, or when a
- * strand has more than 65,535 segments.
+ * @brief Polylines of any point counts as a StrandData: strands of fewer than two points are
+ * dropped, the rest resampled by arc length to the largest point count when counts differ
+ * (exact copies when they agree). Lengths are measured along the polylines.
+ * @param counts points per strand; shape #strands.
+ * @param points every strand's points, root first; shape sum(counts).
+ * @param colours per strand (#strands) or empty (grey).
+ * @param widths per point (sum(counts)) or empty.
+ * Throws hair::Error naming @p file when no strand is left or a point is not finite.
+ */
+StrandData importPolylines(const std::string& file,
+  const std::vector<std::size_t>& counts,
+  const std::vector<glm::vec3>& points,
+  std::vector<glm::vec3> colours,
+  const std::vector<float>& widths);
+
+/**
+ * @brief Writes cyHair per Cem Yuksel's reference `cyHairFile.h`: the 128-byte header ("HAIR",
+ * strand and point counts, array flags segments | points | thickness | colour, default
+ * segments, thickness = the root width, transparency 0 (opaque), colour = the mean strand
+ * colour, info text with the units and up axis), then the segments (uint16 per strand), points
+ * (float xyz), thickness (float per point) and colour (float rgb per point) arrays,
+ * little-endian. Throws hair::Error naming the file when it cannot be written, or when a strand
+ * has more than 65,535 segments.
  */
 void writeCyHair(const Groom& groom,
   const std::filesystem::path& file,
   const StrandWriteOptions& options = {});
 
 /**
- * @brief Reads a cyHair file into a groom of one tile (texels 0; colours from the colour array,
- * else the default colour; lengths measured along the polylines).
+ * @brief Reads a cyHair file: strands of other segment counts are resampled (importPolylines),
+ * thickness and colour arrays or the header's defaults.
  *
  * Throws hair::Error "<file>: <problem>" for a bad signature, counts that disagree with each
- * other or with the file size (checked before allocating), non-finite points, or strands with
- * different segment counts (a Groom holds strands of one node count).
+ * other or with the file size (checked before allocating), or non-finite points.
  */
-Groom readCyHair(const std::filesystem::path& file);
+StrandData readCyHair(const std::filesystem::path& file);
 
-/// Writes OBJ polylines: `v x y z` per node, then `l i j …` (1-based) per strand; a comment
-/// header gives the counts.
-void writeObjPolylines(const Groom& groom, const std::filesystem::path& file);
+/// Writes OBJ polylines: `v x y z` per node, then `l i j …` (1-based) per strand, or one
+/// `l i j` per segment with StrandWriteOptions::objSegments; a comment header gives the counts,
+/// units and up axis.
+void writeObjPolylines(const Groom& groom,
+  const std::filesystem::path& file,
+  const StrandWriteOptions& options = {});
+
+/// Reads the `v` and `l` lines of an OBJ file as strands: an `l` line that starts where the
+/// previous one ended continues its strand (2-index segments join up again). Throws hair::Error
+/// naming the file and line for bad numbers or indices, or when it holds no line elements.
+StrandData readObjPolylines(const std::filesystem::path& file);
 
 /**
- * @brief Writes a USD ASCII layer with one `BasisCurves` prim: type "linear",
- * curveVertexCounts, points, widths (varying: one per node, root to tip) and displayColor
- * (uniform: one per strand).
+ * @brief Writes a USD ASCII layer with one `BasisCurves` prim "Hair": `upAxis`, `metersPerUnit`
+ * (only when the units are known), type "linear", `extent`, curveVertexCounts, points, widths
+ * (varying: one per node, root to tip), `primvars:displayColor` (uniform: one per strand,
+ * linear Rec.709 as USD expects, from the groom's display sRGB) and `primvars:st` (uniform: the
+ * root's texture coordinates, NaN for single strands), when the groom has root UVs.
  */
 void writeUsda(const Groom& groom,
   const std::filesystem::path& file,
   const StrandWriteOptions& options = {});
+
+/// Reads the first BasisCurves prim of a `.usda` layer written as writeUsda writes it
+/// (curveVertexCounts, points, widths, primvars:displayColor, primvars:st; upAxis,
+/// metersPerUnit). Throws hair::Error naming the file for a missing array or counts that
+/// disagree.
+StrandData readUsda(const std::filesystem::path& file);
+
+/// Reads the USC-HairSalon `.data` format (Hu et al.): int32 strand count, then per strand an
+/// int32 point count and that many float xyz, little-endian. Sizes are checked against the file
+/// before allocating; strands of one point (the format's "no hair here") are dropped.
+StrandData readHairSalonData(const std::filesystem::path& file);
 
 /// Builds a groom of one tile from flat node data: @p nodes (#strands × nodesPerStrand),
 /// @p colours (#strands). Lengths are measured along the polylines.

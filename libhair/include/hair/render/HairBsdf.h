@@ -24,6 +24,8 @@
  * ∫ S dω = 1 (the white furnace). The model is reciprocal where its approximations allow:
  * averaged over h, with no tilt and |sin θi| = |sin θo| (A_p and γt are evaluated at θo).
  */
+#include "hair/core/ColourSpace.h"
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -50,11 +52,6 @@ glm::vec3 absorptionFromMelanin(float eumelanin, float pheomelanin);
  * gives no absorption.
  */
 glm::vec3 absorptionFromColour(const glm::vec3& linearColour, float betaN);
-
-/// sRGB display value → linear (the IEC 61966-2-1 curve), per channel, clamped to [0, 1].
-glm::vec3 linearFromSrgb(const glm::vec3& srgb);
-/// Linear → sRGB display value, per channel, clamped to [0, 1].
-glm::vec3 srgbFromLinear(const glm::vec3& linear);
 
 /// A direction chosen by HairBsdf::sample().
 struct HairBsdfSample

@@ -171,6 +171,32 @@ struct AppearanceParameters
   bool shadows = true;                ///< self-shadowing from the key light (Marschner)
 };
 
+/// The length unit a model is in: what exports claim (USD `metersPerUnit`), never a rescaling.
+enum class LengthUnit
+{
+  Unit,       ///< no claim: a reader applies its own default
+  Metre,      ///< m
+  Centimetre, ///< cm
+  Millimetre  ///< mm
+};
+
+/// The up axis of exported files: Y (Follicle's own frame) or Z (points turned +90° about X, so
+/// the model's +Y becomes +Z).
+enum class UpAxis
+{
+  Y,
+  Z
+};
+
+/// How strand files are written (follicle-cli `grow --out`, `stats --export`, the app's Export).
+struct ExportParameters
+{
+  LengthUnit units = LengthUnit::Unit;
+  UpAxis up = UpAxis::Y;
+  float width = 0.0f;    ///< root width, object units; 0: a fraction of the model's size
+  float tipShare = 1.0f; ///< tip width as a share of the root width, 0..1 (linear taper)
+};
+
 /// A strand placed at an exact object-space point (eyelashes), kept beside the maps.
 struct SingleStrand
 {
@@ -191,6 +217,7 @@ struct Style
   VolumeParameters volume;
   SurfaceCollisionParameters collision;
   AppearanceParameters appearance;
+  ExportParameters exports;
   PlacementMap placement;
   ColourMap colour;
   CombMap comb;
