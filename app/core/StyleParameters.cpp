@@ -86,13 +86,22 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   d.check(d.appearance, "appearance.cuticle_tilt", p.cuticleTilt, q.cuticleTilt);
   d.check(d.appearance, "appearance.refractive_index", p.refractiveIndex, q.refractiveIndex);
   d.check(d.appearance, "appearance.shadows", p.shadows, q.shadows);
+
+  const hair::ExportParameters& x = a.exports;
+  const hair::ExportParameters& y = b.exports;
+  d.check(d.appearance, "export.units", x.units, y.units);
+  d.check(d.appearance, "export.up", x.up, y.up);
+  d.check(d.appearance, "export.width", x.width, y.width);
+  d.check(d.appearance, "export.tip_share", x.tipShare, y.tipShare);
   return d;
 }
 } // namespace
 
 StyleParameters parametersOf(const hair::Style& style)
 {
-  return { style.growth, style.mapping, style.volume, style.collision, style.appearance };
+  return {
+    style.growth, style.mapping, style.volume, style.collision, style.appearance, style.exports
+  };
 }
 
 void setParametersOf(hair::Style& style, const StyleParameters& parameters)
@@ -102,6 +111,7 @@ void setParametersOf(hair::Style& style, const StyleParameters& parameters)
   style.volume = parameters.volume;
   style.collision = parameters.collision;
   style.appearance = parameters.appearance;
+  style.exports = parameters.exports;
 }
 
 ParameterScope scopeOf(const StyleParameters& before, const StyleParameters& after)

@@ -19,13 +19,14 @@ struct StyleParameters
   hair::VolumeParameters volume;
   hair::SurfaceCollisionParameters collision;
   hair::AppearanceParameters appearance;
+  hair::ExportParameters exports; ///< how strand files are written (regrows nothing)
 };
 
 /// What a parameter change needs, from least to most.
 enum class ParameterScope
 {
   Unchanged,  ///< nothing changed
-  Appearance, ///< only how the strands are drawn
+  Appearance, ///< only how the strands are drawn (or written: the export settings)
   Growth,     ///< every tile regrows on the same grower
   Grower      ///< a new grower (mapping, bounding volume, surface collision): regrown from scratch
 };

@@ -117,6 +117,7 @@ StylePanel::StylePanel(QWidget* parent)
   buildAppearance(layout);
   buildVolume(layout);
   buildSurfaceCollision(layout);
+  buildExport(layout);
   layout->addStretch(1);
   showParameters(shown_);
 }
@@ -627,6 +628,48 @@ void StylePanel::buildSurfaceCollision(QVBoxLayout* layout)
     1,
     [](const StyleParameters& p) { return static_cast<double>(p.collision.minRootAngle); },
     [](StyleParameters& p, double v) { p.collision.minRootAngle = toFloat(v); });
+  layout->addWidget(box);
+}
+
+void StylePanel::buildExport(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Export (strand files)"), this);
+  auto* form = new QFormLayout(box);
+  addChoice(
+    form,
+    tr("Model units"),
+    "export.units",
+    { tr("unit (no claim)"), tr("m"), tr("cm"), tr("mm") },
+    [](const StyleParameters& p) { return static_cast<double>(p.exports.units); },
+    [](StyleParameters& p, double v)
+    { p.exports.units = static_cast<hair::LengthUnit>(static_cast<int>(v)); });
+  addChoice(
+    form,
+    tr("Up axis"),
+    "export.up",
+    { tr("y"), tr("z") },
+    [](const StyleParameters& p) { return static_cast<double>(p.exports.up); },
+    [](StyleParameters& p, double v)
+    { p.exports.up = static_cast<hair::UpAxis>(static_cast<int>(v)); });
+  // 0: a share of the model's size (doc/STYLE_FORMAT.md).
+  addNumber(
+    form,
+    tr("Root width (0: auto)"),
+    "export.width",
+    -kLarge,
+    kLarge,
+    5,
+    [](const StyleParameters& p) { return static_cast<double>(p.exports.width); },
+    [](StyleParameters& p, double v) { p.exports.width = toFloat(v); });
+  addNumber(
+    form,
+    tr("Tip share"),
+    "export.tip_share",
+    -kLarge,
+    kLarge,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.exports.tipShare); },
+    [](StyleParameters& p, double v) { p.exports.tipShare = toFloat(v); });
   layout->addWidget(box);
 }
 } // namespace follicle::gui

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file StylePanel.h
- * @brief The Style dock: every growth, mapping, appearance and bounding-volume field of
+ * @brief The Style dock: every growth, mapping, appearance, bounding-volume and export field of
  * doc/STYLE_FORMAT.md as a control. A change is checked by the format's own rules and handed to
  * the window as the whole new set of parameters, which makes it one undoable edit and regrows
  * what it affects.
@@ -55,6 +55,7 @@ private:
   void buildAppearance(QVBoxLayout* layout);
   void buildVolume(QVBoxLayout* layout);
   void buildSurfaceCollision(QVBoxLayout* layout);
+  void buildExport(QVBoxLayout* layout);
 
   void addNumber(QFormLayout* form,
     const QString& label,

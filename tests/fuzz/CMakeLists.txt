@@ -1,11 +1,11 @@
 # Fuzzing: libFuzzer targets for the readers that take files from users, and a replay test.
 #
-# - fuzz_style, fuzz_off, fuzz_image: libFuzzer programs, built only with
+# - fuzz_style, fuzz_off, fuzz_image, fuzz_strands: libFuzzer programs, built only with
 #   -DFOLLICLE_BUILD_FUZZERS=ON and clang (the `fuzz` preset); see doc/FUZZING.md.
 # - fuzz.replay_<target>: in every build, the same entry points run over the seed corpus
 #   (corpus/<target>/) and every input a fuzzer ever crashed on (regressions/<target>/), with a
 #   small driver of our own, so what was found stays fixed.
-set(FOLLICLE_FUZZ_TARGETS style off image)
+set(FOLLICLE_FUZZ_TARGETS style off image strands)
 
 foreach(target ${FOLLICLE_FUZZ_TARGETS})
   add_executable(fuzz_replay_${target} fuzz_${target}.cpp replay_main.cpp)

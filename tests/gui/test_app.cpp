@@ -997,10 +997,11 @@ private slots:
       expected->GetPoint(i, b);
       QVERIFY(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]);
     }
-    for (const char* name : { "Length", "Texel", "StrandColour" })
+    for (const char* name : { "Length", "Texel", "StrandColour", "RootUV" })
     {
       QVERIFY2(app->GetCellData()->GetArray(name), name);
     }
+    QVERIFY(app->GetPointData()->GetArray("Width"));
     const auto sameArrays = [](vtkFieldData* got, vtkFieldData* want)
     {
       QCOMPARE(got->GetNumberOfArrays(), want->GetNumberOfArrays());
@@ -1016,7 +1017,9 @@ private slots:
         {
           for (int c = 0; c < w->GetNumberOfComponents(); ++c)
           {
-            if (g->GetComponent(t, c) != w->GetComponent(t, c))
+            const double x = g->GetComponent(t, c);
+            const double y = w->GetComponent(t, c);
+            if (x != y && !(std::isnan(x) && std::isnan(y))) // NaN: a single strand's root UV
             {
               QFAIL(qPrintable(QString("%1[%2][%3] differs").arg(w->GetName()).arg(t).arg(c)));
             }

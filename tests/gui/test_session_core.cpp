@@ -231,6 +231,11 @@ TEST(StyleParameters, ScopeIsWhatTheChangeNeeds)
     (std::vector<std::string>{ "growth.max_length", "appearance.root_to_tip" }));
   q.volume.fitScale = 0.8f;
   EXPECT_EQ(follicle::scopeOf(p, q), follicle::ParameterScope::Grower);
+  // Export settings regrow nothing, but are an edit (undoable, saved with the style).
+  follicle::StyleParameters e = p;
+  e.exports.units = hair::LengthUnit::Centimetre;
+  EXPECT_EQ(follicle::scopeOf(p, e), follicle::ParameterScope::Appearance);
+  EXPECT_EQ(follicle::changedFields(p, e), (std::vector<std::string>{ "export.units" }));
   follicle::StyleParameters r = p;
   r.mapping.kind = hair::MappingKind::Spherical;
   EXPECT_EQ(follicle::scopeOf(p, r), follicle::ParameterScope::Grower);

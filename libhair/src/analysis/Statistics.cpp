@@ -15,6 +15,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -440,11 +441,18 @@ std::string strandTableToCsv(const StrandTable& table)
 std::string statisticsToJson(const GroomStatistics& s)
 {
   using Json = nlohmann::ordered_json;
+  // A float as the shortest decimal that reads back to it (not its double's 17 digits).
+  const auto shortest = [](float v)
+  {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
+    return Json(std::strtod(std::string(buffer, end).c_str(), nullptr));
+  };
   const std::size_t mapStrands = s.strands - s.singleStrands;
   const DensityStatistics& d = s.density;
   // A value is null where it could not be measured (strands from a file know no surface).
   const auto orNull = [](bool known, auto value) { return known ? Json(value) : Json(nullptr); };
-  const auto summary = [](const LengthSummary& v)
+  const auto summary = [&shortest](const LengthSummary& v)
   {
     Json o = Json::object();
     const std::size_t n = std::accumulate(v.histogram.begin(), v.histogram.end(), std::size_t{ 0 });

@@ -252,7 +252,7 @@ Groom makeImportedGroom(int nodesPerStrand,
     }
     tile.lengths[s] = length;
   }
-  tile.texels.assign(colours.size(), 0u);
+  tile.texels.assign(colours.size(), Groom::kSingleStrandTexel); // no texel known
   tile.nodes = std::move(nodes);
   tile.colours = std::move(colours);
   return groom;

@@ -142,7 +142,8 @@ StrandData readUsda(const std::filesystem::path& file);
 StrandData readHairSalonData(const std::filesystem::path& file);
 
 /// Builds a groom of one tile from flat node data: @p nodes (#strands × nodesPerStrand),
-/// @p colours (#strands). Lengths are measured along the polylines.
+/// @p colours (#strands). Lengths are measured along the polylines; texels are
+/// Groom::kSingleStrandTexel (none known: a file's strands sit at points, not on a map).
 Groom makeImportedGroom(int nodesPerStrand,
   std::vector<glm::vec3> nodes,
   std::vector<glm::vec3> colours);
