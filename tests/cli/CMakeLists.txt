@@ -250,6 +250,12 @@ add_test(NAME cli.grow_out_usda_units
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE} -DDIR=${TMP}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowOutUnits.cmake)
 set_tests_properties(cli.grow_out_usda_units PROPERTIES LABELS cli)
+# Every option in `stats --help` works (plots and the heat map render: an X server of its own).
+add_test(NAME cli.stats_every_option
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DCLI=${CLI}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/sphere-hair/style.json -DDIR=${TMP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckEveryStatsOption.cmake)
+set_tests_properties(cli.stats_every_option PROPERTIES LABELS cli)
 # A failed plot never stops the other outputs: the export is written, the status says it failed.
 add_test(NAME cli.stats_failed_plot_keeps_export
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD} -DSTYLE=${DEFAULT_STYLE} -DDIR=${TMP}
