@@ -438,30 +438,35 @@ std::string strandTableToCsv(const StrandTable& table)
   return out;
 }
 
+namespace
+{
+/// A float as the shortest decimal that reads back to it (not its double's 17 digits).
+nlohmann::ordered_json shortest(float v)
+{
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
+  return nlohmann::ordered_json(std::strtod(std::string(buffer, end).c_str(), nullptr));
+}
+} // namespace
+
 std::string statisticsToJson(const GroomStatistics& s)
 {
   using Json = nlohmann::ordered_json;
-  // A float as the shortest decimal that reads back to it (not its double's 17 digits).
-  const auto shortest = [](float v)
-  {
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
-    return Json(std::strtod(std::string(buffer, end).c_str(), nullptr));
-  };
+
   const std::size_t mapStrands = s.strands - s.singleStrands;
   const DensityStatistics& d = s.density;
   // A value is null where it could not be measured (strands from a file know no surface).
   const auto orNull = [](bool known, auto value) { return known ? Json(value) : Json(nullptr); };
-  const auto summary = [&shortest](const LengthSummary& v)
+  const auto summary = [](const LengthSummary& v)
   {
     Json o = Json::object();
     const std::size_t n = std::accumulate(v.histogram.begin(), v.histogram.end(), std::size_t{ 0 });
     o["count"] = n;
-    o["min"] = n ? Json(v.min) : Json(nullptr);
-    o["mean"] = n ? Json(v.mean) : Json(nullptr);
-    o["max"] = n ? Json(v.max) : Json(nullptr);
+    o["min"] = n ? shortest(v.min) : Json(nullptr);
+    o["mean"] = n ? shortest(v.mean) : Json(nullptr);
+    o["max"] = n ? shortest(v.max) : Json(nullptr);
     o["bin_width"] = n && !v.histogram.empty()
-      ? Json((v.max - v.min) / static_cast<float>(v.histogram.size()))
+      ? shortest((v.max - v.min) / static_cast<float>(v.histogram.size()))
       : Json(nullptr);
     o["histogram"] = v.histogram;
     return o;
