@@ -6,6 +6,7 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <array>
@@ -35,6 +36,7 @@ constexpr std::uint32_t kHasTransparency = 1u << 3;
 constexpr std::uint32_t kHasColour = 1u << 4;
 constexpr std::size_t kHeaderSize = 128;
 constexpr std::size_t kInfoSize = 88;
+constexpr float kMaxStrandCoordinate = 1e15f;
 
 /// Calls @p visit(nodes, colour, rootUv) for every strand in the groom's order; rootUv is NaN
 /// where the tile has none.
@@ -287,6 +289,12 @@ StrandData importPolylines(const std::string& file,
     if (!finite(points[i]))
     {
       throw Error(file + ": point " + std::to_string(i) + " is not finite");
+    }
+    // Beyond this, lengths and curvatures overflow a float (found by fuzz_strands).
+    if (glm::any(glm::greaterThan(glm::abs(points[i]), glm::vec3(kMaxStrandCoordinate))))
+    {
+      throw Error(file + ": point " + std::to_string(i) + " lies beyond ±1e15, where strand " +
+        "lengths overflow: not a model's coordinates");
     }
   }
   if (n < 2)

@@ -237,6 +237,21 @@ TEST(StrandIO, CyHairOfMixedSegmentCountsIsResampledKeepingLengths)
   EXPECT_EQ(data.widths[3], 0.25f);
 }
 
+TEST(StrandIO, CoordinatesWhoseLengthsOverflowAreRefused)
+{
+  // Finite floats, but a strand between them is longer than a float holds (fuzz_strands).
+  const std::vector<glm::vec3> points{ { -3e38f, 0.0f, 0.0f }, { 3e38f, 0.0f, 0.0f } };
+  try
+  {
+    hair::importPolylines("huge.hair", { 2 }, points, {}, {});
+    ADD_FAILURE() << "overflowing coordinates were read";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("huge.hair: point 0"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StrandIO, CyHairReaderRejectsBrokenFiles)
 {
   const auto path = outputPath("broken.hair");
