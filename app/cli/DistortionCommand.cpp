@@ -1,6 +1,7 @@
 #include "DistortionCommand.h"
 
 #include "CommandLine.h"
+#include "SurfaceSource.h"
 
 #include "hair/analysis/Statistics.h"
 #include "hair/core/Error.h"
@@ -36,6 +37,7 @@ struct DistortionArguments
 {
   std::optional<std::string> mesh;
   std::optional<std::string> surface;
+  hair::ParametricParameters dimensions; ///< --radius, --radii, --height, --major/minor-radius
   std::optional<std::string> mapping;
   std::optional<std::string> report;
   std::optional<std::string> faces;
@@ -57,6 +59,7 @@ struct Subject
   std::string name;
   hair::TriangleMesh mesh; ///< uvs = the surface's parameters when parametric
   bool parametric = false;
+  std::shared_ptr<const hair::ParametricSurface> surface; ///< the parametric surface, or null
 };
 
 Subject loadMesh(const std::string& path, bool quiet)
@@ -75,13 +78,108 @@ Subject loadMesh(const std::string& path, bool quiet)
   return s;
 }
 
-Subject loadParametric(const std::string& name)
+Subject loadParametric(const std::string& name, const hair::ParametricParameters& dimensions)
 {
   Subject s;
   s.name = "parametric " + name;
-  s.mesh = hair::makeParametricSurface(name)->tessellate(96, 48);
+  s.surface = openParametric(name, dimensions, nullptr);
+  s.mesh = s.surface->tessellate(96, 48);
   s.parametric = true;
   return s;
+}
+
+/// The summary of @p report as (quantity, value) rows, for a CSV or markdown report.
+std::vector<std::pair<std::string, std::string>> summaryRows(const hair::DistortionReport& r,
+  const Subject& subject,
+  const std::string& mapping)
+{
+  const auto number = [](double v)
+  {
+    if (!std::isfinite(v))
+    {
+      return std::string("nan");
+    }
+    std::ostringstream out;
+    out << std::setprecision(9) << v;
+    return out.str();
+  };
+  std::vector<std::pair<std::string, std::string>> rows;
+  rows.emplace_back("surface", subject.name);
+  if (subject.surface)
+  {
+    rows.emplace_back("surface_kind", subject.surface->name());
+    const hair::ParametricParameters p = subject.surface->parameters();
+    const auto add = [&rows, &number](const char* name, const std::optional<float>& v)
+    {
+      if (v)
+      {
+        rows.emplace_back(name, number(static_cast<double>(*v)));
+      }
+    };
+    add("radius", p.radius);
+    if (p.radii)
+    {
+      add("radii_x", p.radii->x);
+      add("radii_y", p.radii->y);
+      add("radii_z", p.radii->z);
+    }
+    add("height", p.height);
+    add("major_radius", p.majorRadius);
+    add("minor_radius", p.minorRadius);
+    const std::optional<double> analytic = subject.surface->analyticAreaRatio();
+    rows.emplace_back("analytic_area_ratio_max_over_min", analytic ? number(*analytic) : "nan");
+  }
+  rows.emplace_back("mapping", mapping);
+  rows.emplace_back("faces", std::to_string(r.faces));
+  rows.emplace_back("surface_area", number(r.surfaceArea));
+  rows.emplace_back("texture_area", number(r.textureArea));
+  rows.emplace_back("area_log2_abs_mean", number(r.areaLog2Abs.mean));
+  rows.emplace_back("area_log2_abs_p95", number(r.areaLog2Abs.p95));
+  rows.emplace_back("area_ratio_max_over_min", number(r.areaRatioMaxOverMin));
+  rows.emplace_back("stretch_l2_norm", number(r.stretchL2Norm));
+  rows.emplace_back("stretch_l2_p95", number(r.stretchL2Summary.p95));
+  rows.emplace_back("stretch_linf_max", number(r.stretchLinfSummary.max));
+  rows.emplace_back("angle_mean", number(r.angleSummary.mean));
+  rows.emplace_back("angle_p95", number(r.angleSummary.p95));
+  rows.emplace_back("texel_coverage", number(r.texelCoverage));
+  rows.emplace_back("degenerate_faces", std::to_string(r.degenerateFaces));
+  rows.emplace_back("flipped_faces", std::to_string(r.flippedFaces));
+  rows.emplace_back("overlapping_faces", std::to_string(r.overlappingFaces));
+  return rows;
+}
+
+/// The report --report writes: JSON, or by extension CSV (quantity,value) or a markdown table.
+std::string reportText(const hair::DistortionReport& r,
+  const Subject& subject,
+  const std::string& mapping,
+  const std::string& path)
+{
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".csv" || extension == ".md")
+  {
+    const bool csv = extension == ".csv";
+    std::ostringstream out;
+    out << (csv ? "quantity,value\n" : "| quantity | value |\n| --- | ---: |\n");
+    for (const auto& [name, value] : summaryRows(r, subject, mapping))
+    {
+      if (csv)
+      {
+        const bool quote = value.find_first_of(",\"") != std::string::npos;
+        std::string escaped;
+        for (const char c : value)
+        {
+          escaped += c == '"' ? std::string("\"\"") : std::string(1, c);
+        }
+        out << name << ',' << (quote ? "\"" + escaped + "\"" : value) << '\n';
+      }
+      else
+      {
+        out << "| " << name << " | " << value << " |\n";
+      }
+    }
+    return out.str();
+  }
+  return hair::distortionToJson(r, subject.name, mapping, subject.surface.get());
 }
 
 const char* const kMappingNames = "cylindrical|spherical|uv|parametric|lscm|arap|atlas";
@@ -243,8 +341,8 @@ int runCompare(const DistortionArguments& a, bool quiet)
   {
     subjects.push_back(loadMesh((meshDir / file).string(), true));
   }
-  subjects.push_back(loadParametric("torus"));
-  subjects.push_back(loadParametric("sphere"));
+  subjects.push_back(loadParametric("torus", {}));
+  subjects.push_back(loadParametric("sphere", {}));
 
   std::ostringstream md;
   std::ostringstream json;
@@ -308,7 +406,8 @@ int runCompare(const DistortionArguments& a, bool quiet)
          << fixed(r.angleSummary.mean, 3) << " | " << fixed(r.angleSummary.p95, 3) << " | "
          << fixed(r.texelCoverage, 3) << " | " << r.flippedFaces << " | " << r.overlappingFaces
          << " |\n";
-      json << (first ? "" : ",\n") << hair::distortionToJson(r, subject.name, name);
+      json << (first ? "" : ",\n")
+           << hair::distortionToJson(r, subject.name, name, subject.surface.get());
       first = false;
       if (!quiet)
       {
@@ -317,6 +416,19 @@ int runCompare(const DistortionArguments& a, bool quiet)
     }
   }
   json << "]\n";
+  md << "\nThe parametric surfaces, tessellated 96 × 48:";
+  const char* separator = " ";
+  for (const Subject& subject : subjects)
+  {
+    if (subject.surface)
+    {
+      const std::optional<double> analytic = subject.surface->analyticAreaRatio();
+      md << separator << hair::describeParametricSurface(*subject.surface)
+         << (analytic ? ", analytic area max/min (R + r)/(R − r) = " + fixed(*analytic, 3) : "");
+      separator = "; ";
+    }
+  }
+  md << ".\n";
 
   // The density modes, measured: uniform fur on the bunny, cylindrical and on its atlas.
   const Subject& bunny = subjects.front();
@@ -378,7 +490,13 @@ int runDistortion(const DistortionArguments& a)
   heatOptions.height = a.size.height;
   heatOptions.view = a.view;
 
-  const Subject subject = a.mesh ? loadMesh(*a.mesh, quiet) : loadParametric(*a.surface);
+  if (!a.surface && !a.dimensions.setNames().empty())
+  {
+    throw UsageError{ "a surface's dimensions (--radius, --radii, --height, --major-radius, "
+                      "--minor-radius) need --surface NAME" };
+  }
+  const Subject subject =
+    a.mesh ? loadMesh(*a.mesh, quiet) : loadParametric(*a.surface, a.dimensions);
   const Mapped mapped = applyMapping(subject, mappingName);
   if (!quiet && !mapped.note.empty())
   {
@@ -398,7 +516,7 @@ int runDistortion(const DistortionArguments& a)
   }
   if (const auto& path = a.report)
   {
-    hair::writeFileAtomically(*path, hair::distortionToJson(report, subject.name, mappingName));
+    hair::writeFileAtomically(*path, reportText(report, subject, mappingName, *path));
   }
   if (const auto& path = a.faces)
   {
@@ -430,8 +548,7 @@ Command addDistortionCommand(CLI::App& cli)
     "usage: follicle-cli distortion (--mesh FILE | --surface NAME) --mapping NAME [OPTIONS]\n"
     "       follicle-cli distortion --compare --mesh-dir DIR --out-dir DIR");
   app->add_option("--mesh", a->mesh, "the mesh: OBJ (with UVs), PLY, STL, VTP or OFF");
-  app->add_option("--surface", a->surface, "a parametric surface")
-    ->check(CLI::IsMember({ "sphere", "ellipsoid", "cylinder", "torus" }));
+  addParametricOptions(*app, a->surface, a->dimensions);
   app->add_option("--mapping",
     a->mapping,
     std::string(kMappingNames) +
@@ -440,7 +557,8 @@ Command addDistortionCommand(CLI::App& cli)
       "packed with a gutter, default parameters)");
   app->add_option("--report",
     a->report,
-    "write the summaries (area-weighted mean, 95th percentile, max) as JSON");
+    "write the summaries (area-weighted mean, 95th percentile, max) and, for a --surface, its "
+    "dimensions and analytic area max/min: JSON, or CSV (.csv) or a markdown table (.md)");
   app->add_option("--faces", a->faces, "write the per-face metrics as CSV");
   app->add_option("--heatmap",
     a->heatmap,

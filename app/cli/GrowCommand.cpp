@@ -101,7 +101,7 @@ int runGrow(const GrowArguments& a)
   }
 
   const auto loadStart = std::chrono::steady_clock::now();
-  const SurfaceSource surface = SurfaceSource::open(a.surface, quiet);
+  const SurfaceSource surface = SurfaceSource::open(a.surface, quiet, &style);
   const hair::HairGrower grower = surface.makeGrower(style);
   progress("prepared " + surface.description() + " in " +
     std::to_string(static_cast<int>(millisecondsSince(loadStart))) + " ms");

@@ -1,7 +1,8 @@
 #pragma once
 /**
  * @file SurfaceSource.h
- * @brief The surface hair grows on, from `--mesh FILE`, `--surface NAME` or `--volume FILE
+ * @brief The surface hair grows on, from `--mesh FILE`, `--surface NAME` (with its dimensions:
+ * `--radius`, `--radii`, `--height`, `--major-radius`, `--minor-radius`) or `--volume FILE
  * --iso VALUE`.
  */
 #include "hair/growth/HairGrower.h"
@@ -26,6 +27,8 @@ struct SurfaceArguments
 {
   std::optional<std::string> mesh;
   std::optional<std::string> surface;
+  /// --radius, --radii A,B,C, --height, --major-radius, --minor-radius (for --surface)
+  hair::ParametricParameters dimensions;
   std::optional<std::string> volume;
   std::optional<double> iso;
   std::optional<std::string> array; ///< the volume's point array (--array NAME)
@@ -35,9 +38,24 @@ struct SurfaceArguments
   int sourceCount() const;
 };
 
-/// Adds `--mesh FILE` and `--surface NAME`; with @p volumes also `--volume FILE --iso VALUE`,
-/// `--array NAME` and `--remesh L`.
+/// Adds `--mesh FILE` and `--surface NAME` with the surface's dimensions (`--radius R`,
+/// `--radii A,B,C`, `--height H`, `--major-radius R`, `--minor-radius R`); with @p volumes also
+/// `--volume FILE --iso VALUE`, `--array NAME` and `--remesh L`.
 void addSurfaceOptions(CLI::App& app, SurfaceArguments& arguments, bool volumes);
+
+/// Only `--surface NAME` and its dimensions (the distortion command's).
+void addParametricOptions(CLI::App& app,
+  std::optional<std::string>& surface,
+  hair::ParametricParameters& dimensions);
+
+/**
+ * The parametric surface @p name with @p dimensions (from the command line) over @p style's
+ * `surface` dimensions when the style names the same kind (a null @p style: none). A dimension
+ * the kind has not is a UsageError naming its option; a bad size a hair::Error.
+ */
+std::unique_ptr<hair::ParametricSurface> openParametric(const std::string& name,
+  const hair::ParametricParameters& dimensions,
+  const hair::Style* style);
 
 /**
  * @class SurfaceSource
@@ -57,14 +75,29 @@ public:
     const std::string& array,
     const hair::MeshPreparationOptions& options,
     bool quiet);
-  /// One of the parametric surfaces by name.
-  static SurfaceSource fromParametric(const std::string& name);
-  /// The one surface @p arguments name (a UsageError unless exactly one is given).
-  static SurfaceSource open(const SurfaceArguments& arguments, bool quiet);
+  /// One of the parametric surfaces by name, with @p dimensions (unset: the defaults).
+  static SurfaceSource fromParametric(const std::string& name,
+    const hair::ParametricParameters& dimensions = {});
+  /**
+   * The one surface @p arguments name (a UsageError unless exactly one is given). A parametric
+   * surface takes the dimensions of @p style's `surface` when that names the same kind, then
+   * those of the command line.
+   */
+  static SurfaceSource open(const SurfaceArguments& arguments,
+    bool quiet,
+    const hair::Style* style = nullptr);
 
   /// A grower for @p style on this surface; both must outlive it.
   hair::HairGrower makeGrower(const hair::Style& style) const;
   std::string description() const { return description_; }
+  /// The parametric surface, or null for a mesh or an isosurface.
+  const hair::ParametricSurface* parametric() const { return parametric_.get(); }
+  /**
+   * The parametric surface's kind and dimensions as a JSON object, as a style's "surface"
+   * spells them (`{"kind": "torus", "major_radius": 8, "minor_radius": 3}`), or "null" for a
+   * mesh or an isosurface: for reports.
+   */
+  std::string parametersJson() const;
 
 private:
   std::unique_ptr<hair::ParametricSurface> parametric_;

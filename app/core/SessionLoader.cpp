@@ -29,9 +29,24 @@ LoadOutcome endedWithout(LoadStatus status, std::string error = {})
   return outcome;
 }
 
-SessionSurface loadSurface(const LoadRequest& request)
+/// The dimensions of the parametric surface @p request names: @p style's when it names the same
+/// kind ("surface" in the style file), else the defaults.
+hair::ParametricParameters parametricDimensions(const LoadRequest& request,
+  const hair::Style& style)
 {
-  if (request.sameSurface && request.sameSurface->source == request.surfaceKey())
+  return style.surface && style.surface->kind == request.surface ? style.surface->parameters
+                                                                 : hair::ParametricParameters{};
+}
+
+SessionSurface loadSurface(const LoadRequest& request, const hair::Style& style)
+{
+  const bool parametric = request.volume.empty() && request.mesh.empty();
+  if (request.sameSurface && request.sameSurface->source == request.surfaceKey() &&
+    (!parametric ||
+      (request.sameSurface->parametric &&
+        request.sameSurface->parametric->parameters() ==
+          hair::makeParametricSurface(request.surface, parametricDimensions(request, style))
+            ->parameters())))
   {
     return request.sameSurface->share();
   }
@@ -46,7 +61,7 @@ SessionSurface loadSurface(const LoadRequest& request)
   }
   else
   {
-    surface = parametricSurface(request.surface);
+    surface = parametricSurface(request.surface, parametricDimensions(request, style));
   }
   surface.source = request.surfaceKey();
   return surface;
@@ -102,10 +117,11 @@ LoadOutcome loadSession(const LoadRequest& request,
   LoadOutcome outcome;
   try
   {
-    outcome.surface = loadSurface(request);
-    report(10);
+    // The style first: its "surface" gives a parametric surface's dimensions.
     outcome.style = std::make_unique<hair::Style>(
       request.style.empty() ? hair::makeEmptyStyle(256) : hair::loadStyle(request.style));
+    outcome.surface = loadSurface(request, *outcome.style);
+    report(10);
     outcome.grower = makeGrower(outcome.surface, *outcome.style);
     report(20);
     outcome.groom = outcome.grower->emptyGroom();

@@ -27,7 +27,9 @@ struct LoadRequest
   std::string volume; ///< a scalar volume whose isosurface at `iso` is the surface
   float iso = 0.0f;
   std::string mesh;
-  std::string surface; ///< a parametric surface's name
+  /// A parametric surface's name; its dimensions are the style's "surface" ones when that names
+  /// the same kind, else the defaults.
+  std::string surface;
   std::string style;
   /// The session's surface when the request names it again (a style opened on it): shared, not
   /// read, prepared and given a distance field again. Ignored when its source is not this
@@ -59,8 +61,8 @@ struct LoadOutcome
   hair::Groom groom;
 };
 
-/// Progress in percent, rising: 10 once the surface is read, 20 once the style is read and the
-/// grower built, then up to 100 as tile batches grow.
+/// Progress in percent, rising: 10 once the style and the surface are read, 20 once the grower
+/// is built, then up to 100 as tile batches grow.
 using LoadProgress = std::function<void(int percent)>;
 
 /**

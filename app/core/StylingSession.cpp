@@ -74,11 +74,12 @@ SessionSurface loadVolumeSurface(const std::string& path, float iso)
   return result;
 }
 
-SessionSurface parametricSurface(const std::string& name)
+SessionSurface parametricSurface(const std::string& name,
+  const hair::ParametricParameters& parameters)
 {
   SessionSurface surface;
-  surface.parametric = hair::makeParametricSurface(name);
-  surface.description = name;
+  surface.parametric = hair::makeParametricSurface(name, parameters);
+  surface.description = hair::describeParametricSurface(*surface.parametric);
   return surface;
 }
 

@@ -258,6 +258,8 @@ SessionSurface loadMeshSurface(const std::string& path);
 /// The isosurface at @p iso of the scalar volume in @p path (.vti, .mha, .vts), prepared as a
 /// mesh file is (the same path as `follicle-cli grow --volume`).
 SessionSurface loadVolumeSurface(const std::string& path, float iso);
-/// A parametric surface by name (sphere, ellipsoid, cylinder, torus).
-SessionSurface parametricSurface(const std::string& name);
+/// A parametric surface by name (sphere, ellipsoid, cylinder, torus) with @p parameters'
+/// dimensions (unset ones: the defaults); throws hair::Error for a bad one.
+SessionSurface parametricSurface(const std::string& name,
+  const hair::ParametricParameters& parameters = {});
 } // namespace follicle

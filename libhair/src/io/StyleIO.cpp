@@ -35,7 +35,6 @@ using json::Value;
 constexpr std::uintmax_t kMaxStyleFileBytes = std::uintmax_t{ 16 } * 1024 * 1024;
 /// More single strands than this is not a hand-placed set (eyelashes are hundreds).
 constexpr std::size_t kMaxSingleStrands = 1000000;
-constexpr float kMaxDensity = 10000.0f;
 constexpr int kMaxSegments = 255;
 constexpr float kMaxFitScale = 4.0f;
 constexpr int kDefaultMapResolution = 256;
@@ -391,7 +390,9 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
     g.seed = r.unsignedInteger(*seed, w + ".seed");
   }
   r.enumeration(*o, "density_mode", w, g.densityMode, kDensityNames);
-  r.bounded(*o, "max_density", w, g.maxDensity, 0.0f, kMaxDensity);
+  // No ceiling in strands per texel or per unit area (that would depend on the model's units):
+  // the strand cap and the memory estimate (GrowthBudget) bound the work.
+  r.bounded(*o, "max_density", w, g.maxDensity, 0.0f, std::numeric_limits<float>::max());
   r.bounded(*o, "max_length", w, g.maxLength, 0.0f, inf);
   r.bounded(*o, "max_growth_rate", w, g.maxGrowthRate, 0.0f, inf);
   r.bounded(*o, "time", w, g.time, 0.0f, inf);
@@ -565,6 +566,88 @@ void readStrands(const Reader& r, const Value& doc, std::vector<SingleStrand>& s
   }
 }
 
+/// "surface": the parametric surface the style is made for, its dimensions checked.
+void readSurface(const Reader& r, const Value& doc, std::optional<StyleSurface>& surface)
+{
+  const Value* o = r.object(doc, "surface", "");
+  if (o == nullptr)
+  {
+    return;
+  }
+  const std::string w = "surface";
+  const std::optional<std::string> kind = r.string(*o, "kind", w);
+  if (!kind)
+  {
+    r.fail(w + ".kind", "missing; expected one of \"sphere\", \"ellipsoid\", \"cylinder\", "
+                        "\"torus\"");
+  }
+  const std::vector<std::string> fields = parametricDimensionNames(*kind);
+  if (fields.empty())
+  {
+    r.fail(w + ".kind",
+      "unknown value \"" + *kind +
+        R"("; expected one of "sphere", "ellipsoid", "cylinder", "torus")");
+  }
+  StyleSurface s;
+  s.kind = *kind;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (const char* field : { "radius", "radii", "height", "major_radius", "minor_radius" })
+  {
+    if (Reader::member(*o, field) == nullptr)
+    {
+      continue;
+    }
+    if (std::find(fields.begin(), fields.end(), field) == fields.end())
+    {
+      std::string list;
+      for (const std::string& f : fields)
+      {
+        list += (list.empty() ? "" : ", ") + f;
+      }
+      r.fail(Reader::join(w, field), "a " + *kind + " has no " + field + " (its fields: " + list + ")");
+    }
+  }
+  const auto positive = [&](const char* field, std::optional<float>& out)
+  {
+    if (Reader::member(*o, field) != nullptr)
+    {
+      float value = 0.0f;
+      r.bounded(*o, field, w, value, 0.0f, inf, true); // toFloat refuses what is not finite
+      out = value;
+    }
+  };
+  positive("radius", s.parameters.radius);
+  positive("height", s.parameters.height);
+  positive("major_radius", s.parameters.majorRadius);
+  positive("minor_radius", s.parameters.minorRadius);
+  if (const Value* radii = Reader::member(*o, "radii"))
+  {
+    const glm::vec3 value = r.toVec3(*radii, w + ".radii");
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!(value[i] > 0.0f) || !std::isfinite(value[i]))
+      {
+        r.fail(w + ".radii[" + std::to_string(i) + "]",
+          Reader::describe(value[i]) + " must be finite and positive");
+      }
+    }
+    s.parameters.radii = value;
+  }
+  if (s.kind == "torus")
+  {
+    // The defaults fill what is unset: R = 8, r = 3 (ParametricSurface.h).
+    const float big = s.parameters.majorRadius.value_or(8.0f);
+    const float small = s.parameters.minorRadius.value_or(3.0f);
+    if (!(small < big))
+    {
+      r.fail(w + ".minor_radius",
+        Reader::describe(small) + " must be below major_radius " + Reader::describe(big) +
+          " (the tube would cross the axis)");
+    }
+  }
+  surface = s;
+}
+
 /// Everything but the maps; maps' file names are checked by checkMapName when used.
 Style readParameters(const Reader& r, const Value& doc)
 {
@@ -592,6 +675,7 @@ Style readParameters(const Reader& r, const Value& doc)
   readVolume(r, doc, style.volume);
   readCollision(r, doc, style.collision);
   readStrands(r, doc, style.singleStrands);
+  readSurface(r, doc, style.surface);
   return style;
 }
 
@@ -849,6 +933,34 @@ Value toJson(const Reader& r, const Style& s)
     strands.push(std::move(o));
   }
   doc.set("single_strands", std::move(strands));
+
+  if (const std::optional<StyleSurface>& surface = s.surface)
+  {
+    const ParametricParameters& p = surface->parameters;
+    Value o;
+    o.set("kind", Value(surface->kind));
+    if (p.radius)
+    {
+      o.set("radius", w.num(*p.radius, "surface.radius"));
+    }
+    if (p.radii)
+    {
+      o.set("radii", w.vec3(*p.radii, "surface.radii"));
+    }
+    if (p.height)
+    {
+      o.set("height", w.num(*p.height, "surface.height"));
+    }
+    if (p.majorRadius)
+    {
+      o.set("major_radius", w.num(*p.majorRadius, "surface.major_radius"));
+    }
+    if (p.minorRadius)
+    {
+      o.set("minor_radius", w.num(*p.minorRadius, "surface.minor_radius"));
+    }
+    doc.set("surface", std::move(o));
+  }
   return doc;
 }
 

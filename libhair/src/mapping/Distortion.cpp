@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace hair
@@ -608,12 +609,20 @@ DistortionReport computeDistortion(const TriangleMesh& mesh,
 
 std::string distortionToJson(const DistortionReport& r,
   const std::string& surface,
-  const std::string& mapping)
+  const std::string& mapping,
+  const ParametricSurface* parametric)
 {
   std::ostringstream out;
   out << "{\n"
-      << "  \"surface\": " << quoted(surface) << ",\n"
-      << "  \"mapping\": " << quoted(mapping) << ",\n"
+      << "  \"surface\": " << quoted(surface) << ",\n";
+  if (parametric != nullptr)
+  {
+    const std::optional<double> analytic = parametric->analyticAreaRatio();
+    out << "  \"surface_parameters\": " << parametricSurfaceJson(*parametric) << ",\n"
+        << "  \"analytic_area_ratio_max_over_min\": "
+        << (analytic ? number(*analytic) : std::string("null")) << ",\n";
+  }
+  out << "  \"mapping\": " << quoted(mapping) << ",\n"
       << "  \"faces\": " << r.faces << ",\n"
       << "  \"surface_area\": " << number(r.surfaceArea) << ",\n"
       << "  \"texture_area\": " << number(r.textureArea) << ",\n"

@@ -13,8 +13,10 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace hair
 {
@@ -466,25 +468,208 @@ TriangleMesh ParametricSurface::tessellate(int segmentsU, int segmentsV) const
   return mesh;
 }
 
-std::unique_ptr<ParametricSurface> makeParametricSurface(const std::string& name)
+namespace
+{
+/// The shortest text that reads back as the same float.
+std::string floatText(float value)
+{
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return { buffer.data(), result.ptr };
+}
+
+/// A dimension checked finite and positive.
+float positive(const std::string& surface, const char* field, float value)
+{
+  if (!(std::isfinite(value) && value > 0.0f))
+  {
+    throw Error(surface + ": " + field + " " + floatText(value) +
+      " must be a finite positive number");
+  }
+  return value;
+}
+
+/// Every set dimension of @p p and its text, in the order of ParametricParameters.
+std::vector<std::pair<std::string, std::string>> dimensionTexts(const ParametricParameters& p,
+  bool json)
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  if (p.radius)
+  {
+    out.emplace_back("radius", floatText(*p.radius));
+  }
+  if (p.radii)
+  {
+    const std::string text =
+      floatText(p.radii->x) + ", " + floatText(p.radii->y) + ", " + floatText(p.radii->z);
+    out.emplace_back("radii", json ? "[" + text + "]" : text);
+  }
+  if (p.height)
+  {
+    out.emplace_back("height", floatText(*p.height));
+  }
+  if (p.majorRadius)
+  {
+    out.emplace_back("major_radius", floatText(*p.majorRadius));
+  }
+  if (p.minorRadius)
+  {
+    out.emplace_back("minor_radius", floatText(*p.minorRadius));
+  }
+  return out;
+}
+} // namespace
+
+ParametricParameters ParametricParameters::overriddenBy(const ParametricParameters& over) const
+{
+  ParametricParameters p = *this;
+  p.radius = over.radius ? over.radius : radius;
+  p.radii = over.radii ? over.radii : radii;
+  p.height = over.height ? over.height : height;
+  p.majorRadius = over.majorRadius ? over.majorRadius : majorRadius;
+  p.minorRadius = over.minorRadius ? over.minorRadius : minorRadius;
+  return p;
+}
+
+std::vector<std::string> ParametricParameters::setNames() const
+{
+  std::vector<std::string> names;
+  for (const auto& [name, text] : dimensionTexts(*this, false))
+  {
+    names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string> parametricDimensionNames(const std::string& name)
 {
   if (name == "sphere")
   {
-    return std::make_unique<SphereSurface>();
+    return { "radius" };
   }
   if (name == "ellipsoid")
   {
-    return std::make_unique<EllipsoidSurface>();
+    return { "radii" };
   }
   if (name == "cylinder")
   {
-    return std::make_unique<CylinderSurface>();
+    return { "radius", "height" };
   }
   if (name == "torus")
   {
-    return std::make_unique<TorusSurface>();
+    return { "major_radius", "minor_radius" };
   }
-  throw Error("unknown parametric surface '" + name +
-    "': valid names are sphere, ellipsoid, cylinder, torus");
+  return {};
+}
+
+ParametricParameters SphereSurface::parameters() const
+{
+  ParametricParameters p;
+  p.radius = radius_;
+  return p;
+}
+
+ParametricParameters EllipsoidSurface::parameters() const
+{
+  ParametricParameters p;
+  p.radii = radii_;
+  return p;
+}
+
+ParametricParameters CylinderSurface::parameters() const
+{
+  ParametricParameters p;
+  p.radius = radius_;
+  p.height = height_;
+  return p;
+}
+
+ParametricParameters TorusSurface::parameters() const
+{
+  ParametricParameters p;
+  p.majorRadius = majorRadius_;
+  p.minorRadius = minorRadius_;
+  return p;
+}
+
+std::optional<double> TorusSurface::analyticAreaRatio() const
+{
+  // |∂P/∂u × ∂P/∂v| = 4π² r (R + r cos ψ): largest on the outer equator, smallest on the inner.
+  const auto big = static_cast<double>(majorRadius_);
+  const auto small = static_cast<double>(minorRadius_);
+  return (big + small) / (big - small);
+}
+
+std::unique_ptr<ParametricSurface> makeParametricSurface(const std::string& name,
+  const ParametricParameters& parameters)
+{
+  const std::vector<std::string> allowed = parametricDimensionNames(name);
+  if (allowed.empty())
+  {
+    throw Error("unknown parametric surface '" + name +
+      "': valid names are sphere, ellipsoid, cylinder, torus");
+  }
+  for (const std::string& field : parameters.setNames())
+  {
+    if (std::find(allowed.begin(), allowed.end(), field) == allowed.end())
+    {
+      std::string list;
+      for (const std::string& a : allowed)
+      {
+        list += (list.empty() ? "" : " and ") + a;
+      }
+      throw Error(name + " has no " + field + "; its dimensions: " + list);
+    }
+  }
+  if (name == "sphere")
+  {
+    return std::make_unique<SphereSurface>(
+      positive(name, "radius", parameters.radius.value_or(8.0f)));
+  }
+  if (name == "ellipsoid")
+  {
+    const glm::vec3 radii = parameters.radii.value_or(glm::vec3(7.0f, 9.0f, 8.0f));
+    for (int i = 0; i < 3; ++i)
+    {
+      positive(name, ("radii[" + std::to_string(i) + "]").c_str(), radii[i]);
+    }
+    return std::make_unique<EllipsoidSurface>(radii);
+  }
+  if (name == "cylinder")
+  {
+    return std::make_unique<CylinderSurface>(
+      positive(name, "radius", parameters.radius.value_or(7.0f)),
+      positive(name, "height", parameters.height.value_or(16.0f)));
+  }
+  const float big = positive(name, "major_radius", parameters.majorRadius.value_or(8.0f));
+  const float small = positive(name, "minor_radius", parameters.minorRadius.value_or(3.0f));
+  if (!(small < big))
+  {
+    throw Error(name + ": minor_radius " + floatText(small) + " must be below major_radius " +
+      floatText(big) + " (the tube would cross the axis)");
+  }
+  return std::make_unique<TorusSurface>(big, small);
+}
+
+std::string describeParametricSurface(const ParametricSurface& surface)
+{
+  std::string text = surface.name() + " (";
+  bool first = true;
+  for (const auto& [name, value] : dimensionTexts(surface.parameters(), false))
+  {
+    text += (first ? "" : ", ") + name + " " + value;
+    first = false;
+  }
+  return text + ")";
+}
+
+std::string parametricSurfaceJson(const ParametricSurface& surface)
+{
+  std::string text = "{\"kind\": \"" + surface.name() + "\"";
+  for (const auto& [name, value] : dimensionTexts(surface.parameters(), true))
+  {
+    text += ", \"" + name + "\": " + value;
+  }
+  return text + "}";
 }
 } // namespace hair

@@ -21,6 +21,7 @@
  *   texel grows hair in two places (modulo 1 in u and/or v when the mapping wraps).
  */
 #include "hair/mapping/Mapping.h"
+#include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <cstddef>
@@ -100,10 +101,17 @@ DistortionReport computeDistortion(const TriangleMesh& mesh,
   const ResolvedMapping& mapping,
   DistortionOptions options = {});
 
-/// The summaries as a JSON object (no per-face arrays), naming @p surface and @p mapping.
+/**
+ * The summaries as a JSON object (no per-face arrays), naming @p surface and @p mapping. With
+ * @p parametric (the surface measured, tessellated) also "surface_parameters" (its kind and
+ * dimensions, parametricSurfaceJson) and "analytic_area_ratio_max_over_min" (its
+ * analyticAreaRatio(), null where the area element vanishes): what "area_ratio_max_over_min"
+ * should approach under the `parametric` mapping.
+ */
 std::string distortionToJson(const DistortionReport& report,
   const std::string& surface,
-  const std::string& mapping);
+  const std::string& mapping,
+  const ParametricSurface* parametric = nullptr);
 
 /// The per-face metrics as CSV: face, area_log2, stretch_l2, stretch_linf, angle, flipped,
 /// overlapping (one row per face, NaN written as "nan").

@@ -7,6 +7,7 @@
  */
 #include "hair/style/StyleMaps.h"
 #include "hair/surface/BoundingVolume.h"
+#include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <glm/vec3.hpp>
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -183,6 +185,16 @@ struct SingleStrand
 };
 
 /// A whole style. Map file names are kept so a saved style names the same files.
+/// The parametric surface a style is made for (a style file's "surface" object): a command
+/// line's --surface of the same kind takes these dimensions unless it sets its own.
+struct StyleSurface
+{
+  std::string kind; ///< one of kParametricSurfaceNames
+  ParametricParameters parameters;
+
+  bool operator==(const StyleSurface&) const = default;
+};
+
 struct Style
 {
   std::string name;
@@ -195,6 +207,7 @@ struct Style
   ColourMap colour;
   CombMap comb;
   std::vector<SingleStrand> singleStrands;
+  std::optional<StyleSurface> surface; ///< none: the style names no parametric surface
   /// The atlas the maps were painted on (mapping kind Atlas); null until made or loaded.
   std::shared_ptr<const Atlas> atlas;
 

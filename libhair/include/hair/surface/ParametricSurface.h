@@ -12,10 +12,13 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
+
 #include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hair
 {
@@ -29,6 +32,37 @@ struct SurfacePoint
 };
 
 /**
+ * The dimensions of a parametric surface, each optional: an unset one takes the shape's default
+ * (sphere radius 8; ellipsoid radii 7, 9, 8; cylinder radius 7 and height 16; torus R = 8,
+ * r = 3, head-sized). The names are those of a style file's "surface" object.
+ */
+struct ParametricParameters
+{
+  std::optional<float> radius;      ///< radius: sphere, cylinder
+  std::optional<glm::vec3> radii;   ///< radii: the ellipsoid's semi-axes along X, Y, Z
+  std::optional<float> height;      ///< height: cylinder
+  std::optional<float> majorRadius; ///< major_radius: torus, the tube's centre line to the axis
+  std::optional<float> minorRadius; ///< minor_radius: torus, the tube's radius (below R)
+
+  /// These, with each dimension that @p over sets replaced by its.
+  ParametricParameters overriddenBy(const ParametricParameters& over) const;
+  /// The names (as a style file spells them) of the dimensions set.
+  std::vector<std::string> setNames() const;
+
+  bool operator==(const ParametricParameters&) const = default;
+};
+
+/// The parametric surface names, in the order help texts list them.
+inline constexpr std::array<const char*, 4> kParametricSurfaceNames{ "sphere",
+  "ellipsoid",
+  "cylinder",
+  "torus" };
+
+/// The dimensions @p name takes, as a style file spells them ("radius", "radii", "height",
+/// "major_radius", "minor_radius"); empty for an unknown name.
+std::vector<std::string> parametricDimensionNames(const std::string& name);
+
+/**
  * @class ParametricSurface
  * @brief P(u, v) for (u, v) in [0, 1]²; u wraps around for all four shapes.
  */
@@ -38,6 +72,14 @@ public:
   virtual ~ParametricSurface() = default;
 
   virtual std::string name() const = 0;
+  /// Every dimension of this shape, set (those of its kind only).
+  virtual ParametricParameters parameters() const = 0;
+  /**
+   * max / min over the surface of the parametric area element |∂P/∂u × ∂P/∂v|: what the
+   * `parametric` mapping's area distortion is at most. None when the element vanishes somewhere
+   * (the poles of the sphere and the ellipsoid).
+   */
+  virtual std::optional<double> analyticAreaRatio() const { return std::nullopt; }
   virtual SurfacePoint evaluate(float u, float v) const = 0;
   /// The collision volume that fits this surface exactly, if it is an ellipsoid.
   virtual std::optional<BoundingVolume> exactVolume() const { return std::nullopt; }
@@ -72,6 +114,7 @@ public:
   {
   }
   std::string name() const override { return "sphere"; }
+  ParametricParameters parameters() const override;
   SurfacePoint evaluate(float u, float v) const override;
   SignedDistanceSample signedDistance(const glm::vec3& p) const override;
   void bounds(glm::vec3& lo, glm::vec3& hi) const override;
@@ -90,6 +133,7 @@ public:
   {
   }
   std::string name() const override { return "ellipsoid"; }
+  ParametricParameters parameters() const override;
   SurfacePoint evaluate(float u, float v) const override;
   SignedDistanceSample signedDistance(const glm::vec3& p) const override;
   float distanceLowerBound(const glm::vec3& p) const override;
@@ -111,6 +155,8 @@ public:
   {
   }
   std::string name() const override { return "cylinder"; }
+  ParametricParameters parameters() const override;
+  std::optional<double> analyticAreaRatio() const override { return 1.0; }
   SurfacePoint evaluate(float u, float v) const override;
   SignedDistanceSample signedDistance(const glm::vec3& p) const override;
   void bounds(glm::vec3& lo, glm::vec3& hi) const override;
@@ -130,6 +176,9 @@ public:
   {
   }
   std::string name() const override { return "torus"; }
+  ParametricParameters parameters() const override;
+  /// (R + r) / (R − r): the outer equator's area element over the inner one's.
+  std::optional<double> analyticAreaRatio() const override;
   SurfacePoint evaluate(float u, float v) const override;
   SignedDistanceSample signedDistance(const glm::vec3& p) const override;
   void bounds(glm::vec3& lo, glm::vec3& hi) const override;
@@ -142,6 +191,19 @@ private:
   float minorRadius_;
 };
 
-/// "sphere", "ellipsoid", "cylinder" or "torus" with head-sized defaults; throws hair::Error.
-std::unique_ptr<ParametricSurface> makeParametricSurface(const std::string& name);
+/**
+ * "sphere", "ellipsoid", "cylinder" or "torus" with @p parameters' dimensions (the unset ones
+ * head-sized defaults). Throws hair::Error naming the name or the dimension for an unknown name,
+ * a dimension the shape does not have, a size that is not finite and positive, or a torus whose
+ * minor radius is not below its major radius.
+ */
+std::unique_ptr<ParametricSurface> makeParametricSurface(const std::string& name,
+  const ParametricParameters& parameters = {});
+
+/// "torus (major_radius 8, minor_radius 3)": the name and every dimension.
+std::string describeParametricSurface(const ParametricSurface& surface);
+
+/// {"kind": "torus", "major_radius": 8, "minor_radius": 3} (one line, shortest float text): the
+/// name and every dimension, as a style file's "surface" object spells them.
+std::string parametricSurfaceJson(const ParametricSurface& surface);
 } // namespace hair
