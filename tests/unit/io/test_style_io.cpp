@@ -19,6 +19,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace
 {
@@ -78,6 +79,9 @@ hair::Style fullStyle(int w, int h, hair::PixelEncoding encoding)
   s.appearance.refractiveIndex = 1.6f;
   s.appearance.shadows = false;
   s.growth.maxDensity = 123.456f;
+  s.surface = hair::StyleSurface{ "torus", {} };
+  s.surface->parameters.majorRadius = 4.5f;
+  s.surface->parameters.minorRadius = 1.25f;
   s.growth.maxLength = 0.1f;
   s.growth.maxGrowthRate = 2.5f;
   s.growth.time = 3.75f;
@@ -125,6 +129,7 @@ hair::Style fullStyle(int w, int h, hair::PixelEncoding encoding)
 void expectSameParameters(const hair::Style& a, const hair::Style& b)
 {
   EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.surface, b.surface);
   EXPECT_EQ(a.mapping.kind, b.mapping.kind);
   EXPECT_EQ(a.mapping.fitToSurface, b.mapping.fitToSurface);
   EXPECT_EQ(a.mapping.centre, b.mapping.centre);
@@ -368,8 +373,24 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
     { R"("growth": {"max_length": "1"})", "growth.max_length: expected a number, got a string" },
     { R"("growth": {"max_length": -1})", "growth.max_length: -1 must not be negative" },
     { R"("growth": {"max_density": -0.5})", "growth.max_density: -0.5 must not be negative" },
-    { R"("growth": {"max_density": 10001})",
-      "growth.max_density: 10001 is above the maximum 10000" },
+    { R"("growth": {"max_density": 1e39})",
+      "growth.max_density: number 1e39 is out of range (not finite as a float)" },
+    { R"("surface": {"major_radius": 8})", "surface.kind: missing; expected one of \"sphere\"" },
+    { R"("surface": {"kind": "teapot"})", "surface.kind: unknown value \"teapot\"" },
+    { R"("surface": {"kind": "torus", "major_radius": 4, "minor_radius": 5})",
+      "surface.minor_radius: 5 must be below major_radius 4" },
+    { R"("surface": {"kind": "torus", "minor_radius": 8})",
+      "surface.minor_radius: 8 must be below major_radius 8" },
+    { R"("surface": {"kind": "torus", "major_radius": 0})",
+      "surface.major_radius: 0 must be positive" },
+    { R"("surface": {"kind": "sphere", "radius": -2})", "surface.radius: -2 must be positive" },
+    { R"("surface": {"kind": "cylinder", "height": "tall"})",
+      "surface.height: expected a number, got a string" },
+    { R"("surface": {"kind": "ellipsoid", "radii": [1, 0, 2]})",
+      "surface.radii[1]: 0 must be finite and positive" },
+    { R"("surface": {"kind": "sphere", "height": 3})",
+      "surface.height: a sphere has no height (its fields: radius)" },
+    { R"("surface": "torus")", "surface: expected an object, got a string" },
     { R"("growth": {"max_growth_rate": -2})", "growth.max_growth_rate: -2 must not be negative" },
     { R"("growth": {"segments": 0})", "growth.segments: 0 is outside [1, 255]" },
     { R"("growth": {"segments": 256})", "growth.segments: 256 is outside [1, 255]" },
@@ -444,6 +465,47 @@ TEST_F(StyleIOTest, BadFieldsNameTheFileAndField)
     const std::string message = loadError(json);
     const std::string prefix = (dir_ / "beard.json").string() + ": " + c.expected;
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << "for " << json;
+  }
+}
+
+TEST_F(StyleIOTest, DensityHasNoCeilingThatDependsOnUnits)
+{
+  // A head in metres has an area of about 0.06: 100,000 hairs per_area is max_density ~1.7e6.
+  // What bounds the work is the strand cap and the memory estimate, not strands per unit area.
+  const fs::path file = dir_ / "metres.json";
+  std::ofstream(file) << R"({"follicle_style": 1, "growth": {"density_mode": "per_area", )"
+                      << R"("max_density": 1.7e6}})";
+  const hair::Style loaded = hair::loadStyle(file);
+  EXPECT_EQ(loaded.growth.maxDensity, 1.7e6f);
+  hair::Style s = hair::makeEmptyStyle(8);
+  s.growth.maxDensity = 3.0e7f;
+  hair::saveStyle(s, dir_ / "dense.json");
+  EXPECT_EQ(hair::loadStyle(dir_ / "dense.json").growth.maxDensity, 3.0e7f);
+}
+
+TEST_F(StyleIOTest, SurfaceObjectRoundTripsForEachKind)
+{
+  hair::Style s = hair::makeEmptyStyle(8);
+  hair::saveStyle(s, dir_ / "none.json");
+  EXPECT_FALSE(hair::loadStyle(dir_ / "none.json").surface.has_value());
+  hair::ParametricParameters sphere;
+  sphere.radius = 2.5f;
+  hair::ParametricParameters ellipsoid;
+  ellipsoid.radii = glm::vec3(1.0f, 2.0f, 3.5f);
+  hair::ParametricParameters cylinder;
+  cylinder.radius = 0.5f;
+  cylinder.height = 40.0f;
+  hair::ParametricParameters partial; // only one dimension: the other stays unset
+  partial.minorRadius = 1.0f;
+  for (const auto& [kind, p] : { std::pair{ std::string("sphere"), sphere },
+         std::pair{ std::string("ellipsoid"), ellipsoid },
+         std::pair{ std::string("cylinder"), cylinder },
+         std::pair{ std::string("torus"), partial } })
+  {
+    s.surface = hair::StyleSurface{ kind, p };
+    hair::saveStyle(s, dir_ / "surface.json");
+    const hair::Style loaded = hair::loadStyle(dir_ / "surface.json");
+    EXPECT_EQ(loaded.surface, s.surface) << kind;
   }
 }
 

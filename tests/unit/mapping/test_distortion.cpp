@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <utility>
 #include <vector>
 
 namespace
@@ -132,6 +134,32 @@ TEST(Distortion, AnisotropicScaleIsStretchNotArea)
   EXPECT_NEAR(r.angleSummary.mean, 4.0, 1e-3);
   EXPECT_NEAR(r.stretchLinfSummary.max, 2.0, 1e-3);
   EXPECT_NEAR(r.stretchL2Summary.mean, std::sqrt((4.0 + 0.25) / 2.0), 1e-3);
+}
+
+TEST(Distortion, ToriOfThreeAspectRatiosMeasureTheirAnalyticAreaRatio)
+{
+  // The tori a lab compares, made by name with their dimensions: under their own (u, v) the
+  // measured area max/min is (R + r)/(R − r), the outer equator's area element over the inner's.
+  for (const auto& [R, rr] : { std::pair{ 8.0f, 3.0f }, std::pair{ 8.0f, 1.0f }, std::pair{ 4.0f, 3.0f } })
+  {
+    hair::ParametricParameters dimensions;
+    dimensions.majorRadius = R;
+    dimensions.minorRadius = rr;
+    const auto torus = hair::makeParametricSurface("torus", dimensions);
+    const hair::TriangleMesh mesh = torus->tessellate(96, 48);
+    const hair::DistortionReport r =
+      hair::computeDistortion(mesh, mappingOf(hair::MappingKind::Parametric, mesh));
+    const double expected = (static_cast<double>(R) + rr) / (static_cast<double>(R) - rr);
+    EXPECT_NEAR(r.areaRatioMaxOverMin / expected, 1.0, 1e-3) << "R " << R << ", r " << rr;
+    ASSERT_TRUE(torus->analyticAreaRatio().has_value());
+    EXPECT_NEAR(*torus->analyticAreaRatio(), expected, 1e-12);
+    // The report carries the surface and its dimensions beside the measured ratio.
+    const std::string json = hair::distortionToJson(r, "torus", "parametric", torus.get());
+    std::ostringstream dims;
+    dims << R"("major_radius": )" << R << R"(, "minor_radius": )" << rr;
+    EXPECT_NE(json.find(dims.str()), std::string::npos) << json;
+    EXPECT_NE(json.find("\"analytic_area_ratio_max_over_min\": "), std::string::npos) << json;
+  }
 }
 
 TEST(Distortion, TorusOwnParametersAreaRatioIsExact)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -196,4 +197,84 @@ TEST(ParametricSurface, FactoryKnowsTheFourNamesAndListsThemOnError)
       EXPECT_NE(what.find(name), std::string::npos) << what;
     }
   }
+}
+
+TEST(ParametricSurface, DimensionsShapeTheSurface)
+{
+  // Each shape by name with its dimensions: its bounds are those dimensions.
+  glm::vec3 lo(0.0f);
+  glm::vec3 hi(0.0f);
+  hair::ParametricParameters sphere;
+  sphere.radius = 2.5f;
+  hair::makeParametricSurface("sphere", sphere)->bounds(lo, hi);
+  EXPECT_EQ(hi, glm::vec3(2.5f));
+  hair::ParametricParameters ellipsoid;
+  ellipsoid.radii = glm::vec3(1.0f, 2.0f, 3.0f);
+  hair::makeParametricSurface("ellipsoid", ellipsoid)->bounds(lo, hi);
+  EXPECT_EQ(hi, glm::vec3(1.0f, 2.0f, 3.0f));
+  hair::ParametricParameters cylinder;
+  cylinder.radius = 4.0f;
+  cylinder.height = 10.0f;
+  hair::makeParametricSurface("cylinder", cylinder)->bounds(lo, hi);
+  EXPECT_EQ(hi, glm::vec3(4.0f, 5.0f, 4.0f));
+  hair::ParametricParameters torus;
+  torus.majorRadius = 4.0f;
+  torus.minorRadius = 3.0f;
+  const auto t = hair::makeParametricSurface("torus", torus);
+  t->bounds(lo, hi);
+  EXPECT_EQ(hi, glm::vec3(7.0f, 3.0f, 7.0f));
+  // Only the dimension given changes; the other keeps its default (R = 8).
+  hair::ParametricParameters thin;
+  thin.minorRadius = 1.0f;
+  EXPECT_EQ(hair::makeParametricSurface("torus", thin)->parameters().majorRadius, 8.0f);
+  EXPECT_EQ(hair::describeParametricSurface(*t), "torus (major_radius 4, minor_radius 3)");
+  EXPECT_EQ(hair::parametricSurfaceJson(*t),
+    R"({"kind": "torus", "major_radius": 4, "minor_radius": 3})");
+  EXPECT_EQ(hair::parametricSurfaceJson(*hair::makeParametricSurface("ellipsoid", ellipsoid)),
+    R"({"kind": "ellipsoid", "radii": [1, 2, 3]})");
+  // The command line's dimensions over a style's.
+  hair::ParametricParameters over;
+  over.majorRadius = 12.0f;
+  const hair::ParametricParameters merged = torus.overriddenBy(over);
+  EXPECT_EQ(merged.majorRadius, 12.0f);
+  EXPECT_EQ(merged.minorRadius, 3.0f);
+}
+
+TEST(ParametricSurface, BadDimensionsAreRefusedByName)
+{
+  const auto refused = [](const std::string& name,
+                         const hair::ParametricParameters& p,
+                         const std::string& expected)
+  {
+    try
+    {
+      hair::makeParametricSurface(name, p);
+      ADD_FAILURE() << name << ": no error, expected one naming " << expected;
+    }
+    catch (const hair::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  hair::ParametricParameters crossing;
+  crossing.majorRadius = 3.0f;
+  crossing.minorRadius = 4.0f;
+  refused("torus", crossing, "minor_radius 4 must be below major_radius 3");
+  crossing.minorRadius = 3.0f; // R = r: the tube touches the axis
+  refused("torus", crossing, "must be below major_radius");
+  hair::ParametricParameters negative;
+  negative.radius = -1.0f;
+  refused("sphere", negative, "radius -1");
+  hair::ParametricParameters flat;
+  flat.radii = glm::vec3(1.0f, 0.0f, 1.0f);
+  refused("ellipsoid", flat, "radii[1]");
+  hair::ParametricParameters infinite;
+  infinite.height = std::numeric_limits<float>::infinity();
+  refused("cylinder", infinite, "height");
+  hair::ParametricParameters alien;
+  alien.height = 2.0f;
+  refused("torus", alien, "torus has no height");
+  hair::ParametricParameters torusLike;
+  torusLike.majorRadius = 8.0f;
+  refused("sphere", torusLike, "sphere has no major_radius");
 }
