@@ -226,6 +226,33 @@ expect_exit(distortion_missing_mapping 2 "--mapping" distortion --surface torus)
 expect_exit(distortion_bad_metric 2 "--metric" distortion --surface torus --mapping parametric --heatmap ${TMP}/x.png --metric colour)
 expect_exit(distortion_unwritable_report 1 "no_such_dir" distortion --surface torus --mapping parametric
   --report ${TMP}/no_such_dir/report.json --quiet)
+# Parametric surfaces with dimensions (issue 16): tori of three aspect ratios, and bad dimensions.
+add_test(NAME cli.distortion_torus_ratios
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DDIR=${TMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTorusRatios.cmake)
+set_tests_properties(cli.distortion_torus_ratios PROPERTIES LABELS cli)
+expect_exit(distortion_dimension_of_another_kind 2 "--surface torus has no --height.*--major-radius"
+  distortion --surface torus --height 3 --mapping parametric)
+expect_exit(distortion_dimension_without_surface 2 "need --surface" distortion --mesh ${HEAD}
+  --radius 3 --mapping cylindrical)
+expect_exit(grow_torus_tube_crosses_axis 1 "minor_radius 4 must be below major_radius 3"
+  grow --surface torus --major-radius 3 --minor-radius 4 --style ${DEFAULT_STYLE})
+expect_exit(grow_bad_radii 2 "--radii.*three" grow --surface ellipsoid --radii 1,2 --style ${DEFAULT_STYLE})
+expect_exit(grow_negative_radius 2 "--radius" grow --surface sphere --radius -1 --style ${DEFAULT_STYLE})
+expect_exit(grow_dimension_without_surface 2 "--major-radius.*--surface NAME"
+  grow --mesh ${HEAD} --major-radius 3 --style ${DEFAULT_STYLE})
+# A style's "surface" gives the torus its dimensions; the command line's override them.
+file(WRITE ${TMP}/thin_torus_style.json
+  "{ \"follicle_style\": 1, \"surface\": { \"kind\": \"torus\", \"major_radius\": 4, \"minor_radius\": 3 } }")
+expect_exit(grow_style_surface 0 "prepared parametric torus \\(major_radius 4, minor_radius 3\\)"
+  grow --surface torus --style ${TMP}/thin_torus_style.json)
+expect_exit(grow_style_surface_overridden 0 "prepared parametric torus \\(major_radius 4, minor_radius 1\\)"
+  grow --surface torus --minor-radius 1 --style ${TMP}/thin_torus_style.json)
+expect_exit(grow_style_surface_other_kind 0 "prepared parametric sphere \\(radius 8\\)"
+  grow --surface sphere --style ${TMP}/thin_torus_style.json)
+expect_exit(grow_style_bad_surface 1 "surface\\.minor_radius: 9 must be below major_radius 4"
+  grow --surface torus --style ${TMP}/bad_torus_style.json)
+file(WRITE ${TMP}/bad_torus_style.json
+  "{ \"follicle_style\": 1, \"surface\": { \"kind\": \"torus\", \"major_radius\": 4, \"minor_radius\": 9 } }")
 follicle_add_image_test(NAME cli_distortion_heatmap_torus
   COMMAND follicle-cli distortion --surface torus --mapping cylindrical --heatmap @OUTPUT@ --size 400x300
     --metric area --view top --quiet
