@@ -810,6 +810,27 @@ int main(int argc, char** argv)
         }
       }
       save(even, "bunny-atlas-fur");
+
+      // doc/DISTORTION.md's per-area row (follicle-cli distortion --compare, uniformFurDensity):
+      // density 1 everywhere under cylindrical mapping, per_area, 100,000 strands over the
+      // prepared bunny's area, short fur of 3 segments, every other parameter the empty style's.
+      // Its max_density (about 1.6 million per square unit) is why the density has no ceiling.
+      hair::Style uniform = hair::makeEmptyStyle(256);
+      uniform.name = "Uniform fur per unit area on the Stanford bunny (doc/DISTORTION.md)";
+      for (int y = 0; y < 256; ++y)
+      {
+        for (int x = 0; x < 256; ++x)
+        {
+          uniform.placement.image.at(x, y, 0) = 1.0f;
+          uniform.placement.image.at(x, y, 1) = 1.0f;
+        }
+      }
+      uniform.mapping.kind = hair::MappingKind::Cylindrical;
+      uniform.growth.maxLength = 0.01f;
+      uniform.growth.segments = 3;
+      uniform.growth.densityMode = hair::DensityMode::PerArea;
+      uniform.growth.maxDensity = static_cast<float>(100000.0 / hair::surfaceArea(bunny));
+      save(uniform, "bunny-per-area");
     }
   }
   catch (const hair::Error& e)

@@ -226,6 +226,13 @@ expect_exit(distortion_missing_mapping 2 "--mapping" distortion --surface torus)
 expect_exit(distortion_bad_metric 2 "--metric" distortion --surface torus --mapping parametric --heatmap ${TMP}/x.png --metric colour)
 expect_exit(distortion_unwritable_report 1 "no_such_dir" distortion --surface torus --mapping parametric
   --report ${TMP}/no_such_dir/report.json --quiet)
+# doc/DISTORTION.md's per-area density row from a checked-in style (issue 16: no density ceiling).
+add_test(NAME cli.distortion_doc_per_area_row
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${BUNNY} -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/bunny-per-area/style.json
+    -DDOC=${PROJECT_SOURCE_DIR}/doc/DISTORTION.md -DOUT=${TMP}/bunny_per_area_stats.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckDensityRow.cmake)
+set_tests_properties(cli.distortion_doc_per_area_row PROPERTIES LABELS cli)
+
 # Parametric surfaces with dimensions (issue 16): tori of three aspect ratios, and bad dimensions.
 add_test(NAME cli.distortion_torus_ratios
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DDIR=${TMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTorusRatios.cmake)

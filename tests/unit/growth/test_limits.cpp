@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -230,4 +231,65 @@ TEST(Reproducibility, StrandsAreBitIdenticalAcrossThreadsAndSaveLoadCycles)
     const hair::Groom again = hair::HairGrower(sphere, current).grow(cycle + 1);
     EXPECT_TRUE(reference.identical(again)) << "after save/load cycle " << cycle;
   }
+}
+
+TEST(DensityLimits, AHeadInMetresGrowsAHundredThousandStrandsPerArea)
+{
+  // The default head scaled to metres (0.25 m tall; with its neck about 0.11 m²): 100,000 hairs
+  // in per_area mode ask for about 880,000 per square metre, which a ceiling in strands per unit
+  // area (10,000 once) refused. The style goes through its file, where that ceiling was.
+  const fs::path file = fs::path(FOLLICLE_MESH_DIR) / "head.off";
+  if (!fs::exists(file))
+  {
+    GTEST_SKIP() << "no " << file << " (install libcgal-demo)";
+  }
+  hair::PolygonSoup soup = hair::readOff(file);
+  float low = soup.positions.front().y;
+  float high = low;
+  for (const glm::vec3& p : soup.positions)
+  {
+    low = std::min(low, p.y);
+    high = std::max(high, p.y);
+  }
+  const float metres = 0.25f / (high - low);
+  for (glm::vec3& p : soup.positions)
+  {
+    p *= metres;
+  }
+  const hair::TriangleMesh head = hair::prepareMesh(soup);
+  const double area = hair::surfaceArea(head);
+  EXPECT_GT(area, 0.02);
+  EXPECT_LT(area, 0.2);
+
+  hair::Style style = hair::makeEmptyStyle(256);
+  for (int y = 0; y < 256; ++y)
+  {
+    for (int x = 0; x < 256; ++x)
+    {
+      style.placement.image.at(x, y, 0) = 1.0f;
+      style.placement.image.at(x, y, 1) = 1.0f;
+    }
+  }
+  style.mapping.kind = hair::MappingKind::Cylindrical;
+  style.growth.densityMode = hair::DensityMode::PerArea;
+  style.growth.maxDensity = static_cast<float>(100000.0 / area);
+  style.growth.maxLength = 0.005f; // 5 mm
+  style.growth.segments = 3;
+  EXPECT_GT(style.growth.maxDensity, 1.0e5f);
+  const follicle::test::TemporaryFolder folder("metres");
+  hair::saveStyle(style, folder.path() / "style.json");
+  hair::Style loaded = hair::loadStyle(folder.path() / "style.json");
+  EXPECT_EQ(loaded.growth.maxDensity, style.growth.maxDensity);
+
+  const hair::HairGrower grower(head, loaded);
+  const hair::GrowthBudgetResult budget = hair::checkGrowthBudget(grower,
+    loaded,
+    "style.json",
+    false,
+    false,
+    std::uint64_t{ 4 } << 30,
+    static_cast<double>(hair::kMaxStrandsPerStyle));
+  EXPECT_FALSE(budget.capped);
+  const hair::Groom groom = grower.grow();
+  EXPECT_NEAR(static_cast<double>(groom.strandCount()), 100000.0, 2000.0) << "area " << area;
 }
