@@ -31,6 +31,9 @@ namespace
 /// then refused with the format's own message (checkStyleParameters), rather than clamped
 /// silently.
 constexpr double kLarge = 1e6;
+/// growth.max_density has no ceiling of its own (per unit area it depends on the model's units:
+/// a head in metres asks for about 10^6): the strand cap and the memory estimate bound the work.
+constexpr double kLargeDensity = 1e12;
 
 /**
  * Keeps the wheel for scrolling the panel: a field takes wheel steps only once it has the focus
@@ -359,7 +362,7 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     tr("Max density"),
     "growth.max_density",
     -kLarge,
-    kLarge,
+    kLargeDensity,
     2,
     [](const StyleParameters& p) { return static_cast<double>(p.growth.maxDensity); },
     [](StyleParameters& p, double v) { p.growth.maxDensity = toFloat(v); });
