@@ -24,6 +24,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace follicle
 {
@@ -31,7 +33,37 @@ namespace
 {
 constexpr int kTableSize = 256;
 
+/// 3 significant digits: a legend's bound.
+std::string shortNumber(double v)
+{
+  std::ostringstream out;
+  out << std::setprecision(3) << v;
+  return out.str();
+}
 } // namespace
+
+std::string heatMapLegendTitle(const std::vector<float>& values, const HeatMapScale& scale)
+{
+  const double lo = scale.range[0];
+  const double hi = scale.range[1] > lo ? scale.range[1] : lo + 1.0; // as the lookup table
+  // NaN is neither below nor above (it is drawn grey); infinities are clamped.
+  const bool below =
+    std::any_of(values.begin(), values.end(), [lo](float v) { return v < lo; });
+  const bool above =
+    std::any_of(values.begin(), values.end(), [hi](float v) { return v > hi; });
+  if (!below && !above)
+  {
+    return scale.title;
+  }
+  // The note names the upper end of a sequential scale ("p95") or both ends of a diverging one
+  // ("±p95"): values below a sequential scale's start are said with the numbers.
+  const bool noteCovers =
+    !scale.clampNote.empty() && (!below || scale.clampNote.rfind("±", 0) == 0);
+  const std::string note = noteCovers
+    ? "clamped at " + scale.clampNote
+    : "values beyond [" + shortNumber(lo) + ", " + shortNumber(hi) + "] clamped";
+  return scale.title.empty() ? note : scale.title + "\n" + note;
+}
 
 std::vector<float> heatMapValues(const hair::DistortionReport& report, HeatMapMetric metric)
 {
@@ -61,27 +93,32 @@ HeatMapScale heatMapScale(const hair::DistortionReport& report, HeatMapMetric me
 {
   HeatMapScale scale;
   const auto upper = [](double p95) { return std::isfinite(p95) ? std::max(p95, 1.1) : 2.0; };
+  const auto note = [](double p95) { return std::isfinite(p95) && p95 >= 1.1 ? "p95" : ""; };
   switch (metric)
   {
     case HeatMapMetric::AreaLog2:
     {
-      const double m =
-        std::isfinite(report.areaLog2Abs.p95) ? std::max(report.areaLog2Abs.p95, 0.1) : 1.0;
+      const double p95 = report.areaLog2Abs.p95;
+      const double m = std::isfinite(p95) ? std::max(p95, 0.1) : 1.0;
       scale.range = { -m, m };
+      scale.clampNote = std::isfinite(p95) && p95 >= 0.1 ? "±p95" : "";
       scale.diverging = true;
       scale.title = "log2 area\n(texture/surface)";
       break;
     }
     case HeatMapMetric::StretchL2:
       scale.range = { 1.0, upper(report.stretchL2Summary.p95) };
+      scale.clampNote = note(report.stretchL2Summary.p95);
       scale.title = "L2 stretch";
       break;
     case HeatMapMetric::StretchLinf:
       scale.range = { 1.0, upper(report.stretchLinfSummary.p95) };
+      scale.clampNote = note(report.stretchLinfSummary.p95);
       scale.title = "Linf stretch";
       break;
     case HeatMapMetric::Angle:
       scale.range = { 1.0, upper(report.angleSummary.p95) };
+      scale.clampNote = note(report.angleSummary.p95);
       scale.title = "angle distortion\n(s1/s2)";
       break;
     case HeatMapMetric::Folds:
@@ -167,7 +204,7 @@ HeatMapScene makeHeatMapScene(const hair::TriangleMesh& mesh,
 
   scene.legend = vtkSmartPointer<vtkScalarBarActor>::New();
   scene.legend->SetLookupTable(table);
-  scene.legend->SetTitle(scale.title.c_str());
+  scene.legend->SetTitle(heatMapLegendTitle(faceValues, scale).c_str());
   scene.legend->SetNumberOfLabels(5);
   scene.legend->SetPosition(0.8, 0.1);
   scene.legend->SetWidth(0.14);

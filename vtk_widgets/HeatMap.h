@@ -46,13 +46,24 @@ struct HeatMapScale
   std::array<double, 2> range{ 0.0, 1.0 };
   bool diverging = false;
   std::string title;
+  /// How the range was chosen, for the legend when values lie outside it ("±p95": "clamped at
+  /// ±p95"); empty: the legend says "values beyond [a, b] clamped".
+  std::string clampNote;
 };
+
+/**
+ * The legend's title for @p values on @p scale: scale.title, with a last line saying that
+ * values are clamped when any (not NaN) lies outside scale.range, and only then.
+ */
+VTKHAIRWIDGETS_EXPORT std::string heatMapLegendTitle(const std::vector<float>& values,
+  const HeatMapScale& scale);
 
 /// The per-face values of @p metric in @p report (shape #F; NaN for degenerate faces).
 VTKHAIRWIDGETS_EXPORT std::vector<float> heatMapValues(const hair::DistortionReport& report,
   HeatMapMetric metric);
 
-/// The scale that suits @p metric for @p report: ranges from its 95th percentiles.
+/// The scale that suits @p metric for @p report: ranges from its 95th percentiles (the values
+/// beyond them shown in the end colours, which the legend then says).
 VTKHAIRWIDGETS_EXPORT HeatMapScale heatMapScale(const hair::DistortionReport& report,
   HeatMapMetric metric);
 

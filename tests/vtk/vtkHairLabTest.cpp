@@ -30,9 +30,11 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -121,6 +123,58 @@ TEST(VtkHeatMap, SceneCarriesOneValuePerFaceAndALegend)
   EXPECT_GT(
     std::count(folds.begin(), folds.end(), 2.0f) + std::count(folds.begin(), folds.end(), 3.0f), 0);
   EXPECT_THROW(follicle::makeHeatMapScene(mesh, std::vector<float>(3), scale), hair::Error);
+}
+
+TEST(VtkHeatMap, LegendSaysWhenValuesAreClampedAndOnlyThen)
+{
+  // The cylindrical torus clamps at its p95: the faces beyond it are drawn in the end colours,
+  // and the legend's title says so.
+  hair::TriangleMesh mesh;
+  const hair::DistortionReport report = torusCylindrical(mesh);
+  const follicle::HeatMapScale scale =
+    follicle::heatMapScale(report, follicle::HeatMapMetric::AreaLog2);
+  const std::vector<float> values =
+    follicle::heatMapValues(report, follicle::HeatMapMetric::AreaLog2);
+  const auto beyond = std::count_if(values.begin(),
+    values.end(),
+    [&](float v) { return std::abs(v) > scale.range[1]; });
+  ASSERT_GT(beyond, 0);
+  const follicle::HeatMapScene clamped = follicle::makeHeatMapScene(mesh, values, scale);
+  const std::string title = clamped.legend->GetTitle();
+  EXPECT_EQ(title, scale.title + "\nclamped at ±p95");
+
+  // Every value within the range: the title is the scale's, with no note.
+  std::vector<float> inside = values;
+  for (float& v : inside)
+  {
+    v = std::clamp(v, static_cast<float>(scale.range[0]), static_cast<float>(scale.range[1]));
+  }
+  inside.front() = std::numeric_limits<float>::quiet_NaN(); // grey, not clamped
+  const follicle::HeatMapScene exact = follicle::makeHeatMapScene(mesh, inside, scale);
+  EXPECT_EQ(std::string(exact.legend->GetTitle()), scale.title);
+
+  // A range chosen by hand says its numbers, on either side.
+  follicle::HeatMapScale fixed;
+  fixed.range = { -1.0, 1.0 };
+  fixed.title = "log2 density";
+  std::vector<float> density(mesh.faces.size(), 0.5f);
+  EXPECT_EQ(follicle::heatMapLegendTitle(density, fixed), "log2 density");
+  density.back() = -3.0f;
+  EXPECT_EQ(follicle::heatMapLegendTitle(density, fixed),
+    "log2 density\nvalues beyond [-1, 1] clamped");
+  density.back() = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(follicle::heatMapLegendTitle(density, fixed),
+    "log2 density\nvalues beyond [-1, 1] clamped");
+  // A sequential p95 scale with a value below its start: the numbers, not "p95".
+  follicle::HeatMapScale stretch = follicle::heatMapScale(report, follicle::HeatMapMetric::StretchL2);
+  ASSERT_EQ(stretch.clampNote, "p95");
+  std::vector<float> low(mesh.faces.size(), 1.05f);
+  EXPECT_EQ(follicle::heatMapLegendTitle(low, stretch), stretch.title);
+  low.back() = 100.0f;
+  EXPECT_EQ(follicle::heatMapLegendTitle(low, stretch), stretch.title + "\nclamped at p95");
+  low.front() = 0.5f;
+  EXPECT_NE(follicle::heatMapLegendTitle(low, stretch).find("values beyond [1, "),
+    std::string::npos);
 }
 
 TEST(VtkHeatMap, RendersTheScaleOnTheSurface)

@@ -604,7 +604,9 @@ void readSurface(const Reader& r, const Value& doc, std::optional<StyleSurface>&
       {
         list += (list.empty() ? "" : ", ") + f;
       }
-      r.fail(Reader::join(w, field), "a " + *kind + " has no " + field + " (its fields: " + list + ")");
+      const char* article = kind->front() == 'e' ? "an " : "a ";
+      r.fail(Reader::join(w, field),
+        article + *kind + " has no " + field + " (its fields: " + list + ")");
     }
   }
   const auto positive = [&](const char* field, std::optional<float>& out)
