@@ -5,6 +5,9 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <cmath>
+#include <numbers>
+
 namespace follicle
 {
 ViewDirection viewDirection(const std::string& view)
@@ -29,7 +32,17 @@ ViewDirection viewDirection(const std::string& view)
   {
     return { { 0, 1, 0 }, { -1, 0, 0 } };
   }
-  throw hair::Error("unknown view '" + view + "' (expected front, back, left, right or top)");
+  if (view == "oblique")
+  {
+    // As hair::viewDirection("oblique") (hair/render/Camera.h, which this module does not
+    // link): from the front (−X) and kObliqueElevationDegrees (35°) above.
+    const double elevation = 35.0 * std::numbers::pi / 180.0;
+    const double c = std::cos(elevation);
+    const double s = std::sin(elevation);
+    return { { -c, s, 0 }, { s, c, 0 } };
+  }
+  throw hair::Error(
+    "unknown view '" + view + "' (expected front, back, left, right, top or oblique)");
 }
 
 void frameBounds(vtkRenderer* renderer,

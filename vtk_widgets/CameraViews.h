@@ -9,8 +9,10 @@
  * - "back":  on the +X side looking along −X;
  * - "left":  on the +Z side looking along −Z, at the subject's left side;
  * - "right": on the −Z side looking along +Z, at the subject's right side;
- * - "top":   above (+Y) looking down −Y, with the face (−X) at the top of the image.
- * Y is up in every view but "top".
+ * - "top":   above (+Y) looking down −Y, with the face (−X) at the top of the image;
+ * - "oblique": from the front and 35° above, looking down at the model (the torus's and the
+ *   cylinder's default view: their ring or opening shows).
+ * Y is up in every view but "top" (in "oblique", Y tilted towards the camera's forward).
  */
 #include "vtkHairWidgetsModule.h" // for export macro
 
@@ -29,7 +31,8 @@ struct ViewDirection
 };
 
 /// The view called @p view.
-/// @throws hair::Error "unknown view '<view>' (expected front, back, left, right or top)".
+/// @throws hair::Error "unknown view '<view>' (expected front, back, left, right, top or
+/// oblique)".
 VTKHAIRWIDGETS_EXPORT ViewDirection viewDirection(const std::string& view);
 
 /**

@@ -64,7 +64,11 @@ CLI::Option* addSeedOption(CLI::App& app, std::optional<std::uint64_t>& seed)
 
 CLI::Option* addViewOption(CLI::App& app, std::string& view)
 {
-  return app.add_option("--view", view, "camera view (default front)")
-    ->check(CLI::IsMember({ "front", "back", "left", "right", "top" }));
+  return app
+    .add_option("--view",
+      view,
+      "camera view: front, back, left, right, top or oblique (35° above the front); default "
+      "front, oblique for --surface torus and cylinder")
+    ->check(CLI::IsMember({ "front", "back", "left", "right", "top", "oblique" }));
 }
 } // namespace follicle::cli

@@ -44,7 +44,7 @@ struct DistortionArguments
   std::optional<std::string> heatmap;
   std::string metric = "area";
   ImageSize size;
-  std::string view = "front";
+  std::string view; ///< empty: the surface's default view
   std::optional<std::string> saveMesh;
   bool compare = false;
   std::optional<std::string> meshDir;
@@ -488,7 +488,6 @@ int runDistortion(const DistortionArguments& a)
   heatOptions.metric = *parseMetric(a.metric);
   heatOptions.width = a.size.width;
   heatOptions.height = a.size.height;
-  heatOptions.view = a.view;
 
   if (!a.surface && !a.dimensions.setNames().empty())
   {
@@ -497,6 +496,9 @@ int runDistortion(const DistortionArguments& a)
   }
   const Subject subject =
     a.mesh ? loadMesh(*a.mesh, quiet) : loadParametric(*a.surface, a.dimensions);
+  heatOptions.view = !a.view.empty() ? a.view
+    : subject.surface                ? subject.surface->defaultView()
+                                     : std::string("front");
   const Mapped mapped = applyMapping(subject, mappingName);
   if (!quiet && !mapped.note.empty())
   {

@@ -81,7 +81,11 @@ void pathTraceToPng(const hair::HairGrower& grower,
   const std::function<void(const std::string&)>& progress)
 {
   const hair::AppearanceParameters& style = grower.style().appearance;
-  const RenderOptions view = renderOptionsFor(a, style);
+  RenderOptions view = renderOptionsFor(a, style);
+  if (view.view.empty())
+  {
+    view.view = defaultViewOf(grower);
+  }
   if (view.showVolume)
   {
     progress("the path tracer does not draw the bounding volume (--show-volume)");
@@ -221,6 +225,12 @@ void addRenderOptions(CLI::App& app, RenderArguments& r)
     ->check(CLI::Range(std::uint64_t{ 0 }, std::uint64_t{ 2147483647 }));
 }
 
+std::string defaultViewOf(const hair::HairGrower& grower)
+{
+  const hair::ParametricSurface* surface = grower.parametricSurface();
+  return surface != nullptr ? surface->defaultView() : std::string("front");
+}
+
 RenderOptions renderOptionsFor(const RenderArguments& r,
   const hair::AppearanceParameters& appearance)
 {
@@ -261,7 +271,11 @@ void renderGroom(const hair::HairGrower& grower,
     pathTraceToPng(grower, groom, arguments, threads, pngPath, progress);
     return;
   }
-  const RenderOptions options = renderOptionsFor(arguments, grower.style().appearance);
+  RenderOptions options = renderOptionsFor(arguments, grower.style().appearance);
+  if (options.view.empty())
+  {
+    options.view = defaultViewOf(grower);
+  }
   RenderExtras extras;
   extras.volume = grower.volume();
   if (options.showVolume && !extras.volume)

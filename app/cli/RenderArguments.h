@@ -34,7 +34,7 @@ enum class Renderer
 struct RenderArguments
 {
   ImageSize size;
-  std::string view = "front";
+  std::string view; ///< empty: the surface's default view (defaultViewOf)
   double zoom = 1.0;
   double lineWidth = 1.0;
   std::optional<double> worldWidth;
@@ -53,6 +53,10 @@ struct RenderArguments
 
 /// Registers the render options (size, view, shading, lights, renderer, samples ...) on @p app.
 void addRenderOptions(CLI::App& app, RenderArguments& arguments);
+
+/// The view a render of @p grower's surface takes when none is given: a parametric surface's
+/// defaultView(), "front" for a mesh.
+std::string defaultViewOf(const hair::HairGrower& grower);
 
 /// VTK's render options from the command line; the style's appearance gives the defaults.
 RenderOptions renderOptionsFor(const RenderArguments& arguments,

@@ -1,3 +1,4 @@
+#include "CameraViews.h"
 #include "GroomRendering.h"
 #include "TestScenes.h"
 
@@ -9,6 +10,8 @@
 #include <vtkPNGReader.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 
 // These tests render: run them under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" (see
@@ -107,7 +110,7 @@ TEST(VtkHairRenderer, EveryViewSeesTheSphere)
 {
   const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 12, 24);
   const hair::Groom groom;
-  for (const char* view : { "front", "back", "left", "right", "top" })
+  for (const char* view : { "front", "back", "left", "right", "top", "oblique" })
   {
     follicle::RenderOptions options;
     options.width = 64;
@@ -124,6 +127,23 @@ TEST(VtkHairRenderer, EveryViewSeesTheSphere)
     image = follicle::renderToImage(sphere, groom, options);
     EXPECT_TRUE(near(pixel(image, 2, 32), glm::ivec3(255, 255, 255))) << view;
   }
+}
+
+TEST(VtkHairRenderer, NamedViewsAreLibhairs)
+{
+  // CameraViews repeats hair/render/Camera.h's views for VTK (this module does not link the
+  // path tracer's library); both must give the same camera. The numbers: libhair's oblique
+  // view is (-cos 35°, sin 35°, 0) with up (sin 35°, cos 35°, 0).
+  const double e = 35.0 * 3.14159265358979 / 180.0;
+  const follicle::ViewDirection oblique = follicle::viewDirection("oblique");
+  EXPECT_NEAR(oblique.towardsCamera[0], -std::cos(e), 1e-12);
+  EXPECT_NEAR(oblique.towardsCamera[1], std::sin(e), 1e-12);
+  EXPECT_NEAR(oblique.towardsCamera[2], 0.0, 1e-12);
+  EXPECT_NEAR(oblique.up[0], std::sin(e), 1e-12);
+  EXPECT_NEAR(oblique.up[1], std::cos(e), 1e-12);
+  const follicle::ViewDirection top = follicle::viewDirection("top");
+  EXPECT_EQ(top.towardsCamera, (std::array<double, 3>{ 0, 1, 0 }));
+  EXPECT_THROW(follicle::viewDirection("sideways"), hair::Error);
 }
 
 TEST(VtkHairRenderer, EmptySceneIsBackground)

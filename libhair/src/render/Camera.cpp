@@ -32,7 +32,14 @@ ViewDirection viewDirection(const std::string& name)
   {
     return { { 0, 1, 0 }, { -1, 0, 0 } };
   }
-  throw Error("unknown view '" + name + "' (expected front, back, left, right or top)");
+  if (name == "oblique")
+  {
+    // From the front (−X) and 35° above: a ring or a tube shows its opening.
+    const float c = std::cos(kObliqueElevationDegrees * std::numbers::pi_v<float> / 180.0f);
+    const float s = std::sin(kObliqueElevationDegrees * std::numbers::pi_v<float> / 180.0f);
+    return { { -c, s, 0 }, { s, c, 0 } };
+  }
+  throw Error("unknown view '" + name + "' (expected front, back, left, right, top or oblique)");
 }
 
 PinholeCamera frameBox(const glm::vec3& boxMin,

@@ -5,6 +5,7 @@
 #include "hair/render/Camera.h"
 #include "hair/render/HairBsdf.h"
 #include "hair/render/PathTracer.h"
+#include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
 #include <glm/geometric.hpp>
@@ -12,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace
 {
@@ -259,5 +261,33 @@ TEST(Camera, FramesTheBoxAsVtkDoes)
   EXPECT_FLOAT_EQ(camera.viewAngleDegrees, 15.0f);
   EXPECT_EQ(camera.up, glm::vec3(0, 1, 0));
   EXPECT_THROW(hair::viewDirection("sideways"), hair::Error);
+}
+
+TEST(Camera, EachParametricSurfaceHasADefaultViewThatShowsItsShape)
+{
+  // "oblique": from the front, 35° above, with an up orthogonal to the view.
+  const hair::ViewDirection oblique = hair::viewDirection("oblique");
+  EXPECT_NEAR(glm::length(oblique.towardsCamera), 1.0f, 1e-6f);
+  EXPECT_NEAR(glm::dot(oblique.towardsCamera, oblique.up), 0.0f, 1e-6f);
+  EXPECT_LT(oblique.towardsCamera.x, 0.0f); // the front side
+  EXPECT_NEAR(std::asin(oblique.towardsCamera.y) * 180.0f / 3.14159265f, 35.0f, 1e-4f);
+  EXPECT_GT(oblique.up.y, 0.0f);
+  for (const char* name : { "sphere", "ellipsoid", "cylinder", "torus" })
+  {
+    const auto surface = hair::makeParametricSurface(name);
+    const hair::ViewDirection view = hair::viewDirection(surface->defaultView());
+    // The torus's and the cylinder's axis is Y: seen from a direction at least 30° off their
+    // equatorial plane, the ring is no longer a band, the tube no longer a rectangle.
+    const float elevation = std::asin(std::abs(view.towardsCamera.y)) * 180.0f / 3.14159265f;
+    if (std::string(name) == "torus" || std::string(name) == "cylinder")
+    {
+      EXPECT_GE(elevation, 30.0f) << name;
+      EXPECT_LE(elevation, 60.0f) << name << ": seen from above, its side does not show";
+    }
+    else
+    {
+      EXPECT_EQ(surface->defaultView(), "front") << name;
+    }
+  }
 }
 } // namespace

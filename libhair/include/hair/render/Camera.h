@@ -9,8 +9,11 @@
  * - "back":  on the +X side looking along −X;
  * - "left":  on the +Z side looking along −Z, at the subject's left side;
  * - "right": on the −Z side looking along +Z, at the subject's right side;
- * - "top":   above (+Y) looking down −Y, with the face (−X) at the top of the image.
- * Y is up in every view but "top".
+ * - "top":   above (+Y) looking down −Y, with the face (−X) at the top of the image;
+ * - "oblique": from the front and kObliqueElevationDegrees (35°) above, looking down at the
+ *   model (the torus's and the cylinder's default view: their ring or opening shows).
+ * Y is up in every view but "top" (in "oblique", Y tilted towards the camera's forward).
+ * vtk_widgets/CameraViews.h holds the same views for VTK: keep the two the same.
  */
 #include <glm/vec3.hpp>
 
@@ -24,6 +27,9 @@ struct ViewDirection
   glm::vec3 towardsCamera{ -1.0f, 0.0f, 0.0f }; ///< unit, from the focal point to the camera
   glm::vec3 up{ 0.0f, 1.0f, 0.0f };
 };
+
+/// How far above the horizon the "oblique" view looks from, in degrees.
+inline constexpr float kObliqueElevationDegrees = 35.0f;
 
 /// The view called @p name. @throws hair::Error for any other name.
 ViewDirection viewDirection(const std::string& name);

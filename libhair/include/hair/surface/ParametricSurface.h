@@ -95,6 +95,10 @@ public:
   virtual bool contains(const glm::vec3& p) const { return signedDistance(p).distance < 0.0f; }
   /// Corners of an axis-aligned box holding the surface.
   virtual void bounds(glm::vec3& lo, glm::vec3& hi) const = 0;
+  /// The named view (hair/render/Camera.h) that shows this shape best, for renders given no
+  /// view: "front" for the sphere and the ellipsoid, "oblique" for the cylinder and the torus
+  /// (seen from the front, a torus is edge-on and a cylinder a flat rectangle).
+  virtual std::string defaultView() const { return "front"; }
   virtual bool wrapsU() const { return true; }
   virtual bool wrapsV() const { return false; }
 
@@ -156,6 +160,7 @@ public:
   }
   std::string name() const override { return "cylinder"; }
   ParametricParameters parameters() const override;
+  std::string defaultView() const override { return "oblique"; }
   std::optional<double> analyticAreaRatio() const override { return 1.0; }
   SurfacePoint evaluate(float u, float v) const override;
   SignedDistanceSample signedDistance(const glm::vec3& p) const override;
@@ -177,6 +182,7 @@ public:
   }
   std::string name() const override { return "torus"; }
   ParametricParameters parameters() const override;
+  std::string defaultView() const override { return "oblique"; }
   /// (R + r) / (R − r): the outer equator's area element over the inner one's.
   std::optional<double> analyticAreaRatio() const override;
   SurfacePoint evaluate(float u, float v) const override;
