@@ -260,6 +260,12 @@ expect_exit(grow_style_bad_surface 1 "surface\\.minor_radius: 9 must be below ma
   grow --surface torus --style ${TMP}/bad_torus_style.json)
 file(WRITE ${TMP}/bad_torus_style.json
   "{ \"follicle_style\": 1, \"surface\": { \"kind\": \"torus\", \"major_radius\": 4, \"minor_radius\": 9 } }")
+# The torus's default view (issue 16): no --view, so the surface's own ("oblique"): the ring seen
+# from above the front, not edge-on.
+follicle_add_image_test(NAME cli_torus_default_view
+  COMMAND follicle-cli render --surface torus --style ${PROJECT_SOURCE_DIR}/data/styles/torus-fur/style.json
+    --out @OUTPUT@ --size 320x320 --quiet
+  THRESHOLD 0.15 LABELS cli)
 follicle_add_image_test(NAME cli_distortion_heatmap_torus
   COMMAND follicle-cli distortion --surface torus --mapping cylindrical --heatmap @OUTPUT@ --size 400x300
     --metric area --view top --quiet
