@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -203,4 +204,49 @@ TEST(SessionLoader, SurfaceKeysRoundTrip)
     EXPECT_EQ(back.surface, r.surface);
     EXPECT_TRUE(back.style.empty());
   }
+}
+
+TEST(SessionLoader, AParametricSurfaceTakesTheStylesDimensions)
+{
+  // A style made for a thin torus: opened on "torus", the session's torus has its dimensions;
+  // opened again with a style of other dimensions, the shared surface is not reused.
+  const std::filesystem::path dir =
+    std::filesystem::temp_directory_path() / "follicle_loader_surface_dimensions";
+  std::filesystem::create_directories(dir);
+  const auto styleWith = [&dir](const std::string& name, const std::string& surface)
+  {
+    const std::filesystem::path file = dir / name;
+    std::ofstream(file) << R"({"follicle_style": 1, "surface": )" << surface << "}";
+    return file.string();
+  };
+  follicle::LoadRequest request;
+  request.surface = "torus";
+  request.style = styleWith("thin.json", R"({"kind": "torus", "major_radius": 8, "minor_radius": 1})");
+  const std::atomic<bool> cancel{ false };
+  follicle::LoadOutcome thin = follicle::loadSession(request, 1, cancel);
+  ASSERT_EQ(thin.status, follicle::LoadStatus::Loaded) << thin.error;
+  ASSERT_NE(thin.surface.parametric, nullptr);
+  EXPECT_EQ(thin.surface.parametric->parameters().minorRadius, 1.0f);
+  EXPECT_EQ(thin.surface.description, "torus (major_radius 8, minor_radius 1)");
+
+  auto shared = std::make_shared<const follicle::SessionSurface>(thin.surface.share());
+  request.sameSurface = shared;
+  request.style = styleWith("fat.json", R"({"kind": "torus", "major_radius": 4, "minor_radius": 3})");
+  const follicle::LoadOutcome fat = follicle::loadSession(request, 1, cancel);
+  ASSERT_EQ(fat.status, follicle::LoadStatus::Loaded) << fat.error;
+  EXPECT_NE(fat.surface.parametric, shared->parametric);
+  EXPECT_EQ(fat.surface.parametric->parameters().majorRadius, 4.0f);
+  // The same dimensions again: the surface is shared, not made anew.
+  request.style = styleWith("thin_again.json", R"({"kind": "torus", "minor_radius": 1})");
+  const follicle::LoadOutcome again = follicle::loadSession(request, 1, cancel);
+  ASSERT_EQ(again.status, follicle::LoadStatus::Loaded) << again.error;
+  EXPECT_EQ(again.surface.parametric, shared->parametric);
+  // A style of another kind leaves the torus its defaults.
+  request.sameSurface.reset();
+  request.style = styleWith("sphere.json", R"({"kind": "sphere", "radius": 2})");
+  const follicle::LoadOutcome other = follicle::loadSession(request, 1, cancel);
+  ASSERT_EQ(other.status, follicle::LoadStatus::Loaded) << other.error;
+  EXPECT_EQ(other.surface.parametric->parameters().majorRadius, 8.0f);
+  EXPECT_EQ(other.surface.parametric->parameters().minorRadius, 3.0f);
+  std::filesystem::remove_all(dir);
 }
