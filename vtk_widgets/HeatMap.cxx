@@ -47,10 +47,8 @@ std::string heatMapLegendTitle(const std::vector<float>& values, const HeatMapSc
   const double lo = scale.range[0];
   const double hi = scale.range[1] > lo ? scale.range[1] : lo + 1.0; // as the lookup table
   // NaN is neither below nor above (it is drawn grey); infinities are clamped.
-  const bool below =
-    std::any_of(values.begin(), values.end(), [lo](float v) { return v < lo; });
-  const bool above =
-    std::any_of(values.begin(), values.end(), [hi](float v) { return v > hi; });
+  const bool below = std::any_of(values.begin(), values.end(), [lo](float v) { return v < lo; });
+  const bool above = std::any_of(values.begin(), values.end(), [hi](float v) { return v > hi; });
   if (!below && !above)
   {
     return scale.title;

@@ -72,9 +72,7 @@ void addParametricOptions(CLI::App& app,
     ->check(CLI::IsMember({ "sphere", "ellipsoid", "cylinder", "torus" }));
   hair::ParametricParameters* d = &dimensions;
   const auto dimension = [&app](const char* name, std::optional<float>& out, const char* help)
-  {
-    app.add_option(name, out, help)->type_name("R")->check(CLI::PositiveNumber);
-  };
+  { app.add_option(name, out, help)->type_name("R")->check(CLI::PositiveNumber); };
   dimension("--radius", d->radius, "--surface sphere (default 8) or cylinder (default 7): radius");
   dimension("--height", d->height, "--surface cylinder: height along Y (default 16)");
   dimension("--major-radius",
@@ -117,8 +115,8 @@ std::unique_ptr<hair::ParametricSurface> openParametric(const std::string& name,
       {
         list += (list.empty() ? "" : ", ") + optionOf(a);
       }
-      throw UsageError{ "--surface " + name + " has no " + optionOf(field) + " (its dimensions: " +
-        list + ")" };
+      throw UsageError{ "--surface " + name + " has no " + optionOf(field) +
+        " (its dimensions: " + list + ")" };
     }
   }
   hair::ParametricParameters parameters;

@@ -221,7 +221,8 @@ TEST(SessionLoader, AParametricSurfaceTakesTheStylesDimensions)
   };
   follicle::LoadRequest request;
   request.surface = "torus";
-  request.style = styleWith("thin.json", R"({"kind": "torus", "major_radius": 8, "minor_radius": 1})");
+  request.style =
+    styleWith("thin.json", R"({"kind": "torus", "major_radius": 8, "minor_radius": 1})");
   const std::atomic<bool> cancel{ false };
   follicle::LoadOutcome thin = follicle::loadSession(request, 1, cancel);
   ASSERT_EQ(thin.status, follicle::LoadStatus::Loaded) << thin.error;
@@ -231,7 +232,8 @@ TEST(SessionLoader, AParametricSurfaceTakesTheStylesDimensions)
 
   auto shared = std::make_shared<const follicle::SessionSurface>(thin.surface.share());
   request.sameSurface = shared;
-  request.style = styleWith("fat.json", R"({"kind": "torus", "major_radius": 4, "minor_radius": 3})");
+  request.style =
+    styleWith("fat.json", R"({"kind": "torus", "major_radius": 4, "minor_radius": 3})");
   const follicle::LoadOutcome fat = follicle::loadSession(request, 1, cancel);
   ASSERT_EQ(fat.status, follicle::LoadStatus::Loaded) << fat.error;
   EXPECT_NE(fat.surface.parametric, shared->parametric);

@@ -1,5 +1,5 @@
-#include "CameraViews.h"
 #include "GroomRendering.h"
+#include "CameraViews.h"
 #include "TestScenes.h"
 
 #include "hair/core/Error.h"

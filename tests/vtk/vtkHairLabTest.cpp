@@ -135,9 +135,8 @@ TEST(VtkHeatMap, LegendSaysWhenValuesAreClampedAndOnlyThen)
     follicle::heatMapScale(report, follicle::HeatMapMetric::AreaLog2);
   const std::vector<float> values =
     follicle::heatMapValues(report, follicle::HeatMapMetric::AreaLog2);
-  const auto beyond = std::count_if(values.begin(),
-    values.end(),
-    [&](float v) { return std::abs(v) > scale.range[1]; });
+  const auto beyond = std::count_if(
+    values.begin(), values.end(), [&](float v) { return std::abs(v) > scale.range[1]; });
   ASSERT_GT(beyond, 0);
   const follicle::HeatMapScene clamped = follicle::makeHeatMapScene(mesh, values, scale);
   const std::string title = clamped.legend->GetTitle();
@@ -160,21 +159,22 @@ TEST(VtkHeatMap, LegendSaysWhenValuesAreClampedAndOnlyThen)
   std::vector<float> density(mesh.faces.size(), 0.5f);
   EXPECT_EQ(follicle::heatMapLegendTitle(density, fixed), "log2 density");
   density.back() = -3.0f;
-  EXPECT_EQ(follicle::heatMapLegendTitle(density, fixed),
-    "log2 density\nvalues beyond [-1, 1] clamped");
+  EXPECT_EQ(
+    follicle::heatMapLegendTitle(density, fixed), "log2 density\nvalues beyond [-1, 1] clamped");
   density.back() = std::numeric_limits<float>::infinity();
-  EXPECT_EQ(follicle::heatMapLegendTitle(density, fixed),
-    "log2 density\nvalues beyond [-1, 1] clamped");
+  EXPECT_EQ(
+    follicle::heatMapLegendTitle(density, fixed), "log2 density\nvalues beyond [-1, 1] clamped");
   // A sequential p95 scale with a value below its start: the numbers, not "p95".
-  follicle::HeatMapScale stretch = follicle::heatMapScale(report, follicle::HeatMapMetric::StretchL2);
+  follicle::HeatMapScale stretch =
+    follicle::heatMapScale(report, follicle::HeatMapMetric::StretchL2);
   ASSERT_EQ(stretch.clampNote, "p95");
   std::vector<float> low(mesh.faces.size(), 1.05f);
   EXPECT_EQ(follicle::heatMapLegendTitle(low, stretch), stretch.title);
   low.back() = 100.0f;
   EXPECT_EQ(follicle::heatMapLegendTitle(low, stretch), stretch.title + "\nclamped at p95");
   low.front() = 0.5f;
-  EXPECT_NE(follicle::heatMapLegendTitle(low, stretch).find("values beyond [1, "),
-    std::string::npos);
+  EXPECT_NE(
+    follicle::heatMapLegendTitle(low, stretch).find("values beyond [1, "), std::string::npos);
 }
 
 TEST(VtkHeatMap, RendersTheScaleOnTheSurface)

@@ -578,8 +578,9 @@ void readSurface(const Reader& r, const Value& doc, std::optional<StyleSurface>&
   const std::optional<std::string> kind = r.string(*o, "kind", w);
   if (!kind)
   {
-    r.fail(w + ".kind", "missing; expected one of \"sphere\", \"ellipsoid\", \"cylinder\", "
-                        "\"torus\"");
+    r.fail(w + ".kind",
+      "missing; expected one of \"sphere\", \"ellipsoid\", \"cylinder\", "
+      "\"torus\"");
   }
   const std::vector<std::string> fields = parametricDimensionNames(*kind);
   if (fields.empty())

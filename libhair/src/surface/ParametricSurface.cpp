@@ -483,8 +483,8 @@ float positive(const std::string& surface, const char* field, float value)
 {
   if (!(std::isfinite(value) && value > 0.0f))
   {
-    throw Error(surface + ": " + field + " " + floatText(value) +
-      " must be a finite positive number");
+    throw Error(
+      surface + ": " + field + " " + floatText(value) + " must be a finite positive number");
   }
   return value;
 }

@@ -140,7 +140,8 @@ TEST(Distortion, ToriOfThreeAspectRatiosMeasureTheirAnalyticAreaRatio)
 {
   // The tori a lab compares, made by name with their dimensions: under their own (u, v) the
   // measured area max/min is (R + r)/(R − r), the outer equator's area element over the inner's.
-  for (const auto& [R, rr] : { std::pair{ 8.0f, 3.0f }, std::pair{ 8.0f, 1.0f }, std::pair{ 4.0f, 3.0f } })
+  for (const auto& [R, rr] :
+    { std::pair{ 8.0f, 3.0f }, std::pair{ 8.0f, 1.0f }, std::pair{ 4.0f, 3.0f } })
   {
     hair::ParametricParameters dimensions;
     dimensions.majorRadius = R;

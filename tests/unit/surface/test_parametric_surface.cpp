@@ -228,8 +228,8 @@ TEST(ParametricSurface, DimensionsShapeTheSurface)
   thin.minorRadius = 1.0f;
   EXPECT_EQ(hair::makeParametricSurface("torus", thin)->parameters().majorRadius, 8.0f);
   EXPECT_EQ(hair::describeParametricSurface(*t), "torus (major_radius 4, minor_radius 3)");
-  EXPECT_EQ(hair::parametricSurfaceJson(*t),
-    R"({"kind": "torus", "major_radius": 4, "minor_radius": 3})");
+  EXPECT_EQ(
+    hair::parametricSurfaceJson(*t), R"({"kind": "torus", "major_radius": 4, "minor_radius": 3})");
   EXPECT_EQ(hair::parametricSurfaceJson(*hair::makeParametricSurface("ellipsoid", ellipsoid)),
     R"({"kind": "ellipsoid", "radii": [1, 2, 3]})");
   // The command line's dimensions over a style's.
@@ -242,9 +242,8 @@ TEST(ParametricSurface, DimensionsShapeTheSurface)
 
 TEST(ParametricSurface, BadDimensionsAreRefusedByName)
 {
-  const auto refused = [](const std::string& name,
-                         const hair::ParametricParameters& p,
-                         const std::string& expected)
+  const auto refused =
+    [](const std::string& name, const hair::ParametricParameters& p, const std::string& expected)
   {
     try
     {
