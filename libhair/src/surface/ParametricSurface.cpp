@@ -665,7 +665,7 @@ std::string describeParametricSurface(const ParametricSurface& surface)
 
 std::string parametricSurfaceJson(const ParametricSurface& surface)
 {
-  std::string text = "{\"kind\": \"" + surface.name() + "\"";
+  std::string text = R"({"kind": ")" + surface.name() + "\"";
   for (const auto& [name, value] : dimensionTexts(surface.parameters(), true))
   {
     text += ", \"" + name + "\": " + value;
