@@ -72,7 +72,7 @@ set_tests_properties(bad_input.style_future_version PROPERTIES
 set_tests_properties(bad_input.style_escaping_map PROPERTIES
   PASS_REGULAR_EXPRESSION "leaves the style's folder")
 set_tests_properties(bad_input.style_huge_density PROPERTIES
-  PASS_REGULAR_EXPRESSION "growth\\.max_density: 1e\\+09 is above the maximum 10000")
+  PASS_REGULAR_EXPRESSION "growth\\.max_density: number 1e39 is out of range")
 refused(style_missing_file ${styles}/no_such_style.json "no such file"
   --surface sphere --style ${styles}/no_such_style.json)
 accepted(style_minimal_defaults "grew 0 strands" --surface sphere --style ${NO_HAIR})

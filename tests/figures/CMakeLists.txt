@@ -17,7 +17,9 @@
 #   5 parametric volumes            fig5_sphere               sphere-hair                --surface sphere
 #                                   fig5_ellipsoid_collision  ellipsoid-long-hair        --surface ellipsoid
 #                                     (long hair draped over the exact fitted ellipsoid)
-#                                   fig5_cylinder             cylinder-fur               --surface cylinder
+#                                   fig5_cylinder             cylinder-fur               --surface cylinder,
+#                                                                                        its default view
+#                                                                                        (oblique)
 #   6 arbitrary meshes              fig6_torus                torus-fur                  --surface torus, top
 #                                   fig6_bunny                bunny-fur (cylindrical     bunny00.off
 #                                                             about +Y: distorted on

@@ -638,9 +638,9 @@ void readSurface(const Reader& r, const Value& doc, std::optional<StyleSurface>&
   }
   if (s.kind == "torus")
   {
-    // The defaults fill what is unset: R = 8, r = 3 (ParametricSurface.h).
-    const float big = s.parameters.majorRadius.value_or(8.0f);
-    const float small = s.parameters.minorRadius.value_or(3.0f);
+    // The defaults fill what is unset (ParametricSurface.h).
+    const float big = s.parameters.majorRadius.value_or(kDefaultTorusMajorRadius);
+    const float small = s.parameters.minorRadius.value_or(kDefaultTorusMinorRadius);
     if (!(small < big))
     {
       r.fail(w + ".minor_radius",

@@ -641,8 +641,10 @@ std::unique_ptr<ParametricSurface> makeParametricSurface(const std::string& name
       positive(name, "radius", parameters.radius.value_or(7.0f)),
       positive(name, "height", parameters.height.value_or(16.0f)));
   }
-  const float big = positive(name, "major_radius", parameters.majorRadius.value_or(8.0f));
-  const float small = positive(name, "minor_radius", parameters.minorRadius.value_or(3.0f));
+  const float big =
+    positive(name, "major_radius", parameters.majorRadius.value_or(kDefaultTorusMajorRadius));
+  const float small =
+    positive(name, "minor_radius", parameters.minorRadius.value_or(kDefaultTorusMinorRadius));
   if (!(small < big))
   {
     throw Error(name + ": minor_radius " + floatText(small) + " must be below major_radius " +

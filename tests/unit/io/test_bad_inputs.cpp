@@ -248,7 +248,7 @@ TEST(BadInputs, StylesAreRefusedNamingFileFieldAndProblem)
     { "styles/wrong_vector_size.json", "mapping.axis: expected an array of 3 numbers" },
     { "styles/wrong_type_maps.json", "maps: expected an object, got a string" },
     { "styles/negative_length.json", "growth.max_length: -1 must not be negative" },
-    { "styles/huge_density.json", "growth.max_density: 1e+09 is above the maximum 10000" },
+    { "styles/huge_density.json", "growth.max_density: number 1e39 is out of range" },
     { "styles/huge_segments.json", "growth.segments: 100000 is outside [1, 255]" },
     { "styles/zero_stiffness.json", "growth.stiffness: 0 must be positive" },
     { "styles/float_overflow.json", "growth.max_length: number 1e40 is out of range" },

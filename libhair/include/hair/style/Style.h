@@ -189,7 +189,7 @@ struct SingleStrand
 /// line's --surface of the same kind takes these dimensions unless it sets its own.
 struct StyleSurface
 {
-  std::string kind; ///< one of kParametricSurfaceNames
+  std::string kind; ///< "sphere", "ellipsoid", "cylinder" or "torus"
   ParametricParameters parameters;
 
   bool operator==(const StyleSurface&) const = default;

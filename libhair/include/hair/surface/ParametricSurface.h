@@ -12,8 +12,6 @@
 
 #include <glm/vec3.hpp>
 
-#include <array>
-
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -52,11 +50,9 @@ struct ParametricParameters
   bool operator==(const ParametricParameters&) const = default;
 };
 
-/// The parametric surface names, in the order help texts list them.
-inline constexpr std::array<const char*, 4> kParametricSurfaceNames{ "sphere",
-  "ellipsoid",
-  "cylinder",
-  "torus" };
+/// The torus's default dimensions (R, r), which a style's "surface" is checked against.
+inline constexpr float kDefaultTorusMajorRadius = 8.0f;
+inline constexpr float kDefaultTorusMinorRadius = 3.0f;
 
 /// The dimensions @p name takes, as a style file spells them ("radius", "radii", "height",
 /// "major_radius", "minor_radius"); empty for an unknown name.
@@ -175,7 +171,8 @@ private:
 class TorusSurface : public ParametricSurface
 {
 public:
-  TorusSurface(float majorRadius = 8.0f, float minorRadius = 3.0f)
+  TorusSurface(float majorRadius = kDefaultTorusMajorRadius,
+    float minorRadius = kDefaultTorusMinorRadius)
     : majorRadius_(majorRadius)
     , minorRadius_(minorRadius)
   {
