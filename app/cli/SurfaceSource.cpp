@@ -71,14 +71,18 @@ void addParametricOptions(CLI::App& app,
   app.add_option("--surface", surface, "a parametric surface (sphere, ellipsoid, cylinder, torus)")
     ->check(CLI::IsMember({ "sphere", "ellipsoid", "cylinder", "torus" }));
   hair::ParametricParameters* d = &dimensions;
-  const auto dimension = [&app](const char* name, std::optional<float>& out, const char* help)
-  { app.add_option(name, out, help)->type_name("R")->check(CLI::PositiveNumber); };
-  dimension("--radius", d->radius, "--surface sphere (default 8) or cylinder (default 7): radius");
-  dimension("--height", d->height, "--surface cylinder: height along Y (default 16)");
+  const auto dimension =
+    [&app](const char* name, const char* type, std::optional<float>& out, const char* help)
+  { app.add_option(name, out, help)->type_name(type)->check(CLI::PositiveNumber); };
+  dimension(
+    "--radius", "R", d->radius, "--surface sphere (default 8) or cylinder (default 7): radius");
+  dimension("--height", "H", d->height, "--surface cylinder: height along Y (default 16)");
   dimension("--major-radius",
+    "R",
     d->majorRadius,
     "--surface torus: from the axis to the tube's centre (default 8)");
   dimension("--minor-radius",
+    "r",
     d->minorRadius,
     "--surface torus: the tube's radius, below the major radius (default 3)");
   app

@@ -256,6 +256,12 @@ expect_exit(grow_style_surface_overridden 0 "prepared parametric torus \\(major_
   grow --surface torus --minor-radius 1 --style ${TMP}/thin_torus_style.json)
 expect_exit(grow_style_surface_other_kind 0 "prepared parametric sphere \\(radius 8\\)"
   grow --surface sphere --style ${TMP}/thin_torus_style.json)
+expect_exit(grow_ellipsoid_radii 0 "prepared parametric ellipsoid \\(radii 2, 3, 4.5\\)"
+  grow --surface ellipsoid --radii 2,3,4.5 --style ${TMP}/thin_torus_style.json)
+expect_exit(grow_cylinder_dimensions 0 "prepared parametric cylinder \\(radius 2, height 5\\)"
+  grow --surface cylinder --radius 2 --height 5 --style ${TMP}/thin_torus_style.json)
+expect_exit(stats_sphere_radius 0 "grew 0 strands on parametric sphere \\(radius 3\\)"
+  stats --surface sphere --radius 3 --style ${TMP}/thin_torus_style.json --json ${TMP}/sphere_radius.json)
 expect_exit(grow_style_bad_surface 1 "surface\\.minor_radius: 9 must be below major_radius 4"
   grow --surface torus --style ${TMP}/bad_torus_style.json)
 file(WRITE ${TMP}/bad_torus_style.json
