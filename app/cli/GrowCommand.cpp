@@ -126,6 +126,7 @@ int runGrow(const GrowArguments& a)
   {
     hair::GroomStatistics statistics = hair::computeStatistics(groom, grower);
     statistics.growMilliseconds = growMs;
+    statistics.surfaceJson = surface.parametersJson();
     hair::writeFileAtomically(*stats, hair::statisticsToJson(statistics));
     progress("wrote statistics to " + *stats);
   }

@@ -125,7 +125,7 @@ int runStats(const StatsArguments& a)
     {
       style.growth.maxDensity = static_cast<float>(*a.maxDensity);
     }
-    const SurfaceSource surface = SurfaceSource::open(a.surface, quiet);
+    const SurfaceSource surface = SurfaceSource::open(a.surface, quiet, &style);
     const hair::HairGrower grower = surface.makeGrower(style);
     const auto start = std::chrono::steady_clock::now();
     groom = grower.grow(threads);
@@ -137,6 +137,7 @@ int runStats(const StatsArguments& a)
     options.faceDensity = a.densityHeatmap.has_value();
     statistics = hair::computeStatistics(groom, grower, options);
     statistics.growMilliseconds = growMs;
+    statistics.surfaceJson = surface.parametersJson();
     if (a.strandsCsv)
     {
       table = hair::computeStrandTable(groom, &grower, threads);

@@ -7,13 +7,15 @@ set(out "${DIR}/every_stats_option")
 file(REMOVE_RECURSE "${out}")
 file(MAKE_DIRECTORY "${out}")
 set(grown
-  stats --surface sphere --style "${STYLE}" --seed 3 --density-mode per_area --max-density 2
+  stats --surface sphere --radius 7.5 --style "${STYLE}" --seed 3 --density-mode per_area --max-density 2
   --threads 1 --json "${out}/grown.json" --csv "${out}/grown.csv" --strands-csv "${out}/grown_strands.csv"
   --plots "${out}/plots" --density-heatmap "${out}/density.png" --export "${out}/strands.obj"
   --units cm --up z --width 0.02 --tip-share 0.5 --obj-segments --bins 12 --quiet)
 set(read stats --strands "${out}/strands.obj" --json "${out}/read.json" --quiet)
-# Options the help lists that these lines leave out on purpose: the other surface sources.
-set(elsewhere --help --mesh)
+# Options the help lists that these lines leave out on purpose: the other surface sources, and
+# the dimensions of the other parametric surfaces (cli.grow_ellipsoid_radii,
+# cli.grow_cylinder_dimensions and cli.grow_style_surface_overridden use them).
+set(elsewhere --help --mesh --radii --height --major-radius --minor-radius)
 
 execute_process(COMMAND "${CLI}" stats --help OUTPUT_VARIABLE help RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
@@ -46,6 +48,10 @@ file(READ "${out}/grown.json" json)
 string(JSON bins LENGTH "${json}" length histogram)
 if(NOT bins EQUAL 12)
   message(FATAL_ERROR "--bins 12 gave ${bins} bins")
+endif()
+string(JSON radius GET "${json}" surface radius)
+if(NOT radius EQUAL 7.5)
+  message(FATAL_ERROR "the statistics do not carry --radius 7.5: ${radius}")
 endif()
 string(JSON mode GET "${json}" density mode)
 if(NOT mode STREQUAL "per_area")

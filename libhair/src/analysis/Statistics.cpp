@@ -504,6 +504,7 @@ std::string statisticsToJson(const GroomStatistics& s)
   j["bytes_per_strand"] =
     s.strands ? static_cast<double>(s.memoryBytes) / static_cast<double>(s.strands) : 0.0;
   j["grow_ms"] = orNull(s.hasSurface, s.growMilliseconds);
+  j["surface"] = s.surfaceJson.empty() ? Json(nullptr) : Json::parse(s.surfaceJson);
   return j.dump(2) + '\n';
 }
 

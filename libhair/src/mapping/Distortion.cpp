@@ -17,6 +17,8 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 namespace hair
 {
 namespace
@@ -451,33 +453,6 @@ std::string number(double v)
   return { buffer, result.ptr };
 }
 
-std::string quoted(const std::string& s)
-{
-  std::string out = "\"";
-  for (const char c : s)
-  {
-    if (c == '"' || c == '\\')
-    {
-      out += '\\';
-      out += c;
-    }
-    else if (static_cast<unsigned char>(c) < 0x20)
-    {
-      out += ' ';
-    }
-    else
-    {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string summaryJson(const DistortionSummary& s)
-{
-  return "{ \"mean\": " + number(s.mean) + ", \"p95\": " + number(s.p95) +
-    ", \"max\": " + number(s.max) + ", \"min\": " + number(s.min) + " }";
-}
 } // namespace
 
 DistortionReport computeDistortion(const TriangleMesh& mesh,
@@ -612,32 +587,40 @@ std::string distortionToJson(const DistortionReport& r,
   const std::string& mapping,
   const ParametricSurface* parametric)
 {
-  std::ostringstream out;
-  out << "{\n"
-      << "  \"surface\": " << quoted(surface) << ",\n";
+  using Json = nlohmann::ordered_json;
+  // A value that is not finite (a ratio with a zero area) is null: JSON has no NaN or infinity.
+  const auto value = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  const auto summary = [&value](const DistortionSummary& d)
+  {
+    return Json{ { "mean", value(d.mean) },
+      { "p95", value(d.p95) },
+      { "max", value(d.max) },
+      { "min", value(d.min) } };
+  };
+  Json j = Json::object();
+  j["surface"] = surface;
   if (parametric != nullptr)
   {
     const std::optional<double> analytic = parametric->analyticAreaRatio();
-    out << "  \"surface_parameters\": " << parametricSurfaceJson(*parametric) << ",\n"
-        << "  \"analytic_area_ratio_max_over_min\": "
-        << (analytic ? number(*analytic) : std::string("null")) << ",\n";
+    j["surface_parameters"] = Json::parse(parametricSurfaceJson(*parametric));
+    j["analytic_area_ratio_max_over_min"] = analytic ? value(*analytic) : Json(nullptr);
   }
-  out << "  \"mapping\": " << quoted(mapping) << ",\n"
-      << "  \"faces\": " << r.faces << ",\n"
-      << "  \"surface_area\": " << number(r.surfaceArea) << ",\n"
-      << "  \"texture_area\": " << number(r.textureArea) << ",\n"
-      << "  \"area_log2_abs\": " << summaryJson(r.areaLog2Abs) << ",\n"
-      << "  \"area_ratio_max_over_min\": " << number(r.areaRatioMaxOverMin) << ",\n"
-      << "  \"stretch_l2\": " << summaryJson(r.stretchL2Summary) << ",\n"
-      << "  \"stretch_l2_norm\": " << number(r.stretchL2Norm) << ",\n"
-      << "  \"stretch_linf\": " << summaryJson(r.stretchLinfSummary) << ",\n"
-      << "  \"angle\": " << summaryJson(r.angleSummary) << ",\n"
-      << "  \"texel_coverage\": " << number(r.texelCoverage) << ",\n"
-      << "  \"degenerate_faces\": " << r.degenerateFaces << ",\n"
-      << "  \"flipped_faces\": " << r.flippedFaces << ",\n"
-      << "  \"overlapping_faces\": " << r.overlappingFaces << "\n"
-      << "}\n";
-  return out.str();
+  j["mapping"] = mapping;
+  j["faces"] = r.faces;
+  j["surface_area"] = value(r.surfaceArea);
+  j["texture_area"] = value(r.textureArea);
+  j["area_log2_abs"] = summary(r.areaLog2Abs);
+  j["area_ratio_max_over_min"] = value(r.areaRatioMaxOverMin);
+  j["stretch_l2"] = summary(r.stretchL2Summary);
+  j["stretch_l2_norm"] = value(r.stretchL2Norm);
+  j["stretch_linf"] = summary(r.stretchLinfSummary);
+  j["angle"] = summary(r.angleSummary);
+  j["texel_coverage"] = value(r.texelCoverage);
+  j["degenerate_faces"] = r.degenerateFaces;
+  j["flipped_faces"] = r.flippedFaces;
+  j["overlapping_faces"] = r.overlappingFaces;
+  // A file name that is not UTF-8 is written with replacement characters, never refused.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + '\n';
 }
 
 std::string distortionFacesToCsv(const DistortionReport& r)

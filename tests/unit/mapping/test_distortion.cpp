@@ -4,6 +4,7 @@
 #include "hair/surface/ParametricSurface.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <glm/geometric.hpp>
 
@@ -155,11 +156,13 @@ TEST(Distortion, ToriOfThreeAspectRatiosMeasureTheirAnalyticAreaRatio)
     ASSERT_TRUE(torus->analyticAreaRatio().has_value());
     EXPECT_NEAR(*torus->analyticAreaRatio(), expected, 1e-12);
     // The report carries the surface and its dimensions beside the measured ratio.
-    const std::string json = hair::distortionToJson(r, "torus", "parametric", torus.get());
-    std::ostringstream dims;
-    dims << R"("major_radius": )" << R << R"(, "minor_radius": )" << rr;
-    EXPECT_NE(json.find(dims.str()), std::string::npos) << json;
-    EXPECT_NE(json.find("\"analytic_area_ratio_max_over_min\": "), std::string::npos) << json;
+    const nlohmann::json json =
+      nlohmann::json::parse(hair::distortionToJson(r, "torus", "parametric", torus.get()));
+    EXPECT_EQ(json.at("surface_parameters").at("kind"), "torus");
+    EXPECT_EQ(json.at("surface_parameters").at("major_radius").get<float>(), R);
+    EXPECT_EQ(json.at("surface_parameters").at("minor_radius").get<float>(), rr);
+    EXPECT_NEAR(json.at("analytic_area_ratio_max_over_min").get<double>(), expected, 1e-9);
+    EXPECT_EQ(json.at("area_ratio_max_over_min").get<double>(), r.areaRatioMaxOverMin);
   }
 }
 
@@ -266,18 +269,18 @@ TEST(Distortion, JsonAndCsvNameTheMetrics)
   const hair::TriangleMesh mesh = plane(2);
   const hair::DistortionReport r =
     hair::computeDistortion(mesh, mappingOf(hair::MappingKind::ExplicitUV, mesh));
-  const std::string json = hair::distortionToJson(r, "plane", "uv");
-  for (const char* key : { "\"area_log2_abs\"",
-         "\"stretch_l2\"",
-         "\"stretch_linf\"",
-         "\"angle\"",
-         "\"p95\"",
-         "\"texel_coverage\"",
-         "\"overlapping_faces\": 0",
-         "\"mapping\": \"uv\"" })
+  const nlohmann::json json = nlohmann::json::parse(hair::distortionToJson(r, "plane", "uv"));
+  for (const char* key : { "area_log2_abs", "stretch_l2", "stretch_linf", "angle" })
   {
-    EXPECT_NE(json.find(key), std::string::npos) << key;
+    EXPECT_TRUE(json.at(key).at("p95").is_number()) << key;
   }
+  EXPECT_EQ(json.at("area_log2_abs").at("mean").get<double>(), r.areaLog2Abs.mean);
+  EXPECT_EQ(json.at("texel_coverage").get<double>(), r.texelCoverage);
+  EXPECT_EQ(json.at("overlapping_faces"), 0);
+  EXPECT_EQ(json.at("mapping"), "uv");
+  // A name that is not UTF-8 (a file name) is written, with replacement characters.
+  EXPECT_NO_THROW(
+    nlohmann::json::parse(hair::distortionToJson(r, std::string("pl") + char(0xff) + "ane", "uv")));
   const std::string csv = hair::distortionFacesToCsv(r);
   EXPECT_EQ(
     static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), mesh.faces.size() + 1);

@@ -81,6 +81,9 @@ struct GroomStatistics
   DensityStatistics density;
   std::size_t memoryBytes = 0;
   double growMilliseconds = 0.0; ///< filled in by the caller that timed the growth
+  /// The surface grown on as a JSON value (a parametric surface's kind and dimensions, null for
+  /// a mesh), filled in by the caller that knows it; empty: not known (written as null).
+  std::string surfaceJson;
   /// What was measured: strands read from a file know no surface, maps, density, root faces or
   /// inside; their quantities are reported as unknown (JSON null, no CSV row), never as 0.
   bool hasSurface = true;
@@ -126,7 +129,7 @@ GroomStatistics computeStrandStatistics(const Groom& groom, int bins = 20);
 /// expected_strands,
 /// achieved_over_expected, surface_area, strands_per_area, density {mode, block_texels, blocks,
 /// requested_per_area, achieved_per_area, rmse_relative}, memory_bytes, bytes_per_strand,
-/// grow_ms); null for what was not measured.
+/// grow_ms, surface); null for what was not measured.
 std::string statisticsToJson(const GroomStatistics& statistics);
 
 /// The same numbers as CSV rows `quantity,statistic,value` (histogram bins as bin_0, bin_1, …).
