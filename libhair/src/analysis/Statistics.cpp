@@ -445,7 +445,9 @@ nlohmann::ordered_json shortest(float v)
 {
   char buffer[32];
   const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
-  return nlohmann::ordered_json(std::strtod(std::string(buffer, end).c_str(), nullptr));
+  // Not `return { … }`: a braced json of one value is an array.
+  nlohmann::ordered_json value = std::strtod(std::string(buffer, end).c_str(), nullptr);
+  return value;
 }
 } // namespace
 
