@@ -29,6 +29,10 @@ const char* const kShortcuts = R"(<h3>Tools</h3>
 <tr><td><b>C</b></td><td>colour brush</td></tr>
 <tr><td><b>B</b></td><td>comb brush (direction from the stroke, amount from its speed)</td></tr>
 <tr><td><b>E</b></td><td>eraser</td></tr>
+<tr><td><b>M</b></td><td>smooth brush (comb directions towards their mean under the brush)</td></tr>
+<tr><td><b>U</b></td><td>puff brush (strands stand up off the skin)</td></tr>
+<tr><td><b>X</b></td><td>cut brush (painted length down to the "Cut to" length)</td></tr>
+<tr><td><b>L</b></td><td>length brush (painted length times the length factor per stamp)</td></tr>
 <tr><td><b>S</b></td><td>single strands: click to place, click a root to select</td></tr>
 <tr><td><b>N</b></td><td>navigate</td></tr>
 <tr><td><b>[</b> / <b>]</b></td><td>smaller / larger brush</td></tr>
@@ -137,7 +141,11 @@ void MainWindow::buildToolsMenu()
   for (const BrushKey& b : { BrushKey{ "&Placement Brush", "P", hair::BrushKind::Placement },
          BrushKey{ "&Colour Brush", "C", hair::BrushKind::Colour },
          BrushKey{ "Com&b Brush", "B", hair::BrushKind::Comb },
-         BrushKey{ "&Eraser", "E", hair::BrushKind::Eraser } })
+         BrushKey{ "&Eraser", "E", hair::BrushKind::Eraser },
+         BrushKey{ "S&mooth Brush", "M", hair::BrushKind::Smooth },
+         BrushKey{ "P&uff Brush", "U", hair::BrushKind::Puff },
+         BrushKey{ "Cu&t Brush", "X", hair::BrushKind::Cut },
+         BrushKey{ "&Length Brush", "L", hair::BrushKind::Length } })
   {
     const hair::BrushKind kind = b.kind;
     addEntry(

@@ -64,6 +64,14 @@ glm::vec3 brushLook(hair::BrushKind kind, const glm::vec3& colour)
       return { 0.3f, 0.75f, 1.0f };
     case hair::BrushKind::Eraser:
       return { 1.0f, 0.3f, 0.3f };
+    case hair::BrushKind::Smooth:
+      return { 0.75f, 0.55f, 1.0f };
+    case hair::BrushKind::Puff:
+      return { 1.0f, 0.6f, 0.85f };
+    case hair::BrushKind::Cut:
+      return { 1.0f, 0.6f, 0.2f };
+    case hair::BrushKind::Length:
+      return { 0.95f, 0.95f, 0.45f };
   }
   return { 1.0f, 0.85f, 0.2f };
 }

@@ -30,6 +30,16 @@ namespace
 {
 constexpr int kSliderSteps = 1000;
 
+/// The length brush's factor from its slider's 0..1: 0.5 .. 2, 1 (no change) in the middle.
+float lengthFactorOf(float slider)
+{
+  return 0.5f * std::pow(4.0f, slider);
+}
+float sliderOfLengthFactor(float factor)
+{
+  return std::log(std::clamp(factor, 0.5f, 2.0f) / 0.5f) / std::log(4.0f);
+}
+
 struct ToolEntry
 {
   const char* label;
@@ -42,6 +52,10 @@ constexpr ToolEntry kTools[] = {
   { "Colour", "C", Tool::Brush, hair::BrushKind::Colour },
   { "Comb", "B", Tool::Brush, hair::BrushKind::Comb },
   { "Eraser", "E", Tool::Brush, hair::BrushKind::Eraser },
+  { "Smooth", "M", Tool::Brush, hair::BrushKind::Smooth },
+  { "Puff", "U", Tool::Brush, hair::BrushKind::Puff },
+  { "Cut", "X", Tool::Brush, hair::BrushKind::Cut },
+  { "Length", "L", Tool::Brush, hair::BrushKind::Length },
   { "Strand", "S", Tool::Strand, hair::BrushKind::Placement },
   { "Navigate", "N", Tool::Navigate, hair::BrushKind::Placement },
 };
@@ -90,6 +104,7 @@ ToolBox::ToolBox(QWidget* parent)
   buildPlacementGroup(layout);
   buildColourGroup(layout);
   buildCombGroup(layout);
+  buildLengthGroup(layout);
   buildGrowthGroup(layout);
   buildMapPreviews();
   layout->addStretch(1);
@@ -262,6 +277,33 @@ void ToolBox::buildCombGroup(QVBoxLayout* layout)
   layout->addWidget(comb);
 }
 
+void ToolBox::buildLengthGroup(QVBoxLayout* layout)
+{
+  auto* box = new QGroupBox(tr("Cut and length brushes"), this);
+  lengthBox_ = box;
+  auto* form = new QFormLayout(box);
+  cutLength_ = addSlider(form,
+    tr("Cut to"),
+    settings_.cutLength,
+    [](hair::BrushSettings& s, float v) { s.cutLength = v; });
+  connect(cutLength_, &QSlider::valueChanged, this, [this] { showLength(); });
+  cutUnits_ = new QLabel(box);
+  cutUnits_->setObjectName("cut-units");
+  form->addRow(QString(), cutUnits_);
+  lengthFactor_ = addSlider(form,
+    tr("Length factor"),
+    sliderOfLengthFactor(settings_.lengthFactor),
+    [](hair::BrushSettings& s, float v) { s.lengthFactor = lengthFactorOf(v); });
+  connect(lengthFactor_, &QSlider::valueChanged, this, [this] { showLength(); });
+  factorLabel_ = new QLabel(box);
+  factorLabel_->setObjectName("length-factor-value");
+  form->addRow(QString(), factorLabel_);
+  form->addRow(new QLabel(tr("Cut shortens to at most its length; the length brush\n"
+                             "multiplies the painted length per stamp (by Strength)."),
+    box));
+  layout->addWidget(box);
+}
+
 void ToolBox::buildGrowthGroup(QVBoxLayout* layout)
 {
   auto* growth = new QGroupBox(tr("Growth over time"), this);
@@ -388,6 +430,10 @@ void ToolBox::showLength()
   lengthUnits_->setText(tr("= %1 units (max length %2)")
                           .arg(static_cast<double>(settings_.length * maxLength_), 0, 'g', 3)
                           .arg(static_cast<double>(maxLength_), 0, 'g', 3));
+  cutUnits_->setText(
+    tr("= %1 units").arg(static_cast<double>(settings_.cutLength * maxLength_), 0, 'g', 3));
+  factorLabel_->setText(
+    tr("× %1 per full stamp").arg(static_cast<double>(settings_.lengthFactor), 0, 'f', 2));
 }
 
 void ToolBox::setModelScale(float surfaceSize, float maxLength)
@@ -427,6 +473,8 @@ void ToolBox::updateEnabled()
   colourBox_->setEnabled(
     (brush && settings_.kind == hair::BrushKind::Colour) || tool_ == Tool::Strand);
   combBox_->setEnabled(brush && settings_.kind == hair::BrushKind::Comb);
+  lengthBox_->setEnabled(
+    brush && (settings_.kind == hair::BrushKind::Cut || settings_.kind == hair::BrushKind::Length));
 }
 
 void ToolBox::setSettings(const hair::BrushSettings& settings)
@@ -441,6 +489,9 @@ void ToolBox::setSettings(const hair::BrushSettings& settings)
   length_->setValue(static_cast<int>(std::lround(settings.length * kSliderSteps)));
   growthRate_->setValue(static_cast<int>(std::lround(settings.growthRate * kSliderSteps)));
   combStrength_->setValue(static_cast<int>(std::lround(settings.combStrength * kSliderSteps)));
+  cutLength_->setValue(static_cast<int>(std::lround(settings.cutLength * kSliderSteps)));
+  lengthFactor_->setValue(
+    static_cast<int>(std::lround(sliderOfLengthFactor(settings.lengthFactor) * kSliderSteps)));
   wheel_->setColour(QColor::fromRgbF(settings.colour.x, settings.colour.y, settings.colour.z));
   // The sliders round to their steps: keep the exact values asked for.
   settings_ = settings;

@@ -89,6 +89,7 @@ private:
   void buildPlacementGroup(QVBoxLayout* layout);
   void buildColourGroup(QVBoxLayout* layout);
   void buildCombGroup(QVBoxLayout* layout);
+  void buildLengthGroup(QVBoxLayout* layout);
   void buildGrowthGroup(QVBoxLayout* layout);
   void buildMapPreviews();
   QSlider* addSlider(QFormLayout* form,
@@ -118,6 +119,10 @@ private:
   QLabel* lengthUnits_ = nullptr;
   QSlider* growthRate_ = nullptr;
   QSlider* combStrength_ = nullptr;
+  QSlider* cutLength_ = nullptr;
+  QLabel* cutUnits_ = nullptr;
+  QSlider* lengthFactor_ = nullptr;
+  QLabel* factorLabel_ = nullptr;
   ColourWheel* wheel_ = nullptr;
   QSlider* time_ = nullptr;
   QPushButton* play_ = nullptr;
@@ -132,5 +137,6 @@ private:
   QWidget* placementBox_ = nullptr;
   QWidget* colourBox_ = nullptr;
   QWidget* combBox_ = nullptr;
+  QWidget* lengthBox_ = nullptr;
 };
 } // namespace follicle::gui

@@ -12,6 +12,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -78,6 +79,10 @@ int main(int argc, char** argv)
     "recovery-dir", "Folder of the autosave and crash recovery files.", "dir");
   const QCommandLineOption recoverOption("recover", "Recover an autosaved session without asking.");
   const QCommandLineOption threadsOption("threads", "Growth threads (0: all cores).", "n", "0");
+  const QCommandLineOption traceOption("frame-trace",
+    "Write every frame shown (time, input-to-screen ms, preview, points) and camera, wheel and "
+    "stroke event to this CSV file, for measuring.",
+    "file");
   parser.addOptions({ meshOption,
     surfaceOption,
     volumeOption,
@@ -88,7 +93,8 @@ int main(int argc, char** argv)
     sizeOption,
     recoveryOption,
     recoverOption,
-    threadsOption });
+    threadsOption,
+    traceOption });
   parser.process(arguments);
 
   const bool screenshot = parser.isSet(screenshotOption);
@@ -97,6 +103,7 @@ int main(int argc, char** argv)
   options.askToRecover = !parser.isSet(recoverOption);
   options.noRecovery = screenshot;
   options.threads = parser.value(threadsOption).toInt();
+  std::ofstream trace; // outlives the window, which writes to it
   follicle::gui::MainWindow window(options);
   window.setQuiet(screenshot);
   window.setShowTimings(!screenshot);
@@ -104,6 +111,18 @@ int main(int argc, char** argv)
   if (size.size() == 2 && size[0].toInt() > 0 && size[1].toInt() > 0)
   {
     window.resize(size[0].toInt(), size[1].toInt());
+  }
+  if (parser.isSet(traceOption))
+  {
+    trace.open(parser.value(traceOption).toStdString());
+    if (!trace)
+    {
+      std::cerr << "follicle: cannot write the frame trace "
+                << parser.value(traceOption).toStdString() << '\n';
+      return 1;
+    }
+    trace << std::unitbuf << "event,ms,value,preview,points\n";
+    window.view()->setTrace(&trace);
   }
   window.show();
 

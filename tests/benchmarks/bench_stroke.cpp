@@ -156,6 +156,25 @@ void BM_StampColour(benchmark::State& state)
  * quarter radius along the path. One iteration: the whole stroke, each event's stamps regrown
  * and their chunks rebuilt (as the app does before it draws a frame), then its undo record.
  */
+// Smooth and puff work on the comb the comb benchmark left (a uniform comb has nothing to
+// smooth); cut and length on the beard's painted length.
+void BM_StampSmooth(benchmark::State& state)
+{
+  replayStroke(state, hair::BrushKind::Smooth);
+}
+void BM_StampPuff(benchmark::State& state)
+{
+  replayStroke(state, hair::BrushKind::Puff);
+}
+void BM_StampCut(benchmark::State& state)
+{
+  replayStroke(state, hair::BrushKind::Cut);
+}
+void BM_StampLength(benchmark::State& state)
+{
+  replayStroke(state, hair::BrushKind::Length);
+}
+
 void fastStroke(benchmark::State& state, hair::BrushKind kind)
 {
   Bench& b = bench();
@@ -233,6 +252,10 @@ void BM_Frame(benchmark::State& state)
 BENCHMARK(BM_StampPlacement)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_StampComb)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_StampColour)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
+BENCHMARK(BM_StampSmooth)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
+BENCHMARK(BM_StampPuff)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
+BENCHMARK(BM_StampCut)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
+BENCHMARK(BM_StampLength)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_FastStrokePlacement)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
 BENCHMARK(BM_FastStrokeComb)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
 BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();

@@ -5,8 +5,12 @@
 
 #include <glm/geometric.hpp>
 
+#include <glm/vec3.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace hair
 {
@@ -17,9 +21,13 @@ MapKind paintedMap(BrushKind kind)
     case BrushKind::Colour:
       return MapKind::Colour;
     case BrushKind::Comb:
+    case BrushKind::Smooth:
+    case BrushKind::Puff:
       return MapKind::Comb;
     case BrushKind::Placement:
     case BrushKind::Eraser:
+    case BrushKind::Cut:
+    case BrushKind::Length:
       break;
   }
   return MapKind::Placement;
@@ -37,6 +45,14 @@ const char* brushName(BrushKind kind)
       return "comb";
     case BrushKind::Eraser:
       return "eraser";
+    case BrushKind::Smooth:
+      return "smooth";
+    case BrushKind::Puff:
+      return "puff";
+    case BrushKind::Cut:
+      return "cut";
+    case BrushKind::Length:
+      return "length";
   }
   return "?";
 }
@@ -158,6 +174,142 @@ float storableValue(float value, PixelEncoding encoding, bool signedVector)
   return code / levels;
 }
 
+namespace
+{
+glm::vec3 texelVector(const Image& image, int x, int y)
+{
+  return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) };
+}
+
+/// @p v's part in the plane of unit normal @p n (all of it when @p n is zero).
+glm::vec3 tangential(const glm::vec3& v, const glm::vec3& n)
+{
+  return v - glm::dot(v, n) * n;
+}
+
+/// Writes channels [@p first, @p first + @p count) of @p next into texel (x, y) as the file
+/// stores them; true when a value changed. A value the arithmetic left exactly as it was is not
+/// re-quantised (an 8-bit comb cannot store 0 itself: puffing bare skin must not move it).
+bool store(Image& image,
+  int x,
+  int y,
+  const glm::vec3& next,
+  int first,
+  int count,
+  bool signedVector)
+{
+  bool any = false;
+  for (int c = first; c < first + count; ++c)
+  {
+    float& value = image.at(x, y, c);
+    if (next[c] == value)
+    {
+      continue;
+    }
+    const float stored = storableValue(next[c], image.encoding(), signedVector);
+    if (stored != value)
+    {
+      value = stored;
+      any = true;
+    }
+  }
+  return any;
+}
+
+/// The smooth, puff, cut and length brushes: each texel's new value depends on the texel (and,
+/// for smooth, on the footprint's mean), not on a target value.
+std::vector<TexelRect> applyShapingStamp(Image& image,
+  const BrushSettings& settings,
+  const BrushFootprint& footprint)
+{
+  const float strength = std::clamp(settings.strength, 0.0f, 1.0f);
+  const int width = image.width();
+  const auto at = [width](const TexelWeight& tw)
+  {
+    return std::pair<int, int>(static_cast<int>(tw.texel % static_cast<std::uint32_t>(width)),
+      static_cast<int>(tw.texel / static_cast<std::uint32_t>(width)));
+  };
+  glm::vec3 mean(0.0f);
+  if (settings.kind == BrushKind::Smooth)
+  {
+    // The falloff-weighted mean, in double so that the order of the texels barely matters; a
+    // footprint of equal vectors has nothing to smooth (and is left bit for bit).
+    glm::dvec3 sum(0.0);
+    double weights = 0.0;
+    bool uniform = true;
+    std::optional<glm::vec3> first;
+    for (const TexelWeight& tw : footprint.texels)
+    {
+      const auto [x, y] = at(tw);
+      if (y >= image.height())
+      {
+        continue;
+      }
+      const glm::vec3 c = texelVector(image, x, y);
+      uniform = uniform && (!first || *first == c);
+      first = first ? first : c;
+      sum += static_cast<double>(tw.weight) * glm::dvec3(c);
+      weights += tw.weight;
+    }
+    if (uniform || !(weights > 0.0))
+    {
+      return {};
+    }
+    mean = glm::vec3(sum / weights);
+  }
+  const float factor = std::clamp(settings.lengthFactor, 0.5f, 2.0f);
+  const float cutTo = std::clamp(settings.cutLength, 0.0f, 1.0f);
+  std::vector<std::uint32_t> changed;
+  changed.reserve(footprint.texels.size());
+  for (const TexelWeight& tw : footprint.texels)
+  {
+    const auto [x, y] = at(tw);
+    if (y >= image.height())
+    {
+      continue;
+    }
+    const float w = strength * tw.weight;
+    const glm::vec3 c = texelVector(image, x, y);
+    const float normalLength = glm::length(tw.normal);
+    const glm::vec3 n = normalLength > 0.0f ? tw.normal / normalLength : glm::vec3(0.0f);
+    glm::vec3 next = c;
+    bool any = false;
+    switch (settings.kind)
+    {
+      case BrushKind::Smooth:
+        next = c + w * (tangential(mean, n) - tangential(c, n));
+        any = store(image, x, y, next, 0, 3, true);
+        break;
+      case BrushKind::Puff:
+      {
+        const float up = glm::dot(c, n);
+        next = c - w * tangential(c, n) - (up < 0.0f ? w * up * n : glm::vec3(0.0f));
+        any = store(image, x, y, next, 0, 3, true);
+        break;
+      }
+      case BrushKind::Cut:
+        next[1] = c[1] + w * (std::min(c[1], cutTo) - c[1]);
+        any = store(image, x, y, next, 1, 1, false);
+        break;
+      case BrushKind::Length:
+        next[1] = std::clamp(c[1] * (1.0f + w * (factor - 1.0f)), 0.0f, 1.0f);
+        any = store(image, x, y, next, 1, 1, false);
+        break;
+      case BrushKind::Placement:
+      case BrushKind::Colour:
+      case BrushKind::Comb:
+      case BrushKind::Eraser:
+        break;
+    }
+    if (any)
+    {
+      changed.push_back(tw.texel);
+    }
+  }
+  return rectsOfTexels(changed, width);
+}
+} // namespace
+
 std::vector<TexelRect> applyStamp(Style& style,
   const BrushSettings& settings,
   const BrushFootprint& footprint,
@@ -168,6 +320,19 @@ std::vector<TexelRect> applyStamp(Style& style,
   if (image.channels() < 3 || footprint.empty())
   {
     return {};
+  }
+  switch (settings.kind)
+  {
+    case BrushKind::Smooth:
+    case BrushKind::Puff:
+    case BrushKind::Cut:
+    case BrushKind::Length:
+      return applyShapingStamp(image, settings, footprint);
+    case BrushKind::Placement:
+    case BrushKind::Colour:
+    case BrushKind::Comb:
+    case BrushKind::Eraser:
+      break;
   }
   const float strength = std::clamp(settings.strength, 0.0f, 1.0f);
   glm::vec3 target(0.0f);
@@ -197,6 +362,11 @@ std::vector<TexelRect> applyStamp(Style& style,
       target = combDirection / length * amount;
       break;
     }
+    case BrushKind::Smooth:
+    case BrushKind::Puff:
+    case BrushKind::Cut:
+    case BrushKind::Length:
+      break;
   }
   const bool signedVector = settings.kind == BrushKind::Comb;
   std::vector<std::uint32_t> changed;

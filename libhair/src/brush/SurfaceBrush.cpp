@@ -142,6 +142,9 @@ BrushFootprint SurfaceBrush::footprint(int width,
     {
       continue;
     }
+    const glm::vec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const float crossLength = glm::length(cross);
+    const glm::vec3 faceNormal = crossLength > 0.0f ? cross / crossLength : glm::vec3(0.0f);
     const glm::vec2 lo = glm::min(t[0], glm::min(t[1], t[2])) - kReach;
     const glm::vec2 hi = glm::max(t[0], glm::max(t[1], t[2])) + kReach;
     const int y0 = std::max(0, static_cast<int>(std::floor(lo.y - 0.5f)));
@@ -177,7 +180,7 @@ BrushFootprint SurfaceBrush::footprint(int width,
           continue;
         }
         const int wrapped = ((x % width) + width) % width;
-        found.push_back({ static_cast<std::uint32_t>(y * width + wrapped), weight });
+        found.push_back({ static_cast<std::uint32_t>(y * width + wrapped), weight, faceNormal });
       }
     }
   }

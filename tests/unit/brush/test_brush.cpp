@@ -588,3 +588,385 @@ TEST(Brush, SlowCombStrokeAfterAFastOneNeverUncombs)
   hair::applyStamp(f.style, settings, fp, -up, 4.0f * settings.combReferenceSpeed);
   EXPECT_LT(comb().y, combed);
 }
+
+namespace
+{
+/// The cylinder fixture with a float comb map (no 8-bit rounding in the arithmetic tests).
+Fixture floatCombFixture()
+{
+  Fixture f;
+  f.style.comb.image = hair::Image(128, 128, 3, 0.0f, hair::PixelEncoding::Float);
+  return f;
+}
+
+glm::vec3 combOf(const hair::Style& s, std::uint32_t texel)
+{
+  const int x = static_cast<int>(texel % 128);
+  const int y = static_cast<int>(texel / 128);
+  return { s.comb.image.at(x, y, 0), s.comb.image.at(x, y, 1), s.comb.image.at(x, y, 2) };
+}
+
+glm::vec3 tangentialPart(const glm::vec3& v, const glm::vec3& n)
+{
+  return v - glm::dot(v, n) * n;
+}
+
+/// Falloff-weighted mean squared distance of the footprint's tangential comb vectors from their
+/// weighted mean (the rim's texels, which a stamp barely moves, count for little).
+double combSpread(const hair::Style& s, const hair::BrushFootprint& fp)
+{
+  glm::dvec3 mean(0.0);
+  double weights = 0.0;
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    mean +=
+      static_cast<double>(tw.weight) * glm::dvec3(tangentialPart(combOf(s, tw.texel), tw.normal));
+    weights += tw.weight;
+  }
+  mean /= weights;
+  double spread = 0.0;
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    const glm::dvec3 d = glm::dvec3(tangentialPart(combOf(s, tw.texel), tw.normal)) - mean;
+    spread += static_cast<double>(tw.weight) * glm::dot(d, d);
+  }
+  return spread / weights;
+}
+
+/// The falloff-weighted mean of the footprint's comb vectors.
+glm::vec3 combMean(const hair::Style& s, const hair::BrushFootprint& fp)
+{
+  glm::dvec3 mean(0.0);
+  double weights = 0.0;
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    mean += static_cast<double>(tw.weight) * glm::dvec3(combOf(s, tw.texel));
+    weights += tw.weight;
+  }
+  return glm::vec3(mean / weights);
+}
+
+/// Combs every texel of the map with a pattern of directions along the skin of the cylinder
+/// (axis Y): up, down, sideways, varying from texel to texel.
+void combInAPattern(hair::Style& s)
+{
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      const float a = 0.7f * static_cast<float>((x * 7 + y * 13) % 11);
+      s.comb.image.at(x, y, 0) = 0.0f;
+      s.comb.image.at(x, y, 1) = 0.8f * std::cos(a);
+      s.comb.image.at(x, y, 2) = 0.3f * std::sin(a);
+    }
+  }
+}
+
+/// The largest distance of a strand tip from the axis of the cylinder minus its radius: the
+/// height above the skin, averaged over strands whose roots lie within @p radius of @p centre.
+double meanTipHeightNear(const hair::Groom& groom, const glm::vec3& centre, float radius)
+{
+  double sum = 0.0;
+  std::size_t n = 0;
+  const int nodes = groom.nodesPerStrand();
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    for (std::size_t i = 0; i < tile.strandCount(); ++i)
+    {
+      const glm::vec3 root = tile.nodes[i * static_cast<std::size_t>(nodes)];
+      const glm::vec3 tip = tile.nodes[(i + 1) * static_cast<std::size_t>(nodes) - 1];
+      if (glm::length(root - centre) < radius)
+      {
+        sum += std::hypot(tip.x, tip.z) - 5.0;
+        ++n;
+      }
+    }
+  }
+  return n > 0 ? sum / static_cast<double>(n) : -1.0;
+}
+} // namespace
+
+TEST(Brush, SmoothReducesTheSpreadOfCombDirectionsAndConvergesToTheirMean)
+{
+  Fixture f = floatCombFixture();
+  combInAPattern(f.style);
+  const hair::HairGrower grower(f.mesh, f.style);
+  const hair::SurfaceBrush brush(grower);
+  const glm::vec3 centre(-5.0f, 0.0f, 0.0f);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Smooth;
+  settings.strength = 0.5f;
+  // A hard brush: every texel moves by the same share, so the mean stays where it was.
+  const hair::BrushFootprint fp = brush.footprint(128, 128, centre, 1.0f, 0.0f);
+  ASSERT_GT(fp.texels.size(), 50u);
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    ASSERT_NEAR(glm::length(tw.normal), 1.0f, 1e-5f);
+    ASSERT_GT(-tw.normal.x, 0.9f); // the face normals point out of the cylinder, towards -X
+  }
+  glm::dvec3 mean(0.0);
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    mean += glm::dvec3(combOf(f.style, tw.texel));
+  }
+  mean /= static_cast<double>(fp.texels.size());
+  const double initial = combSpread(f.style, fp);
+  ASSERT_GT(initial, 0.05);
+  double spread = initial;
+  for (int i = 0; i < 30; ++i)
+  {
+    const hair::Style before = f.style;
+    ASSERT_FALSE(hair::applyStamp(f.style, settings, fp).empty()) << "stamp " << i;
+    const double next = combSpread(f.style, fp);
+    EXPECT_LT(next, spread) << "stamp " << i;
+    spread = next;
+    // Never past the mean: each vector comes nearer the stamp's mean, never overshoots.
+    const glm::vec3 stampMean = combMean(before, fp);
+    for (const hair::TexelWeight& tw : fp.texels)
+    {
+      const glm::vec3 target = tangentialPart(stampMean, tw.normal);
+      EXPECT_LE(glm::length(tangentialPart(combOf(f.style, tw.texel), tw.normal) - target),
+        glm::length(tangentialPart(combOf(before, tw.texel), tw.normal) - target) + 1e-5f);
+    }
+  }
+  // Not to zero: the faces under the brush tilt a little, each texel keeps its own tangent plane.
+  EXPECT_LT(spread, 1e-4 * initial);
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    const glm::vec3 c = combOf(f.style, tw.texel);
+    const glm::vec3 target = tangentialPart(glm::vec3(mean), tw.normal);
+    EXPECT_NEAR(glm::length(tangentialPart(c, tw.normal) - target), 0.0f, 2e-3f);
+  }
+  // Outside the brush nothing moved.
+  Fixture g = floatCombFixture();
+  combInAPattern(g.style);
+  std::set<std::uint32_t> under;
+  for (const hair::TexelWeight& tw : fp.texels)
+  {
+    under.insert(tw.texel);
+  }
+  for (std::uint32_t t = 0; t < 128u * 128u; ++t)
+  {
+    if (!under.count(t))
+    {
+      ASSERT_EQ(combOf(f.style, t), combOf(g.style, t)) << "texel " << t;
+    }
+  }
+}
+
+TEST(Brush, SmoothWithASoftBrushConvergesAndLeavesAUniformCombBitForBit)
+{
+  Fixture f = floatCombFixture();
+  combInAPattern(f.style);
+  const hair::HairGrower grower(f.mesh, f.style);
+  const hair::SurfaceBrush brush(grower);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Smooth;
+  settings.strength = 1.0f;
+  const hair::BrushFootprint fp = brush.footprint(128, 128, { -5.0f, 1.0f, 0.0f }, 1.0f, 0.6f);
+  const double initial = combSpread(f.style, fp);
+  for (int i = 0; i < 60; ++i)
+  {
+    hair::applyStamp(f.style, settings, fp);
+  }
+  // The soft rim moves slowly, but it moves: the spread falls by orders of magnitude.
+  EXPECT_LT(combSpread(f.style, fp), 1e-3 * initial);
+  EXPECT_GT(initial, 0.05);
+
+  // A uniformly combed patch (an 8-bit comb, as files store it) is left exactly as it was.
+  Fixture u;
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      u.style.comb.image.at(x, y, 1) = hair::storableValue(0.4f, hair::PixelEncoding::UInt8, true);
+      u.style.comb.image.at(x, y, 2) = hair::storableValue(0.2f, hair::PixelEncoding::UInt8, true);
+    }
+  }
+  const hair::Image original = u.style.comb.image;
+  const hair::HairGrower uGrower(u.mesh, u.style);
+  const hair::SurfaceBrush uBrush(uGrower);
+  const hair::BrushFootprint ufp = uBrush.footprint(128, 128, { -5.0f, 1.0f, 0.0f }, 1.0f, 0.6f);
+  EXPECT_TRUE(hair::applyStamp(u.style, settings, ufp).empty());
+  EXPECT_TRUE(u.style.comb.image == original);
+}
+
+TEST(Brush, PuffRaisesTheTipsOffTheSkinAndNeverIntoIt)
+{
+  Fixture f;
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      f.style.placement.image.at(x, y, 0) = 1.0f;
+      f.style.placement.image.at(x, y, 1) = 1.0f;
+      // Combed down along the skin (as a beard lies), with gravity.
+      f.style.comb.image.at(x, y, 1) = hair::storableValue(-1.0f, hair::PixelEncoding::UInt8, true);
+    }
+  }
+  f.style.growth.maxLength = 2.0f;
+  hair::HairGrower grower(f.mesh, f.style);
+  hair::Groom groom = grower.grow(2);
+  const glm::vec3 centre(-5.0f, 0.0f, 0.0f);
+  const double flat = meanTipHeightNear(groom, centre, 0.5f);
+  const double flatFar = meanTipHeightNear(groom, { 5.0f, 0.0f, 0.0f }, 0.5f);
+  ASSERT_GT(flat, 0.0);
+  const hair::SurfaceBrush brush(grower);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Puff;
+  settings.strength = 0.5f;
+  hair::StrokeRecorder recorder;
+  recorder.begin(f.style, hair::MapKind::Comb);
+  const hair::Image original = f.style.comb.image;
+  double previous = flat;
+  for (int i = 0; i < 3; ++i)
+  {
+    const hair::BrushFootprint fp = brush.footprint(128, 128, centre, 1.5f, 0.5f);
+    recorder.touch(fp);
+    const auto rects = hair::applyStamp(f.style, settings, fp);
+    ASSERT_FALSE(rects.empty());
+    grower.regrowTiles(
+      groom, hair::tilesForMapRects(grower, f.style, hair::MapKind::Comb, rects), 2);
+    const double height = meanTipHeightNear(groom, centre, 0.5f);
+    EXPECT_GT(height, previous + 0.05) << "stamp " << i;
+    previous = height;
+  }
+  EXPECT_GT(previous, flat + 0.5);
+  EXPECT_TRUE(groom.identical(grower.grow(1))); // regrowing the changed tiles is a full regrow
+  // Far from the brush the strands lie as they did.
+  EXPECT_EQ(meanTipHeightNear(groom, { 5.0f, 0.0f, 0.0f }, 0.5f), flatFar);
+  // No node of any strand inside the cylinder (its flat faces lie within 5 cos(π/96) ≈ 4.997).
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    for (const glm::vec3& p : tile.nodes)
+    {
+      ASSERT_GE(std::hypot(p.x, p.z), 4.99);
+    }
+  }
+  // Undoable like every stroke.
+  const hair::MapEdit edit = recorder.finish();
+  ASSERT_FALSE(edit.empty());
+  hair::applyEdit(f.style, edit, true);
+  EXPECT_TRUE(f.style.comb.image == original);
+
+  // Bare, uncombed skin stays as it was (an 8-bit comb cannot store 0: nothing re-quantised).
+  Fixture bare;
+  const hair::Image uncombed = bare.style.comb.image;
+  const hair::HairGrower bareGrower(bare.mesh, bare.style);
+  const hair::SurfaceBrush bareBrush(bareGrower);
+  EXPECT_TRUE(
+    hair::applyStamp(bare.style, settings, bareBrush.footprint(128, 128, centre, 1.5f, 0.5f))
+      .empty());
+  EXPECT_TRUE(bare.style.comb.image == uncombed);
+}
+
+TEST(Brush, CutLowersTheLongestStrandUnderTheBrushAndNowhereElse)
+{
+  Fixture f;
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      f.style.placement.image.at(x, y, 0) = 1.0f;
+      f.style.placement.image.at(x, y, 1) = 0.8f;
+    }
+  }
+  f.style.growth.maxLength = 2.0f;
+  hair::HairGrower grower(f.mesh, f.style);
+  hair::Groom groom = grower.grow(2);
+  const hair::Groom uncut = groom;
+  const glm::vec3 centre(-5.0f, 0.0f, 0.0f);
+  const float radius = 1.5f;
+  const auto longest = [&](const hair::Groom& g, bool inside)
+  {
+    float most = 0.0f;
+    for (const hair::StrandTile& tile : g.tiles())
+    {
+      for (std::size_t i = 0; i < tile.strandCount(); ++i)
+      {
+        const glm::vec3 root = tile.nodes[i * static_cast<std::size_t>(g.nodesPerStrand())];
+        const float d = glm::length(root - centre);
+        if ((inside && d < 0.4f * radius) || (!inside && d > 1.2f * radius))
+        {
+          most = std::max(most, tile.lengths[i]);
+        }
+      }
+    }
+    return most;
+  };
+  const hair::SurfaceBrush brush(grower);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Cut;
+  settings.strength = 1.0f;
+  settings.cutLength = 0.25f;
+  const hair::BrushFootprint fp = brush.footprint(128, 128, centre, radius, 0.5f);
+  const auto rects = hair::applyStamp(f.style, settings, fp);
+  ASSERT_FALSE(rects.empty());
+  grower.regrowTiles(
+    groom, hair::tilesForMapRects(grower, f.style, hair::MapKind::Placement, rects), 2);
+  EXPECT_TRUE(groom.identical(grower.grow(1)));
+  const float jitter = 1.0f + f.style.growth.lengthJitter;
+  EXPECT_GT(longest(uncut, true), 0.8f * 2.0f * 0.9f);
+  // In the brush's hard core (falloff 0.5: t < 0.5) every strand is cut to 0.25 × max length.
+  const float cutTo = hair::storableValue(0.25f, hair::PixelEncoding::UInt8, false);
+  EXPECT_LE(longest(groom, true), cutTo * 2.0f * jitter + 1e-4f);
+  EXPECT_LT(longest(groom, true), 0.5f * longest(uncut, true));
+  EXPECT_EQ(longest(groom, false), longest(uncut, false)); // outside the brush: untouched
+  // Cutting again to a longer length never lengthens a texel.
+  const hair::Image cut = f.style.placement.image;
+  settings.cutLength = 0.6f;
+  hair::applyStamp(f.style, settings, fp);
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      ASSERT_LE(f.style.placement.image.at(x, y, 1), cut.at(x, y, 1));
+      ASSERT_GE(f.style.placement.image.at(x, y, 1), std::min(cut.at(x, y, 1), cutTo));
+    }
+  }
+}
+
+TEST(Brush, LengthBrushScalesThePaintedLengthWithinTheChannel)
+{
+  Fixture f;
+  for (int y = 0; y < 128; ++y)
+  {
+    for (int x = 0; x < 128; ++x)
+    {
+      f.style.placement.image.at(x, y, 0) = 1.0f;
+      f.style.placement.image.at(x, y, 1) =
+        hair::storableValue(0.4f, hair::PixelEncoding::UInt8, false);
+    }
+  }
+  const hair::HairGrower grower(f.mesh, f.style);
+  const hair::SurfaceBrush brush(grower);
+  const hair::BrushFootprint fp = brush.footprint(128, 128, { -5.0f, 0.0f, 0.0f }, 1.0f, 0.0f);
+  ASSERT_FALSE(fp.empty());
+  const std::uint32_t t = fp.texels.front().texel;
+  const auto lengthAt = [&]
+  { return f.style.placement.image.at(static_cast<int>(t % 128), static_cast<int>(t / 128), 1); };
+  const float density =
+    f.style.placement.image.at(static_cast<int>(t % 128), static_cast<int>(t / 128), 0);
+  hair::BrushSettings settings;
+  settings.kind = hair::BrushKind::Length;
+  settings.strength = 1.0f;
+  settings.lengthFactor = 1.5f;
+  const float before = lengthAt();
+  ASSERT_FALSE(hair::applyStamp(f.style, settings, fp).empty());
+  EXPECT_NEAR(lengthAt(), before * 1.5f, 0.5f / 255.0f);
+  for (int i = 0; i < 10; ++i)
+  {
+    hair::applyStamp(f.style, settings, fp);
+  }
+  EXPECT_EQ(lengthAt(), 1.0f); // the channel's top, not above
+  settings.lengthFactor = 0.5f;
+  for (int i = 0; i < 20; ++i)
+  {
+    hair::applyStamp(f.style, settings, fp);
+  }
+  EXPECT_GE(lengthAt(), 0.0f);
+  EXPECT_LT(lengthAt(), 0.01f);
+  // Only the length channel: density as it was.
+  EXPECT_EQ(
+    f.style.placement.image.at(static_cast<int>(t % 128), static_cast<int>(t / 128), 0), density);
+}

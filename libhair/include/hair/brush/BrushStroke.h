@@ -1,7 +1,8 @@
 #pragma once
 /**
  * @file BrushStroke.h
- * @brief What the placement, colour, comb and eraser brushes write into a style's maps, and
+ * @brief What the placement, colour, comb, eraser, smooth, puff, cut and length brushes write
+ * into a style's maps, and
  * the per-stroke record that undoes and redoes it exactly.
  */
 #include "hair/brush/SurfaceBrush.h"
@@ -20,7 +21,11 @@ enum class BrushKind
   Placement, ///< density, length and growth rate towards the brush's values
   Colour,    ///< colour towards the brush's colour (strands are recoloured, not moved)
   Comb,      ///< comb vector towards the stroke direction, by the cursor's speed
-  Eraser     ///< density towards zero
+  Eraser,    ///< density towards zero
+  Smooth,    ///< comb vectors' tangential parts towards their falloff-weighted mean
+  Puff,      ///< comb vectors' tangential parts shrink: strands stand up off the skin
+  Cut,       ///< painted length down to at most cutLength (never up)
+  Length     ///< painted length times lengthFactor (shorter below 1, longer above)
 };
 
 /// Which of a style's maps a brush writes.
@@ -50,6 +55,12 @@ struct BrushSettings
   /// slower strokes add less, faster ones more. Stamps add up, to a comb vector of length 1 at
   /// most: a slow stroke never takes away what a fast one combed.
   float combReferenceSpeed = 10.0f;
+  /// Cut brush: the painted length (0..1 of the style's maximum length) a texel is cut down
+  /// to, at most; a shorter texel is left as it is.
+  float cutLength = 0.25f;
+  /// Length brush: what one full-weight stamp multiplies the painted length by (0.5..2); a
+  /// stamp of weight w = strength × falloff multiplies by 1 + w (lengthFactor − 1).
+  float lengthFactor = 1.25f;
 };
 
 /// A map's texel values before and after a stroke: what undo and redo write back.
@@ -102,6 +113,18 @@ float storableValue(float value, PixelEncoding encoding, bool signedVector);
  * (unit, tangent to the surface; comb brush only) and @p cursorSpeed (object units per second)
  * give what a comb stamp adds, times strength and falloff: direction × min(1, combStrength ×
  * speed / reference speed); the texel's comb vector is then cut to length 1 if longer.
+ *
+ * With w = strength × falloff weight of a texel, c its comb vector, n its face normal
+ * (TexelWeight::normal; a zero normal makes all of c tangential) and T(v) = v − (v·n) n:
+ * - smooth: m = the falloff-weighted mean of the footprint's comb vectors (taken before the
+ *   stamp); c += w (T(m) − T(c)). The normal part stays; w ≤ 1 never overshoots, repeated
+ *   stamps converge; a footprint whose vectors are all equal is left bit for bit.
+ * - puff: c −= w T(c), and a normal part pointing into the skin (c·n < 0) shrinks by w too.
+ *   It adds no normal component: hair grows along normal + comb, so with less of the comb
+ *   along the skin the strands stand up, and nothing points further into the skin.
+ * - cut: length += w (min(length, cutLength) − length): down to cutLength at most, never up.
+ * - length: length ×= 1 + w (lengthFactor − 1), kept in [0, 1] (the channel's range; the
+ *   style's max_length scales it).
  * @return the rects of texels that changed, in the painted map's texels (for regrowth).
  */
 std::vector<TexelRect> applyStamp(Style& style,

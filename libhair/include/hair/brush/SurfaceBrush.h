@@ -20,11 +20,14 @@
 
 namespace hair
 {
-/// One texel under a brush: index y * width + x into the map, and its weight in (0, 1].
+/// One texel under a brush: index y * width + x into the map, its weight in (0, 1], and the
+/// unit geometric normal of the face it lies on (what the smooth and puff brushes take the
+/// tangent plane from; zero where unknown).
 struct TexelWeight
 {
   std::uint32_t texel = 0;
   float weight = 0.0f;
+  glm::vec3 normal{ 0.0f };
 };
 
 /// The texels a stamp covers, ascending by index, and at most two rects bounding them (the
