@@ -143,6 +143,7 @@ ModelView::ModelView(QWidget* parent)
     [this](void*)
     {
       frameHasPreview_ = scene_->strands()->GetPreview();
+      rendered_ = true;
       if (input_)
       {
         timing_.input(input_->first, input_->second);
@@ -589,6 +590,15 @@ void ModelView::deleteSelectedStrand()
 
 void ModelView::onFrameSwapped()
 {
+  // The window composes (and swaps) whenever any of its widgets repaints, the status bar's
+  // numbers included: only a swap after a render of the scene is a new frame. Counting every
+  // swap fed back (a new fps figure repainted the status bar, which swapped again) and kept
+  // the window composing in a loop while the frame rate read in the hundreds.
+  if (!rendered_)
+  {
+    return;
+  }
+  rendered_ = false;
   const double now = nowMs();
   const std::optional<double> latency = timing_.frameShown(now);
   if (frameHasPreview_)

@@ -174,6 +174,7 @@ private:
   FrameTiming timing_;
   std::optional<std::pair<std::uint64_t, double>> input_; ///< event time, arrival, not yet drawn
   bool frameHasPreview_ = false;
+  bool rendered_ = false; ///< the scene was rendered since the last swap
   std::uint64_t previewFrames_ = 0;
   std::ostream* trace_ = nullptr;
 };

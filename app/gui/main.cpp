@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -121,7 +122,8 @@ int main(int argc, char** argv)
                 << parser.value(traceOption).toStdString() << '\n';
       return 1;
     }
-    trace << std::unitbuf << "event,ms,value,preview,points\n";
+    trace << std::unitbuf << std::fixed << std::setprecision(2)
+          << "event,ms,value,preview,points\n";
     window.view()->setTrace(&trace);
   }
   window.show();

@@ -27,7 +27,9 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes
     wheelOverAStylePanelFieldEditsNothing playTogglesToPauseAndGrows
     statusBarShowsTheToolAndBrushesFollowTheModel screenSizedBrushKeepsItsSizeOnScreen
-    cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor)
+    cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor
+    smoothDragEvensOutTheComb puffDragRaisesTheBeardOffTheSkin cutDragShortensOnlyUnderTheBrush
+    wheelBurstDrawsFewFrames)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

@@ -50,11 +50,14 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 using follicle::SurfaceHit;
@@ -1404,6 +1407,228 @@ private slots:
     view->renderer()->GetActiveCamera()->GetPosition(after);
     QVERIFY(glm::length(
               glm::dvec3(after[0] - before[0], after[1] - before[1], after[2] - before[2])) > 1.0);
+  }
+
+  /// Falloff-weighted spread (mean squared distance from the weighted mean) of the comb
+  /// map's vectors within @p radius of @p at on the surface.
+  double combSpreadNear(const glm::vec3& at, float radius)
+  {
+    const follicle::StylingSession& session = window_->session();
+    const hair::Image& comb = session.style().comb.image;
+    const hair::BrushFootprint fp =
+      session.brush().footprint(comb.width(), comb.height(), at, radius, 0.5f);
+    glm::dvec3 mean(0.0);
+    double weights = 0.0;
+    std::vector<glm::dvec3> values;
+    for (const hair::TexelWeight& tw : fp.texels)
+    {
+      const int x = static_cast<int>(tw.texel % static_cast<std::uint32_t>(comb.width()));
+      const int y = static_cast<int>(tw.texel / static_cast<std::uint32_t>(comb.width()));
+      values.emplace_back(comb.at(x, y, 0), comb.at(x, y, 1), comb.at(x, y, 2));
+      mean += static_cast<double>(tw.weight) * values.back();
+      weights += tw.weight;
+    }
+    if (!(weights > 0.0))
+    {
+      return -1.0;
+    }
+    mean /= weights;
+    double spread = 0.0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      spread +=
+        static_cast<double>(fp.texels[i].weight) * glm::dot(values[i] - mean, values[i] - mean);
+    }
+    return spread / weights;
+  }
+
+  /// Mean height of the map strands' tips above the skin (along @p normal, from their roots)
+  /// for roots within @p radius of @p at; @p count: how many.
+  static double meanTipHeight(const hair::Groom& groom,
+    const glm::vec3& at,
+    const glm::vec3& normal,
+    float radius,
+    int* count)
+  {
+    double sum = 0.0;
+    int n = 0;
+    const int nodes = groom.nodesPerStrand();
+    for (std::size_t t = 0; t + 1 < groom.tileCount(); ++t)
+    {
+      const hair::StrandTile& tile = groom.tile(t);
+      for (std::size_t s = 0; s < tile.strandCount(); ++s)
+      {
+        const glm::vec3 root = tile.nodes[s * nodes];
+        if (glm::length(root - at) < radius)
+        {
+          sum += glm::dot(tile.nodes[s * nodes + nodes - 1] - root, normal);
+          ++n;
+        }
+      }
+    }
+    *count = n;
+    return n > 0 ? sum / n : 0.0;
+  }
+
+  void smoothDragEvensOutTheComb()
+  {
+    // Two comb strokes the opposite way along the chin's upper and lower edge leave directions
+    // that differ across it; a smooth drag through the middle brings them together.
+    open(kBeard);
+    ModelView* view = window_->view();
+    const glm::vec3 centre = view->pickAt(view->widgetPositionOf({ -7.0f, 6.6f, 0.0f }))->position;
+    useBrush(hair::BrushKind::Comb, 0.6f, 1.0f);
+    std::vector<glm::vec3> upper = chinPath(12);
+    std::vector<glm::vec3> lower = chinPath(12);
+    for (glm::vec3& p : upper)
+    {
+      p.y += 0.5f;
+    }
+    for (glm::vec3& p : lower)
+    {
+      p.y -= 0.5f;
+    }
+    std::reverse(lower.begin(), lower.end());
+    drag(upper, 15);
+    drag(lower, 15);
+    const double combed = combSpreadNear(centre, 1.0f);
+    QVERIFY2(combed > 0.01, qPrintable(QString::number(combed)));
+    const hair::Image beforeSmooth = window_->session().style().comb.image;
+    const std::size_t strands = window_->session().groom().strandCount();
+    useBrush(hair::BrushKind::Smooth, 1.2f, 0.8f);
+    QCOMPARE(window_->toolBox()->toolName(), QString("Smooth brush (M)"));
+    drag(chinPath(12), 30);
+    const double smoothed = combSpreadNear(centre, 1.0f);
+    QVERIFY2(smoothed < 0.5 * combed, qPrintable(QString("%1 -> %2").arg(combed).arg(smoothed)));
+    QCOMPARE(window_->session().groom().strandCount(), strands); // moved, none added or removed
+    QCOMPARE(window_->undoStack()->undoText(), QString("smooth stroke"));
+    window_->undoStack()->undo();
+    QVERIFY(window_->session().style().comb.image == beforeSmooth);
+  }
+
+  void puffDragRaisesTheBeardOffTheSkin()
+  {
+    open(kBeard);
+    ModelView* view = window_->view();
+    const std::optional<SurfaceHit> hit =
+      view->pickAt(view->widgetPositionOf({ -7.0f, 6.6f, 0.0f }));
+    QVERIFY(hit);
+    // The beard is combed down along the chin first, as a groomer would have it.
+    useBrush(hair::BrushKind::Comb, 1.2f, 1.0f);
+    std::vector<glm::vec3> down;
+    for (int i = 0; i < 12; ++i)
+    {
+      down.emplace_back(-7.0f, 8.0f - 0.25f * static_cast<float>(i), 0.0f);
+    }
+    drag(down, 15);
+    drag(down, 15);
+    int n = 0;
+    const double flat =
+      meanTipHeight(window_->session().groom(), hit->position, hit->normal, 0.6f, &n);
+    QVERIFY(n > 20);
+    useBrush(hair::BrushKind::Puff, 1.2f, 1.0f);
+    drag(chinPath(12), 30);
+    int m = 0;
+    const double puffed =
+      meanTipHeight(window_->session().groom(), hit->position, hit->normal, 0.6f, &m);
+    QCOMPARE(m, n);
+    QVERIFY2(puffed > flat + 0.1, qPrintable(QString("%1 -> %2").arg(flat).arg(puffed)));
+    QCOMPARE(window_->undoStack()->undoText(), QString("puff stroke"));
+    window_->undoStack()->undo();
+    QCOMPARE(meanTipHeight(window_->session().groom(), hit->position, hit->normal, 0.6f, &m), flat);
+  }
+
+  void cutDragShortensOnlyUnderTheBrush()
+  {
+    open(kBeard);
+    const float radius = 0.8f;
+    useBrush(hair::BrushKind::Cut, radius, 1.0f);
+    hair::BrushSettings s = window_->toolBox()->settings();
+    s.cutLength = 0.1f;
+    window_->toolBox()->setSettings(s);
+    QCOMPARE(window_->toolBox()->toolName(), QString("Cut brush (X)"));
+    const auto lengths = [this](const std::vector<glm::vec3>& path, float from, float to)
+    {
+      // The longest strand and the total length of the strands rooted [from, to) from the path.
+      const hair::Groom& groom = window_->session().groom();
+      const int nodes = groom.nodesPerStrand();
+      float longest = 0.0f;
+      double total = 0.0;
+      for (std::size_t t = 0; t + 1 < groom.tileCount(); ++t)
+      {
+        const hair::StrandTile& tile = groom.tile(t);
+        for (std::size_t i = 0; i < tile.strandCount(); ++i)
+        {
+          const float d = distanceToPath(tile.nodes[i * nodes], path);
+          if (d >= from && d < to)
+          {
+            longest = std::max(longest, tile.lengths[i]);
+            total += tile.lengths[i];
+          }
+        }
+      }
+      return std::pair<float, double>(longest, total);
+    };
+    std::vector<glm::vec3> path;
+    ModelView* view = window_->view();
+    for (const glm::vec3& p : chinPath(12))
+    {
+      path.push_back(view->pickAt(QPointF(view->widgetPositionOf(p).toPoint()))->position);
+    }
+    const auto under = lengths(path, 0.0f, 0.3f * radius);
+    const auto away = lengths(path, radius + 0.4f, 1e30f);
+    QVERIFY(under.first > 0.0f && away.first > 0.0f);
+    drag(chinPath(12), 30);
+    const auto cutUnder = lengths(path, 0.0f, 0.3f * radius);
+    const auto cutAway = lengths(path, radius + 0.4f, 1e30f);
+    const float maxLength = window_->session().style().growth.maxLength;
+    const float jitter = 1.0f + window_->session().style().growth.lengthJitter;
+    QVERIFY2(cutUnder.first < 0.5f * under.first,
+      qPrintable(QString("%1 -> %2").arg(under.first).arg(cutUnder.first)));
+    QVERIFY2(cutUnder.first <= (0.1f + 1.0f / 255.0f) * maxLength * jitter + 1e-4f,
+      qPrintable(QString::number(cutUnder.first)));
+    QCOMPARE(cutAway.first, away.first); // away from the brush, nothing cut
+    QCOMPARE(cutAway.second, away.second);
+    QCOMPARE(window_->undoStack()->undoText(), QString("cut stroke"));
+  }
+
+  void wheelBurstDrawsFewFrames()
+  {
+    // Eight wheel clicks queued faster than a frame of the 107k-strand beard draws are one zoom
+    // and one preview frame, then the full groom once the wheel rests: a handful of frames, not
+    // eight full ones replayed one after the other.
+    open(kBeard);
+    ModelView* view = window_->view();
+    QVERIFY(window_->session().groom().strandCount() > 100000);
+    QTest::qWait(50);
+    QCoreApplication::processEvents();
+    vtkCamera* camera = view->renderer()->GetActiveCamera();
+    const double distance = camera->GetDistance();
+    const std::uint64_t frames = view->framesShown();
+    const std::uint64_t previews = view->previewFramesShown();
+    const QPointF at(view->width() / 2.0, view->height() / 2.0);
+    for (int i = 0; i < 8; ++i)
+    {
+      auto* wheel = new QWheelEvent(at,
+        view->mapToGlobal(at.toPoint()),
+        QPoint(),
+        QPoint(0, 120),
+        Qt::NoButton,
+        Qt::NoModifier,
+        Qt::NoScrollPhase,
+        false);
+      QCoreApplication::postEvent(view, wheel);
+    }
+    // The wheel rests: the full groom again.
+    QTRY_VERIFY(view->framesShown() > frames && !view->scene()->strands()->GetPreview());
+    QTest::qWait(400);
+    QCoreApplication::processEvents();
+    const std::uint64_t drawn = view->framesShown() - frames;
+    QVERIFY2(drawn >= 2 && drawn <= 3, qPrintable(QString::number(drawn)));
+    QVERIFY(view->previewFramesShown() > previews); // the zoom itself drew the preview
+    // All eight clicks zoomed in: the camera is nearer by the eight clicks' factor together.
+    QVERIFY2(camera->GetDistance() < 0.6 * distance,
+      qPrintable(QString("%1 -> %2").arg(distance).arg(camera->GetDistance())));
   }
 
   void brushBallFollowsTheCameraUnderTheCursor()
