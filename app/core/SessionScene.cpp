@@ -168,9 +168,11 @@ void SessionScene::rebuild(const StylingSession& session)
   }
   volume_->SetVisibility(hasVolume_ && showVolume_);
 
-  // The painting preview draws about 25,000 strands, whatever the groom's size.
+  // The preview (painting, camera drags, the wheel) draws about kPreviewStrands strands,
+  // whatever the groom's size.
   const std::size_t count = session.groom().strandCount();
-  strands_->SetPreviewStride(std::max(2, static_cast<int>((count + 24999) / 25000)));
+  strands_->SetPreviewStride(
+    std::max(2, static_cast<int>((count + kPreviewStrands - 1) / kPreviewStrands)));
   strands_->SetGroom(&session.groom(), renderer_);
   updateTexture(session);
   updateHeatMap(session);

@@ -87,7 +87,11 @@ public:
   SurfaceLayer surfaceLayer() const { return layer_; }
   void setShowVolume(bool show);
   void setShowStrands(bool show);
-  /// Draw a lighter preview (about 25,000 strands, chosen at rebuild()) while painting.
+  /// Strands the preview draws, about: every n-th strand, n chosen at rebuild(). 15,000 on
+  /// llvmpipe under load: a preview frame of the 107k-strand beard in ~50 ms plus the window's
+  /// composition (~45 ms), so a camera drag keeps 10 fps (25,000 gave 7).
+  static constexpr std::size_t kPreviewStrands = 15000;
+  /// Draw the lighter preview while painting or moving the camera.
   void setPreview(bool preview);
   void resetCamera();
 

@@ -144,12 +144,15 @@ ModelView::ModelView(QWidget* parent)
     {
       frameHasPreview_ = scene_->strands()->GetPreview();
       rendered_ = true;
+      ++renders_;
+      trace("render-start", frameHasPreview_ ? 1.0 : 0.0);
       if (input_)
       {
         timing_.input(input_->first, input_->second);
         input_.reset();
       }
     });
+  observe(renderer_, vtkCommand::EndEvent, [this](void*) { trace("render-end"); });
   connect(this, &QOpenGLWidget::frameSwapped, this, &ModelView::onFrameSwapped);
 
   wheelIdle_->setSingleShot(true);
@@ -287,12 +290,26 @@ void ModelView::resetCamera()
 
 void ModelView::requestRender()
 {
+  requestedAfter_ = renders_;
   if (renderPending_)
   {
     return;
   }
   renderPending_ = true;
-  QTimer::singleShot(0, this, [this] { renderNow(); });
+  QTimer::singleShot(0,
+    this,
+    [this]
+    {
+      // Someone rendered since the last request (vtkInteractorStyle renders the still frame
+      // itself when a camera drag ends): that frame already shows it. Rendering again cost a
+      // second full frame, half a second at 100k strands, before the release showed.
+      if (renders_ != requestedAfter_)
+      {
+        renderPending_ = false;
+        return;
+      }
+      renderNow();
+    });
 }
 
 void ModelView::renderNow()

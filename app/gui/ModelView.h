@@ -159,6 +159,8 @@ private:
   Tool tool_ = Tool::Brush;
   BrushSize brushSize_;
   bool renderPending_ = false;
+  std::uint64_t renders_ = 0;        ///< scene renders so far
+  std::uint64_t requestedAfter_ = 0; ///< renders_ when the last render was requested
   double eventSeconds_ = 0.0;
   std::optional<std::size_t> selected_;
   std::size_t previewThreshold_ = 40000;
