@@ -298,9 +298,11 @@ void ToolBox::buildLengthGroup(QVBoxLayout* layout)
   factorLabel_ = new QLabel(box);
   factorLabel_->setObjectName("length-factor-value");
   form->addRow(QString(), factorLabel_);
-  form->addRow(new QLabel(tr("Cut shortens to at most its length; the length brush\n"
-                             "multiplies the painted length per stamp (by Strength)."),
-    box));
+  auto* note = new QLabel(tr("Cut: down to this length at most. Length: times the factor per "
+                             "stamp, by Strength."),
+    box);
+  note->setWordWrap(true);
+  form->addRow(note);
   layout->addWidget(box);
 }
 
