@@ -1,5 +1,6 @@
 #include "hair/growth/Cantilever.h"
 
+#include "hair/growth/SurfaceProbe.h"
 #include "hair/surface/CollisionSurface.h"
 
 #include <glm/geometric.hpp>
@@ -249,7 +250,7 @@ namespace
 /// Strands grown side by side: the recurrence is sequential along a strand, so one strand at a
 /// time is bound by the latency of its chain; kLanes independent strands in structure-of-arrays
 /// form let the compiler vectorise across them and the CPU overlap their chains.
-constexpr int kLanes = 8;
+constexpr int kLanes = kSurfaceLanes;
 
 struct Lanes
 {
@@ -409,6 +410,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         ? thinBoundDistanceField(field, seed.root.x, seed.root.y, seed.root.z)
         : 0.0f;
     }
+    // Only segments longer than crossingMinimum can hide a thin part: without one in the group,
+    // the probe skips the thin-part bound.
+    bool mayCrossAny = false;
+    for (int l = 0; l < kLanes; ++l)
+    {
+      mayCrossAny = mayCrossAny || step[l] > crossingMinimum;
+    }
     for (int l = 0; l < used; ++l)
     {
       nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] =
@@ -493,9 +501,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       }
       if (surface)
       {
-        // The field at every lane in one vectorisable pass (gathers); a lane nearer the surface
-        // than its target, or whose segment could cross it, takes the rare path.
-        alignas(32) float phi[kLanes];
+        // Every lane at once (AVX2 gathers); a lane nearer the surface than its target, or whose
+        // segment could cross it, takes the rare path.
         alignas(32) float clear[kLanes];
         alignas(32) float target[kLanes];
         alignas(32) float rare[kLanes];
@@ -503,38 +510,22 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         const auto k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
-          // Lower bounds of the distance to the surface (far; 0 inside the body) and to a thin
-          // part (an ear), per block of the field: small arrays that stay in cache.
-          const float far = farBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
-          const float thin = thinBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
-          clear[l] = far > thin ? far : thin;
-          // Most nodes are well away from the skin: the block bound settles them, and the fine
-          // field (tens of MiB, a cache miss per read) is read only for the others.
-          const bool distant = far >= maxf(target[l], fieldError) + fieldError;
-          bool near = false;
-          if (!distant)
-          {
-            phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
-            clear[l] = phi[l] - fieldError > clear[l] ? phi[l] - fieldError : clear[l];
-            // Settled by the field when at least its target and its error bound away.
-            near = phi[l] < target[l] || phi[l] < fieldError;
-          }
-          // The segment cannot cross a thin part when balls free of one around its ends cover it
-          // (a thicker part it cannot cross without a node landing inside).
-          const bool mayCross = step[l] > crossingMinimum && clearBefore[l] + clear[l] < step[l];
-          cross[l] = mayCross ? 1.0f : 0.0f;
-          rare[l] = near ? 1.0f : 0.0f;
         }
-        for (int l = 0; l < kLanes; ++l)
-        {
-          rare[l] = rare[l] > 0.0f || cross[l] > 0.0f ? 1.0f : 0.0f;
-        }
-        float anyRare = 0.0f;
-        for (const float laneRare : rare)
-        {
-          anyRare += laneRare;
-        }
+        SurfaceProbeLanes probe;
+        probe.x = p.x;
+        probe.y = p.y;
+        probe.z = p.z;
+        probe.target = target;
+        probe.step = step;
+        probe.clearBefore = clearBefore;
+        probe.fieldError = fieldError;
+        probe.crossingMinimum = crossingMinimum;
+        probe.mayCrossAny = mayCrossAny;
+        probe.clear = clear;
+        probe.rare = rare;
+        probe.cross = cross;
+        const float anyRare = probeSurfaceLanes(field, probe) ? 1.0f : 0.0f;
         for (int l = 0; anyRare > 0.0f && l < used; ++l)
         {
           if (rare[l] == 0.0f)
@@ -565,8 +556,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             p.y[l] = q.y;
             p.z[l] = q.z;
             setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
-            phi[l] = sampleDistanceField(field, q.x, q.y, q.z);
-            clear[l] = std::max({ phi[l] - fieldError,
+            clear[l] = std::max({ sampleDistanceField(field, q.x, q.y, q.z) - fieldError,
               farBoundDistanceField(field, q.x, q.y, q.z),
               thinBoundDistanceField(field, q.x, q.y, q.z) });
           }

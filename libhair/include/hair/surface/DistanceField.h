@@ -150,10 +150,13 @@ inline float blockBoundDistanceField(const DistanceFieldView& v,
     const auto top = static_cast<float>(n - 1);
     return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
   };
+  // Written as the vectorised probe computes it (growth/SurfaceProbe), so both agree bit for bit.
   const auto beyond = [&v](float p, float o, int n)
   {
     const float hi = o + v.voxel * static_cast<float>(n - 1);
-    return p < o ? o - p : (p > hi ? p - hi : 0.0f);
+    const float below = o - p > 0.0f ? o - p : 0.0f;
+    const float above = p - hi > 0.0f ? p - hi : 0.0f;
+    return below + above;
   };
   const int x = cell(px, v.origin.x, v.fx);
   const int y = cell(py, v.origin.y, v.fy);

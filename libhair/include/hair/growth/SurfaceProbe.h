@@ -1,0 +1,43 @@
+#pragma once
+/**
+ * @file SurfaceProbe.h
+ * @brief The common path of surface collision for a group of strands side by side: which of
+ * their new nodes are near the surface (or whose segment could cross a thin part of it), from the
+ * distance field's block bounds and, only where those do not settle it, its trilinear sample.
+ *
+ * Every node of every strand asks this, so it runs on kSurfaceLanes lanes at once: with AVX2
+ * gathers where the CPU has them, else lane by lane. Both give the same bits (the same float
+ * operations in the same order, no contraction to FMA).
+ */
+#include "hair/surface/DistanceField.h"
+
+namespace hair
+{
+/// Strands the growth kernel grows side by side (one AVX register of floats).
+inline constexpr int kSurfaceLanes = 8;
+
+/// One group of lanes' nodes and what the probe decides for them. Arrays of kSurfaceLanes.
+struct SurfaceProbeLanes
+{
+  // Inputs.
+  const float* x = nullptr; ///< node positions
+  const float* y = nullptr;
+  const float* z = nullptr;
+  const float* target = nullptr;      ///< the clearance each node must keep
+  const float* step = nullptr;        ///< each lane's segment length
+  const float* clearBefore = nullptr; ///< a lower bound of the previous node's distance
+  float fieldError = 0.0f;            ///< the field's error bound
+  float crossingMinimum = 0.0f;       ///< segments longer than this may hide a thin part
+  bool mayCrossAny = false;           ///< whether any lane's segment is longer than that
+  // Outputs.
+  float* clear = nullptr; ///< a lower bound of the node's distance (meaningful where it can cross)
+  float* rare = nullptr;  ///< 1: the node takes the rare path (near, or its segment may cross)
+  float* cross = nullptr; ///< 1: its segment may cross a thin part
+};
+
+/// Fills @p lanes' outputs from field @p f; returns whether any lane is rare.
+bool probeSurfaceLanes(const DistanceFieldView& f, const SurfaceProbeLanes& lanes);
+
+/// probeSurfaceLanes lane by lane, without AVX2: the reference the fast path must equal.
+bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLanes& lanes);
+} // namespace hair

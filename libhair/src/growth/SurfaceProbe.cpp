@@ -1,0 +1,207 @@
+#include "hair/growth/SurfaceProbe.h"
+
+#include <immintrin.h>
+
+namespace hair
+{
+namespace
+{
+inline float maxOf(float a, float b)
+{
+  return a > b ? a : b; // _mm256_max_ps's rule, so both paths agree
+}
+
+/// Lane by lane: the reference the AVX2 path reproduces bit for bit.
+bool probeScalar(const DistanceFieldView& f, const SurfaceProbeLanes& in)
+{
+  bool anyRare = false;
+  for (int l = 0; l < kSurfaceLanes; ++l)
+  {
+    const float far = farBoundDistanceField(f, in.x[l], in.y[l], in.z[l]);
+    float clear = far;
+    if (in.mayCrossAny && f.thin != nullptr)
+    {
+      clear = maxOf(far, thinBoundDistanceField(f, in.x[l], in.y[l], in.z[l]));
+    }
+    // Most nodes are well away from the skin: the block bound settles them, and the fine field
+    // (tens of MiB, a cache miss per read) is read only for the others.
+    const bool distant = far >= maxOf(in.target[l], in.fieldError) + in.fieldError;
+    bool near = false;
+    if (!distant)
+    {
+      const float phi = sampleDistanceField(f, in.x[l], in.y[l], in.z[l]);
+      clear = maxOf(phi - in.fieldError, clear);
+      // Settled by the field when at least its target and its error bound away.
+      near = phi < in.target[l] || phi < in.fieldError;
+    }
+    // The segment cannot cross a thin part when balls free of one around its ends cover it (a
+    // thicker part it cannot cross without a node landing inside).
+    const bool cross =
+      in.mayCrossAny && in.step[l] > in.crossingMinimum && in.clearBefore[l] + clear < in.step[l];
+    in.clear[l] = clear;
+    in.cross[l] = cross ? 1.0f : 0.0f;
+    in.rare[l] = near || cross ? 1.0f : 0.0f;
+    anyRare = anyRare || near || cross;
+  }
+  return anyRare;
+}
+
+struct Axis8
+{
+  __m256 origin, scale, top, hi;
+};
+
+/// blockBoundDistanceField of 8 lanes (the same operations).
+__attribute__((target("avx2"))) inline __m256 blockBound8(const DistanceFieldView& f,
+  const float* table,
+  const __m256 p[3],
+  const Axis8 axes[3],
+  const int blocks[3])
+{
+  __m256i cell[3];
+  __m256 outside = _mm256_setzero_ps();
+  for (int a = 0; a < 3; ++a)
+  {
+    __m256 g = _mm256_mul_ps(_mm256_sub_ps(p[a], axes[a].origin), _mm256_set1_ps(f.inverseBlock));
+    const __m256 top = _mm256_set1_ps(static_cast<float>(blocks[a] - 1));
+    g = _mm256_min_ps(_mm256_max_ps(g, _mm256_setzero_ps()), top);
+    cell[a] = _mm256_cvttps_epi32(g);
+    const __m256 below = _mm256_max_ps(_mm256_sub_ps(axes[a].origin, p[a]), _mm256_setzero_ps());
+    const __m256 above = _mm256_max_ps(_mm256_sub_ps(p[a], axes[a].hi), _mm256_setzero_ps());
+    const __m256 beyond = _mm256_add_ps(below, above);
+    outside = a == 0 ? _mm256_mul_ps(beyond, beyond)
+                     : _mm256_add_ps(outside, _mm256_mul_ps(beyond, beyond));
+  }
+  const __m256i index = _mm256_add_epi32(
+    _mm256_mullo_epi32(
+      _mm256_add_epi32(_mm256_mullo_epi32(cell[2], _mm256_set1_epi32(f.fy)), cell[1]),
+      _mm256_set1_epi32(f.fx)),
+    cell[0]);
+  const __m256 bound = _mm256_i32gather_ps(table, index, 4);
+  const __m256 grown =
+    _mm256_mul_ps(_mm256_sqrt_ps(_mm256_add_ps(outside, _mm256_mul_ps(bound, bound))),
+      _mm256_set1_ps(1.0f - 1e-6f));
+  const __m256 isOutside = _mm256_cmp_ps(outside, _mm256_setzero_ps(), _CMP_GT_OQ);
+  return _mm256_blendv_ps(bound, grown, isOutside);
+}
+
+/// a + t (b - a), the trilinear step of sampleDistanceField.
+__attribute__((target("avx2"))) inline __m256 lerp8(__m256 a, __m256 b, __m256 t)
+{
+  return _mm256_add_ps(a, _mm256_mul_ps(t, _mm256_sub_ps(b, a)));
+}
+
+/// values[base + offset] of the lanes in @p mask (others 0).
+__attribute__((target("avx2"))) inline __m256 gather8(const float* values,
+  __m256i base,
+  int offset,
+  __m256 mask)
+{
+  return _mm256_mask_i32gather_ps(
+    _mm256_setzero_ps(), values, _mm256_add_epi32(base, _mm256_set1_epi32(offset)), mask, 4);
+}
+
+/// sampleDistanceField of the lanes in @p mask (others 0), the same operations.
+__attribute__((target("avx2"))) inline __m256 sample8(const DistanceFieldView& f,
+  const __m256 p[3],
+  const Axis8 axes[3],
+  const int dims[3],
+  __m256 mask)
+{
+  __m256i k[3];
+  __m256 w[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    __m256 g = _mm256_mul_ps(_mm256_sub_ps(p[a], axes[a].origin), axes[a].scale);
+    g = _mm256_min_ps(_mm256_max_ps(g, _mm256_setzero_ps()), axes[a].top);
+    k[a] = _mm256_min_epi32(_mm256_cvttps_epi32(g), _mm256_set1_epi32(dims[a] - 2));
+    w[a] = _mm256_sub_ps(g, _mm256_cvtepi32_ps(k[a]));
+  }
+  const int sy = f.nx;
+  const int sz = f.nx * f.ny;
+  const __m256i base = _mm256_add_epi32(
+    _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(k[2], _mm256_set1_epi32(f.ny)), k[1]),
+      _mm256_set1_epi32(f.nx)),
+    k[0]);
+  const float* v = f.values;
+  const __m256 c00 = lerp8(gather8(v, base, 0, mask), gather8(v, base, 1, mask), w[0]);
+  const __m256 c10 = lerp8(gather8(v, base, sy, mask), gather8(v, base, sy + 1, mask), w[0]);
+  const __m256 c01 = lerp8(gather8(v, base, sz, mask), gather8(v, base, sz + 1, mask), w[0]);
+  const __m256 c11 =
+    lerp8(gather8(v, base, sz + sy, mask), gather8(v, base, sz + sy + 1, mask), w[0]);
+  const __m256 c0 = lerp8(c00, c10, w[1]);
+  const __m256 c1 = lerp8(c01, c11, w[1]);
+  return lerp8(c0, c1, w[2]);
+}
+
+__attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
+  const SurfaceProbeLanes& in)
+{
+  const __m256 p[3] = { _mm256_loadu_ps(in.x), _mm256_loadu_ps(in.y), _mm256_loadu_ps(in.z) };
+  const float origin[3] = { f.origin.x, f.origin.y, f.origin.z };
+  const int dims[3] = { f.nx, f.ny, f.nz };
+  const int blocks[3] = { f.fx, f.fy, f.fz };
+  Axis8 axes[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    axes[a].origin = _mm256_set1_ps(origin[a]);
+    axes[a].scale = _mm256_set1_ps(f.inverseVoxel);
+    axes[a].top = _mm256_set1_ps(static_cast<float>(dims[a] - 1));
+    axes[a].hi = _mm256_set1_ps(origin[a] + f.voxel * static_cast<float>(dims[a] - 1));
+  }
+  const __m256 error = _mm256_set1_ps(in.fieldError);
+  const __m256 target = _mm256_loadu_ps(in.target);
+  const __m256 far = blockBound8(f, f.far, p, axes, blocks);
+  __m256 clear = far;
+  if (in.mayCrossAny && f.thin != nullptr)
+  {
+    clear = _mm256_max_ps(far, blockBound8(f, f.thin, p, axes, blocks));
+  }
+  const __m256 distant =
+    _mm256_cmp_ps(far, _mm256_add_ps(_mm256_max_ps(target, error), error), _CMP_GE_OQ);
+  const __m256 sampled = _mm256_xor_ps(distant, _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
+  __m256 near = _mm256_setzero_ps();
+  if (_mm256_movemask_ps(sampled) != 0)
+  {
+    const __m256 phi = sample8(f, p, axes, dims, sampled);
+    clear = _mm256_blendv_ps(clear, _mm256_max_ps(_mm256_sub_ps(phi, error), clear), sampled);
+    near = _mm256_and_ps(sampled,
+      _mm256_or_ps(_mm256_cmp_ps(phi, target, _CMP_LT_OQ), _mm256_cmp_ps(phi, error, _CMP_LT_OQ)));
+  }
+  __m256 cross = _mm256_setzero_ps();
+  if (in.mayCrossAny)
+  {
+    const __m256 step = _mm256_loadu_ps(in.step);
+    const __m256 longEnough = _mm256_cmp_ps(step, _mm256_set1_ps(in.crossingMinimum), _CMP_GT_OQ);
+    const __m256 uncovered =
+      _mm256_cmp_ps(_mm256_add_ps(_mm256_loadu_ps(in.clearBefore), clear), step, _CMP_LT_OQ);
+    cross = _mm256_and_ps(longEnough, uncovered);
+  }
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 rare = _mm256_or_ps(near, cross);
+  _mm256_storeu_ps(in.clear, clear);
+  _mm256_storeu_ps(in.cross, _mm256_and_ps(cross, one));
+  _mm256_storeu_ps(in.rare, _mm256_and_ps(rare, one));
+  return _mm256_movemask_ps(rare) != 0;
+}
+
+using ProbeFunction = bool (*)(const DistanceFieldView&, const SurfaceProbeLanes&);
+
+ProbeFunction pickProbe()
+{
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? probeAvx2 : probeScalar;
+}
+} // namespace
+
+bool probeSurfaceLanes(const DistanceFieldView& f, const SurfaceProbeLanes& lanes)
+{
+  static const ProbeFunction probe = pickProbe();
+  return probe(f, lanes);
+}
+
+bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLanes& lanes)
+{
+  return probeScalar(f, lanes);
+}
+} // namespace hair

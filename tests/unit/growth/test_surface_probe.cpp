@@ -1,0 +1,154 @@
+// The vectorised surface probe (growth/SurfaceProbe): the AVX2 path gives the same bits as the
+// lane-by-lane reference on nodes everywhere around a torus (inside, on the skin, beyond the band,
+// outside the field's box), and its decisions are right where the answer is known.
+#include "hair/growth/SurfaceProbe.h"
+#include "hair/surface/DistanceField.h"
+#include "hair/surface/ParametricSurface.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstring>
+#include <random>
+
+namespace
+{
+struct Group
+{
+  std::array<float, hair::kSurfaceLanes> x{}, y{}, z{}, target{}, step{}, clearBefore{};
+};
+
+struct Result
+{
+  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{};
+  bool anyRare = false;
+};
+
+Result probe(const hair::DistanceFieldView& view, const Group& g, bool mayCross, bool reference)
+{
+  Result r;
+  hair::SurfaceProbeLanes lanes;
+  lanes.x = g.x.data();
+  lanes.y = g.y.data();
+  lanes.z = g.z.data();
+  lanes.target = g.target.data();
+  lanes.step = g.step.data();
+  lanes.clearBefore = g.clearBefore.data();
+  lanes.fieldError = 0.8660254f * view.voxel * 1.0001f;
+  lanes.crossingMinimum = 1.5f * view.voxel;
+  lanes.mayCrossAny = mayCross;
+  lanes.clear = r.clear.data();
+  lanes.rare = r.rare.data();
+  lanes.cross = r.cross.data();
+  r.anyRare = reference ? hair::probeSurfaceLanesReference(view, lanes)
+                        : hair::probeSurfaceLanes(view, lanes);
+  return r;
+}
+
+class SurfaceProbeTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    hair::ParametricParameters parameters;
+    parameters.majorRadius = 8.0f;
+    parameters.minorRadius = 3.0f;
+    torus_ = hair::makeParametricSurface("torus", parameters);
+    hair::DistanceFieldOptions options;
+    options.maxVoxels = 400000;
+    field_ = hair::DistanceField::fromSurface(*torus_, options);
+    view_ = field_.view();
+  }
+  /// A point at signed distance @p d from the torus (major 8, minor 3 about Y), at angles a, b.
+  static glm::vec3 atDistance(float d, float a, float b)
+  {
+    const float r = 3.0f + d;
+    return { (8.0f + r * std::cos(b)) * std::cos(a),
+      r * std::sin(b),
+      (8.0f + r * std::cos(b)) * std::sin(a) };
+  }
+  std::unique_ptr<hair::ParametricSurface> torus_;
+  hair::DistanceField field_;
+  hair::DistanceFieldView view_;
+};
+
+TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(-4.0f, 12.0f); // inside, skin, band, far, off-grid
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int rareLanes = 0;
+  int crossLanes = 0;
+  for (int trial = 0; trial < 4000; ++trial)
+  {
+    Group g;
+    for (int l = 0; l < hair::kSurfaceLanes; ++l)
+    {
+      // Half the groups near the skin, where the fine field is read.
+      const float d = trial % 2 == 0 ? depth(rng) : (unit(rng) - 0.3f) * 4.0f * view_.voxel;
+      const glm::vec3 p = atDistance(d, angle(rng), angle(rng));
+      g.x[static_cast<std::size_t>(l)] = p.x;
+      g.y[static_cast<std::size_t>(l)] = p.y;
+      g.z[static_cast<std::size_t>(l)] = p.z;
+      g.target[static_cast<std::size_t>(l)] = unit(rng) * 2.0f * view_.voxel;
+      g.step[static_cast<std::size_t>(l)] = unit(rng) * 6.0f * view_.voxel;
+      g.clearBefore[static_cast<std::size_t>(l)] = unit(rng) * 3.0f * view_.voxel;
+    }
+    for (const bool mayCross : { false, true })
+    {
+      const Result fast = probe(view_, g, mayCross, false);
+      const Result reference = probe(view_, g, mayCross, true);
+      ASSERT_EQ(fast.anyRare, reference.anyRare) << "trial " << trial;
+      ASSERT_EQ(0, std::memcmp(fast.rare.data(), reference.rare.data(), sizeof(fast.rare)));
+      ASSERT_EQ(0, std::memcmp(fast.cross.data(), reference.cross.data(), sizeof(fast.cross)));
+      if (mayCross)
+      {
+        // clear is only meaningful (and only compared) where segments may cross.
+        ASSERT_EQ(0, std::memcmp(fast.clear.data(), reference.clear.data(), sizeof(fast.clear)))
+          << "trial " << trial;
+      }
+      for (int l = 0; l < hair::kSurfaceLanes; ++l)
+      {
+        rareLanes += reference.rare[static_cast<std::size_t>(l)] > 0.0f ? 1 : 0;
+        crossLanes += reference.cross[static_cast<std::size_t>(l)] > 0.0f ? 1 : 0;
+      }
+    }
+  }
+  // Both outcomes were exercised, so the comparison covered the paths that matter.
+  EXPECT_GT(rareLanes, 1000);
+  EXPECT_GT(crossLanes, 100);
+  EXPECT_LT(rareLanes, 2 * 4000 * hair::kSurfaceLanes - 1000);
+}
+
+TEST_F(SurfaceProbeTest, NodesInsideAreRareAndDistantOnesAreNot)
+{
+  Group inside;
+  Group distant;
+  for (int l = 0; l < hair::kSurfaceLanes; ++l)
+  {
+    const auto i = static_cast<std::size_t>(l);
+    const glm::vec3 p =
+      atDistance(-1.0f, 0.7f * static_cast<float>(l), 0.4f * static_cast<float>(l));
+    const glm::vec3 q =
+      atDistance(6.0f, 0.7f * static_cast<float>(l), 0.4f * static_cast<float>(l));
+    inside.x[i] = p.x;
+    inside.y[i] = p.y;
+    inside.z[i] = p.z;
+    distant.x[i] = q.x;
+    distant.y[i] = q.y;
+    distant.z[i] = q.z;
+    inside.target[i] = distant.target[i] = 0.1f;
+    inside.step[i] = distant.step[i] = 0.5f * view_.voxel; // too short to cross anything
+  }
+  const Result in = probe(view_, inside, false, false);
+  const Result out = probe(view_, distant, false, false);
+  EXPECT_TRUE(in.anyRare);
+  EXPECT_FALSE(out.anyRare);
+  for (int l = 0; l < hair::kSurfaceLanes; ++l)
+  {
+    EXPECT_EQ(in.rare[static_cast<std::size_t>(l)], 1.0f) << "lane " << l;
+    EXPECT_EQ(out.rare[static_cast<std::size_t>(l)], 0.0f) << "lane " << l;
+  }
+}
+} // namespace
