@@ -84,25 +84,6 @@ std::size_t nodesInsideVolume(const BoundingVolume& volume,
 
 namespace
 {
-/// The first sample inside the surface along the segment (previous, q], at most 1.5 voxels
-/// apart, or -1: a part thinner than the segment (an ear) lies across it.
-int firstInside(const DistanceFieldView& f,
-  const glm::vec3& previous,
-  const glm::vec3& q,
-  int pieces)
-{
-  for (int k = 1; k < pieces; ++k)
-  {
-    const glm::vec3 x =
-      previous + (static_cast<float>(k) / static_cast<float>(pieces)) * (q - previous);
-    if (sampleDistanceField(f, x.x, x.y, x.z) < 0.0f)
-    {
-      return k;
-    }
-  }
-  return -1;
-}
-
 /**
  * A lower bound of the surface's distance at @p q from the grid alone: a grid point c holds the
  * exact distance d(c) (clamped to the band: never more), and the distance is 1-Lipschitz, so
@@ -150,45 +131,64 @@ bool settleOnSurface(const SurfaceCollider& c,
   float target,
   float certain,
   bool checkCrossing,
+  float valueAtQ,
   glm::vec3& q,
   CollisionCounts& counts)
 {
   const DistanceFieldView& f = c.field;
   const auto phi = [&f](const glm::vec3& x) { return sampleDistanceField(f, x.x, x.y, x.z); };
   const glm::vec3 original = q;
-  const glm::vec3 away = unitOr(distanceFieldGradient(f, previous), glm::vec3(0.0f, 0.0f, 1.0f));
+  // The way out at the previous node, on first use: most nodes settle without it.
+  bool awayKnown = false;
+  glm::vec3 awayValue(0.0f);
+  const auto away = [&]() -> const glm::vec3&
+  {
+    if (!awayKnown)
+    {
+      awayValue = unitOr(distanceFieldGradient(f, previous), glm::vec3(0.0f, 0.0f, 1.0f));
+      awayKnown = true;
+    }
+    return awayValue;
+  };
+  const auto unitOrAway = [&](const glm::vec3& v)
+  {
+    const float length = glm::length(v);
+    return length > 1e-12f ? v / length : away();
+  };
   if (checkCrossing)
   {
     const int pieces = std::min(16, static_cast<int>(std::ceil(step / (1.5f * f.voxel))));
-    int entry = firstInside(f, previous, q, pieces);
+    int entry = firstInsideOnSegment(f, previous, q, pieces);
     for (int round = 0; entry > 0 && round < 4; ++round)
     {
       // Turned into the tangent plane where it would enter the part, then further away from
       // the surface at the node before: it drapes over the part instead of passing through.
       const glm::vec3 before =
         previous + (static_cast<float>(entry - 1) / static_cast<float>(pieces)) * (q - previous);
-      const glm::vec3 n = unitOr(distanceFieldGradient(f, before), away);
+      const glm::vec3 n = unitOrAway(distanceFieldGradient(f, before));
       glm::vec3 d = q - previous;
       const float into = glm::dot(d, n);
       if (into < 0.0f)
       {
         d -= into * n;
       }
-      d = unitOr(d, away) + static_cast<float>(round) * 0.5f * away;
-      q = previous + step * unitOr(d, away);
-      entry = firstInside(f, previous, q, pieces);
+      d = unitOrAway(d) + static_cast<float>(round) * 0.5f * away();
+      q = previous + step * unitOrAway(d);
+      entry = firstInsideOnSegment(f, previous, q, pieces);
       ++counts.draped;
     }
     if (entry > 0)
     {
-      q = previous + step * away;
+      q = previous + step * away();
     }
   }
   const float sure = std::max(target, certain);
   bool settled = false;
+  // The caller's sample at q, while q is where the caller sampled it.
+  const bool valueKnown = !std::isnan(valueAtQ) && q == original;
   for (int round = 0; round < 5 && !settled; ++round)
   {
-    const float value = phi(q);
+    const float value = round == 0 && valueKnown ? valueAtQ : phi(q);
     if (value >= sure)
     {
       settled = true;
@@ -219,11 +219,11 @@ bool settleOnSurface(const SurfaceCollider& c,
       // Newton along the gradient, a little past the target so rounding does not leave it short.
       out = q + ((target - value) / slope + 0.01f * f.voxel) * (g / slope);
     }
-    q = previous + step * unitOr(out - previous, away);
+    q = previous + step * unitOrAway(out - previous);
   }
   if (!settled)
   {
-    const glm::vec3 straight = previous + step * away;
+    const glm::vec3 straight = previous + step * away();
     if (phi(straight) >= phi(q))
     {
       q = straight;
@@ -507,6 +507,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         alignas(32) float target[kLanes];
         alignas(32) float rare[kLanes];
         alignas(32) float cross[kLanes];
+        alignas(32) float phi[kLanes];
         const auto k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
@@ -525,6 +526,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         probe.clear = clear;
         probe.rare = rare;
         probe.cross = cross;
+        probe.phi = phi;
         const float anyRare = probeSurfaceLanes(field, probe) ? 1.0f : 0.0f;
         for (int l = 0; anyRare > 0.0f && l < used; ++l)
         {
@@ -537,7 +539,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = cross[l] > 0.0f;
           bool moved = settleOnSurface(
-            *surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
+            *surface, previous, step[l], target[l], fieldError, mayCross, phi[l], q, counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
           // until both hold (where the volume meets the skin, both push outwards).
           for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;
@@ -548,7 +550,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
               q = collider.volume->pushOut(q, 1.00001f);
               q = previous + step[l] * glm::normalize(q - previous);
             }
-            settleOnSurface(*surface, previous, step[l], target[l], fieldError, true, q, counts);
+            settleOnSurface(*surface,
+              previous,
+              step[l],
+              target[l],
+              fieldError,
+              true,
+              std::numeric_limits<float>::quiet_NaN(),
+              q,
+              counts);
           }
           if (moved)
           {
@@ -556,9 +566,12 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             p.y[l] = q.y;
             p.z[l] = q.z;
             setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
-            clear[l] = std::max({ sampleDistanceField(field, q.x, q.y, q.z) - fieldError,
-              farBoundDistanceField(field, q.x, q.y, q.z),
-              thinBoundDistanceField(field, q.x, q.y, q.z) });
+            if (mayCrossAny) // clear serves only the next segment's crossing test
+            {
+              clear[l] = std::max({ sampleDistanceField(field, q.x, q.y, q.z) - fieldError,
+                farBoundDistanceField(field, q.x, q.y, q.z),
+                thinBoundDistanceField(field, q.x, q.y, q.z) });
+            }
           }
         }
         for (int l = 0; l < kLanes; ++l)

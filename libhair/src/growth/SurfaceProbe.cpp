@@ -1,6 +1,10 @@
 #include "hair/growth/SurfaceProbe.h"
 
+#include <glm/vec3.hpp>
+
 #include <immintrin.h>
+
+#include <limits>
 
 namespace hair
 {
@@ -27,9 +31,11 @@ bool probeScalar(const DistanceFieldView& f, const SurfaceProbeLanes& in)
     // (tens of MiB, a cache miss per read) is read only for the others.
     const bool distant = far >= maxOf(in.target[l], in.fieldError) + in.fieldError;
     bool near = false;
+    in.phi[l] = std::numeric_limits<float>::quiet_NaN();
     if (!distant)
     {
       const float phi = sampleDistanceField(f, in.x[l], in.y[l], in.z[l]);
+      in.phi[l] = phi;
       clear = maxOf(phi - in.fieldError, clear);
       // Settled by the field when at least its target and its error bound away.
       near = phi < in.target[l] || phi < in.fieldError;
@@ -134,14 +140,10 @@ __attribute__((target("avx2"))) inline __m256 sample8(const DistanceFieldView& f
   return lerp8(c0, c1, w[2]);
 }
 
-__attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
-  const SurfaceProbeLanes& in)
+__attribute__((target("avx2"))) inline void makeAxes(const DistanceFieldView& f, Axis8 axes[3])
 {
-  const __m256 p[3] = { _mm256_loadu_ps(in.x), _mm256_loadu_ps(in.y), _mm256_loadu_ps(in.z) };
   const float origin[3] = { f.origin.x, f.origin.y, f.origin.z };
   const int dims[3] = { f.nx, f.ny, f.nz };
-  const int blocks[3] = { f.fx, f.fy, f.fz };
-  Axis8 axes[3];
   for (int a = 0; a < 3; ++a)
   {
     axes[a].origin = _mm256_set1_ps(origin[a]);
@@ -149,6 +151,16 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
     axes[a].top = _mm256_set1_ps(static_cast<float>(dims[a] - 1));
     axes[a].hi = _mm256_set1_ps(origin[a] + f.voxel * static_cast<float>(dims[a] - 1));
   }
+}
+
+__attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
+  const SurfaceProbeLanes& in)
+{
+  const __m256 p[3] = { _mm256_loadu_ps(in.x), _mm256_loadu_ps(in.y), _mm256_loadu_ps(in.z) };
+  const int dims[3] = { f.nx, f.ny, f.nz };
+  const int blocks[3] = { f.fx, f.fy, f.fz };
+  Axis8 axes[3];
+  makeAxes(f, axes);
   const __m256 error = _mm256_set1_ps(in.fieldError);
   const __m256 target = _mm256_loadu_ps(in.target);
   const __m256 far = blockBound8(f, f.far, p, axes, blocks);
@@ -161,9 +173,12 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
     _mm256_cmp_ps(far, _mm256_add_ps(_mm256_max_ps(target, error), error), _CMP_GE_OQ);
   const __m256 sampled = _mm256_xor_ps(distant, _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
   __m256 near = _mm256_setzero_ps();
+  const __m256 unknown = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN());
+  _mm256_storeu_ps(in.phi, unknown);
   if (_mm256_movemask_ps(sampled) != 0)
   {
     const __m256 phi = sample8(f, p, axes, dims, sampled);
+    _mm256_storeu_ps(in.phi, _mm256_blendv_ps(unknown, phi, sampled));
     clear = _mm256_blendv_ps(clear, _mm256_max_ps(_mm256_sub_ps(phi, error), clear), sampled);
     near = _mm256_and_ps(sampled,
       _mm256_or_ps(_mm256_cmp_ps(phi, target, _CMP_LT_OQ), _mm256_cmp_ps(phi, error, _CMP_LT_OQ)));
@@ -185,18 +200,91 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   return _mm256_movemask_ps(rare) != 0;
 }
 
-using ProbeFunction = bool (*)(const DistanceFieldView&, const SurfaceProbeLanes&);
+int firstInsideScalar(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
+{
+  for (int k = 1; k < pieces; ++k)
+  {
+    const glm::vec3 x =
+      previous + (static_cast<float>(k) / static_cast<float>(pieces)) * (q - previous);
+    if (sampleDistanceField(f, x.x, x.y, x.z) < 0.0f)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
 
-ProbeFunction pickProbe()
+/// firstInsideScalar, eight samples at a time (the same points, the same sums).
+__attribute__((target("avx2"))) int firstInsideAvx2(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
+{
+  Axis8 axes[3];
+  makeAxes(f, axes);
+  const int dims[3] = { f.nx, f.ny, f.nz };
+  const glm::vec3 d = q - previous;
+  const float from[3] = { previous.x, previous.y, previous.z };
+  const float along[3] = { d.x, d.y, d.z };
+  const __m256 count = _mm256_set1_ps(static_cast<float>(pieces));
+  for (int first = 1; first < pieces; first += kSurfaceLanes)
+  {
+    const __m256i k =
+      _mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(pieces), k));
+    const __m256 t = _mm256_div_ps(_mm256_cvtepi32_ps(k), count);
+    __m256 x[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] = _mm256_add_ps(_mm256_set1_ps(from[a]), _mm256_mul_ps(t, _mm256_set1_ps(along[a])));
+    }
+    const __m256 phi = sample8(f, x, axes, dims, valid);
+    const int inside =
+      _mm256_movemask_ps(_mm256_and_ps(valid, _mm256_cmp_ps(phi, _mm256_setzero_ps(), _CMP_LT_OQ)));
+    if (inside != 0)
+    {
+      return first + __builtin_ctz(static_cast<unsigned>(inside));
+    }
+  }
+  return -1;
+}
+
+using ProbeFunction = bool (*)(const DistanceFieldView&, const SurfaceProbeLanes&);
+using FirstInsideFunction = int (*)(const DistanceFieldView&,
+  const glm::vec3&,
+  const glm::vec3&,
+  int);
+
+bool hasAvx2()
 {
   __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") ? probeAvx2 : probeScalar;
+  return __builtin_cpu_supports("avx2") != 0;
 }
 } // namespace
 
+int firstInsideOnSegment(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
+{
+  static const FirstInsideFunction first = hasAvx2() ? firstInsideAvx2 : firstInsideScalar;
+  return first(f, previous, q, pieces);
+}
+
+int firstInsideOnSegmentReference(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
+{
+  return firstInsideScalar(f, previous, q, pieces);
+}
+
 bool probeSurfaceLanes(const DistanceFieldView& f, const SurfaceProbeLanes& lanes)
 {
-  static const ProbeFunction probe = pickProbe();
+  static const ProbeFunction probe = hasAvx2() ? probeAvx2 : probeScalar;
   return probe(f, lanes);
 }
 

@@ -20,7 +20,7 @@ struct Group
 
 struct Result
 {
-  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{};
+  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{}, phi{};
   bool anyRare = false;
 };
 
@@ -40,6 +40,7 @@ Result probe(const hair::DistanceFieldView& view, const Group& g, bool mayCross,
   lanes.clear = r.clear.data();
   lanes.rare = r.rare.data();
   lanes.cross = r.cross.data();
+  lanes.phi = r.phi.data();
   r.anyRare = reference ? hair::probeSurfaceLanesReference(view, lanes)
                         : hair::probeSurfaceLanes(view, lanes);
   return r;
@@ -102,6 +103,7 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
       ASSERT_EQ(fast.anyRare, reference.anyRare) << "trial " << trial;
       ASSERT_EQ(0, std::memcmp(fast.rare.data(), reference.rare.data(), sizeof(fast.rare)));
       ASSERT_EQ(0, std::memcmp(fast.cross.data(), reference.cross.data(), sizeof(fast.cross)));
+      ASSERT_EQ(0, std::memcmp(fast.phi.data(), reference.phi.data(), sizeof(fast.phi)));
       if (mayCross)
       {
         // clear is only meaningful (and only compared) where segments may cross.

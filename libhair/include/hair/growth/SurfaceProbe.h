@@ -11,6 +11,8 @@
  */
 #include "hair/surface/DistanceField.h"
 
+#include <glm/vec3.hpp>
+
 namespace hair
 {
 /// Strands the growth kernel grows side by side (one AVX register of floats).
@@ -33,6 +35,7 @@ struct SurfaceProbeLanes
   float* clear = nullptr; ///< a lower bound of the node's distance (meaningful where it can cross)
   float* rare = nullptr;  ///< 1: the node takes the rare path (near, or its segment may cross)
   float* cross = nullptr; ///< 1: its segment may cross a thin part
+  float* phi = nullptr;   ///< the field's sample where it was read, else NaN
 };
 
 /// Fills @p lanes' outputs from field @p f; returns whether any lane is rare.
@@ -40,4 +43,20 @@ bool probeSurfaceLanes(const DistanceFieldView& f, const SurfaceProbeLanes& lane
 
 /// probeSurfaceLanes lane by lane, without AVX2: the reference the fast path must equal.
 bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLanes& lanes);
+
+/**
+ * The first of the samples k = 1 … @p pieces - 1 at previous + k / pieces × (q - previous) where
+ * the field is negative (inside), or -1: whether a long segment passes through a thin part (an
+ * ear) between its two outside ends. At most 16 pieces.
+ */
+int firstInsideOnSegment(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces);
+
+/// firstInsideOnSegment sample by sample, without AVX2: the reference.
+int firstInsideOnSegmentReference(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces);
 } // namespace hair
