@@ -356,7 +356,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   // A segment can cross the surface only if the field's values at its ends add up to less than
   // its length (the distance is 1-Lipschitz); only segments longer than 1.5 voxels can hide a
   // part the field resolves between their ends.
-  const float fieldError = 0.8660254f * field.voxel * 1.0001f;
+  const float fieldError = fieldErrorBound(field.voxel);
   const float crossingMinimum = 1.5f * field.voxel;
 
   // The moment integrals of each half segment are the same for every strand.

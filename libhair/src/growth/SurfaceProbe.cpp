@@ -217,7 +217,8 @@ int firstInsideScalar(const DistanceFieldView& f,
   return -1;
 }
 
-/// firstInsideScalar, eight samples at a time (the same points, the same sums).
+/// firstInsideScalar, eight samples at a time (the same points, the same sums), reading the fine
+/// field only near the surface.
 __attribute__((target("avx2"))) int firstInsideAvx2(const DistanceFieldView& f,
   const glm::vec3& previous,
   const glm::vec3& q,
@@ -226,6 +227,8 @@ __attribute__((target("avx2"))) int firstInsideAvx2(const DistanceFieldView& f,
   Axis8 axes[3];
   makeAxes(f, axes);
   const int dims[3] = { f.nx, f.ny, f.nz };
+  const int blocks[3] = { f.fx, f.fy, f.fz };
+  const __m256 error = _mm256_set1_ps(fieldErrorBound(f.voxel));
   const glm::vec3 d = q - previous;
   const float from[3] = { previous.x, previous.y, previous.z };
   const float along[3] = { d.x, d.y, d.z };
@@ -241,9 +244,17 @@ __attribute__((target("avx2"))) int firstInsideAvx2(const DistanceFieldView& f,
     {
       x[a] = _mm256_add_ps(_mm256_set1_ps(from[a]), _mm256_mul_ps(t, _mm256_set1_ps(along[a])));
     }
-    const __m256 phi = sample8(f, x, axes, dims, valid);
+    // A sample can be negative only within the field's error of the surface: where the block
+    // bound (a small table, in cache) says farther, the fine field is not read.
+    const __m256 far = blockBound8(f, f.far, x, axes, blocks);
+    const __m256 near = _mm256_and_ps(valid, _mm256_cmp_ps(far, error, _CMP_LE_OQ));
+    if (_mm256_movemask_ps(near) == 0)
+    {
+      continue;
+    }
+    const __m256 phi = sample8(f, x, axes, dims, near);
     const int inside =
-      _mm256_movemask_ps(_mm256_and_ps(valid, _mm256_cmp_ps(phi, _mm256_setzero_ps(), _CMP_LT_OQ)));
+      _mm256_movemask_ps(_mm256_and_ps(near, _mm256_cmp_ps(phi, _mm256_setzero_ps(), _CMP_LT_OQ)));
     if (inside != 0)
     {
       return first + __builtin_ctz(static_cast<unsigned>(inside));

@@ -53,7 +53,8 @@ struct Crossing
 
 void DistanceField::allocate(const glm::vec3& lo,
   const glm::vec3& hi,
-  const DistanceFieldOptions& options)
+  const DistanceFieldOptions& options,
+  float fill)
 {
   if (!(glm::all(glm::lessThanEqual(lo, hi))) ||
     !std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z))
@@ -89,7 +90,7 @@ void DistanceField::allocate(const glm::vec3& lo,
     {
       origin_ = start;
       voxel_ = voxel;
-      values_.assign(total, bandOutside_);
+      values_.assign(total, fill);
       return;
     }
     voxel *= 1.02f; // rounding up the dimensions went over the budget
@@ -375,7 +376,8 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
       hi = glm::max(hi, closed.positions[v]);
     }
   }
-  field.allocate(lo, hi, options);
+  // +∞ until the faces near each grid point have written its squared distance.
+  field.allocate(lo, hi, options, std::numeric_limits<float>::infinity());
   const int nx = field.dims_[0];
   const int ny = field.dims_[1];
   const int nz = field.dims_[2];
@@ -389,8 +391,7 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
   // and of the planes through its edges, whose limits are linear along a row. Slabs of z planes
   // run in parallel, each face in every slab it reaches, faces in spatial order so that the rows
   // they write stay in cache; the minimum does not depend on the order.
-  std::vector<float>& distance = field.values_;
-  std::fill(distance.begin(), distance.end(), std::numeric_limits<float>::infinity());
+  auto& distance = field.values_;
   const int slabs = std::max(1, std::min(nz, 4 * defaultThreadCount()));
   const int slabDepth = (nz + slabs - 1) / slabs;
   struct Face
@@ -670,7 +671,7 @@ DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
   glm::vec3 lo(0.0f);
   glm::vec3 hi(0.0f);
   surface.bounds(lo, hi);
-  field.allocate(lo, hi, options);
+  field.allocate(lo, hi, options, 0.0f); // every value is written below
   const int nx = field.dims_[0];
   const int ny = field.dims_[1];
   const int nz = field.dims_[2];

@@ -34,7 +34,7 @@ Result probe(const hair::DistanceFieldView& view, const Group& g, bool mayCross,
   lanes.target = g.target.data();
   lanes.step = g.step.data();
   lanes.clearBefore = g.clearBefore.data();
-  lanes.fieldError = 0.8660254f * view.voxel * 1.0001f;
+  lanes.fieldError = hair::fieldErrorBound(view.voxel);
   lanes.crossingMinimum = 1.5f * view.voxel;
   lanes.mayCrossAny = mayCross;
   lanes.clear = r.clear.data();
@@ -121,6 +121,32 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
   EXPECT_GT(rareLanes, 1000);
   EXPECT_GT(crossLanes, 100);
   EXPECT_LT(rareLanes, 2 * 4000 * hair::kSurfaceLanes - 1000);
+}
+
+TEST_F(SurfaceProbeTest, SegmentCrossingEqualsTheSampleBySampleWalk)
+{
+  // Segments of every length up to 16 pieces through, along and far from the tube, including the
+  // hole of the torus (both ends outside, the middle inside: the thin-part case).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(-2.0f, 8.0f);
+  std::uniform_int_distribution<int> pieces(2, 16);
+  int hits = 0;
+  int misses = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    const glm::vec3 a = atDistance(depth(rng), angle(rng), angle(rng));
+    const glm::vec3 b = trial % 3 == 0
+      ? atDistance(depth(rng), angle(rng), angle(rng))
+      : a + glm::vec3(angle(rng) - 3.1f, angle(rng) - 3.1f, angle(rng) - 3.1f);
+    const int n = pieces(rng);
+    const int fast = hair::firstInsideOnSegment(view_, a, b, n);
+    const int reference = hair::firstInsideOnSegmentReference(view_, a, b, n);
+    ASSERT_EQ(fast, reference) << "trial " << trial;
+    (reference > 0 ? hits : misses) += 1;
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(misses, 1000);
 }
 
 TEST_F(SurfaceProbeTest, NodesInsideAreRareAndDistantOnesAreNot)

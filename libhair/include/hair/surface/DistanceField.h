@@ -49,6 +49,13 @@ struct DistanceFieldView
   bool valid() const { return values != nullptr; }
 };
 
+/// How far a trilinear sample of a field of @p voxel size may be from the true signed distance:
+/// √3 / 2 voxels, and a little more for rounding.
+inline float fieldErrorBound(float voxel)
+{
+  return 0.8660254f * voxel * 1.0001f;
+}
+
 /// Voxels per side of the blocks of the far-field bound.
 inline constexpr int kFarBlock = 4;
 
@@ -83,7 +90,7 @@ public:
   float bandOutside() const { return bandOutside_; }
   float bandInside() const { return bandInside_; }
   /// How far the sampled value may be from the true signed distance: √3 / 2 voxels.
-  float errorBound() const { return 0.8660254f * voxel_ * 1.0001f; }
+  float errorBound() const { return fieldErrorBound(voxel_); }
   /// Grid points per axis.
   int size(int axis) const { return dims_[static_cast<std::size_t>(axis)]; }
 
@@ -114,7 +121,11 @@ public:
   }
 
 private:
-  void allocate(const glm::vec3& lo, const glm::vec3& hi, const DistanceFieldOptions& options);
+  /// Sizes the grid for the box [lo, hi] and sets every value to @p fill.
+  void allocate(const glm::vec3& lo,
+    const glm::vec3& hi,
+    const DistanceFieldOptions& options,
+    float fill);
   /// Marks the blocks the band reaches and counts, block by block, how far the others are.
   void buildFarBound();
 
