@@ -338,7 +338,9 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   const glm::vec3 g = glm::length(parameters.gravityDirection) > 0.0f
     ? glm::normalize(parameters.gravityDirection)
     : glm::vec3(0.0f);
-  const bool bends = bendScale > 0.0f && glm::length(g) > 0.0f;
+  const bool bends =
+    (bendScale > 0.0f || (parameters.perStrandStiffness && parameters.gravity > 0.0f)) &&
+    glm::length(g) > 0.0f;
   CollisionCounts counts;
 
   Collider collider{};
@@ -401,7 +403,11 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       p.y[l] = seed.root.y;
       p.z[l] = seed.root.z;
       setDirection(l, seed.direction);
-      bendCube[l] = bendScale * seed.length * seed.length * seed.length;
+      // EI 0 leaves a strand unbent, as the style's own stiffness 0 does.
+      const float scale = seed.stiffness < 0.0f ? bendScale
+        : seed.stiffness > 0.0f                 ? parameters.gravity / seed.stiffness
+                                                : 0.0f;
+      bendCube[l] = scale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
       // Roots lie on the surface, but maybe far from any thin part it has (an ear): only those

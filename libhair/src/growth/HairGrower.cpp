@@ -7,6 +7,7 @@
 #include "hair/mapping/Atlas.h"
 #include "hair/surface/FaceGrid.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -250,15 +251,26 @@ struct StrandFactory
     const float strandLength = length * std::max(0.0f, 1.0f + g.lengthJitter * rng.symmetric());
     const float shade = 1.0f + g.colourJitter * rng.symmetric();
     const glm::vec3 tint{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
-    const glm::vec3 colour = glm::clamp(
-      style.colour.sample(uv.x, uv.y) * shade * (glm::vec3(1.0f) + 0.3f * g.colourJitter * tint),
-      0.0f,
-      1.0f);
+    const auto jittered = [&](const glm::vec3& base) {
+      return glm::clamp(
+        base * shade * (glm::vec3(1.0f) + 0.3f * g.colourJitter * tint), 0.0f, 1.0f);
+    };
+    glm::vec3 colour = jittered(style.colour.sample(uv.x, uv.y));
+    if (style.ageingMap.present())
+    {
+      // Linear in growth time from the colour map's value to the ageing map's, then held.
+      const float t = g.ageingTime > 0.0f ? std::min(1.0f, g.time / g.ageingTime) : 1.0f;
+      colour = glm::mix(colour, jittered(style.ageingMap.sampleRgb(uv.x, uv.y)), t);
+    }
     if (strandLength <= 0.0f)
     {
       return;
     }
-    out.seeds.push_back({ root, direction, strandLength });
+    // Map value 0 is as soft as a strand gets (it hangs along gravity), not unbendable.
+    const float stiffness = style.stiffnessMap.present()
+      ? std::max(style.stiffnessMap.sample(uv.x, uv.y, 0), kMinStiffnessShare) * g.maxStiffness
+      : -1.0f;
+    out.seeds.push_back({ root, direction, strandLength, stiffness });
     out.colours.push_back(colour);
     out.texels.push_back(texel);
     out.rootUvs.push_back(uv);
@@ -700,6 +712,7 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
   CantileverParameters cantilever;
   cantilever.segments = g.segments;
   cantilever.stiffness = g.stiffness;
+  cantilever.perStrandStiffness = style_->stiffnessMap.present();
   cantilever.gravity = g.gravity;
   cantilever.gravityDirection = g.gravityDirection;
   cantilever.volume = volume_ ? &*volume_ : nullptr;

@@ -408,6 +408,8 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
   r.bounded(*o, "length_jitter", w, g.lengthJitter, 0.0f, 1.0f);
   r.bounded(*o, "colour_jitter", w, g.colourJitter, 0.0f, 1.0f);
   r.number(*o, "comb_scale", w, g.combScale);
+  r.bounded(*o, "max_stiffness", w, g.maxStiffness, 0.0f, inf, true);
+  r.bounded(*o, "ageing_time", w, g.ageingTime, 0.0f, inf, true);
 }
 
 void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
@@ -852,6 +854,14 @@ Value toJson(const Reader& r, const Style& s)
   maps.set("placement", Value(s.placementFile));
   maps.set("colour", Value(s.colourFile));
   maps.set("comb", Value(s.combFile));
+  if (s.stiffnessMap.present())
+  {
+    maps.set("stiffness", Value(s.stiffnessFile));
+  }
+  if (s.ageingMap.present())
+  {
+    maps.set("ageing", Value(s.ageingFile));
+  }
   doc.set("maps", std::move(maps));
 
   const MappingParameters& m = s.mapping;
@@ -891,6 +901,8 @@ Value toJson(const Reader& r, const Style& s)
   growth.set("length_jitter", w.num(g.lengthJitter, "growth.length_jitter"));
   growth.set("colour_jitter", w.num(g.colourJitter, "growth.colour_jitter"));
   growth.set("comb_scale", w.num(g.combScale, "growth.comb_scale"));
+  growth.set("max_stiffness", w.num(g.maxStiffness, "growth.max_stiffness"));
+  growth.set("ageing_time", w.num(g.ageingTime, "growth.ageing_time"));
   doc.set("growth", std::move(growth));
 
   Value appearance;
@@ -1023,6 +1035,39 @@ std::string readText(const std::filesystem::path& path)
     throw Error(path.string() + ": cannot read the file");
   }
   return text.str();
+}
+
+/// Every map the style has (and its atlas) in a file of its own.
+void checkDistinctMapNames(const Reader& r, const Style& style)
+{
+  std::vector<std::pair<std::string, std::string>> files = { { "maps.placement",
+                                                               style.placementFile },
+    { "maps.colour", style.colourFile },
+    { "maps.comb", style.combFile } };
+  if (style.stiffnessMap.present())
+  {
+    files.emplace_back("maps.stiffness", style.stiffnessFile);
+  }
+  if (style.ageingMap.present())
+  {
+    files.emplace_back("maps.ageing", style.ageingFile);
+  }
+  for (std::size_t i = 3; i < files.size(); ++i)
+  {
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      if (files[i].second == files[j].second)
+      {
+        r.fail(files[i].first,
+          "\"" + files[i].second + "\" is also " + files[j].first +
+            "'s file: each map needs a file of its own");
+      }
+    }
+    if (files[i].second == style.atlasFile)
+    {
+      r.fail(files[i].first, "\"" + files[i].second + "\" is also the atlas's file");
+    }
+  }
 }
 
 void checkMap(const Reader& r, const std::string& where, const Image& image)
@@ -1191,6 +1236,18 @@ Style loadStyle(const std::filesystem::path& path)
     style.comb.image = Image(width, height, 3, 0.0f, PixelEncoding::UInt8);
   }
 
+  // The optional maps: absent unless named.
+  if (mapName("stiffness", style.stiffnessFile))
+  {
+    style.stiffnessMap.image =
+      readMap(r, "maps.stiffness", folder / style.stiffnessFile, style.stiffnessFile);
+  }
+  if (mapName("ageing", style.ageingFile))
+  {
+    style.ageingMap.image = readMap(r, "maps.ageing", folder / style.ageingFile, style.ageingFile);
+  }
+  checkDistinctMapNames(r, style);
+
   // The atlas the maps were painted on, beside them.
   if (const Value* mapping = r.object(doc, "mapping", ""))
   {
@@ -1226,6 +1283,17 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   checkMapName(r, "maps.colour", style.colourFile);
   checkMapName(r, "maps.comb", style.combFile);
   checkMapName(r, "mapping.atlas.file", style.atlasFile);
+  if (style.stiffnessMap.present())
+  {
+    checkMapName(r, "maps.stiffness", style.stiffnessFile);
+    checkMap(r, "maps.stiffness", style.stiffnessMap.image);
+  }
+  if (style.ageingMap.present())
+  {
+    checkMapName(r, "maps.ageing", style.ageingFile);
+    checkMap(r, "maps.ageing", style.ageingMap.image);
+  }
+  checkDistinctMapNames(r, style);
   if (style.placementFile == style.colourFile || style.placementFile == style.combFile ||
     style.colourFile == style.combFile)
   {
@@ -1287,6 +1355,14 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     stage(style.placement.image, style.placementFile, "maps.placement");
     stage(style.colour.image, style.colourFile, "maps.colour");
     stage(encodeComb(style.comb.image), style.combFile, "maps.comb");
+    if (style.stiffnessMap.present())
+    {
+      stage(style.stiffnessMap.image, style.stiffnessFile, "maps.stiffness");
+    }
+    if (style.ageingMap.present())
+    {
+      stage(style.ageingMap.image, style.ageingFile, "maps.ageing");
+    }
     if (style.atlas)
     {
       // The atlas the maps were painted on: without it they would mean nothing on the surface.

@@ -229,6 +229,62 @@ TEST_F(StyleIOTest, MapsRoundTripExactlyIn16BitAndFloat)
   }
 }
 
+TEST_F(StyleIOTest, ShapeMapsRoundTripAndStayAbsentWhenUnused)
+{
+  hair::Style original = fullStyle(7, 5, hair::PixelEncoding::UInt16);
+  original.growth.maxStiffness = 7.5f;
+  original.growth.ageingTime = 12.0f;
+  // A value 16 bits hold exactly.
+  original.stiffnessMap.image =
+    hair::Image(9, 4, 3, 16384.0f / 65535.0f, hair::PixelEncoding::UInt16);
+  original.stiffnessMap.image.at(3, 2, 0) = 1.0f;
+  original.ageingMap.image = hair::Image(3, 6, 3, 0.0f, hair::PixelEncoding::Float);
+  original.ageingMap.image.at(1, 5, 2) = 0.75f;
+  original.stiffnessFile = "gel.tif";
+  original.ageingFile = "grey.exr";
+  hair::saveStyle(original, dir_ / "shape.json");
+  const hair::Style loaded = hair::loadStyle(dir_ / "shape.json");
+  EXPECT_EQ(loaded.growth.maxStiffness, 7.5f);
+  EXPECT_EQ(loaded.growth.ageingTime, 12.0f);
+  EXPECT_EQ(loaded.stiffnessFile, "gel.tif");
+  expectNear(loaded.stiffnessMap.image, original.stiffnessMap.image, 0.0f, "stiffness");
+  expectNear(loaded.ageingMap.image, original.ageingMap.image, 0.0f, "ageing");
+
+  // A style without them names none and loads none.
+  hair::Style plain = fullStyle(4, 4, hair::PixelEncoding::UInt8);
+  hair::saveStyle(plain, dir_ / "plain.json");
+  std::ifstream in(dir_ / "plain.json");
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str().find("stiffness.png"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "ageing.png"));
+  EXPECT_FALSE(hair::loadStyle(dir_ / "plain.json").stiffnessMap.present());
+}
+
+TEST_F(StyleIOTest, ShapeMapsAndTheirScalesRefusedWhenTheyLie)
+{
+  hair::Style s = fullStyle(4, 4, hair::PixelEncoding::UInt8);
+  s.ageingMap.image = hair::Image(4, 4, 3, 0.5f);
+  s.ageingFile = s.colourFile;
+  try
+  {
+    hair::saveStyle(s, dir_ / "clash.json");
+    FAIL() << "a map sharing the colour map's file was saved";
+  }
+  catch (const hair::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("maps.ageing"), std::string::npos) << e.what();
+  }
+  const std::string noMap =
+    loadError(R"({"follicle_style": 1, "maps": {"stiffness": "missing.png"}})");
+  EXPECT_NE(noMap.find("maps.stiffness"), std::string::npos) << noMap;
+  EXPECT_NE(noMap.find("missing.png"), std::string::npos) << noMap;
+  const std::string zero = loadError(R"({"follicle_style": 1, "growth": {"max_stiffness": 0}})");
+  EXPECT_NE(zero.find("growth.max_stiffness"), std::string::npos) << zero;
+  const std::string negative = loadError(R"({"follicle_style": 1, "growth": {"ageing_time": -1}})");
+  EXPECT_NE(negative.find("growth.ageing_time"), std::string::npos) << negative;
+}
+
 TEST_F(StyleIOTest, SphereAndFittedVolumesRoundTrip)
 {
   hair::Style s = hair::makeEmptyStyle(4);

@@ -43,12 +43,15 @@ struct StrandSeed
   glm::vec3 root{ 0.0f };
   glm::vec3 direction{ 0.0f, 0.0f, 1.0f }; ///< unit initial direction
   float length = 1.0f;
+  /// This strand's EI (a stiffness map's value), or below 0: CantileverParameters::stiffness.
+  float stiffness = -1.0f;
 };
 
 struct CantileverParameters
 {
   int segments = 15;                               ///< nodes per strand = segments + 1
-  float stiffness = 1.0f;                          ///< EI
+  float stiffness = 1.0f;                          ///< EI, where a seed has none of its own
+  bool perStrandStiffness = false;                 ///< some seeds carry their own EI
   float gravity = 1.0f;                            ///< weight per unit length w
   glm::vec3 gravityDirection{ 0.0f, -1.0f, 0.0f }; ///< unit
   /// Collide with it when set. A strand rooted inside the volume (below kRootOnVolume) is free of

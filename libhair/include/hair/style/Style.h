@@ -94,6 +94,9 @@ enum class DensityMode
   PerArea   ///< density 1 gives maxDensity strands per unit surface area (undoes distortion)
 };
 
+/// The smallest stiffness-map value growth uses (a value of 0 means "as soft as can be").
+inline constexpr float kMinStiffnessShare = 1e-4f;
+
 /// What the strands grow from and how they bend: every number a texel value is scaled by.
 struct GrowthParameters
 {
@@ -111,6 +114,10 @@ struct GrowthParameters
   float lengthJitter = 0.1f;    ///< relative random variation of length
   float colourJitter = 0.05f;   ///< random variation of colour per strand
   float combScale = 1.0f;       ///< comb vectors are multiplied by this
+  /// EI at stiffness-map value 1 (where the style has a stiffness map, it replaces `stiffness`).
+  float maxStiffness = 1.0f;
+  /// Growth time at which a strand has turned fully to its ageing-map colour.
+  float ageingTime = 1.0f;
 };
 
 enum class VolumeKind
@@ -233,6 +240,9 @@ struct Style
   PlacementMap placement;
   ColourMap colour;
   CombMap comb;
+  /// Optional maps (the paper's future work), each at its own resolution; empty when absent.
+  OptionalMap stiffnessMap; ///< R × growth.maxStiffness = the strand's EI ("gel")
+  OptionalMap ageingMap;    ///< RGB: the colour a strand turns to by growth.ageingTime
   std::vector<SingleStrand> singleStrands;
   std::optional<StyleSurface> surface; ///< none: the style names no parametric surface
   /// The atlas the maps were painted on (mapping kind Atlas); null until made or loaded.
@@ -241,6 +251,8 @@ struct Style
   std::string placementFile = "placement.png";
   std::string colourFile = "colour.png";
   std::string combFile = "comb.png";
+  std::string stiffnessFile = "stiffness.png";
+  std::string ageingFile = "ageing.png";
   std::string atlasFile = "atlas.off"; ///< the atlas mesh (STOFF: positions and uvs)
 };
 

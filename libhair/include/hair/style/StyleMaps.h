@@ -68,6 +68,28 @@ struct ColourMap : Vector3Map
   glm::vec3 colour(int x, int y) const { return at(x, y); }
 };
 
+/**
+ * @class OptionalMap
+ * @brief A map a style may leave out (stiffness, thickness, ageing): empty when absent. RGB,
+ * sampled at the nearest texel like the others, at its own resolution.
+ */
+struct OptionalMap
+{
+  Image image;
+
+  bool present() const { return !image.empty(); }
+  float sample(float u, float v, int channel) const
+  {
+    return image.at(texelIndex(u, image.width()), texelIndex(v, image.height()), channel);
+  }
+  glm::vec3 sampleRgb(float u, float v) const
+  {
+    const int x = texelIndex(u, image.width());
+    const int y = texelIndex(v, image.height());
+    return { image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2) };
+  }
+};
+
 /// A signed unit value @p v stored in an 8/16-bit map (the normal-map encoding): c = (v + 1) / 2,
 /// v clamped to [-1, 1] first. Comb files store this; float files store v itself.
 inline float encodeSignedUnit(float v)
