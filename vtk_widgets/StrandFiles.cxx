@@ -108,14 +108,19 @@ void writeStrandsVtp(const hair::Groom& groom,
   vtkNew<vtkPolyData> data;
   data->ShallowCopy(source->GetOutput());
   // Widths per point: the source's points are the groom's nodes, strand by strand.
-  const auto n = static_cast<vtkIdType>(groom.nodesPerStrand());
+  const std::vector<float> nodeWidths = hair::strandNodeWidths(groom, options);
+  if (static_cast<vtkIdType>(nodeWidths.size()) != data->GetNumberOfPoints())
+  {
+    throw hair::Error(path +
+      ": cannot write the strands: " + std::to_string(data->GetNumberOfPoints()) + " points for " +
+      std::to_string(nodeWidths.size()) + " node widths");
+  }
   vtkNew<vtkFloatArray> widths;
   widths->SetName(strand_arrays::kWidth);
   widths->SetNumberOfValues(data->GetNumberOfPoints());
   for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
   {
-    const float t = n > 1 ? static_cast<float>(i % n) / static_cast<float>(n - 1) : 0.0f;
-    widths->SetValue(i, options.rootWidth + (options.tipWidth - options.rootWidth) * t);
+    widths->SetValue(i, nodeWidths[static_cast<std::size_t>(i)]);
   }
   data->GetPointData()->AddArray(widths);
   addFieldString(data, strand_arrays::kUnits, hair::lengthUnitName(options.units));

@@ -156,6 +156,7 @@ struct TileScratch
   std::vector<std::uint32_t> texels;
   std::vector<glm::vec2> rootUvs;
   std::vector<glm::vec3> rootNormals; ///< the tangent plane's normal at each root
+  std::vector<glm::vec2> widths;      ///< with a thickness map: root width and tip share
   // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
   std::vector<Candidate> candidates;
   std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
@@ -168,6 +169,7 @@ struct TileScratch
     texels.clear();
     rootUvs.clear();
     rootNormals.clear();
+    widths.clear();
     candidates.clear();
     candidateStart.assign(
       static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
@@ -275,6 +277,11 @@ struct StrandFactory
     out.texels.push_back(texel);
     out.rootUvs.push_back(uv);
     out.rootNormals.push_back(tangentNormal);
+    if (style.thicknessMap.present())
+    {
+      out.widths.emplace_back(style.thicknessMap.sample(uv.x, uv.y, 0) * g.maxWidth,
+        style.thicknessMap.sample(uv.x, uv.y, 1));
+    }
   }
 };
 
@@ -728,6 +735,7 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
   assignExact(out.colours, scratch.colours);
   assignExact(out.texels, scratch.texels);
   assignExact(out.rootUvs, scratch.rootUvs);
+  assignExact(out.widths, scratch.widths);
   out.lengths.resize(scratch.seeds.size());
   for (std::size_t i = 0; i < scratch.seeds.size(); ++i)
   {

@@ -82,10 +82,11 @@ std::string number(float v)
   return { buffer, result.ptr };
 }
 
-float widthAt(const StrandWriteOptions& options, std::size_t i, std::size_t n)
+/// Linear from @p root at node 0 to @p tip at node n - 1.
+float taperAt(float root, float tip, std::size_t i, std::size_t n)
 {
   const float t = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
-  return options.rootWidth + (options.tipWidth - options.rootWidth) * t;
+  return root + (tip - root) * t;
 }
 
 std::string frameText(const StrandWriteOptions& options)
@@ -143,6 +144,27 @@ T alongPolyline(const T* values, const std::vector<double>& cumulative, double t
   return values[i - 1] + (values[i] - values[i - 1]) * f;
 }
 } // namespace
+
+std::vector<float> strandNodeWidths(const Groom& groom, const StrandWriteOptions& options)
+{
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  std::vector<float> widths;
+  widths.reserve(groom.strandCount() * n);
+  for (const StrandTile& tile : groom.tiles())
+  {
+    const bool own = tile.widths.size() == tile.strandCount();
+    for (std::size_t s = 0; s < tile.strandCount(); ++s)
+    {
+      const float root = own ? tile.widths[s].x : options.rootWidth;
+      const float tip = own ? tile.widths[s].x * tile.widths[s].y : options.tipWidth;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        widths.push_back(taperAt(root, tip, i, n));
+      }
+    }
+  }
+  return widths;
+}
 
 StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float modelDiagonal)
 {
@@ -404,14 +426,10 @@ void writeCyHair(const Groom& groom,
         append(out, p.z);
       }
     });
-  forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
-    {
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        append(out, widthAt(options, i, n));
-      }
-    });
+  for (const float width : strandNodeWidths(groom, options))
+  {
+    append(out, width);
+  }
   forEachStrand(groom,
     [&](const glm::vec3*, const glm::vec3& colour, glm::vec2)
     {
@@ -688,7 +706,9 @@ void writeUsda(const Groom& groom,
       }
     });
   // The extent bounds the curves with their widths (UsdGeomCurves::ComputeExtent).
-  const float pad = 0.5f * std::max(options.rootWidth, options.tipWidth);
+  const std::vector<float> widths = strandNodeWidths(groom, options);
+  const float pad =
+    0.5f * (widths.empty() ? 0.0f : *std::max_element(widths.begin(), widths.end()));
   lo -= glm::vec3(pad);
   hi += glm::vec3(pad);
   const auto triple = [](const glm::vec3& v)
@@ -728,15 +748,11 @@ void writeUsda(const Groom& groom,
     });
   out += "]\n    float[] widths = [";
   first = true;
-  forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
-    {
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        out += (first ? "" : ", ") + number(widthAt(options, i, n));
-        first = false;
-      }
-    });
+  for (const float width : widths)
+  {
+    out += (first ? "" : ", ") + number(width);
+    first = false;
+  }
   out += "] (\n        interpolation = \"varying\"\n    )\n    color3f[] primvars:displayColor = [";
   first = true;
   forEachStrand(groom,

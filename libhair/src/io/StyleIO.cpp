@@ -410,6 +410,7 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
   r.number(*o, "comb_scale", w, g.combScale);
   r.bounded(*o, "max_stiffness", w, g.maxStiffness, 0.0f, inf, true);
   r.bounded(*o, "ageing_time", w, g.ageingTime, 0.0f, inf, true);
+  r.bounded(*o, "max_width", w, g.maxWidth, 0.0f, inf);
 }
 
 void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
@@ -862,6 +863,10 @@ Value toJson(const Reader& r, const Style& s)
   {
     maps.set("ageing", Value(s.ageingFile));
   }
+  if (s.thicknessMap.present())
+  {
+    maps.set("thickness", Value(s.thicknessFile));
+  }
   doc.set("maps", std::move(maps));
 
   const MappingParameters& m = s.mapping;
@@ -903,6 +908,7 @@ Value toJson(const Reader& r, const Style& s)
   growth.set("comb_scale", w.num(g.combScale, "growth.comb_scale"));
   growth.set("max_stiffness", w.num(g.maxStiffness, "growth.max_stiffness"));
   growth.set("ageing_time", w.num(g.ageingTime, "growth.ageing_time"));
+  growth.set("max_width", w.num(g.maxWidth, "growth.max_width"));
   doc.set("growth", std::move(growth));
 
   Value appearance;
@@ -1052,6 +1058,10 @@ void checkDistinctMapNames(const Reader& r, const Style& style)
   {
     files.emplace_back("maps.ageing", style.ageingFile);
   }
+  if (style.thicknessMap.present())
+  {
+    files.emplace_back("maps.thickness", style.thicknessFile);
+  }
   for (std::size_t i = 3; i < files.size(); ++i)
   {
     for (std::size_t j = 0; j < i; ++j)
@@ -1067,6 +1077,17 @@ void checkDistinctMapNames(const Reader& r, const Style& style)
     {
       r.fail(files[i].first, "\"" + files[i].second + "\" is also the atlas's file");
     }
+  }
+}
+
+/// A thickness map's widths are in object units only through growth.max_width.
+void checkThicknessScale(const Reader& r, const Style& style)
+{
+  if (style.thicknessMap.present() && !(style.growth.maxWidth > 0.0f))
+  {
+    r.fail("growth.max_width",
+      "the style has a thickness map, so max_width (the root width at thickness 1, in object "
+      "units) must be positive");
   }
 }
 
@@ -1246,7 +1267,13 @@ Style loadStyle(const std::filesystem::path& path)
   {
     style.ageingMap.image = readMap(r, "maps.ageing", folder / style.ageingFile, style.ageingFile);
   }
+  if (mapName("thickness", style.thicknessFile))
+  {
+    style.thicknessMap.image =
+      readMap(r, "maps.thickness", folder / style.thicknessFile, style.thicknessFile);
+  }
   checkDistinctMapNames(r, style);
+  checkThicknessScale(r, style);
 
   // The atlas the maps were painted on, beside them.
   if (const Value* mapping = r.object(doc, "mapping", ""))
@@ -1293,7 +1320,13 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     checkMapName(r, "maps.ageing", style.ageingFile);
     checkMap(r, "maps.ageing", style.ageingMap.image);
   }
+  if (style.thicknessMap.present())
+  {
+    checkMapName(r, "maps.thickness", style.thicknessFile);
+    checkMap(r, "maps.thickness", style.thicknessMap.image);
+  }
   checkDistinctMapNames(r, style);
+  checkThicknessScale(r, style);
   if (style.placementFile == style.colourFile || style.placementFile == style.combFile ||
     style.colourFile == style.combFile)
   {
@@ -1362,6 +1395,10 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     if (style.ageingMap.present())
     {
       stage(style.ageingMap.image, style.ageingFile, "maps.ageing");
+    }
+    if (style.thicknessMap.present())
+    {
+      stage(style.thicknessMap.image, style.thicknessFile, "maps.thickness");
     }
     if (style.atlas)
     {

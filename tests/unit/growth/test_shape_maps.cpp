@@ -4,6 +4,7 @@
 #include "hair/core/Rng.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
+#include "hair/io/StrandIO.h"
 #include "hair/style/Style.h"
 #include "hair/surface/ParametricSurface.h"
 
@@ -13,6 +14,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
+#include <unistd.h>
 
 namespace
 {
@@ -132,6 +135,52 @@ TEST(ShapeMaps, StiffnessMapPaintedLocallyActsOnlyThere)
   EXPECT_GT(hanging, strands / 3);
   EXPECT_GT(level, strands / 3);
   EXPECT_EQ(hanging + level, strands);
+}
+
+TEST(ShapeMaps, ThicknessMapSetsEveryStrandsRootAndTipWidthInTheExports)
+{
+  const hair::TriangleMesh mesh = cylinderMesh();
+  hair::Style style = cylinderStyle(32);
+  style.growth.maxWidth = 0.02f;
+  style.thicknessMap.image = hair::Image(8, 8, 3, 0.0f);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      style.thicknessMap.image.at(x, y, 0) = x < 4 ? 0.5f : 1.0f;  // root 0.01 or 0.02
+      style.thicknessMap.image.at(x, y, 1) = y < 4 ? 0.25f : 1.0f; // tapered or not
+    }
+  }
+  const hair::Groom groom = hair::HairGrower(mesh, style).grow(2);
+  ASSERT_GT(groom.strandCount(), 500u);
+  // Through a writer and a reader of the file: the widths a DCC would see.
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+    ("follicle_thickness_" + std::to_string(::getpid()) + ".hair");
+  hair::StrandWriteOptions options; // the defaults must not be what is written
+  options.rootWidth = 0.5f;
+  options.tipWidth = 0.5f;
+  hair::writeCyHair(groom, file, options);
+  const hair::StrandData read = hair::readCyHair(file);
+  std::filesystem::remove(file);
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  ASSERT_EQ(read.widths.size(), groom.strandCount() * n);
+  int combinations[2][2] = { { 0, 0 }, { 0, 0 } };
+  for (std::size_t s = 0; s < groom.strandCount(); ++s)
+  {
+    const float root = read.widths[s * n];
+    const float tip = read.widths[s * n + n - 1];
+    const bool thick = std::abs(root - 0.02f) < 1e-6f;
+    ASSERT_TRUE(thick || std::abs(root - 0.01f) < 1e-6f) << "root width " << root;
+    const float share = tip / root;
+    const bool tapered = std::abs(share - 0.25f) < 1e-5f;
+    ASSERT_TRUE(tapered || std::abs(share - 1.0f) < 1e-5f) << "tip share " << share;
+    ++combinations[thick ? 1 : 0][tapered ? 1 : 0];
+  }
+  for (const auto& row : combinations)
+  {
+    EXPECT_GT(row[0], 50);
+    EXPECT_GT(row[1], 50);
+  }
 }
 
 /// Every strand's colour, in groom order.

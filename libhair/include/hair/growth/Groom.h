@@ -27,6 +27,9 @@ struct StrandTile
   /// texture coordinates in [0, 1]² (u in [0, 1) where the mapping wraps), NaN for single
   /// strands, which sit at points, not on the map.
   std::vector<glm::vec2> rootUvs;
+  /// #strands, or empty where the style has no thickness map: each strand's root width (object
+  /// units) and its tip width as a share of the root width.
+  std::vector<glm::vec2> widths;
   std::uint64_t revision = 0; ///< bumped whenever the tile is regrown
 
   std::size_t strandCount() const { return colours.size(); }
@@ -37,6 +40,7 @@ struct StrandTile
     texels.clear();
     lengths.clear();
     rootUvs.clear();
+    widths.clear();
   }
 };
 

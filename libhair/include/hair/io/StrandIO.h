@@ -39,6 +39,13 @@ struct StrandWriteOptions
 /// @p modelDiagonal (the default width is kDefaultWidthFraction of it).
 StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float modelDiagonal);
 
+/**
+ * Every node's width, strand by strand in groom order (#strands × nodes per strand): a strand's
+ * own root width and tip share where its tile has them (a thickness map), else the options',
+ * linear from root to tip. What every strand writer writes.
+ */
+std::vector<float> strandNodeWidths(const Groom& groom, const StrandWriteOptions& options);
+
 /// The diagonal of the box around every node of @p groom (0 when it is empty).
 float groomDiagonal(const Groom& groom);
 /// The diagonal of the box around @p points (0 when empty): a model's size, from its vertices.

@@ -118,6 +118,8 @@ struct GrowthParameters
   float maxStiffness = 1.0f;
   /// Growth time at which a strand has turned fully to its ageing-map colour.
   float ageingTime = 1.0f;
+  /// Root width (object units) at thickness-map value 1; must be positive with a thickness map.
+  float maxWidth = 0.0f;
 };
 
 enum class VolumeKind
@@ -243,6 +245,7 @@ struct Style
   /// Optional maps (the paper's future work), each at its own resolution; empty when absent.
   OptionalMap stiffnessMap; ///< R × growth.maxStiffness = the strand's EI ("gel")
   OptionalMap ageingMap;    ///< RGB: the colour a strand turns to by growth.ageingTime
+  OptionalMap thicknessMap; ///< R × growth.maxWidth = root width, G = tip width / root width
   std::vector<SingleStrand> singleStrands;
   std::optional<StyleSurface> surface; ///< none: the style names no parametric surface
   /// The atlas the maps were painted on (mapping kind Atlas); null until made or loaded.
@@ -253,6 +256,7 @@ struct Style
   std::string combFile = "comb.png";
   std::string stiffnessFile = "stiffness.png";
   std::string ageingFile = "ageing.png";
+  std::string thicknessFile = "thickness.png";
   std::string atlasFile = "atlas.off"; ///< the atlas mesh (STOFF: positions and uvs)
 };
 
