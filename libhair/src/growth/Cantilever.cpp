@@ -1,5 +1,6 @@
 #include "hair/growth/Cantilever.h"
 
+#include "hair/growth/SurfaceProbe.h"
 #include "hair/surface/CollisionSurface.h"
 
 #include <glm/geometric.hpp>
@@ -83,25 +84,6 @@ std::size_t nodesInsideVolume(const BoundingVolume& volume,
 
 namespace
 {
-/// The first sample inside the surface along the segment (previous, q], at most 1.5 voxels
-/// apart, or -1: a part thinner than the segment (an ear) lies across it.
-int firstInside(const DistanceFieldView& f,
-  const glm::vec3& previous,
-  const glm::vec3& q,
-  int pieces)
-{
-  for (int k = 1; k < pieces; ++k)
-  {
-    const glm::vec3 x =
-      previous + (static_cast<float>(k) / static_cast<float>(pieces)) * (q - previous);
-    if (sampleDistanceField(f, x.x, x.y, x.z) < 0.0f)
-    {
-      return k;
-    }
-  }
-  return -1;
-}
-
 /**
  * A lower bound of the surface's distance at @p q from the grid alone: a grid point c holds the
  * exact distance d(c) (clamped to the band: never more), and the distance is 1-Lipschitz, so
@@ -149,45 +131,64 @@ bool settleOnSurface(const SurfaceCollider& c,
   float target,
   float certain,
   bool checkCrossing,
+  float valueAtQ,
   glm::vec3& q,
   CollisionCounts& counts)
 {
   const DistanceFieldView& f = c.field;
   const auto phi = [&f](const glm::vec3& x) { return sampleDistanceField(f, x.x, x.y, x.z); };
   const glm::vec3 original = q;
-  const glm::vec3 away = unitOr(distanceFieldGradient(f, previous), glm::vec3(0.0f, 0.0f, 1.0f));
+  // The way out at the previous node, on first use: most nodes settle without it.
+  bool awayKnown = false;
+  glm::vec3 awayValue(0.0f);
+  const auto away = [&]() -> const glm::vec3&
+  {
+    if (!awayKnown)
+    {
+      awayValue = unitOr(distanceFieldGradient(f, previous), glm::vec3(0.0f, 0.0f, 1.0f));
+      awayKnown = true;
+    }
+    return awayValue;
+  };
+  const auto unitOrAway = [&](const glm::vec3& v)
+  {
+    const float length = glm::length(v);
+    return length > 1e-12f ? v / length : away();
+  };
   if (checkCrossing)
   {
     const int pieces = std::min(16, static_cast<int>(std::ceil(step / (1.5f * f.voxel))));
-    int entry = firstInside(f, previous, q, pieces);
+    int entry = firstInsideOnSegment(f, previous, q, pieces);
     for (int round = 0; entry > 0 && round < 4; ++round)
     {
       // Turned into the tangent plane where it would enter the part, then further away from
       // the surface at the node before: it drapes over the part instead of passing through.
       const glm::vec3 before =
         previous + (static_cast<float>(entry - 1) / static_cast<float>(pieces)) * (q - previous);
-      const glm::vec3 n = unitOr(distanceFieldGradient(f, before), away);
+      const glm::vec3 n = unitOrAway(distanceFieldGradient(f, before));
       glm::vec3 d = q - previous;
       const float into = glm::dot(d, n);
       if (into < 0.0f)
       {
         d -= into * n;
       }
-      d = unitOr(d, away) + static_cast<float>(round) * 0.5f * away;
-      q = previous + step * unitOr(d, away);
-      entry = firstInside(f, previous, q, pieces);
+      d = unitOrAway(d) + static_cast<float>(round) * 0.5f * away();
+      q = previous + step * unitOrAway(d);
+      entry = firstInsideOnSegment(f, previous, q, pieces);
       ++counts.draped;
     }
     if (entry > 0)
     {
-      q = previous + step * away;
+      q = previous + step * away();
     }
   }
   const float sure = std::max(target, certain);
   bool settled = false;
+  // The caller's sample at q, while q is where the caller sampled it.
+  const bool valueKnown = !std::isnan(valueAtQ) && q == original;
   for (int round = 0; round < 5 && !settled; ++round)
   {
-    const float value = phi(q);
+    const float value = round == 0 && valueKnown ? valueAtQ : phi(q);
     if (value >= sure)
     {
       settled = true;
@@ -218,11 +219,11 @@ bool settleOnSurface(const SurfaceCollider& c,
       // Newton along the gradient, a little past the target so rounding does not leave it short.
       out = q + ((target - value) / slope + 0.01f * f.voxel) * (g / slope);
     }
-    q = previous + step * unitOr(out - previous, away);
+    q = previous + step * unitOrAway(out - previous);
   }
   if (!settled)
   {
-    const glm::vec3 straight = previous + step * away;
+    const glm::vec3 straight = previous + step * away();
     if (phi(straight) >= phi(q))
     {
       q = straight;
@@ -249,7 +250,7 @@ namespace
 /// Strands grown side by side: the recurrence is sequential along a strand, so one strand at a
 /// time is bound by the latency of its chain; kLanes independent strands in structure-of-arrays
 /// form let the compiler vectorise across them and the CPU overlap their chains.
-constexpr int kLanes = 8;
+constexpr int kLanes = kSurfaceLanes;
 
 struct Lanes
 {
@@ -337,7 +338,9 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   const glm::vec3 g = glm::length(parameters.gravityDirection) > 0.0f
     ? glm::normalize(parameters.gravityDirection)
     : glm::vec3(0.0f);
-  const bool bends = bendScale > 0.0f && glm::length(g) > 0.0f;
+  const bool bends =
+    (bendScale > 0.0f || (parameters.perStrandStiffness && parameters.gravity > 0.0f)) &&
+    glm::length(g) > 0.0f;
   CollisionCounts counts;
 
   Collider collider{};
@@ -355,7 +358,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   // A segment can cross the surface only if the field's values at its ends add up to less than
   // its length (the distance is 1-Lipschitz); only segments longer than 1.5 voxels can hide a
   // part the field resolves between their ends.
-  const float fieldError = 0.8660254f * field.voxel * 1.0001f;
+  const float fieldError = fieldErrorBound(field.voxel);
   const float crossingMinimum = 1.5f * field.voxel;
 
   // The moment integrals of each half segment are the same for every strand.
@@ -400,7 +403,11 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       p.y[l] = seed.root.y;
       p.z[l] = seed.root.z;
       setDirection(l, seed.direction);
-      bendCube[l] = bendScale * seed.length * seed.length * seed.length;
+      // EI 0 leaves a strand unbent, as the style's own stiffness 0 does.
+      const float scale = seed.stiffness < 0.0f ? bendScale
+        : seed.stiffness > 0.0f                 ? parameters.gravity / seed.stiffness
+                                                : 0.0f;
+      bendCube[l] = scale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
       // Roots lie on the surface, but maybe far from any thin part it has (an ear): only those
@@ -408,6 +415,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       clearBefore[l] = surface && field.thin != nullptr
         ? thinBoundDistanceField(field, seed.root.x, seed.root.y, seed.root.z)
         : 0.0f;
+    }
+    // Only segments longer than crossingMinimum can hide a thin part: without one in the group,
+    // the probe skips the thin-part bound.
+    bool mayCrossAny = false;
+    for (int l = 0; l < kLanes; ++l)
+    {
+      mayCrossAny = mayCrossAny || step[l] > crossingMinimum;
     }
     for (int l = 0; l < used; ++l)
     {
@@ -493,48 +507,33 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       }
       if (surface)
       {
-        // The field at every lane in one vectorisable pass (gathers); a lane nearer the surface
-        // than its target, or whose segment could cross it, takes the rare path.
-        alignas(32) float phi[kLanes];
+        // Every lane at once (AVX2 gathers); a lane nearer the surface than its target, or whose
+        // segment could cross it, takes the rare path.
         alignas(32) float clear[kLanes];
         alignas(32) float target[kLanes];
         alignas(32) float rare[kLanes];
         alignas(32) float cross[kLanes];
+        alignas(32) float phi[kLanes];
         const auto k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
-          // Lower bounds of the distance to the surface (far; 0 inside the body) and to a thin
-          // part (an ear), per block of the field: small arrays that stay in cache.
-          const float far = farBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
-          const float thin = thinBoundDistanceField(field, p.x[l], p.y[l], p.z[l]);
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
-          clear[l] = far > thin ? far : thin;
-          // Most nodes are well away from the skin: the block bound settles them, and the fine
-          // field (tens of MiB, a cache miss per read) is read only for the others.
-          const bool distant = far >= maxf(target[l], fieldError) + fieldError;
-          bool near = false;
-          if (!distant)
-          {
-            phi[l] = sampleDistanceField(field, p.x[l], p.y[l], p.z[l]);
-            clear[l] = phi[l] - fieldError > clear[l] ? phi[l] - fieldError : clear[l];
-            // Settled by the field when at least its target and its error bound away.
-            near = phi[l] < target[l] || phi[l] < fieldError;
-          }
-          // The segment cannot cross a thin part when balls free of one around its ends cover it
-          // (a thicker part it cannot cross without a node landing inside).
-          const bool mayCross = step[l] > crossingMinimum && clearBefore[l] + clear[l] < step[l];
-          cross[l] = mayCross ? 1.0f : 0.0f;
-          rare[l] = near ? 1.0f : 0.0f;
         }
-        for (int l = 0; l < kLanes; ++l)
-        {
-          rare[l] = rare[l] > 0.0f || cross[l] > 0.0f ? 1.0f : 0.0f;
-        }
-        float anyRare = 0.0f;
-        for (const float laneRare : rare)
-        {
-          anyRare += laneRare;
-        }
+        SurfaceProbeLanes probe;
+        probe.x = p.x;
+        probe.y = p.y;
+        probe.z = p.z;
+        probe.target = target;
+        probe.step = step;
+        probe.clearBefore = clearBefore;
+        probe.fieldError = fieldError;
+        probe.crossingMinimum = crossingMinimum;
+        probe.mayCrossAny = mayCrossAny;
+        probe.clear = clear;
+        probe.rare = rare;
+        probe.cross = cross;
+        probe.phi = phi;
+        const float anyRare = probeSurfaceLanes(field, probe) ? 1.0f : 0.0f;
         for (int l = 0; anyRare > 0.0f && l < used; ++l)
         {
           if (rare[l] == 0.0f)
@@ -546,7 +545,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = cross[l] > 0.0f;
           bool moved = settleOnSurface(
-            *surface, previous, step[l], target[l], fieldError, mayCross, q, counts);
+            *surface, previous, step[l], target[l], fieldError, mayCross, phi[l], q, counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
           // until both hold (where the volume meets the skin, both push outwards).
           for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;
@@ -557,7 +556,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
               q = collider.volume->pushOut(q, 1.00001f);
               q = previous + step[l] * glm::normalize(q - previous);
             }
-            settleOnSurface(*surface, previous, step[l], target[l], fieldError, true, q, counts);
+            settleOnSurface(*surface,
+              previous,
+              step[l],
+              target[l],
+              fieldError,
+              true,
+              std::numeric_limits<float>::quiet_NaN(),
+              q,
+              counts);
           }
           if (moved)
           {
@@ -565,10 +572,12 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             p.y[l] = q.y;
             p.z[l] = q.z;
             setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
-            phi[l] = sampleDistanceField(field, q.x, q.y, q.z);
-            clear[l] = std::max({ phi[l] - fieldError,
-              farBoundDistanceField(field, q.x, q.y, q.z),
-              thinBoundDistanceField(field, q.x, q.y, q.z) });
+            if (mayCrossAny) // clear serves only the next segment's crossing test
+            {
+              clear[l] = std::max({ sampleDistanceField(field, q.x, q.y, q.z) - fieldError,
+                farBoundDistanceField(field, q.x, q.y, q.z),
+                thinBoundDistanceField(field, q.x, q.y, q.z) });
+            }
           }
         }
         for (int l = 0; l < kLanes; ++l)
