@@ -41,6 +41,9 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   d.check(d.growth, "growth.length_jitter", g.lengthJitter, h.lengthJitter);
   d.check(d.growth, "growth.colour_jitter", g.colourJitter, h.colourJitter);
   d.check(d.growth, "growth.comb_scale", g.combScale, h.combScale);
+  d.check(d.growth, "growth.max_stiffness", g.maxStiffness, h.maxStiffness);
+  d.check(d.growth, "growth.ageing_time", g.ageingTime, h.ageingTime);
+  d.check(d.growth, "growth.max_width", g.maxWidth, h.maxWidth);
 
   const hair::MappingParameters& m = a.mapping;
   const hair::MappingParameters& n = b.mapping;

@@ -91,6 +91,9 @@ void Autosave::clear()
   for (const std::string& name : { session_.style().placementFile,
          session_.style().colourFile,
          session_.style().combFile,
+         session_.style().stiffnessFile,
+         session_.style().ageingFile,
+         session_.style().thicknessFile,
          std::string("placement.png"),
          std::string("colour.png"),
          std::string("comb.png") })

@@ -457,6 +457,34 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     3,
     [](const StyleParameters& p) { return static_cast<double>(p.growth.combScale); },
     [](StyleParameters& p, double v) { p.growth.combScale = toFloat(v); });
+  // The scales of the optional shape maps (issue 15); they act where the style has the map.
+  addNumber(
+    form,
+    tr("Max stiffness (map)"),
+    "growth.max_stiffness",
+    1e-6,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxStiffness); },
+    [](StyleParameters& p, double v) { p.growth.maxStiffness = toFloat(v); });
+  addNumber(
+    form,
+    tr("Ageing time (map)"),
+    "growth.ageing_time",
+    1e-6,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.ageingTime); },
+    [](StyleParameters& p, double v) { p.growth.ageingTime = toFloat(v); });
+  addNumber(
+    form,
+    tr("Max width (map)"),
+    "growth.max_width",
+    0.0,
+    kLarge,
+    4,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxWidth); },
+    [](StyleParameters& p, double v) { p.growth.maxWidth = toFloat(v); });
   addSeed(form);
   layout->addWidget(box);
 }
