@@ -1,15 +1,17 @@
 # libhair: surfaces, mappings, style maps and their I/O, pores, strand growth, collision,
-# statistics. Depends on GLM, CGAL, OpenImageIO, nlohmann-json (style files, inside io/Json.cpp
-# only), zlib (PNG checksums) and oneTBB (parallelFor): no Qt, no VTK.
+# statistics. Depends on GLM, CGAL, libpng (PNG maps), nlohmann-json (style files, inside
+# io/Json.cpp only), zlib (PNG checksums) and oneTBB (parallelFor): no Qt, no VTK. OpenImageIO
+# (every other image format) is reached only through the follicle_oiio module below.
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG 1.6 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIO CMake config insists on openimageio-tools; pkg-config does not.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO>=2.4)
 
 # One folder per concept (core, surface, style, mapping, growth, brush, analysis, io, iso), its
 # public headers mirrored under include/hair/; doc/ARCHITECTURE.md says what each holds.
@@ -45,8 +47,21 @@ add_library(Follicle::hair ALIAS hair)
 target_include_directories(hair PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hair PUBLIC glm::glm Threads::Threads
-  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB TBB::tbb
+  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json ZLIB::ZLIB TBB::tbb
   follicle_warnings)
+# follicle_oiio: every OpenImageIO call (libhair/oiio), in a module that io/ImageIO.cpp
+# dlopen()s on the first image that is not a PNG. Linked into an executable, OpenImageIO's 260
+# shared libraries took half a second of every start. Built beside follicle-cli; ImageIO looks
+# for it beside the running executable, then at the path it was built to.
+add_library(follicle_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/oiio/FollicleOiio.cpp)
+target_include_directories(follicle_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(follicle_oiio PRIVATE PkgConfig::OIIO follicle_warnings)
+set_target_properties(follicle_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/app)
+add_dependencies(hair follicle_oiio)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/io/ImageIO.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FOLLICLE_OIIO_MODULE_NAME=\"$<TARGET_FILE_NAME:follicle_oiio>\";FOLLICLE_OIIO_MODULE_PATH=\"$<TARGET_FILE:follicle_oiio>\"")
 # Linking the object library adds its objects and CGAL's libraries (GMP, MPFR), link-only.
 target_link_libraries(hair PRIVATE hair_cgal)
 target_compile_definitions(hair PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)

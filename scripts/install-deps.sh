@@ -11,9 +11,11 @@ packages=(
   qtbase5-dev libqt5opengl5-dev
   libglm-dev libtbb-dev libcli11-dev
   nlohmann-json3-dev zlib1g-dev
+  libpng-dev # PNG maps (libhair/src/io/PngCodec.cpp); OpenImageIO does the other formats
   libembree-dev # the path tracer (libhair/src/render)
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
+  imagemagick # tests/unit/io/test_image_io.cpp makes palette and interlaced PNGs with convert
   xdotool # tests/gui/startup_failure.sh answers the app's message as a person would
   clang-tidy clang-format # scripts/clang-tidy.sh and scripts/check-format.sh, which CI runs
 )

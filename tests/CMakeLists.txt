@@ -25,6 +25,9 @@ add_executable(hair_tests ${HAIR_TEST_SOURCES})
 target_link_libraries(hair_tests PRIVATE Follicle::hair Follicle::hair_render GTest::gtest_main follicle_warnings
   follicle_test_support)
 target_compile_definitions(hair_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+# OpenImageIO, linked into the tests only, is the independent reader that libhair's own PNG
+# codec (libpng) is checked against (unit/io/test_image_io.cpp).
+target_link_libraries(hair_tests PRIVATE PkgConfig::OIIO)
 include(GoogleTest)
 gtest_discover_tests(hair_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -352,3 +352,8 @@ foreach(view front back left right)
       --render @OUTPUT@ --size 400x400 --view ${view} --zoom 1.3 --background 0.9,0.9,0.9 --quiet
     THRESHOLD 0.15 LABELS cli)
 endforeach()
+
+# follicle-cli starts without OpenImageIO (only the follicle_oiio module links it).
+add_test(NAME cli.no_openimageio_at_startup
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CLI} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckNoOpenImageIO.cmake)
+set_tests_properties(cli.no_openimageio_at_startup PROPERTIES LABELS cli)

@@ -91,3 +91,9 @@ add_test(NAME gui.startup_with_a_corrupt_map_exits_1
     --style ${PROJECT_SOURCE_DIR}/tests/bad_inputs/maps/corrupt_png/style.json)
 set_tests_properties(gui.startup_with_a_mesh_that_is_not_one_exits_1
   gui.startup_with_a_corrupt_map_exits_1 PROPERTIES LABELS gui TIMEOUT 180)
+
+# The app starts without OpenImageIO too (only the follicle_oiio module links it).
+add_test(NAME gui.no_openimageio_at_startup
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:follicle>
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/CheckNoOpenImageIO.cmake)
+set_tests_properties(gui.no_openimageio_at_startup PROPERTIES LABELS gui)

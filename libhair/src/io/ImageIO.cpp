@@ -4,13 +4,18 @@
 #include "hair/io/AtomicFile.h"
 
 #include "io/ImageIOInternal.h"
+#include "io/OiioPlugin.h"
+#include "io/PngCodec.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -24,58 +29,6 @@ namespace
   throw Error(path.string() + ": " + problem);
 }
 
-/// OIIO's messages can span lines and repeat the file name; keep the first line.
-std::string firstLine(std::string message)
-{
-  const auto newline = message.find('\n');
-  if (newline != std::string::npos)
-  {
-    message.resize(newline);
-  }
-  return message.empty() ? std::string("unknown error") : message;
-}
-
-OIIO::TypeDesc typeFor(PixelEncoding encoding)
-{
-  switch (encoding)
-  {
-    case PixelEncoding::UInt8:
-      return OIIO::TypeDesc::UINT8;
-    case PixelEncoding::UInt16:
-      return OIIO::TypeDesc::UINT16;
-    case PixelEncoding::Float:
-      return OIIO::TypeDesc::FLOAT;
-  }
-  return OIIO::TypeDesc::UINT8;
-}
-
-const char* encodingName(PixelEncoding encoding)
-{
-  switch (encoding)
-  {
-    case PixelEncoding::UInt8:
-      return "8-bit";
-    case PixelEncoding::UInt16:
-      return "16-bit";
-    case PixelEncoding::Float:
-      return "float";
-  }
-  return "unknown";
-}
-
-PixelEncoding encodingOf(const OIIO::TypeDesc& format)
-{
-  if (format.basetype == OIIO::TypeDesc::UINT8 || format.basetype == OIIO::TypeDesc::INT8)
-  {
-    return PixelEncoding::UInt8;
-  }
-  if (format.is_floating_point())
-  {
-    return PixelEncoding::Float;
-  }
-  return PixelEncoding::UInt16;
-}
-
 std::uint32_t bigEndian32(const unsigned char* p)
 {
   return (std::uint32_t{ p[0] } << 24) | (std::uint32_t{ p[1] } << 16) |
@@ -84,10 +37,9 @@ std::uint32_t bigEndian32(const unsigned char* p)
 
 /**
  * Walks the chunks of a PNG file and checks its structure (every chunk whole and matching its
- * CRC, IHDR first, image data present, IEND last) before libpng sees it. libpng prints its own
- * "libpng error: ..." line on stderr for a truncated or corrupt file, beside the one clear line
- * the caller gives; turned away here, the file produces only ours. Files that are not PNGs are
- * left to OpenImageIO.
+ * CRC, IHDR first, image data present, IEND last) before libpng sees it, so a truncated or
+ * corrupt file is refused with a message that says which chunk is wrong. Files that are not
+ * PNGs are left to the reader their extension names.
  */
 void checkPngStructure(const std::filesystem::path& path)
 {
@@ -99,7 +51,7 @@ void checkPngStructure(const std::filesystem::path& path)
   if (!in.read(reinterpret_cast<char*>(signature.data()), signature.size()) ||
     signature != kSignature)
   {
-    return; // not a PNG (or shorter than a signature): OpenImageIO decides
+    return; // not a PNG (or shorter than a signature): its reader decides
   }
   bool first = true;
   bool sawData = false;
@@ -257,23 +209,256 @@ void flipRows(std::vector<float>& pixels, std::size_t rowLength, std::size_t hei
     std::swap_ranges(top, top + static_cast<std::ptrdiff_t>(rowLength), bottom);
   }
 }
-/// Reads the whole image as integer codes of type T and stores code / @p maxCode.
-template<typename T, typename OnFailure>
-void readCodes(OIIO::ImageInput& input,
-  OIIO::TypeDesc type,
-  std::vector<float>& out,
-  float maxCode,
-  const OnFailure& onFailure)
+const char* encodingName(PixelEncoding encoding)
 {
-  std::vector<T> codes(out.size());
-  if (!input.read_image(0, 0, 0, input.spec().nchannels, type, codes.data()))
+  switch (encoding)
   {
-    onFailure();
+    case PixelEncoding::UInt8:
+      return "8-bit";
+    case PixelEncoding::UInt16:
+      return "16-bit";
+    case PixelEncoding::Float:
+      return "float";
   }
-  std::transform(codes.begin(),
-    codes.end(),
-    out.begin(),
-    [maxCode](T code) { return static_cast<float>(code) / maxCode; });
+  return "unknown";
+}
+
+/// PNG files are read and written with libpng here; every other format goes to the module.
+bool isPng(const std::filesystem::path& path)
+{
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(),
+    extension.end(),
+    extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".png";
+}
+
+/// The header's size checks, all made before the pixel buffer is allocated.
+void checkHeader(const std::filesystem::path& path,
+  int width,
+  int height,
+  int depth,
+  int channels,
+  int bytesPerSample)
+{
+  if (width <= 0 || height <= 0 || depth <= 0 || channels <= 0)
+  {
+    fail(path,
+      "the image has zero size (" + std::to_string(width) + "x" + std::to_string(height) + ", " +
+        std::to_string(channels) + " channels)");
+  }
+  if (depth > 1)
+  {
+    fail(path, "volume images (depth " + std::to_string(depth) + ") are not supported");
+  }
+  if (width > kMaxImageDimension || height > kMaxImageDimension ||
+    std::int64_t{ width } * height > kMaxImagePixels)
+  {
+    fail(path,
+      "the image claims " + std::to_string(width) + "x" + std::to_string(height) +
+        " pixels; the limit is " + std::to_string(kMaxImageDimension) + " per side and " +
+        std::to_string(kMaxImagePixels) + " in all");
+  }
+  if (channels > kMaxImageChannels)
+  {
+    fail(path,
+      "the image claims " + std::to_string(channels) + " channels; the limit is " +
+        std::to_string(kMaxImageChannels));
+  }
+  // A header may claim a large image the file cannot hold: compression never packs more than
+  // about 1032 bytes of pixels into one byte (deflate's limit; RLE, PIZ and LZW pack less), so a
+  // file claiming more than kMaxImageCompression times its size is refused before the pixel
+  // buffer (up to 1 GiB) is allocated.
+  std::error_code ec;
+  const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+  const double rawBytes = static_cast<double>(width) * static_cast<double>(height) *
+    static_cast<double>(channels) * static_cast<double>(bytesPerSample);
+  if (!ec && rawBytes > static_cast<double>(fileBytes) * kMaxImageCompression + 65536.0)
+  {
+    fail(path,
+      "the image claims " + std::to_string(width) + "x" + std::to_string(height) +
+        " pixels but the file has only " + std::to_string(fileBytes) +
+        " bytes: it is truncated or corrupt");
+  }
+}
+
+Image readPng(const std::filesystem::path& path)
+{
+  png::Reader reader(path);
+  if (!reader.ok())
+  {
+    fail(path, reader.problem());
+  }
+  const bool sixteen = reader.bitDepth() == 16;
+  checkHeader(path, reader.width(), reader.height(), 1, reader.channels(), sixteen ? 2 : 1);
+  std::vector<unsigned char> bytes;
+  if (!reader.readRows(bytes))
+  {
+    fail(path, reader.problem());
+  }
+  Image image(reader.width(),
+    reader.height(),
+    reader.channels(),
+    0.0f,
+    sixteen ? PixelEncoding::UInt16 : PixelEncoding::UInt8);
+  // Code k reads as exactly k / 255.0f (k / 65535.0f), so that a value a caller writes as
+  // k / 255.0f comes back equal; the file's top row becomes the image's last.
+  const std::size_t rowLength =
+    static_cast<std::size_t>(reader.width()) * static_cast<std::size_t>(reader.channels());
+  const std::size_t height = static_cast<std::size_t>(reader.height());
+  std::vector<float>& pixels = image.pixels();
+  for (std::size_t y = 0; y < height; ++y)
+  {
+    float* out = pixels.data() + (height - 1 - y) * rowLength;
+    if (sixteen)
+    {
+      const unsigned char* in = bytes.data() + y * rowLength * 2;
+      for (std::size_t i = 0; i < rowLength; ++i)
+      {
+        const auto code = static_cast<unsigned>((in[2 * i] << 8) | in[2 * i + 1]);
+        out[i] = static_cast<float>(code) / 65535.0f;
+      }
+    }
+    else
+    {
+      const unsigned char* in = bytes.data() + y * rowLength;
+      for (std::size_t i = 0; i < rowLength; ++i)
+      {
+        out[i] = static_cast<float>(in[i]) / 255.0f;
+      }
+    }
+  }
+  return image;
+}
+
+/// follicle_oiio, loaded on first use: the file name (FOLLICLE_OIIO_MODULE_NAME) is looked for
+/// beside the running executable (/proc/self/exe), then at the path it was built to
+/// (FOLLICLE_OIIO_MODULE_PATH), so build trees, tests and an unpacked tree all find it.
+struct OiioModule
+{
+  const FollicleOiioApi* api = nullptr;
+  std::string problem;
+};
+
+OiioModule loadOiioModule()
+{
+  std::vector<std::filesystem::path> candidates;
+  std::error_code ec;
+  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+  {
+    candidates.push_back(executable.parent_path() / FOLLICLE_OIIO_MODULE_NAME);
+  }
+  candidates.emplace_back(FOLLICLE_OIIO_MODULE_PATH);
+  std::string tried;
+  for (const std::filesystem::path& candidate : candidates)
+  {
+    if (!std::filesystem::exists(candidate, ec))
+    {
+      tried += (tried.empty() ? "" : ", ") + candidate.string() + " (missing)";
+      continue;
+    }
+    // Never closed: OpenImageIO keeps threads and caches for the life of the process.
+    void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr)
+    {
+      const char* why = ::dlerror();
+      tried += (tried.empty() ? "" : ", ") + candidate.string() + " (" +
+        (why != nullptr ? why : "cannot load") + ")";
+      continue;
+    }
+    auto* entry = reinterpret_cast<FollicleOiioEntry>(::dlsym(handle, kFollicleOiioEntryName));
+    const FollicleOiioApi* api = entry != nullptr ? entry() : nullptr;
+    if (api == nullptr || api->version != kFollicleOiioApiVersion)
+    {
+      tried += (tried.empty() ? "" : ", ") + candidate.string() +
+        " (not this build's module: rebuild follicle_oiio)";
+      continue;
+    }
+    return { api, {} };
+  }
+  return { nullptr,
+    std::string("cannot load Follicle's OpenImageIO module, which reads and writes every image "
+                "format but PNG: tried ") +
+      tried };
+}
+
+const FollicleOiioApi& oiioModule(const std::filesystem::path& path)
+{
+  static const OiioModule module = loadOiioModule();
+  if (module.api == nullptr)
+  {
+    fail(path, module.problem);
+  }
+  return *module.api;
+}
+
+Image readWithModule(const std::filesystem::path& path)
+{
+  const FollicleOiioApi& api = oiioModule(path);
+  std::array<char, 1024> error{};
+  FollicleOiioHeader header{};
+  const std::string extension = path.extension().string();
+  const std::unique_ptr<void, void (*)(void*)> reader(
+    api.open(path.c_str(), extension.c_str(), &header, error.data(), error.size()), api.close);
+  if (!reader)
+  {
+    fail(path, error.data());
+  }
+  checkHeader(
+    path, header.width, header.height, header.depth, header.channels, header.bytesPerSample);
+  Image image(header.width,
+    header.height,
+    header.channels,
+    0.0f,
+    static_cast<PixelEncoding>(header.encoding));
+  if (api.read(reader.get(), image.pixels().data(), error.data(), error.size()) == 0)
+  {
+    fail(path, error.data());
+  }
+  flipRows(image.pixels(),
+    static_cast<std::size_t>(header.width) * static_cast<std::size_t>(header.channels),
+    static_cast<std::size_t>(header.height));
+  return image;
+}
+
+void removeQuietly(const std::filesystem::path& file)
+{
+  std::error_code ignored;
+  std::filesystem::remove(file, ignored);
+}
+
+/// Integer codes of @p image, top row first, as PNG stores them (16-bit big-endian): each
+/// value clamped to [0, 1] and rounded to the nearest code, as storableValue predicts.
+std::vector<unsigned char> pngBytes(const Image& image, bool sixteen)
+{
+  const std::size_t rowLength =
+    static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.channels());
+  const std::size_t height = static_cast<std::size_t>(image.height());
+  const float levels = sixteen ? 65535.0f : 255.0f;
+  const std::size_t sampleBytes = sixteen ? 2 : 1;
+  std::vector<unsigned char> bytes(rowLength * height * sampleBytes);
+  for (std::size_t y = 0; y < height; ++y)
+  {
+    const float* in = image.pixels().data() + (height - 1 - y) * rowLength;
+    unsigned char* out = bytes.data() + y * rowLength * sampleBytes;
+    for (std::size_t i = 0; i < rowLength; ++i)
+    {
+      const float v = std::isnan(in[i]) ? 0.0f : std::clamp(in[i], 0.0f, 1.0f);
+      const auto code = static_cast<unsigned>(std::round(v * levels));
+      if (sixteen)
+      {
+        out[2 * i] = static_cast<unsigned char>(code >> 8);
+        out[2 * i + 1] = static_cast<unsigned char>(code & 0xffu);
+      }
+      else
+      {
+        out[i] = static_cast<unsigned char>(code);
+      }
+    }
+  }
+  return bytes;
 }
 } // namespace
 
@@ -290,112 +475,7 @@ Image readImage(const std::filesystem::path& path)
   }
   checkPngStructure(path);
   checkExrHeader(path);
-
-  // Alpha stays unassociated: style maps are data, and OIIO would otherwise premultiply the
-  // colour channels of PNGs by alpha.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  // The reader is the one the extension names, and only that one: OpenImageIO would otherwise
-  // hand a file that is not what its name says to every decoder it has (video, camera raw,
-  // DICOM, ...), slowly, each a parser of untrusted bytes.
-  const std::string extension = path.extension().string();
-  // (OpenImageIO 2.4 takes the extension without its dot, or a format name.)
-  auto input = extension.size() > 1 ? OIIO::ImageInput::create(extension.substr(1)) : nullptr;
-  if (!input)
-  {
-    fail(path, "no image reader for the extension '" + extension + "' (use .png, .tif or .exr)");
-  }
-  OIIO::ImageSpec opened;
-  if (!input->open(path.string(), opened, config))
-  {
-    const std::string why = input->has_error() ? input->geterror() : OIIO::geterror();
-    fail(path,
-      "cannot read the image (not a valid " + std::string(input->format_name()) +
-        " file?): " + firstLine(why));
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-
-  // Every check on the header happens before the pixel buffer is allocated.
-  if (spec.width <= 0 || spec.height <= 0 || spec.depth <= 0 || spec.nchannels <= 0)
-  {
-    fail(path,
-      "the image has zero size (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-        ", " + std::to_string(spec.nchannels) + " channels)");
-  }
-  if (spec.depth > 1)
-  {
-    fail(path, "volume images (depth " + std::to_string(spec.depth) + ") are not supported");
-  }
-  if (spec.width > kMaxImageDimension || spec.height > kMaxImageDimension ||
-    std::int64_t{ spec.width } * spec.height > kMaxImagePixels)
-  {
-    fail(path,
-      "the image claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-        " pixels; the limit is " + std::to_string(kMaxImageDimension) + " per side and " +
-        std::to_string(kMaxImagePixels) + " in all");
-  }
-  if (spec.nchannels > kMaxImageChannels)
-  {
-    fail(path,
-      "the image claims " + std::to_string(spec.nchannels) + " channels; the limit is " +
-        std::to_string(kMaxImageChannels));
-  }
-
-  // A header may claim a large image the file cannot hold: compression never packs more than
-  // about 1032 bytes of pixels into one byte (deflate's limit; RLE, PIZ and LZW pack less), so a
-  // file claiming more than kMaxImageCompression times its size is refused before the pixel
-  // buffer (up to 1 GiB) is allocated.
-  const std::uintmax_t fileBytes = std::filesystem::file_size(path, ec);
-  const double rawBytes = static_cast<double>(spec.width) * static_cast<double>(spec.height) *
-    static_cast<double>(spec.nchannels) * static_cast<double>(spec.format.size());
-  if (!ec && rawBytes > static_cast<double>(fileBytes) * kMaxImageCompression + 65536.0)
-  {
-    fail(path,
-      "the image claims " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-        " pixels but the file has only " + std::to_string(fileBytes) +
-        " bytes: it is truncated or corrupt");
-  }
-
-  const PixelEncoding encoding = encodingOf(spec.format);
-  Image image(spec.width, spec.height, spec.nchannels, 0.0f, encoding);
-  const auto readFailed = [&]
-  {
-    fail(
-      path, "cannot read the pixels (truncated or corrupt file?): " + firstLine(input->geterror()));
-  };
-  if (encoding == PixelEncoding::Float)
-  {
-    if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels().data()))
-    {
-      readFailed();
-    }
-  }
-  else
-  {
-    // Integer codes are read as integers and divided here: OIIO multiplies by 1/255, which
-    // is off by an ulp for some codes, and code k must read as exactly k / 255.0f so that a
-    // value a caller writes as k / 255.0f comes back equal.
-    const bool eight = encoding == PixelEncoding::UInt8;
-    if (eight)
-    {
-      readCodes<std::uint8_t>(*input, OIIO::TypeDesc::UINT8, image.pixels(), 255.0f, readFailed);
-    }
-    else
-    {
-      readCodes<std::uint16_t>(
-        *input, OIIO::TypeDesc::UINT16, image.pixels(), 65535.0f, readFailed);
-    }
-  }
-  // Some readers report a failure only through the error state (libpng warnings on bad CRCs).
-  if (input->has_error())
-  {
-    fail(path, "corrupt image: " + firstLine(input->geterror()));
-  }
-  input->close();
-  flipRows(image.pixels(),
-    static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.nchannels),
-    static_cast<std::size_t>(spec.height));
-  return image;
+  return isPng(path) ? readPng(path) : readWithModule(path);
 }
 
 void writeImage(const Image& image, const std::filesystem::path& path, PixelEncoding encoding)
@@ -423,55 +503,46 @@ void writeImageFile(const Image& image,
     fail(path, "the image's pixel buffer does not match its size");
   }
 
-  auto output = OIIO::ImageOutput::create(temporary.string());
-  if (!output)
+  if (isPng(path))
   {
-    fail(path,
-      "no image format for the extension '" + path.extension().string() +
-        "': " + firstLine(OIIO::geterror()));
-  }
-  const OIIO::TypeDesc type = typeFor(encoding);
-  OIIO::ImageSpec spec(image.width(), image.height(), image.channels(), type);
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (encoding == PixelEncoding::Float)
-  {
-    // EXR keeps OIIO's default lossless zip compression; nothing to choose for PNG/TIFF.
-    spec.attribute("compression", "zip");
-  }
-
-  auto discard = [&temporary]
-  {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-  };
-  if (!output->open(temporary.string(), spec))
-  {
-    discard();
-    fail(path, "cannot create the image: " + firstLine(output->geterror()));
-  }
-  // Formats adjust what they cannot store (PNG turns float into 16-bit): refuse instead, so a
-  // comb map never loses its sign or precision without the caller knowing.
-  if (output->spec().format != type || output->spec().nchannels != image.channels())
-  {
-    output->close();
-    discard();
-    fail(path,
-      std::string("the ") + output->format_name() + " format cannot store " +
-        std::to_string(image.channels()) + "-channel " + encodingName(encoding) + " pixels");
+    // PNG stores 8- or 16-bit grey, grey + alpha, RGB or RGBA: anything else is refused rather
+    // than silently converted, so a comb map never loses its sign or precision.
+    if (encoding == PixelEncoding::Float || image.channels() > 4)
+    {
+      fail(path,
+        "the png format cannot store " + std::to_string(image.channels()) + "-channel " +
+          encodingName(encoding) + " pixels");
+    }
+    const bool sixteen = encoding == PixelEncoding::UInt16;
+    const std::string problem = png::write(temporary,
+      image.width(),
+      image.height(),
+      image.channels(),
+      sixteen ? 16 : 8,
+      pngBytes(image, sixteen));
+    if (!problem.empty())
+    {
+      removeQuietly(temporary);
+      fail(path, problem);
+    }
+    return;
   }
 
+  const FollicleOiioApi& api = oiioModule(path);
   std::vector<float> flipped = image.pixels();
   flipRows(flipped, rowLength, static_cast<std::size_t>(image.height()));
-  const bool written = output->write_image(OIIO::TypeDesc::FLOAT, flipped.data());
-  const std::string writeError = written ? std::string() : firstLine(output->geterror());
-  const bool closed = output->close();
-  if (!written || !closed)
+  std::array<char, 1024> error{};
+  if (api.write(temporary.c_str(),
+        image.width(),
+        image.height(),
+        image.channels(),
+        static_cast<int>(encoding),
+        flipped.data(),
+        error.data(),
+        error.size()) == 0)
   {
-    const std::string problem = written ? firstLine(output->geterror()) : writeError;
-    output.reset();
-    discard();
-    fail(path, "cannot write the image: " + problem);
+    removeQuietly(temporary);
+    fail(path, error.data());
   }
-  output.reset();
 }
 } // namespace hair
