@@ -31,6 +31,16 @@ if(FOLLICLE_BUILD_VTK)
   vtk_module_autoinit(TARGETS bench_elements MODULES ${VTK_LIBRARIES})
 endif()
 
+# follicle-cli grow on the bunny, stage by stage: reading, preparation, the style's maps, the
+# collision surface's parts, the strand cap, the growth (issue 12's whole-process floor).
+if(FOLLICLE_BUILD_VTK)
+  add_executable(bench_preparation bench_preparation.cpp)
+  target_link_libraries(bench_preparation PRIVATE Follicle::vtkHairWidgets Follicle::hair
+    benchmark::benchmark follicle_warnings)
+  target_compile_definitions(bench_preparation PRIVATE ${FOLLICLE_TEST_DEFINITIONS})
+  vtk_module_autoinit(TARGETS bench_preparation MODULES ${VTK_LIBRARIES})
+endif()
+
 # The styling app's stroke: pick + stamp + regrow + render-data update per stamp (X display).
 if(FOLLICLE_BUILD_VTK)
   add_executable(bench_stroke bench_stroke.cpp)

@@ -444,32 +444,57 @@ bool prepareClosedMesh(const PolygonSoup& soup,
     }
   }
   // Directed edges e = 3 f + k, from corner k of face f to the next: each used once, each with
-  // its twin (the same edge the other way), found by sorting both ways and merging.
+  // its twin (the same edge the other way). Found through each vertex's outgoing edges (a
+  // counting sort by first vertex, linear; a vertex has a handful), not by sorting all edges.
   const std::size_t ne = triangles.size() * 3;
   const auto from = [&](std::size_t e) { return triangles[e / 3][e % 3]; };
   const auto to = [&](std::size_t e) { return triangles[e / 3][(e % 3 + 1) % 3]; };
-  const auto key = [](std::uint32_t a, std::uint32_t b)
-  { return (static_cast<std::uint64_t>(a) << 32) | b; };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> forward(ne);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> backward(ne);
+  std::vector<std::uint32_t> firstOut(nv + 1, 0);
   for (std::size_t e = 0; e < ne; ++e)
   {
-    forward[e] = { key(from(e), to(e)), static_cast<std::uint32_t>(e) };
-    backward[e] = { key(to(e), from(e)), static_cast<std::uint32_t>(e) };
+    ++firstOut[from(e) + 1];
   }
-  std::sort(forward.begin(), forward.end());
-  std::sort(backward.begin(), backward.end());
-  std::vector<std::uint32_t> twin(ne);
-  for (std::size_t i = 0; i < ne; ++i)
+  for (std::size_t v = 0; v < nv; ++v)
   {
-    if (forward[i].first != backward[i].first ||
-      (i > 0 && forward[i].first == forward[i - 1].first))
+    firstOut[v + 1] += firstOut[v];
+  }
+  std::vector<std::uint32_t> outgoing(ne);
+  {
+    std::vector<std::uint32_t> next(firstOut.begin(), firstOut.end() - 1);
+    for (std::size_t e = 0; e < ne; ++e)
     {
-      // An edge used twice the same way (inconsistent or non-manifold), or one without its twin
-      // (a border, a face turned the other way): then the sorted lists differ somewhere.
+      outgoing[next[from(e)]++] = static_cast<std::uint32_t>(e);
+    }
+  }
+  std::vector<std::uint32_t> twin(ne);
+  for (std::size_t e = 0; e < ne; ++e)
+  {
+    const std::uint32_t a = from(e);
+    const std::uint32_t b = to(e);
+    // An edge used twice the same way (inconsistent or non-manifold) ...
+    std::uint32_t same = 0;
+    for (std::uint32_t k = firstOut[a]; k < firstOut[a + 1]; ++k)
+    {
+      same += to(outgoing[k]) == b ? 1 : 0;
+    }
+    if (same != 1)
+    {
       return false;
     }
-    twin[backward[i].second] = forward[i].second;
+    // ... or one without its twin (a border, a face turned the other way).
+    bool found = false;
+    for (std::uint32_t k = firstOut[b]; k < firstOut[b + 1] && !found; ++k)
+    {
+      if (to(outgoing[k]) == a)
+      {
+        twin[e] = outgoing[k];
+        found = true;
+      }
+    }
+    if (!found)
+    {
+      return false;
+    }
   }
   // Each vertex's faces form one fan: turning around it across twin edges meets them all.
   std::vector<std::uint32_t> incident(nv, 0);
