@@ -9,7 +9,8 @@ add_executable(follicle-cli
   cli/IsoCommand.cpp
   cli/DistortionCommand.cpp
   cli/StatsCommand.cpp
-  cli/ExportArguments.cpp)
+  cli/ExportArguments.cpp
+  cli/HugePageHeap.cpp)
 target_include_directories(follicle-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 find_package(CLI11 2.1 REQUIRED)
 target_link_libraries(follicle-cli PRIVATE Follicle::vtkHairWidgets Follicle::hair

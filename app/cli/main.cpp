@@ -2,6 +2,7 @@
 #include "CommandLine.h"
 #include "DistortionCommand.h"
 #include "GrowCommand.h"
+#include "HugePageHeap.h"
 #include "IsoCommand.h"
 #include "RenderCommand.h"
 #include "StatsCommand.h"
@@ -63,6 +64,9 @@ int reportUsage(const std::string& command, std::string message)
 
 int main(int argc, char** argv)
 {
+  // Growing touches ~100 MiB once; on huge pages that costs a few hundred page faults, not
+  // 28,000 (a quarter of a second on the bunny). See HugePageHeap.h.
+  follicle::cli::reserveHugePageHeap(std::size_t{ 256 } << 20);
   CLI::App cli("follicle-cli: grow hair from texture maps without a window", "follicle-cli");
   cli.set_version_flag("--version", "follicle-cli " FOLLICLE_VERSION);
   cli.require_subcommand(0, 1);

@@ -306,7 +306,7 @@ Image readPng(const std::filesystem::path& path)
   // k / 255.0f comes back equal; the file's top row becomes the image's last.
   const std::size_t rowLength =
     static_cast<std::size_t>(reader.width()) * static_cast<std::size_t>(reader.channels());
-  const std::size_t height = static_cast<std::size_t>(reader.height());
+  const auto height = static_cast<std::size_t>(reader.height());
   std::vector<float>& pixels = image.pixels();
   for (std::size_t y = 0; y < height; ++y)
   {
@@ -435,7 +435,7 @@ std::vector<unsigned char> pngBytes(const Image& image, bool sixteen)
 {
   const std::size_t rowLength =
     static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.channels());
-  const std::size_t height = static_cast<std::size_t>(image.height());
+  const auto height = static_cast<std::size_t>(image.height());
   const float levels = sixteen ? 65535.0f : 255.0f;
   const std::size_t sampleBytes = sixteen ? 2 : 1;
   std::vector<unsigned char> bytes(rowLength * height * sampleBytes);
