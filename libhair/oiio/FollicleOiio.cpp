@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -107,7 +108,7 @@ bool readCodes(OIIO::ImageInput& input, OIIO::TypeDesc type, float* out, float m
   return true;
 }
 
-void* openImage(const char* path,
+void* openImageOrThrow(const char* path,
   const char* extension,
   FollicleOiioHeader* header,
   char* error,
@@ -153,7 +154,7 @@ void* openImage(const char* path,
   return reader.release();
 }
 
-int readImage(void* handle, float* pixels, char* error, std::size_t errorSize)
+int readImageOrThrow(void* handle, float* pixels, char* error, std::size_t errorSize)
 {
   auto& input = *static_cast<Reader*>(handle)->input;
   const OIIO::ImageSpec& spec = input.spec();
@@ -197,7 +198,7 @@ void closeImage(void* handle)
   delete reader; // NOLINT(cppcoreguidelines-owning-memory): the C interface's handle
 }
 
-int writeImage(const char* path,
+int writeImageOrThrow(const char* path,
   int width,
   int height,
   int channels,
@@ -252,6 +253,60 @@ int writeImage(const char* path,
     return 0;
   }
   return 1;
+}
+
+/// Nothing may leave the C interface as an exception (out of memory inside OpenImageIO, say).
+template<typename Result, typename F>
+Result guarded(char* error, std::size_t errorSize, Result failed, const F& body)
+{
+  try
+  {
+    return body();
+  }
+  catch (const std::exception& e)
+  {
+    setError(error, errorSize, std::string("OpenImageIO failed: ") + e.what());
+  }
+  catch (...)
+  {
+    setError(error, errorSize, "OpenImageIO failed");
+  }
+  return failed;
+}
+
+void* openImage(const char* path,
+  const char* extension,
+  FollicleOiioHeader* header,
+  char* error,
+  std::size_t errorSize)
+{
+  return guarded<void*>(error,
+    errorSize,
+    nullptr,
+    [&] { return openImageOrThrow(path, extension, header, error, errorSize); });
+}
+
+int readImage(void* handle, float* pixels, char* error, std::size_t errorSize)
+{
+  return guarded<int>(
+    error, errorSize, 0, [&] { return readImageOrThrow(handle, pixels, error, errorSize); });
+}
+
+int writeImage(const char* path,
+  int width,
+  int height,
+  int channels,
+  int encoding,
+  const float* pixels,
+  char* error,
+  std::size_t errorSize)
+{
+  return guarded<int>(error,
+    errorSize,
+    0,
+    [&] {
+      return writeImageOrThrow(path, width, height, channels, encoding, pixels, error, errorSize);
+    });
 }
 
 constexpr FollicleOiioApi kApi{ kFollicleOiioApiVersion,

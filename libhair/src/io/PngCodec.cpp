@@ -14,12 +14,6 @@ namespace hair::png
 {
 namespace
 {
-/// Where onError leaves libpng's message (the png struct's error pointer).
-struct ErrorMessage
-{
-  std::array<char, 256> text{};
-};
-
 [[noreturn]] void onError(png_structp png, png_const_charp message)
 {
   auto* where = static_cast<ErrorMessage*>(png_get_error_ptr(png));
@@ -33,9 +27,6 @@ struct ErrorMessage
 /// libpng's warnings (an unknown ancillary chunk, an sRGB profile it dislikes) are not errors
 /// of the map: they are not printed on stderr, as OpenImageIO did not print them either.
 void onWarning(png_structp /*png*/, png_const_charp /*message*/) {}
-
-thread_local ErrorMessage tReadError;
-thread_local ErrorMessage tWriteError;
 
 std::string messageOr(const ErrorMessage& message, const char* fallback)
 {
@@ -104,8 +95,7 @@ Reader::Reader(const std::filesystem::path& path)
                "the PNG signature";
     return;
   }
-  tReadError = ErrorMessage{};
-  png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &tReadError, onError, onWarning);
+  png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error_, onError, onWarning);
   info_ = png_ != nullptr ? png_create_info_struct(static_cast<png_structp>(png_)) : nullptr;
   if (png_ == nullptr || info_ == nullptr)
   {
@@ -115,7 +105,7 @@ Reader::Reader(const std::filesystem::path& path)
   if (!readHeader())
   {
     problem_ =
-      "cannot read the image (not a valid png file?): " + messageOr(tReadError, "corrupt header");
+      "cannot read the image (not a valid png file?): " + messageOr(error_, "corrupt header");
   }
 }
 
@@ -176,7 +166,7 @@ bool Reader::readRows(std::vector<unsigned char>& bytes)
   if (!readImageRows(png, info, rows.data()))
   {
     problem_ = "cannot read the pixels (truncated or corrupt file?): " +
-      messageOr(tReadError, "corrupt image data");
+      messageOr(error_, "corrupt image data");
     return false;
   }
   return true;
@@ -198,9 +188,8 @@ std::string write(const std::filesystem::path& path,
   {
     return std::string("cannot create the image: ") + std::strerror(errno);
   }
-  tWriteError = ErrorMessage{};
-  png_structp png =
-    png_create_write_struct(PNG_LIBPNG_VER_STRING, &tWriteError, onError, onWarning);
+  ErrorMessage error;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, onError, onWarning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   const std::size_t rowBytes = static_cast<std::size_t>(width) *
     static_cast<std::size_t>(channels) * static_cast<std::size_t>(bitDepth / 8);
@@ -221,7 +210,7 @@ std::string write(const std::filesystem::path& path,
   const bool closed = std::fclose(file) == 0;
   if (!written)
   {
-    return "cannot write the image: " + messageOr(tWriteError, "out of memory");
+    return "cannot write the image: " + messageOr(error, "out of memory");
   }
   if (!flushed || !closed)
   {

@@ -9,6 +9,7 @@
  * becomes 8-bit, a tRNS chunk becomes an alpha channel. No gamma or colour conversion: maps are
  * data. Problems are returned as statements that do not name the file; the caller does.
  */
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -16,6 +17,12 @@
 
 namespace hair::png
 {
+/// Where libpng's error handler leaves its message.
+struct ErrorMessage
+{
+  std::array<char, 256> text{};
+};
+
 /// An open PNG file whose header has been read.
 class Reader
 {
@@ -44,6 +51,7 @@ private:
   std::FILE* file_ = nullptr;
   void* png_ = nullptr;  // png_structp
   void* info_ = nullptr; // png_infop
+  ErrorMessage error_;
   std::string problem_;
   int width_ = 0;
   int height_ = 0;
