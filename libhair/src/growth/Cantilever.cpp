@@ -257,15 +257,10 @@ struct Lanes
   alignas(32) float x[kLanes], y[kLanes], z[kLanes];
 };
 
-// Branch-free min/max (std::clamp and std::min take references and block vectorisation).
+// Branch-free min (std::min takes references and blocks vectorisation).
 inline float minf(float a, float b)
 {
   return a < b ? a : b;
-}
-
-inline float maxf(float a, float b)
-{
-  return a > b ? a : b;
 }
 
 /**
@@ -419,9 +414,9 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     // Only segments longer than crossingMinimum can hide a thin part: without one in the group,
     // the probe skips the thin-part bound.
     bool mayCrossAny = false;
-    for (int l = 0; l < kLanes; ++l)
+    for (const float laneStep : step)
     {
-      mayCrossAny = mayCrossAny || step[l] > crossingMinimum;
+      mayCrossAny = mayCrossAny || laneStep > crossingMinimum;
     }
     for (int l = 0; l < used; ++l)
     {
