@@ -418,6 +418,26 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     {
       mayCrossAny = mayCrossAny || laneStep > crossingMinimum;
     }
+    // The probe's inputs and outputs, the same arrays for every node of the group.
+    alignas(32) float clear[kLanes];
+    alignas(32) float target[kLanes];
+    alignas(32) float rare[kLanes];
+    alignas(32) float cross[kLanes];
+    alignas(32) float phi[kLanes];
+    SurfaceProbeLanes probe;
+    probe.x = p.x;
+    probe.y = p.y;
+    probe.z = p.z;
+    probe.target = target;
+    probe.step = step;
+    probe.clearBefore = clearBefore;
+    probe.fieldError = fieldError;
+    probe.crossingMinimum = crossingMinimum;
+    probe.mayCrossAny = mayCrossAny;
+    probe.clear = clear;
+    probe.rare = rare;
+    probe.cross = cross;
+    probe.phi = phi;
     for (int l = 0; l < used; ++l)
     {
       nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] =
@@ -504,32 +524,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
       {
         // Every lane at once (AVX2 gathers); a lane nearer the surface than its target, or whose
         // segment could cross it, takes the rare path.
-        alignas(32) float clear[kLanes];
-        alignas(32) float target[kLanes];
-        alignas(32) float rare[kLanes];
-        alignas(32) float cross[kLanes];
-        alignas(32) float phi[kLanes];
         const auto k = static_cast<float>(i + 1);
         for (int l = 0; l < kLanes; ++l)
         {
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
         }
-        SurfaceProbeLanes probe;
-        probe.x = p.x;
-        probe.y = p.y;
-        probe.z = p.z;
-        probe.target = target;
-        probe.step = step;
-        probe.clearBefore = clearBefore;
-        probe.fieldError = fieldError;
-        probe.crossingMinimum = crossingMinimum;
-        probe.mayCrossAny = mayCrossAny;
-        probe.clear = clear;
-        probe.rare = rare;
-        probe.cross = cross;
-        probe.phi = phi;
-        const float anyRare = probeSurfaceLanes(field, probe) ? 1.0f : 0.0f;
-        for (int l = 0; anyRare > 0.0f && l < used; ++l)
+        const bool anyRare = probeSurfaceLanes(field, probe);
+        for (int l = 0; anyRare && l < used; ++l)
         {
           if (rare[l] == 0.0f)
           {

@@ -279,8 +279,8 @@ struct StrandFactory
     out.rootNormals.push_back(tangentNormal);
     if (style.thicknessMap.present())
     {
-      out.widths.emplace_back(style.thicknessMap.sample(uv.x, uv.y, 0) * g.maxWidth,
-        style.thicknessMap.sample(uv.x, uv.y, 1));
+      const glm::vec3 thickness = style.thicknessMap.sampleRgb(uv.x, uv.y);
+      out.widths.emplace_back(thickness.x * g.maxWidth, thickness.y);
     }
   }
 };
