@@ -123,7 +123,9 @@ glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
  * at least @p target from the surface, keeping the segment's length. The field settles a node
  * whose value is at least its error bound @p certain beyond zero; nearer, the exact surface does
  * (the first nodes of a strand that leaves the skin at a low angle). Turns a segment that would
- * cross a thin part along it first. Returns whether q moved.
+ * cross a thin part along it first. @p valueAtQ is the field's value at q where the caller read
+ * it, +∞ where the caller knows q is at least max(target, certain) away without reading it, NaN
+ * where it knows neither. Returns whether q moved.
  */
 bool settleOnSurface(const SurfaceCollider& c,
   const glm::vec3& previous,
@@ -423,6 +425,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     alignas(32) float target[kLanes];
     alignas(32) float rare[kLanes];
     alignas(32) float cross[kLanes];
+    alignas(32) float near[kLanes];
     alignas(32) float phi[kLanes];
     SurfaceProbeLanes probe;
     probe.x = p.x;
@@ -437,6 +440,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     probe.clear = clear;
     probe.rare = rare;
     probe.cross = cross;
+    probe.near = near;
     probe.phi = phi;
     for (int l = 0; l < used; ++l)
     {
@@ -540,8 +544,12 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = cross[l] > 0.0f;
+          // Not near: the probe knows the node is clear of its target, sampled or not.
+          const float valueAtQ = near[l] == 0.0f && std::isnan(phi[l])
+            ? std::numeric_limits<float>::infinity()
+            : phi[l];
           bool moved = settleOnSurface(
-            *surface, previous, step[l], target[l], fieldError, mayCross, phi[l], q, counts);
+            *surface, previous, step[l], target[l], fieldError, mayCross, valueAtQ, q, counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
           // until both hold (where the volume meets the skin, both push outwards).
           for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;

@@ -4,6 +4,8 @@
 
 #include <immintrin.h>
 
+#include <cstdint>
+
 #include <limits>
 
 namespace hair
@@ -46,6 +48,7 @@ bool probeScalar(const DistanceFieldView& f, const SurfaceProbeLanes& in)
       in.mayCrossAny && in.step[l] > in.crossingMinimum && in.clearBefore[l] + clear < in.step[l];
     in.clear[l] = clear;
     in.cross[l] = cross ? 1.0f : 0.0f;
+    in.near[l] = near ? 1.0f : 0.0f;
     in.rare[l] = near || cross ? 1.0f : 0.0f;
     anyRare = anyRare || near || cross;
   }
@@ -107,29 +110,71 @@ __attribute__((target("avx2"))) inline __m256 gather8(const float* values,
     _mm256_setzero_ps(), values, _mm256_add_epi32(base, _mm256_set1_epi32(offset)), mask, 4);
 }
 
-/// sampleDistanceField of the lanes in @p mask (others 0), the same operations.
-__attribute__((target("avx2"))) inline __m256 sample8(const DistanceFieldView& f,
+/// The cells of 8 points (sampleDistanceField's): their lowest corners and the weights in them.
+struct Cells8
+{
+  __m256i base;  // the lowest corner's index in the values
+  __m256i plane; // its index within its z plane (j × nx + i)
+  __m256i k;     // its z plane
+  __m256 w[3];
+};
+
+__attribute__((target("avx2"))) inline Cells8 cells8(const DistanceFieldView& f,
   const __m256 p[3],
   const Axis8 axes[3],
-  const int dims[3],
-  __m256 mask)
+  const int dims[3])
 {
+  Cells8 c;
   __m256i k[3];
-  __m256 w[3];
   for (int a = 0; a < 3; ++a)
   {
     __m256 g = _mm256_mul_ps(_mm256_sub_ps(p[a], axes[a].origin), axes[a].scale);
     g = _mm256_min_ps(_mm256_max_ps(g, _mm256_setzero_ps()), axes[a].top);
     k[a] = _mm256_min_epi32(_mm256_cvttps_epi32(g), _mm256_set1_epi32(dims[a] - 2));
-    w[a] = _mm256_sub_ps(g, _mm256_cvtepi32_ps(k[a]));
+    c.w[a] = _mm256_sub_ps(g, _mm256_cvtepi32_ps(k[a]));
   }
-  const int sy = f.nx;
-  const int sz = f.nx * f.ny;
-  const __m256i base = _mm256_add_epi32(
+  c.plane = _mm256_add_epi32(_mm256_mullo_epi32(k[1], _mm256_set1_epi32(f.nx)), k[0]);
+  c.base = _mm256_add_epi32(
     _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(k[2], _mm256_set1_epi32(f.ny)), k[1]),
       _mm256_set1_epi32(f.nx)),
     k[0]);
+  c.k = k[2];
+  return c;
+}
+
+/// The lanes of @p active whose cell @p mask (DistanceFieldView::bandCells, ::insideCells) holds.
+__attribute__((target("avx2"))) inline __m256 masked8(const DistanceFieldView& f,
+  const std::uint32_t* mask,
+  const Cells8& c,
+  __m256 active)
+{
+  if (mask == nullptr)
+  {
+    return active; // a view without masks: every cell may hold anything
+  }
+  const __m256i bit =
+    _mm256_add_epi32(_mm256_mullo_epi32(c.k, _mm256_set1_epi32(f.cellPlaneBits)), c.plane);
+  const __m256i words = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(),
+    reinterpret_cast<const int*>(mask),
+    _mm256_srli_epi32(bit, 5),
+    _mm256_castps_si256(active),
+    4);
+  const __m256i one = _mm256_set1_epi32(1);
+  const __m256i set = _mm256_and_si256(
+    _mm256_srlv_epi32(words, _mm256_and_si256(bit, _mm256_set1_epi32(31))), one);
+  return _mm256_and_ps(active, _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, one)));
+}
+
+/// sampleDistanceField in cells @p c of the lanes in @p mask (others 0), the same operations.
+__attribute__((target("avx2"))) inline __m256 sample8(const DistanceFieldView& f,
+  const Cells8& c,
+  __m256 mask)
+{
+  const int sy = f.nx;
+  const int sz = f.nx * f.ny;
   const float* v = f.values;
+  const __m256i base = c.base;
+  const __m256* w = c.w;
   const __m256 c00 = lerp8(gather8(v, base, 0, mask), gather8(v, base, 1, mask), w[0]);
   const __m256 c10 = lerp8(gather8(v, base, sy, mask), gather8(v, base, sy + 1, mask), w[0]);
   const __m256 c01 = lerp8(gather8(v, base, sz, mask), gather8(v, base, sz + 1, mask), w[0]);
@@ -177,7 +222,15 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   _mm256_storeu_ps(in.phi, unknown);
   if (_mm256_movemask_ps(sampled) != 0)
   {
-    const __m256 phi = sample8(f, p, axes, dims, sampled);
+    // Cells all of whose corners lie at the band's outer edge sample to exactly that value: the
+    // fine field (tens of MiB, a cache miss per read) is read only in the band.
+    const Cells8 cells = cells8(f, p, axes, dims);
+    const __m256 inBand = masked8(f, f.bandCells, cells, sampled);
+    __m256 phi = _mm256_set1_ps(f.bandOutside);
+    if (_mm256_movemask_ps(inBand) != 0)
+    {
+      phi = _mm256_blendv_ps(phi, sample8(f, cells, inBand), inBand);
+    }
     _mm256_storeu_ps(in.phi, _mm256_blendv_ps(unknown, phi, sampled));
     clear = _mm256_blendv_ps(clear, _mm256_max_ps(_mm256_sub_ps(phi, error), clear), sampled);
     near = _mm256_and_ps(sampled,
@@ -196,6 +249,7 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   const __m256 rare = _mm256_or_ps(near, cross);
   _mm256_storeu_ps(in.clear, clear);
   _mm256_storeu_ps(in.cross, _mm256_and_ps(cross, one));
+  _mm256_storeu_ps(in.near, _mm256_and_ps(near, one));
   _mm256_storeu_ps(in.rare, _mm256_and_ps(rare, one));
   return _mm256_movemask_ps(rare) != 0;
 }
@@ -227,8 +281,6 @@ __attribute__((target("avx2"))) int firstInsideAvx2(const DistanceFieldView& f,
   Axis8 axes[3];
   makeAxes(f, axes);
   const int dims[3] = { f.nx, f.ny, f.nz };
-  const int blocks[3] = { f.fx, f.fy, f.fz };
-  const __m256 error = _mm256_set1_ps(fieldErrorBound(f.voxel));
   const glm::vec3 d = q - previous;
   const float from[3] = { previous.x, previous.y, previous.z };
   const float along[3] = { d.x, d.y, d.z };
@@ -244,15 +296,15 @@ __attribute__((target("avx2"))) int firstInsideAvx2(const DistanceFieldView& f,
     {
       x[a] = _mm256_add_ps(_mm256_set1_ps(from[a]), _mm256_mul_ps(t, _mm256_set1_ps(along[a])));
     }
-    // A sample can be negative only within the field's error of the surface: where the block
-    // bound (a small table, in cache) says farther, the fine field is not read.
-    const __m256 far = blockBound8(f, f.far, x, axes, blocks);
-    const __m256 near = _mm256_and_ps(valid, _mm256_cmp_ps(far, error, _CMP_LE_OQ));
+    // A sample can be negative only in a cell with a negative corner: where the cell mask (a
+    // bit a cell, in cache) says none, the fine field is not read.
+    const Cells8 cells = cells8(f, x, axes, dims);
+    const __m256 near = masked8(f, f.insideCells, cells, valid);
     if (_mm256_movemask_ps(near) == 0)
     {
       continue;
     }
-    const __m256 phi = sample8(f, x, axes, dims, near);
+    const __m256 phi = sample8(f, cells, near);
     const int inside =
       _mm256_movemask_ps(_mm256_and_ps(near, _mm256_cmp_ps(phi, _mm256_setzero_ps(), _CMP_LT_OQ)));
     if (inside != 0)

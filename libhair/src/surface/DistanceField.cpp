@@ -276,6 +276,54 @@ void DistanceField::buildFarBound()
   }
 }
 
+void DistanceField::buildCellMasks(int threads)
+{
+  const int nx = dims_[0];
+  const int ny = dims_[1];
+  const int nz = dims_[2];
+  cellPlaneBits_ = (nx * ny + 31) / 32 * 32;
+  const std::size_t planeWords = static_cast<std::size_t>(cellPlaneBits_ / 32);
+  bandCells_.assign(planeWords * static_cast<std::size_t>(nz), 0u);
+  insideCells_.assign(planeWords * static_cast<std::size_t>(nz), 0u);
+  if (nx < 2 || ny < 2 || nz < 2)
+  {
+    return;
+  }
+  const std::size_t slice = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  const float outside = bandOutside_;
+  parallelFor(static_cast<std::size_t>(nz - 1),
+    threads,
+    [&](std::size_t z)
+    {
+      // Per grid point of planes z and z + 1: whether it, or its +z neighbour, is not at the
+      // outer band / negative; then the same over +y, then +x, as bits of the cell.
+      std::vector<unsigned char> column(slice);
+      const float* lower = values_.data() + z * slice;
+      const float* upper = lower + slice;
+      for (std::size_t i = 0; i < slice; ++i)
+      {
+        const float a = lower[i];
+        const float b = upper[i];
+        column[i] = static_cast<unsigned char>(((a != outside || b != outside) ? 1 : 0) |
+          ((a < 0.0f || b < 0.0f) ? 2 : 0));
+      }
+      std::uint32_t* band = bandCells_.data() + z * planeWords;
+      std::uint32_t* inside = insideCells_.data() + z * planeWords;
+      for (int y = 0; y + 1 < ny; ++y)
+      {
+        const unsigned char* row = column.data() + static_cast<std::size_t>(y * nx);
+        const unsigned char* next = row + nx;
+        for (int x = 0; x + 1 < nx; ++x)
+        {
+          const unsigned cell = row[x] | row[x + 1] | next[x] | next[x + 1];
+          const auto bit = static_cast<std::size_t>(y * nx + x);
+          band[bit >> 5] |= (cell & 1u) << (bit & 31);
+          inside[bit >> 5] |= ((cell >> 1) & 1u) << (bit & 31);
+        }
+      }
+    });
+}
+
 float DistanceField::thinBound(const glm::vec3& p) const
 {
   return thin_.empty() ? 0.0f : thinBoundDistanceField(view(), p.x, p.y, p.z);
@@ -304,6 +352,9 @@ DistanceFieldView DistanceField::view() const
   v.fy = farDims_[1];
   v.fz = farDims_[2];
   v.inverseBlock = 1.0f / (static_cast<float>(kFarBlock) * voxel_);
+  v.bandCells = bandCells_.empty() ? nullptr : bandCells_.data();
+  v.insideCells = insideCells_.empty() ? nullptr : insideCells_.data();
+  v.cellPlaneBits = cellPlaneBits_;
   return v;
 }
 
@@ -661,6 +712,7 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
       }
     });
   field.buildFarBound();
+  field.buildCellMasks(options.threads);
   return field;
 }
 
@@ -702,6 +754,7 @@ DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
       }
     });
   field.buildFarBound();
+  field.buildCellMasks(options.threads);
   return field;
 }
 } // namespace hair

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <random>
@@ -20,7 +21,7 @@ struct Group
 
 struct Result
 {
-  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{}, phi{};
+  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{}, near{}, phi{};
   bool anyRare = false;
 };
 
@@ -40,6 +41,7 @@ Result probe(const hair::DistanceFieldView& view, const Group& g, bool mayCross,
   lanes.clear = r.clear.data();
   lanes.rare = r.rare.data();
   lanes.cross = r.cross.data();
+  lanes.near = r.near.data();
   lanes.phi = r.phi.data();
   r.anyRare = reference ? hair::probeSurfaceLanesReference(view, lanes)
                         : hair::probeSurfaceLanes(view, lanes);
@@ -86,8 +88,9 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
     Group g;
     for (int l = 0; l < hair::kSurfaceLanes; ++l)
     {
-      // Half the groups near the skin, where the fine field is read.
-      const float d = trial % 2 == 0 ? depth(rng) : (unit(rng) - 0.3f) * 4.0f * view_.voxel;
+      // Half the groups near the skin, where the fine field is read (or its cell mask says it
+      // need not be: beyond the band, nearer than the block bound reaches).
+      const float d = trial % 2 == 0 ? depth(rng) : (unit(rng) * 10.0f - 1.5f) * view_.voxel;
       const glm::vec3 p = atDistance(d, angle(rng), angle(rng));
       g.x[static_cast<std::size_t>(l)] = p.x;
       g.y[static_cast<std::size_t>(l)] = p.y;
@@ -103,6 +106,7 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
       ASSERT_EQ(fast.anyRare, reference.anyRare) << "trial " << trial;
       ASSERT_EQ(0, std::memcmp(fast.rare.data(), reference.rare.data(), sizeof(fast.rare)));
       ASSERT_EQ(0, std::memcmp(fast.cross.data(), reference.cross.data(), sizeof(fast.cross)));
+      ASSERT_EQ(0, std::memcmp(fast.near.data(), reference.near.data(), sizeof(fast.near)));
       ASSERT_EQ(0, std::memcmp(fast.phi.data(), reference.phi.data(), sizeof(fast.phi)));
       if (mayCross)
       {
@@ -121,6 +125,48 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
   EXPECT_GT(rareLanes, 1000);
   EXPECT_GT(crossLanes, 100);
   EXPECT_LT(rareLanes, 2 * 4000 * hair::kSurfaceLanes - 1000);
+}
+
+TEST_F(SurfaceProbeTest, CellMasksHoldEveryCellWhoseSampleTheySkip)
+{
+  // Where a mask leaves a cell out, the sample there is what the fast paths assume without
+  // reading it: exactly the outer band's value, or not negative. Both masks hold some cells and
+  // leave others out, on both sides of the surface.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(-3.0f, 6.0f);
+  const auto cellOf = [this](const glm::vec3& p, int axis)
+  {
+    const std::array<float, 3> o{ view_.origin.x, view_.origin.y, view_.origin.z };
+    const std::array<int, 3> n{ view_.nx, view_.ny, view_.nz };
+    const auto a = static_cast<std::size_t>(axis);
+    const float g = std::clamp((p[axis] - o[a]) * view_.inverseVoxel, 0.0f, float(n[a] - 1));
+    return std::min(static_cast<int>(g), n[a] - 2);
+  };
+  std::array<int, 4> seen{};
+  for (int trial = 0; trial < 200000; ++trial)
+  {
+    const glm::vec3 p = atDistance(depth(rng) * view_.voxel, angle(rng), angle(rng));
+    const int i = cellOf(p, 0);
+    const int j = cellOf(p, 1);
+    const int k = cellOf(p, 2);
+    const float phi = hair::sampleDistanceField(view_, p.x, p.y, p.z);
+    const bool band = hair::cellMasked(view_, view_.bandCells, i, j, k);
+    const bool inside = hair::cellMasked(view_, view_.insideCells, i, j, k);
+    if (!band)
+    {
+      ASSERT_EQ(phi, view_.bandOutside) << "trial " << trial;
+    }
+    if (!inside)
+    {
+      ASSERT_GE(phi, 0.0f) << "trial " << trial;
+    }
+    ++seen[static_cast<std::size_t>((band ? 1 : 0) + (inside ? 2 : 0))];
+  }
+  EXPECT_GT(seen[0], 1000); // beyond the band
+  EXPECT_GT(seen[1], 1000); // in the band, outside
+  EXPECT_GT(seen[3], 1000); // at or inside the skin
+  EXPECT_EQ(seen[2], 0);    // a negative corner is in the band
 }
 
 TEST_F(SurfaceProbeTest, SegmentCrossingEqualsTheSampleBySampleWalk)

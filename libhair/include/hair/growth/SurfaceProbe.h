@@ -35,6 +35,7 @@ struct SurfaceProbeLanes
   float* clear = nullptr; ///< a lower bound of the node's distance (meaningful where it can cross)
   float* rare = nullptr;  ///< 1: the node takes the rare path (near, or its segment may cross)
   float* cross = nullptr; ///< 1: its segment may cross a thin part
+  float* near = nullptr;  ///< 1: the node is nearer than its target (else at least that away)
   float* phi = nullptr;   ///< the field's sample where it was read, else NaN
 };
 

@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace hair
@@ -46,8 +47,34 @@ struct DistanceFieldView
   int fy = 0;
   int fz = 0;
   float inverseBlock = 1.0f;
+  /// A bit per cell (by its lowest corner, cellMaskBit): 1 where a corner's value is not
+  /// bandOutside. Where it is 0 the trilinear sample is bandOutside exactly, without reading it.
+  const std::uint32_t* bandCells = nullptr;
+  /// A bit per cell: 1 where a corner's value is negative. Where it is 0 no sample is negative.
+  const std::uint32_t* insideCells = nullptr;
+  /// Bits per z plane of the cell masks: nx × ny rounded up to whole 32-bit words, so that
+  /// planes are built in parallel without sharing a word.
+  int cellPlaneBits = 0;
   bool valid() const { return values != nullptr; }
 };
+
+/// The bit of cell (@p i, @p j, @p k) (its lowest corner) in DistanceFieldView's cell masks.
+inline std::size_t cellMaskBit(const DistanceFieldView& v, int i, int j, int k)
+{
+  return static_cast<std::size_t>(k) * static_cast<std::size_t>(v.cellPlaneBits) +
+    static_cast<std::size_t>(j * v.nx + i);
+}
+
+/// Whether @p mask (DistanceFieldView::bandCells or ::insideCells) holds cell (i, j, k).
+inline bool cellMasked(const DistanceFieldView& v,
+  const std::uint32_t* mask,
+  int i,
+  int j,
+  int k)
+{
+  const std::size_t bit = cellMaskBit(v, i, j, k);
+  return ((mask[bit >> 5] >> (bit & 31)) & 1u) != 0;
+}
 
 /// How far a trilinear sample of a field of @p voxel size may be from the true signed distance:
 /// √3 / 2 voxels, and a little more for rounding.
@@ -117,7 +144,8 @@ public:
 
   std::size_t memoryBytes() const
   {
-    return (values_.capacity() + far_.capacity() + thin_.capacity()) * sizeof(float);
+    return (values_.capacity() + far_.capacity() + thin_.capacity()) * sizeof(float) +
+      (bandCells_.capacity() + insideCells_.capacity()) * sizeof(std::uint32_t);
   }
 
 private:
@@ -128,10 +156,15 @@ private:
     float fill);
   /// Marks the blocks the band reaches and counts, block by block, how far the others are.
   void buildFarBound();
+  /// Sets the cell masks (DistanceFieldView::bandCells, ::insideCells) from the values.
+  void buildCellMasks(int threads);
 
   std::vector<float> values_;
   std::vector<float> far_;
   std::vector<float> thin_;
+  std::vector<std::uint32_t> bandCells_;
+  std::vector<std::uint32_t> insideCells_;
+  int cellPlaneBits_ = 0;
   std::size_t thinBlocks_ = 0;
   std::array<int, 3> farDims_{ 0, 0, 0 };
   std::array<int, 3> dims_{ 0, 0, 0 };
