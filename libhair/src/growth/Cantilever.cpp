@@ -545,9 +545,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = cross[l] > 0.0f;
           // Not near: the probe knows the node is clear of its target, sampled or not.
-          const float valueAtQ = near[l] == 0.0f && std::isnan(phi[l])
-            ? std::numeric_limits<float>::infinity()
-            : phi[l];
+          const float valueAtQ =
+            near[l] == 0.0f && std::isnan(phi[l]) ? std::numeric_limits<float>::infinity() : phi[l];
           bool moved = settleOnSurface(
             *surface, previous, step[l], target[l], fieldError, mayCross, valueAtQ, q, counts);
           // The surface pushed it into the volume: out of that, and off the surface again,

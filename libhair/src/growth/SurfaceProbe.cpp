@@ -160,8 +160,8 @@ __attribute__((target("avx2"))) inline __m256 masked8(const DistanceFieldView& f
     _mm256_castps_si256(active),
     4);
   const __m256i one = _mm256_set1_epi32(1);
-  const __m256i set = _mm256_and_si256(
-    _mm256_srlv_epi32(words, _mm256_and_si256(bit, _mm256_set1_epi32(31))), one);
+  const __m256i set =
+    _mm256_and_si256(_mm256_srlv_epi32(words, _mm256_and_si256(bit, _mm256_set1_epi32(31))), one);
   return _mm256_and_ps(active, _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, one)));
 }
 

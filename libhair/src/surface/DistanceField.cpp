@@ -304,8 +304,8 @@ void DistanceField::buildCellMasks(int threads)
       {
         const float a = lower[i];
         const float b = upper[i];
-        column[i] = static_cast<unsigned char>(((a != outside || b != outside) ? 1 : 0) |
-          ((a < 0.0f || b < 0.0f) ? 2 : 0));
+        column[i] = static_cast<unsigned char>(
+          ((a != outside || b != outside) ? 1 : 0) | ((a < 0.0f || b < 0.0f) ? 2 : 0));
       }
       std::uint32_t* band = bandCells_.data() + z * planeWords;
       std::uint32_t* inside = insideCells_.data() + z * planeWords;

@@ -66,11 +66,7 @@ inline std::size_t cellMaskBit(const DistanceFieldView& v, int i, int j, int k)
 }
 
 /// Whether @p mask (DistanceFieldView::bandCells or ::insideCells) holds cell (i, j, k).
-inline bool cellMasked(const DistanceFieldView& v,
-  const std::uint32_t* mask,
-  int i,
-  int j,
-  int k)
+inline bool cellMasked(const DistanceFieldView& v, const std::uint32_t* mask, int i, int j, int k)
 {
   const std::size_t bit = cellMaskBit(v, i, j, k);
   return ((mask[bit >> 5] >> (bit & 31)) & 1u) != 0;
