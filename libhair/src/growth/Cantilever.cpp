@@ -84,32 +84,10 @@ std::size_t nodesInsideVolume(const BoundingVolume& volume,
 
 namespace
 {
-/**
- * A lower bound of the surface's distance at @p q from the grid alone: a grid point c holds the
- * exact distance d(c) (clamped to the band: never more), and the distance is 1-Lipschitz, so
- * d(q) ≥ d(c) - |q - c|. Grid points along the way out @p n give nearly d(q) where the surface is
- * smooth: what settles most nodes too near it for the interpolation's error bound.
- */
-float lipschitzBound(const DistanceFieldView& f, const glm::vec3& q, const glm::vec3& n)
+/// The pieces a segment of length @p step is tested in for crossing a thin part.
+int crossingPieces(float step, float voxel)
 {
-  float best = -std::numeric_limits<float>::max();
-  for (const float reach : { 0.75f, 1.25f })
-  {
-    const glm::vec3 g = (q + reach * f.voxel * n - f.origin) * f.inverseVoxel;
-    const int x = static_cast<int>(std::lround(g.x));
-    const int y = static_cast<int>(std::lround(g.y));
-    const int z = static_cast<int>(std::lround(g.z));
-    if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz)
-    {
-      continue;
-    }
-    const glm::vec3 c = f.origin +
-      f.voxel * glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-    const float value = f.values[(z * f.ny + y) * f.nx + x];
-    // A little below the bound: the grid point's position is rounded, so is |q - c|.
-    best = std::max(best, value - glm::length(q - c) * (1.0f + 1e-5f) - 1e-6f * f.voxel);
-  }
-  return best;
+  return std::min(16, static_cast<int>(std::ceil(step / (1.5f * voxel))));
 }
 
 glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
@@ -159,7 +137,7 @@ bool settleOnSurface(const SurfaceCollider& c,
   };
   if (checkCrossing)
   {
-    const int pieces = std::min(16, static_cast<int>(std::ceil(step / (1.5f * f.voxel))));
+    const int pieces = crossingPieces(step, f.voxel);
     int entry = firstInsideOnSegment(f, previous, q, pieces);
     for (int round = 0; entry > 0 && round < 4; ++round)
     {
@@ -199,7 +177,7 @@ bool settleOnSurface(const SurfaceCollider& c,
     glm::vec3 out(0.0f);
     const glm::vec3 g = distanceFieldGradient(f, q);
     const float slope = glm::length(g);
-    if (value >= target && slope > 0.0f && lipschitzBound(f, q, g / slope) >= target)
+    if (value >= target && slope > 0.0f && lipschitzBoundDistanceField(f, q, g / slope) >= target)
     {
       settled = true;
       break;
@@ -259,10 +237,15 @@ struct Lanes
   alignas(32) float x[kLanes], y[kLanes], z[kLanes];
 };
 
-// Branch-free min (std::min takes references and blocks vectorisation).
+// Branch-free min and max (std::min takes references and blocks vectorisation).
 inline float minf(float a, float b)
 {
   return a < b ? a : b;
+}
+
+inline float maxf(float a, float b)
+{
+  return a > b ? a : b;
 }
 
 /**
@@ -427,6 +410,10 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     alignas(32) float cross[kLanes];
     alignas(32) float near[kLanes];
     alignas(32) float phi[kLanes];
+    // A lower bound of each lane's node's distance to the surface: the root is on it. A node at
+    // least its segment's length beyond its target (and the field's error) from the surface can
+    // neither be near it nor cross it, so a group whose lanes all are skips the probe.
+    alignas(32) float lower[kLanes] = {};
     SurfaceProbeLanes probe;
     probe.x = p.x;
     probe.y = p.y;
@@ -441,7 +428,25 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     probe.rare = rare;
     probe.cross = cross;
     probe.near = near;
+    probe.lower = lower;
     probe.phi = phi;
+    // Where segments may cross, the probe needs the exact clear of the node before, which a
+    // skipped probe did not give: the node's position and target, to probe it again.
+    alignas(32) float before[4][kLanes];
+    alignas(32) float scratch[6][kLanes] = {};
+    bool clearOwed = false;
+    SurfaceProbeLanes again = probe;
+    again.x = before[0];
+    again.y = before[1];
+    again.z = before[2];
+    again.target = before[3];
+    again.clear = clearBefore;
+    again.rare = scratch[0];
+    again.cross = scratch[1];
+    again.near = scratch[2];
+    again.lower = scratch[3];
+    again.phi = scratch[4];
+    again.clearBefore = scratch[5];
     for (int l = 0; l < used; ++l)
     {
       nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] =
@@ -479,6 +484,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
       }
       const auto previousNode = static_cast<std::size_t>(i);
+      bool volumeMoved = false;
       if (collider.volume)
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
@@ -522,6 +528,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           p.y[l] = q.y;
           p.z[l] = q.z;
           setDirection(l, glm::normalize(q - previous)); // a new bending plane from here on
+          volumeMoved = true;
         }
       }
       if (surface)
@@ -533,7 +540,39 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         {
           target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
         }
-        const bool anyRare = probeSurfaceLanes(field, probe);
+        // The distance is 1-Lipschitz and the node moved one segment (a little more for
+        // rounding): the bound carried over settles every lane or the probe runs.
+        int away = volumeMoved ? 0 : 1;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          const float carried = lower[l] - step[l] * (1.0f + 1e-5f);
+          away &= carried >= maxf(target[l], fieldError) + fieldError ? 1 : 0;
+        }
+        if (away != 0)
+        {
+          for (int l = 0; l < kLanes; ++l)
+          {
+            lower[l] -= step[l] * (1.0f + 1e-5f);
+          }
+          if (mayCrossAny)
+          {
+            for (int l = 0; l < kLanes; ++l)
+            {
+              before[0][l] = p.x[l];
+              before[1][l] = p.y[l];
+              before[2][l] = p.z[l];
+              before[3][l] = target[l];
+            }
+            clearOwed = true;
+          }
+          // Written out below, as a probed node is: nothing else changes.
+        }
+        if (away == 0 && clearOwed)
+        {
+          probeSurfaceLanes(field, again); // the skipped node's clear, as its probe gave it
+          clearOwed = false;
+        }
+        const bool anyRare = away == 0 && probeSurfaceLanes(field, probe);
         for (int l = 0; anyRare && l < used; ++l)
         {
           if (rare[l] == 0.0f)
@@ -544,6 +583,13 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
           const bool mayCross = cross[l] > 0.0f;
+          // Most lanes here are only near a thin part and clear of their target: when their
+          // segment crosses nothing, the rare path would leave them as they are.
+          if (near[l] == 0.0f &&
+            firstInsideOnSegment(field, previous, q, crossingPieces(step[l], field.voxel)) <= 0)
+          {
+            continue;
+          }
           // Not near: the probe knows the node is clear of its target, sampled or not.
           const float valueAtQ =
             near[l] == 0.0f && std::isnan(phi[l]) ? std::numeric_limits<float>::infinity() : phi[l];
@@ -575,6 +621,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             p.y[l] = q.y;
             p.z[l] = q.z;
             setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
+            lower[l] = 0.0f; // unknown after the move: the next node is probed
             if (mayCrossAny) // clear serves only the next segment's crossing test
             {
               clear[l] = std::max({ sampleDistanceField(field, q.x, q.y, q.z) - fieldError,
@@ -583,7 +630,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             }
           }
         }
-        for (int l = 0; l < kLanes; ++l)
+        for (int l = 0; away == 0 && l < kLanes; ++l)
         {
           clearBefore[l] = clear[l];
         }

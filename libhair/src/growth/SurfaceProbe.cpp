@@ -1,5 +1,6 @@
 #include "hair/growth/SurfaceProbe.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <immintrin.h>
@@ -34,13 +35,23 @@ bool probeScalar(const DistanceFieldView& f, const SurfaceProbeLanes& in)
     const bool distant = far >= maxOf(in.target[l], in.fieldError) + in.fieldError;
     bool near = false;
     in.phi[l] = std::numeric_limits<float>::quiet_NaN();
+    in.lower[l] = far;
     if (!distant)
     {
       const float phi = sampleDistanceField(f, in.x[l], in.y[l], in.z[l]);
       in.phi[l] = phi;
+      in.lower[l] = maxOf(phi - in.fieldError, far);
       clear = maxOf(phi - in.fieldError, clear);
-      // Settled by the field when at least its target and its error bound away.
+      // Settled by the field when at least its target and its error bound away, or by grid
+      // points along the way out when near only by that bound.
       near = phi < in.target[l] || phi < in.fieldError;
+      if (near && phi >= in.target[l])
+      {
+        const glm::vec3 q(in.x[l], in.y[l], in.z[l]);
+        const glm::vec3 g = distanceFieldGradient(f, q);
+        const float slope = glm::length(g);
+        near = !(slope > 0.0f && lipschitzBoundDistanceField(f, q, g / slope) >= in.target[l]);
+      }
     }
     // The segment cannot cross a thin part when balls free of one around its ends cover it (a
     // thicker part it cannot cross without a node landing inside).
@@ -113,9 +124,8 @@ __attribute__((target("avx2"))) inline __m256 gather8(const float* values,
 /// The cells of 8 points (sampleDistanceField's): their lowest corners and the weights in them.
 struct Cells8
 {
-  __m256i base;  // the lowest corner's index in the values
-  __m256i plane; // its index within its z plane (j × nx + i)
-  __m256i k;     // its z plane
+  __m256i base; // the lowest corner's index in the values
+  __m256i k[3]; // its grid coordinates
   __m256 w[3];
 };
 
@@ -125,26 +135,25 @@ __attribute__((target("avx2"))) inline Cells8 cells8(const DistanceFieldView& f,
   const int dims[3])
 {
   Cells8 c;
-  __m256i k[3];
   for (int a = 0; a < 3; ++a)
   {
     __m256 g = _mm256_mul_ps(_mm256_sub_ps(p[a], axes[a].origin), axes[a].scale);
     g = _mm256_min_ps(_mm256_max_ps(g, _mm256_setzero_ps()), axes[a].top);
-    k[a] = _mm256_min_epi32(_mm256_cvttps_epi32(g), _mm256_set1_epi32(dims[a] - 2));
-    c.w[a] = _mm256_sub_ps(g, _mm256_cvtepi32_ps(k[a]));
+    c.k[a] = _mm256_min_epi32(_mm256_cvttps_epi32(g), _mm256_set1_epi32(dims[a] - 2));
+    c.w[a] = _mm256_sub_ps(g, _mm256_cvtepi32_ps(c.k[a]));
   }
-  c.plane = _mm256_add_epi32(_mm256_mullo_epi32(k[1], _mm256_set1_epi32(f.nx)), k[0]);
   c.base = _mm256_add_epi32(
-    _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(k[2], _mm256_set1_epi32(f.ny)), k[1]),
+    _mm256_mullo_epi32(
+      _mm256_add_epi32(_mm256_mullo_epi32(c.k[2], _mm256_set1_epi32(f.ny)), c.k[1]),
       _mm256_set1_epi32(f.nx)),
-    k[0]);
-  c.k = k[2];
+    c.k[0]);
   return c;
 }
 
-/// The lanes of @p active whose cell @p mask (DistanceFieldView::bandCells, ::insideCells) holds.
+/// The lanes of @p active whose cell @p mask (DistanceFieldView::bandCells, ::insideCells) holds:
+/// cellMasked, eight at a time (the 32-bit half of the block's word that holds the cell's bit).
 __attribute__((target("avx2"))) inline __m256 masked8(const DistanceFieldView& f,
-  const std::uint32_t* mask,
+  const std::uint64_t* mask,
   const Cells8& c,
   __m256 active)
 {
@@ -152,37 +161,169 @@ __attribute__((target("avx2"))) inline __m256 masked8(const DistanceFieldView& f
   {
     return active; // a view without masks: every cell may hold anything
   }
+  const __m256i three = _mm256_set1_epi32(3);
+  const __m256i word = _mm256_add_epi32(
+    _mm256_mullo_epi32(
+      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(c.k[2], 2), _mm256_set1_epi32(f.fy)),
+        _mm256_srli_epi32(c.k[1], 2)),
+      _mm256_set1_epi32(f.fx)),
+    _mm256_srli_epi32(c.k[0], 2));
   const __m256i bit =
-    _mm256_add_epi32(_mm256_mullo_epi32(c.k, _mm256_set1_epi32(f.cellPlaneBits)), c.plane);
-  const __m256i words = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(),
+    _mm256_add_epi32(_mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(c.k[2], three), 4),
+                       _mm256_slli_epi32(_mm256_and_si256(c.k[1], three), 2)),
+      _mm256_and_si256(c.k[0], three));
+  const __m256i half = _mm256_add_epi32(_mm256_slli_epi32(word, 1), _mm256_srli_epi32(bit, 5));
+  const __m256i bits = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(),
     reinterpret_cast<const int*>(mask),
-    _mm256_srli_epi32(bit, 5),
+    half,
     _mm256_castps_si256(active),
     4);
   const __m256i one = _mm256_set1_epi32(1);
   const __m256i set =
-    _mm256_and_si256(_mm256_srlv_epi32(words, _mm256_and_si256(bit, _mm256_set1_epi32(31))), one);
+    _mm256_and_si256(_mm256_srlv_epi32(bits, _mm256_and_si256(bit, _mm256_set1_epi32(31))), one);
   return _mm256_and_ps(active, _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, one)));
 }
 
-/// sampleDistanceField in cells @p c of the lanes in @p mask (others 0), the same operations.
-__attribute__((target("avx2"))) inline __m256 sample8(const DistanceFieldView& f,
+/// The eight corners of cells @p c for the lanes in @p mask (others 0): corner[x + 2y + 4z].
+struct Corners8
+{
+  __m256 corner[8];
+};
+
+__attribute__((target("avx2"))) inline Corners8 corners8(const DistanceFieldView& f,
   const Cells8& c,
   __m256 mask)
 {
   const int sy = f.nx;
   const int sz = f.nx * f.ny;
-  const float* v = f.values;
-  const __m256i base = c.base;
+  Corners8 k;
+  for (int i = 0; i < 8; ++i)
+  {
+    k.corner[i] = gather8(f.values, c.base, (i & 1) + ((i >> 1) & 1) * sy + (i >> 2) * sz, mask);
+  }
+  return k;
+}
+
+/// sampleDistanceField from the corners, the same operations.
+__attribute__((target("avx2"))) inline __m256 interpolate8(const Corners8& k, const Cells8& c)
+{
+  const __m256* v = k.corner;
   const __m256* w = c.w;
-  const __m256 c00 = lerp8(gather8(v, base, 0, mask), gather8(v, base, 1, mask), w[0]);
-  const __m256 c10 = lerp8(gather8(v, base, sy, mask), gather8(v, base, sy + 1, mask), w[0]);
-  const __m256 c01 = lerp8(gather8(v, base, sz, mask), gather8(v, base, sz + 1, mask), w[0]);
-  const __m256 c11 =
-    lerp8(gather8(v, base, sz + sy, mask), gather8(v, base, sz + sy + 1, mask), w[0]);
+  const __m256 c00 = lerp8(v[0], v[1], w[0]);
+  const __m256 c10 = lerp8(v[2], v[3], w[0]);
+  const __m256 c01 = lerp8(v[4], v[5], w[0]);
+  const __m256 c11 = lerp8(v[6], v[7], w[0]);
   const __m256 c0 = lerp8(c00, c10, w[1]);
   const __m256 c1 = lerp8(c01, c11, w[1]);
   return lerp8(c0, c1, w[2]);
+}
+
+/// sampleDistanceField in cells @p c of the lanes in @p mask (others 0).
+__attribute__((target("avx2"))) inline __m256 sample8(const DistanceFieldView& f,
+  const Cells8& c,
+  __m256 mask)
+{
+  return interpolate8(corners8(f, c, mask), c);
+}
+
+/// distanceFieldGradient from the corners, the same operations.
+__attribute__((target("avx2"))) inline void gradient8(const DistanceFieldView& f,
+  const Corners8& k,
+  const Cells8& c,
+  __m256 g[3])
+{
+  // corner[x + 2y + 4z]; no lambdas here (they would not inherit the AVX2 target).
+  const __m256* v = k.corner;
+  const __m256* w = c.w;
+  const __m256 dx = lerp8(lerp8(_mm256_sub_ps(v[1], v[0]), _mm256_sub_ps(v[3], v[2]), w[1]),
+    lerp8(_mm256_sub_ps(v[5], v[4]), _mm256_sub_ps(v[7], v[6]), w[1]),
+    w[2]);
+  const __m256 dy = lerp8(lerp8(_mm256_sub_ps(v[2], v[0]), _mm256_sub_ps(v[3], v[1]), w[0]),
+    lerp8(_mm256_sub_ps(v[6], v[4]), _mm256_sub_ps(v[7], v[5]), w[0]),
+    w[2]);
+  const __m256 dz = lerp8(lerp8(_mm256_sub_ps(v[4], v[0]), _mm256_sub_ps(v[5], v[1]), w[0]),
+    lerp8(_mm256_sub_ps(v[6], v[2]), _mm256_sub_ps(v[7], v[3]), w[0]),
+    w[1]);
+  const __m256 scale = _mm256_set1_ps(f.inverseVoxel);
+  g[0] = _mm256_mul_ps(dx, scale);
+  g[1] = _mm256_mul_ps(dy, scale);
+  g[2] = _mm256_mul_ps(dz, scale);
+}
+
+/// √((x² + y²) + z²): glm::length's operations.
+__attribute__((target("avx2"))) inline __m256 length8(__m256 x, __m256 y, __m256 z)
+{
+  return _mm256_sqrt_ps(
+    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(x, x), _mm256_mul_ps(y, y)), _mm256_mul_ps(z, z)));
+}
+
+/// roundGridCoordinate of 8 lanes: -1 where |x| ≥ 10⁹.
+__attribute__((target("avx2"))) inline __m256i round8(__m256 x)
+{
+  const __m256 whole = _mm256_round_ps(x, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+  const __m256 fraction = _mm256_sub_ps(x, whole);
+  const __m256i up = _mm256_castps_si256(_mm256_cmp_ps(fraction, _mm256_set1_ps(0.5f), _CMP_GE_OQ));
+  const __m256i down =
+    _mm256_castps_si256(_mm256_cmp_ps(fraction, _mm256_set1_ps(-0.5f), _CMP_LE_OQ));
+  // up and down are -1 where set: whole - up + down.
+  const __m256i rounded = _mm256_add_epi32(_mm256_sub_epi32(_mm256_cvttps_epi32(whole), up), down);
+  const __m256 absolute = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x);
+  const __m256i inRange =
+    _mm256_castps_si256(_mm256_cmp_ps(absolute, _mm256_set1_ps(1e9f), _CMP_LT_OQ));
+  return _mm256_blendv_epi8(_mm256_set1_epi32(-1), rounded, inRange);
+}
+
+/// lipschitzBoundDistanceField of the lanes in @p active at @p q along unit @p n (others: the
+/// lowest float), the same operations.
+__attribute__((target("avx2"))) inline __m256 lipschitz8(const DistanceFieldView& f,
+  const __m256 q[3],
+  const __m256 n[3],
+  __m256 active)
+{
+  const float origin[3] = { f.origin.x, f.origin.y, f.origin.z };
+  const int dims[3] = { f.nx, f.ny, f.nz };
+  __m256 best = _mm256_set1_ps(-std::numeric_limits<float>::max());
+  for (const float reach : { 0.75f, 1.25f })
+  {
+    const __m256 along = _mm256_set1_ps(reach * f.voxel);
+    __m256i grid[3];
+    __m256 valid = active;
+    for (int a = 0; a < 3; ++a)
+    {
+      const __m256 g = _mm256_mul_ps(
+        _mm256_sub_ps(_mm256_add_ps(q[a], _mm256_mul_ps(along, n[a])), _mm256_set1_ps(origin[a])),
+        _mm256_set1_ps(f.inverseVoxel));
+      grid[a] = round8(g);
+      const __m256i inside =
+        _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), grid[a]),
+          _mm256_cmpgt_epi32(_mm256_set1_epi32(dims[a]), grid[a]));
+      valid = _mm256_and_ps(valid, _mm256_castsi256_ps(inside));
+    }
+    if (_mm256_movemask_ps(valid) == 0)
+    {
+      continue;
+    }
+    const __m256i index = _mm256_add_epi32(
+      _mm256_mullo_epi32(
+        _mm256_add_epi32(_mm256_mullo_epi32(grid[2], _mm256_set1_epi32(f.ny)), grid[1]),
+        _mm256_set1_epi32(f.nx)),
+      grid[0]);
+    const __m256 value = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), f.values, index, valid, 4);
+    __m256 offset[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const __m256 c = _mm256_add_ps(_mm256_set1_ps(origin[a]),
+        _mm256_mul_ps(_mm256_set1_ps(f.voxel), _mm256_cvtepi32_ps(grid[a])));
+      offset[a] = _mm256_sub_ps(q[a], c);
+    }
+    const __m256 candidate = _mm256_sub_ps(
+      _mm256_sub_ps(value,
+        _mm256_mul_ps(length8(offset[0], offset[1], offset[2]), _mm256_set1_ps(1.0f + 1e-5f))),
+      _mm256_set1_ps(1e-6f * f.voxel));
+    const __m256 better = _mm256_and_ps(valid, _mm256_cmp_ps(best, candidate, _CMP_LT_OQ));
+    best = _mm256_blendv_ps(best, candidate, better);
+  }
+  return best;
 }
 
 __attribute__((target("avx2"))) inline void makeAxes(const DistanceFieldView& f, Axis8 axes[3])
@@ -220,6 +361,7 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   __m256 near = _mm256_setzero_ps();
   const __m256 unknown = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN());
   _mm256_storeu_ps(in.phi, unknown);
+  _mm256_storeu_ps(in.lower, far);
   if (_mm256_movemask_ps(sampled) != 0)
   {
     // Cells all of whose corners lie at the band's outer edge sample to exactly that value: the
@@ -227,14 +369,38 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
     const Cells8 cells = cells8(f, p, axes, dims);
     const __m256 inBand = masked8(f, f.bandCells, cells, sampled);
     __m256 phi = _mm256_set1_ps(f.bandOutside);
+    __m256 certified = _mm256_setzero_ps();
     if (_mm256_movemask_ps(inBand) != 0)
     {
-      phi = _mm256_blendv_ps(phi, sample8(f, cells, inBand), inBand);
+      const Corners8 corners = corners8(f, cells, inBand);
+      phi = _mm256_blendv_ps(phi, interpolate8(corners, cells), inBand);
+      // Near only by the field's error bound: grid points along the way out may still show the
+      // node clear of its target (what the rare path would find first, for most such nodes).
+      const __m256 unsure = _mm256_and_ps(inBand,
+        _mm256_and_ps(
+          _mm256_cmp_ps(phi, target, _CMP_GE_OQ), _mm256_cmp_ps(phi, error, _CMP_LT_OQ)));
+      if (_mm256_movemask_ps(unsure) != 0)
+      {
+        __m256 g[3];
+        gradient8(f, corners, cells, g);
+        const __m256 slope = length8(g[0], g[1], g[2]);
+        const __m256 sloped =
+          _mm256_and_ps(unsure, _mm256_cmp_ps(slope, _mm256_setzero_ps(), _CMP_GT_OQ));
+        const __m256 n[3] = {
+          _mm256_div_ps(g[0], slope), _mm256_div_ps(g[1], slope), _mm256_div_ps(g[2], slope)
+        };
+        const __m256 bound = lipschitz8(f, p, n, sloped);
+        certified = _mm256_and_ps(sloped, _mm256_cmp_ps(bound, target, _CMP_GE_OQ));
+      }
     }
     _mm256_storeu_ps(in.phi, _mm256_blendv_ps(unknown, phi, sampled));
+    _mm256_storeu_ps(
+      in.lower, _mm256_blendv_ps(far, _mm256_max_ps(_mm256_sub_ps(phi, error), far), sampled));
     clear = _mm256_blendv_ps(clear, _mm256_max_ps(_mm256_sub_ps(phi, error), clear), sampled);
-    near = _mm256_and_ps(sampled,
-      _mm256_or_ps(_mm256_cmp_ps(phi, target, _CMP_LT_OQ), _mm256_cmp_ps(phi, error, _CMP_LT_OQ)));
+    near = _mm256_andnot_ps(certified,
+      _mm256_and_ps(sampled,
+        _mm256_or_ps(
+          _mm256_cmp_ps(phi, target, _CMP_LT_OQ), _mm256_cmp_ps(phi, error, _CMP_LT_OQ))));
   }
   __m256 cross = _mm256_setzero_ps();
   if (in.mayCrossAny)

@@ -281,44 +281,54 @@ void DistanceField::buildCellMasks(int threads)
   const int nx = dims_[0];
   const int ny = dims_[1];
   const int nz = dims_[2];
-  cellPlaneBits_ = (nx * ny + 31) / 32 * 32;
-  const std::size_t planeWords = static_cast<std::size_t>(cellPlaneBits_ / 32);
-  bandCells_.assign(planeWords * static_cast<std::size_t>(nz), 0u);
-  insideCells_.assign(planeWords * static_cast<std::size_t>(nz), 0u);
+  const std::size_t blocks = static_cast<std::size_t>(farDims_[0]) *
+    static_cast<std::size_t>(farDims_[1]) * static_cast<std::size_t>(farDims_[2]);
+  bandCells_.assign(blocks, 0u);
+  insideCells_.assign(blocks, 0u);
   if (nx < 2 || ny < 2 || nz < 2)
   {
     return;
   }
   const std::size_t slice = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   const float outside = bandOutside_;
-  parallelFor(static_cast<std::size_t>(nz - 1),
+  // Planes of blocks in parallel: no two share a word.
+  parallelFor(static_cast<std::size_t>(farDims_[2]),
     threads,
-    [&](std::size_t z)
+    [&](std::size_t blockPlane)
     {
-      // Per grid point of planes z and z + 1: whether it, or its +z neighbour, is not at the
-      // outer band / negative; then the same over +y, then +x, as bits of the cell.
       std::vector<unsigned char> column(slice);
-      const float* lower = values_.data() + z * slice;
-      const float* upper = lower + slice;
-      for (std::size_t i = 0; i < slice; ++i)
+      const int firstCell = static_cast<int>(blockPlane) * kFarBlock;
+      for (int z = firstCell; z < std::min(firstCell + kFarBlock, nz - 1); ++z)
       {
-        const float a = lower[i];
-        const float b = upper[i];
-        column[i] = static_cast<unsigned char>(
-          ((a != outside || b != outside) ? 1 : 0) | ((a < 0.0f || b < 0.0f) ? 2 : 0));
-      }
-      std::uint32_t* band = bandCells_.data() + z * planeWords;
-      std::uint32_t* inside = insideCells_.data() + z * planeWords;
-      for (int y = 0; y + 1 < ny; ++y)
-      {
-        const unsigned char* row = column.data() + static_cast<std::size_t>(y * nx);
-        const unsigned char* next = row + nx;
-        for (int x = 0; x + 1 < nx; ++x)
+        // Per grid point of planes z and z + 1: whether it or its +z neighbour is not at the
+        // outer band (bit 0) / is negative (bit 1); then the same over +y and +x: the cell's.
+        const float* lower = values_.data() + static_cast<std::size_t>(z) * slice;
+        const float* upper = lower + slice;
+        for (std::size_t i = 0; i < slice; ++i)
         {
-          const unsigned cell = row[x] | row[x + 1] | next[x] | next[x + 1];
-          const auto bit = static_cast<std::size_t>(y * nx + x);
-          band[bit >> 5] |= (cell & 1u) << (bit & 31);
-          inside[bit >> 5] |= ((cell >> 1) & 1u) << (bit & 31);
+          const float a = lower[i];
+          const float b = upper[i];
+          column[i] = static_cast<unsigned char>(
+            ((a != outside || b != outside) ? 1 : 0) | ((a < 0.0f || b < 0.0f) ? 2 : 0));
+        }
+        for (int y = 0; y + 1 < ny; ++y)
+        {
+          const unsigned char* row = column.data() + static_cast<std::size_t>(y * nx);
+          const unsigned char* next = row + nx;
+          for (int x = 0; x + 1 < nx; ++x)
+          {
+            const unsigned cell = row[x] | row[x + 1] | next[x] | next[x + 1];
+            if (cell == 0)
+            {
+              continue;
+            }
+            const std::size_t word = static_cast<std::size_t>(
+              ((z / kFarBlock) * farDims_[1] + y / kFarBlock) * farDims_[0] + x / kFarBlock);
+            const std::uint64_t bit = std::uint64_t{ 1 }
+              << ((z % kFarBlock) * 16 + (y % kFarBlock) * 4 + x % kFarBlock);
+            bandCells_[word] |= (cell & 1u) != 0 ? bit : 0u;
+            insideCells_[word] |= (cell & 2u) != 0 ? bit : 0u;
+          }
         }
       }
     });
@@ -354,7 +364,6 @@ DistanceFieldView DistanceField::view() const
   v.inverseBlock = 1.0f / (static_cast<float>(kFarBlock) * voxel_);
   v.bandCells = bandCells_.empty() ? nullptr : bandCells_.data();
   v.insideCells = insideCells_.empty() ? nullptr : insideCells_.data();
-  v.cellPlaneBits = cellPlaneBits_;
   return v;
 }
 

@@ -21,7 +21,7 @@ struct Group
 
 struct Result
 {
-  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{}, near{}, phi{};
+  std::array<float, hair::kSurfaceLanes> clear{}, rare{}, cross{}, near{}, lower{}, phi{};
   bool anyRare = false;
 };
 
@@ -42,6 +42,7 @@ Result probe(const hair::DistanceFieldView& view, const Group& g, bool mayCross,
   lanes.rare = r.rare.data();
   lanes.cross = r.cross.data();
   lanes.near = r.near.data();
+  lanes.lower = r.lower.data();
   lanes.phi = r.phi.data();
   r.anyRare = reference ? hair::probeSurfaceLanesReference(view, lanes)
                         : hair::probeSurfaceLanes(view, lanes);
@@ -83,15 +84,19 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   int rareLanes = 0;
   int crossLanes = 0;
+  int boundedLanes = 0;
+  int certifiedLanes = 0;
   for (int trial = 0; trial < 4000; ++trial)
   {
     Group g;
+    std::array<float, hair::kSurfaceLanes> distance{};
     for (int l = 0; l < hair::kSurfaceLanes; ++l)
     {
       // Half the groups near the skin, where the fine field is read (or its cell mask says it
       // need not be: beyond the band, nearer than the block bound reaches).
       const float d = trial % 2 == 0 ? depth(rng) : (unit(rng) * 10.0f - 1.5f) * view_.voxel;
       const glm::vec3 p = atDistance(d, angle(rng), angle(rng));
+      distance[static_cast<std::size_t>(l)] = d;
       g.x[static_cast<std::size_t>(l)] = p.x;
       g.y[static_cast<std::size_t>(l)] = p.y;
       g.z[static_cast<std::size_t>(l)] = p.z;
@@ -107,6 +112,7 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
       ASSERT_EQ(0, std::memcmp(fast.rare.data(), reference.rare.data(), sizeof(fast.rare)));
       ASSERT_EQ(0, std::memcmp(fast.cross.data(), reference.cross.data(), sizeof(fast.cross)));
       ASSERT_EQ(0, std::memcmp(fast.near.data(), reference.near.data(), sizeof(fast.near)));
+      ASSERT_EQ(0, std::memcmp(fast.lower.data(), reference.lower.data(), sizeof(fast.lower)));
       ASSERT_EQ(0, std::memcmp(fast.phi.data(), reference.phi.data(), sizeof(fast.phi)));
       if (mayCross)
       {
@@ -116,6 +122,19 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
       }
       for (int l = 0; l < hair::kSurfaceLanes; ++l)
       {
+        // lower bounds the distance outside (0 inside: what growth skips nodes by), and is not
+        // always 0.
+        const auto i = static_cast<std::size_t>(l);
+        ASSERT_LE(reference.lower[i], std::max(distance[i], 0.0f) + 1e-4f)
+          << "trial " << trial << " lane " << l;
+        boundedLanes += reference.lower[i] > 0.5f * distance[i] ? 1 : 0;
+        // Nearer than the field's error bound but beyond the target: grid points along the way
+        // out settled it, without the rare path.
+        const float error = hair::fieldErrorBound(view_.voxel);
+        certifiedLanes +=
+          reference.phi[i] >= g.target[i] && reference.phi[i] < error && reference.near[i] == 0.0f
+          ? 1
+          : 0;
         rareLanes += reference.rare[static_cast<std::size_t>(l)] > 0.0f ? 1 : 0;
         crossLanes += reference.cross[static_cast<std::size_t>(l)] > 0.0f ? 1 : 0;
       }
@@ -123,6 +142,8 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
   }
   // Both outcomes were exercised, so the comparison covered the paths that matter.
   EXPECT_GT(rareLanes, 1000);
+  EXPECT_GT(boundedLanes, 1000);
+  EXPECT_GT(certifiedLanes, 100);
   EXPECT_GT(crossLanes, 100);
   EXPECT_LT(rareLanes, 2 * 4000 * hair::kSurfaceLanes - 1000);
 }

@@ -36,6 +36,7 @@ struct SurfaceProbeLanes
   float* rare = nullptr;  ///< 1: the node takes the rare path (near, or its segment may cross)
   float* cross = nullptr; ///< 1: its segment may cross a thin part
   float* near = nullptr;  ///< 1: the node is nearer than its target (else at least that away)
+  float* lower = nullptr; ///< a lower bound of the node's distance outside the surface (0 inside)
   float* phi = nullptr;   ///< the field's sample where it was read, else NaN
 };
 

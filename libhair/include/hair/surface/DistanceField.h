@@ -13,12 +13,14 @@
  */
 #include "hair/surface/TriangleMesh.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace hair
@@ -47,30 +49,15 @@ struct DistanceFieldView
   int fy = 0;
   int fz = 0;
   float inverseBlock = 1.0f;
-  /// A bit per cell (by its lowest corner, cellMaskBit): 1 where a corner's value is not
+  /// A bit per cell (by its lowest corner (i, j, k); cellMasked): 1 where a corner's value is not
   /// bandOutside. Where it is 0 the trilinear sample is bandOutside exactly, without reading it.
-  const std::uint32_t* bandCells = nullptr;
-  /// A bit per cell: 1 where a corner's value is negative. Where it is 0 no sample is negative.
-  const std::uint32_t* insideCells = nullptr;
-  /// Bits per z plane of the cell masks: nx × ny rounded up to whole 32-bit words, so that
-  /// planes are built in parallel without sharing a word.
-  int cellPlaneBits = 0;
+  /// One 64-bit word per block of the far bound (its 4³ cells), so nearby cells share a word.
+  const std::uint64_t* bandCells = nullptr;
+  /// A bit per cell, laid out alike: 1 where a corner's value is negative. Where it is 0 no
+  /// sample is negative.
+  const std::uint64_t* insideCells = nullptr;
   bool valid() const { return values != nullptr; }
 };
-
-/// The bit of cell (@p i, @p j, @p k) (its lowest corner) in DistanceFieldView's cell masks.
-inline std::size_t cellMaskBit(const DistanceFieldView& v, int i, int j, int k)
-{
-  return static_cast<std::size_t>(k) * static_cast<std::size_t>(v.cellPlaneBits) +
-    static_cast<std::size_t>(j * v.nx + i);
-}
-
-/// Whether @p mask (DistanceFieldView::bandCells or ::insideCells) holds cell (i, j, k).
-inline bool cellMasked(const DistanceFieldView& v, const std::uint32_t* mask, int i, int j, int k)
-{
-  const std::size_t bit = cellMaskBit(v, i, j, k);
-  return ((mask[bit >> 5] >> (bit & 31)) & 1u) != 0;
-}
 
 /// How far a trilinear sample of a field of @p voxel size may be from the true signed distance:
 /// √3 / 2 voxels, and a little more for rounding.
@@ -81,6 +68,28 @@ inline float fieldErrorBound(float voxel)
 
 /// Voxels per side of the blocks of the far-field bound.
 inline constexpr int kFarBlock = 4;
+/// Cells per block.
+inline constexpr int kFarBlockCells = kFarBlock * kFarBlock * kFarBlock;
+
+static_assert(kFarBlockCells == 64, "a cell mask word holds one block's cells");
+
+/// The word of cell (@p i, @p j, @p k) (its lowest corner) in DistanceFieldView's cell masks.
+inline std::size_t cellMaskWord(const DistanceFieldView& v, int i, int j, int k)
+{
+  return static_cast<std::size_t>(((k >> 2) * v.fy + (j >> 2)) * v.fx + (i >> 2));
+}
+
+/// The bit of that cell in its word.
+inline int cellMaskBit(int i, int j, int k)
+{
+  return (k & 3) * 16 + (j & 3) * 4 + (i & 3);
+}
+
+/// Whether @p mask (DistanceFieldView::bandCells or ::insideCells) holds cell (i, j, k).
+inline bool cellMasked(const DistanceFieldView& v, const std::uint64_t* mask, int i, int j, int k)
+{
+  return ((mask[cellMaskWord(v, i, j, k)] >> cellMaskBit(i, j, k)) & 1u) != 0;
+}
 
 /// How fine and how wide the field is.
 struct DistanceFieldOptions
@@ -141,7 +150,7 @@ public:
   std::size_t memoryBytes() const
   {
     return (values_.capacity() + far_.capacity() + thin_.capacity()) * sizeof(float) +
-      (bandCells_.capacity() + insideCells_.capacity()) * sizeof(std::uint32_t);
+      (bandCells_.capacity() + insideCells_.capacity()) * sizeof(std::uint64_t);
   }
 
 private:
@@ -158,9 +167,8 @@ private:
   std::vector<float> values_;
   std::vector<float> far_;
   std::vector<float> thin_;
-  std::vector<std::uint32_t> bandCells_;
-  std::vector<std::uint32_t> insideCells_;
-  int cellPlaneBits_ = 0;
+  std::vector<std::uint64_t> bandCells_;
+  std::vector<std::uint64_t> insideCells_;
   std::size_t thinBlocks_ = 0;
   std::array<int, 3> farDims_{ 0, 0, 0 };
   std::array<int, 3> dims_{ 0, 0, 0 };
@@ -255,5 +263,49 @@ inline float sampleDistanceField(const DistanceFieldView& v, float px, float py,
   const float c0 = c00 + fy * (c10 - c00);
   const float c1 = c01 + fy * (c11 - c01);
   return c0 + fz * (c1 - c0);
+}
+
+/// std::lround of @p x for grid coordinates, inline and the same in the vectorised probe: the
+/// nearest integer, halves away from zero; -1 (off every grid) where |x| ≥ 10⁹.
+inline int roundGridCoordinate(float x)
+{
+  if (!(std::fabs(x) < 1e9f))
+  {
+    return -1;
+  }
+  const int whole = static_cast<int>(x);                // towards zero
+  const float fraction = x - static_cast<float>(whole); // exact
+  return whole + (fraction >= 0.5f ? 1 : 0) - (fraction <= -0.5f ? 1 : 0);
+}
+
+/**
+ * A lower bound of the surface's distance at @p q from the grid alone: a grid point c holds the
+ * exact distance d(c) (clamped to the band: never more), and the distance is 1-Lipschitz, so
+ * d(q) ≥ d(c) - |q - c|. Grid points along the way out @p n (unit) give nearly d(q) where the
+ * surface is smooth: what settles most nodes too near it for the interpolation's error bound.
+ */
+inline float lipschitzBoundDistanceField(const DistanceFieldView& f,
+  const glm::vec3& q,
+  const glm::vec3& n)
+{
+  float best = -std::numeric_limits<float>::max();
+  for (const float reach : { 0.75f, 1.25f })
+  {
+    const glm::vec3 g = (q + reach * f.voxel * n - f.origin) * f.inverseVoxel;
+    const int x = roundGridCoordinate(g.x);
+    const int y = roundGridCoordinate(g.y);
+    const int z = roundGridCoordinate(g.z);
+    if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz)
+    {
+      continue;
+    }
+    const glm::vec3 c = f.origin +
+      f.voxel * glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+    const float value = f.values[(z * f.ny + y) * f.nx + x];
+    // A little below the bound: the grid point's position is rounded, so is |q - c|.
+    const float candidate = value - glm::length(q - c) * (1.0f + 1e-5f) - 1e-6f * f.voxel;
+    best = best < candidate ? candidate : best;
+  }
+  return best;
 }
 } // namespace hair
