@@ -24,7 +24,10 @@ void reserveHugePageHeap(std::size_t bytes)
   // Blocks up to 64 MiB (the distance field's grid, the strands' nodes) come from the heap, not
   // from an mmap of their own, and freed memory stays in the heap: the next block reuses pages
   // that are already backed.
-  if (mallopt(M_MMAP_THRESHOLD, kMaxHeapBlock) == 0 ||
+  // Every thread allocates from this heap too: a thread's own arena (glibc makes one per thread
+  // that allocates) would be on ordinary pages again, and the collision surface's exact-distance
+  // tables are built on a thread of their own.
+  if (mallopt(M_ARENA_MAX, 1) == 0 || mallopt(M_MMAP_THRESHOLD, kMaxHeapBlock) == 0 ||
     mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * bytes)) == 0 ||
     mallopt(M_TOP_PAD, static_cast<int>(bytes)) == 0)
   {

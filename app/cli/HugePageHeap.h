@@ -10,7 +10,8 @@ namespace follicle::cli
 /**
  * Grows the main heap by @p bytes now and asks the kernel to back that range with transparent
  * huge pages (madvise MADV_HUGEPAGE; Debian's default THP mode, "madvise", honours only such
- * requests), and keeps blocks up to 64 MiB on the heap and freed memory for reuse.
+ * requests), keeps blocks up to 64 MiB on the heap and freed memory for reuse, and has every
+ * thread allocate from it (one arena).
  *
  * Preparing and growing a groom touches some 100 MiB once (the prepared mesh, its face tables,
  * the distance field, the strands): with 4 KiB pages that was 28,000 page faults, a quarter of

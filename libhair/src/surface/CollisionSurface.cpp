@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <future>
 #include <limits>
 
 namespace hair
@@ -56,10 +57,15 @@ std::shared_ptr<const CollisionSurface> CollisionSurface::fromMesh(const Triangl
   CappedMesh capped = capOpenBorders(mesh);
   surface->cappedLoops_ = capped.loops;
   surface->diagonal_ = boxDiagonal(mesh.positions);
-  surface->mesh_ = MeshSignedDistance(capped.mesh);
+  // The exact distance's tables are one thread's work, the field's fill is parallel: side by
+  // side, the fill's threads take up what the tables leave.
+  std::future<MeshSignedDistance> exact =
+    std::async(options.threads == 1 ? std::launch::deferred : std::launch::async,
+      [&capped] { return MeshSignedDistance(capped.mesh); });
   surface->field_ = buildField(options,
     surface->diagonal_,
     [&](const DistanceFieldOptions& o) { return DistanceField::fromClosedMesh(capped.mesh, o); });
+  surface->mesh_ = exact.get();
   return surface;
 }
 
