@@ -349,6 +349,11 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   makeAxes(f, axes);
   const __m256 error = _mm256_set1_ps(in.fieldError);
   const __m256 target = _mm256_loadu_ps(in.target);
+  // The cells' band bits and the block bound are read side by side (neither waits for the other;
+  // most of a probe's time is the latency of its gathers).
+  const Cells8 cells = cells8(f, p, axes, dims);
+  const __m256 bandBits =
+    masked8(f, f.bandCells, cells, _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
   const __m256 far = blockBound8(f, f.far, p, axes, blocks);
   __m256 clear = far;
   if (in.mayCrossAny && f.thin != nullptr)
@@ -366,8 +371,7 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   {
     // Cells all of whose corners lie at the band's outer edge sample to exactly that value: the
     // fine field (tens of MiB, a cache miss per read) is read only in the band.
-    const Cells8 cells = cells8(f, p, axes, dims);
-    const __m256 inBand = masked8(f, f.bandCells, cells, sampled);
+    const __m256 inBand = _mm256_and_ps(bandBits, sampled);
     __m256 phi = _mm256_set1_ps(f.bandOutside);
     __m256 certified = _mm256_setzero_ps();
     if (_mm256_movemask_ps(inBand) != 0)
