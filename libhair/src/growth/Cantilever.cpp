@@ -230,7 +230,15 @@ namespace
 /// Strands grown side by side: the recurrence is sequential along a strand, so one strand at a
 /// time is bound by the latency of its chain; kLanes independent strands in structure-of-arrays
 /// form let the compiler vectorise across them and the CPU overlap their chains.
-constexpr int kLanes = kSurfaceLanes;
+constexpr int kLanes = 2 * kSurfaceLanes;
+/// The lanes are probed in halves of kSurfaceLanes, one after the other with nothing between
+/// them: the second half's gathers wait while the first's are outstanding, not after.
+constexpr int kHalves = kLanes / kSurfaceLanes;
+
+constexpr int halfOf(int lane)
+{
+  return lane / kSurfaceLanes;
+}
 
 struct Lanes
 {
@@ -398,10 +406,10 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     }
     // Only segments longer than crossingMinimum can hide a thin part: without one in the group,
     // the probe skips the thin-part bound.
-    bool mayCrossAny = false;
-    for (const float laneStep : step)
+    bool mayCross[kHalves] = {};
+    for (int l = 0; l < kLanes; ++l)
     {
-      mayCrossAny = mayCrossAny || laneStep > crossingMinimum;
+      mayCross[halfOf(l)] = mayCross[halfOf(l)] || step[l] > crossingMinimum;
     }
     // The probe's inputs and outputs, the same arrays for every node of the group.
     alignas(32) float clear[kLanes];
@@ -414,39 +422,46 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
     // least its segment's length beyond its target (and the field's error) from the surface can
     // neither be near it nor cross it, so a group whose lanes all are skips the probe.
     alignas(32) float lower[kLanes] = {};
-    SurfaceProbeLanes probe;
-    probe.x = p.x;
-    probe.y = p.y;
-    probe.z = p.z;
-    probe.target = target;
-    probe.step = step;
-    probe.clearBefore = clearBefore;
-    probe.fieldError = fieldError;
-    probe.crossingMinimum = crossingMinimum;
-    probe.mayCrossAny = mayCrossAny;
-    probe.clear = clear;
-    probe.rare = rare;
-    probe.cross = cross;
-    probe.near = near;
-    probe.lower = lower;
-    probe.phi = phi;
     // Where segments may cross, the probe needs the exact clear of the node before, which a
     // skipped probe did not give: the node's position and target, to probe it again.
     alignas(32) float before[4][kLanes];
     alignas(32) float scratch[6][kLanes] = {};
-    bool clearOwed = false;
-    SurfaceProbeLanes again = probe;
-    again.x = before[0];
-    again.y = before[1];
-    again.z = before[2];
-    again.target = before[3];
-    again.clear = clearBefore;
-    again.rare = scratch[0];
-    again.cross = scratch[1];
-    again.near = scratch[2];
-    again.lower = scratch[3];
-    again.phi = scratch[4];
-    again.clearBefore = scratch[5];
+    bool clearOwed[kHalves] = {};
+    SurfaceProbeLanes probe[kHalves];
+    SurfaceProbeLanes again[kHalves];
+    for (int h = 0; h < kHalves; ++h)
+    {
+      const int o = h * kSurfaceLanes;
+      SurfaceProbeLanes& half = probe[h];
+      half.x = p.x + o;
+      half.y = p.y + o;
+      half.z = p.z + o;
+      half.target = target + o;
+      half.step = step + o;
+      half.clearBefore = clearBefore + o;
+      half.fieldError = fieldError;
+      half.crossingMinimum = crossingMinimum;
+      half.mayCrossAny = mayCross[h];
+      half.clear = clear + o;
+      half.rare = rare + o;
+      half.cross = cross + o;
+      half.near = near + o;
+      half.lower = lower + o;
+      half.phi = phi + o;
+      SurfaceProbeLanes& owed = again[h];
+      owed = half;
+      owed.x = before[0] + o;
+      owed.y = before[1] + o;
+      owed.z = before[2] + o;
+      owed.target = before[3] + o;
+      owed.clear = clearBefore + o;
+      owed.rare = scratch[0] + o;
+      owed.cross = scratch[1] + o;
+      owed.near = scratch[2] + o;
+      owed.lower = scratch[3] + o;
+      owed.phi = scratch[4] + o;
+      owed.clearBefore = scratch[5] + o;
+    }
     for (int l = 0; l < used; ++l)
     {
       nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand] =
@@ -484,7 +499,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         p.z[l] += step[l] * (cHalf[l] * g.z + sHalf[l] * e.z[l]);
       }
       const auto previousNode = static_cast<std::size_t>(i);
-      bool volumeMoved = false;
+      bool volumeMoved[kHalves] = {};
       if (collider.volume)
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
@@ -528,7 +543,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           p.y[l] = q.y;
           p.z[l] = q.z;
           setDirection(l, glm::normalize(q - previous)); // a new bending plane from here on
-          volumeMoved = true;
+          volumeMoved[halfOf(l)] = true;
         }
       }
       if (surface)
@@ -542,47 +557,52 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         }
         // The distance is 1-Lipschitz and the node moved one segment (a little more for
         // rounding): the bound carried over settles every lane or the probe runs.
-        int away = volumeMoved ? 0 : 1;
+        int away[kHalves];
+        for (int h = 0; h < kHalves; ++h)
+        {
+          away[h] = volumeMoved[h] ? 0 : 1;
+        }
         for (int l = 0; l < kLanes; ++l)
         {
           const float carried = lower[l] - step[l] * (1.0f + 1e-5f);
-          away &= carried >= maxf(target[l], fieldError) + fieldError ? 1 : 0;
+          away[halfOf(l)] &= carried >= maxf(target[l], fieldError) + fieldError ? 1 : 0;
         }
-        if (away != 0)
+        for (int l = 0; l < kLanes; ++l)
         {
-          for (int l = 0; l < kLanes; ++l)
+          if (away[halfOf(l)] == 0)
           {
-            lower[l] -= step[l] * (1.0f + 1e-5f);
-          }
-          if (mayCrossAny)
-          {
-            for (int l = 0; l < kLanes; ++l)
-            {
-              before[0][l] = p.x[l];
-              before[1][l] = p.y[l];
-              before[2][l] = p.z[l];
-              before[3][l] = target[l];
-            }
-            clearOwed = true;
+            continue;
           }
           // Written out below, as a probed node is: nothing else changes.
+          lower[l] -= step[l] * (1.0f + 1e-5f);
+          before[0][l] = p.x[l];
+          before[1][l] = p.y[l];
+          before[2][l] = p.z[l];
+          before[3][l] = target[l];
         }
-        if (away == 0 && clearOwed)
+        for (int h = 0; h < kHalves; ++h)
         {
-          probeSurfaceLanes(field, again); // the skipped node's clear, as its probe gave it
-          clearOwed = false;
+          if (away[h] == 0 && clearOwed[h])
+          {
+            probeSurfaceLanes(field, again[h]); // the skipped node's clear, as its probe gave it
+          }
+          clearOwed[h] = away[h] != 0 && mayCross[h];
         }
-        const bool anyRare = away == 0 && probeSurfaceLanes(field, probe);
+        bool anyRare = false;
+        for (int h = 0; h < kHalves; ++h)
+        {
+          anyRare = (away[h] == 0 && probeSurfaceLanes(field, probe[h])) || anyRare;
+        }
         for (int l = 0; anyRare && l < used; ++l)
         {
-          if (rare[l] == 0.0f)
+          if (away[halfOf(l)] != 0 || rare[l] == 0.0f)
           {
             continue;
           }
           const glm::vec3 previous =
             nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
-          const bool mayCross = cross[l] > 0.0f;
+          const bool segmentMayCross = cross[l] > 0.0f;
           // Most lanes here are only near a thin part and clear of their target: when their
           // segment crosses nothing, the rare path would leave them as they are.
           if (near[l] == 0.0f &&
@@ -593,8 +613,15 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           // Not near: the probe knows the node is clear of its target, sampled or not.
           const float valueAtQ =
             near[l] == 0.0f && std::isnan(phi[l]) ? std::numeric_limits<float>::infinity() : phi[l];
-          bool moved = settleOnSurface(
-            *surface, previous, step[l], target[l], fieldError, mayCross, valueAtQ, q, counts);
+          bool moved = settleOnSurface(*surface,
+            previous,
+            step[l],
+            target[l],
+            fieldError,
+            segmentMayCross,
+            valueAtQ,
+            q,
+            counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
           // until both hold (where the volume meets the skin, both push outwards).
           for (int round = 0; moved && round < 4 && armed[l] > 0.0f && collider.level(q) < 1.0f;
@@ -621,8 +648,8 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             p.y[l] = q.y;
             p.z[l] = q.z;
             setDirection(l, unitOr(q - previous, glm::vec3(0.0f, 0.0f, 1.0f)));
-            lower[l] = 0.0f; // unknown after the move: the next node is probed
-            if (mayCrossAny) // clear serves only the next segment's crossing test
+            lower[l] = 0.0f;         // unknown after the move: the next node is probed
+            if (mayCross[halfOf(l)]) // clear serves only the next segment's crossing test
             {
               clear[l] = std::max({ sampleDistanceField(field, q.x, q.y, q.z) - fieldError,
                 farBoundDistanceField(field, q.x, q.y, q.z),
@@ -630,9 +657,9 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
             }
           }
         }
-        for (int l = 0; away == 0 && l < kLanes; ++l)
+        for (int l = 0; l < kLanes; ++l)
         {
-          clearBefore[l] = clear[l];
+          clearBefore[l] = away[halfOf(l)] == 0 ? clear[l] : clearBefore[l];
         }
       }
       if (collider.volume)
