@@ -276,6 +276,18 @@ void DistanceField::buildFarBound()
   }
 }
 
+namespace
+{
+/// The index of block (x, y, z) in a table of nx × ny × … blocks, x fastest.
+std::size_t blockIndex(int z, int y, int x, int nx, int ny)
+{
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(ny) +
+           static_cast<std::size_t>(y)) *
+    static_cast<std::size_t>(nx) +
+    static_cast<std::size_t>(x);
+}
+} // namespace
+
 void DistanceField::buildCellMasks(int threads)
 {
   const int nx = dims_[0];
@@ -322,8 +334,8 @@ void DistanceField::buildCellMasks(int threads)
             {
               continue;
             }
-            const std::size_t word = static_cast<std::size_t>(
-              ((z / kFarBlock) * farDims_[1] + y / kFarBlock) * farDims_[0] + x / kFarBlock);
+            const std::size_t word =
+              blockIndex(z / kFarBlock, y / kFarBlock, x / kFarBlock, farDims_[0], farDims_[1]);
             const std::uint64_t bit = std::uint64_t{ 1 }
               << ((z % kFarBlock) * 16 + (y % kFarBlock) * 4 + x % kFarBlock);
             bandCells_[word] |= (cell & 1u) != 0 ? bit : 0u;

@@ -76,7 +76,10 @@ static_assert(kFarBlockCells == 64, "a cell mask word holds one block's cells");
 /// The word of cell (@p i, @p j, @p k) (its lowest corner) in DistanceFieldView's cell masks.
 inline std::size_t cellMaskWord(const DistanceFieldView& v, int i, int j, int k)
 {
-  return static_cast<std::size_t>(((k >> 2) * v.fy + (j >> 2)) * v.fx + (i >> 2));
+  const auto z = static_cast<std::size_t>(k >> 2);
+  const auto y = static_cast<std::size_t>(j >> 2);
+  const auto x = static_cast<std::size_t>(i >> 2);
+  return (z * static_cast<std::size_t>(v.fy) + y) * static_cast<std::size_t>(v.fx) + x;
 }
 
 /// The bit of that cell in its word.
