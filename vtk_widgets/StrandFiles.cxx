@@ -6,6 +6,7 @@
 #include "vtkHairStrandWriter.h"
 
 #include "hair/core/Error.h"
+#include "hair/growth/SmoothStrands.h"
 #include "hair/io/StrandIO.h"
 
 #include <vtkCellArray.h>
@@ -87,6 +88,13 @@ void writeStrandsVtp(const hair::Groom& groom,
   const std::string& path,
   const hair::StrandWriteOptions& options)
 {
+  if (options.curveSamples > 1)
+  {
+    hair::StrandWriteOptions polylines = options;
+    polylines.curveSamples = 1;
+    writeStrandsVtp(hair::smoothGroom(groom, options.curveSamples), path, polylines);
+    return;
+  }
   std::optional<hair::Groom> turned;
   if (options.up != hair::UpAxis::Y)
   {

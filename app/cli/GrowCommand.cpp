@@ -133,9 +133,10 @@ int runGrow(const GrowArguments& a)
   if (const auto& out = a.out)
   {
     const hair::TriangleMesh& mesh = grower.displayMesh();
-    writeStrandFile(groom,
-      *out,
-      resolveExportOptions(a.exportArguments, style.exports, hair::pointsDiagonal(mesh.positions)));
+    hair::StrandWriteOptions options =
+      resolveExportOptions(a.exportArguments, style.exports, hair::pointsDiagonal(mesh.positions));
+    options.curveSamples = a.renderArguments.curveSamples;
+    writeStrandFile(groom, *out, options);
     progress("wrote strands to " + *out);
   }
   if (const auto& render = a.render)

@@ -3,6 +3,7 @@
 #include "hair/core/Error.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
+#include "hair/growth/SmoothStrands.h"
 #include "hair/io/ImageIO.h"
 #include "hair/render/Camera.h"
 #include "hair/render/PathTracer.h"
@@ -153,6 +154,12 @@ void addRenderOptions(CLI::App& app, RenderArguments& r)
   addSizeOption(app, r.size, "render size");
   addViewOption(app, r.view);
   app.add_option("--zoom", r.zoom, "camera zoom (default 1)")->check(CLI::PositiveNumber);
+  app
+    .add_option("--curve-samples",
+      r.curveSamples,
+      "draw strands as smooth Catmull-Rom curves through their nodes, N points a segment "
+      "(default 1: the polylines as grown); grow --out writes them too (USD: cubic curves)")
+    ->check(CLI::Range(1, hair::kMaxCurveSamples));
   app.add_option("--line-width", r.lineWidth, "strand width in pixels (default 1)")
     ->check(CLI::PositiveNumber);
   app
@@ -266,6 +273,18 @@ void renderGroom(const hair::HairGrower& grower,
   const std::string& pngPath,
   const std::function<void(const std::string&)>& progress)
 {
+  if (arguments.curveSamples > 1)
+  {
+    RenderArguments polylines = arguments;
+    polylines.curveSamples = 1;
+    renderGroom(grower,
+      hair::smoothGroom(groom, arguments.curveSamples),
+      polylines,
+      threads,
+      pngPath,
+      progress);
+    return;
+  }
   if (arguments.renderer == "path")
   {
     pathTraceToPng(grower, groom, arguments, threads, pngPath, progress);

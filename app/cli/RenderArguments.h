@@ -49,6 +49,9 @@ struct RenderArguments
   int samplesPerPixel = 16;
   int bounces = 12;
   std::uint64_t samplerSeed = 1;
+  /// More than 1: strands drawn (and, with `grow --out`, written) as smooth Catmull-Rom curves
+  /// through their nodes, this many points a segment.
+  int curveSamples = 1;
 };
 
 /// Registers the render options (size, view, shading, lights, renderer, samples ...) on @p app.

@@ -16,6 +16,7 @@
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
@@ -440,6 +441,46 @@ TEST(VtkStrandIO, WriterWritesWhatVtksXmlWriterWrites)
   view->SetGroom(&groom);
   view->Update();
   EXPECT_EQ(view->GetOutput()->GetCellData()->GetArray(follicle::strand_arrays::kLength), nullptr);
+}
+
+// Smooth strands in a .vtp, read back with VTK's own reader: every strand a polyline of
+// (nodes - 1) × samples + 1 points through its nodes, a width per point.
+TEST(VtkStrandIO, SmoothCurvesAreSampledPolylinesThroughTheNodes)
+{
+  const hair::Groom groom = sampleGroom();
+  hair::StrandWriteOptions options;
+  options.curveSamples = 5;
+  const auto path = outputPath("strands_smooth.vtp");
+  follicle::writeStrandFile(groom, path.string(), options);
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* written = reader->GetOutput();
+  const auto perStrand = static_cast<vtkIdType>((groom.nodesPerStrand() - 1) * 5 + 1);
+  ASSERT_EQ(written->GetNumberOfCells(), static_cast<vtkIdType>(groom.strandCount()));
+  ASSERT_EQ(written->GetNumberOfPoints(), perStrand * written->GetNumberOfCells());
+  ASSERT_NE(written->GetPointData()->GetArray(follicle::strand_arrays::kWidth), nullptr);
+  EXPECT_EQ(written->GetPointData()->GetArray(follicle::strand_arrays::kWidth)->GetNumberOfTuples(),
+    written->GetNumberOfPoints());
+  std::vector<glm::vec3> nodes;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    nodes.insert(nodes.end(), tile.nodes.begin(), tile.nodes.end());
+  }
+  for (vtkIdType c = 0; c < written->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = written->GetCell(c);
+    ASSERT_EQ(cell->GetNumberOfPoints(), perStrand);
+    for (int k = 0; k < groom.nodesPerStrand(); ++k)
+    {
+      double p[3];
+      written->GetPoint(cell->GetPointId(k * 5), p);
+      const glm::vec3& node = nodes[static_cast<std::size_t>(c * groom.nodesPerStrand() + k)];
+      EXPECT_FLOAT_EQ(static_cast<float>(p[0]), node.x) << "strand " << c << " node " << k;
+      EXPECT_FLOAT_EQ(static_cast<float>(p[1]), node.y);
+      EXPECT_FLOAT_EQ(static_cast<float>(p[2]), node.z);
+    }
+  }
 }
 
 // A failed write names the file and leaves what was there, and no temporary beside it.

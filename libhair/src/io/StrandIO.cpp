@@ -2,6 +2,7 @@
 
 #include "hair/core/ColourSpace.h"
 #include "hair/core/Error.h"
+#include "hair/growth/SmoothStrands.h"
 #include "hair/io/AtomicFile.h"
 
 #include <glm/common.hpp>
@@ -379,6 +380,13 @@ void writeCyHair(const Groom& groom,
   const std::filesystem::path& file,
   const StrandWriteOptions& options)
 {
+  if (options.curveSamples > 1)
+  {
+    StrandWriteOptions polylines = options;
+    polylines.curveSamples = 1;
+    writeCyHair(smoothGroom(groom, options.curveSamples), file, polylines);
+    return;
+  }
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   const std::size_t strands = groom.strandCount();
   if (n > 65536)
@@ -542,6 +550,13 @@ void writeObjPolylines(const Groom& groom,
   const std::filesystem::path& file,
   const StrandWriteOptions& options)
 {
+  if (options.curveSamples > 1)
+  {
+    StrandWriteOptions polylines = options;
+    polylines.curveSamples = 1;
+    writeObjPolylines(smoothGroom(groom, options.curveSamples), file, polylines);
+    return;
+  }
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   std::string out;
   out.reserve(groom.strandCount() * n * 48);
@@ -722,7 +737,13 @@ void writeUsda(const Groom& groom,
     out += "    metersPerUnit = " + number(static_cast<float>(*metres)) + '\n';
   }
   out += std::string("    upAxis = \"") + (options.up == UpAxis::Z ? "Z" : "Y") + "\"\n)\n\n";
-  out += "def BasisCurves \"Hair\"\n{\n    uniform token type = \"linear\"\n";
+  // Smooth: cubic Catmull-Rom curves through the nodes, pinned so that they start and end at
+  // the strand's own ends (a renderer samples them; the points are the nodes).
+  const bool cubic = options.curveSamples > 1;
+  out += "def BasisCurves \"Hair\"\n{\n";
+  out += cubic ? "    uniform token basis = \"catmullRom\"\n    uniform token type = \"cubic\"\n"
+                 "    uniform token wrap = \"pinned\"\n"
+               : "    uniform token type = \"linear\"\n";
   if (groom.strandCount() > 0)
   {
     out += "    float3[] extent = [" + triple(lo) + ", " + triple(hi) + "]\n";
@@ -753,7 +774,8 @@ void writeUsda(const Groom& groom,
     out += (first ? "" : ", ") + number(width);
     first = false;
   }
-  out += "] (\n        interpolation = \"varying\"\n    )\n    color3f[] primvars:displayColor = [";
+  out += std::string("] (\n        interpolation = \"") + (cubic ? "vertex" : "varying") +
+    "\"\n    )\n    color3f[] primvars:displayColor = [";
   first = true;
   forEachStrand(groom,
     [&](const glm::vec3*, const glm::vec3& c, glm::vec2)

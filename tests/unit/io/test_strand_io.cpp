@@ -525,3 +525,52 @@ TEST(StrandIO, DefaultWidthIsAShareOfTheModelSize)
   EXPECT_EQ(given.rootWidth, 0.5f);
   EXPECT_EQ(given.tipWidth, 0.125f);
 }
+
+namespace
+{
+TEST(StrandIO, SmoothCurvesAreCubicCatmullRomInUsdAndSampledInPolylineFiles)
+{
+  // A bent sample: the smooth curve differs from its polyline between the nodes.
+  hair::Groom groom = sampleGroom();
+  for (std::size_t t = 0; t < groom.tileCount(); ++t)
+  {
+    hair::StrandTile& tile = groom.tile(t);
+    for (std::size_t i = 0; i < tile.nodes.size(); ++i)
+    {
+      tile.nodes[i].z += (i % 4 == 1 || i % 4 == 2) ? 0.75f : 0.0f;
+    }
+  }
+  hair::StrandWriteOptions options;
+  options.curveSamples = 6;
+
+  // USD: the nodes themselves as cubic Catmull-Rom control points, pinned to the ends.
+  const std::filesystem::path usd = outputPath("smooth.usda");
+  hair::writeUsda(groom, usd, options);
+  const std::string text = slurp(usd);
+  EXPECT_NE(text.find("uniform token type = \"cubic\""), std::string::npos);
+  EXPECT_NE(text.find("uniform token basis = \"catmullRom\""), std::string::npos);
+  EXPECT_NE(text.find("uniform token wrap = \"pinned\""), std::string::npos);
+  EXPECT_NE(text.find("interpolation = \"vertex\""), std::string::npos);
+  EXPECT_EQ(allNodes(hair::readUsda(usd).groom), allNodes(groom));
+
+  // cyHair: the curve sampled, 6 points a segment, through every node.
+  const std::filesystem::path hairFile = outputPath("smooth.hair");
+  hair::writeCyHair(groom, hairFile, options);
+  const hair::StrandData back = hair::readCyHair(hairFile);
+  ASSERT_EQ(back.groom.nodesPerStrand(), 3 * 6 + 1);
+  const std::vector<glm::vec3> nodes = allNodes(groom);
+  const std::vector<glm::vec3> sampled = allNodes(back.groom);
+  ASSERT_EQ(sampled.size(), groom.strandCount() * 19);
+  float offPolyline = 0.0f;
+  for (std::size_t s = 0; s < groom.strandCount(); ++s)
+  {
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      EXPECT_EQ(sampled[s * 19 + k * 6], nodes[s * 4 + k]) << "strand " << s << " node " << k;
+    }
+    // Between nodes 1 and 2 (equal z) the polyline is flat; the curve is not.
+    offPolyline = std::max(offPolyline, std::abs(sampled[s * 19 + 9].z - nodes[s * 4 + 1].z));
+  }
+  EXPECT_GT(offPolyline, 0.01f);
+}
+} // namespace

@@ -33,6 +33,9 @@ struct StrandWriteOptions
   LengthUnit units = LengthUnit::Unit;
   UpAxis up = UpAxis::Y;
   bool objSegments = false; ///< OBJ: one 2-index `l` line per segment instead of one per strand
+  /// More than 1: strands as smooth curves through their nodes (growth/SmoothStrands), this many
+  /// points a segment in polyline files; USD writes cubic Catmull-Rom curves through the nodes.
+  int curveSamples = 1;
 };
 
 /// The options a style's export settings give for a model whose bounding-box diagonal is
