@@ -44,6 +44,9 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   d.check(d.growth, "growth.max_stiffness", g.maxStiffness, h.maxStiffness);
   d.check(d.growth, "growth.ageing_time", g.ageingTime, h.ageingTime);
   d.check(d.growth, "growth.max_width", g.maxWidth, h.maxWidth);
+  d.check(d.growth, "growth.max_curl_radius", g.maxCurlRadius, h.maxCurlRadius);
+  d.check(d.growth, "growth.max_curl_frequency", g.maxCurlFrequency, h.maxCurlFrequency);
+  d.check(d.growth, "growth.max_frizz", g.maxFrizz, h.maxFrizz);
 
   const hair::MappingParameters& m = a.mapping;
   const hair::MappingParameters& n = b.mapping;

@@ -94,6 +94,7 @@ void Autosave::clear()
          session_.style().stiffnessFile,
          session_.style().ageingFile,
          session_.style().thicknessFile,
+         session_.style().curlFile,
          std::string("placement.png"),
          std::string("colour.png"),
          std::string("comb.png") })

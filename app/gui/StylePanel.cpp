@@ -485,6 +485,33 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     4,
     [](const StyleParameters& p) { return static_cast<double>(p.growth.maxWidth); },
     [](StyleParameters& p, double v) { p.growth.maxWidth = toFloat(v); });
+  addNumber(
+    form,
+    tr("Max curl radius (map)"),
+    "growth.max_curl_radius",
+    0.0,
+    kLarge,
+    4,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxCurlRadius); },
+    [](StyleParameters& p, double v) { p.growth.maxCurlRadius = toFloat(v); });
+  addNumber(
+    form,
+    tr("Max curl frequency (map)"),
+    "growth.max_curl_frequency",
+    0.0,
+    kLarge,
+    3,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxCurlFrequency); },
+    [](StyleParameters& p, double v) { p.growth.maxCurlFrequency = toFloat(v); });
+  addNumber(
+    form,
+    tr("Max frizz (map)"),
+    "growth.max_frizz",
+    0.0,
+    kLarge,
+    4,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxFrizz); },
+    [](StyleParameters& p, double v) { p.growth.maxFrizz = toFloat(v); });
   addSeed(form);
   layout->addWidget(box);
 }

@@ -1,6 +1,6 @@
 // Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block, each with
 // surface collision on (the default) and off in the same run; the collision surface's build and
-// memory.
+// memory; a full regrow with the curl map (curl and frizz) against the same groom without it.
 // Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
 //      --benchmark_report_aggregates_only=true   (quote the medians; the CPU column is the
 //      whole process's, all threads, which a loaded machine distorts less than the wall time)
@@ -22,7 +22,10 @@ namespace
 /// A style that grows about @p strands strands on @p mesh: image-driven density and length,
 /// comb, cantilever bend and collision with the fitted ellipsoid (all of the work a real
 /// groom does).
-hair::Style benchmarkStyle(const hair::TriangleMesh& mesh, double strands, bool collision = true)
+hair::Style benchmarkStyle(const hair::TriangleMesh& mesh,
+  double strands,
+  bool collision = true,
+  bool curl = false)
 {
   hair::Style style;
   const int size = 256;
@@ -46,6 +49,23 @@ hair::Style benchmarkStyle(const hair::TriangleMesh& mesh, double strands, bool 
   style.volume.kind = hair::VolumeKind::Fitted;
   style.volume.fitScale = 0.85f;
   style.collision.enabled = collision;
+  if (curl)
+  {
+    // Curl and frizz varying over the map: a few turns per strand, frizz a tenth of the radius.
+    style.growth.maxCurlRadius = 0.05f * style.growth.maxLength;
+    style.growth.maxCurlFrequency = 4.0f / style.growth.maxLength;
+    style.growth.maxFrizz = 0.005f * style.growth.maxLength;
+    style.curlMap.image = hair::Image(size, size, 3, 0.0f);
+    for (int y = 0; y < size; ++y)
+    {
+      for (int x = 0; x < size; ++x)
+      {
+        style.curlMap.image.at(x, y, 0) = 0.6f + 0.4f * std::sin(0.03f * static_cast<float>(x));
+        style.curlMap.image.at(x, y, 1) = 0.6f + 0.4f * std::cos(0.05f * static_cast<float>(y));
+        style.curlMap.image.at(x, y, 2) = 1.0f;
+      }
+    }
+  }
   style.growth.maxDensity = 1.0f;
   const hair::HairGrower probe(mesh, style);
   style.growth.maxDensity = static_cast<float>(strands / probe.expectedStrandCount());
@@ -89,10 +109,11 @@ void fullGrow(benchmark::State& state, const std::string& meshName, double stran
 void fullRegrow(benchmark::State& state,
   const std::string& meshName,
   double strands,
-  bool collision = true)
+  bool collision = true,
+  bool curl = false)
 {
   const hair::TriangleMesh& m = mesh(meshName);
-  const hair::Style style = benchmarkStyle(m, strands, collision);
+  const hair::Style style = benchmarkStyle(m, strands, collision, curl);
   const hair::HairGrower grower(m, style);
   const int threads = static_cast<int>(state.range(0));
   hair::Groom groom = grower.grow(threads);
@@ -164,6 +185,14 @@ void registerAll()
       ->UseRealTime();
     benchmark::RegisterBenchmark(("FullRegrow100kNoSurfaceCollision/" + name).c_str(),
       [name](benchmark::State& s) { fullRegrow(s, name, 100000, false); })
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
+      ->UseRealTime();
+    // Issue 15: the same groom curled (curl and frizz from the curl map), in the same run.
+    benchmark::RegisterBenchmark(("FullRegrow100kCurl/" + name).c_str(),
+      [name](benchmark::State& s) { fullRegrow(s, name, 100000, true, true); })
       ->Arg(1)
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)

@@ -4,6 +4,7 @@
 #include "hair/core/Parallel.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Cantilever.h"
+#include "hair/growth/CurlShape.h"
 #include "hair/mapping/Atlas.h"
 #include "hair/surface/FaceGrid.h"
 
@@ -157,6 +158,7 @@ struct TileScratch
   std::vector<glm::vec2> rootUvs;
   std::vector<glm::vec3> rootNormals; ///< the tangent plane's normal at each root
   std::vector<glm::vec2> widths;      ///< with a thickness map: root width and tip share
+  std::vector<CurlSeed> curls;        ///< with a curl map: each strand's curl
   // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
   std::vector<Candidate> candidates;
   std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
@@ -170,6 +172,7 @@ struct TileScratch
     rootUvs.clear();
     rootNormals.clear();
     widths.clear();
+    curls.clear();
     candidates.clear();
     candidateStart.assign(
       static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
@@ -281,6 +284,15 @@ struct StrandFactory
     {
       const glm::vec3 thickness = style.thicknessMap.sampleRgb(uv.x, uv.y);
       out.widths.emplace_back(thickness.x * g.maxWidth, thickness.y);
+    }
+    if (style.curlMap.present())
+    {
+      // The strand's own stream for its phase and frizz: the pore's, one draw on.
+      const glm::vec3 curl = style.curlMap.sampleRgb(uv.x, uv.y);
+      out.curls.push_back({ curl.x * g.maxCurlRadius,
+        curl.y * g.maxCurlFrequency,
+        curl.z * g.maxFrizz,
+        rng.nextBits() });
     }
   }
 };
@@ -687,6 +699,10 @@ void HairGrower::placeTile(std::size_t tile) const
       scratch.texels.push_back(Groom::kSingleStrandTexel);
       scratch.rootUvs.emplace_back(std::numeric_limits<float>::quiet_NaN());
       scratch.rootNormals.push_back(normal);
+      if (style_->curlMap.present())
+      {
+        scratch.curls.emplace_back(); // single strands have no texel of the curl map: straight
+      }
     }
   }
   else
@@ -732,6 +748,15 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
     out.nodes.shrink_to_fit();
   }
   growCantileverStrands(scratch.seeds, cantilever, out.nodes.data(), counts);
+  if (style_->curlMap.present())
+  {
+    // A helix around the centre line the cantilever grew, collision and all.
+    CurlParameters curl;
+    curl.segments = g.segments;
+    curl.volume = cantilever.volume;
+    curl.surface = cantilever.surface;
+    curlStrands(scratch.seeds, scratch.curls, curl, out.nodes.data());
+  }
   assignExact(out.colours, scratch.colours);
   assignExact(out.texels, scratch.texels);
   assignExact(out.rootUvs, scratch.rootUvs);

@@ -411,6 +411,9 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
   r.bounded(*o, "max_stiffness", w, g.maxStiffness, 0.0f, inf, true);
   r.bounded(*o, "ageing_time", w, g.ageingTime, 0.0f, inf, true);
   r.bounded(*o, "max_width", w, g.maxWidth, 0.0f, inf);
+  r.bounded(*o, "max_curl_radius", w, g.maxCurlRadius, 0.0f, inf);
+  r.bounded(*o, "max_curl_frequency", w, g.maxCurlFrequency, 0.0f, inf);
+  r.bounded(*o, "max_frizz", w, g.maxFrizz, 0.0f, inf);
 }
 
 void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
@@ -867,6 +870,10 @@ Value toJson(const Reader& r, const Style& s)
   {
     maps.set("thickness", Value(s.thicknessFile));
   }
+  if (s.curlMap.present())
+  {
+    maps.set("curl", Value(s.curlFile));
+  }
   doc.set("maps", std::move(maps));
 
   const MappingParameters& m = s.mapping;
@@ -909,6 +916,9 @@ Value toJson(const Reader& r, const Style& s)
   growth.set("max_stiffness", w.num(g.maxStiffness, "growth.max_stiffness"));
   growth.set("ageing_time", w.num(g.ageingTime, "growth.ageing_time"));
   growth.set("max_width", w.num(g.maxWidth, "growth.max_width"));
+  growth.set("max_curl_radius", w.num(g.maxCurlRadius, "growth.max_curl_radius"));
+  growth.set("max_curl_frequency", w.num(g.maxCurlFrequency, "growth.max_curl_frequency"));
+  growth.set("max_frizz", w.num(g.maxFrizz, "growth.max_frizz"));
   doc.set("growth", std::move(growth));
 
   Value appearance;
@@ -1061,6 +1071,10 @@ void checkDistinctMapNames(const Reader& r, const Style& style)
   if (style.thicknessMap.present())
   {
     files.emplace_back("maps.thickness", style.thicknessFile);
+  }
+  if (style.curlMap.present())
+  {
+    files.emplace_back("maps.curl", style.curlFile);
   }
   for (std::size_t i = 3; i < files.size(); ++i)
   {
@@ -1272,6 +1286,10 @@ Style loadStyle(const std::filesystem::path& path)
     style.thicknessMap.image =
       readMap(r, "maps.thickness", folder / style.thicknessFile, style.thicknessFile);
   }
+  if (mapName("curl", style.curlFile))
+  {
+    style.curlMap.image = readMap(r, "maps.curl", folder / style.curlFile, style.curlFile);
+  }
   checkDistinctMapNames(r, style);
   checkThicknessScale(r, style);
 
@@ -1324,6 +1342,11 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   {
     checkMapName(r, "maps.thickness", style.thicknessFile);
     checkMap(r, "maps.thickness", style.thicknessMap.image);
+  }
+  if (style.curlMap.present())
+  {
+    checkMapName(r, "maps.curl", style.curlFile);
+    checkMap(r, "maps.curl", style.curlMap.image);
   }
   checkDistinctMapNames(r, style);
   checkThicknessScale(r, style);
@@ -1399,6 +1422,10 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     if (style.thicknessMap.present())
     {
       stage(style.thicknessMap.image, style.thicknessFile, "maps.thickness");
+    }
+    if (style.curlMap.present())
+    {
+      stage(style.curlMap.image, style.curlFile, "maps.curl");
     }
     if (style.atlas)
     {

@@ -157,6 +157,9 @@ void expectSameParameters(const hair::Style& a, const hair::Style& b)
   EXPECT_EQ(g.lengthJitter, h.lengthJitter);
   EXPECT_EQ(g.colourJitter, h.colourJitter);
   EXPECT_EQ(g.combScale, h.combScale);
+  EXPECT_EQ(g.maxCurlRadius, h.maxCurlRadius);
+  EXPECT_EQ(g.maxCurlFrequency, h.maxCurlFrequency);
+  EXPECT_EQ(g.maxFrizz, h.maxFrizz);
   EXPECT_EQ(a.volume.kind, b.volume.kind);
   EXPECT_EQ(a.volume.fitScale, b.volume.fitScale);
   EXPECT_EQ(a.volume.volume.centre, b.volume.volume.centre);
@@ -283,6 +286,83 @@ TEST_F(StyleIOTest, ShapeMapsAndTheirScalesRefusedWhenTheyLie)
   EXPECT_NE(zero.find("growth.max_stiffness"), std::string::npos) << zero;
   const std::string negative = loadError(R"({"follicle_style": 1, "growth": {"ageing_time": -1}})");
   EXPECT_NE(negative.find("growth.ageing_time"), std::string::npos) << negative;
+}
+
+TEST_F(StyleIOTest, CurlMapAndItsScalesRoundTripAndBadScalesAreRefused)
+{
+  hair::Style original = fullStyle(6, 5, hair::PixelEncoding::UInt8);
+  original.growth.maxCurlRadius = 0.125f;
+  original.growth.maxCurlFrequency = 3.3f;
+  original.growth.maxFrizz = 0.0071f;
+  original.curlMap.image = hair::Image(5, 3, 3, 0.0f, hair::PixelEncoding::UInt16);
+  original.curlMap.image.at(4, 2, 0) = 1.0f;
+  original.curlMap.image.at(1, 0, 1) = 32768.0f / 65535.0f;
+  original.curlMap.image.at(2, 1, 2) = 1.0f / 65535.0f;
+  original.curlFile = "curly.tif";
+  hair::saveStyle(original, dir_ / "curly.json");
+  const hair::Style loaded = hair::loadStyle(dir_ / "curly.json");
+  expectSameParameters(original, loaded);
+  EXPECT_EQ(loaded.growth.maxCurlRadius, 0.125f);
+  EXPECT_EQ(loaded.growth.maxCurlFrequency, 3.3f);
+  EXPECT_EQ(loaded.growth.maxFrizz, 0.0071f);
+  EXPECT_EQ(loaded.curlFile, "curly.tif");
+  ASSERT_TRUE(loaded.curlMap.present());
+  expectNear(loaded.curlMap.image, original.curlMap.image, 0.0f, "curl");
+  // Float (EXR) too.
+  original.curlMap.image = hair::Image(2, 2, 3, 0.3f, hair::PixelEncoding::Float);
+  original.curlFile = "curl.exr";
+  hair::saveStyle(original, dir_ / "curly.json");
+  expectNear(
+    hair::loadStyle(dir_ / "curly.json").curlMap.image, original.curlMap.image, 0.0f, "curl exr");
+
+  // A style written before the curl map reads with the defaults: no map, zero scales.
+  const hair::Style old = hair::loadStyle(writeJson(R"({"follicle_style": 1})", "old.json"));
+  EXPECT_FALSE(old.curlMap.present());
+  EXPECT_EQ(old.growth.maxCurlRadius, 0.0f);
+  EXPECT_EQ(old.growth.maxCurlFrequency, 0.0f);
+  EXPECT_EQ(old.growth.maxFrizz, 0.0f);
+  // Without a map the file names none.
+  hair::saveStyle(fullStyle(4, 4, hair::PixelEncoding::UInt8), dir_ / "straight.json");
+  std::ifstream in(dir_ / "straight.json");
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str().find("curl.png"), std::string::npos);
+
+  for (const char* field : { "max_curl_radius", "max_curl_frequency", "max_frizz" })
+  {
+    const std::string negative =
+      loadError(std::string(R"({"follicle_style": 1, "growth": {")") + field + R"(": -0.5}})");
+    EXPECT_NE(negative.find(std::string("growth.") + field), std::string::npos) << negative;
+    EXPECT_NE(negative.find("must not be negative"), std::string::npos) << negative;
+  }
+  for (int field = 0; field < 3; ++field)
+  {
+    hair::Style bad = fullStyle(4, 4, hair::PixelEncoding::UInt8);
+    float& value = field == 0 ? bad.growth.maxCurlRadius
+      : field == 1            ? bad.growth.maxCurlFrequency
+                              : bad.growth.maxFrizz;
+    const std::string name = field == 0 ? "growth.max_curl_radius"
+      : field == 1                      ? "growth.max_curl_frequency"
+                                        : "growth.max_frizz";
+    for (const float v : { std::nanf(""), -1.0f })
+    {
+      value = v;
+      try
+      {
+        hair::checkStyleParameters(bad, "panel");
+        FAIL() << name << " = " << v << " accepted";
+      }
+      catch (const hair::Error& e)
+      {
+        EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      }
+      EXPECT_THROW(hair::saveStyle(bad, dir_ / "bad.json"), hair::Error);
+    }
+  }
+  const std::string missing =
+    loadError(R"({"follicle_style": 1, "maps": {"curl": "nowhere.png"}})");
+  EXPECT_NE(missing.find("maps.curl"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("nowhere.png"), std::string::npos) << missing;
 }
 
 TEST_F(StyleIOTest, SphereAndFittedVolumesRoundTrip)

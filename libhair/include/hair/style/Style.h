@@ -120,6 +120,12 @@ struct GrowthParameters
   float ageingTime = 1.0f;
   /// Root width (object units) at thickness-map value 1; must be positive with a thickness map.
   float maxWidth = 0.0f;
+  /// Helix radius (object units) at curl-map R = 1.
+  float maxCurlRadius = 0.0f;
+  /// Turns per unit length of the centre line at curl-map G = 1.
+  float maxCurlFrequency = 0.0f;
+  /// Random deviation per node (object units) at curl-map B = 1.
+  float maxFrizz = 0.0f;
 };
 
 enum class VolumeKind
@@ -246,6 +252,9 @@ struct Style
   OptionalMap stiffnessMap; ///< R × growth.maxStiffness = the strand's EI ("gel")
   OptionalMap ageingMap;    ///< RGB: the colour a strand turns to by growth.ageingTime
   OptionalMap thicknessMap; ///< R × growth.maxWidth = root width, G = tip width / root width
+  /// R × growth.maxCurlRadius = helix radius, G × growth.maxCurlFrequency = turns per unit
+  /// length, B × growth.maxFrizz = random deviation per node
+  OptionalMap curlMap;
   std::vector<SingleStrand> singleStrands;
   std::optional<StyleSurface> surface; ///< none: the style names no parametric surface
   /// The atlas the maps were painted on (mapping kind Atlas); null until made or loaded.
@@ -257,6 +266,7 @@ struct Style
   std::string stiffnessFile = "stiffness.png";
   std::string ageingFile = "ageing.png";
   std::string thicknessFile = "thickness.png";
+  std::string curlFile = "curl.png";
   std::string atlasFile = "atlas.off"; ///< the atlas mesh (STOFF: positions and uvs)
 };
 

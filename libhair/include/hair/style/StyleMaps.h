@@ -70,7 +70,7 @@ struct ColourMap : Vector3Map
 
 /**
  * @class OptionalMap
- * @brief A map a style may leave out (stiffness, thickness, ageing): empty when absent. RGB,
+ * @brief A map a style may leave out (stiffness, thickness, ageing, curl): empty when absent. RGB,
  * sampled at the nearest texel like the others, at its own resolution.
  */
 struct OptionalMap
