@@ -1,13 +1,16 @@
 #include "hair/growth/CurlShape.h"
 
 #include "hair/core/Rng.h"
-#include "hair/surface/CollisionSurface.h"
+#include "hair/growth/SurfaceProbe.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <optional>
 
 namespace hair
 {
@@ -31,44 +34,24 @@ glm::vec3 anyPerpendicular(const glm::vec3& t)
 }
 
 /**
- * Carries frame vector @p u (⟂ unit tangent @p t0) to the next node, whose unit tangent is
- * @p t1, the centre line having moved by @p step: Wang et al. 2008's double reflection, a
- * rotation-minimising frame that never flips.
- */
-glm::vec3 transport(const glm::vec3& u,
-  const glm::vec3& t0,
-  const glm::vec3& t1,
-  const glm::vec3& step)
-{
-  glm::vec3 uL = u;
-  glm::vec3 tL = t0;
-  const float c1 = glm::dot(step, step);
-  if (c1 > 0.0f)
-  {
-    uL = u - (2.0f / c1) * glm::dot(step, u) * step;
-    tL = t0 - (2.0f / c1) * glm::dot(step, t0) * step;
-  }
-  const glm::vec3 v2 = t1 - tL;
-  const float c2 = glm::dot(v2, v2);
-  glm::vec3 out = c2 > 0.0f ? uL - (2.0f / c2) * glm::dot(v2, uL) * v2 : uL;
-  out -= glm::dot(out, t1) * t1; // rounding must not tilt the frame off the tangent's plane
-  return unitOr(out, anyPerpendicular(t1));
-}
-
-/**
- * @p p, or a point near it, at least @p target from the surface (certainly outside): pushed
- * along the field's gradient, confirmed by the exact surface where the field cannot tell; when
- * neither settles it, @p centre, the centre line's node, which collision settled.
+ * @p p, or a point near it, at least @p target from the surface (certainly outside, by the
+ * field and its error bound): pushed along the field's gradient; where that does not settle it,
+ * half or a quarter of its offset from @p centre, else @p centre itself, the centre line's node,
+ * which collision settled. @p value: the field's sample at @p p, or NaN.
  */
 glm::vec3 settleOutside(const SurfaceCollider& c,
   glm::vec3 p,
   const glm::vec3& centre,
-  float target)
+  float target,
+  float value)
 {
   const DistanceFieldView& f = c.field;
   const float certain = fieldErrorBound(f.voxel);
   const float sure = std::max(target, certain);
-  float value = sampleDistanceField(f, p.x, p.y, p.z);
+  if (std::isnan(value))
+  {
+    value = sampleDistanceField(f, p.x, p.y, p.z);
+  }
   for (int round = 0; round < 3 && value < sure; ++round)
   {
     const glm::vec3 g = distanceFieldGradient(f, p);
@@ -84,11 +67,189 @@ glm::vec3 settleOutside(const SurfaceCollider& c,
   {
     return p;
   }
-  if (c.exact != nullptr && c.exact->exact(p, std::abs(value) + certain).distance >= target)
+  // Deep inside, where the field is no guide: less of the offset (the exact surface would only
+  // confirm that the node is inside, at tens of microseconds a node).
+  for (const float share : { 0.5f, 0.25f })
   {
-    return p;
+    const glm::vec3 q = centre + share * (p - centre);
+    if (sampleDistanceField(f, q.x, q.y, q.z) >= sure)
+    {
+      return q;
+    }
   }
   return centre;
+}
+} // namespace
+
+namespace
+{
+/// Strands curled side by side: the frame's transport is a chain along each strand, so kLanes
+/// strands in structure-of-arrays form let the compiler vectorise across them and the CPU
+/// overlap their chains. Every lane runs the same arithmetic, so a strand's nodes do not depend
+/// on its lane or on the strands beside it.
+constexpr int kLanes = 8;
+
+/// The state of kLanes strands being curled, one array per quantity (structure of arrays).
+struct CurlLanes
+{
+  alignas(32) float previousX[kLanes];
+  alignas(32) float previousY[kLanes];
+  alignas(32) float previousZ[kLanes];
+  alignas(32) float tangentX[kLanes];
+  alignas(32) float tangentY[kLanes];
+  alignas(32) float tangentZ[kLanes];
+  alignas(32) float uX[kLanes];
+  alignas(32) float uY[kLanes];
+  alignas(32) float uZ[kLanes];
+  alignas(32) float centreX[kLanes];
+  alignas(32) float centreY[kLanes];
+  alignas(32) float centreZ[kLanes];
+  alignas(32) float aheadX[kLanes];
+  alignas(32) float aheadY[kLanes];
+  alignas(32) float aheadZ[kLanes];
+  alignas(32) float curledX[kLanes];
+  alignas(32) float curledY[kLanes];
+  alignas(32) float curledZ[kLanes];
+  alignas(32) float radius[kLanes];
+  alignas(32) float frizz[kLanes];
+  alignas(32) float step[kLanes];
+  alignas(32) float inverseRamp[kLanes];
+  alignas(32) float cosTurn[kLanes];
+  alignas(32) float sinTurn[kLanes];
+  alignas(32) float cosTheta[kLanes];
+  alignas(32) float sinTheta[kLanes];
+  alignas(32) float a[kLanes];
+  alignas(32) float b[kLanes];
+  alignas(32) float floor[kLanes]; ///< the volume's level no node may go below
+  // The surface probe's inputs and outputs.
+  alignas(32) float target[kLanes];
+  alignas(32) float clearBefore[kLanes];
+  alignas(32) float clear[kLanes];
+  alignas(32) float rare[kLanes];
+  alignas(32) float cross[kLanes];
+  alignas(32) float phi[kLanes];
+};
+
+/// Node k (@p kf) of every lane: the frame carried from the node before by double reflection
+/// (Wang et al. 2008: first in the plane ⟂ the segment, then in the plane ⟂ the new tangent
+/// minus the reflected old one), θ turned on, the curled node in `curled`. Branch-free, so that
+/// it vectorises.
+void advanceLanes(CurlLanes& s, float kf)
+{
+  for (int l = 0; l < kLanes; ++l)
+  {
+    // The tangent at node k: the chord across it (the last segment at the tip).
+    const float px = s.previousX[l];
+    const float py = s.previousY[l];
+    const float pz = s.previousZ[l];
+    const float cx = s.centreX[l];
+    const float cy = s.centreY[l];
+    const float cz = s.centreZ[l];
+    const float dx = s.aheadX[l] - px;
+    const float dy = s.aheadY[l] - py;
+    const float dz = s.aheadZ[l] - pz;
+    const float dd = dx * dx + dy * dy + dz * dz;
+    const float inverse = 1.0f / std::sqrt(dd > 1e-24f ? dd : 1e-24f); // no branch
+    const bool keep = !(dd > 1e-24f);
+    const float tx = keep ? s.tangentX[l] : dx * inverse;
+    const float ty = keep ? s.tangentY[l] : dy * inverse;
+    const float tz = keep ? s.tangentZ[l] : dz * inverse;
+    const float sx = cx - px;
+    const float sy = cy - py;
+    const float sz = cz - pz;
+    const float c1 = sx * sx + sy * sy + sz * sz;
+    const float f1 = c1 > 0.0f ? 2.0f / (c1 > 0.0f ? c1 : 1.0f) : 0.0f;
+    const float ux = s.uX[l];
+    const float uy = s.uY[l];
+    const float uz = s.uZ[l];
+    const float su = f1 * (sx * ux + sy * uy + sz * uz);
+    const float st = f1 * (sx * s.tangentX[l] + sy * s.tangentY[l] + sz * s.tangentZ[l]);
+    const float lx = ux - su * sx;
+    const float ly = uy - su * sy;
+    const float lz = uz - su * sz;
+    const float vx2 = tx - (s.tangentX[l] - st * sx);
+    const float vy2 = ty - (s.tangentY[l] - st * sy);
+    const float vz2 = tz - (s.tangentZ[l] - st * sz);
+    const float c2 = vx2 * vx2 + vy2 * vy2 + vz2 * vz2;
+    const float f2 = c2 > 0.0f ? 2.0f / (c2 > 0.0f ? c2 : 1.0f) : 0.0f;
+    const float sv = f2 * (vx2 * lx + vy2 * ly + vz2 * lz);
+    const float nx = lx - sv * vx2;
+    const float ny = ly - sv * vy2;
+    const float nz = lz - sv * vz2;
+    s.uX[l] = nx;
+    s.uY[l] = ny;
+    s.uZ[l] = nz;
+    s.tangentX[l] = tx;
+    s.tangentY[l] = ty;
+    s.tangentZ[l] = tz;
+    // v = t × u.
+    const float wx = ty * nz - tz * ny;
+    const float wy = tz * nx - tx * nz;
+    const float wz = tx * ny - ty * nx;
+    const float c = s.cosTheta[l] * s.cosTurn[l] - s.sinTheta[l] * s.sinTurn[l];
+    const float sn = s.sinTheta[l] * s.cosTurn[l] + s.cosTheta[l] * s.sinTurn[l];
+    s.cosTheta[l] = c;
+    s.sinTheta[l] = sn;
+    const float ramp = kf * s.step[l] * s.inverseRamp[l];
+    const float w = ramp < 1.0f ? ramp : 1.0f;
+    const float cu = w * (s.radius[l] * c + s.frizz[l] * s.a[l]);
+    const float cv = w * (s.radius[l] * sn + s.frizz[l] * s.b[l]);
+    s.curledX[l] = cx + cu * nx + cv * wx;
+    s.curledY[l] = cy + cu * ny + cv * wy;
+    s.curledZ[l] = cz + cu * nz + cv * wz;
+    s.previousX[l] = cx;
+    s.previousY[l] = cy;
+    s.previousZ[l] = cz;
+  }
+}
+
+/// A volume's level in float, for the quick test of nodes well outside it.
+struct FastLevel
+{
+  glm::vec3 centre{ 0.0f };
+  glm::vec3 row[3]{};
+
+  explicit FastLevel(const BoundingVolume& v)
+    : centre(v.centre)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      row[a] = v.axes[a] / v.radii[a]; // q_a = axis_a · (p − c) / radius_a
+    }
+  }
+  float operator()(const glm::vec3& p) const
+  {
+    const glm::vec3 d = p - centre;
+    const float x = glm::dot(row[0], d);
+    const float y = glm::dot(row[1], d);
+    const float z = glm::dot(row[2], d);
+    return x * x + y * y + z * z;
+  }
+};
+
+/// @p q kept at level @p floor of @p volume or above (outside it, or no deeper than the root of a
+/// strand rooted inside that has not left it yet: the cantilever's own rule).
+glm::vec3 keepOutOfVolume(const BoundingVolume& volume,
+  const FastLevel& fast,
+  const glm::vec3& q,
+  float floor)
+{
+  if (fast(q) >= floor + 1e-3f)
+  {
+    return q; // well above the floor, whatever float rounding did
+  }
+  return volume.level(q) < floor ? volume.pushOut(q, floor) : q;
+}
+
+/// Whether @p p is outside @p volume (level 1 or above).
+bool outsideVolume(const BoundingVolume& volume, const FastLevel& fast, const glm::vec3& p)
+{
+  const float level = fast(p);
+  if (level >= 1.001f || level < 0.999f)
+  {
+    return level >= 1.0f; // clear of float rounding either way
+  }
+  return volume.level(p) >= 1.0f;
 }
 } // namespace
 
@@ -102,62 +263,163 @@ void curlStrands(std::span<const StrandSeed> seeds,
   const SurfaceCollider* surface =
     parameters.surface != nullptr && parameters.surface->field.valid() ? parameters.surface
                                                                        : nullptr;
-  for (std::size_t i = 0; i < seeds.size() && i < curls.size(); ++i)
+  if (n < 2)
   {
-    const CurlSeed& curl = curls[i];
-    const float length = seeds[i].length;
-    if ((!(curl.radius > 0.0f) && !(curl.frizz > 0.0f)) || !(length > 0.0f) || n < 2)
+    return;
+  }
+  std::optional<FastLevel> fast;
+  if (parameters.volume != nullptr)
+  {
+    fast.emplace(*parameters.volume);
+  }
+  std::size_t next = 0;
+  const std::size_t count = std::min(seeds.size(), curls.size());
+  while (next < count)
+  {
+    // The next kLanes strands that curl; unused lanes repeat the last one and are not stored.
+    std::array<std::size_t, kLanes> strand{};
+    int used = 0;
+    for (; next < count && used < kLanes; ++next)
     {
-      continue;
+      const CurlSeed& curl = curls[next];
+      if ((curl.radius > 0.0f || curl.frizz > 0.0f) && seeds[next].length > 0.0f)
+      {
+        strand[static_cast<std::size_t>(used++)] = next;
+      }
     }
-    glm::vec3* x = nodes + i * n;
-    const float step = length / segments;
-    const float ramp = std::min(length, std::max(curl.radius, 2.0f * step));
-    KeyedRandom rng(curl.key);
-    const float phase = kTwoPi * rng.uniform();
-    // θ advances by the same angle every segment: a rotation, not a sine per node.
-    const float turn = kTwoPi * curl.frequency * step;
-    const float cosTurn = std::cos(turn);
-    const float sinTurn = std::sin(turn);
-    float cosTheta = std::cos(phase);
-    float sinTheta = std::sin(phase);
-    const float frizz = curl.frizz * kInverseSqrt2;
+    if (used == 0)
+    {
+      break;
+    }
+    for (int l = used; l < kLanes; ++l)
+    {
+      strand[static_cast<std::size_t>(l)] = strand[static_cast<std::size_t>(used - 1)];
+    }
 
-    glm::vec3 tangent = unitOr(x[1] - x[0], seeds[i].direction);
-    glm::vec3 u = anyPerpendicular(tangent);
-    glm::vec3 previous = x[0]; // the centre line's node before
+    CurlLanes lanes{};
+    SurfaceProbeLanes probe;
+    probe.x = lanes.curledX;
+    probe.y = lanes.curledY;
+    probe.z = lanes.curledZ;
+    probe.target = lanes.target;
+    probe.step = lanes.step;
+    probe.clearBefore = lanes.clearBefore;
+    probe.clear = lanes.clear;
+    probe.rare = lanes.rare;
+    probe.cross = lanes.cross;
+    probe.phi = lanes.phi;
+    if (surface != nullptr)
+    {
+      probe.fieldError = fieldErrorBound(surface->field.voxel);
+      probe.crossingMinimum = std::numeric_limits<float>::infinity();
+    }
+    std::array<KeyedRandom, kLanes> rng{ KeyedRandom(0),
+      KeyedRandom(0),
+      KeyedRandom(0),
+      KeyedRandom(0),
+      KeyedRandom(0),
+      KeyedRandom(0),
+      KeyedRandom(0),
+      KeyedRandom(0) };
+    for (int l = 0; l < kLanes; ++l)
+    {
+      const std::size_t i = strand[static_cast<std::size_t>(l)];
+      const CurlSeed& curl = curls[i];
+      const float length = seeds[i].length;
+      const glm::vec3* x = nodes + i * n;
+      lanes.radius[l] = curl.radius;
+      lanes.frizz[l] = curl.frizz * kInverseSqrt2;
+      lanes.step[l] = length / segments;
+      lanes.inverseRamp[l] = 1.0f / std::min(length, std::max(curl.radius, 2.0f * lanes.step[l]));
+      rng[static_cast<std::size_t>(l)] = KeyedRandom(curl.key);
+      const float phase = kTwoPi * rng[static_cast<std::size_t>(l)].uniform();
+      // θ advances by the same angle every segment: a rotation, not a sine per node.
+      const float turn = kTwoPi * curl.frequency * lanes.step[l];
+      lanes.cosTurn[l] = std::cos(turn);
+      lanes.sinTurn[l] = std::sin(turn);
+      lanes.cosTheta[l] = std::cos(phase);
+      lanes.sinTheta[l] = std::sin(phase);
+      const glm::vec3 t = unitOr(x[1] - x[0], seeds[i].direction);
+      const glm::vec3 perpendicular = anyPerpendicular(t);
+      lanes.tangentX[l] = t.x;
+      lanes.tangentY[l] = t.y;
+      lanes.tangentZ[l] = t.z;
+      lanes.uX[l] = perpendicular.x;
+      lanes.uY[l] = perpendicular.y;
+      lanes.uZ[l] = perpendicular.z;
+      lanes.previousX[l] = x[0].x;
+      lanes.previousY[l] = x[0].y;
+      lanes.previousZ[l] = x[0].z;
+      lanes.floor[l] =
+        parameters.volume != nullptr ? std::min(1.0f, parameters.volume->level(x[0])) : 0.0f;
+    }
+
     for (std::size_t k = 1; k < n; ++k)
     {
-      const glm::vec3 centre = x[k];
-      const glm::vec3 t = unitOr(k + 1 < n ? x[k + 1] - previous : centre - previous, tangent);
-      u = transport(u, tangent, t, centre - previous);
-      tangent = t;
-      const glm::vec3 v = glm::cross(t, u);
-      const float c = cosTheta * cosTurn - sinTheta * sinTurn;
-      sinTheta = sinTheta * cosTurn + cosTheta * sinTurn;
-      cosTheta = c;
-      const float s = static_cast<float>(k) * step;
-      const float w = std::min(1.0f, s / ramp);
-      const float a = rng.symmetric(); // two statements: the draws have a fixed order
-      const float b = rng.symmetric();
-      glm::vec3 q =
-        centre + (w * curl.radius) * (cosTheta * u + sinTheta * v) + (w * frizz) * (a * u + b * v);
+      for (int l = 0; l < kLanes; ++l)
+      {
+        const std::size_t i = strand[static_cast<std::size_t>(l)];
+        const glm::vec3* x = nodes + i * n;
+        lanes.centreX[l] = x[k].x;
+        lanes.centreY[l] = x[k].y;
+        lanes.centreZ[l] = x[k].z;
+        const glm::vec3& after = k + 1 < n ? x[k + 1] : x[k];
+        lanes.aheadX[l] = after.x;
+        lanes.aheadY[l] = after.y;
+        lanes.aheadZ[l] = after.z;
+        KeyedRandom& r = rng[static_cast<std::size_t>(l)];
+        lanes.a[l] = r.symmetric(); // two statements: the draws have a fixed order
+        lanes.b[l] = r.symmetric();
+      }
+      const float kf = static_cast<float>(k);
+      advanceLanes(lanes, kf);
       if (parameters.volume != nullptr)
       {
-        // No deeper into the volume than the centre line's node (nor into it, once out).
-        const float floor = std::min(1.0f, parameters.volume->level(centre));
-        if (parameters.volume->level(q) < floor)
+        for (int l = 0; l < kLanes; ++l)
         {
-          q = parameters.volume->pushOut(q, floor);
+          const glm::vec3 q = keepOutOfVolume(*parameters.volume,
+            *fast,
+            glm::vec3(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]),
+            lanes.floor[l]);
+          // Once the strand (or its centre line) has left the volume, no node enters it.
+          if (lanes.floor[l] < 1.0f &&
+            (outsideVolume(*parameters.volume, *fast, q) ||
+              outsideVolume(*parameters.volume,
+                *fast,
+                glm::vec3(lanes.centreX[l], lanes.centreY[l], lanes.centreZ[l]))))
+          {
+            lanes.floor[l] = 1.0f;
+          }
+          lanes.curledX[l] = q.x;
+          lanes.curledY[l] = q.y;
+          lanes.curledZ[l] = q.z;
         }
       }
+      bool anyNear = false;
       if (surface != nullptr)
       {
-        const float target = std::min(surface->offset, s * surface->rampSlope);
-        q = settleOutside(*surface, q, centre, target);
+        // Every lane at once, as the cantilever asks (AVX2 gathers); only a node nearer the
+        // surface than its target, or than the field can tell, is settled one by one.
+        for (int l = 0; l < kLanes; ++l)
+        {
+          lanes.target[l] = std::min(surface->offset, kf * lanes.step[l] * surface->rampSlope);
+        }
+        anyNear = probeSurfaceLanes(surface->field, probe);
       }
-      x[k] = q;
-      previous = centre;
+      for (int l = 0; l < used; ++l)
+      {
+        const std::size_t i = strand[static_cast<std::size_t>(l)];
+        glm::vec3 q(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]);
+        if (anyNear && lanes.rare[l] != 0.0f)
+        {
+          q = settleOutside(*surface,
+            q,
+            glm::vec3(lanes.centreX[l], lanes.centreY[l], lanes.centreZ[l]),
+            lanes.target[l],
+            lanes.phi[l]);
+        }
+        nodes[i * n + k] = q;
+      }
     }
   }
 }

@@ -371,6 +371,37 @@ TEST(Curl, IncrementalRegrowOfPaintedCurlEqualsFullRegrowOnAnyThreadCount)
   EXPECT_TRUE(incremental.identical(hair::HairGrower(mesh, style).grow(2)));
 }
 
+TEST(Curl, CurledNodesKeepTheBoundingVolumesRule)
+{
+  // A sphere that holds the roots near the cylinder's middle and not those near its ends: strands
+  // rooted inside it and outside it.
+  const hair::TriangleMesh mesh = cylinderMesh();
+  hair::Style style = straightStyle(32, 24);
+  style.growth.gravity = 1.0f;
+  style.growth.maxCurlRadius = 0.3f;
+  style.growth.maxCurlFrequency = 3.0f;
+  style.growth.maxFrizz = 0.05f;
+  style.curlMap.image = hair::Image(8, 8, 3, 1.0f);
+  style.volume.kind = hair::VolumeKind::Explicit;
+  style.volume.volume = hair::BoundingVolume::sphere(glm::vec3(0.0f), 5.6f);
+  const hair::Groom groom = hair::HairGrower(mesh, style).grow(2);
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  std::size_t rootedInside = 0;
+  std::size_t inside = 0;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    for (std::size_t s = 0; s < tile.strandCount(); ++s)
+    {
+      const glm::vec3* nodes = tile.nodes.data() + s * n;
+      rootedInside += style.volume.volume.level(nodes[0]) < 1.0f ? 1 : 0;
+      inside += hair::nodesInsideVolume(style.volume.volume, nodes, n);
+    }
+  }
+  EXPECT_GT(rootedInside, 0u);
+  EXPECT_LT(rootedInside, groom.strandCount());
+  EXPECT_EQ(inside, 0u);
+}
+
 /// Long uniform fur with collision on, spherical mapping, gravity on.
 hair::Style longCurlyHair(float length, float maxDensity, bool withCurl)
 {

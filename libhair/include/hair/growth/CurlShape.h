@@ -16,9 +16,11 @@
  *
  * The node count stays; a helix's nodes are not equidistant in 3D (its segments are the centre
  * line's, L / n, along the centre line). With collision, a node moved into the bounding volume
- * deeper than its centre-line node, or nearer the growth surface than its clearance target,
- * is put back: out along the volume's normal, pushed along the distance field's gradient, or,
- * where neither settles it, returned to its centre-line node (which collision settled).
+ * (deeper than its strand's root, for a strand rooted inside it that has not left it yet: the
+ * cantilever's rule), or nearer the growth surface than its clearance target, is put back: out
+ * along the volume's normal, pushed along the distance field's gradient, or, where that does not
+ * settle it, given half or a quarter of its offset or none (its centre-line node, which collision
+ * settled).
  */
 #include "hair/growth/Cantilever.h"
 
