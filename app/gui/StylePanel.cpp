@@ -487,7 +487,7 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     [](StyleParameters& p, double v) { p.growth.maxWidth = toFloat(v); });
   addNumber(
     form,
-    tr("Max curl radius (map)"),
+    tr("Curl radius (map)"),
     "growth.max_curl_radius",
     0.0,
     kLarge,
@@ -496,7 +496,7 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     [](StyleParameters& p, double v) { p.growth.maxCurlRadius = toFloat(v); });
   addNumber(
     form,
-    tr("Max curl frequency (map)"),
+    tr("Curl turns (map)"),
     "growth.max_curl_frequency",
     0.0,
     kLarge,
@@ -505,7 +505,7 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     [](StyleParameters& p, double v) { p.growth.maxCurlFrequency = toFloat(v); });
   addNumber(
     form,
-    tr("Max frizz (map)"),
+    tr("Frizz (map)"),
     "growth.max_frizz",
     0.0,
     kLarge,

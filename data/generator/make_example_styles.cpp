@@ -709,6 +709,36 @@ int main(int argc, char** argv)
         s.growth.directionJitter = 0.15f;
         s.volume.fitScale = 0.92f;
       });
+    // The same scalp, curly (issue 15's curl map): tight curls with a little frizz, in more
+    // segments so that each turn has several nodes; curls a little looser towards the front.
+    make("curly-scalp",
+      "Curly scalp hair (curl map)",
+      scalp,
+      [](hair::Style& s)
+      {
+        s.mapping.kind = hair::MappingKind::Spherical;
+        s.growth.maxLength = 6.0f;
+        s.growth.maxDensity = 6.0f;
+        s.growth.segments = 60;
+        s.growth.stiffness = 3.0f;
+        s.growth.directionJitter = 0.15f;
+        s.growth.maxCurlRadius = 0.5f;
+        s.growth.maxCurlFrequency = 1.2f;
+        s.growth.maxFrizz = 0.08f;
+        s.volume.fitScale = 0.92f;
+        const int size = 64;
+        s.curlMap.image = hair::Image(size, size, 3, 0.0f);
+        for (int y = 0; y < size; ++y)
+        {
+          for (int x = 0; x < size; ++x)
+          {
+            const float front = 0.5f + 0.5f * std::cos(6.2831853f * static_cast<float>(x) / size);
+            s.curlMap.image.at(x, y, 0) = 0.7f + 0.3f * front;
+            s.curlMap.image.at(x, y, 1) = 1.0f - 0.3f * front;
+            s.curlMap.image.at(x, y, 2) = 0.5f;
+          }
+        }
+      });
 
     // Parametric surfaces (follicle-cli grow --surface NAME), painted in their own (u, v).
     const auto makeParametric = [&](const std::string& name,

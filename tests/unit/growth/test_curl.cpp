@@ -474,7 +474,8 @@ TEST(Curl, LongCurlyHairWithCollisionStaysOutsideTheHeadAndBunny)
     ++meshes;
     const hair::InsideTest inside(*mesh);
     const float length = 0.15f * diagonal(*mesh);
-    const hair::HairGrower probe(*mesh, longCurlyHair(length, 1.0f, true));
+    const hair::Style probeStyle = longCurlyHair(length, 1.0f, true); // the grower keeps it
+    const hair::HairGrower probe(*mesh, probeStyle);
     const auto density = static_cast<float>(8000.0 / probe.expectedStrandCount());
     const hair::Style curly = longCurlyHair(length, density, true);
     const hair::Groom groom = hair::HairGrower(*mesh, curly).grow(2);
