@@ -381,15 +381,6 @@ void curlStrands(std::span<const StrandSeed> seeds,
             *fast,
             glm::vec3(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]),
             lanes.floor[l]);
-          // Once the strand (or its centre line) has left the volume, no node enters it.
-          if (lanes.floor[l] < 1.0f &&
-            (outsideVolume(*parameters.volume, *fast, q) ||
-              outsideVolume(*parameters.volume,
-                *fast,
-                glm::vec3(lanes.centreX[l], lanes.centreY[l], lanes.centreZ[l]))))
-          {
-            lanes.floor[l] = 1.0f;
-          }
           lanes.curledX[l] = q.x;
           lanes.curledY[l] = q.y;
           lanes.curledZ[l] = q.z;
@@ -410,13 +401,29 @@ void curlStrands(std::span<const StrandSeed> seeds,
       {
         const std::size_t i = strand[static_cast<std::size_t>(l)];
         glm::vec3 q(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]);
+        const glm::vec3 centre(lanes.centreX[l], lanes.centreY[l], lanes.centreZ[l]);
         if (anyNear && lanes.rare[l] != 0.0f)
         {
-          q = settleOutside(*surface,
-            q,
-            glm::vec3(lanes.centreX[l], lanes.centreY[l], lanes.centreZ[l]),
-            lanes.target[l],
-            lanes.phi[l]);
+          q = settleOutside(*surface, q, centre, lanes.target[l], lanes.phi[l]);
+          if (parameters.volume != nullptr)
+          {
+            // Settled back towards the centre line, it may have sunk below the volume's floor
+            // again: out along the volume's normal, where that keeps it clear of the surface.
+            const glm::vec3 out = keepOutOfVolume(*parameters.volume, *fast, q, lanes.floor[l]);
+            if (out != q &&
+              sampleDistanceField(surface->field, out.x, out.y, out.z) >=
+                std::max(lanes.target[l], probe.fieldError))
+            {
+              q = out;
+            }
+          }
+        }
+        // Once the strand (or its centre line) has left the volume, no node enters it.
+        if (parameters.volume != nullptr && lanes.floor[l] < 1.0f &&
+          (outsideVolume(*parameters.volume, *fast, q) ||
+            outsideVolume(*parameters.volume, *fast, centre)))
+        {
+          lanes.floor[l] = 1.0f;
         }
         nodes[i * n + k] = q;
       }
