@@ -709,22 +709,26 @@ int main(int argc, char** argv)
         s.growth.directionJitter = 0.15f;
         s.volume.fitScale = 0.92f;
       });
-    // The same scalp, curly (issue 15's curl map): tight curls with a little frizz, in more
-    // segments so that each turn has several nodes; curls a little looser towards the front.
+    // The same scalp, curly (issue 15's curl map): stiff enough to stand off the head, so that
+    // the curls are not pressed flat on it, with a little frizz, lit so that the turns show; in
+    // more segments, so that each turn has about ten nodes. Curls a little looser at the front.
     make("curly-scalp",
       "Curly scalp hair (curl map)",
       scalp,
       [](hair::Style& s)
       {
         s.mapping.kind = hair::MappingKind::Spherical;
-        s.growth.maxLength = 6.0f;
-        s.growth.maxDensity = 6.0f;
+        s.growth.maxLength = 5.0f;
+        s.growth.maxDensity = 1.0f;
         s.growth.segments = 60;
-        s.growth.stiffness = 3.0f;
+        s.growth.stiffness = 25.0f;
         s.growth.directionJitter = 0.15f;
-        s.growth.maxCurlRadius = 0.5f;
-        s.growth.maxCurlFrequency = 1.2f;
-        s.growth.maxFrizz = 0.08f;
+        s.growth.combScale = 0.3f;
+        s.growth.maxCurlRadius = 0.45f;
+        s.growth.maxCurlFrequency = 1.1f;
+        s.growth.maxFrizz = 0.06f;
+        s.appearance.shading = hair::ShadingModel::KajiyaKay;
+        s.appearance.rootToTip = 0.2f;
         s.volume.fitScale = 0.92f;
         const int size = 64;
         s.curlMap.image = hair::Image(size, size, 3, 0.0f);

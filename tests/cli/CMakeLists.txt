@@ -88,6 +88,19 @@ follicle_add_image_test(NAME cli_swept_beard_right
     --render @OUTPUT@ --view right --size 400x400 --quiet
   THRESHOLD 0.15 LABELS cli)
 
+# Curly scalp hair (issue 15's curl map) seen from the right: helices with frizz around the
+# stiff, lightly combed centre lines, lit; and its statistics: no node inside the head (the exact
+# inside test) or the bounding volume, 61 nodes a strand.
+follicle_add_image_test(NAME cli_curly_scalp_right
+  COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/curly-scalp/style.json
+    --render @OUTPUT@ --view right --size 400x400 --quiet
+  THRESHOLD 0.15 LABELS cli)
+add_test(NAME cli.grow_head_curly_scalp
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/curly-scalp/style.json
+    -DOUT=${TMP}/head_curly_scalp_stats.json -DNODES=61 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
+set_tests_properties(cli.grow_head_curly_scalp PROPERTIES LABELS cli)
+
 # The path tracer through the command line (issue 18): `render --renderer path`, and grow's
 # --render with it; the same --sampler-seed gives the same image on 1 and 2 threads.
 follicle_add_image_test(NAME cli_path_sphere_hair
