@@ -371,7 +371,7 @@ void curlStrands(std::span<const StrandSeed> seeds,
         lanes.a[l] = r.symmetric(); // two statements: the draws have a fixed order
         lanes.b[l] = r.symmetric();
       }
-      const float kf = static_cast<float>(k);
+      const auto kf = static_cast<float>(k);
       advanceLanes(lanes, kf);
       if (parameters.volume != nullptr)
       {
