@@ -1,7 +1,6 @@
 #include "hair/growth/CurlShape.h"
 
 #include "hair/core/Rng.h"
-#include "hair/growth/SurfaceProbe.h"
 
 #include <glm/geometric.hpp>
 
@@ -121,12 +120,9 @@ struct CurlLanes
   alignas(32) float a[kLanes];
   alignas(32) float b[kLanes];
   alignas(32) float floor[kLanes]; ///< the volume's level no node may go below
-  // The surface probe's inputs and outputs.
+  // Surface collision: each node's clearance, whether it is near, the field's sample there.
   alignas(32) float target[kLanes];
-  alignas(32) float clearBefore[kLanes];
-  alignas(32) float clear[kLanes];
   alignas(32) float rare[kLanes];
-  alignas(32) float cross[kLanes];
   alignas(32) float phi[kLanes];
 };
 
@@ -203,6 +199,36 @@ void advanceLanes(CurlLanes& s, float kf)
   }
 }
 
+/**
+ * Which lanes' curled nodes are near the surface of field @p f: nearer than their target or than
+ * the field's error bound @p fieldError can tell. The block bound settles most (one load); the
+ * fine field (tens of MiB, a cache miss a read) is sampled only for the others, and its sample
+ * kept in `phi` (NaN where not read). The cantilever's surface probe asks the same; this one is
+ * CurlShape's own, so that the kernel's may change freely. Returns whether any lane is near.
+ */
+bool probeLanes(const DistanceFieldView& f, float fieldError, CurlLanes& s)
+{
+  bool any = false;
+  for (int l = 0; l < kLanes; ++l)
+  {
+    const float x = s.curledX[l];
+    const float y = s.curledY[l];
+    const float z = s.curledZ[l];
+    const float sure = std::max(s.target[l], fieldError);
+    s.phi[l] = std::numeric_limits<float>::quiet_NaN();
+    bool near = false;
+    if (!(farBoundDistanceField(f, x, y, z) >= sure + fieldError))
+    {
+      const float phi = sampleDistanceField(f, x, y, z);
+      s.phi[l] = phi;
+      near = !(phi >= sure);
+    }
+    s.rare[l] = near ? 1.0f : 0.0f;
+    any = any || near;
+  }
+  return any;
+}
+
 /// A volume's level in float, for the quick test of nodes well outside it.
 struct FastLevel
 {
@@ -267,6 +293,7 @@ void curlStrands(std::span<const StrandSeed> seeds,
   {
     return;
   }
+  const float fieldError = surface != nullptr ? fieldErrorBound(surface->field.voxel) : 0.0f;
   std::optional<FastLevel> fast;
   if (parameters.volume != nullptr)
   {
@@ -297,22 +324,6 @@ void curlStrands(std::span<const StrandSeed> seeds,
     }
 
     CurlLanes lanes{};
-    SurfaceProbeLanes probe;
-    probe.x = lanes.curledX;
-    probe.y = lanes.curledY;
-    probe.z = lanes.curledZ;
-    probe.target = lanes.target;
-    probe.step = lanes.step;
-    probe.clearBefore = lanes.clearBefore;
-    probe.clear = lanes.clear;
-    probe.rare = lanes.rare;
-    probe.cross = lanes.cross;
-    probe.phi = lanes.phi;
-    if (surface != nullptr)
-    {
-      probe.fieldError = fieldErrorBound(surface->field.voxel);
-      probe.crossingMinimum = std::numeric_limits<float>::infinity();
-    }
     std::array<KeyedRandom, kLanes> rng{ KeyedRandom(0),
       KeyedRandom(0),
       KeyedRandom(0),
@@ -395,7 +406,7 @@ void curlStrands(std::span<const StrandSeed> seeds,
         {
           lanes.target[l] = std::min(surface->offset, kf * lanes.step[l] * surface->rampSlope);
         }
-        anyNear = probeSurfaceLanes(surface->field, probe);
+        anyNear = probeLanes(surface->field, fieldError, lanes);
       }
       for (int l = 0; l < used; ++l)
       {
@@ -412,7 +423,7 @@ void curlStrands(std::span<const StrandSeed> seeds,
             const glm::vec3 out = keepOutOfVolume(*parameters.volume, *fast, q, lanes.floor[l]);
             if (out != q &&
               sampleDistanceField(surface->field, out.x, out.y, out.z) >=
-                std::max(lanes.target[l], probe.fieldError))
+                std::max(lanes.target[l], fieldError))
             {
               q = out;
             }
