@@ -1,6 +1,7 @@
 #include "hair/growth/CurlShape.h"
 
 #include "hair/core/Rng.h"
+#include "hair/growth/SurfaceProbe.h"
 
 #include <glm/geometric.hpp>
 
@@ -200,33 +201,37 @@ void advanceLanes(CurlLanes& s, float kf)
 }
 
 /**
- * Which lanes' curled nodes are near the surface of field @p f: nearer than their target or than
- * the field's error bound @p fieldError can tell. The block bound settles most (one load); the
- * fine field (tens of MiB, a cache miss a read) is sampled only for the others, and its sample
- * kept in `phi` (NaN where not read). The cantilever's surface probe asks the same; this one is
- * CurlShape's own, so that the kernel's may change freely. Returns whether any lane is near.
+ * Which lanes' curled nodes are near the surface of field @p f: nearer than their target, or
+ * than the field's error bound @p fieldError where grid points along the gradient cannot show
+ * them clear. The kernel's own surface probe (growth/SurfaceProbe: block bound, cell masks, AVX2
+ * gathers) decides; no segment is tested for crossing (a curled node sits within its radius of
+ * the centre line, which was). The sample is kept in `phi` (NaN where not read). Returns whether
+ * any lane is near.
  */
 bool probeLanes(const DistanceFieldView& f, float fieldError, CurlLanes& s)
 {
-  bool any = false;
-  for (int l = 0; l < kLanes; ++l)
-  {
-    const float x = s.curledX[l];
-    const float y = s.curledY[l];
-    const float z = s.curledZ[l];
-    const float sure = std::max(s.target[l], fieldError);
-    s.phi[l] = std::numeric_limits<float>::quiet_NaN();
-    bool near = false;
-    if (!(farBoundDistanceField(f, x, y, z) >= sure + fieldError))
-    {
-      const float phi = sampleDistanceField(f, x, y, z);
-      s.phi[l] = phi;
-      near = !(phi >= sure);
-    }
-    s.rare[l] = near ? 1.0f : 0.0f;
-    any = any || near;
-  }
-  return any;
+  static_assert(kLanes == kSurfaceLanes, "one probe a group of curled lanes");
+  alignas(32) float clearBefore[kLanes] = {};
+  alignas(32) float clear[kLanes];
+  alignas(32) float cross[kLanes];
+  alignas(32) float near[kLanes];
+  alignas(32) float lower[kLanes];
+  SurfaceProbeLanes probe;
+  probe.x = s.curledX;
+  probe.y = s.curledY;
+  probe.z = s.curledZ;
+  probe.target = s.target;
+  probe.step = s.step;
+  probe.clearBefore = clearBefore;
+  probe.fieldError = fieldError;
+  probe.mayCrossAny = false;
+  probe.clear = clear;
+  probe.rare = s.rare;
+  probe.cross = cross;
+  probe.near = near;
+  probe.lower = lower;
+  probe.phi = s.phi;
+  return probeSurfaceLanes(f, probe);
 }
 
 /// A volume's level in float, for the quick test of nodes well outside it.
@@ -400,8 +405,8 @@ void curlStrands(std::span<const StrandSeed> seeds,
       bool anyNear = false;
       if (surface != nullptr)
       {
-        // Every lane at once, as the cantilever asks (AVX2 gathers); only a node nearer the
-        // surface than its target, or than the field can tell, is settled one by one.
+        // Every lane at once, with the cantilever's probe; only a node nearer the surface than
+        // its target, or than the field can tell, is settled one by one.
         for (int l = 0; l < kLanes; ++l)
         {
           lanes.target[l] = std::min(surface->offset, kf * lanes.step[l] * surface->rampSlope);

@@ -3,6 +3,7 @@
 // curl texel regrown alone equals a full regrow on any thread count; long curly hair with
 // collision on stays outside the surface by the exact inside test.
 #include "AtlasSupport.h"
+#include "PenetrationCount.h"
 
 #include "hair/analysis/InsideTest.h"
 #include "hair/core/Rng.h"
@@ -432,35 +433,6 @@ hair::Style longCurlyHair(float length, float maxDensity, bool withCurl)
   return style;
 }
 
-float diagonal(const hair::TriangleMesh& mesh)
-{
-  glm::vec3 lo(1e30f);
-  glm::vec3 hi(-1e30f);
-  for (const glm::vec3& p : mesh.positions)
-  {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return glm::length(hi - lo);
-}
-
-std::size_t nodesInside(const hair::Groom& groom, const hair::InsideTest& inside)
-{
-  std::size_t count = 0;
-  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
-  for (const hair::StrandTile& tile : groom.tiles())
-  {
-    for (std::size_t s = 0; s < tile.strandCount(); ++s)
-    {
-      for (std::size_t i = 1; i < n; ++i)
-      {
-        count += inside.inside(tile.nodes[s * n + i]) ? 1 : 0;
-      }
-    }
-  }
-  return count;
-}
-
 TEST(Curl, LongCurlyHairWithCollisionStaysOutsideTheHeadAndBunny)
 {
   int meshes = 0;
@@ -473,14 +445,14 @@ TEST(Curl, LongCurlyHairWithCollisionStaysOutsideTheHeadAndBunny)
     }
     ++meshes;
     const hair::InsideTest inside(*mesh);
-    const float length = 0.15f * diagonal(*mesh);
+    const float length = 0.15f * follicle::test::meshDiagonal(*mesh);
     const hair::Style probeStyle = longCurlyHair(length, 1.0f, true); // the grower keeps it
     const hair::HairGrower probe(*mesh, probeStyle);
     const auto density = static_cast<float>(8000.0 / probe.expectedStrandCount());
     const hair::Style curly = longCurlyHair(length, density, true);
     const hair::Groom groom = hair::HairGrower(*mesh, curly).grow(2);
     ASSERT_GT(groom.strandCount(), 4000u) << name;
-    EXPECT_EQ(nodesInside(groom, inside), 0u) << name;
+    EXPECT_EQ(follicle::test::nodesInside(groom, inside), 0u) << name;
 
     // The check could fail: the same curl put on the collided centre lines with no care for
     // the surface sends nodes inside.
@@ -503,7 +475,7 @@ TEST(Curl, LongCurlyHairWithCollisionStaysOutsideTheHeadAndBunny)
       }
       hair::curlStrands(seeds, curls, parameters, tile.nodes.data());
     }
-    EXPECT_GT(nodesInside(careless, inside), 0u) << name;
+    EXPECT_GT(follicle::test::nodesInside(careless, inside), 0u) << name;
   }
   if (meshes == 0)
   {

@@ -3,6 +3,7 @@
 // segments keep their length, roots stay put, a strand combed into the skin leaves it at
 // min_root_angle or more, and regrowth with collision on equals a full regrow on any thread count.
 #include "AtlasSupport.h"
+#include "PenetrationCount.h"
 
 #include "hair/analysis/InsideTest.h"
 #include "hair/growth/Groom.h"
@@ -44,36 +45,6 @@ hair::Style longFur(float length, float maxDensity, bool collision)
   return style;
 }
 
-float diagonal(const hair::TriangleMesh& mesh)
-{
-  glm::vec3 lo(1e30f);
-  glm::vec3 hi(-1e30f);
-  for (const glm::vec3& p : mesh.positions)
-  {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return glm::length(hi - lo);
-}
-
-/// Nodes (roots excluded) inside the surface, by the exact test.
-std::size_t nodesInside(const hair::Groom& groom, const hair::InsideTest& inside)
-{
-  std::size_t count = 0;
-  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
-  for (const hair::StrandTile& tile : groom.tiles())
-  {
-    for (std::size_t s = 0; s < tile.strandCount(); ++s)
-    {
-      for (std::size_t i = 1; i < n; ++i)
-      {
-        count += inside.inside(tile.nodes[s * n + i]) ? 1 : 0;
-      }
-    }
-  }
-  return count;
-}
-
 TEST(SurfaceCollision, LongFurStaysOutsideEveryModelAndWouldNotWithoutIt)
 {
   std::size_t insideWithout = 0;
@@ -87,7 +58,7 @@ TEST(SurfaceCollision, LongFurStaysOutsideEveryModelAndWouldNotWithoutIt)
     }
     ++meshes;
     const hair::InsideTest inside(*mesh);
-    const float length = 0.12f * diagonal(*mesh);
+    const float length = 0.12f * follicle::test::meshDiagonal(*mesh);
     // About 20,000 strands: density per texel so that the map's 128² texels carry them.
     const hair::Style probeStyle = longFur(length, 1.0f, true);
     const hair::HairGrower probe(*mesh, probeStyle);
@@ -96,11 +67,11 @@ TEST(SurfaceCollision, LongFurStaysOutsideEveryModelAndWouldNotWithoutIt)
     const hair::Style on = longFur(length, density, true);
     const hair::Groom groomOn = hair::HairGrower(*mesh, on).grow(2);
     ASSERT_GT(groomOn.strandCount(), 10000u) << name;
-    EXPECT_EQ(nodesInside(groomOn, inside), 0u) << name;
+    EXPECT_EQ(follicle::test::nodesInside(groomOn, inside), 0u) << name;
 
     const hair::Style off = longFur(length, density, false);
     const hair::Groom groomOff = hair::HairGrower(*mesh, off).grow(2);
-    insideWithout += nodesInside(groomOff, inside);
+    insideWithout += follicle::test::nodesInside(groomOff, inside);
 
     // Same pores either way: collision moves nodes, never roots or strand counts, and keeps
     // every segment at its strand's length / segments.
@@ -179,7 +150,7 @@ TEST(SurfaceCollision, RegrowingATexelBlockEqualsAFullRegrowOnAnyThreadCount)
   {
     GTEST_SKIP() << "no bunny00.off (install libcgal-demo)";
   }
-  hair::Style style = longFur(0.12f * diagonal(*mesh), 1.0f, true);
+  hair::Style style = longFur(0.12f * follicle::test::meshDiagonal(*mesh), 1.0f, true);
   const hair::HairGrower grower(*mesh, style);
   hair::Groom groom = grower.grow(2);
   EXPECT_TRUE(groom.identical(grower.grow(1)));
