@@ -29,6 +29,7 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   const hair::GrowthParameters& h = b.growth;
   d.check(d.growth, "growth.seed", g.seed, h.seed);
   d.check(d.growth, "growth.density_mode", g.densityMode, h.densityMode);
+  d.check(d.growth, "growth.bend_model", g.bendModel, h.bendModel);
   d.check(d.growth, "growth.max_density", g.maxDensity, h.maxDensity);
   d.check(d.growth, "growth.max_length", g.maxLength, h.maxLength);
   d.check(d.growth, "growth.max_growth_rate", g.maxGrowthRate, h.maxGrowthRate);

@@ -403,6 +403,15 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     3,
     [](const StyleParameters& p) { return static_cast<double>(p.growth.stiffness); },
     [](StyleParameters& p, double v) { p.growth.stiffness = toFloat(v); });
+  addChoice(
+    form,
+    tr("Bending"),
+    "growth.bend_model",
+    { tr("discrete"), tr("continuous") },
+    [](const StyleParameters& p)
+    { return p.growth.bendModel == hair::BendModel::Discrete ? 0.0 : 1.0; },
+    [](StyleParameters& p, double v)
+    { p.growth.bendModel = v == 0.0 ? hair::BendModel::Discrete : hair::BendModel::Continuous; });
   addNumber(
     form,
     tr("Gravity"),

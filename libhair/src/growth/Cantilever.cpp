@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -302,6 +303,56 @@ inline void bendLanes(const float* c, const float* s, const float* k, float* cOu
     sOut[l] = overshoot ? 0.0f : bentS;
   }
 }
+/**
+ * The continuous model over segment @p i of @p segments, lane by lane: the beam equation of a
+ * strand of unit arc length u, dφ/du = −(w/EI) L³ (1 − u)² / 2 · sin φ (φ the angle to gravity,
+ * @p bendCube = (w/EI) L³: the moment of the hair beyond u, as the discrete model's half-segment
+ * integrals), and the position dp/du = L (cos φ g + sin φ e), integrated together by RK4 in
+ * kContinuousSubsteps steps. Updates each lane's (c, s) = (cos φ, sin φ) and node @p p.
+ */
+void integrateSegment(int i,
+  int segments,
+  const float* bendCube,
+  const float* step,
+  const glm::vec3& g,
+  const Lanes& e,
+  float* c,
+  float* s,
+  Lanes& p)
+{
+  const double h = 1.0 / (static_cast<double>(segments) * kContinuousSubsteps);
+  for (int l = 0; l < kLanes; ++l)
+  {
+    const double k = bendCube[l];
+    const double length = static_cast<double>(step[l]) * segments;
+    const glm::dvec3 towards(g);
+    const glm::dvec3 plane(e.x[l], e.y[l], e.z[l]);
+    const auto turn = [k](double u, double phi)
+    { return -k * 0.5 * (1.0 - u) * (1.0 - u) * std::sin(phi); };
+    const auto along = [&](double phi) { return std::cos(phi) * towards + std::sin(phi) * plane; };
+    double phi = std::atan2(static_cast<double>(s[l]), static_cast<double>(c[l]));
+    glm::dvec3 at(p.x[l], p.y[l], p.z[l]);
+    for (int sub = 0; sub < kContinuousSubsteps; ++sub)
+    {
+      const double u = (static_cast<double>(i) * kContinuousSubsteps + sub) * h;
+      const double k1 = turn(u, phi);
+      const double phi2 = phi + 0.5 * h * k1;
+      const double k2 = turn(u + 0.5 * h, phi2);
+      const double phi3 = phi + 0.5 * h * k2;
+      const double k3 = turn(u + 0.5 * h, phi3);
+      const double phi4 = phi + h * k3;
+      const double k4 = turn(u + h, phi4);
+      at += (length * h / 6.0) * (along(phi) + 2.0 * along(phi2) + 2.0 * along(phi3) + along(phi4));
+      // Never past gravity: the moment vanishes there (the discrete model stops at it too).
+      phi = std::clamp(phi + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), 0.0, 3.14159265358979);
+    }
+    p.x[l] = static_cast<float>(at.x);
+    p.y[l] = static_cast<float>(at.y);
+    p.z[l] = static_cast<float>(at.z);
+    c[l] = static_cast<float>(std::cos(phi));
+    s[l] = static_cast<float>(std::sin(phi));
+  }
+}
 } // namespace
 
 void growCantileverStrands(std::span<const StrandSeed> seeds,
@@ -470,7 +521,11 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
 
     for (int i = 0; i < segments; ++i)
     {
-      if (bends)
+      if (bends && parameters.continuous)
+      {
+        integrateSegment(i, segments, bendCube, step, g, e, c, s, p);
+      }
+      else if (bends)
       {
         // Half a segment of bend gives the segment's own direction (midpoint rule); the second
         // half, from the midpoint's angle, the direction at the next node.
@@ -492,7 +547,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           sHalf[l] = s[l];
         }
       }
-      for (int l = 0; l < kLanes; ++l)
+      for (int l = 0; !(bends && parameters.continuous) && l < kLanes; ++l)
       {
         p.x[l] += step[l] * (cHalf[l] * g.x + sHalf[l] * e.x[l]);
         p.y[l] += step[l] * (cHalf[l] * g.y + sHalf[l] * e.y[l]);

@@ -735,6 +735,7 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
   CantileverParameters cantilever;
   cantilever.segments = g.segments;
   cantilever.stiffness = g.stiffness;
+  cantilever.continuous = g.bendModel == BendModel::Continuous;
   cantilever.perStrandStiffness = style_->stiffnessMap.present();
   cantilever.gravity = g.gravity;
   cantilever.gravityDirection = g.gravityDirection;

@@ -280,6 +280,11 @@ const std::array<std::pair<const char*, AtlasFlattening>, 2> kFlatteningNames{ {
   { "lscm", AtlasFlattening::Lscm },
   { "arap", AtlasFlattening::Arap },
 } };
+const std::array<std::pair<const char*, BendModel>, 2> kBendModelNames{ {
+  { "discrete", BendModel::Discrete },
+  { "continuous", BendModel::Continuous },
+} };
+
 const std::array<std::pair<const char*, DensityMode>, 2> kDensityNames{ {
   { "per_texel", DensityMode::PerTexel },
   { "per_area", DensityMode::PerArea },
@@ -390,6 +395,7 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
     g.seed = r.unsignedInteger(*seed, w + ".seed");
   }
   r.enumeration(*o, "density_mode", w, g.densityMode, kDensityNames);
+  r.enumeration(*o, "bend_model", w, g.bendModel, kBendModelNames);
   // No ceiling in strands per texel or per unit area (that would depend on the model's units):
   // the strand cap and the memory estimate (GrowthBudget) bound the work.
   r.bounded(*o, "max_density", w, g.maxDensity, 0.0f, std::numeric_limits<float>::max());
@@ -907,6 +913,7 @@ Value toJson(const Reader& r, const Style& s)
   growth.set("time", w.num(g.time, "growth.time"));
   growth.set("segments", Value(g.segments));
   growth.set("stiffness", w.num(g.stiffness, "growth.stiffness"));
+  growth.set("bend_model", Value(nameOf(g.bendModel, kBendModelNames)));
   growth.set("gravity", w.num(g.gravity, "growth.gravity"));
   growth.set("gravity_direction", w.vec3(g.gravityDirection, "growth.gravity_direction"));
   growth.set("direction_jitter", w.num(g.directionJitter, "growth.direction_jitter"));

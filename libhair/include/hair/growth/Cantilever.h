@@ -47,6 +47,9 @@ struct StrandSeed
   float stiffness = -1.0f;
 };
 
+/// RK4 steps per segment of the continuous bend model.
+inline constexpr int kContinuousSubsteps = 16;
+
 struct CantileverParameters
 {
   int segments = 15;                               ///< nodes per strand = segments + 1
@@ -54,6 +57,9 @@ struct CantileverParameters
   bool perStrandStiffness = false;                 ///< some seeds carry their own EI
   float gravity = 1.0f;                            ///< weight per unit length w
   glm::vec3 gravityDirection{ 0.0f, -1.0f, 0.0f }; ///< unit
+  /// The beam equation integrated along each segment (RK4, kContinuousSubsteps steps) instead of
+  /// the paper's half-segment turns: the discrete model's limit as segments grow.
+  bool continuous = false;
   /// Collide with it when set. A strand rooted inside the volume (below kRootOnVolume) is free of
   /// it until it has left it; from then on, as a strand rooted outside, no node enters it.
   const BoundingVolume* volume = nullptr;

@@ -94,6 +94,13 @@ enum class DensityMode
   PerArea   ///< density 1 gives maxDensity strands per unit surface area (undoes distortion)
 };
 
+/// How a strand bends under its weight (growth.bend_model).
+enum class BendModel
+{
+  Discrete,  ///< the paper's: each half segment turns by the moment of the hair beyond it
+  Continuous ///< the beam equation integrated along the strand (the discrete model's limit)
+};
+
 /// The smallest stiffness-map value growth uses (a value of 0 means "as soft as can be").
 inline constexpr float kMinStiffnessShare = 1e-4f;
 
@@ -102,6 +109,7 @@ struct GrowthParameters
 {
   std::uint64_t seed = 1;
   DensityMode densityMode = DensityMode::PerTexel;
+  BendModel bendModel = BendModel::Discrete;
   float maxDensity = 4.0f;    ///< strands per texel, or per unit area, at density 1
   float maxLength = 1.0f;     ///< object-space length at length 1
   float maxGrowthRate = 0.0f; ///< length per unit time at growth rate 1
