@@ -381,6 +381,19 @@ TexelValue scalp(const Hit& h)
   return t;
 }
 
+/// A mohawk: the scalp's hair in a strip along the midline of the crown only, dyed, standing up.
+TexelValue mohawk(const Hit& h)
+{
+  const glm::vec3 p = h.position;
+  TexelValue t = scalp(h);
+  t.density *= (1.0f - smoothstep(0.9f, 1.4f, std::abs(p.z))) * smoothstep(9.0f, 10.0f, p.y);
+  t.length = 0.75f + 0.05f * noise(p, 0.7f, 17);
+  t.colour =
+    glm::mix(glm::vec3(0.75f, 0.08f, 0.45f), glm::vec3(0.95f, 0.35f, 0.65f), noise(p, 0.9f, 19));
+  t.comb = glm::vec3(0.0f, 0.6f, 0.0f);
+  return t;
+}
+
 /// The surface point under every texel of a size × size map (row-major, v = 0 first): a ray from
 /// the mapping's axis (cylindrical) or centre (spherical), outwards, outermost hit.
 using TexelHits = std::vector<std::optional<Hit>>;
@@ -742,6 +755,52 @@ int main(int argc, char** argv)
             s.curlMap.image.at(x, y, 2) = 0.5f;
           }
         }
+      });
+
+    // A beard greying on the growth slider (issue 15's ageing map): the full beard's colours at
+    // time 0, the ageing map's greys (salt and pepper: most strands silver, some darker) at
+    // growth.ageing_time and after; lengths do not grow, so only the colour changes.
+    make("greying-beard",
+      "Beard greying over growth time (ageing map)",
+      fullBeard,
+      [](hair::Style& s)
+      {
+        s.appearance.shading = hair::ShadingModel::KajiyaKay;
+        s.appearance.rootToTip = 0.25f;
+        s.growth.ageingTime = 1.0f;
+        const int size = 256;
+        s.ageingMap.image = hair::Image(size, size, 3, 0.0f);
+        for (int y = 0; y < size; ++y)
+        {
+          for (int x = 0; x < size; ++x)
+          {
+            // Texel by texel, not in patches: a grey beard is salt and pepper.
+            const glm::vec3 at(static_cast<float>(x), static_cast<float>(y), 0.0f);
+            const float silver = noise(at, 3.7f, 23) > 0.35f ? 0.68f : 0.26f;
+            for (int c = 0; c < 3; ++c)
+            {
+              s.ageingMap.image.at(x, y, c) = silver + (c == 2 ? 0.03f : 0.0f);
+            }
+          }
+        }
+      });
+    // A gel mohawk (issue 15's stiffness map): a strip of long hair along the crown that stands
+    // up where the map is stiff, in a style whose own stiffness would let it flop over.
+    make("gel-mohawk",
+      "Mohawk held up by gel (stiffness map)",
+      mohawk,
+      [](hair::Style& s)
+      {
+        s.mapping.kind = hair::MappingKind::Spherical;
+        s.growth.maxLength = 6.0f;
+        s.growth.maxDensity = 12.0f;
+        s.growth.stiffness = 2.0f;
+        s.growth.maxStiffness = 400.0f;
+        s.growth.directionJitter = 0.1f;
+        s.growth.combScale = 1.0f;
+        s.appearance.shading = hair::ShadingModel::KajiyaKay;
+        s.volume.fitScale = 0.92f;
+        s.stiffnessMap.image = hair::Image(32, 32, 3, 1.0f);
       });
 
     // Parametric surfaces (follicle-cli grow --surface NAME), painted in their own (u, v).

@@ -100,6 +100,27 @@ add_test(NAME cli.grow_head_curly_scalp
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/curly-scalp/style.json
     -DOUT=${TMP}/head_curly_scalp_stats.json -DNODES=61 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
 set_tests_properties(cli.grow_head_curly_scalp PROPERTIES LABELS cli)
+# A beard greying on the growth slider (issue 15's ageing map) at three times: the colour map's
+# browns at 0, half way to the ageing map's salt-and-pepper greys at half its ageing_time, grey
+# at it; the strands themselves do not change.
+foreach(time 0 0.5 1)
+  string(REPLACE "." "" tag "${time}")
+  follicle_add_image_test(NAME cli_greying_beard_t${tag}
+    COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/greying-beard/style.json
+      --time ${time} --render @OUTPUT@ --view front --zoom 1.8 --size 300x300 --quiet
+    THRESHOLD 0.15 LABELS cli)
+endforeach()
+# A mohawk held up by the stiffness map ("gel") in a style soft enough to flop, seen from the
+# right; and its statistics (no node inside the head or the volume).
+follicle_add_image_test(NAME cli_gel_mohawk_right
+  COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/gel-mohawk/style.json
+    --render @OUTPUT@ --view right --size 300x300 --quiet
+  THRESHOLD 0.15 LABELS cli)
+add_test(NAME cli.grow_head_gel_mohawk
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/gel-mohawk/style.json
+    -DOUT=${TMP}/head_gel_mohawk_stats.json -DNODES=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
+set_tests_properties(cli.grow_head_gel_mohawk PROPERTIES LABELS cli)
 
 # The path tracer through the command line (issue 18): `render --renderer path`, and grow's
 # --render with it; the same --sampler-seed gives the same image on 1 and 2 threads.
