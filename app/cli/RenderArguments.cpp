@@ -5,6 +5,7 @@
 #include "hair/growth/HairGrower.h"
 #include "hair/growth/SmoothStrands.h"
 #include "hair/io/ImageIO.h"
+#include "hair/io/StrandIO.h"
 #include "hair/render/Camera.h"
 #include "hair/render/PathTracer.h"
 
@@ -116,6 +117,25 @@ void pathTraceToPng(const hair::HairGrower& grower,
   options.showSurface = view.showSurface;
   options.strandWidth = static_cast<float>(view.worldWidth);
   options.lineWidthPixels = static_cast<float>(view.lineWidth);
+  // A thickness map's widths, node by node (its strands' root widths and tapers); strands
+  // without (single strands) take --world-width, else the map's widest root.
+  bool thickness = false;
+  float widest = 0.0f;
+  for (const hair::StrandTile& tile : groom.tiles())
+  {
+    thickness = thickness || (tile.strandCount() > 0 && tile.widths.size() == tile.strandCount());
+    for (const glm::vec2& w : tile.widths)
+    {
+      widest = std::max(widest, w.x);
+    }
+  }
+  if (thickness)
+  {
+    hair::StrandWriteOptions widths;
+    widths.rootWidth = options.strandWidth > 0.0f ? options.strandWidth : widest;
+    widths.tipWidth = widths.rootWidth;
+    options.nodeWidths = hair::strandNodeWidths(groom, widths);
+  }
   options.appearance = style;
   options.appearance.rootToTip = static_cast<float>(view.rootToTip);
   const auto start = std::chrono::steady_clock::now();

@@ -784,6 +784,29 @@ int main(int argc, char** argv)
           }
         }
       });
+    // A goatee of thick, tapered hairs (issue 15's thickness map): roots wider at the chin than at
+    // the sides, tips a tenth of the root; for close-ups with the path tracer, which draws each
+    // node's width.
+    make("tapered-goatee",
+      "Goatee of tapered hairs (thickness map)",
+      goatee,
+      [](hair::Style& s)
+      {
+        s.growth.maxDensity = 1.5f;
+        s.growth.maxWidth = 0.08f;
+        s.growth.stiffness = 12.0f;
+        const int size = 64;
+        s.thicknessMap.image = hair::Image(size, size, 3, 0.0f);
+        for (int y = 0; y < size; ++y)
+        {
+          for (int x = 0; x < size; ++x)
+          {
+            const float chin = 0.5f + 0.5f * std::cos(6.2831853f * static_cast<float>(x) / size);
+            s.thicknessMap.image.at(x, y, 0) = 0.4f + 0.6f * chin;
+            s.thicknessMap.image.at(x, y, 1) = 0.1f;
+          }
+        }
+      });
     // A gel mohawk (issue 15's stiffness map): a strip of long hair along the crown that stands
     // up where the map is stiff, in a style whose own stiffness would let it flop over.
     make("gel-mohawk",

@@ -121,6 +121,12 @@ add_test(NAME cli.grow_head_gel_mohawk
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/gel-mohawk/style.json
     -DOUT=${TMP}/head_gel_mohawk_stats.json -DNODES=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
 set_tests_properties(cli.grow_head_gel_mohawk PROPERTIES LABELS cli)
+# A close-up of tapered hairs (issue 15's thickness map), path-traced: each node as wide as the
+# map asks (roots wider at the chin, tips a tenth of the root).
+follicle_add_image_test(NAME cli_tapered_goatee_path
+  COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/tapered-goatee/style.json
+    --render @OUTPUT@ --renderer path --spp 8 --view front --zoom 3 --size 200x200 --quiet
+  THRESHOLD 0.15 LABELS cli)
 
 # The path tracer through the command line (issue 18): `render --renderer path`, and grow's
 # --render with it; the same --sampler-seed gives the same image on 1 and 2 threads.
