@@ -121,6 +121,16 @@ add_test(NAME cli.grow_head_gel_mohawk
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/gel-mohawk/style.json
     -DOUT=${TMP}/head_gel_mohawk_stats.json -DNODES=16 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
 set_tests_properties(cli.grow_head_gel_mohawk PROPERTIES LABELS cli)
+add_test(NAME cli.greying_beard_lightens_over_time
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/greying-beard/style.json -DDIR=${TMP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGreyingOverTime.cmake)
+set_tests_properties(cli.greying_beard_lightens_over_time PROPERTIES LABELS cli)
+add_test(NAME cli.tapered_hairs_cover_less
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE_DIR=${PROJECT_SOURCE_DIR}/data/styles/tapered-goatee -DDIR=${TMP}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTaperedWidths.cmake)
+set_tests_properties(cli.tapered_hairs_cover_less PROPERTIES LABELS cli)
 # A close-up of tapered hairs (issue 15's thickness map), path-traced: each node as wide as the
 # map asks (roots wider at the chin, tips a tenth of the root).
 follicle_add_image_test(NAME cli_tapered_goatee_path

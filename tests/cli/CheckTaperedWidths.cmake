@@ -1,0 +1,38 @@
+# Tapered hairs (issue 15's thickness map) in the path tracer: the same goatee without its
+# thickness map, path-traced at the style's widest root width, covers more of the lighter skin
+# with its dark hair than with the map (roots narrower at the sides, tips a tenth of the root).
+# Measured by ImageMagick's mean grey.
+#   cmake -DCLI=... -DMESH=... -DSTYLE_DIR=... -DDIR=... -P CheckTaperedWidths.cmake
+set(copy "${DIR}/tapered_goatee_copy")
+file(REMOVE_RECURSE "${copy}")
+file(COPY "${STYLE_DIR}/" DESTINATION "${copy}")
+file(READ "${copy}/style.json" style)
+string(REGEX REPLACE ",[ \n]*\"thickness\": \"thickness.png\"" "" plain "${style}")
+if(plain STREQUAL style)
+  message(FATAL_ERROR "${STYLE_DIR}/style.json names no thickness map")
+endif()
+file(WRITE "${copy}/plain.json" "${plain}")
+string(JSON width GET "${style}" growth max_width)
+foreach(variant style plain)
+  set(png "${DIR}/tapered_${variant}.png")
+  file(REMOVE "${png}")
+  execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${copy}/${variant}.json"
+      --render "${png}" --renderer path --spp 4 --view front --zoom 3 --size 128x128
+      --world-width ${width} --quiet
+    RESULT_VARIABLE status ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "grow --render (${variant}) failed (${status}): ${err}")
+  endif()
+  execute_process(COMMAND convert "${png}" -colorspace Gray -format "%[fx:mean*1000]" info:
+    OUTPUT_VARIABLE mean RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "ImageMagick could not read ${png}")
+  endif()
+  string(REGEX REPLACE "\\..*" "" mean_${variant} "${mean}")
+endforeach()
+message(STATUS "mean grey: thickness map ${mean_style}, one width ${mean_plain} (/ 1000)")
+math(EXPR lighter "${mean_style} - ${mean_plain}")
+if(lighter LESS 10)
+  message(FATAL_ERROR "the thickness map's tapered hairs cover as much as uniform ones "
+    "(${mean_style} vs ${mean_plain} / 1000)")
+endif()
