@@ -338,6 +338,31 @@ std::string number(double v)
 
 } // namespace
 
+namespace
+{
+/// The root and tip widths of the strands that carry their own (StrandTile::widths).
+void summariseWidths(const Groom& groom, int bins, GroomStatistics& s)
+{
+  std::vector<float> roots;
+  std::vector<float> tips;
+  for (const StrandTile& tile : groom.tiles())
+  {
+    if (tile.widths.size() != tile.strandCount())
+    {
+      continue;
+    }
+    for (const glm::vec2& w : tile.widths)
+    {
+      roots.push_back(w.x);
+      tips.push_back(w.x * w.y);
+    }
+  }
+  s.hasWidths = !roots.empty();
+  s.rootWidth = summarise(roots, bins);
+  s.tipWidth = summarise(tips, bins);
+}
+} // namespace
+
 GroomStatistics computeStatistics(const Groom& groom, const HairGrower& grower, int bins)
 {
   StatisticsOptions options;
@@ -368,6 +393,7 @@ GroomStatistics computeStatistics(const Groom& groom,
     groom, options.roots ? &grower : nullptr, options.threads, lengths, curvatures, angles);
   s.length = summarise(lengths, options.bins);
   s.curvature = summarise(curvatures, options.bins);
+  summariseWidths(groom, options.bins, s);
   s.rootAngle = summarise(known(std::move(angles)), options.bins);
   s.hasRootAngles = options.roots;
   s.hasPenetration = options.penetration;
@@ -391,6 +417,7 @@ GroomStatistics computeStrandStatistics(const Groom& groom, int bins)
   perStrandValues(groom, nullptr, 0, lengths, curvatures, angles);
   s.length = summarise(lengths, bins);
   s.curvature = summarise(curvatures, bins);
+  summariseWidths(groom, bins, s);
   s.hasSurface = false;
   s.hasRootAngles = false;
   s.hasPenetration = false;
@@ -483,6 +510,8 @@ std::string statisticsToJson(const GroomStatistics& s)
   j["length"] = summary(s.length);
   j["root_angle_deg"] = s.hasRootAngles ? summary(s.rootAngle) : Json(nullptr);
   j["curvature"] = summary(s.curvature);
+  j["root_width"] = s.hasWidths ? summary(s.rootWidth) : Json(nullptr);
+  j["tip_width"] = s.hasWidths ? summary(s.tipWidth) : Json(nullptr);
   j["expected_strands"] = orNull(s.hasSurface, s.expectedStrands);
   j["achieved_over_expected"] = orNull(s.hasSurface && s.expectedStrands > 0,
     s.expectedStrands > 0 ? static_cast<double>(mapStrands) / s.expectedStrands : 0.0);
@@ -549,6 +578,11 @@ std::string statisticsToCsv(const GroomStatistics& s)
     summary("root_angle_deg", s.rootAngle);
   }
   summary("curvature", s.curvature);
+  if (s.hasWidths)
+  {
+    summary("root_width", s.rootWidth);
+    summary("tip_width", s.tipWidth);
+  }
   if (s.hasSurface)
   {
     row("expected_strands", "count", number(s.expectedStrands));

@@ -1,6 +1,7 @@
 // The optional shape maps of issue 15 that growth reads per strand: stiffness ("gel": the beam
 // law, per strand) and ageing (colour over growth time); regrowing a painted texel of either
 // equals a full regrow.
+#include "hair/analysis/Statistics.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
@@ -181,6 +182,30 @@ TEST(ShapeMaps, ThicknessMapSetsEveryStrandsRootAndTipWidthInTheExports)
     EXPECT_GT(row[0], 50);
     EXPECT_GT(row[1], 50);
   }
+
+  // The statistics report the same widths: roots 0.01 to 0.02, tips 0.0025 to 0.02, both kinds
+  // counted; without the map there is nothing to report (null, not 0).
+  hair::StatisticsOptions quick;
+  quick.density = false;
+  quick.penetration = false;
+  const hair::GroomStatistics stats =
+    hair::computeStatistics(groom, hair::HairGrower(mesh, style), quick);
+  ASSERT_TRUE(stats.hasWidths);
+  EXPECT_NEAR(stats.rootWidth.min, 0.01f, 1e-6f);
+  EXPECT_NEAR(stats.rootWidth.max, 0.02f, 1e-6f);
+  EXPECT_NEAR(stats.tipWidth.min, 0.0025f, 1e-6f);
+  EXPECT_NEAR(stats.tipWidth.max, 0.02f, 1e-6f);
+  EXPECT_GT(stats.rootWidth.mean, 0.012f);
+  EXPECT_LT(stats.rootWidth.mean, 0.018f);
+  const std::string json = hair::statisticsToJson(stats);
+  EXPECT_NE(json.find("\"root_width\": {"), std::string::npos) << json.substr(0, 400);
+  hair::Style plain = style;
+  plain.thicknessMap = {};
+  const hair::HairGrower plainGrower(mesh, plain);
+  const hair::GroomStatistics none =
+    hair::computeStatistics(plainGrower.grow(2), plainGrower, quick);
+  EXPECT_FALSE(none.hasWidths);
+  EXPECT_NE(hair::statisticsToJson(none).find("\"root_width\": null"), std::string::npos);
 }
 
 /// Every strand's colour, in groom order.

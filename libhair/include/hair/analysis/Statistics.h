@@ -78,6 +78,11 @@ struct GroomStatistics
   LengthSummary rootAngle;
   /// Mean discrete curvature along each strand (Menger curvature of consecutive nodes, 1/unit).
   LengthSummary curvature;
+  /// Root and tip widths (object units) of the strands that carry their own (a thickness map's;
+  /// single strands do not), as growth gave them to every export.
+  LengthSummary rootWidth;
+  LengthSummary tipWidth;
+  bool hasWidths = false; ///< false: no strand carries a width (written as null)
   DensityStatistics density;
   std::size_t memoryBytes = 0;
   double growMilliseconds = 0.0; ///< filled in by the caller that timed the growth
@@ -126,7 +131,7 @@ GroomStatistics computeStrandStatistics(const Groom& groom, int bins = 20);
 /// The statistics as a JSON object (keys: strands, nodes, single_strands, penetrating_nodes,
 /// inside_surface_nodes, inside_volume_nodes,
 /// length {count, min, mean, max, bin_width, histogram}, root_angle_deg {…}, curvature {…},
-/// expected_strands,
+/// root_width {…}, tip_width {…}, expected_strands,
 /// achieved_over_expected, surface_area, strands_per_area, density {mode, block_texels, blocks,
 /// requested_per_area, achieved_per_area, rmse_relative}, memory_bytes, bytes_per_strand,
 /// grow_ms, surface); null for what was not measured.
