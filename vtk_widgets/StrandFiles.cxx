@@ -6,7 +6,6 @@
 #include "vtkHairStrandWriter.h"
 
 #include "hair/core/Error.h"
-#include "hair/growth/SmoothStrands.h"
 #include "hair/io/StrandIO.h"
 
 #include <vtkCellArray.h>
@@ -84,17 +83,12 @@ void checkStrandWritePath(const std::string& path)
   }
 }
 
-void writeStrandsVtp(const hair::Groom& groom,
+void writeStrandsVtp(const hair::Groom& grown,
   const std::string& path,
   const hair::StrandWriteOptions& options)
 {
-  if (options.curveSamples > 1)
-  {
-    hair::StrandWriteOptions polylines = options;
-    polylines.curveSamples = 1;
-    writeStrandsVtp(hair::smoothGroom(groom, options.curveSamples), path, polylines);
-    return;
-  }
+  std::optional<hair::Groom> smoothed;
+  const hair::Groom& groom = hair::polylinesToWrite(grown, options, smoothed);
   std::optional<hair::Groom> turned;
   if (options.up != hair::UpAxis::Y)
   {

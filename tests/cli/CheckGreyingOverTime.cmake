@@ -3,6 +3,7 @@
 # reader that is not ours). The image tests' metric tolerates shifts and small colour changes, so
 # it alone could not tell half grey from grey.
 #   cmake -DCLI=... -DMESH=... -DSTYLE=... -DDIR=... -P CheckGreyingOverTime.cmake
+include("${CMAKE_CURRENT_LIST_DIR}/MeanGrey.cmake")
 set(previous "")
 foreach(time 0 0.5 1)
   set(png "${DIR}/greying_${time}.png")
@@ -13,12 +14,7 @@ foreach(time 0 0.5 1)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "grow --time ${time} --render failed (${status}): ${err}")
   endif()
-  execute_process(COMMAND convert "${png}" -colorspace Gray -format "%[fx:mean*1000]" info:
-    OUTPUT_VARIABLE mean RESULT_VARIABLE status)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "ImageMagick could not read ${png}")
-  endif()
-  string(REGEX REPLACE "\\..*" "" mean "${mean}")
+  follicle_mean_grey("${png}" mean)
   message(STATUS "time ${time}: mean grey ${mean} / 1000")
   if(NOT previous STREQUAL "")
     math(EXPR step "${mean} - ${previous}")

@@ -3,6 +3,7 @@
 # with its dark hair than with the map (roots narrower at the sides, tips a tenth of the root).
 # Measured by ImageMagick's mean grey.
 #   cmake -DCLI=... -DMESH=... -DSTYLE_DIR=... -DDIR=... -P CheckTaperedWidths.cmake
+include("${CMAKE_CURRENT_LIST_DIR}/MeanGrey.cmake")
 set(copy "${DIR}/tapered_goatee_copy")
 file(REMOVE_RECURSE "${copy}")
 file(COPY "${STYLE_DIR}/" DESTINATION "${copy}")
@@ -23,12 +24,7 @@ foreach(variant style plain)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "grow --render (${variant}) failed (${status}): ${err}")
   endif()
-  execute_process(COMMAND convert "${png}" -colorspace Gray -format "%[fx:mean*1000]" info:
-    OUTPUT_VARIABLE mean RESULT_VARIABLE status)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "ImageMagick could not read ${png}")
-  endif()
-  string(REGEX REPLACE "\\..*" "" mean_${variant} "${mean}")
+  follicle_mean_grey("${png}" mean_${variant})
 endforeach()
 message(STATUS "mean grey: thickness map ${mean_style}, one width ${mean_plain} (/ 1000)")
 math(EXPR lighter "${mean_style} - ${mean_plain}")

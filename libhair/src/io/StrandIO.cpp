@@ -20,6 +20,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -165,6 +166,18 @@ std::vector<float> strandNodeWidths(const Groom& groom, const StrandWriteOptions
     }
   }
   return widths;
+}
+
+const Groom& polylinesToWrite(const Groom& groom,
+  const StrandWriteOptions& options,
+  std::optional<Groom>& smoothed)
+{
+  if (options.curveSamples <= 1)
+  {
+    return groom;
+  }
+  smoothed = smoothGroom(groom, options.curveSamples);
+  return *smoothed;
 }
 
 StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float modelDiagonal)
@@ -376,17 +389,12 @@ StrandData importPolylines(const std::string& file,
   return data;
 }
 
-void writeCyHair(const Groom& groom,
+void writeCyHair(const Groom& grown,
   const std::filesystem::path& file,
   const StrandWriteOptions& options)
 {
-  if (options.curveSamples > 1)
-  {
-    StrandWriteOptions polylines = options;
-    polylines.curveSamples = 1;
-    writeCyHair(smoothGroom(groom, options.curveSamples), file, polylines);
-    return;
-  }
+  std::optional<Groom> smoothed;
+  const Groom& groom = polylinesToWrite(grown, options, smoothed);
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   const std::size_t strands = groom.strandCount();
   if (n > 65536)
@@ -546,17 +554,12 @@ StrandData readCyHair(const std::filesystem::path& file)
   return result;
 }
 
-void writeObjPolylines(const Groom& groom,
+void writeObjPolylines(const Groom& grown,
   const std::filesystem::path& file,
   const StrandWriteOptions& options)
 {
-  if (options.curveSamples > 1)
-  {
-    StrandWriteOptions polylines = options;
-    polylines.curveSamples = 1;
-    writeObjPolylines(smoothGroom(groom, options.curveSamples), file, polylines);
-    return;
-  }
+  std::optional<Groom> smoothed;
+  const Groom& groom = polylinesToWrite(grown, options, smoothed);
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   std::string out;
   out.reserve(groom.strandCount() * n * 48);

@@ -403,26 +403,10 @@ TEST(Curl, CurledNodesKeepTheBoundingVolumesRule)
   EXPECT_EQ(inside, 0u);
 }
 
-/// Long uniform fur with collision on, spherical mapping, gravity on.
+/// Long uniform fur with collision on, spherical mapping, gravity on; curled or not.
 hair::Style longCurlyHair(float length, float maxDensity, bool withCurl)
 {
-  hair::Style style = hair::makeEmptyStyle(128);
-  for (int y = 0; y < 128; ++y)
-  {
-    for (int x = 0; x < 128; ++x)
-    {
-      style.placement.image.at(x, y, 0) = 1.0f;
-      style.placement.image.at(x, y, 1) = 1.0f;
-    }
-  }
-  style.mapping.kind = hair::MappingKind::Spherical;
-  style.growth.maxLength = length;
-  style.growth.maxDensity = maxDensity;
-  style.growth.segments = 31;
-  style.growth.gravity = 1.0f;
-  style.growth.stiffness = 1.0f;
-  style.volume.kind = hair::VolumeKind::None;
-  style.collision.enabled = true;
+  hair::Style style = follicle::test::longFur(length, maxDensity, true, 31);
   if (withCurl)
   {
     style.growth.maxCurlRadius = 0.06f * length;

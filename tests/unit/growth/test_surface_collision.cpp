@@ -21,29 +21,6 @@
 
 namespace
 {
-/// Uniform fur of @p length everywhere, spherical mapping, gravity on: the groom the issue found
-/// going through its models (0.3 % to 39 % of the nodes inside).
-hair::Style longFur(float length, float maxDensity, bool collision)
-{
-  hair::Style style = hair::makeEmptyStyle(128);
-  for (int y = 0; y < 128; ++y)
-  {
-    for (int x = 0; x < 128; ++x)
-    {
-      style.placement.image.at(x, y, 0) = 1.0f;
-      style.placement.image.at(x, y, 1) = 1.0f;
-    }
-  }
-  style.mapping.kind = hair::MappingKind::Spherical;
-  style.growth.maxLength = length;
-  style.growth.maxDensity = maxDensity;
-  style.growth.segments = 15;
-  style.growth.gravity = 1.0f;
-  style.growth.stiffness = 1.0f;
-  style.volume.kind = hair::VolumeKind::None;
-  style.collision.enabled = collision;
-  return style;
-}
 
 TEST(SurfaceCollision, LongFurStaysOutsideEveryModelAndWouldNotWithoutIt)
 {
@@ -60,16 +37,16 @@ TEST(SurfaceCollision, LongFurStaysOutsideEveryModelAndWouldNotWithoutIt)
     const hair::InsideTest inside(*mesh);
     const float length = 0.12f * follicle::test::meshDiagonal(*mesh);
     // About 20,000 strands: density per texel so that the map's 128² texels carry them.
-    const hair::Style probeStyle = longFur(length, 1.0f, true);
+    const hair::Style probeStyle = follicle::test::longFur(length, 1.0f, true);
     const hair::HairGrower probe(*mesh, probeStyle);
     const auto density = static_cast<float>(20000.0 / probe.expectedStrandCount());
 
-    const hair::Style on = longFur(length, density, true);
+    const hair::Style on = follicle::test::longFur(length, density, true);
     const hair::Groom groomOn = hair::HairGrower(*mesh, on).grow(2);
     ASSERT_GT(groomOn.strandCount(), 10000u) << name;
     EXPECT_EQ(follicle::test::nodesInside(groomOn, inside), 0u) << name;
 
-    const hair::Style off = longFur(length, density, false);
+    const hair::Style off = follicle::test::longFur(length, density, false);
     const hair::Groom groomOff = hair::HairGrower(*mesh, off).grow(2);
     insideWithout += follicle::test::nodesInside(groomOff, inside);
 
@@ -106,7 +83,7 @@ TEST(SurfaceCollision, StrandsCombedIntoTheSkinLeaveItAtTheMinimumRootAngle)
 {
   // A unit sphere combed straight down: the lower half's strands point into the skin.
   const hair::SphereSurface sphere(1.0f);
-  hair::Style style = longFur(0.5f, 4.0f, true);
+  hair::Style style = follicle::test::longFur(0.5f, 4.0f, true);
   style.mapping.kind = hair::MappingKind::Parametric;
   style.comb.image = hair::Image(128, 128, 3, 0.0f, hair::PixelEncoding::Float);
   for (int y = 0; y < 128; ++y)
@@ -150,7 +127,8 @@ TEST(SurfaceCollision, RegrowingATexelBlockEqualsAFullRegrowOnAnyThreadCount)
   {
     GTEST_SKIP() << "no bunny00.off (install libcgal-demo)";
   }
-  hair::Style style = longFur(0.12f * follicle::test::meshDiagonal(*mesh), 1.0f, true);
+  hair::Style style =
+    follicle::test::longFur(0.12f * follicle::test::meshDiagonal(*mesh), 1.0f, true);
   const hair::HairGrower grower(*mesh, style);
   hair::Groom groom = grower.grow(2);
   EXPECT_TRUE(groom.identical(grower.grow(1)));

@@ -43,6 +43,14 @@ struct StrandWriteOptions
 StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float modelDiagonal);
 
 /**
+ * The strands a polyline file holds: @p groom itself, or, with StrandWriteOptions::curveSamples
+ * above 1, its smooth curves sampled (growth/SmoothStrands), kept in @p smoothed.
+ */
+const Groom& polylinesToWrite(const Groom& groom,
+  const StrandWriteOptions& options,
+  std::optional<Groom>& smoothed);
+
+/**
  * Every node's width, strand by strand in groom order (#strands × nodes per strand): a strand's
  * own root width and tip share where its tile has them (a thickness map), else the options',
  * linear from root to tip. What every strand writer writes.
