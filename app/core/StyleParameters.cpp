@@ -48,6 +48,7 @@ Differences differences(const StyleParameters& a, const StyleParameters& b)
   d.check(d.growth, "growth.max_curl_radius", g.maxCurlRadius, h.maxCurlRadius);
   d.check(d.growth, "growth.max_curl_frequency", g.maxCurlFrequency, h.maxCurlFrequency);
   d.check(d.growth, "growth.max_frizz", g.maxFrizz, h.maxFrizz);
+  d.check(d.growth, "growth.max_clump_radius", g.maxClumpRadius, h.maxClumpRadius);
 
   const hair::MappingParameters& m = a.mapping;
   const hair::MappingParameters& n = b.mapping;

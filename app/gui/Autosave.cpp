@@ -95,6 +95,7 @@ void Autosave::clear()
          session_.style().ageingFile,
          session_.style().thicknessFile,
          session_.style().curlFile,
+         session_.style().clumpFile,
          std::string("placement.png"),
          std::string("colour.png"),
          std::string("comb.png") })

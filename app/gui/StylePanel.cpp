@@ -521,6 +521,15 @@ void StylePanel::buildGrowth(QVBoxLayout* layout)
     4,
     [](const StyleParameters& p) { return static_cast<double>(p.growth.maxFrizz); },
     [](StyleParameters& p, double v) { p.growth.maxFrizz = toFloat(v); });
+  addNumber(
+    form,
+    tr("Clump radius (map)"),
+    "growth.max_clump_radius",
+    0.0,
+    kLarge,
+    4,
+    [](const StyleParameters& p) { return static_cast<double>(p.growth.maxClumpRadius); },
+    [](StyleParameters& p, double v) { p.growth.maxClumpRadius = toFloat(v); });
   addSeed(form);
   layout->addWidget(box);
 }

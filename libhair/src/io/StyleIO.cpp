@@ -420,6 +420,7 @@ void readGrowth(const Reader& r, const Value& doc, GrowthParameters& g)
   r.bounded(*o, "max_curl_radius", w, g.maxCurlRadius, 0.0f, inf);
   r.bounded(*o, "max_curl_frequency", w, g.maxCurlFrequency, 0.0f, inf);
   r.bounded(*o, "max_frizz", w, g.maxFrizz, 0.0f, inf);
+  r.bounded(*o, "max_clump_radius", w, g.maxClumpRadius, 0.0f, inf);
 }
 
 void readAppearance(const Reader& r, const Value& doc, AppearanceParameters& a)
@@ -880,6 +881,10 @@ Value toJson(const Reader& r, const Style& s)
   {
     maps.set("curl", Value(s.curlFile));
   }
+  if (s.clumpMap.present())
+  {
+    maps.set("clump", Value(s.clumpFile));
+  }
   doc.set("maps", std::move(maps));
 
   const MappingParameters& m = s.mapping;
@@ -926,6 +931,7 @@ Value toJson(const Reader& r, const Style& s)
   growth.set("max_curl_radius", w.num(g.maxCurlRadius, "growth.max_curl_radius"));
   growth.set("max_curl_frequency", w.num(g.maxCurlFrequency, "growth.max_curl_frequency"));
   growth.set("max_frizz", w.num(g.maxFrizz, "growth.max_frizz"));
+  growth.set("max_clump_radius", w.num(g.maxClumpRadius, "growth.max_clump_radius"));
   doc.set("growth", std::move(growth));
 
   Value appearance;
@@ -1082,6 +1088,10 @@ void checkDistinctMapNames(const Reader& r, const Style& style)
   if (style.curlMap.present())
   {
     files.emplace_back("maps.curl", style.curlFile);
+  }
+  if (style.clumpMap.present())
+  {
+    files.emplace_back("maps.clump", style.clumpFile);
   }
   for (std::size_t i = 3; i < files.size(); ++i)
   {
@@ -1297,6 +1307,10 @@ Style loadStyle(const std::filesystem::path& path)
   {
     style.curlMap.image = readMap(r, "maps.curl", folder / style.curlFile, style.curlFile);
   }
+  if (mapName("clump", style.clumpFile))
+  {
+    style.clumpMap.image = readMap(r, "maps.clump", folder / style.clumpFile, style.clumpFile);
+  }
   checkDistinctMapNames(r, style);
   checkThicknessScale(r, style);
 
@@ -1354,6 +1368,11 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
   {
     checkMapName(r, "maps.curl", style.curlFile);
     checkMap(r, "maps.curl", style.curlMap.image);
+  }
+  if (style.clumpMap.present())
+  {
+    checkMapName(r, "maps.clump", style.clumpFile);
+    checkMap(r, "maps.clump", style.clumpMap.image);
   }
   checkDistinctMapNames(r, style);
   checkThicknessScale(r, style);
@@ -1433,6 +1452,10 @@ void saveStyle(const Style& style, const std::filesystem::path& path)
     if (style.curlMap.present())
     {
       stage(style.curlMap.image, style.curlFile, "maps.curl");
+    }
+    if (style.clumpMap.present())
+    {
+      stage(style.clumpMap.image, style.clumpFile, "maps.clump");
     }
     if (style.atlas)
     {

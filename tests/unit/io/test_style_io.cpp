@@ -157,6 +157,7 @@ void expectSameParameters(const hair::Style& a, const hair::Style& b)
   EXPECT_EQ(g.lengthJitter, h.lengthJitter);
   EXPECT_EQ(g.colourJitter, h.colourJitter);
   EXPECT_EQ(g.combScale, h.combScale);
+  EXPECT_EQ(g.maxClumpRadius, h.maxClumpRadius);
   EXPECT_EQ(g.maxCurlRadius, h.maxCurlRadius);
   EXPECT_EQ(g.maxCurlFrequency, h.maxCurlFrequency);
   EXPECT_EQ(g.maxFrizz, h.maxFrizz);
@@ -286,6 +287,38 @@ TEST_F(StyleIOTest, ShapeMapsAndTheirScalesRefusedWhenTheyLie)
   EXPECT_NE(zero.find("growth.max_stiffness"), std::string::npos) << zero;
   const std::string negative = loadError(R"({"follicle_style": 1, "growth": {"ageing_time": -1}})");
   EXPECT_NE(negative.find("growth.ageing_time"), std::string::npos) << negative;
+}
+
+TEST_F(StyleIOTest, ClumpMapAndItsScaleRoundTripAndBadScalesAreRefused)
+{
+  hair::Style original = fullStyle(6, 5, hair::PixelEncoding::UInt8);
+  original.growth.maxClumpRadius = 0.0625f;
+  original.clumpMap.image = hair::Image(3, 7, 3, 0.0f, hair::PixelEncoding::UInt8);
+  original.clumpMap.image.at(2, 6, 0) = 1.0f;
+  original.clumpMap.image.at(0, 3, 1) = 77.0f / 255.0f;
+  original.clumpFile = "clumps.png";
+  hair::saveStyle(original, dir_ / "clumped.json");
+  const hair::Style loaded = hair::loadStyle(dir_ / "clumped.json");
+  expectSameParameters(original, loaded);
+  EXPECT_EQ(loaded.growth.maxClumpRadius, 0.0625f);
+  EXPECT_EQ(loaded.clumpFile, "clumps.png");
+  ASSERT_TRUE(loaded.clumpMap.present());
+  expectNear(loaded.clumpMap.image, original.clumpMap.image, 0.0f, "clump");
+
+  const hair::Style old = hair::loadStyle(writeJson(R"({"follicle_style": 1})", "old.json"));
+  EXPECT_FALSE(old.clumpMap.present());
+  EXPECT_EQ(old.growth.maxClumpRadius, 0.0f);
+
+  const std::string negative =
+    loadError(R"({"follicle_style": 1, "growth": {"max_clump_radius": -0.5}})");
+  EXPECT_NE(negative.find("growth.max_clump_radius"), std::string::npos) << negative;
+  hair::Style bad = fullStyle(4, 4, hair::PixelEncoding::UInt8);
+  bad.growth.maxClumpRadius = std::nanf("");
+  EXPECT_THROW(hair::checkStyleParameters(bad, "panel"), hair::Error);
+  // Two maps may not share a file.
+  hair::Style twice = original;
+  twice.clumpFile = twice.placementFile;
+  EXPECT_THROW(hair::saveStyle(twice, dir_ / "twice.json"), hair::Error);
 }
 
 TEST_F(StyleIOTest, CurlMapAndItsScalesRoundTripAndBadScalesAreRefused)

@@ -134,6 +134,8 @@ struct GrowthParameters
   float maxCurlFrequency = 0.0f;
   /// Random deviation per node (object units) at curl-map B = 1.
   float maxFrizz = 0.0f;
+  /// Clump radius (object units, in the placement map's mean texel size) at clump-map G = 1.
+  float maxClumpRadius = 0.0f;
 };
 
 enum class VolumeKind
@@ -263,6 +265,9 @@ struct Style
   /// R × growth.maxCurlRadius = helix radius, G × growth.maxCurlFrequency = turns per unit
   /// length, B × growth.maxFrizz = random deviation per node
   OptionalMap curlMap;
+  /// R = clump strength (0 free, 1 the tip meets its clump's centre strand), G ×
+  /// growth.maxClumpRadius = clump radius
+  OptionalMap clumpMap;
   std::vector<SingleStrand> singleStrands;
   std::optional<StyleSurface> surface; ///< none: the style names no parametric surface
   /// The atlas the maps were painted on (mapping kind Atlas); null until made or loaded.
@@ -275,6 +280,7 @@ struct Style
   std::string ageingFile = "ageing.png";
   std::string thicknessFile = "thickness.png";
   std::string curlFile = "curl.png";
+  std::string clumpFile = "clump.png";
   std::string atlasFile = "atlas.off"; ///< the atlas mesh (STOFF: positions and uvs)
 };
 
