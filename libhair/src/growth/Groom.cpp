@@ -31,7 +31,7 @@ std::size_t Groom::memoryBytes() const
     bytes += tile.nodes.capacity() * sizeof(glm::vec3) +
       tile.colours.capacity() * sizeof(glm::vec3) + tile.texels.capacity() * sizeof(std::uint32_t) +
       tile.lengths.capacity() * sizeof(float) + tile.rootUvs.capacity() * sizeof(glm::vec2) +
-      tile.widths.capacity() * sizeof(glm::vec2);
+      tile.widths.capacity() * sizeof(glm::vec2) + tile.clumps.capacity() * sizeof(std::uint64_t);
   }
   return bytes;
 }
@@ -58,7 +58,7 @@ bool Groom::identical(const Groom& other) const
     const StrandTile& b = other.tiles_[i];
     if (!sameBits(a.nodes, b.nodes) || !sameBits(a.colours, b.colours) ||
       !sameBits(a.texels, b.texels) || !sameBits(a.lengths, b.lengths) ||
-      !sameBits(a.rootUvs, b.rootUvs) || !sameBits(a.widths, b.widths))
+      !sameBits(a.rootUvs, b.rootUvs) || !sameBits(a.widths, b.widths) || a.clumps != b.clumps)
     {
       return false;
     }

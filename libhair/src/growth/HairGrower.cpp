@@ -4,7 +4,7 @@
 #include "hair/core/Parallel.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Cantilever.h"
-#include "hair/growth/CurlShape.h"
+#include "hair/growth/StrandShape.h"
 #include "hair/mapping/Atlas.h"
 #include "hair/surface/FaceGrid.h"
 
@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
 
 namespace hair
 {
@@ -156,9 +157,16 @@ struct TileScratch
   std::vector<glm::vec3> colours;
   std::vector<std::uint32_t> texels;
   std::vector<glm::vec2> rootUvs;
-  std::vector<glm::vec3> rootNormals; ///< the tangent plane's normal at each root
-  std::vector<glm::vec2> widths;      ///< with a thickness map: root width and tip share
-  std::vector<CurlSeed> curls;        ///< with a curl map: each strand's curl
+  std::vector<glm::vec3> rootNormals;   ///< the tangent plane's normal at each root
+  std::vector<glm::vec2> widths;        ///< with a thickness map: root width and tip share
+  std::vector<CurlSeed> curls;          ///< with a curl map: each strand's curl
+  std::vector<ClumpSeed> clumps;        ///< with a clump map: each strand's clump
+  std::vector<std::uint64_t> clumpKeys; ///< with a clump map: its key (0: none)
+  // The tile's clump centre strands, each grown once: seeds, nodes, and their index by clump key
+  // (kNoCentre: the clump has none, its centre is off the surface or bald).
+  std::vector<StrandSeed> centreSeeds;
+  std::vector<glm::vec3> centreNodes;
+  std::unordered_map<std::uint64_t, std::uint32_t> centreIndex;
   // Per-texel mode: each texel's candidates, drawn once and shared by every face over it.
   std::vector<Candidate> candidates;
   std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
@@ -173,6 +181,10 @@ struct TileScratch
     rootNormals.clear();
     widths.clear();
     curls.clear();
+    clumps.clear();
+    clumpKeys.clear();
+    centreSeeds.clear();
+    centreIndex.clear();
     candidates.clear();
     candidateStart.assign(
       static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
@@ -402,6 +414,8 @@ void HairGrower::prepareMesh()
   std::vector<std::vector<std::uint32_t>> tileFaces(static_cast<std::size_t>(tilesX_) * tilesY_);
   const glm::vec2 scale(static_cast<float>(width_), static_cast<float>(height_));
   std::vector<int> lastFaceInTile(tileFaces.size(), -1);
+  double surfaceArea = 0.0;
+  double texelArea = 0.0;
   for (std::size_t f = 0; f < mesh_.faces.size(); ++f)
   {
     FaceRecord& r = faces[f];
@@ -422,6 +436,8 @@ void HairGrower::prepareMesh()
     }
     r.inverseDenominator = 1.0f / twiceArea;
     r.areaRatio = geometry[f].area / (0.5f * std::abs(twiceArea));
+    surfaceArea += geometry[f].area;
+    texelArea += 0.5 * std::abs(static_cast<double>(twiceArea));
     const glm::vec2 lo = glm::min(r.uv[0], glm::min(r.uv[1], r.uv[2]));
     const glm::vec2 hi = glm::max(r.uv[0], glm::max(r.uv[1], r.uv[2]));
     r.x0 = static_cast<int>(std::floor(lo.x));
@@ -455,6 +471,8 @@ void HairGrower::prepareMesh()
       }
     }
   }
+
+  texelSize_ = texelArea > 0.0 ? static_cast<float>(std::sqrt(surfaceArea / texelArea)) : 1.0f;
 
   // Every (face, texel) pair that may hold a pore of the face, per tile, in the canonical order
   // (face, row, column): growth walks these and nothing else.
@@ -749,19 +767,31 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
     out.nodes.shrink_to_fit();
   }
   growCantileverStrands(scratch.seeds, cantilever, out.nodes.data(), counts);
-  if (style_->curlMap.present())
+  ClumpInput clumps;
+  if (style_->clumpMap.present())
   {
-    // A helix around the centre line the cantilever grew, collision and all.
-    CurlParameters curl;
-    curl.segments = g.segments;
-    curl.volume = cantilever.volume;
-    curl.surface = cantilever.surface;
-    curlStrands(scratch.seeds, scratch.curls, curl, out.nodes.data());
+    // Each clump's centre strand, grown like the others (not counted), then the members.
+    assignClumps();
+    scratch.centreNodes.resize(scratch.centreSeeds.size() * nodesPerStrand);
+    growCantileverStrands(scratch.centreSeeds, cantilever, scratch.centreNodes.data());
+    clumps.clumps = scratch.clumps;
+    clumps.centres = scratch.centreNodes.data();
+  }
+  if (style_->curlMap.present() || style_->clumpMap.present())
+  {
+    // Drawn to the clump's centre strand, then a helix around that centre line: collision and
+    // all.
+    CurlParameters shape;
+    shape.segments = g.segments;
+    shape.volume = cantilever.volume;
+    shape.surface = cantilever.surface;
+    shapeStrands(scratch.seeds, scratch.curls, shape, out.nodes.data(), clumps);
   }
   assignExact(out.colours, scratch.colours);
   assignExact(out.texels, scratch.texels);
   assignExact(out.rootUvs, scratch.rootUvs);
   assignExact(out.widths, scratch.widths);
+  assignExact(out.clumps, scratch.clumpKeys);
   out.lengths.resize(scratch.seeds.size());
   for (std::size_t i = 0; i < scratch.seeds.size(); ++i)
   {
@@ -911,6 +941,137 @@ void HairGrower::growParametricTile(int tileX, int tileY) const
         factory.make(p.position, p.normal, p.normal, uv, length, texel, rng, scratch);
       }
     }
+  }
+}
+
+std::optional<StrandSeed> HairGrower::clumpCentre(const glm::vec2& texel) const
+{
+  const int tx = std::clamp(floorToInt(texel.x), 0, width_ - 1);
+  const int ty = std::clamp(floorToInt(texel.y), 0, height_ - 1);
+  const StrandFactory factory = makeFactory(*style_, width_, height_, collision_ != nullptr);
+  const float length = factory.baseLength(tx, ty);
+  if (!(length > 0.0f))
+  {
+    return std::nullopt;
+  }
+  const glm::vec2 uv(texel.x / static_cast<float>(width_), texel.y / static_cast<float>(height_));
+  glm::vec3 root(0.0f);
+  glm::vec3 normal(0.0f);
+  glm::vec3 tangentNormal(0.0f);
+  bool found = false;
+  if (isAnalytic())
+  {
+    const SurfacePoint p = parametric_->evaluate(uv.x, uv.y);
+    root = p.position;
+    normal = p.normal;
+    tangentNormal = p.normal;
+    found = true;
+  }
+  else
+  {
+    // The first face over the centre's texel (canonical order) whose triangle holds it.
+    const TileMesh& tileMesh =
+      tiles_[static_cast<std::size_t>(ty / kTileSize) * tilesX_ + tx / kTileSize];
+    for (const Fragment& fragment : tileMesh.fragments)
+    {
+      if (fragment.y != ty || wrapIndex(fragment.x, width_) != tx)
+      {
+        continue;
+      }
+      const FaceRecord& r = tileMesh.faces[fragment.face];
+      const glm::vec2 q(texel.x + static_cast<float>(fragment.x - tx), texel.y);
+      const glm::vec2 e1 = r.uv[1] - r.uv[0];
+      const glm::vec2 e2 = r.uv[2] - r.uv[0];
+      const glm::vec2 e = q - r.uv[0];
+      const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
+      const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
+      const float b0 = 1.0f - b1 - b2;
+      if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+      {
+        continue;
+      }
+      root = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
+      normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
+      const float normalLength = glm::length(normal);
+      normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+      tangentNormal = r.faceNormal;
+      found = true;
+      break;
+    }
+  }
+  if (!found)
+  {
+    return std::nullopt;
+  }
+  // The pore's rules without its random draws: normal + comb, limited above the skin.
+  const GrowthParameters& g = style_->growth;
+  glm::vec3 direction = normal + g.combScale * style_->comb.sample(uv.x, uv.y);
+  const float dirLength = glm::length(direction);
+  direction = dirLength > 1e-6f ? direction / dirLength : normal;
+  direction = limitRootAngle(direction, tangentNormal, factory.minRootSine, factory.minRootCosine);
+  const float stiffness = style_->stiffnessMap.present()
+    ? std::max(style_->stiffnessMap.sample(uv.x, uv.y, 0), kMinStiffnessShare) * g.maxStiffness
+    : -1.0f;
+  return StrandSeed{ root, direction, length, stiffness };
+}
+
+void HairGrower::assignClumps() const
+{
+  TileScratch& scratch = tScratch;
+  const GrowthParameters& g = style_->growth;
+  constexpr std::uint32_t kNoCentre = std::numeric_limits<std::uint32_t>::max();
+  scratch.clumps.assign(scratch.seeds.size(), ClumpSeed{});
+  scratch.clumpKeys.assign(scratch.seeds.size(), 0);
+  ClumpGrid grid;
+  float gridCell = -1.0f;
+  std::uint64_t lastKey = 0;
+  std::uint32_t lastCentre = kNoCentre;
+  for (std::size_t i = 0; i < scratch.seeds.size(); ++i)
+  {
+    const glm::vec2 uv = scratch.rootUvs[i];
+    if (std::isnan(uv.x))
+    {
+      continue; // a single strand: no texel of the clump map
+    }
+    const glm::vec3 clump = style_->clumpMap.sampleRgb(uv.x, uv.y);
+    const float strength = std::min(clump.x, 1.0f);
+    const float radius = clump.y * g.maxClumpRadius;
+    if (!(strength > 0.0f) || !(radius > 0.0f))
+    {
+      continue;
+    }
+    const float cell = 2.0f * radius / texelSize_;
+    if (cell != gridCell)
+    {
+      grid = makeClumpGrid(cell, width_, height_, mapping_.wrapsU(), g.seed);
+      gridCell = cell;
+    }
+    const glm::vec2 texel(uv.x * static_cast<float>(width_), uv.y * static_cast<float>(height_));
+    const ClumpCell member = nearestClump(grid, texel, width_);
+    std::uint32_t centre = lastCentre;
+    if (member.key != lastKey || lastCentre == kNoCentre)
+    {
+      const auto [it, added] = scratch.centreIndex.try_emplace(member.key, kNoCentre);
+      if (added)
+      {
+        if (const std::optional<StrandSeed> seed = clumpCentre(member.centre))
+        {
+          it->second = static_cast<std::uint32_t>(scratch.centreSeeds.size());
+          scratch.centreSeeds.push_back(*seed);
+        }
+      }
+      centre = it->second;
+      lastKey = member.key;
+      lastCentre = centre;
+    }
+    // Across an atlas's chart border the centre may be far away on the surface: not its clump.
+    if (centre == kNoCentre ||
+      glm::length(scratch.centreSeeds[centre].root - scratch.seeds[i].root) > 3.0f * radius)
+    {
+      continue;
+    }
+    scratch.clumps[i] = { strength, centre };
+    scratch.clumpKeys[i] = member.key;
   }
 }
 

@@ -1,4 +1,4 @@
-// The curl map of issue 15 (growth/CurlShape): helices of the requested radius and turns per
+// The curl map of issue 15 (growth/StrandShape): helices of the requested radius and turns per
 // unit length measured from the grown nodes; no map (or zero curl) changes no strand; a painted
 // curl texel regrown alone equals a full regrow on any thread count; long curly hair with
 // collision on stays outside the surface by the exact inside test.
@@ -7,7 +7,7 @@
 
 #include "hair/analysis/InsideTest.h"
 #include "hair/core/Rng.h"
-#include "hair/growth/CurlShape.h"
+#include "hair/growth/StrandShape.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
 #include "hair/style/Style.h"
@@ -457,7 +457,7 @@ TEST(Curl, LongCurlyHairWithCollisionStaysOutsideTheHeadAndBunny)
           curly.growth.maxFrizz,
           hair::hashKey(t, s) };
       }
-      hair::curlStrands(seeds, curls, parameters, tile.nodes.data());
+      hair::shapeStrands(seeds, curls, parameters, tile.nodes.data());
     }
     EXPECT_GT(follicle::test::nodesInside(careless, inside), 0u) << name;
   }

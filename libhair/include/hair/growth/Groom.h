@@ -30,6 +30,9 @@ struct StrandTile
   /// #strands, or empty where the style has no thickness map: each strand's root width (object
   /// units) and its tip width as a share of the root width.
   std::vector<glm::vec2> widths;
+  /// #strands, or empty where the style has no clump map: the key of each strand's clump (its
+  /// centre strand's identity, the same in every tile), 0 for a strand in none.
+  std::vector<std::uint64_t> clumps;
   std::uint64_t revision = 0; ///< bumped whenever the tile is regrown
 
   std::size_t strandCount() const { return colours.size(); }
@@ -41,6 +44,7 @@ struct StrandTile
     lengths.clear();
     rootUvs.clear();
     widths.clear();
+    clumps.clear();
   }
 };
 

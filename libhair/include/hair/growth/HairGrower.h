@@ -150,6 +150,12 @@ private:
   void growTile(std::size_t tile, StrandTile& out, CollisionCounts* counts = nullptr) const;
   void growMeshTile(int tileX, int tileY) const;
   void growParametricTile(int tileX, int tileY) const;
+  /// The clump of each strand placed in this thread's tile scratch, and the clumps' centre seeds.
+  void assignClumps() const;
+  /// The centre strand of a clump centred at @p texel (texel coordinates): on the surface point
+  /// there, along its normal and comb, as long as its texel's painted length; none off the
+  /// surface or where the length is 0.
+  std::optional<StrandSeed> clumpCentre(const glm::vec2& texel) const;
   /// Expected strands of texel (x, y) of a parametric surface grown on its own parameters.
   float parametricTexelRate(int x, int y) const;
 
@@ -167,6 +173,9 @@ private:
   int height_ = 0;
   int tilesX_ = 0;
   int tilesY_ = 0;
+  /// The surface's mean texel size (object units per texel side): what the clump map's sizes are
+  /// measured in.
+  float texelSize_ = 1.0f;
   /// A face and one texel (x unwrapped) of it that may hold its pores.
   struct Fragment
   {

@@ -1,8 +1,14 @@
 #pragma once
 /**
- * @file CurlShape.h
- * @brief Curl and frizz (the curl map of issue 15): a strand as a helix around its
- * cantilever-bent centre line, with a random deviation per node.
+ * @file StrandShape.h
+ * @brief Clumps, curl and frizz (the clump and curl maps of issue 15): a strand drawn towards its
+ * clump's centre strand, then a helix around that centre line, with a random deviation per node.
+ *
+ * Clumping first: node k of a strand with clump strength c moves to x_k + c (k / n) (C_k − x_k),
+ * C the centre strand of its clump (Clumps.h; grown by the same cantilever, collision included)
+ * and n the segments, so the root stays and, at c = 1, the tip meets the centre strand's tip: a
+ * cone of hair narrowing to its point. The clumped polyline is the centre line the curl winds
+ * round.
  *
  * Node k of a strand of length L and n segments lies at arc length s = k L / n of the centre line
  * (the kernel's output, collision included) and is moved by
@@ -19,10 +25,11 @@
  * (deeper than its strand's root, for a strand rooted inside it that has not left it yet: the
  * cantilever's rule), or nearer the growth surface than its clearance target, is put back: out
  * along the volume's normal, pushed along the distance field's gradient, or, where that does not
- * settle it, given half or a quarter of its offset or none (its centre-line node, which collision
- * settled).
+ * settle it, given half or a quarter of its offset or none (its cantilever node, which collision
+ * settled); the offset is the clump's and the curl's together.
  */
 #include "hair/growth/Cantilever.h"
+#include "hair/growth/Clumps.h"
 
 #include <glm/vec3.hpp>
 
@@ -47,13 +54,23 @@ struct CurlParameters
   const SurfaceCollider* surface = nullptr; ///< the cantilever's surface collision, when on
 };
 
+/// The clumps of shapeStrands' strands.
+struct ClumpInput
+{
+  std::span<const ClumpSeed> clumps; ///< one per seed, or empty (no clumping)
+  /// The centre strands ClumpSeed::centre indexes: (#centres × (segments + 1)), root first.
+  const glm::vec3* centres = nullptr;
+};
+
 /**
- * Curls the strands of @p seeds in place. @p curls: one per seed. @p nodes: (#seeds ×
- * (segments + 1)), root first, as growCantileverStrands wrote them (the centre lines); on
- * return, the curled strands. Strands whose curl is all zero are not touched (bit for bit).
+ * Clumps and curls the strands of @p seeds in place. @p curls: one per seed, or empty (no curl).
+ * @p nodes: (#seeds × (segments + 1)), root first, as growCantileverStrands wrote them; on
+ * return, the shaped strands. Strands with no curl and no clump strength are not touched (bit for
+ * bit).
  */
-void curlStrands(std::span<const StrandSeed> seeds,
+void shapeStrands(std::span<const StrandSeed> seeds,
   std::span<const CurlSeed> curls,
   const CurlParameters& parameters,
-  glm::vec3* nodes);
+  glm::vec3* nodes,
+  const ClumpInput& clumps = {});
 } // namespace hair

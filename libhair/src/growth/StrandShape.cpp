@@ -1,4 +1,4 @@
-#include "hair/growth/CurlShape.h"
+#include "hair/growth/StrandShape.h"
 
 #include "hair/core/Rng.h"
 #include "hair/growth/SurfaceProbe.h"
@@ -36,7 +36,7 @@ glm::vec3 anyPerpendicular(const glm::vec3& t)
 /**
  * @p p, or a point near it, at least @p target from the surface (certainly outside, by the
  * field and its error bound): pushed along the field's gradient; where that does not settle it,
- * half or a quarter of its offset from @p centre, else @p centre itself, the centre line's node,
+ * half or a quarter of its offset from @p centre, else @p centre itself, the cantilever's node,
  * which collision settled. @p value: the field's sample at @p p, or NaN.
  */
 glm::vec3 settleOutside(const SurfaceCollider& c,
@@ -284,10 +284,11 @@ bool outsideVolume(const BoundingVolume& volume, const FastLevel& fast, const gl
 }
 } // namespace
 
-void curlStrands(std::span<const StrandSeed> seeds,
+void shapeStrands(std::span<const StrandSeed> seeds,
   std::span<const CurlSeed> curls,
   const CurlParameters& parameters,
-  glm::vec3* nodes)
+  glm::vec3* nodes,
+  const ClumpInput& clumps)
 {
   const auto n = static_cast<std::size_t>(parameters.segments) + 1;
   const auto segments = static_cast<float>(parameters.segments);
@@ -305,7 +306,13 @@ void curlStrands(std::span<const StrandSeed> seeds,
     fast.emplace(*parameters.volume);
   }
   std::size_t next = 0;
-  const std::size_t count = std::min(seeds.size(), curls.size());
+  const bool curled = !curls.empty();
+  const bool clumped = !clumps.clumps.empty() && clumps.centres != nullptr;
+  const std::size_t count = seeds.size();
+  const CurlSeed straight{};
+  const auto curlOf = [&](std::size_t i) -> const CurlSeed&
+  { return curled ? curls[i] : straight; };
+  const auto strengthOf = [&](std::size_t i) { return clumped ? clumps.clumps[i].strength : 0.0f; };
   while (next < count)
   {
     // The next kLanes strands that curl; unused lanes repeat the last one and are not stored.
@@ -313,8 +320,9 @@ void curlStrands(std::span<const StrandSeed> seeds,
     int used = 0;
     for (; next < count && used < kLanes; ++next)
     {
-      const CurlSeed& curl = curls[next];
-      if ((curl.radius > 0.0f || curl.frizz > 0.0f) && seeds[next].length > 0.0f)
+      const CurlSeed& curl = curlOf(next);
+      if ((curl.radius > 0.0f || curl.frizz > 0.0f || strengthOf(next) > 0.0f) &&
+        seeds[next].length > 0.0f)
       {
         strand[static_cast<std::size_t>(used++)] = next;
       }
@@ -329,6 +337,18 @@ void curlStrands(std::span<const StrandSeed> seeds,
     }
 
     CurlLanes lanes{};
+    // Each lane's clump: node k is drawn towards its centre strand's node k by share k × pull.
+    std::array<const glm::vec3*, kLanes> centre{};
+    std::array<float, kLanes> pull{};
+    const auto centreLine = [&](int l, const glm::vec3* x, std::size_t k) -> glm::vec3
+    {
+      const auto lane = static_cast<std::size_t>(l);
+      if (centre[lane] == nullptr)
+      {
+        return x[k];
+      }
+      return x[k] + (static_cast<float>(k) * pull[lane]) * (centre[lane][k] - x[k]);
+    };
     std::array<KeyedRandom, kLanes> rng{ KeyedRandom(0),
       KeyedRandom(0),
       KeyedRandom(0),
@@ -340,9 +360,13 @@ void curlStrands(std::span<const StrandSeed> seeds,
     for (int l = 0; l < kLanes; ++l)
     {
       const std::size_t i = strand[static_cast<std::size_t>(l)];
-      const CurlSeed& curl = curls[i];
+      const CurlSeed& curl = curlOf(i);
       const float length = seeds[i].length;
       const glm::vec3* x = nodes + i * n;
+      const auto lane = static_cast<std::size_t>(l);
+      const float strength = strengthOf(i);
+      centre[lane] = strength > 0.0f ? clumps.centres + clumps.clumps[i].centre * n : nullptr;
+      pull[lane] = strength / segments;
       lanes.radius[l] = curl.radius;
       lanes.frizz[l] = curl.frizz * kInverseSqrt2;
       lanes.step[l] = length / segments;
@@ -355,7 +379,7 @@ void curlStrands(std::span<const StrandSeed> seeds,
       lanes.sinTurn[l] = std::sin(turn);
       lanes.cosTheta[l] = std::cos(phase);
       lanes.sinTheta[l] = std::sin(phase);
-      const glm::vec3 t = unitOr(x[1] - x[0], seeds[i].direction);
+      const glm::vec3 t = unitOr(centreLine(l, x, 1) - x[0], seeds[i].direction);
       const glm::vec3 perpendicular = anyPerpendicular(t);
       lanes.tangentX[l] = t.x;
       lanes.tangentY[l] = t.y;
@@ -376,10 +400,11 @@ void curlStrands(std::span<const StrandSeed> seeds,
       {
         const std::size_t i = strand[static_cast<std::size_t>(l)];
         const glm::vec3* x = nodes + i * n;
-        lanes.centreX[l] = x[k].x;
-        lanes.centreY[l] = x[k].y;
-        lanes.centreZ[l] = x[k].z;
-        const glm::vec3& after = k + 1 < n ? x[k + 1] : x[k];
+        const glm::vec3 here = centreLine(l, x, k);
+        lanes.centreX[l] = here.x;
+        lanes.centreY[l] = here.y;
+        lanes.centreZ[l] = here.z;
+        const glm::vec3 after = k + 1 < n ? centreLine(l, x, k + 1) : here;
         lanes.aheadX[l] = after.x;
         lanes.aheadY[l] = after.y;
         lanes.aheadZ[l] = after.z;
@@ -417,10 +442,11 @@ void curlStrands(std::span<const StrandSeed> seeds,
       {
         const std::size_t i = strand[static_cast<std::size_t>(l)];
         glm::vec3 q(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]);
-        const glm::vec3 centre(lanes.centreX[l], lanes.centreY[l], lanes.centreZ[l]);
+        // The cantilever's node, which collision settled: what an unsettled offset falls back to.
+        const glm::vec3 settled = nodes[i * n + k];
         if (anyNear && lanes.rare[l] != 0.0f)
         {
-          q = settleOutside(*surface, q, centre, lanes.target[l], lanes.phi[l]);
+          q = settleOutside(*surface, q, settled, lanes.target[l], lanes.phi[l]);
           if (parameters.volume != nullptr)
           {
             // Settled back towards the centre line, it may have sunk below the volume's floor
@@ -437,7 +463,7 @@ void curlStrands(std::span<const StrandSeed> seeds,
         // Once the strand (or its centre line) has left the volume, no node enters it.
         if (parameters.volume != nullptr && lanes.floor[l] < 1.0f &&
           (outsideVolume(*parameters.volume, *fast, q) ||
-            outsideVolume(*parameters.volume, *fast, centre)))
+            outsideVolume(*parameters.volume, *fast, settled)))
         {
           lanes.floor[l] = 1.0f;
         }
