@@ -7,9 +7,9 @@
 
 #include "hair/analysis/InsideTest.h"
 #include "hair/core/Rng.h"
-#include "hair/growth/StrandShape.h"
 #include "hair/growth/Groom.h"
 #include "hair/growth/HairGrower.h"
+#include "hair/growth/StrandShape.h"
 #include "hair/style/Style.h"
 #include "hair/surface/ParametricSurface.h"
 
