@@ -127,6 +127,30 @@ void StatisticsPanel::refresh(const StylingSession& session)
               .arg(s.density.requestedPerArea, 0, 'f', 2)
               .arg(100.0 * s.density.rmseRelative, 0, 'f', 1);
   }
+  if (s.hasWidths)
+  {
+    text += QString("<tr><td>root / tip width mean</td><td align=right>%1 / %2</td></tr>")
+              .arg(s.rootWidth.mean, 0, 'g', 3)
+              .arg(s.tipWidth.mean, 0, 'g', 3);
+  }
+  if (s.curledStrands > 0)
+  {
+    // Measured from the nodes, not the curl map's request.
+    text += QString("<tr><td>curled strands</td><td align=right>%1</td></tr>"
+                    "<tr><td>curl radius / pitch mean</td><td align=right>%2 / %3</td></tr>")
+              .arg(count(s.curledStrands))
+              .arg(s.curlRadius.mean, 0, 'g', 3)
+              .arg(s.curlPitch.mean, 0, 'g', 3);
+  }
+  if (s.hasClumps)
+  {
+    text += QString("<tr><td>clumps, members mean</td><td align=right>%1, %2</td></tr>"
+                    "<tr><td>clump radius root / tip</td><td align=right>%3 / %4</td></tr>")
+              .arg(count(s.clumps))
+              .arg(s.clumpMembers.mean, 0, 'f', 1)
+              .arg(s.clumpRootRadius.mean, 0, 'g', 3)
+              .arg(s.clumpTipRadius.mean, 0, 'g', 3);
+  }
   text += QString("<tr><td>memory</td><td align=right>%1 MB</td></tr>"
                   "<tr><td>computed in</td><td align=right>%2 ms</td></tr></table>")
             .arg(static_cast<double>(s.memoryBytes) / 1e6, 0, 'f', 1)

@@ -1,5 +1,6 @@
 #include "hair/analysis/Statistics.h"
 
+#include "hair/analysis/HelixMeasure.h"
 #include "hair/analysis/InsideTest.h"
 #include "hair/growth/Cantilever.h"
 
@@ -19,7 +20,9 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <span>
 #include <sstream>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -363,6 +366,101 @@ void summariseWidths(const Groom& groom, int bins, GroomStatistics& s)
 }
 } // namespace
 
+namespace
+{
+/// Radius and pitch of the strands whose nodes form a helix.
+void summariseCurl(const Groom& groom, int bins, GroomStatistics& s)
+{
+  std::vector<float> radii;
+  std::vector<float> pitches;
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  for (const StrandTile& tile : groom.tiles())
+  {
+    for (std::size_t i = 0; i < tile.strandCount(); ++i)
+    {
+      if (const auto helix = measureHelix(std::span(tile.nodes).subspan(i * n, n)))
+      {
+        radii.push_back(helix->radius);
+        pitches.push_back(helix->pitch);
+      }
+    }
+  }
+  s.curledStrands = radii.size();
+  s.curlRadius = summarise(radii, bins);
+  s.curlPitch = summarise(pitches, bins);
+}
+
+/// Clump counts and widths from the strands' clump keys.
+void summariseClumps(const Groom& groom, int bins, GroomStatistics& s)
+{
+  struct Clump
+  {
+    std::size_t members = 0;
+    glm::dvec3 root{ 0.0 };
+    glm::dvec3 tip{ 0.0 };
+    double rootSquares = 0.0;
+    double tipSquares = 0.0;
+  };
+  std::unordered_map<std::uint64_t, Clump> clumps;
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  for (const StrandTile& tile : groom.tiles())
+  {
+    if (tile.strandCount() == 0 || tile.clumps.size() != tile.strandCount())
+    {
+      continue;
+    }
+    s.hasClumps = true;
+    for (std::size_t i = 0; i < tile.strandCount(); ++i)
+    {
+      if (tile.clumps[i] == 0)
+      {
+        continue;
+      }
+      Clump& c = clumps[tile.clumps[i]];
+      const glm::dvec3 root(tile.nodes[i * n]);
+      const glm::dvec3 tip(tile.nodes[i * n + n - 1]);
+      ++c.members;
+      c.root += root;
+      c.tip += tip;
+      c.rootSquares += glm::dot(root, root);
+      c.tipSquares += glm::dot(tip, tip);
+    }
+  }
+  std::vector<float> members;
+  std::vector<float> rootRadii;
+  std::vector<float> tipRadii;
+  // Sorted keys: the same sums in the same order on every run.
+  std::vector<std::uint64_t> keys;
+  keys.reserve(clumps.size());
+  for (const auto& entry : clumps)
+  {
+    keys.push_back(entry.first);
+  }
+  std::sort(keys.begin(), keys.end());
+  for (const std::uint64_t key : keys)
+  {
+    const Clump& c = clumps[key];
+    members.push_back(static_cast<float>(c.members));
+    if (c.members < 2)
+    {
+      continue;
+    }
+    const auto m = static_cast<double>(c.members);
+    const auto spread = [m](const glm::dvec3& sum, double squares)
+    {
+      const glm::dvec3 mean = sum / m;
+      return static_cast<float>(std::sqrt(std::max(0.0, squares / m - glm::dot(mean, mean))));
+    };
+    rootRadii.push_back(spread(c.root, c.rootSquares));
+    tipRadii.push_back(spread(c.tip, c.tipSquares));
+  }
+  s.clumps = keys.size();
+  s.clumpMembers = summarise(members, bins);
+  s.clumpRootRadius = summarise(rootRadii, bins);
+  s.clumpTipRadius = summarise(tipRadii, bins);
+}
+} // namespace
+
 GroomStatistics computeStatistics(const Groom& groom, const HairGrower& grower, int bins)
 {
   StatisticsOptions options;
@@ -394,6 +492,8 @@ GroomStatistics computeStatistics(const Groom& groom,
   s.length = summarise(lengths, options.bins);
   s.curvature = summarise(curvatures, options.bins);
   summariseWidths(groom, options.bins, s);
+  summariseCurl(groom, options.bins, s);
+  summariseClumps(groom, options.bins, s);
   s.rootAngle = summarise(known(std::move(angles)), options.bins);
   s.hasRootAngles = options.roots;
   s.hasPenetration = options.penetration;
@@ -418,6 +518,7 @@ GroomStatistics computeStrandStatistics(const Groom& groom, int bins)
   s.length = summarise(lengths, bins);
   s.curvature = summarise(curvatures, bins);
   summariseWidths(groom, bins, s);
+  summariseCurl(groom, bins, s);
   s.hasSurface = false;
   s.hasRootAngles = false;
   s.hasPenetration = false;
@@ -512,6 +613,13 @@ std::string statisticsToJson(const GroomStatistics& s)
   j["curvature"] = summary(s.curvature);
   j["root_width"] = s.hasWidths ? summary(s.rootWidth) : Json(nullptr);
   j["tip_width"] = s.hasWidths ? summary(s.tipWidth) : Json(nullptr);
+  j["curled_strands"] = s.curledStrands;
+  j["curl_radius"] = s.curledStrands > 0 ? summary(s.curlRadius) : Json(nullptr);
+  j["curl_pitch"] = s.curledStrands > 0 ? summary(s.curlPitch) : Json(nullptr);
+  j["clumps"] = orNull(s.hasClumps, s.clumps);
+  j["clump_members"] = s.hasClumps ? summary(s.clumpMembers) : Json(nullptr);
+  j["clump_root_radius"] = s.hasClumps ? summary(s.clumpRootRadius) : Json(nullptr);
+  j["clump_tip_radius"] = s.hasClumps ? summary(s.clumpTipRadius) : Json(nullptr);
   j["expected_strands"] = orNull(s.hasSurface, s.expectedStrands);
   j["achieved_over_expected"] = orNull(s.hasSurface && s.expectedStrands > 0,
     s.expectedStrands > 0 ? static_cast<double>(mapStrands) / s.expectedStrands : 0.0);
@@ -582,6 +690,19 @@ std::string statisticsToCsv(const GroomStatistics& s)
   {
     summary("root_width", s.rootWidth);
     summary("tip_width", s.tipWidth);
+  }
+  row("curled_strands", "count", std::to_string(s.curledStrands));
+  if (s.curledStrands > 0)
+  {
+    summary("curl_radius", s.curlRadius);
+    summary("curl_pitch", s.curlPitch);
+  }
+  if (s.hasClumps)
+  {
+    row("clumps", "count", std::to_string(s.clumps));
+    summary("clump_members", s.clumpMembers);
+    summary("clump_root_radius", s.clumpRootRadius);
+    summary("clump_tip_radius", s.clumpTipRadius);
   }
   if (s.hasSurface)
   {

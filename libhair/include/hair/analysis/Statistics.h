@@ -83,6 +83,19 @@ struct GroomStatistics
   LengthSummary rootWidth;
   LengthSummary tipWidth;
   bool hasWidths = false; ///< false: no strand carries a width (written as null)
+  /// Strands whose nodes form a helix (analysis/HelixMeasure: measured, not the curl map's
+  /// request), and their radius and pitch (rise per turn), object units.
+  std::size_t curledStrands = 0;
+  LengthSummary curlRadius;
+  LengthSummary curlPitch;
+  /// Clumps with a member (StrandTile::clumps), members per clump, and per clump of two or more
+  /// the root-mean-square distance of its members' roots and tips from their mean: how wide a
+  /// clump is at the skin and at the tips (equal without clumping, 0 at the tips at strength 1).
+  std::size_t clumps = 0;
+  LengthSummary clumpMembers;
+  LengthSummary clumpRootRadius;
+  LengthSummary clumpTipRadius;
+  bool hasClumps = false; ///< false: the strands carry no clump keys (written as null)
   DensityStatistics density;
   std::size_t memoryBytes = 0;
   double growMilliseconds = 0.0; ///< filled in by the caller that timed the growth
@@ -131,7 +144,8 @@ GroomStatistics computeStrandStatistics(const Groom& groom, int bins = 20);
 /// The statistics as a JSON object (keys: strands, nodes, single_strands, penetrating_nodes,
 /// inside_surface_nodes, inside_volume_nodes,
 /// length {count, min, mean, max, bin_width, histogram}, root_angle_deg {…}, curvature {…},
-/// root_width {…}, tip_width {…}, expected_strands,
+/// root_width {…}, tip_width {…}, curled_strands, curl_radius {…}, curl_pitch {…}, clumps,
+/// clump_members {…}, clump_root_radius {…}, clump_tip_radius {…}, expected_strands,
 /// achieved_over_expected, surface_area, strands_per_area, density {mode, block_texels, blocks,
 /// requested_per_area, achieved_per_area, rmse_relative}, memory_bytes, bytes_per_strand,
 /// grow_ms, surface); null for what was not measured.
