@@ -901,6 +901,24 @@ int main(int argc, char** argv)
       paint(style, castTexels(bunny, style.mapping, 256), bunnyFur, 256);
       save(style, "bunny-fur");
 
+      // The same fur longer and softer, gathered into clumps (issue 15's clump map): strength
+      // 0.85 everywhere, clumps of radius 0.025, the pointed locks of wet or matted fur.
+      hair::Style clumped = style;
+      clumped.name = "Clumped fur on the Stanford bunny";
+      clumped.growth.maxLength = 0.1f;
+      clumped.growth.stiffness = 4.0f;
+      clumped.growth.maxClumpRadius = 0.025f;
+      clumped.clumpMap.image = hair::Image(64, 64, 3, 0.0f);
+      for (int y = 0; y < 64; ++y)
+      {
+        for (int x = 0; x < 64; ++x)
+        {
+          clumped.clumpMap.image.at(x, y, 0) = 217.0f / 255.0f;
+          clumped.clumpMap.image.at(x, y, 1) = 1.0f;
+        }
+      }
+      save(clumped, "clumped-bunny-fur");
+
       // The same fur, uniform, on the bunny's atlas (hair/mapping/Atlas.h): equal texels per
       // unit area, so the paper's per-texel density is even over the ears too. The atlas is
       // made when the style is grown (it is the same every time); its file is not kept here.

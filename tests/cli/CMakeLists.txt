@@ -100,6 +100,19 @@ add_test(NAME cli.grow_head_curly_scalp
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/curly-scalp/style.json
     -DOUT=${TMP}/head_curly_scalp_stats.json -DNODES=61 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowStats.cmake)
 set_tests_properties(cli.grow_head_curly_scalp PROPERTIES LABELS cli)
+# Clumped fur on the Stanford bunny (issue 15's clump map): pointed locks, each gathered to its
+# clump's centre strand, lit; its statistics: hundreds of clumps, tips closer than roots, no node
+# inside the bunny.
+follicle_add_image_test(NAME cli_clumped_bunny_fur
+  COMMAND follicle-cli grow --mesh ${FOLLICLE_MESH_DIR}/bunny00.off
+    --style ${PROJECT_SOURCE_DIR}/data/styles/clumped-bunny-fur/style.json
+    --render @OUTPUT@ --zoom 2.5 --shading kajiya-kay --size 400x400 --quiet
+  THRESHOLD 0.15 LABELS cli)
+add_test(NAME cli.grow_bunny_clumped_fur
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${FOLLICLE_MESH_DIR}/bunny00.off
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/clumped-bunny-fur/style.json
+    -DOUT=${TMP}/bunny_clumped_stats.json -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckClumpStats.cmake)
+set_tests_properties(cli.grow_bunny_clumped_fur PROPERTIES LABELS cli)
 # A beard greying on the growth slider (issue 15's ageing map) at three times: the colour map's
 # browns at 0, half way to the ageing map's salt-and-pepper greys at half its ageing_time, grey
 # at it; the strands themselves do not change.
