@@ -1,6 +1,7 @@
 // Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block, each with
 // surface collision on (the default) and off in the same run; the collision surface's build and
-// memory; a full regrow with the curl map (curl and frizz) against the same groom without it.
+// memory; a full regrow with the curl map (curl and frizz), and with curl, frizz and the clump
+// map together, against the same groom without them.
 // Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
 //      --benchmark_report_aggregates_only=true   (quote the medians; the CPU column is the
 //      whole process's, all threads, which a loaded machine distorts less than the wall time)
@@ -11,6 +12,7 @@
 #include "hair/surface/MeshPreparation.h"
 
 #include <benchmark/benchmark.h>
+#include <glm/geometric.hpp>
 
 #include <cmath>
 #include <map>
@@ -19,13 +21,25 @@
 
 namespace
 {
+double meshArea(const hair::TriangleMesh& mesh)
+{
+  double area = 0.0;
+  for (const auto& f : mesh.faces)
+  {
+    const glm::vec3 a = mesh.positions[f[0]];
+    area += 0.5 * glm::length(glm::cross(mesh.positions[f[1]] - a, mesh.positions[f[2]] - a));
+  }
+  return area;
+}
+
 /// A style that grows about @p strands strands on @p mesh: image-driven density and length,
 /// comb, cantilever bend and collision with the fitted ellipsoid (all of the work a real
 /// groom does).
 hair::Style benchmarkStyle(const hair::TriangleMesh& mesh,
   double strands,
   bool collision = true,
-  bool curl = false)
+  bool curl = false,
+  bool clump = false)
 {
   hair::Style style;
   const int size = 256;
@@ -63,6 +77,20 @@ hair::Style benchmarkStyle(const hair::TriangleMesh& mesh,
         style.curlMap.image.at(x, y, 0) = 0.6f + 0.4f * std::sin(0.03f * static_cast<float>(x));
         style.curlMap.image.at(x, y, 1) = 0.6f + 0.4f * std::cos(0.05f * static_cast<float>(y));
         style.curlMap.image.at(x, y, 2) = 1.0f;
+      }
+    }
+  }
+  if (clump)
+  {
+    // Clumps of a few hundred strands, strength varying over the map.
+    style.growth.maxClumpRadius = 0.018f * static_cast<float>(std::sqrt(meshArea(mesh)));
+    style.clumpMap.image = hair::Image(size, size, 3, 0.0f);
+    for (int y = 0; y < size; ++y)
+    {
+      for (int x = 0; x < size; ++x)
+      {
+        style.clumpMap.image.at(x, y, 0) = 0.5f + 0.4f * std::sin(0.04f * static_cast<float>(x));
+        style.clumpMap.image.at(x, y, 1) = 1.0f;
       }
     }
   }
@@ -110,10 +138,11 @@ void fullRegrow(benchmark::State& state,
   const std::string& meshName,
   double strands,
   bool collision = true,
-  bool curl = false)
+  bool curl = false,
+  bool clump = false)
 {
   const hair::TriangleMesh& m = mesh(meshName);
-  const hair::Style style = benchmarkStyle(m, strands, collision, curl);
+  const hair::Style style = benchmarkStyle(m, strands, collision, curl, clump);
   const hair::HairGrower grower(m, style);
   const int threads = static_cast<int>(state.range(0));
   hair::Groom groom = grower.grow(threads);
@@ -193,6 +222,14 @@ void registerAll()
     // Issue 15: the same groom curled (curl and frizz from the curl map), in the same run.
     benchmark::RegisterBenchmark(("FullRegrow100kCurl/" + name).c_str(),
       [name](benchmark::State& s) { fullRegrow(s, name, 100000, true, true); })
+      ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
+      ->UseRealTime();
+    // And with curl, frizz and clumps together: the issue's floor is ≤ 1.5× FullRegrow100k.
+    benchmark::RegisterBenchmark(("FullRegrow100kCurlClumpFrizz/" + name).c_str(),
+      [name](benchmark::State& s) { fullRegrow(s, name, 100000, true, true, true); })
       ->Arg(1)
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)

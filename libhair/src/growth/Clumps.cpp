@@ -40,48 +40,65 @@ ClumpGrid makeClumpGrid(float cellTexels, int width, int height, bool wrapsU, st
 
 ClumpCell nearestClump(const ClumpGrid& grid, const glm::vec2& texel, int width)
 {
-  const int cx =
-    std::clamp(static_cast<int>(std::floor(texel.x / grid.cellWidth)), 0, grid.cellsX - 1);
-  const int cy =
-    std::clamp(static_cast<int>(std::floor(texel.y / grid.cellHeight)), 0, grid.cellsY - 1);
-  ClumpCell best;
-  float bestDistance = std::numeric_limits<float>::infinity();
-  for (int dy = -1; dy <= 1; ++dy)
+  return ClumpFinder(grid, width).find(texel);
+}
+
+ClumpCell ClumpFinder::find(const glm::vec2& texel)
+{
+  const ClumpGrid& grid = grid_;
+  const int cx = std::clamp(
+    static_cast<int>(std::floor(texel.x / grid.cellWidth)), 0, grid.cellsX - 1);
+  const int cy = std::clamp(
+    static_cast<int>(std::floor(texel.y / grid.cellHeight)), 0, grid.cellsY - 1);
+  if (cx != cellX_ || cy != cellY_)
   {
-    const int y = cy + dy;
-    if (y < 0 || y >= grid.cellsY)
+    cellX_ = cx;
+    cellY_ = cy;
+    count_ = 0;
+    for (int dy = -1; dy <= 1; ++dy)
     {
-      continue;
-    }
-    for (int dx = -1; dx <= 1; ++dx)
-    {
-      int x = cx + dx; // unwrapped: distances are measured across the seam
-      if (!grid.wrapsU && (x < 0 || x >= grid.cellsX))
+      const int y = cy + dy;
+      if (y < 0 || y >= grid.cellsY)
       {
         continue;
       }
-      const int wrapped = ((x % grid.cellsX) + grid.cellsX) % grid.cellsX;
-      const std::uint64_t key = hashKey(grid.key,
-        static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(grid.cellsX) +
-          static_cast<std::uint64_t>(wrapped));
-      KeyedRandom rng(key);
-      const float jx = rng.uniform();
-      const float jy = rng.uniform();
-      const glm::vec2 centre((static_cast<float>(x) + jx) * grid.cellWidth,
-        (static_cast<float>(y) + jy) * grid.cellHeight);
-      const glm::vec2 d = centre - texel;
-      const float distance = d.x * d.x + d.y * d.y;
-      // Ties go to the lower key: the same clump whichever order the cells are visited in.
-      if (distance < bestDistance || (distance == bestDistance && key < best.key))
+      for (int dx = -1; dx <= 1; ++dx)
       {
-        bestDistance = distance;
-        best.key = key;
-        best.centre =
-          glm::vec2(static_cast<float>(wrapped) * grid.cellWidth + jx * grid.cellWidth, centre.y);
+        const int x = cx + dx; // unwrapped: distances are measured across the seam
+        if (!grid.wrapsU && (x < 0 || x >= grid.cellsX))
+        {
+          continue;
+        }
+        const int wrapped = ((x % grid.cellsX) + grid.cellsX) % grid.cellsX;
+        Candidate& c = candidates_[static_cast<std::size_t>(count_++)];
+        c.key = hashKey(grid.key,
+          static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(grid.cellsX) +
+            static_cast<std::uint64_t>(wrapped));
+        KeyedRandom rng(c.key);
+        const float jx = rng.uniform();
+        const float jy = rng.uniform();
+        c.unwrapped = glm::vec2((static_cast<float>(x) + jx) * grid.cellWidth,
+          (static_cast<float>(y) + jy) * grid.cellHeight);
+        c.wrappedX = static_cast<float>(wrapped) * grid.cellWidth + jx * grid.cellWidth;
       }
     }
   }
-  best.centre.x = std::min(best.centre.x, std::nextafter(static_cast<float>(width), 0.0f));
+  ClumpCell best;
+  float bestDistance = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < count_; ++i)
+  {
+    const Candidate& c = candidates_[static_cast<std::size_t>(i)];
+    const glm::vec2 d = c.unwrapped - texel;
+    const float distance = d.x * d.x + d.y * d.y;
+    // Ties go to the lower key: the same clump whichever order the cells are visited in.
+    if (distance < bestDistance || (distance == bestDistance && c.key < best.key))
+    {
+      bestDistance = distance;
+      best.key = c.key;
+      best.centre = glm::vec2(c.wrappedX, c.unwrapped.y);
+    }
+  }
+  best.centre.x = std::min(best.centre.x, std::nextafter(static_cast<float>(width_), 0.0f));
   return best;
 }
 } // namespace hair

@@ -1022,7 +1022,7 @@ void HairGrower::assignClumps() const
   constexpr std::uint32_t kNoCentre = std::numeric_limits<std::uint32_t>::max();
   scratch.clumps.assign(scratch.seeds.size(), ClumpSeed{});
   scratch.clumpKeys.assign(scratch.seeds.size(), 0);
-  ClumpGrid grid;
+  std::optional<ClumpFinder> finder;
   float gridCell = -1.0f;
   std::uint64_t lastKey = 0;
   std::uint32_t lastCentre = kNoCentre;
@@ -1043,11 +1043,11 @@ void HairGrower::assignClumps() const
     const float cell = 2.0f * radius / texelSize_;
     if (cell != gridCell)
     {
-      grid = makeClumpGrid(cell, width_, height_, mapping_.wrapsU(), g.seed);
+      finder.emplace(makeClumpGrid(cell, width_, height_, mapping_.wrapsU(), g.seed), width_);
       gridCell = cell;
     }
     const glm::vec2 texel(uv.x * static_cast<float>(width_), uv.y * static_cast<float>(height_));
-    const ClumpCell member = nearestClump(grid, texel, width_);
+    const ClumpCell member = finder->find(texel);
     std::uint32_t centre = lastCentre;
     if (member.key != lastKey || lastCentre == kNoCentre)
     {

@@ -9,8 +9,10 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace hair
 {
@@ -125,6 +127,12 @@ struct CurlLanes
   alignas(32) float target[kLanes];
   alignas(32) float rare[kLanes];
   alignas(32) float phi[kLanes];
+  // A lower bound of each lane's last node's distance (the probe's, carried by 1-Lipschitz
+  // steps), and that node.
+  alignas(32) float lower[kLanes];
+  alignas(32) float lastX[kLanes];
+  alignas(32) float lastY[kLanes];
+  alignas(32) float lastZ[kLanes];
 };
 
 /// Node k (@p kf) of every lane: the frame carried from the node before by double reflection
@@ -215,7 +223,6 @@ bool probeLanes(const DistanceFieldView& f, float fieldError, CurlLanes& s)
   alignas(32) float clear[kLanes];
   alignas(32) float cross[kLanes];
   alignas(32) float near[kLanes];
-  alignas(32) float lower[kLanes];
   SurfaceProbeLanes probe;
   probe.x = s.curledX;
   probe.y = s.curledY;
@@ -229,7 +236,7 @@ bool probeLanes(const DistanceFieldView& f, float fieldError, CurlLanes& s)
   probe.rare = s.rare;
   probe.cross = cross;
   probe.near = near;
-  probe.lower = lower;
+  probe.lower = s.lower;
   probe.phi = s.phi;
   return probeSurfaceLanes(f, probe);
 }
@@ -246,6 +253,20 @@ struct FastLevel
     for (int a = 0; a < 3; ++a)
     {
       row[a] = v.axes[a] / v.radii[a]; // q_a = axis_a · (p − c) / radius_a
+    }
+  }
+  /// operator() of kLanes points at once (the same arithmetic, lane by lane: it vectorises).
+  void levels(const float* px, const float* py, const float* pz, float* out) const
+  {
+    for (int l = 0; l < kLanes; ++l)
+    {
+      const float dx = px[l] - centre.x;
+      const float dy = py[l] - centre.y;
+      const float dz = pz[l] - centre.z;
+      const float x = row[0].x * dx + row[0].y * dy + row[0].z * dz;
+      const float y = row[1].x * dx + row[1].y * dy + row[1].z * dz;
+      const float z = row[2].x * dx + row[2].y * dy + row[2].z * dz;
+      out[l] = x * x + y * y + z * z;
     }
   }
   float operator()(const glm::vec3& p) const
@@ -313,6 +334,15 @@ void shapeStrands(std::span<const StrandSeed> seeds,
   const auto curlOf = [&](std::size_t i) -> const CurlSeed&
   { return curled ? curls[i] : straight; };
   const auto strengthOf = [&](std::size_t i) { return clumped ? clumps.clumps[i].strength : 0.0f; };
+  // The group's centre lines and shaped nodes in structure of arrays, (n × kLanes) each.
+  thread_local std::vector<float> buffer;
+  buffer.resize(6 * n * kLanes);
+  float* lineX = buffer.data();
+  float* lineY = lineX + n * kLanes;
+  float* lineZ = lineY + n * kLanes;
+  float* shapedX = lineZ + n * kLanes;
+  float* shapedY = shapedX + n * kLanes;
+  float* shapedZ = shapedY + n * kLanes;
   while (next < count)
   {
     // The next kLanes strands that curl; unused lanes repeat the last one and are not stored.
@@ -336,19 +366,26 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       strand[static_cast<std::size_t>(l)] = strand[static_cast<std::size_t>(used - 1)];
     }
 
-    CurlLanes lanes{};
-    // Each lane's clump: node k is drawn towards its centre strand's node k by share k × pull.
-    std::array<const glm::vec3*, kLanes> centre{};
-    std::array<float, kLanes> pull{};
-    const auto centreLine = [&](int l, const glm::vec3* x, std::size_t k) -> glm::vec3
+    // The group's centre lines in structure of arrays, node k of lane l at k × kLanes + l: each
+    // strand's cantilever nodes drawn towards its clump's centre strand by share k × pull.
+    for (int l = 0; l < kLanes; ++l)
     {
-      const auto lane = static_cast<std::size_t>(l);
-      if (centre[lane] == nullptr)
+      const std::size_t i = strand[static_cast<std::size_t>(l)];
+      const glm::vec3* x = nodes + i * n;
+      const float strength = strengthOf(i);
+      const glm::vec3* c = strength > 0.0f ? clumps.centres + clumps.clumps[i].centre * n : nullptr;
+      const float pull = strength / segments;
+      for (std::size_t k = 0; k < n; ++k)
       {
-        return x[k];
+        const glm::vec3 p =
+          c != nullptr ? x[k] + (static_cast<float>(k) * pull) * (c[k] - x[k]) : x[k];
+        lineX[k * kLanes + static_cast<std::size_t>(l)] = p.x;
+        lineY[k * kLanes + static_cast<std::size_t>(l)] = p.y;
+        lineZ[k * kLanes + static_cast<std::size_t>(l)] = p.z;
       }
-      return x[k] + (static_cast<float>(k) * pull[lane]) * (centre[lane][k] - x[k]);
-    };
+    }
+
+    CurlLanes lanes{};
     std::array<KeyedRandom, kLanes> rng{ KeyedRandom(0),
       KeyedRandom(0),
       KeyedRandom(0),
@@ -363,10 +400,6 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       const CurlSeed& curl = curlOf(i);
       const float length = seeds[i].length;
       const glm::vec3* x = nodes + i * n;
-      const auto lane = static_cast<std::size_t>(l);
-      const float strength = strengthOf(i);
-      centre[lane] = strength > 0.0f ? clumps.centres + clumps.clumps[i].centre * n : nullptr;
-      pull[lane] = strength / segments;
       lanes.radius[l] = curl.radius;
       lanes.frizz[l] = curl.frizz * kInverseSqrt2;
       lanes.step[l] = length / segments;
@@ -379,7 +412,10 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       lanes.sinTurn[l] = std::sin(turn);
       lanes.cosTheta[l] = std::cos(phase);
       lanes.sinTheta[l] = std::sin(phase);
-      const glm::vec3 t = unitOr(centreLine(l, x, 1) - x[0], seeds[i].direction);
+      const glm::vec3 first(lineX[kLanes + static_cast<std::size_t>(l)],
+        lineY[kLanes + static_cast<std::size_t>(l)],
+        lineZ[kLanes + static_cast<std::size_t>(l)]);
+      const glm::vec3 t = unitOr(first - x[0], seeds[i].direction);
       const glm::vec3 perpendicular = anyPerpendicular(t);
       lanes.tangentX[l] = t.x;
       lanes.tangentY[l] = t.y;
@@ -392,22 +428,24 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       lanes.previousZ[l] = x[0].z;
       lanes.floor[l] =
         parameters.volume != nullptr ? std::min(1.0f, parameters.volume->level(x[0])) : 0.0f;
+      // The root is on the surface: no lower bound of the first node's distance yet.
+      lanes.lower[l] = 0.0f;
+      lanes.lastX[l] = x[0].x;
+      lanes.lastY[l] = x[0].y;
+      lanes.lastZ[l] = x[0].z;
     }
-
+    const std::size_t bytes = sizeof(float) * kLanes;
     for (std::size_t k = 1; k < n; ++k)
     {
+      const std::size_t ahead = (k + 1 < n ? k + 1 : k) * kLanes;
+      std::memcpy(lanes.centreX, lineX + k * kLanes, bytes);
+      std::memcpy(lanes.centreY, lineY + k * kLanes, bytes);
+      std::memcpy(lanes.centreZ, lineZ + k * kLanes, bytes);
+      std::memcpy(lanes.aheadX, lineX + ahead, bytes);
+      std::memcpy(lanes.aheadY, lineY + ahead, bytes);
+      std::memcpy(lanes.aheadZ, lineZ + ahead, bytes);
       for (int l = 0; l < kLanes; ++l)
       {
-        const std::size_t i = strand[static_cast<std::size_t>(l)];
-        const glm::vec3* x = nodes + i * n;
-        const glm::vec3 here = centreLine(l, x, k);
-        lanes.centreX[l] = here.x;
-        lanes.centreY[l] = here.y;
-        lanes.centreZ[l] = here.z;
-        const glm::vec3 after = k + 1 < n ? centreLine(l, x, k + 1) : here;
-        lanes.aheadX[l] = after.x;
-        lanes.aheadY[l] = after.y;
-        lanes.aheadZ[l] = after.z;
         KeyedRandom& r = rng[static_cast<std::size_t>(l)];
         lanes.a[l] = r.symmetric(); // two statements: the draws have a fixed order
         lanes.b[l] = r.symmetric();
@@ -416,27 +454,59 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       advanceLanes(lanes, kf);
       if (parameters.volume != nullptr)
       {
+        // Every lane's level at once; only a lane near its floor is looked at one by one.
+        alignas(32) float level[kLanes];
+        fast->levels(lanes.curledX, lanes.curledY, lanes.curledZ, level);
         for (int l = 0; l < kLanes; ++l)
         {
-          const glm::vec3 q = keepOutOfVolume(*parameters.volume,
-            *fast,
-            glm::vec3(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]),
-            lanes.floor[l]);
-          lanes.curledX[l] = q.x;
-          lanes.curledY[l] = q.y;
-          lanes.curledZ[l] = q.z;
+          if (level[l] >= lanes.floor[l] + 1e-3f)
+          {
+            continue; // well above the floor, whatever float rounding did
+          }
+          const glm::vec3 q(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]);
+          if (parameters.volume->level(q) < lanes.floor[l])
+          {
+            const glm::vec3 out = parameters.volume->pushOut(q, lanes.floor[l]);
+            lanes.curledX[l] = out.x;
+            lanes.curledY[l] = out.y;
+            lanes.curledZ[l] = out.z;
+          }
         }
       }
       bool anyNear = false;
       if (surface != nullptr)
       {
-        // Every lane at once, with the cantilever's probe; only a node nearer the surface than
-        // its target, or than the field can tell, is settled one by one.
         for (int l = 0; l < kLanes; ++l)
         {
           lanes.target[l] = std::min(surface->offset, kf * lanes.step[l] * surface->rampSlope);
         }
-        anyNear = probeLanes(surface->field, fieldError, lanes);
+        // The distance is 1-Lipschitz: the bound at the node before, less how far the curled
+        // node moved from it (a little more for rounding), settles every lane or the probe runs
+        // (the cantilever's own skip).
+        int away = 1;
+        alignas(32) float moved[kLanes];
+        for (int l = 0; l < kLanes; ++l)
+        {
+          const float dx = lanes.curledX[l] - lanes.lastX[l];
+          const float dy = lanes.curledY[l] - lanes.lastY[l];
+          const float dz = lanes.curledZ[l] - lanes.lastZ[l];
+          moved[l] = std::sqrt(dx * dx + dy * dy + dz * dz) * (1.0f + 1e-5f);
+          const float carried = lanes.lower[l] - moved[l];
+          away &= carried >= std::max(lanes.target[l], fieldError) + fieldError ? 1 : 0;
+        }
+        if (away != 0)
+        {
+          for (int l = 0; l < kLanes; ++l)
+          {
+            lanes.lower[l] -= moved[l];
+          }
+        }
+        else
+        {
+          // Every lane at once, with the cantilever's probe; only a node nearer the surface
+          // than its target, or than the field can tell, is settled one by one.
+          anyNear = probeLanes(surface->field, fieldError, lanes);
+        }
       }
       for (int l = 0; l < used; ++l)
       {
@@ -447,6 +517,7 @@ void shapeStrands(std::span<const StrandSeed> seeds,
         if (anyNear && lanes.rare[l] != 0.0f)
         {
           q = settleOutside(*surface, q, settled, lanes.target[l], lanes.phi[l]);
+          lanes.lower[l] = 0.0f; // moved: the next node is probed
           if (parameters.volume != nullptr)
           {
             // Settled back towards the centre line, it may have sunk below the volume's floor
@@ -467,7 +538,29 @@ void shapeStrands(std::span<const StrandSeed> seeds,
         {
           lanes.floor[l] = 1.0f;
         }
-        nodes[i * n + k] = q;
+        lanes.lastX[l] = q.x;
+        lanes.lastY[l] = q.y;
+        lanes.lastZ[l] = q.z;
+        shapedX[k * kLanes + static_cast<std::size_t>(l)] = q.x;
+        shapedY[k * kLanes + static_cast<std::size_t>(l)] = q.y;
+        shapedZ[k * kLanes + static_cast<std::size_t>(l)] = q.z;
+      }
+      for (int l = used; l < kLanes; ++l)
+      {
+        // A padding lane repeats the last strand: it follows the same nodes and bound.
+        lanes.lower[l] = lanes.lower[used - 1];
+        lanes.lastX[l] = lanes.lastX[used - 1];
+        lanes.lastY[l] = lanes.lastY[used - 1];
+        lanes.lastZ[l] = lanes.lastZ[used - 1];
+      }
+    }
+    for (int l = 0; l < used; ++l)
+    {
+      glm::vec3* x = nodes + strand[static_cast<std::size_t>(l)] * n;
+      for (std::size_t k = 1; k < n; ++k)
+      {
+        const std::size_t at = k * kLanes + static_cast<std::size_t>(l);
+        x[k] = glm::vec3(shapedX[at], shapedY[at], shapedZ[at]);
       }
     }
   }

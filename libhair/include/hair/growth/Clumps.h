@@ -14,6 +14,7 @@
  */
 #include <glm/vec2.hpp>
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -55,4 +56,34 @@ ClumpGrid makeClumpGrid(float cellTexels, int width, int height, bool wrapsU, st
 /// The clump of the point @p texel (texel coordinates, x in [0, width)): the nearest of the
 /// centres of its cell and the eight around it.
 ClumpCell nearestClump(const ClumpGrid& grid, const glm::vec2& texel, int width);
+
+/**
+ * @class ClumpFinder
+ * @brief nearestClump for many points in a row, with the last cell's nine candidate centres
+ * kept: consecutive strands of a tile mostly share a cell. The same answers as nearestClump.
+ */
+class ClumpFinder
+{
+public:
+  ClumpFinder(const ClumpGrid& grid, int width)
+    : grid_(grid)
+    , width_(width)
+  {
+  }
+  ClumpCell find(const glm::vec2& texel);
+
+private:
+  struct Candidate
+  {
+    std::uint64_t key = 0;
+    glm::vec2 unwrapped{ 0.0f }; ///< the centre where distances are measured (across the seam)
+    float wrappedX = 0.0f;
+  };
+  ClumpGrid grid_;
+  int width_ = 0;
+  int cellX_ = -1;
+  int cellY_ = -1;
+  int count_ = 0;
+  std::array<Candidate, 9> candidates_{};
+};
 } // namespace hair
