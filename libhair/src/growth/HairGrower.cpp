@@ -15,8 +15,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
+#include <string>
 #include <unordered_map>
 
 namespace hair
@@ -254,14 +256,19 @@ struct StrandFactory
     float length,
     std::uint32_t texel,
     KeyedRandom& rng,
-    TileScratch& out) const
+    TileScratch& out,
+    const glm::mat3* combRotation = nullptr) const
   {
     const GrowthParameters& g = style.growth;
     uv.x -= static_cast<float>(floorToInt(uv.x));
     // Braces: list-initialisation evaluates left to right, so the draws have a fixed order.
     const glm::vec3 jitter{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
-    glm::vec3 direction =
-      normal + g.directionJitter * jitter + g.combScale * style.comb.sample(uv.x, uv.y);
+    const glm::vec3 comb = style.comb.sample(uv.x, uv.y);
+    // Posed, the follicle's tilt and the comb turn with its face (rotated together: at rest the
+    // sum is formed as it always was, bit for bit).
+    glm::vec3 direction = combRotation == nullptr
+      ? normal + g.directionJitter * jitter + g.combScale * comb
+      : normal + *combRotation * (g.directionJitter * jitter + g.combScale * comb);
     const float dirLength = glm::length(direction);
     direction = dirLength > 1e-6f ? direction / dirLength : normal;
     direction = limitRootAngle(direction, tangentNormal, minRootSine, minRootCosine);
@@ -335,9 +342,108 @@ HairGrower::HairGrower(const TriangleMesh& mesh,
   {
     mesh_.normals = computeVertexNormals(mesh_);
   }
+  restPositions_ = mesh_.positions;
+  sourceFaces_ = mesh_.faces;
+  const std::vector<std::array<std::uint32_t, 3>>& sourceFaces = sourceFaces_;
   useAtlas(std::move(atlas));
+  // Each growth-mesh vertex's source vertex: itself, or, on an atlas's split vertices, the one
+  // its faces' corners came from (the atlas keeps the faces and their order).
+  sourceVertex_.assign(mesh_.positions.size(), std::numeric_limits<std::uint32_t>::max());
+  if (mesh_.faces.size() == sourceFaces.size())
+  {
+    for (std::size_t f = 0; f < sourceFaces.size(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sourceVertex_[mesh_.faces[f][c]] = sourceFaces[f][c];
+      }
+    }
+  }
   mapping_ = resolveMapping(style.mapping, mesh_);
   prepareMesh();
+  restNormals_ = mesh_.normals;
+  resolveVolume();
+  resolveCollision(std::move(collision));
+}
+
+void HairGrower::setPose(std::span<const glm::vec3> positions,
+  std::shared_ptr<const CollisionSurface> collision)
+{
+  if (parametric_ != nullptr)
+  {
+    throw Error("a parametric surface cannot be posed: pose its tessellation as a mesh");
+  }
+  if (positions.size() != restPositions_.size())
+  {
+    throw Error("the pose has " + std::to_string(positions.size()) + " vertices, the surface " +
+      std::to_string(restPositions_.size()) + ": not the same topology");
+  }
+  for (std::size_t v = 0; v < positions.size(); ++v)
+  {
+    const glm::vec3& p = positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    {
+      throw Error("vertex " + std::to_string(v) + " of the pose is not finite");
+    }
+  }
+  const bool rest = std::equal(positions.begin(),
+    positions.end(),
+    restPositions_.begin(),
+    [](const glm::vec3& a, const glm::vec3& b)
+    { return std::memcmp(&a, &b, sizeof(glm::vec3)) == 0; });
+  for (std::size_t v = 0; v < mesh_.positions.size(); ++v)
+  {
+    if (sourceVertex_[v] >= positions.size())
+    {
+      throw Error("the growth mesh's vertex " + std::to_string(v) + " has no source vertex");
+    }
+    mesh_.positions[v] = positions[sourceVertex_[v]];
+  }
+  if (rest)
+  {
+    mesh_.normals = restNormals_;
+  }
+  else
+  {
+    // On the source's topology, so that an atlas's split vertices share their normal.
+    TriangleMesh source;
+    source.positions.assign(positions.begin(), positions.end());
+    source.faces = sourceFaces_;
+    const std::vector<glm::vec3> normals = computeVertexNormals(source);
+    for (std::size_t v = 0; v < mesh_.positions.size(); ++v)
+    {
+      mesh_.normals[v] = normals[sourceVertex_[v]];
+    }
+  }
+  const std::vector<FaceGeometry> geometry = computeFaceGeometry(mesh_);
+  // A face's frame: its first edge, its normal, and their cross product.
+  const auto frame = [](const glm::vec3& a, const glm::vec3& b, const glm::vec3& n)
+  {
+    glm::vec3 t = b - a;
+    t -= glm::dot(t, n) * n;
+    const float length = glm::length(t);
+    t = length > 0.0f ? t / length : glm::vec3(1.0f, 0.0f, 0.0f);
+    return glm::mat3(t, glm::cross(n, t), n);
+  };
+  for (TileMesh& tile : tiles_)
+  {
+    for (FaceRecord& r : tile.faces)
+    {
+      const auto& face = mesh_.faces[r.id];
+      std::array<glm::vec3, 3> restCorner{};
+      for (int c = 0; c < 3; ++c)
+      {
+        restCorner[static_cast<std::size_t>(c)] = restPositions_[sourceVertex_[face[c]]];
+        r.position[static_cast<std::size_t>(c)] = mesh_.positions[face[c]];
+        r.normal[static_cast<std::size_t>(c)] = mesh_.normals[face[c]];
+      }
+      r.faceNormal = rest ? restFaceNormals_[r.id] : geometry[r.id].normal;
+      r.combRotation = rest ? glm::mat3(1.0f)
+                            : frame(r.position[0], r.position[1], r.faceNormal) *
+          glm::transpose(frame(restCorner[0], restCorner[1], restFaceNormals_[r.id]));
+    }
+  }
+  posed_ = !rest;
   resolveVolume();
   resolveCollision(std::move(collision));
 }
@@ -411,6 +517,7 @@ void HairGrower::prepareMesh()
   const std::vector<FaceTexCoords> tex = computeFaceTexCoords(mesh_, mapping_);
   const std::vector<FaceGeometry> geometry = computeFaceGeometry(mesh_);
   std::vector<FaceRecord> faces(mesh_.faces.size());
+  restFaceNormals_.assign(mesh_.faces.size(), glm::vec3(0.0f));
   std::vector<std::vector<std::uint32_t>> tileFaces(static_cast<std::size_t>(tilesX_) * tilesY_);
   const glm::vec2 scale(static_cast<float>(width_), static_cast<float>(height_));
   std::vector<int> lastFaceInTile(tileFaces.size(), -1);
@@ -427,6 +534,7 @@ void HairGrower::prepareMesh()
       r.normal[c] = mesh_.normals[mesh_.faces[f][c]];
     }
     r.faceNormal = geometry[f].normal;
+    restFaceNormals_[f] = geometry[f].normal;
     const glm::vec2 e1 = r.uv[1] - r.uv[0];
     const glm::vec2 e2 = r.uv[2] - r.uv[0];
     const float twiceArea = e1.x * e2.y - e2.x * e1.y;
@@ -905,7 +1013,15 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
       normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
       // The strand's own draws continue the pore's stream after its two position draws.
       KeyedRandom rng(candidates[k].key, 2);
-      factory.make(root, normal, r.faceNormal, q * inverseSize, length, texel, rng, scratch);
+      factory.make(root,
+        normal,
+        r.faceNormal,
+        q * inverseSize,
+        length,
+        texel,
+        rng,
+        scratch,
+        posed_ ? &r.combRotation : nullptr);
     }
   }
 }
@@ -958,6 +1074,7 @@ std::optional<StrandSeed> HairGrower::clumpCentre(const glm::vec2& texel) const
   glm::vec3 root(0.0f);
   glm::vec3 normal(0.0f);
   glm::vec3 tangentNormal(0.0f);
+  glm::mat3 combRotation(1.0f);
   bool found = false;
   if (isAnalytic())
   {
@@ -995,6 +1112,7 @@ std::optional<StrandSeed> HairGrower::clumpCentre(const glm::vec2& texel) const
       const float normalLength = glm::length(normal);
       normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
       tangentNormal = r.faceNormal;
+      combRotation = posed_ ? r.combRotation : glm::mat3(1.0f);
       found = true;
       break;
     }
@@ -1005,7 +1123,12 @@ std::optional<StrandSeed> HairGrower::clumpCentre(const glm::vec2& texel) const
   }
   // The pore's rules without its random draws: normal + comb, limited above the skin.
   const GrowthParameters& g = style_->growth;
-  glm::vec3 direction = normal + g.combScale * style_->comb.sample(uv.x, uv.y);
+  glm::vec3 comb = style_->comb.sample(uv.x, uv.y);
+  if (posed_)
+  {
+    comb = combRotation * comb;
+  }
+  glm::vec3 direction = normal + g.combScale * comb;
   const float dirLength = glm::length(direction);
   direction = dirLength > 1e-6f ? direction / dirLength : normal;
   direction = limitRootAngle(direction, tangentNormal, factory.minRootSine, factory.minRootCosine);

@@ -21,6 +21,7 @@
 #include "hair/surface/ParametricSurface.h"
 #include "hair/surface/TriangleMesh.h"
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -29,6 +30,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace hair
@@ -107,6 +109,24 @@ public:
    */
   std::vector<glm::vec3> rootNormals(std::size_t tile) const;
 
+  /**
+   * Grows from now on on a pose of the surface (issue 20: hair on a moving face): @p positions,
+   * one per vertex of the mesh the grower was made with, in its order (the same topology). Texture
+   * space stays the rest pose's: every pore keeps its face and barycentric coordinates, so a root
+   * rides its face exactly; per-area densities, the mean texel size (clumps) and the mapping are
+   * the rest pose's, so each strand keeps its id, length and random draws. What changes is what
+   * the pose changes: the root's position and normal, the comb (turned with its face: a comb stays
+   * relative to the skin), the bounding volume (a fitted one is fitted again), and collision, with
+   * @p collision (CollisionSurface::fromMesh of the pose's displayMesh(); null: built here when
+   * the style collides). Gravity stays in world space. The rest positions give back the rest
+   * grower bit for bit. Single strands stay at their points. Throws hair::Error for another vertex
+   * count, a non-finite position, or a parametric surface (pose its tessellation as a mesh).
+   */
+  void setPose(std::span<const glm::vec3> positions,
+    std::shared_ptr<const CollisionSurface> collision = nullptr);
+  /// Whether the grower grows on a pose other than the rest pose.
+  bool posed() const { return posed_; }
+
   /// What strands collide with (null when the style turns surface collision off).
   const std::shared_ptr<const CollisionSurface>& collisionSurface() const { return collision_; }
   /// The clearance surface collision keeps (the style's, or the surface's default); 0 when off.
@@ -137,6 +157,8 @@ private:
     float areaRatio = 0.0f;               ///< object-space area per unit texel area
     int x0 = 0, x1 = -1, y0 = 0, y1 = -1; ///< texel bounding box, inclusive (x unwrapped)
     std::uint32_t id = 0;                 ///< the face's index in the mesh
+    /// Posed: the rotation from the face's rest frame to its pose's (turns the comb).
+    glm::mat3 combRotation{ 1.0f };
   };
   void prepareMesh();
   void resolveVolume();
@@ -173,6 +195,14 @@ private:
   int height_ = 0;
   int tilesX_ = 0;
   int tilesY_ = 0;
+  // The rest pose (setPose): the source mesh's positions, the growth mesh's normals and face
+  // normals, and each growth-mesh vertex's source vertex (the atlas splits vertices).
+  std::vector<glm::vec3> restPositions_;
+  std::vector<glm::vec3> restNormals_;
+  std::vector<glm::vec3> restFaceNormals_;
+  std::vector<std::uint32_t> sourceVertex_;
+  std::vector<std::array<std::uint32_t, 3>> sourceFaces_;
+  bool posed_ = false;
   /// The surface's mean texel size (object units per texel side): what the clump map's sizes are
   /// measured in.
   float texelSize_ = 1.0f;
