@@ -46,10 +46,10 @@ ClumpCell nearestClump(const ClumpGrid& grid, const glm::vec2& texel, int width)
 ClumpCell ClumpFinder::find(const glm::vec2& texel)
 {
   const ClumpGrid& grid = grid_;
-  const int cx = std::clamp(
-    static_cast<int>(std::floor(texel.x / grid.cellWidth)), 0, grid.cellsX - 1);
-  const int cy = std::clamp(
-    static_cast<int>(std::floor(texel.y / grid.cellHeight)), 0, grid.cellsY - 1);
+  const int cx =
+    std::clamp(static_cast<int>(std::floor(texel.x / grid.cellWidth)), 0, grid.cellsX - 1);
+  const int cy =
+    std::clamp(static_cast<int>(std::floor(texel.y / grid.cellHeight)), 0, grid.cellsY - 1);
   if (cx != cellX_ || cy != cellY_)
   {
     cellX_ = cx;
