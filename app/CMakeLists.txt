@@ -4,6 +4,7 @@ add_executable(follicle-cli
   cli/CommandLine.cpp
   cli/SurfaceSource.cpp
   cli/GrowCommand.cpp
+  cli/FrameSequence.cpp
   cli/RenderArguments.cpp
   cli/RenderCommand.cpp
   cli/IsoCommand.cpp

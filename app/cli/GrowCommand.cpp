@@ -1,6 +1,7 @@
 #include "GrowCommand.h"
 
 #include "CommandLine.h"
+#include "FrameSequence.h"
 #include "RenderArguments.h"
 #include "SurfaceSource.h"
 
@@ -12,6 +13,8 @@
 #include "hair/style/Style.h"
 
 #include "GroomRendering.h"
+#include "FileExtension.h"
+#include "MeshFiles.h"
 #include "StrandFiles.h"
 
 #include <CLI/CLI.hpp>
@@ -21,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -34,6 +38,93 @@ double millisecondsSince(std::chrono::steady_clock::time_point start)
     .count();
 }
 
+/// `grow --frames`: each frame's pose grown from the same pores, its files numbered.
+int growFrames(const GrowArguments& a,
+  const hair::Style& style,
+  const SurfaceSource& surface,
+  hair::HairGrower& grower,
+  const std::function<void(const std::string&)>& progress)
+{
+  if (!a.surface.mesh)
+  {
+    throw UsageError{ "--frames needs --mesh REST: the rest pose the frames share topology with" };
+  }
+  const std::vector<std::filesystem::path> frames = listFrames(*a.frames);
+  // One frame may write names without a number; several need one. Checked before the first
+  // frame grows.
+  const auto name = [&frames](const std::string& pattern, int frame, const std::string& option)
+  {
+    return frames.size() == 1 && pattern.find('%') == std::string::npos
+      ? pattern
+      : numberedPath(pattern, frame, option);
+  };
+  for (const auto& [option, value] : { std::pair{ "--out", a.out },
+         std::pair{ "--stats", a.stats },
+         std::pair{ "--render", a.render } })
+  {
+    if (value)
+    {
+      (void)name(*value, 0, option);
+    }
+  }
+  const FrameBinding binding(follicle::readMeshFile(*a.surface.mesh), surface.mesh());
+  std::vector<std::string> written;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+  {
+    const auto frameStart = std::chrono::steady_clock::now();
+    const int number = static_cast<int>(i);
+    grower.setPose(binding.pose(follicle::readMeshFile(frames[i].string())));
+    const double poseMs = millisecondsSince(frameStart);
+    const auto growStart = std::chrono::steady_clock::now();
+    const hair::Groom groom = grower.grow(a.threads);
+    const double growMs = millisecondsSince(growStart);
+    std::ostringstream line;
+    line << "frame " << i + 1 << "/" << frames.size() << " (" << frames[i].filename().string()
+         << "): pose and collision surface in " << static_cast<int>(poseMs) << " ms, grew "
+         << groom.strandCount() << " strands in " << growMs << " ms";
+    progress(line.str());
+    if (a.stats)
+    {
+      hair::GroomStatistics statistics = hair::computeStatistics(groom, grower);
+      statistics.growMilliseconds = growMs;
+      hair::writeFileAtomically(
+        name(*a.stats, number, "--stats"), hair::statisticsToJson(statistics));
+    }
+    if (a.out)
+    {
+      const std::string out = name(*a.out, number, "--out");
+      hair::StrandWriteOptions options = resolveExportOptions(
+        a.exportArguments, style.exports, hair::pointsDiagonal(grower.displayMesh().positions));
+      options.curveSamples = a.renderArguments.curveSamples;
+      writeStrandFile(groom, out, options);
+      written.push_back(std::filesystem::path(out).filename().string());
+    }
+    if (a.render)
+    {
+      const std::string render = name(*a.render, number, "--render");
+      renderGroom(grower, groom, a.renderArguments, a.threads, render, progress);
+    }
+  }
+  if (a.out && lowerExtension(*a.out) == ".vtp" && a.out->find('%') != std::string::npos)
+  {
+    // ParaView plays the frames from one index beside them: strands_%04d.vtp → strands.pvd.
+    std::string stem = *a.out;
+    const std::size_t percent = stem.find('%');
+    const std::size_t d = stem.find('d', percent);
+    stem.erase(percent, d - percent + 1);
+    std::filesystem::path index(stem);
+    std::string base = index.stem().string();
+    while (!base.empty() && (base.back() == '_' || base.back() == '-' || base.back() == '.'))
+    {
+      base.pop_back();
+    }
+    index.replace_filename((base.empty() ? std::string("strands") : base) + ".pvd");
+    writeCollection(index.string(), written);
+    progress("wrote " + std::to_string(frames.size()) + " frames of strands, indexed by " +
+      index.string());
+  }
+  return 0;
+}
 } // namespace
 
 int runGrow(const GrowArguments& a)
@@ -87,7 +178,7 @@ int runGrow(const GrowArguments& a)
 
   const auto loadStart = std::chrono::steady_clock::now();
   const SurfaceSource surface = SurfaceSource::open(a.surface, quiet, &style);
-  const hair::HairGrower grower = surface.makeGrower(style);
+  hair::HairGrower grower = surface.makeGrower(style);
   progress("prepared " + surface.description() + " in " +
     std::to_string(static_cast<int>(millisecondsSince(loadStart))) + " ms");
   if (grower.atlasComputed())
@@ -112,6 +203,11 @@ int runGrow(const GrowArguments& a)
   if (budget.capped)
   {
     std::cerr << "follicle-cli: warning: " << budget.warning << '\n';
+  }
+
+  if (a.frames)
+  {
+    return growFrames(a, style, surface, grower, progress);
   }
 
   const auto growStart = std::chrono::steady_clock::now();
@@ -186,6 +282,11 @@ Command addGrowCommand(CLI::App& cli)
   app->footer("usage: follicle-cli grow (--mesh FILE | --surface NAME | --volume FILE --iso VALUE) "
               "--style STYLE.json [OPTIONS]");
   addGrowInputOptions(*app, *a);
+  app->add_option("--frames",
+    a->frames,
+    "an animation of --mesh: frame files of its topology (a glob, \"frames/head_*.obj\", sorted "
+    "by name), each grown from the same pores; --out, --stats, --render then name numbered files "
+    "(strands_%04d.vtp; .vtp frames get a .pvd index)");
   app->add_option("--out",
     a->out,
     "write the strands: .vtp (VTK polylines, every array), .hair (cyHair), .obj (polylines) or "

@@ -28,6 +28,9 @@ struct GrowArguments
   int maxStrands = static_cast<int>(hair::kMaxStrandsPerStyle);
   double maxMemoryGiB =
     static_cast<double>(hair::kDefaultGrowthMemoryLimit) / (1024.0 * 1024.0 * 1024.0);
+  /// An animation of the mesh (issue 20): frame files of its topology, grown one by one; --out,
+  /// --stats and --render then name numbered files (%04d).
+  std::optional<std::string> frames;
   std::optional<std::string> out;
   ExportArguments exportArguments; ///< how --out writes
   std::optional<std::string> stats;

@@ -90,6 +90,8 @@ public:
   /// A grower for @p style on this surface; both must outlive it.
   hair::HairGrower makeGrower(const hair::Style& style) const;
   std::string description() const { return description_; }
+  /// The prepared mesh (the tessellation of a parametric surface).
+  const hair::TriangleMesh& mesh() const { return mesh_; }
   /// The parametric surface, or null for a mesh or an isosurface.
   const hair::ParametricSurface* parametric() const { return parametric_.get(); }
   /**

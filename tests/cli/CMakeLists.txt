@@ -113,6 +113,38 @@ add_test(NAME cli.grow_bunny_clumped_fur
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/clumped-bunny-fur/style.json
     -DOUT=${TMP}/bunny_clumped_stats.json -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckClumpStats.cmake)
 set_tests_properties(cli.grow_bunny_clumped_fur PROPERTIES LABELS cli)
+# The talking head (issue 20): frames of head.off made at test time by
+# follicle-make-talking-head (the jaw opens and shuts, the head turns), grown from the same pores.
+set(TALKING_HEAD ${TMP}/talking_head)
+add_test(NAME cli.make_talking_head
+  COMMAND follicle-make-talking-head ${HEAD} ${TALKING_HEAD} 6)
+set_tests_properties(cli.make_talking_head PROPERTIES LABELS cli FIXTURES_SETUP talking_head)
+add_test(NAME cli.grow_talking_head_frames
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/full-beard/style.json -DFRAMES=${TALKING_HEAD}
+    -DOUT=${TMP}/talking_head_out -DCOUNT=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGrowFrames.cmake)
+set_tests_properties(cli.grow_talking_head_frames PROPERTIES LABELS cli
+  FIXTURES_REQUIRED talking_head)
+# A frame of another topology is refused, naming it; so is a pattern that matches nothing.
+expect_exit(grow_frame_of_another_topology 1 "bunny00.off.*not the same topology"
+  grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --frames ${FOLLICLE_MESH_DIR}/bunny00.off
+  --out ${TMP}/never_%d.hair --quiet)
+expect_exit(grow_frames_none_match 1 "no_such_frame_[*][.]off: no frame file matches"
+  grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --frames "${TMP}/no_such_frame_*.off" --quiet)
+expect_exit(grow_frames_out_without_number 2 "--out .*needs a frame number"
+  grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --frames "${FOLLICLE_MESH_DIR}/*.off"
+  --out ${TMP}/never.hair --quiet)
+# Three frames of the talking head with its full beard: the rest pose, then the jaw open by 10.5°
+# with the head turned 22° one way, and the other way (frames 1 and 4 of 6).
+foreach(frame 0000 0001 0004)
+  follicle_add_image_test(NAME cli_talking_head_frame_${frame}
+    COMMAND follicle-cli grow --mesh ${HEAD}
+      --style ${PROJECT_SOURCE_DIR}/data/styles/full-beard/style.json
+      --frames ${TALKING_HEAD}/frame_${frame}.off --render @OUTPUT@ --view front --size 300x300
+      --quiet
+    THRESHOLD 0.15 LABELS cli)
+  set_tests_properties(cli_talking_head_frame_${frame} PROPERTIES FIXTURES_REQUIRED talking_head)
+endforeach()
 # A beard greying on the growth slider (issue 15's ageing map) at three times: the colour map's
 # browns at 0, half way to the ageing map's salt-and-pepper greys at half its ageing_time, grey
 # at it; the strands themselves do not change.

@@ -1,0 +1,211 @@
+#include "FrameSequence.h"
+
+#include "CommandLine.h"
+
+#include "hair/core/Error.h"
+#include "hair/io/AtomicFile.h"
+
+#include <algorithm>
+#include <cstring>
+#include <regex>
+#include <sstream>
+#include <unordered_map>
+
+namespace follicle::cli
+{
+namespace
+{
+/// Whether @p name matches the glob @p pattern (`*` any run, `?` one character).
+bool globMatch(const std::string& pattern, const std::string& name)
+{
+  std::size_t p = 0;
+  std::size_t n = 0;
+  std::size_t star = std::string::npos;
+  std::size_t mark = 0;
+  while (n < name.size())
+  {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == name[n]))
+    {
+      ++p;
+      ++n;
+    }
+    else if (p < pattern.size() && pattern[p] == '*')
+    {
+      star = p++;
+      mark = n;
+    }
+    else if (star != std::string::npos)
+    {
+      p = star + 1;
+      n = ++mark;
+    }
+    else
+    {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*')
+  {
+    ++p;
+  }
+  return p == pattern.size();
+}
+
+/// A position's bits, for exact matching.
+struct PositionKey
+{
+  std::uint32_t x;
+  std::uint32_t y;
+  std::uint32_t z;
+  bool operator==(const PositionKey&) const = default;
+};
+
+struct PositionHash
+{
+  std::size_t operator()(const PositionKey& k) const
+  {
+    return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
+      (static_cast<std::size_t>(k.z) * 83492791u);
+  }
+};
+
+PositionKey keyOf(const glm::vec3& p)
+{
+  PositionKey k{};
+  std::memcpy(&k.x, &p.x, 4);
+  std::memcpy(&k.y, &p.y, 4);
+  std::memcpy(&k.z, &p.z, 4);
+  return k;
+}
+} // namespace
+
+std::vector<std::filesystem::path> listFrames(const std::string& pattern)
+{
+  const std::filesystem::path path(pattern);
+  std::filesystem::path folder = path.parent_path();
+  if (folder.empty())
+  {
+    folder = ".";
+  }
+  const std::string name = path.filename().string();
+  std::vector<std::filesystem::path> frames;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error))
+  {
+    if (entry.is_regular_file() && globMatch(name, entry.path().filename().string()))
+    {
+      frames.push_back(entry.path());
+    }
+  }
+  if (error)
+  {
+    throw hair::Error(pattern + ": cannot list " + folder.string() + ": " + error.message());
+  }
+  if (frames.empty())
+  {
+    throw hair::Error(pattern + ": no frame file matches");
+  }
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+std::string numberedPath(const std::string& pattern, int frame, const std::string& option)
+{
+  static const std::regex number("%(0?[0-9]*)d");
+  std::smatch match;
+  if (!std::regex_search(pattern, match, number))
+  {
+    throw UsageError{ option + " " + pattern +
+      ": needs a frame number with --frames, such as strands_%04d.vtp" };
+  }
+  const std::string rest = match.suffix().str();
+  if (match.prefix().str().find('%') != std::string::npos ||
+    rest.find('%') != std::string::npos)
+  {
+    throw UsageError{ option + " " + pattern + ": one frame number (%d or %04d) and no other %" };
+  }
+  const std::string width = match[1].str();
+  std::string digits = std::to_string(frame);
+  const std::size_t minimum = width.empty() ? 0 : static_cast<std::size_t>(std::stoi(width));
+  if (digits.size() < minimum)
+  {
+    digits.insert(0, minimum - digits.size(), width.front() == '0' ? '0' : ' ');
+  }
+  return match.prefix().str() + digits + rest;
+}
+
+FrameBinding::FrameBinding(const hair::PolygonSoup& rest, const hair::TriangleMesh& prepared)
+  : vertices_(rest.positions.size())
+  , polygons_(rest.polygons)
+  , restName_(rest.source)
+{
+  std::unordered_map<PositionKey, std::uint32_t, PositionHash> index;
+  index.reserve(rest.positions.size());
+  for (std::size_t v = 0; v < rest.positions.size(); ++v)
+  {
+    index.try_emplace(keyOf(rest.positions[v]), static_cast<std::uint32_t>(v));
+  }
+  source_.reserve(prepared.positions.size());
+  for (std::size_t v = 0; v < prepared.positions.size(); ++v)
+  {
+    const auto it = index.find(keyOf(prepared.positions[v]));
+    if (it == index.end())
+    {
+      throw hair::Error(rest.source + ": its prepared vertex " + std::to_string(v) +
+        " is none of the file's (remeshed?): frames cannot be bound to it");
+    }
+    source_.push_back(it->second);
+  }
+}
+
+std::vector<glm::vec3> FrameBinding::pose(const hair::PolygonSoup& frame) const
+{
+  if (frame.positions.size() != vertices_ || frame.polygons.size() != polygons_.size())
+  {
+    std::ostringstream message;
+    message << frame.source << ": " << frame.positions.size() << " vertices and "
+            << frame.polygons.size() << " faces, but the rest mesh " << restName_ << " has "
+            << vertices_ << " and " << polygons_.size() << ": not the same topology";
+    throw hair::Error(message.str());
+  }
+  if (frame.polygons != polygons_)
+  {
+    throw hair::Error(frame.source + ": its faces are not the rest mesh's (" + restName_ +
+      "): not the same topology");
+  }
+  std::vector<glm::vec3> pose;
+  pose.reserve(source_.size());
+  for (const std::uint32_t v : source_)
+  {
+    pose.push_back(frame.positions[v]);
+  }
+  return pose;
+}
+
+void writeCollection(const std::string& path, const std::vector<std::string>& files)
+{
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    std::string file;
+    for (const char c : files[i])
+    {
+      switch (c)
+      {
+        case '&': file += "&amp;"; break;
+        case '<': file += "&lt;"; break;
+        case '>': file += "&gt;"; break;
+        case '"': file += "&quot;"; break;
+        default: file += c;
+      }
+    }
+    xml << "    <DataSet timestep=\"" << i << "\" group=\"\" part=\"0\" file=\"" << file
+        << "\"/>\n";
+  }
+  xml << "  </Collection>\n</VTKFile>\n";
+  hair::writeFileAtomically(path, xml.str());
+}
+} // namespace follicle::cli

@@ -1,0 +1,56 @@
+#pragma once
+/**
+ * @file FrameSequence.h
+ * @brief `grow --frames PATTERN` (issue 20): the frames of an animated surface, bound to the
+ * prepared rest mesh, and the numbered files each frame writes.
+ */
+#include "hair/surface/PolygonSoup.h"
+#include "hair/surface/TriangleMesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace follicle::cli
+{
+/// The files @p pattern names, sorted by name: `*` and `?` in its last component match any run
+/// of characters or one character. Throws hair::Error naming the pattern when none matches.
+std::vector<std::filesystem::path> listFrames(const std::string& pattern);
+
+/**
+ * @p pattern with its one printf number (`%d`, `%4d`, `%04d`) replaced by @p frame. Throws a
+ * UsageError naming @p option when it has none, or anything else after a `%`.
+ */
+std::string numberedPath(const std::string& pattern, int frame, const std::string& option);
+
+/**
+ * @class FrameBinding
+ * @brief Each vertex of the prepared rest mesh as the vertex of the rest mesh file it came from
+ * (by its position, bit for bit: preparation copies positions and adds none), so that a frame
+ * file of the file's topology gives the pose of the prepared mesh.
+ */
+class FrameBinding
+{
+public:
+  /// Throws hair::Error naming @p rest's file when a prepared vertex has no source (remeshed).
+  FrameBinding(const hair::PolygonSoup& rest, const hair::TriangleMesh& prepared);
+  /**
+   * The pose of the prepared mesh in @p frame. Throws hair::Error naming the frame's file when
+   * its vertex or face count, or its faces, are not the rest file's.
+   */
+  std::vector<glm::vec3> pose(const hair::PolygonSoup& frame) const;
+
+private:
+  std::size_t vertices_ = 0;
+  std::vector<std::vector<std::uint32_t>> polygons_;
+  std::vector<std::uint32_t> source_; ///< per prepared vertex
+  std::string restName_;
+};
+
+/// A ParaView collection (.pvd) of @p files (paths relative to the .pvd's folder), one time step
+/// each (0, 1, 2, …), written atomically to @p path.
+void writeCollection(const std::string& path, const std::vector<std::string>& files);
+} // namespace follicle::cli
