@@ -64,8 +64,8 @@ struct PositionHash
 {
   std::size_t operator()(const PositionKey& k) const
   {
-    return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
-      (static_cast<std::size_t>(k.z) * 83492791u);
+    return (static_cast<std::size_t>(k.x) * 73856093u) ^
+      (static_cast<std::size_t>(k.y) * 19349663u) ^ (static_cast<std::size_t>(k.z) * 83492791u);
   }
 };
 
@@ -119,8 +119,7 @@ std::string numberedPath(const std::string& pattern, int frame, const std::strin
       ": needs a frame number with --frames, such as strands_%04d.vtp" };
   }
   const std::string rest = match.suffix().str();
-  if (match.prefix().str().find('%') != std::string::npos ||
-    rest.find('%') != std::string::npos)
+  if (match.prefix().str().find('%') != std::string::npos || rest.find('%') != std::string::npos)
   {
     throw UsageError{ option + " " + pattern + ": one frame number (%d or %04d) and no other %" };
   }
@@ -195,11 +194,20 @@ void writeCollection(const std::string& path, const std::vector<std::string>& fi
     {
       switch (c)
       {
-        case '&': file += "&amp;"; break;
-        case '<': file += "&lt;"; break;
-        case '>': file += "&gt;"; break;
-        case '"': file += "&quot;"; break;
-        default: file += c;
+        case '&':
+          file += "&amp;";
+          break;
+        case '<':
+          file += "&lt;";
+          break;
+        case '>':
+          file += "&gt;";
+          break;
+        case '"':
+          file += "&quot;";
+          break;
+        default:
+          file += c;
       }
     }
     xml << "    <DataSet timestep=\"" << i << "\" group=\"\" part=\"0\" file=\"" << file

@@ -12,8 +12,8 @@
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
-#include "GroomRendering.h"
 #include "FileExtension.h"
+#include "GroomRendering.h"
 #include "MeshFiles.h"
 #include "StrandFiles.h"
 
