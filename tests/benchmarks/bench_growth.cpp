@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -156,6 +157,37 @@ void fullRegrow(benchmark::State& state,
     static_cast<double>(groom.strandCount()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+/**
+ * Issue 20: a new pose each iteration (the head turned to and fro about its neck, every vertex
+ * moved), then a full regrow on it: with @p collisionSurface, setPose's own collision surface of
+ * the pose (the frame's distance field, built each frame), else the grow alone (collision off).
+ */
+void poseRegrow(benchmark::State& state, const std::string& meshName, bool collision)
+{
+  const hair::TriangleMesh& m = mesh(meshName);
+  const hair::Style style = benchmarkStyle(m, 100000, collision);
+  hair::HairGrower grower(m, style);
+  const int threads = static_cast<int>(state.range(0));
+  hair::Groom groom = grower.grow(threads);
+  std::vector<glm::vec3> pose(m.positions.size());
+  int frame = 0;
+  for (auto _ : state)
+  {
+    const float angle = 0.2f * std::sin(0.7f * static_cast<float>(++frame));
+    const float c = std::cos(angle);
+    const float s = std::sin(angle);
+    for (std::size_t v = 0; v < pose.size(); ++v)
+    {
+      const glm::vec3& p = m.positions[v];
+      pose[v] = glm::vec3(c * p.x + s * p.z, p.y, -s * p.x + c * p.z);
+    }
+    grower.setPose(pose);
+    grower.regrowAll(groom, threads);
+    benchmark::DoNotOptimize(groom);
+  }
+  state.counters["strands"] = static_cast<double>(groom.strandCount());
+}
+
 /// The collision surface of a prepared mesh: its distance field and face grid, from scratch.
 void buildCollisionSurface(benchmark::State& state, const std::string& meshName)
 {
@@ -231,6 +263,20 @@ void registerAll()
     benchmark::RegisterBenchmark(("FullRegrow100kCurlClumpFrizz/" + name).c_str(),
       [name](benchmark::State& s) { fullRegrow(s, name, 100000, true, true, true); })
       ->Arg(1)
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
+      ->UseRealTime();
+    // Issue 20: a frame of a moving surface, pose and regrow, collision on (its field built for
+    // the pose) and off; the floor is ≤ 33 ms with collision, beside FullRegrow100k.
+    benchmark::RegisterBenchmark(("PoseRegrow100k/" + name).c_str(),
+      [name](benchmark::State& s) { poseRegrow(s, name, true); })
+      ->Arg(2)
+      ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
+      ->UseRealTime();
+    benchmark::RegisterBenchmark(("PoseRegrow100kNoSurfaceCollision/" + name).c_str(),
+      [name](benchmark::State& s) { poseRegrow(s, name, false); })
       ->Arg(2)
       ->Unit(benchmark::kMillisecond)
       ->MeasureProcessCPUTime()
