@@ -1,6 +1,7 @@
 #include "StylingSession.h"
 
 #include "hair/core/Error.h"
+#include "hair/io/StrandIO.h"
 #include "hair/surface/FaceGrid.h"
 #include "hair/surface/MeshPreparation.h"
 
@@ -157,11 +158,60 @@ void StylingSession::touch()
   ++changeCount_;
 }
 
-void StylingSession::beginStroke()
+float StylingSession::defaultRootWidth() const
 {
+  return style_->exports.width > 0.0f ? style_->exports.width
+                                      : hair::kDefaultWidthFraction * surfaceSize_;
+}
+
+namespace
+{
+/// A new thickness map gives every strand widths, an ageing map may move a blended colour by a
+/// rounding: every tile regrows. Curl 0 and the exact stiffness grow every strand bit for bit.
+bool regrowsAllWhenCreated(hair::MapKind map)
+{
+  return map == hair::MapKind::Thickness || map == hair::MapKind::Ageing;
+}
+} // namespace
+
+StrokeStart StylingSession::beginStroke()
+{
+  StrokeStart start;
   strokeSettings_ = settings_;
-  recorder_.begin(*style_, hair::paintedMap(strokeSettings_.kind));
+  strokeCreated_.reset();
+  strokeParametersBefore_.reset();
+  strokeFill_ = hair::Image();
+  const hair::MapKind map = hair::paintedMap(strokeSettings_.kind);
+  if (grower_ && hair::isOptionalMap(map) && hair::mapImage(*style_, map).empty())
+  {
+    hair::NeutralMap fresh = hair::neutralMap(*style_, map, defaultRootWidth());
+    start.message = fresh.message;
+    if (fresh.image.empty())
+    {
+      start.painting = false;
+      start.message = "No " + std::string(hair::mapName(map)) + " map: " + fresh.message;
+      recorder_.begin(*style_, map); // an empty map: the stroke records and paints nothing
+      strokeMirror_.reset();
+      return start;
+    }
+    strokeParametersBefore_ = parametersOf(*style_);
+    style_->growth = fresh.growth; // scales that only the new map reads: nothing regrows
+    hair::mapImage(*style_, map) = fresh.image;
+    strokeFill_ = std::move(fresh.image);
+    strokeCreated_ = map;
+    start.createdMap = true;
+    start.message = "Created a " + std::string(hair::mapName(map)) + " map" +
+      (start.message.empty() ? std::string() : "; " + start.message);
+    if (regrowsAllWhenCreated(map))
+    {
+      regrowAll();
+      start.regrewAll = true;
+    }
+    touch();
+  }
+  recorder_.begin(*style_, map);
   strokeMirror_ = mirrorPlane(mirror_);
+  return start;
 }
 
 StampResult StylingSession::stamp(const StrokeStamp& stamp)
@@ -221,6 +271,10 @@ void StylingSession::paint(const SurfaceHit& hit,
   }
   const hair::MapKind map = hair::paintedMap(s.kind);
   const hair::Image& image = hair::mapImage(*style_, map);
+  if (image.empty())
+  {
+    return; // an optional map that could not be created
+  }
   const hair::BrushFootprint footprint =
     brush_->footprint(image.width(), image.height(), hit.position, s.radius, s.falloff);
   ++result.stamps;
@@ -249,7 +303,40 @@ SessionEdit StylingSession::endStroke()
     edit.label = std::string(hair::brushName(strokeSettings_.kind)) + " stroke";
     edit.map = std::move(map);
   }
+  if (strokeCreated_)
+  {
+    const StyleParameters after = parametersOf(*style_);
+    if (edit.map)
+    {
+      edit.createdMap = strokeCreated_;
+      edit.createdFill = std::move(strokeFill_);
+      if (scopeOf(*strokeParametersBefore_, after) != ParameterScope::Unchanged)
+      {
+        edit.parametersBefore = strokeParametersBefore_;
+        edit.parametersAfter = after;
+      }
+    }
+    else
+    {
+      // Painted nothing: the style is as it was, the map and its scales gone again.
+      removeCreatedMap(*strokeCreated_, *strokeParametersBefore_);
+    }
+    strokeCreated_.reset();
+    strokeParametersBefore_.reset();
+    strokeFill_ = hair::Image();
+  }
   return edit;
+}
+
+void StylingSession::removeCreatedMap(hair::MapKind map, const StyleParameters& before)
+{
+  hair::mapImage(*style_, map) = hair::Image();
+  setParametersOf(*style_, before);
+  if (regrowsAllWhenCreated(map))
+  {
+    regrowAll();
+  }
+  touch();
 }
 
 glm::vec3 MirrorPlane::point(const glm::vec3& p) const
@@ -462,6 +549,44 @@ std::optional<std::size_t> StylingSession::nearestSingleStrand(const glm::vec3& 
 EditResult StylingSession::apply(const SessionEdit& edit, bool undo)
 {
   EditResult result;
+  if (edit.createdMap && edit.map)
+  {
+    // A stroke that created its map: all of it goes, or comes back, in one piece. Its texels
+    // regrow; a map whose creation regrew everything regrows everything again.
+    const hair::MapKind map = *edit.createdMap;
+    std::vector<hair::TexelRect> rects;
+    if (undo)
+    {
+      rects = hair::applyEdit(*style_, *edit.map, true);
+      result.tiles = hair::tilesForMapRects(*grower_, *style_, edit.map->map, rects);
+      removeCreatedMap(map, edit.parametersBefore ? *edit.parametersBefore : parametersOf(*style_));
+    }
+    else
+    {
+      if (edit.parametersAfter)
+      {
+        setParametersOf(*style_, *edit.parametersAfter);
+      }
+      hair::mapImage(*style_, map) = edit.createdFill;
+      rects = hair::applyEdit(*style_, *edit.map, false);
+      result.tiles = hair::tilesForMapRects(*grower_, *style_, edit.map->map, rects);
+      touch();
+    }
+    if (regrowsAllWhenCreated(map))
+    {
+      if (!undo)
+      {
+        regrowAll();
+      }
+      result.tiles.clear();
+      result.scope = ParameterScope::Growth;
+    }
+    else
+    {
+      grower_->regrowTiles(groom_, result.tiles, threads_);
+    }
+    return result;
+  }
   if (edit.parametersBefore && edit.parametersAfter)
   {
     result.scope = setParameters(undo ? *edit.parametersBefore : *edit.parametersAfter);

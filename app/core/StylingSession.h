@@ -72,7 +72,23 @@ struct SessionEdit
   std::optional<std::vector<hair::SingleStrand>> strandsAfter;
   std::optional<StyleParameters> parametersBefore;
   std::optional<StyleParameters> parametersAfter;
-  bool empty() const { return !map && !strandsBefore && !parametersBefore; }
+  /// The optional map the stroke created where the style had none, and the neutral fill it was
+  /// created with (the stroke's `map` record is relative to it): undo removes the map again and
+  /// restores parametersBefore (the scales it set), redo creates it again and repaints.
+  std::optional<hair::MapKind> createdMap;
+  hair::Image createdFill;
+  bool empty() const { return !map && !strandsBefore && !parametersBefore && !createdMap; }
+};
+
+/// What beginStroke() did before the stroke's first stamp.
+struct StrokeStart
+{
+  bool painting = true; ///< false: the brush's map could not be created, the stroke paints none
+  /// The brush's optional map was absent and was created with its neutral fill.
+  bool createdMap = false;
+  /// Every tile was regrown (a new thickness or ageing map gives every strand its own values).
+  bool regrewAll = false;
+  std::string message; ///< for the status bar: what was created or set, or why not
 };
 
 /// What undoing or redoing an edit regrew: tiles, and for parameters how much.
@@ -157,8 +173,13 @@ public:
   /// Bumped by every change of the style: what autosave compares.
   std::uint64_t changeCount() const { return changeCount_; }
 
-  /// Starts a stroke with the current brush settings and mirror.
-  void beginStroke();
+  /**
+   * Starts a stroke with the current brush settings and mirror. A brush whose optional map the
+   * style lacks creates it first (hair::neutralMap: strands grow as before), with the growth
+   * scales it needs; both are part of the stroke's edit, and a stroke that paints nothing
+   * removes them again.
+   */
+  StrokeStart beginStroke();
   bool inStroke() const { return recorder_.active(); }
   /**
    * Paints @p stamps (one event's, spaced along the stroke by StrokeSampler) into the brush's
@@ -171,6 +192,9 @@ public:
   StampResult stamp(const StrokeStamp& stamp);
   /// Ends the stroke: its edit (empty if it changed nothing), to push on an undo stack.
   SessionEdit endStroke();
+  /// The root width strands are exported and rendered with while they carry none of their own
+  /// (export.width, or kDefaultWidthFraction of the surface's diagonal).
+  float defaultRootWidth() const;
 
   /// The mirror every brush stroke is painted with (taken at beginStroke()).
   void setMirror(MirrorMode mode) { mirror_ = mode; }
@@ -216,6 +240,8 @@ private:
     const std::vector<hair::TexelRect>& rects);
   void touch();
   void measureSurface();
+  /// Removes optional map @p map that a stroke created and restores the parameters before it.
+  void removeCreatedMap(hair::MapKind map, const StyleParameters& before);
   /// Paints one stamp of the stroke (no regrowth); adds its changed rects to @p rects.
   void paint(const SurfaceHit& hit,
     const glm::vec3& direction,
@@ -233,6 +259,10 @@ private:
   hair::StrokeRecorder recorder_;
   MirrorMode mirror_ = MirrorMode::Off;
   std::optional<MirrorPlane> strokeMirror_;
+  /// The map this stroke created, the fill and the parameters before it (see SessionEdit).
+  std::optional<hair::MapKind> strokeCreated_;
+  hair::Image strokeFill_;
+  std::optional<StyleParameters> strokeParametersBefore_;
   float surfaceSize_ = 1.0f;
   glm::vec3 surfaceCentre_{ 0.0f };
   std::filesystem::path stylePath_;

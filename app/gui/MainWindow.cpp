@@ -152,6 +152,10 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
       }
     });
   connect(view_, &ModelView::frameShown, this, &MainWindow::updateStatus);
+  connect(view_,
+    &ModelView::statusMessage,
+    this,
+    [this](const QString& message) { statusBar()->showMessage(message, 8000); });
   connect(undo_, &QUndoStack::cleanChanged, this, [this](bool) { updateTitle(); });
 
   // Map previews are redrawn at most ten times a second while painting.

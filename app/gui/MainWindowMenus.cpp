@@ -145,7 +145,11 @@ void MainWindow::buildToolsMenu()
          BrushKey{ "S&mooth Brush", "M", hair::BrushKind::Smooth },
          BrushKey{ "P&uff Brush", "U", hair::BrushKind::Puff },
          BrushKey{ "Cu&t Brush", "X", hair::BrushKind::Cut },
-         BrushKey{ "&Length Brush", "L", hair::BrushKind::Length } })
+         BrushKey{ "&Length Brush", "L", hair::BrushKind::Length },
+         BrushKey{ "Cu&rl Brush", "R", hair::BrushKind::Curl },
+         BrushKey{ "Stiffness (&Gel) Brush", "G", hair::BrushKind::Stiffness },
+         BrushKey{ "T&hickness Brush", "T", hair::BrushKind::Thickness },
+         BrushKey{ "&Ageing Brush", "A", hair::BrushKind::Ageing } })
   {
     const hair::BrushKind kind = b.kind;
     addEntry(

@@ -72,6 +72,14 @@ glm::vec3 brushLook(hair::BrushKind kind, const glm::vec3& colour)
       return { 1.0f, 0.6f, 0.2f };
     case hair::BrushKind::Length:
       return { 0.95f, 0.95f, 0.45f };
+    case hair::BrushKind::Curl:
+      return { 0.4f, 1.0f, 0.85f };
+    case hair::BrushKind::Stiffness:
+      return { 0.7f, 0.7f, 0.75f };
+    case hair::BrushKind::Thickness:
+      return { 0.85f, 0.7f, 0.5f };
+    case hair::BrushKind::Ageing:
+      return { 0.95f, 0.95f, 0.95f };
   }
   return { 1.0f, 0.85f, 0.2f };
 }
@@ -461,7 +469,15 @@ void ModelView::onStrokeStart(int x, int y)
     session_->brushSettings().radius = radiusAt(*hit);
   }
   const float radius = session_->brushSettings().radius;
-  session_->beginStroke();
+  const StrokeStart start = session_->beginStroke();
+  if (start.regrewAll)
+  {
+    groomChanged();
+  }
+  if (!start.message.empty())
+  {
+    emit statusMessage(QString::fromStdString(start.message));
+  }
   trace("stroke-start");
   updatePreview();
   applyStamps(sampler_->begin(

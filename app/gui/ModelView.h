@@ -129,6 +129,8 @@ signals:
   /// A frame reached the screen (after the window swapped its buffers).
   void frameShown();
   void selectionChanged();
+  /// A note for the status bar (a brush's map created, or why it could not be).
+  void statusMessage(const QString& message);
 
 protected:
   bool event(QEvent* event) override;

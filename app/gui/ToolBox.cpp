@@ -23,6 +23,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 namespace follicle::gui
 {
@@ -56,6 +58,10 @@ constexpr ToolEntry kTools[] = {
   { "Puff", "U", Tool::Brush, hair::BrushKind::Puff },
   { "Cut", "X", Tool::Brush, hair::BrushKind::Cut },
   { "Length", "L", Tool::Brush, hair::BrushKind::Length },
+  { "Curl", "R", Tool::Brush, hair::BrushKind::Curl },
+  { "Stiffness", "G", Tool::Brush, hair::BrushKind::Stiffness },
+  { "Thickness", "T", Tool::Brush, hair::BrushKind::Thickness },
+  { "Ageing", "A", Tool::Brush, hair::BrushKind::Ageing },
   { "Strand", "S", Tool::Strand, hair::BrushKind::Placement },
   { "Navigate", "N", Tool::Navigate, hair::BrushKind::Placement },
 };
@@ -105,6 +111,7 @@ ToolBox::ToolBox(QWidget* parent)
   buildColourGroup(layout);
   buildCombGroup(layout);
   buildLengthGroup(layout);
+  buildShapeGroups(layout);
   buildGrowthGroup(layout);
   buildMapPreviews();
   layout->addStretch(1);
@@ -306,6 +313,87 @@ void ToolBox::buildLengthGroup(QVBoxLayout* layout)
   layout->addWidget(box);
 }
 
+void ToolBox::buildShapeGroups(QVBoxLayout* layout)
+{
+  // One box per map brush, shown only while its brush is the tool (the toolbox is tall enough).
+  const auto box = [this, layout](const QString& title, const char* name)
+  {
+    auto* group = new QGroupBox(title, this);
+    group->setObjectName(name);
+    layout->addWidget(group);
+    return group;
+  };
+  QGroupBox* curl = box(tr("Curl brush"), "curl-box");
+  auto* curlForm = new QFormLayout(curl);
+  curlRadius_ = addSlider(curlForm,
+    tr("Curl radius"),
+    settings_.curlRadius,
+    [](hair::BrushSettings& s, float v) { s.curlRadius = v; });
+  curlFrequency_ = addSlider(curlForm,
+    tr("Curl frequency"),
+    settings_.curlFrequency,
+    [](hair::BrushSettings& s, float v) { s.curlFrequency = v; });
+  frizz_ = addSlider(
+    curlForm, tr("Frizz"), settings_.frizz, [](hair::BrushSettings& s, float v) { s.frizz = v; });
+  auto* curlNote = new QLabel(tr("Shares of the style's max curl radius, frequency and frizz "
+                                 "(Style panel, Growth)."),
+    curl);
+  curlNote->setWordWrap(true);
+  curlForm->addRow(curlNote);
+  shapeBoxes_[0] = { hair::BrushKind::Curl, curl };
+
+  QGroupBox* stiffness = box(tr("Stiffness brush"), "stiffness-box");
+  auto* stiffnessForm = new QFormLayout(stiffness);
+  stiffness_ = addSlider(stiffnessForm,
+    tr("Stiffness"),
+    settings_.stiffness,
+    [](hair::BrushSettings& s, float v) { s.stiffness = v; });
+  auto* stiffnessNote = new QLabel(
+    tr("Share of the style's max stiffness: stiffer strands bend less (gel)."), stiffness);
+  stiffnessNote->setWordWrap(true);
+  stiffnessForm->addRow(stiffnessNote);
+  shapeBoxes_[1] = { hair::BrushKind::Stiffness, stiffness };
+
+  QGroupBox* thickness = box(tr("Thickness brush"), "thickness-box");
+  auto* thicknessForm = new QFormLayout(thickness);
+  rootWidth_ = addSlider(thicknessForm,
+    tr("Root width"),
+    settings_.rootWidth,
+    [](hair::BrushSettings& s, float v) { s.rootWidth = v; });
+  tipShare_ = addSlider(thicknessForm,
+    tr("Tip share"),
+    settings_.tipShare,
+    [](hair::BrushSettings& s, float v) { s.tipShare = v; });
+  auto* thicknessNote = new QLabel(
+    tr("Root width: share of the style's max width; tip: share of the root width."), thickness);
+  thicknessNote->setWordWrap(true);
+  thicknessForm->addRow(thicknessNote);
+  shapeBoxes_[2] = { hair::BrushKind::Thickness, thickness };
+
+  QGroupBox* ageing = box(tr("Ageing brush"), "ageing-box");
+  auto* ageingLayout = new QVBoxLayout(ageing);
+  ageingWheel_ = new ColourWheel(ageing);
+  ageingWheel_->setObjectName("ageing-wheel");
+  ageingWheel_->setColour(
+    QColor::fromRgbF(settings_.ageingColour.x, settings_.ageingColour.y, settings_.ageingColour.z));
+  ageingLayout->addWidget(ageingWheel_);
+  connect(ageingWheel_,
+    &ColourWheel::colourChanged,
+    this,
+    [this](const QColor& c)
+    {
+      settings_.ageingColour = glm::vec3(static_cast<float>(c.redF()),
+        static_cast<float>(c.greenF()),
+        static_cast<float>(c.blueF()));
+      emit settingsChanged();
+    });
+  auto* ageingNote =
+    new QLabel(tr("The colour strands turn to by the style's ageing time."), ageing);
+  ageingNote->setWordWrap(true);
+  ageingLayout->addWidget(ageingNote);
+  shapeBoxes_[3] = { hair::BrushKind::Ageing, ageing };
+}
+
 void ToolBox::buildGrowthGroup(QVBoxLayout* layout)
 {
   auto* growth = new QGroupBox(tr("Growth over time"), this);
@@ -361,16 +449,26 @@ void ToolBox::buildMapPreviews()
   auto* maps = new QWidget(this);
   maps_ = maps;
   auto* mapGrid = new QGridLayout(maps);
-  const char* names[3] = { "Placement", "Colour", "Comb" };
-  for (int i = 0; i < 3; ++i)
+  const char* names[kPreviews] = { "Placement", "Colour", "Comb" };
+  for (std::size_t i = 0; i < std::size(hair::kOptionalMaps); ++i)
   {
+    names[3 + i] = hair::mapName(hair::kOptionalMaps[i]);
+  }
+  for (int i = 0; i < kPreviews; ++i)
+  {
+    QString name = QString(names[i]);
+    name[0] = name[0].toUpper();
     previews_[i] = new QLabel(maps);
     previews_[i]->setFixedSize(104, 104);
     previews_[i]->setScaledContents(true);
     previews_[i]->setFrameShape(QFrame::Box);
-    previews_[i]->setObjectName(QString("preview-%1").arg(QString(names[i]).toLower()));
-    mapGrid->addWidget(previews_[i], 0, i);
-    mapGrid->addWidget(new QLabel(tr(names[i]), maps), 1, i, Qt::AlignHCenter);
+    previews_[i]->setObjectName(QString("preview-%1").arg(name.toLower()));
+    previewNames_[i] = new QLabel(tr(name.toUtf8().constData()), maps);
+    // Three a row: the three maps every style has, then the optional ones it has.
+    mapGrid->addWidget(previews_[i], 2 * (i / 3), i % 3);
+    mapGrid->addWidget(previewNames_[i], 2 * (i / 3) + 1, i % 3, Qt::AlignHCenter);
+    previews_[i]->setVisible(i < 3);
+    previewNames_[i]->setVisible(i < 3);
   }
 }
 
@@ -477,6 +575,10 @@ void ToolBox::updateEnabled()
   combBox_->setEnabled(brush && settings_.kind == hair::BrushKind::Comb);
   lengthBox_->setEnabled(
     brush && (settings_.kind == hair::BrushKind::Cut || settings_.kind == hair::BrushKind::Length));
+  for (const ShapeBox& shape : shapeBoxes_)
+  {
+    shape.box->setVisible(brush && settings_.kind == shape.kind);
+  }
 }
 
 void ToolBox::setSettings(const hair::BrushSettings& settings)
@@ -494,6 +596,17 @@ void ToolBox::setSettings(const hair::BrushSettings& settings)
   cutLength_->setValue(static_cast<int>(std::lround(settings.cutLength * kSliderSteps)));
   lengthFactor_->setValue(
     static_cast<int>(std::lround(sliderOfLengthFactor(settings.lengthFactor) * kSliderSteps)));
+  for (const auto& [slider, value] : { std::pair{ curlRadius_, settings.curlRadius },
+         std::pair{ curlFrequency_, settings.curlFrequency },
+         std::pair{ frizz_, settings.frizz },
+         std::pair{ stiffness_, settings.stiffness },
+         std::pair{ rootWidth_, settings.rootWidth },
+         std::pair{ tipShare_, settings.tipShare } })
+  {
+    slider->setValue(static_cast<int>(std::lround(value * kSliderSteps)));
+  }
+  ageingWheel_->setColour(
+    QColor::fromRgbF(settings.ageingColour.x, settings.ageingColour.y, settings.ageingColour.z));
   wheel_->setColour(QColor::fromRgbF(settings.colour.x, settings.colour.y, settings.colour.z));
   // The sliders round to their steps: keep the exact values asked for.
   settings_ = settings;
@@ -590,9 +703,18 @@ void ToolBox::showMaps(const hair::Style& style)
     bordersOf_ = style.atlas;
     borders_ = hair::atlasBorderSegments(style.atlas->mesh);
   }
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < kPreviews; ++i)
   {
-    const hair::Image image = displayImage(style, layers[i]);
+    // The optional maps as they are stored (curl: radius, frequency, frizz as RGB; stiffness
+    // grey; thickness: root width red, tip share green; ageing: its colours), shown when there.
+    const hair::Image image = i < 3
+      ? displayImage(style, layers[i])
+      : hair::mapImage(style, hair::kOptionalMaps[static_cast<std::size_t>(i - 3)]);
+    if (i >= 3)
+    {
+      previews_[i]->setVisible(!image.empty());
+      previewNames_[i]->setVisible(!image.empty());
+    }
     if (image.empty())
     {
       previews_[i]->clear();

@@ -3,8 +3,9 @@
  * @file ToolBox.h
  * @brief The dock on the left: tool, brush size (relative to the model or on screen), strength,
  * falloff and mirror, each brush's values, the growth-time slider and live previews of the three
- * maps. Each group is built by a function of its own (buildToolGroup(), buildBrushGroup(), ...),
- * so that a group can be added without touching the others.
+ * maps and of each optional map (curl, stiffness, thickness, ageing) the style has. Each group is
+ * built by a function of its own (buildToolGroup(), buildBrushGroup(), ...), so that a group can be
+ * added without touching the others.
  */
 #include "ModelView.h"
 
@@ -16,6 +17,7 @@
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -73,7 +75,7 @@ public:
   QString toolName() const;
 
   ColourWheel* colourWheel() const { return wheel_; }
-  /// The three map previews, for the window to place (a dock of their own).
+  /// The map previews, for the window to place (a dock of their own).
   QWidget* mapPreviews() const { return maps_; }
   QSlider* timeSlider() const { return time_; }
   QPushButton* playButton() const { return play_; }
@@ -90,6 +92,8 @@ private:
   void buildColourGroup(QVBoxLayout* layout);
   void buildCombGroup(QVBoxLayout* layout);
   void buildLengthGroup(QVBoxLayout* layout);
+  /// The curl, stiffness, thickness and ageing brushes' boxes, each shown for its brush only.
+  void buildShapeGroups(QVBoxLayout* layout);
   void buildGrowthGroup(QVBoxLayout* layout);
   void buildMapPreviews();
   QSlider* addSlider(QFormLayout* form,
@@ -129,7 +133,23 @@ private:
   QLabel* timeNote_ = nullptr;
   QTimer* playTimer_ = nullptr;
   float maxTime_ = 1.0f;
-  QLabel* previews_[3] = { nullptr, nullptr, nullptr };
+  QSlider* curlRadius_ = nullptr;
+  QSlider* curlFrequency_ = nullptr;
+  QSlider* frizz_ = nullptr;
+  QSlider* stiffness_ = nullptr;
+  QSlider* rootWidth_ = nullptr;
+  QSlider* tipShare_ = nullptr;
+  ColourWheel* ageingWheel_ = nullptr;
+  struct ShapeBox
+  {
+    hair::BrushKind kind = hair::BrushKind::Curl;
+    QWidget* box = nullptr;
+  };
+  std::array<ShapeBox, std::size(hair::kOptionalMaps)> shapeBoxes_{};
+  /// The three maps every style has, then each of hair::kOptionalMaps (shown when present).
+  static constexpr int kPreviews = 3 + static_cast<int>(std::size(hair::kOptionalMaps));
+  std::array<QLabel*, kPreviews> previews_{};
+  std::array<QLabel*, kPreviews> previewNames_{};
   /// The chart borders the previews draw (mapping kind Atlas), kept for the atlas they are of.
   std::shared_ptr<const hair::Atlas> bordersOf_;
   std::vector<std::array<glm::vec2, 2>> borders_;

@@ -331,3 +331,106 @@ TEST(StylingSession, ParameterEditsRegrowAndUndoBitForBit)
   EXPECT_EQ(session.style().mapping.kind, before.mapping.kind);
   EXPECT_TRUE(session.groom().identical(original));
 }
+
+TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
+{
+  follicle::StylingSession& session = headSession();
+  const hair::Groom original = session.groom();
+  const follicle::StyleParameters parameters = follicle::parametersOf(session.style());
+  follicle::StrokeStamp cheek;
+  cheek.hit.position = glm::vec3(-5.49796f, 8.457f, 2.02943f); // a vertex of the left cheek
+  cheek.hit.normal = glm::normalize(glm::vec3(-0.5f, 0.0f, 0.8f));
+  for (const hair::BrushKind kind : { hair::BrushKind::Curl,
+         hair::BrushKind::Stiffness,
+         hair::BrushKind::Thickness,
+         hair::BrushKind::Ageing })
+  {
+    SCOPED_TRACE(hair::brushName(kind));
+    const hair::MapKind map = hair::paintedMap(kind);
+    ASSERT_TRUE(hair::mapImage(session.style(), map).empty());
+    hair::BrushSettings& s = session.brushSettings();
+    s = hair::BrushSettings{};
+    s.kind = kind;
+    s.radius = 1.5f;
+    s.strength = 1.0f;
+    s.curlRadius = 1.0f;
+    s.curlFrequency = 1.0f;
+    s.stiffness = 0.05f;
+    s.rootWidth = 1.0f;
+    s.ageingColour = { 1.0f, 1.0f, 1.0f };
+    const float time = session.style().growth.time;
+    session.mutableStyle().growth.time = 1.0f; // ageing shows at its ageing time
+    session.regrowAll();
+    const hair::Groom before = session.groom();
+    const follicle::StrokeStart start = session.beginStroke();
+    EXPECT_TRUE(start.painting);
+    EXPECT_TRUE(start.createdMap);
+    EXPECT_NE(start.message.find(hair::mapName(map)), std::string::npos) << start.message;
+    ASSERT_FALSE(hair::mapImage(session.style(), map).empty());
+    // Created, nothing painted yet: the same strands (widths aside for thickness).
+    if (kind == hair::BrushKind::Curl || kind == hair::BrushKind::Stiffness)
+    {
+      EXPECT_TRUE(session.groom().identical(before));
+    }
+    const follicle::StampResult result = session.stamp(cheek);
+    EXPECT_FALSE(result.tiles.empty());
+    EXPECT_LT(result.tiles.size(), session.groom().tiles().size() / 4);
+    const follicle::SessionEdit edit = session.endStroke();
+    ASSERT_FALSE(edit.empty());
+    ASSERT_TRUE(edit.createdMap);
+    EXPECT_FALSE(session.groom().identical(before));
+    // What a fresh grow of the painted style gives.
+    hair::Style painted = session.style();
+    const hair::Groom fresh = follicle::makeGrower(session.surface(), painted)->grow(1);
+    EXPECT_TRUE(session.groom().identical(fresh));
+    // Undo removes the map and the scales it set: the strands of before, bit for bit.
+    session.apply(edit, true);
+    EXPECT_TRUE(hair::mapImage(session.style(), map).empty());
+    follicle::StyleParameters expected = parameters;
+    expected.growth.time = 1.0f;
+    EXPECT_EQ(follicle::scopeOf(follicle::parametersOf(session.style()), expected),
+      follicle::ParameterScope::Unchanged);
+    EXPECT_TRUE(session.groom().identical(before));
+    session.apply(edit, false);
+    EXPECT_TRUE(session.groom().identical(fresh));
+    EXPECT_TRUE(hair::mapImage(session.style(), map) == hair::mapImage(painted, map));
+    session.apply(edit, true);
+    session.mutableStyle().growth.time = time;
+    session.regrowAll();
+  }
+  EXPECT_TRUE(session.groom().identical(original));
+}
+
+TEST(StylingSession, AMapStrokeThatPaintsNothingLeavesNoMap)
+{
+  follicle::StylingSession& session = headSession();
+  const hair::Groom original = session.groom();
+  session.brushSettings() = hair::BrushSettings{};
+  session.brushSettings().kind = hair::BrushKind::Curl;
+  ASSERT_TRUE(session.beginStroke().createdMap);
+  follicle::StrokeStamp away;
+  away.hit.position = glm::vec3(-40.0f, 8.0f, 3.0f); // far off the head
+  session.stamp(away);
+  EXPECT_TRUE(session.endStroke().empty());
+  EXPECT_FALSE(session.style().curlMap.present());
+  EXPECT_EQ(session.style().growth.maxCurlRadius, 0.0f);
+  EXPECT_TRUE(session.groom().identical(original));
+}
+
+TEST(StylingSession, AStiffnessBrushOnUnbendableStrandsSaysWhyAndPaintsNothing)
+{
+  follicle::StylingSession& session = headSession();
+  const float stiffness = session.style().growth.stiffness;
+  session.mutableStyle().growth.stiffness = 0.0f;
+  session.brushSettings() = hair::BrushSettings{};
+  session.brushSettings().kind = hair::BrushKind::Stiffness;
+  const follicle::StrokeStart start = session.beginStroke();
+  EXPECT_FALSE(start.painting);
+  EXPECT_NE(start.message.find("stiffness is 0"), std::string::npos) << start.message;
+  follicle::StrokeStamp cheek;
+  cheek.hit.position = glm::vec3(-5.49796f, 8.457f, 2.02943f);
+  EXPECT_TRUE(session.stamp(cheek).tiles.empty());
+  EXPECT_TRUE(session.endStroke().empty());
+  EXPECT_FALSE(session.style().stiffnessMap.present());
+  session.mutableStyle().growth.stiffness = stiffness;
+}

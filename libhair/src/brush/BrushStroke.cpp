@@ -9,7 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <iterator>
+#include <limits>
 #include <optional>
+#include <sstream>
 #include <utility>
 
 namespace hair
@@ -24,6 +28,14 @@ MapKind paintedMap(BrushKind kind)
     case BrushKind::Smooth:
     case BrushKind::Puff:
       return MapKind::Comb;
+    case BrushKind::Curl:
+      return MapKind::Curl;
+    case BrushKind::Stiffness:
+      return MapKind::Stiffness;
+    case BrushKind::Thickness:
+      return MapKind::Thickness;
+    case BrushKind::Ageing:
+      return MapKind::Ageing;
     case BrushKind::Placement:
     case BrushKind::Eraser:
     case BrushKind::Cut:
@@ -31,6 +43,34 @@ MapKind paintedMap(BrushKind kind)
       break;
   }
   return MapKind::Placement;
+}
+
+bool isOptionalMap(MapKind kind)
+{
+  return std::find(std::begin(kOptionalMaps), std::end(kOptionalMaps), kind) !=
+    std::end(kOptionalMaps);
+}
+
+const char* mapName(MapKind kind)
+{
+  switch (kind)
+  {
+    case MapKind::Placement:
+      return "placement";
+    case MapKind::Colour:
+      return "colour";
+    case MapKind::Comb:
+      return "comb";
+    case MapKind::Curl:
+      return "curl";
+    case MapKind::Stiffness:
+      return "stiffness";
+    case MapKind::Thickness:
+      return "thickness";
+    case MapKind::Ageing:
+      return "ageing";
+  }
+  return "?";
 }
 
 const char* brushName(BrushKind kind)
@@ -53,6 +93,14 @@ const char* brushName(BrushKind kind)
       return "cut";
     case BrushKind::Length:
       return "length";
+    case BrushKind::Curl:
+      return "curl";
+    case BrushKind::Stiffness:
+      return "stiffness";
+    case BrushKind::Thickness:
+      return "thickness";
+    case BrushKind::Ageing:
+      return "ageing";
   }
   return "?";
 }
@@ -65,6 +113,14 @@ Image& mapImage(Style& style, MapKind kind)
       return style.colour.image;
     case MapKind::Comb:
       return style.comb.image;
+    case MapKind::Curl:
+      return style.curlMap.image;
+    case MapKind::Stiffness:
+      return style.stiffnessMap.image;
+    case MapKind::Thickness:
+      return style.thicknessMap.image;
+    case MapKind::Ageing:
+      return style.ageingMap.image;
     case MapKind::Placement:
       break;
   }
@@ -74,6 +130,170 @@ Image& mapImage(Style& style, MapKind kind)
 const Image& mapImage(const Style& style, MapKind kind)
 {
   return mapImage(const_cast<Style&>(style), kind);
+}
+
+namespace
+{
+/// A float near @p target / @p share whose product with @p share (in float, as growth computes
+/// it) is @p target exactly; none if there is none within a few hundred ulps.
+std::optional<float> exactScale(float target, float share)
+{
+  const float guess = target / share;
+  if (share * guess == target)
+  {
+    return guess;
+  }
+  float up = guess;
+  float down = guess;
+  for (int i = 0; i < 512; ++i)
+  {
+    up = std::nextafter(up, std::numeric_limits<float>::infinity());
+    down = std::nextafter(down, 0.0f);
+    if (share * up == target)
+    {
+      return up;
+    }
+    if (share * down == target)
+    {
+      return down;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string number(float value)
+{
+  std::ostringstream out;
+  out << std::setprecision(4) << value;
+  return out.str();
+}
+} // namespace
+
+NeutralMap neutralMap(const Style& style, MapKind kind, float rootWidth)
+{
+  NeutralMap out;
+  out.growth = style.growth;
+  GrowthParameters& g = out.growth;
+  const int width = std::max(1, style.placement.width());
+  const int height = std::max(1, style.placement.height());
+  std::vector<std::string> set;
+  switch (kind)
+  {
+    case MapKind::Curl:
+    {
+      // 0 everywhere: no helix, no frizz. The scales only need to be there for painting.
+      const float length = g.maxLength > 0.0f ? g.maxLength : 1.0f;
+      if (!(g.maxCurlRadius > 0.0f))
+      {
+        g.maxCurlRadius = 0.1f * length;
+        set.push_back("max curl radius " + number(g.maxCurlRadius));
+      }
+      if (!(g.maxCurlFrequency > 0.0f))
+      {
+        g.maxCurlFrequency = 4.0f / length;
+        set.push_back("max curl frequency " + number(g.maxCurlFrequency));
+      }
+      if (!(g.maxFrizz > 0.0f))
+      {
+        g.maxFrizz = 0.02f * length;
+        set.push_back("max frizz " + number(g.maxFrizz));
+      }
+      out.image = Image(width, height, 3, 0.0f);
+      break;
+    }
+    case MapKind::Stiffness:
+    {
+      if (!(g.stiffness > 0.0f))
+      {
+        out.message = "the style's stiffness is 0 (strands never bend): set growth stiffness "
+                      "in the Style panel before painting a stiffness map";
+        return out;
+      }
+      // Growth takes max(value, kMinStiffnessShare) × max_stiffness: a k / 255 fill with a
+      // max_stiffness whose product with it is the style's stiffness exactly bends nothing
+      // differently. Keep max_stiffness where it serves (within 1..255 codes), else about 2×.
+      std::optional<float> scale;
+      float share = 0.0f;
+      const auto tryCode = [&](float maxStiffness)
+      {
+        const float code =
+          std::clamp(std::round(255.0f * g.stiffness / maxStiffness), 1.0f, 255.0f);
+        share = code / 255.0f;
+        if (share * maxStiffness == g.stiffness)
+        {
+          scale = maxStiffness;
+          return;
+        }
+        scale = exactScale(g.stiffness, share);
+      };
+      if (g.maxStiffness >= g.stiffness && g.stiffness / g.maxStiffness >= 1.0f / 255.0f)
+      {
+        tryCode(g.maxStiffness);
+      }
+      if (!scale)
+      {
+        tryCode(2.0f * g.stiffness);
+      }
+      if (!scale)
+      {
+        out.message =
+          "no stiffness map can keep the style's stiffness " + number(g.stiffness) + " exactly";
+        return out;
+      }
+      if (*scale != g.maxStiffness)
+      {
+        g.maxStiffness = *scale;
+        set.push_back("max stiffness " + number(g.maxStiffness));
+      }
+      out.image = Image(width, height, 3, share);
+      break;
+    }
+    case MapKind::Thickness:
+    {
+      const float root = rootWidth > 0.0f && std::isfinite(rootWidth) ? rootWidth : 1e-3f;
+      if (!(g.maxWidth >= root))
+      {
+        g.maxWidth = 2.0f * root;
+        set.push_back("max width " + number(g.maxWidth));
+      }
+      const float r = storableValue(root / g.maxWidth, PixelEncoding::UInt8, false);
+      const float tip = storableValue(style.exports.tipShare, PixelEncoding::UInt8, false);
+      out.image = Image(width, height, 3, 0.0f);
+      for (int y = 0; y < height; ++y)
+      {
+        for (int x = 0; x < width; ++x)
+        {
+          out.image.at(x, y, 0) = r;
+          out.image.at(x, y, 1) = tip;
+        }
+      }
+      break;
+    }
+    case MapKind::Ageing:
+      out.image = style.colour.image;
+      if (out.image.channels() != 3)
+      {
+        out.image = Image();
+        out.message = "the style has no colour map to age from";
+        return out;
+      }
+      break;
+    case MapKind::Placement:
+    case MapKind::Colour:
+    case MapKind::Comb:
+      out.message = std::string("the ") + mapName(kind) + " map is always there";
+      return out;
+  }
+  if (!set.empty())
+  {
+    out.message = "set ";
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+      out.message += (i > 0 ? ", " : "") + set[i];
+    }
+    out.message += " (growth, in the Style panel)";
+  }
+  return out;
 }
 
 void StrokeRecorder::begin(const Style& style, MapKind map)
@@ -299,6 +519,10 @@ std::vector<TexelRect> applyShapingStamp(Image& image,
       case BrushKind::Colour:
       case BrushKind::Comb:
       case BrushKind::Eraser:
+      case BrushKind::Curl:
+      case BrushKind::Stiffness:
+      case BrushKind::Thickness:
+      case BrushKind::Ageing:
         break;
     }
     if (any)
@@ -332,6 +556,10 @@ std::vector<TexelRect> applyStamp(Style& style,
     case BrushKind::Colour:
     case BrushKind::Comb:
     case BrushKind::Eraser:
+    case BrushKind::Curl:
+    case BrushKind::Stiffness:
+    case BrushKind::Thickness:
+    case BrushKind::Ageing:
       break;
   }
   const float strength = std::clamp(settings.strength, 0.0f, 1.0f);
@@ -347,6 +575,18 @@ std::vector<TexelRect> applyStamp(Style& style,
       break;
     case BrushKind::Colour:
       target = glm::clamp(settings.colour, glm::vec3(0.0f), glm::vec3(1.0f));
+      break;
+    case BrushKind::Curl:
+      target = glm::vec3(settings.curlRadius, settings.curlFrequency, settings.frizz);
+      break;
+    case BrushKind::Stiffness:
+      target = glm::vec3(settings.stiffness);
+      break;
+    case BrushKind::Thickness:
+      target = glm::vec3(settings.rootWidth, settings.tipShare, 0.0f);
+      break;
+    case BrushKind::Ageing:
+      target = settings.ageingColour;
       break;
     case BrushKind::Comb:
     {
@@ -368,6 +608,8 @@ std::vector<TexelRect> applyStamp(Style& style,
     case BrushKind::Length:
       break;
   }
+  target = settings.kind == BrushKind::Comb ? target
+                                            : glm::clamp(target, glm::vec3(0.0f), glm::vec3(1.0f));
   const bool signedVector = settings.kind == BrushKind::Comb;
   std::vector<std::uint32_t> changed;
   changed.reserve(footprint.texels.size());

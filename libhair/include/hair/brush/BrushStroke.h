@@ -1,8 +1,8 @@
 #pragma once
 /**
  * @file BrushStroke.h
- * @brief What the placement, colour, comb, eraser, smooth, puff, cut and length brushes write
- * into a style's maps, and
+ * @brief What the placement, colour, comb, eraser, smooth, puff, cut and length brushes and the
+ * curl, stiffness, thickness and ageing brushes write into a style's maps, and
  * the per-stroke record that undoes and redoes it exactly.
  */
 #include "hair/brush/SurfaceBrush.h"
@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace hair
@@ -25,7 +26,11 @@ enum class BrushKind
   Smooth,    ///< comb vectors' tangential parts towards their falloff-weighted mean
   Puff,      ///< comb vectors' tangential parts shrink: strands stand up off the skin
   Cut,       ///< painted length down to at most cutLength (never up)
-  Length     ///< painted length times lengthFactor (shorter below 1, longer above)
+  Length,    ///< painted length times lengthFactor (shorter below 1, longer above)
+  Curl,      ///< curl map towards (curlRadius, curlFrequency, frizz)
+  Stiffness, ///< stiffness map towards stiffness (all three channels: a grey preview)
+  Thickness, ///< thickness map towards (rootWidth, tipShare, 0)
+  Ageing     ///< ageing map towards ageingColour
 };
 
 /// Which of a style's maps a brush writes.
@@ -33,8 +38,24 @@ enum class MapKind
 {
   Placement,
   Colour,
-  Comb
+  Comb,
+  Curl,      ///< Style::curlMap (optional)
+  Stiffness, ///< Style::stiffnessMap (optional)
+  Thickness, ///< Style::thicknessMap (optional)
+  Ageing     ///< Style::ageingMap (optional)
 };
+
+/// Every optional map a brush paints, in the order the Maps dock shows them. A map kind added
+/// here (and to mapImage, neutralMap and BrushKind) gets its brush everywhere else.
+inline constexpr MapKind kOptionalMaps[] = { MapKind::Curl,
+  MapKind::Stiffness,
+  MapKind::Thickness,
+  MapKind::Ageing };
+
+/// Whether @p kind is one of the maps a style may leave out (kOptionalMaps).
+bool isOptionalMap(MapKind kind);
+/// The map's name as the style file's `maps` object names it ("curl").
+const char* mapName(MapKind kind);
 
 MapKind paintedMap(BrushKind kind);
 const char* brushName(BrushKind kind);
@@ -61,6 +82,18 @@ struct BrushSettings
   /// Length brush: what one full-weight stamp multiplies the painted length by (0.5..2); a
   /// stamp of weight w = strength × falloff multiplies by 1 + w (lengthFactor − 1).
   float lengthFactor = 1.25f;
+  /// Curl brush, each 0..1 of the style's growth maxima: helix radius (× max_curl_radius),
+  /// turns per unit length (× max_curl_frequency) and frizz (× max_frizz).
+  float curlRadius = 0.5f;
+  float curlFrequency = 0.5f;
+  float frizz = 0.0f;
+  /// Stiffness brush: EI as a share of growth.max_stiffness, 0..1.
+  float stiffness = 0.75f;
+  /// Thickness brush: root width (× growth.max_width) and tip width as a share of it, 0..1.
+  float rootWidth = 0.5f;
+  float tipShare = 0.5f;
+  /// Ageing brush: the colour strands turn to by growth.ageing_time, display RGB 0..1.
+  glm::vec3 ageingColour{ 0.85f, 0.85f, 0.82f };
 };
 
 /// A map's texel values before and after a stroke: what undo and redo write back.
@@ -75,9 +108,43 @@ struct MapEdit
   bool empty() const { return texels.empty(); }
 };
 
-/// The map of @p style that @p kind names.
+/// The map of @p style that @p kind names (an optional map's image is empty when absent).
 Image& mapImage(Style& style, MapKind kind);
 const Image& mapImage(const Style& style, MapKind kind);
+
+/**
+ * @class NeutralMap
+ * @brief What painting an absent optional map first creates: the map, filled so that the style
+ * grows what it grew without it, and the growth scales the map needs to mean anything.
+ */
+struct NeutralMap
+{
+  Image image;             ///< empty when refused (see message)
+  GrowthParameters growth; ///< the style's growth, with the scales the map needs set
+  /// Why it was refused, or which scales were set (for the status bar); empty otherwise.
+  std::string message;
+};
+
+/**
+ * The neutral fill of optional map @p kind for @p style; @p rootWidth is the root width (object
+ * units) its strands are exported and rendered with while they carry none of their own
+ * (export.width, or io/StrandIO.h's kDefaultWidthFraction of the model's diagonal). 8-bit, at the
+ * placement map's resolution, except ageing: a copy of the colour map (its resolution and
+ * encoding), so each strand turns to exactly its own colour.
+ * - curl: 0 (no helix, no frizz: bit-identical strands). Zero scales become defaults from
+ *   growth.max_length: radius 0.1 ×, 4 turns over it, frizz 0.02 ×.
+ * - stiffness: k / 255 with growth.max_stiffness chosen so that (k / 255) × max_stiffness is
+ *   growth.stiffness exactly in float (bit-identical strands); a max_stiffness below
+ *   growth.stiffness (or 0) becomes about twice it. Refused when growth.stiffness is 0 (such
+ *   strands never bend; any map value would bend them).
+ * - thickness: R = 128 / 255 with growth.max_width = twice @p rootWidth (a max_width already
+ *   set at least @p rootWidth is kept, R = the nearest k / 255 to @p rootWidth / max_width),
+ *   G = export.tip_share: about the widths every export already wrote, now carried per strand
+ *   (the nodes do not change).
+ * - ageing: the colour map (strands keep their colour at every growth time, within one rounding
+ *   of the blend at times strictly between 0 and ageing_time).
+ */
+NeutralMap neutralMap(const Style& style, MapKind kind, float rootWidth);
 
 /**
  * @class StrokeRecorder
