@@ -29,7 +29,8 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     statusBarShowsTheToolAndBrushesFollowTheModel screenSizedBrushKeepsItsSizeOnScreen
     cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor
     smoothDragEvensOutTheComb puffDragRaisesTheBeardOffTheSkin cutDragShortensOnlyUnderTheBrush
-    wheelBurstDrawsFewFrames)
+    wheelBurstDrawsFewFrames curlBrushPaintedWithTheMouseCurlsTheBeardAndUndoes
+    mapBrushesHaveTheirToolsAndShowTheirMaps)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

@@ -1592,6 +1592,160 @@ private slots:
     QCOMPARE(window_->undoStack()->undoText(), QString("cut stroke"));
   }
 
+  /// Runs xdotool with @p arguments (real X events through the server), letting the app take
+  /// them as they come; false when it fails or takes over @p timeoutMs.
+  static bool xdotool(const QStringList& arguments, int timeoutMs = 30000)
+  {
+    QProcess tool;
+    tool.setProcessChannelMode(QProcess::ForwardedChannels);
+    tool.start(QStringLiteral("xdotool"), arguments);
+    if (!tool.waitForStarted(5000))
+    {
+      qWarning("xdotool did not start");
+      return false;
+    }
+    const bool done =
+      QTest::qWaitFor([&tool] { return tool.state() == QProcess::NotRunning; }, timeoutMs);
+    return done && tool.exitStatus() == QProcess::NormalExit && tool.exitCode() == 0;
+  }
+
+  void curlBrushPaintedWithTheMouseCurlsTheBeardAndUndoes()
+  {
+    // Issue 15: a person picks the curl brush and paints across the chin with the real mouse
+    // (xdotool: X events through the server, no Qt shortcuts); the beard has no curl map, so
+    // the first stroke creates one, curls the strands under it and only those, and one undo
+    // takes the map away with the curls.
+    open(kBeard);
+    QVERIFY(!window_->session().style().curlMap.present());
+    const hair::Groom original = window_->session().groom();
+    auto* curlButton = window_->toolBox()->findChild<QAbstractButton*>("tool-curl");
+    QVERIFY(curlButton);
+    const QPoint button = curlButton->mapToGlobal(curlButton->rect().center());
+    QVERIFY(xdotool(
+      { "mousemove", QString::number(button.x()), QString::number(button.y()), "click", "1" }));
+    QVERIFY(QTest::qWaitFor(
+      [this] { return window_->session().brushSettings().kind == hair::BrushKind::Curl; }, 5000));
+    QVERIFY2(window_->toolBox()->toolName() == QString("Curl brush (R)"),
+      qPrintable(window_->toolBox()->toolName()));
+    auto* curlBox = window_->toolBox()->findChild<QWidget*>("curl-box");
+    QVERIFY(curlBox && !curlBox->isHidden());
+    QVERIFY(window_->toolBox()->findChild<QWidget*>("stiffness-box")->isHidden());
+    hair::BrushSettings s = window_->toolBox()->settings();
+    s.radius = 0.8f;
+    s.strength = 1.0f;
+    s.curlRadius = 1.0f;
+    s.curlFrequency = 0.8f;
+    window_->toolBox()->setSettings(s);
+    ModelView* view = window_->view();
+    std::vector<glm::vec3> path;
+    QStringList stroke;
+    for (const glm::vec3& p : chinPath(12))
+    {
+      const QPointF at = QPointF(view->widgetPositionOf(p).toPoint());
+      const std::optional<SurfaceHit> hit = view->pickAt(at);
+      QVERIFY(hit);
+      path.push_back(hit->position);
+      const QPoint global = view->mapToGlobal(at.toPoint());
+      stroke << "mousemove" << QString::number(global.x()) << QString::number(global.y());
+      stroke << (path.size() == 1 ? QStringList{ "mousedown", "1" }
+                                  : QStringList{ "sleep", "0.03" });
+    }
+    stroke << "mouseup"
+           << "1";
+    QVERIFY(xdotool(stroke));
+    QVERIFY(QTest::qWaitFor([this] { return window_->undoStack()->count() == 1; }, 10000));
+    QCOMPARE(window_->undoStack()->undoText(), QString("curl stroke"));
+    QVERIFY2(window_->statusBar()->currentMessage().contains("curl map"),
+      qPrintable(window_->statusBar()->currentMessage()));
+    // The map is there, with curl under the stroke.
+    const hair::Style& style = window_->session().style();
+    QVERIFY(style.curlMap.present());
+    QVERIFY(style.growth.maxCurlRadius > 0.0f && style.growth.maxCurlFrequency > 0.0f);
+    const hair::Image& curl = style.curlMap.image;
+    for (const glm::vec3& p : path)
+    {
+      const hair::BrushFootprint under =
+        window_->session().brush().footprint(curl.width(), curl.height(), p, 0.05f, 0.0f);
+      for (const hair::TexelWeight& tw : under.texels)
+      {
+        const int x = static_cast<int>(tw.texel % static_cast<std::uint32_t>(curl.width()));
+        const int y = static_cast<int>(tw.texel / static_cast<std::uint32_t>(curl.width()));
+        QVERIFY2(curl.at(x, y, 0) > 0.5f && curl.at(x, y, 1) > 0.4f,
+          qPrintable(QString("curl %1, %2 at texel %3")
+                       .arg(curl.at(x, y, 0))
+                       .arg(curl.at(x, y, 1))
+                       .arg(tw.texel)));
+      }
+    }
+    // The map preview shows it.
+    auto* preview = window_->toolBox()->mapPreviews()->findChild<QLabel*>("preview-curl");
+    QVERIFY(preview);
+    QVERIFY(QTest::qWaitFor([preview] { return !preview->isHidden(); }, 5000));
+    // Strands under the stroke changed; none away from it.
+    const hair::Groom& curled = window_->session().groom();
+    QCOMPARE(curled.strandCount(), original.strandCount());
+    const int nodes = curled.nodesPerStrand();
+    int changedUnder = 0;
+    int changedAway = 0;
+    for (std::size_t t = 0; t + 1 < curled.tileCount(); ++t)
+    {
+      const hair::StrandTile& a = curled.tile(t);
+      const hair::StrandTile& b = original.tile(t);
+      QCOMPARE(a.strandCount(), b.strandCount());
+      for (std::size_t i = 0; i < a.strandCount(); ++i)
+      {
+        const bool moved = !std::equal(a.nodes.begin() + static_cast<std::ptrdiff_t>(i * nodes),
+          a.nodes.begin() + static_cast<std::ptrdiff_t>((i + 1) * nodes),
+          b.nodes.begin() + static_cast<std::ptrdiff_t>(i * nodes));
+        const float d = distanceToPath(b.nodes[i * nodes], path);
+        changedUnder += moved && d < 0.5f * s.radius ? 1 : 0;
+        changedAway += moved && d > s.radius + 0.5f ? 1 : 0;
+      }
+    }
+    QVERIFY2(changedUnder > 100, qPrintable(QString::number(changedUnder)));
+    QCOMPARE(changedAway, 0);
+    // One undo: no curl map, the strands of before bit for bit; redo curls them again.
+    const hair::Groom painted = curled;
+    window_->undoStack()->undo();
+    QVERIFY(!window_->session().style().curlMap.present());
+    QCOMPARE(window_->session().style().growth.maxCurlRadius, 0.0f);
+    QVERIFY(window_->session().groom().identical(original));
+    window_->undoStack()->redo();
+    QVERIFY(window_->session().groom().identical(painted));
+  }
+
+  void mapBrushesHaveTheirToolsAndShowTheirMaps()
+  {
+    open(kBeard);
+    struct Brush
+    {
+      hair::BrushKind kind;
+      const char* name;
+      const char* box;
+      const char* preview;
+    };
+    for (const Brush& b :
+      { Brush{
+          hair::BrushKind::Stiffness, "Stiffness brush (G)", "stiffness-box", "preview-stiffness" },
+        Brush{
+          hair::BrushKind::Thickness, "Thickness brush (T)", "thickness-box", "preview-thickness" },
+        Brush{ hair::BrushKind::Ageing, "Ageing brush (A)", "ageing-box", "preview-ageing" } })
+    {
+      useBrush(b.kind, 0.8f, 1.0f);
+      QCOMPARE(window_->toolBox()->toolName(), QString(b.name));
+      QVERIFY(!window_->toolBox()->findChild<QWidget*>(b.box)->isHidden());
+      QVERIFY(window_->toolBox()->findChild<QWidget*>("curl-box")->isHidden());
+      auto* preview = window_->toolBox()->mapPreviews()->findChild<QLabel*>(b.preview);
+      QVERIFY(preview && preview->isHidden());
+      const hair::Groom before = window_->session().groom();
+      drag(chinPath(8), 30);
+      QVERIFY(!hair::mapImage(window_->session().style(), hair::paintedMap(b.kind)).empty());
+      QVERIFY(!preview->isHidden());
+      QVERIFY(!window_->session().groom().identical(before) || b.kind == hair::BrushKind::Ageing);
+    }
+    QCOMPARE(window_->undoStack()->count(), 3);
+  }
+
   void wheelBurstDrawsFewFrames()
   {
     // Eight wheel clicks queued faster than a frame of the 107k-strand beard draws are one zoom
