@@ -147,6 +147,7 @@ void MainWindow::buildToolsMenu()
          BrushKey{ "Cu&t Brush", "X", hair::BrushKind::Cut },
          BrushKey{ "&Length Brush", "L", hair::BrushKind::Length },
          BrushKey{ "Cu&rl Brush", "R", hair::BrushKind::Curl },
+         BrushKey{ "Clump Brush (&K)", "K", hair::BrushKind::Clump },
          BrushKey{ "Stiffness (&Gel) Brush", "G", hair::BrushKind::Stiffness },
          BrushKey{ "T&hickness Brush", "T", hair::BrushKind::Thickness },
          BrushKey{ "&Ageing Brush", "A", hair::BrushKind::Ageing } })

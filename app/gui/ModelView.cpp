@@ -74,6 +74,8 @@ glm::vec3 brushLook(hair::BrushKind kind, const glm::vec3& colour)
       return { 0.95f, 0.95f, 0.45f };
     case hair::BrushKind::Curl:
       return { 0.4f, 1.0f, 0.85f };
+    case hair::BrushKind::Clump:
+      return { 0.55f, 0.85f, 0.4f };
     case hair::BrushKind::Stiffness:
       return { 0.7f, 0.7f, 0.75f };
     case hair::BrushKind::Thickness:

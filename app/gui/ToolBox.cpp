@@ -59,6 +59,7 @@ constexpr ToolEntry kTools[] = {
   { "Cut", "X", Tool::Brush, hair::BrushKind::Cut },
   { "Length", "L", Tool::Brush, hair::BrushKind::Length },
   { "Curl", "R", Tool::Brush, hair::BrushKind::Curl },
+  { "Clump", "K", Tool::Brush, hair::BrushKind::Clump },
   { "Stiffness", "G", Tool::Brush, hair::BrushKind::Stiffness },
   { "Thickness", "T", Tool::Brush, hair::BrushKind::Thickness },
   { "Ageing", "A", Tool::Brush, hair::BrushKind::Ageing },
@@ -342,6 +343,23 @@ void ToolBox::buildShapeGroups(QVBoxLayout* layout)
   curlForm->addRow(curlNote);
   shapeBoxes_[0] = { hair::BrushKind::Curl, curl };
 
+  QGroupBox* clump = box(tr("Clump brush"), "clump-box");
+  auto* clumpForm = new QFormLayout(clump);
+  clumpStrength_ = addSlider(clumpForm,
+    tr("Clump strength"),
+    settings_.clumpStrength,
+    [](hair::BrushSettings& s, float v) { s.clumpStrength = v; });
+  clumpSize_ = addSlider(clumpForm,
+    tr("Clump size"),
+    settings_.clumpSize,
+    [](hair::BrushSettings& s, float v) { s.clumpSize = v; });
+  auto* clumpNote = new QLabel(tr("Strength 1: tips meet their clump's centre strand. Size: "
+                                  "share of the style's max clump radius."),
+    clump);
+  clumpNote->setWordWrap(true);
+  clumpForm->addRow(clumpNote);
+  shapeBoxes_[1] = { hair::BrushKind::Clump, clump };
+
   QGroupBox* stiffness = box(tr("Stiffness brush"), "stiffness-box");
   auto* stiffnessForm = new QFormLayout(stiffness);
   stiffness_ = addSlider(stiffnessForm,
@@ -352,7 +370,7 @@ void ToolBox::buildShapeGroups(QVBoxLayout* layout)
     tr("Share of the style's max stiffness: stiffer strands bend less (gel)."), stiffness);
   stiffnessNote->setWordWrap(true);
   stiffnessForm->addRow(stiffnessNote);
-  shapeBoxes_[1] = { hair::BrushKind::Stiffness, stiffness };
+  shapeBoxes_[2] = { hair::BrushKind::Stiffness, stiffness };
 
   QGroupBox* thickness = box(tr("Thickness brush"), "thickness-box");
   auto* thicknessForm = new QFormLayout(thickness);
@@ -368,7 +386,7 @@ void ToolBox::buildShapeGroups(QVBoxLayout* layout)
     tr("Root width: share of the style's max width; tip: share of the root width."), thickness);
   thicknessNote->setWordWrap(true);
   thicknessForm->addRow(thicknessNote);
-  shapeBoxes_[2] = { hair::BrushKind::Thickness, thickness };
+  shapeBoxes_[3] = { hair::BrushKind::Thickness, thickness };
 
   QGroupBox* ageing = box(tr("Ageing brush"), "ageing-box");
   auto* ageingLayout = new QVBoxLayout(ageing);
@@ -391,7 +409,7 @@ void ToolBox::buildShapeGroups(QVBoxLayout* layout)
     new QLabel(tr("The colour strands turn to by the style's ageing time."), ageing);
   ageingNote->setWordWrap(true);
   ageingLayout->addWidget(ageingNote);
-  shapeBoxes_[3] = { hair::BrushKind::Ageing, ageing };
+  shapeBoxes_[4] = { hair::BrushKind::Ageing, ageing };
 }
 
 void ToolBox::buildGrowthGroup(QVBoxLayout* layout)
@@ -599,6 +617,8 @@ void ToolBox::setSettings(const hair::BrushSettings& settings)
   for (const auto& [slider, value] : { std::pair{ curlRadius_, settings.curlRadius },
          std::pair{ curlFrequency_, settings.curlFrequency },
          std::pair{ frizz_, settings.frizz },
+         std::pair{ clumpStrength_, settings.clumpStrength },
+         std::pair{ clumpSize_, settings.clumpSize },
          std::pair{ stiffness_, settings.stiffness },
          std::pair{ rootWidth_, settings.rootWidth },
          std::pair{ tipShare_, settings.tipShare } })
@@ -705,7 +725,8 @@ void ToolBox::showMaps(const hair::Style& style)
   }
   for (int i = 0; i < kPreviews; ++i)
   {
-    // The optional maps as they are stored (curl: radius, frequency, frizz as RGB; stiffness
+    // The optional maps as they are stored (curl: radius, frequency, frizz as RGB; clump:
+    // strength red, size green; stiffness
     // grey; thickness: root width red, tip share green; ageing: its colours), shown when there.
     const hair::Image image = i < 3
       ? displayImage(style, layers[i])

@@ -3,9 +3,9 @@
  * @file ToolBox.h
  * @brief The dock on the left: tool, brush size (relative to the model or on screen), strength,
  * falloff and mirror, each brush's values, the growth-time slider and live previews of the three
- * maps and of each optional map (curl, stiffness, thickness, ageing) the style has. Each group is
- * built by a function of its own (buildToolGroup(), buildBrushGroup(), ...), so that a group can be
- * added without touching the others.
+ * maps and of each optional map (curl, clump, stiffness, thickness, ageing) the style has. Each
+ * group is built by a function of its own (buildToolGroup(), buildBrushGroup(), ...), so that a
+ * group can be added without touching the others.
  */
 #include "ModelView.h"
 
@@ -92,7 +92,8 @@ private:
   void buildColourGroup(QVBoxLayout* layout);
   void buildCombGroup(QVBoxLayout* layout);
   void buildLengthGroup(QVBoxLayout* layout);
-  /// The curl, stiffness, thickness and ageing brushes' boxes, each shown for its brush only.
+  /// The curl, clump, stiffness, thickness and ageing brushes' boxes, each shown for its brush
+  /// only.
   void buildShapeGroups(QVBoxLayout* layout);
   void buildGrowthGroup(QVBoxLayout* layout);
   void buildMapPreviews();
@@ -136,6 +137,8 @@ private:
   QSlider* curlRadius_ = nullptr;
   QSlider* curlFrequency_ = nullptr;
   QSlider* frizz_ = nullptr;
+  QSlider* clumpStrength_ = nullptr;
+  QSlider* clumpSize_ = nullptr;
   QSlider* stiffness_ = nullptr;
   QSlider* rootWidth_ = nullptr;
   QSlider* tipShare_ = nullptr;

@@ -1725,7 +1725,8 @@ private slots:
       const char* preview;
     };
     for (const Brush& b :
-      { Brush{
+      { Brush{ hair::BrushKind::Clump, "Clump brush (K)", "clump-box", "preview-clump" },
+        Brush{
           hair::BrushKind::Stiffness, "Stiffness brush (G)", "stiffness-box", "preview-stiffness" },
         Brush{
           hair::BrushKind::Thickness, "Thickness brush (T)", "thickness-box", "preview-thickness" },
@@ -1741,9 +1742,11 @@ private slots:
       drag(chinPath(8), 30);
       QVERIFY(!hair::mapImage(window_->session().style(), hair::paintedMap(b.kind)).empty());
       QVERIFY(!preview->isHidden());
-      QVERIFY(!window_->session().groom().identical(before) || b.kind == hair::BrushKind::Ageing);
+      // Ageing at growth time 0 shows nothing yet; growth does not read the clump map yet.
+      QVERIFY(!window_->session().groom().identical(before) || b.kind == hair::BrushKind::Ageing ||
+        b.kind == hair::BrushKind::Clump);
     }
-    QCOMPARE(window_->undoStack()->count(), 3);
+    QCOMPARE(window_->undoStack()->count(), 4);
   }
 
   void wheelBurstDrawsFewFrames()

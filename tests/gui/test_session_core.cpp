@@ -341,6 +341,7 @@ TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
   cheek.hit.position = glm::vec3(-5.49796f, 8.457f, 2.02943f); // a vertex of the left cheek
   cheek.hit.normal = glm::normalize(glm::vec3(-0.5f, 0.0f, 0.8f));
   for (const hair::BrushKind kind : { hair::BrushKind::Curl,
+         hair::BrushKind::Clump,
          hair::BrushKind::Stiffness,
          hair::BrushKind::Thickness,
          hair::BrushKind::Ageing })
@@ -355,6 +356,7 @@ TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
     s.strength = 1.0f;
     s.curlRadius = 1.0f;
     s.curlFrequency = 1.0f;
+    s.clumpStrength = 1.0f;
     s.stiffness = 0.05f;
     s.rootWidth = 1.0f;
     s.ageingColour = { 1.0f, 1.0f, 1.0f };
@@ -368,7 +370,8 @@ TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
     EXPECT_NE(start.message.find(hair::mapName(map)), std::string::npos) << start.message;
     ASSERT_FALSE(hair::mapImage(session.style(), map).empty());
     // Created, nothing painted yet: the same strands (widths aside for thickness).
-    if (kind == hair::BrushKind::Curl || kind == hair::BrushKind::Stiffness)
+    if (kind == hair::BrushKind::Curl || kind == hair::BrushKind::Clump ||
+      kind == hair::BrushKind::Stiffness)
     {
       EXPECT_TRUE(session.groom().identical(before));
     }
@@ -378,7 +381,8 @@ TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
     const follicle::SessionEdit edit = session.endStroke();
     ASSERT_FALSE(edit.empty());
     ASSERT_TRUE(edit.createdMap);
-    EXPECT_FALSE(session.groom().identical(before));
+    // HairGrower does not read the clump map yet: there, only the map changed.
+    EXPECT_TRUE(!session.groom().identical(before) || kind == hair::BrushKind::Clump);
     // What a fresh grow of the painted style gives.
     hair::Style painted = session.style();
     const hair::Groom fresh = follicle::makeGrower(session.surface(), painted)->grow(1);

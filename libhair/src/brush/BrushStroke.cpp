@@ -30,6 +30,8 @@ MapKind paintedMap(BrushKind kind)
       return MapKind::Comb;
     case BrushKind::Curl:
       return MapKind::Curl;
+    case BrushKind::Clump:
+      return MapKind::Clump;
     case BrushKind::Stiffness:
       return MapKind::Stiffness;
     case BrushKind::Thickness:
@@ -63,6 +65,8 @@ const char* mapName(MapKind kind)
       return "comb";
     case MapKind::Curl:
       return "curl";
+    case MapKind::Clump:
+      return "clump";
     case MapKind::Stiffness:
       return "stiffness";
     case MapKind::Thickness:
@@ -95,6 +99,8 @@ const char* brushName(BrushKind kind)
       return "length";
     case BrushKind::Curl:
       return "curl";
+    case BrushKind::Clump:
+      return "clump";
     case BrushKind::Stiffness:
       return "stiffness";
     case BrushKind::Thickness:
@@ -115,6 +121,8 @@ Image& mapImage(Style& style, MapKind kind)
       return style.comb.image;
     case MapKind::Curl:
       return style.curlMap.image;
+    case MapKind::Clump:
+      return style.clumpMap.image;
     case MapKind::Stiffness:
       return style.stiffnessMap.image;
     case MapKind::Thickness:
@@ -201,6 +209,15 @@ NeutralMap neutralMap(const Style& style, MapKind kind, float rootWidth)
       out.image = Image(width, height, 3, 0.0f);
       break;
     }
+    case MapKind::Clump:
+      // Strength 0 everywhere: every strand free, whatever the size.
+      if (!(g.maxClumpRadius > 0.0f))
+      {
+        g.maxClumpRadius = 0.1f * (g.maxLength > 0.0f ? g.maxLength : 1.0f);
+        set.push_back("max clump radius " + number(g.maxClumpRadius));
+      }
+      out.image = Image(width, height, 3, 0.0f);
+      break;
     case MapKind::Stiffness:
     {
       if (!(g.stiffness > 0.0f))
@@ -520,6 +537,7 @@ std::vector<TexelRect> applyShapingStamp(Image& image,
       case BrushKind::Comb:
       case BrushKind::Eraser:
       case BrushKind::Curl:
+      case BrushKind::Clump:
       case BrushKind::Stiffness:
       case BrushKind::Thickness:
       case BrushKind::Ageing:
@@ -557,6 +575,7 @@ std::vector<TexelRect> applyStamp(Style& style,
     case BrushKind::Comb:
     case BrushKind::Eraser:
     case BrushKind::Curl:
+    case BrushKind::Clump:
     case BrushKind::Stiffness:
     case BrushKind::Thickness:
     case BrushKind::Ageing:
@@ -578,6 +597,9 @@ std::vector<TexelRect> applyStamp(Style& style,
       break;
     case BrushKind::Curl:
       target = glm::vec3(settings.curlRadius, settings.curlFrequency, settings.frizz);
+      break;
+    case BrushKind::Clump:
+      target = glm::vec3(settings.clumpStrength, settings.clumpSize, 0.0f);
       break;
     case BrushKind::Stiffness:
       target = glm::vec3(settings.stiffness);

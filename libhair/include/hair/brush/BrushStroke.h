@@ -2,7 +2,7 @@
 /**
  * @file BrushStroke.h
  * @brief What the placement, colour, comb, eraser, smooth, puff, cut and length brushes and the
- * curl, stiffness, thickness and ageing brushes write into a style's maps, and
+ * curl, clump, stiffness, thickness and ageing brushes write into a style's maps, and
  * the per-stroke record that undoes and redoes it exactly.
  */
 #include "hair/brush/SurfaceBrush.h"
@@ -28,6 +28,7 @@ enum class BrushKind
   Cut,       ///< painted length down to at most cutLength (never up)
   Length,    ///< painted length times lengthFactor (shorter below 1, longer above)
   Curl,      ///< curl map towards (curlRadius, curlFrequency, frizz)
+  Clump,     ///< clump map towards (clumpStrength, clumpSize, 0)
   Stiffness, ///< stiffness map towards stiffness (all three channels: a grey preview)
   Thickness, ///< thickness map towards (rootWidth, tipShare, 0)
   Ageing     ///< ageing map towards ageingColour
@@ -40,6 +41,7 @@ enum class MapKind
   Colour,
   Comb,
   Curl,      ///< Style::curlMap (optional)
+  Clump,     ///< Style::clumpMap (optional)
   Stiffness, ///< Style::stiffnessMap (optional)
   Thickness, ///< Style::thicknessMap (optional)
   Ageing     ///< Style::ageingMap (optional)
@@ -48,6 +50,7 @@ enum class MapKind
 /// Every optional map a brush paints, in the order the Maps dock shows them. A map kind added
 /// here (and to mapImage, neutralMap and BrushKind) gets its brush everywhere else.
 inline constexpr MapKind kOptionalMaps[] = { MapKind::Curl,
+  MapKind::Clump,
   MapKind::Stiffness,
   MapKind::Thickness,
   MapKind::Ageing };
@@ -87,6 +90,10 @@ struct BrushSettings
   float curlRadius = 0.5f;
   float curlFrequency = 0.5f;
   float frizz = 0.0f;
+  /// Clump brush: strength 0..1 (1: tips meet their clump's centre strand) and size, 0..1 of
+  /// growth.max_clump_radius.
+  float clumpStrength = 0.5f;
+  float clumpSize = 0.5f;
   /// Stiffness brush: EI as a share of growth.max_stiffness, 0..1.
   float stiffness = 0.75f;
   /// Thickness brush: root width (× growth.max_width) and tip width as a share of it, 0..1.
@@ -143,6 +150,8 @@ struct NeutralMap
  *   (the nodes do not change).
  * - ageing: the colour map (strands keep their colour at every growth time, within one rounding
  *   of the blend at times strictly between 0 and ageing_time).
+ * - clump: 0 (strength 0: free strands). A zero growth.max_clump_radius becomes 0.1 ×
+ *   growth.max_length.
  */
 NeutralMap neutralMap(const Style& style, MapKind kind, float rootWidth);
 
