@@ -1,4 +1,4 @@
-// The styling app's stroke benchmark (issues 4 and 13): a recorded 100-stamp stroke across the
+// The styling app's stroke benchmark (issues 4, 13 and 15): a recorded 100-stamp stroke across the
 // chin of the default head with the default full beard (~107,000 strands), replayed stamp by
 // stamp through what the app runs — pick (vtkHairBrushPicker) + stamp (hair::SurfaceBrush) +
 // regrow of the changed tiles + rebuild of the changed render chunks (vtkHairTiledStrands) — the
@@ -175,6 +175,13 @@ void BM_StampLength(benchmark::State& state)
   replayStroke(state, hair::BrushKind::Length);
 }
 
+// Issue 15: the curl brush. Its first stroke creates the beard's curl map (outside the timing);
+// each stamp then curls the strands of its tiles, a helix around each centre line.
+void BM_StampCurl(benchmark::State& state)
+{
+  replayStroke(state, hair::BrushKind::Curl);
+}
+
 void fastStroke(benchmark::State& state, hair::BrushKind kind)
 {
   Bench& b = bench();
@@ -256,6 +263,7 @@ BENCHMARK(BM_StampSmooth)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRe
 BENCHMARK(BM_StampPuff)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_StampCut)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_StampLength)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
+BENCHMARK(BM_StampCurl)->Unit(benchmark::kMillisecond)->Iterations(100)->UseRealTime();
 BENCHMARK(BM_FastStrokePlacement)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
 BENCHMARK(BM_FastStrokeComb)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
 BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(10)->UseRealTime();
