@@ -200,7 +200,7 @@ StrokeStart StylingSession::beginStroke()
     strokeFill_ = std::move(fresh.image);
     strokeCreated_ = map;
     start.createdMap = true;
-    start.message = "Created a " + std::string(hair::mapName(map)) + " map" +
+    start.message = "New " + std::string(hair::mapName(map)) + " map" +
       (start.message.empty() ? std::string() : "; " + start.message);
     if (regrowsAllWhenCreated(map))
     {

@@ -108,11 +108,12 @@ ToolBox::ToolBox(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   buildToolGroup(layout);
   buildBrushGroup(layout);
+  // Right under the brush: only the active map brush's box shows, where it is seen unscrolled.
+  buildShapeGroups(layout);
   buildPlacementGroup(layout);
   buildColourGroup(layout);
   buildCombGroup(layout);
   buildLengthGroup(layout);
-  buildShapeGroups(layout);
   buildGrowthGroup(layout);
   buildMapPreviews();
   layout->addStretch(1);
@@ -488,6 +489,8 @@ void ToolBox::buildMapPreviews()
     previews_[i]->setVisible(i < 3);
     previewNames_[i]->setVisible(i < 3);
   }
+  // Spare height below the previews, not between a preview and its name.
+  mapGrid->setRowStretch(2 * ((kPreviews + 2) / 3), 1);
 }
 
 QSlider* ToolBox::addSlider(QFormLayout* form,

@@ -308,7 +308,7 @@ NeutralMap neutralMap(const Style& style, MapKind kind, float rootWidth)
     {
       out.message += (i > 0 ? ", " : "") + set[i];
     }
-    out.message += " (growth, in the Style panel)";
+    out.message += " (Style panel)";
   }
   return out;
 }

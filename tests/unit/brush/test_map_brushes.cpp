@@ -1,12 +1,15 @@
 // The curl, stiffness, thickness and ageing brushes (issue 15): stamps towards the toolbox's
 // values by falloff, only in the footprint; the tiles they report; undo bit for bit; a map
 // created with its neutral fill growing what the style grew without it; incremental regrowth
-// equal to a full regrow.
+// equal to a full regrow; saved and loaded bit for bit.
 #include "hair/brush/BrushStroke.h"
 #include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/HairGrower.h"
+#include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 #include "hair/surface/ParametricSurface.h"
+
+#include "TemporaryFolder.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -48,8 +51,9 @@ struct Fixture
     {
       for (int x = 0; x < 128; ++x)
       {
-        s.placement.image.at(x, y, 0) = 0.5f;
-        s.placement.image.at(x, y, 1) = 0.6f;
+        // Values an 8-bit file stores exactly, so that a saved style loads the same.
+        s.placement.image.at(x, y, 0) = 128.0f / 255.0f;
+        s.placement.image.at(x, y, 1) = 153.0f / 255.0f;
       }
     }
     s.colour.image = hair::Image(64, 64, 3, 0.0f);
@@ -59,7 +63,7 @@ struct Fixture
       {
         s.colour.image.at(x, y, 0) = static_cast<float>(x * 4) / 255.0f;
         s.colour.image.at(x, y, 1) = static_cast<float>(y * 4) / 255.0f;
-        s.colour.image.at(x, y, 2) = 0.2f;
+        s.colour.image.at(x, y, 2) = 51.0f / 255.0f;
       }
     }
     return s;
@@ -403,5 +407,45 @@ TEST(MapBrushes, IncrementalRegrowAfterAStampEqualsAFullRegrow)
     // The strands changed (HairGrower does not read the clump map yet: there, only the map)...
     EXPECT_TRUE(!groom.identical(original) || kind == hair::BrushKind::Clump);
     EXPECT_TRUE(groom.identical(grower.grow(1))); // ...as a full regrow changes them
+  }
+}
+
+TEST(MapBrushes, ACreatedAndPaintedMapIsSavedAndLoadsToTheSameStrands)
+{
+  // What the app's Save and its autosave write (saveStyle writes every present map, under its
+  // file name field): a created map and the scales it set come back, and grow the same strands.
+  const follicle::test::TemporaryFolder folder("map_brushes_save");
+  for (const hair::BrushKind kind : kMapBrushes)
+  {
+    SCOPED_TRACE(hair::brushName(kind));
+    Fixture f;
+    f.style.growth.time = 1.0f;
+    // The style as its files hold it first (an 8-bit comb cannot store 0 itself).
+    const auto first = folder / (std::string(hair::brushName(kind)) + "-before/style.json");
+    hair::saveStyle(f.style, first);
+    f.style = hair::loadStyle(first);
+    const hair::MapKind map = hair::paintedMap(kind);
+    createNeutral(f.style, map);
+    {
+      const hair::HairGrower grower(f.mesh, f.style);
+      const hair::SurfaceBrush brush(grower);
+      const hair::Image& image = hair::mapImage(f.style, map);
+      const hair::BrushSettings s = settingsFor(kind);
+      ASSERT_FALSE(hair::applyStamp(f.style,
+        s,
+        brush.footprint(image.width(), image.height(), { -5.0f, 1.0f, 0.0f }, s.radius, s.falloff))
+                     .empty());
+    }
+    const auto file = folder / (std::string(hair::mapName(map)) + "/style.json");
+    hair::saveStyle(f.style, file);
+    const hair::Style loaded = hair::loadStyle(file);
+    EXPECT_TRUE(hair::mapImage(loaded, map) == hair::mapImage(f.style, map));
+    EXPECT_EQ(loaded.growth.maxCurlRadius, f.style.growth.maxCurlRadius);
+    EXPECT_EQ(loaded.growth.maxClumpRadius, f.style.growth.maxClumpRadius);
+    EXPECT_EQ(loaded.growth.maxStiffness, f.style.growth.maxStiffness);
+    EXPECT_EQ(loaded.growth.maxWidth, f.style.growth.maxWidth);
+    EXPECT_TRUE(hair::HairGrower(f.mesh, loaded)
+                  .grow(2)
+                  .identical(hair::HairGrower(f.mesh, f.style).grow(2)));
   }
 }
