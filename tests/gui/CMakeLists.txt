@@ -30,7 +30,7 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor
     smoothDragEvensOutTheComb puffDragRaisesTheBeardOffTheSkin cutDragShortensOnlyUnderTheBrush
     wheelBurstDrawsFewFrames curlBrushPaintedWithTheMouseCurlsTheBeardAndUndoes
-    mapBrushesHaveTheirToolsAndShowTheirMaps)
+    mapBrushesHaveTheirToolsAndShowTheirMaps createdMapsAreAutosavedAndRecovered)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

@@ -692,6 +692,35 @@ private slots:
     QVERIFY(second.session().modified());
   }
 
+  void createdMapsAreAutosavedAndRecovered()
+  {
+    // Issue 15: maps a brush created (curl, thickness) are in the autosave and come back with
+    // the scales they set, and the recovered session grows the same strands.
+    open(kBeard);
+    useBrush(hair::BrushKind::Curl, 0.9f, 1.0f);
+    drag(chinPath(8), 30);
+    useBrush(hair::BrushKind::Thickness, 0.9f, 1.0f);
+    drag(chinPath(8), 30);
+    const hair::Style painted = window_->session().style();
+    QVERIFY(painted.curlMap.present() && painted.thicknessMap.present());
+    const hair::Groom groom = window_->session().groom();
+    window_->autosave();
+    window_.reset(); // a crash: no close event
+    follicle::gui::WindowOptions options;
+    options.recoveryDir = recovery_.path();
+    options.askToRecover = false;
+    MainWindow second(options);
+    second.setQuiet(true);
+    second.show();
+    QVERIFY(second.offerRecovery());
+    const hair::Style& recovered = second.session().style();
+    QVERIFY(recovered.curlMap.image == painted.curlMap.image);
+    QVERIFY(recovered.thicknessMap.image == painted.thicknessMap.image);
+    QCOMPARE(recovered.growth.maxCurlRadius, painted.growth.maxCurlRadius);
+    QCOMPARE(recovered.growth.maxWidth, painted.growth.maxWidth);
+    QVERIFY(second.session().groom().identical(groom));
+  }
+
   void appKilledAfterAStrokeIsRecovered()
   {
     // A real crash: another process paints a stroke, autosaves and is killed with SIGKILL (no
