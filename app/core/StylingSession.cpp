@@ -166,11 +166,13 @@ float StylingSession::defaultRootWidth() const
 
 namespace
 {
-/// A new thickness map gives every strand widths, an ageing map may move a blended colour by a
-/// rounding: every tile regrows. Curl 0 and the exact stiffness grow every strand bit for bit.
+/// A new thickness map gives every strand widths, a clump map every strand a clump key (0: none),
+/// an ageing map may move a blended colour by a rounding: every tile regrows. Curl 0 and the
+/// exact stiffness grow every strand bit for bit.
 bool regrowsAllWhenCreated(hair::MapKind map)
 {
-  return map == hair::MapKind::Thickness || map == hair::MapKind::Ageing;
+  return map == hair::MapKind::Thickness || map == hair::MapKind::Clump ||
+    map == hair::MapKind::Ageing;
 }
 } // namespace
 

@@ -86,7 +86,8 @@ struct StrokeStart
   bool painting = true; ///< false: the brush's map could not be created, the stroke paints none
   /// The brush's optional map was absent and was created with its neutral fill.
   bool createdMap = false;
-  /// Every tile was regrown (a new thickness or ageing map gives every strand its own values).
+  /// Every tile was regrown (a new thickness, clump or ageing map gives every strand its own
+  /// values).
   bool regrewAll = false;
   std::string message; ///< for the status bar: what was created or set, or why not
 };

@@ -1771,9 +1771,8 @@ private slots:
       drag(chinPath(8), 30);
       QVERIFY(!hair::mapImage(window_->session().style(), hair::paintedMap(b.kind)).empty());
       QVERIFY(!preview->isHidden());
-      // Ageing at growth time 0 shows nothing yet; growth does not read the clump map yet.
-      QVERIFY(!window_->session().groom().identical(before) || b.kind == hair::BrushKind::Ageing ||
-        b.kind == hair::BrushKind::Clump);
+      // Ageing at growth time 0 shows nothing yet.
+      QVERIFY(!window_->session().groom().identical(before) || b.kind == hair::BrushKind::Ageing);
     }
     QCOMPARE(window_->undoStack()->count(), 4);
   }

@@ -370,8 +370,7 @@ TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
     EXPECT_NE(start.message.find(hair::mapName(map)), std::string::npos) << start.message;
     ASSERT_FALSE(hair::mapImage(session.style(), map).empty());
     // Created, nothing painted yet: the same strands (widths aside for thickness).
-    if (kind == hair::BrushKind::Curl || kind == hair::BrushKind::Clump ||
-      kind == hair::BrushKind::Stiffness)
+    if (kind == hair::BrushKind::Curl || kind == hair::BrushKind::Stiffness)
     {
       EXPECT_TRUE(session.groom().identical(before));
     }
@@ -381,8 +380,7 @@ TEST(StylingSession, MapBrushesCreateTheirMapPaintAndUndoBitForBit)
     const follicle::SessionEdit edit = session.endStroke();
     ASSERT_FALSE(edit.empty());
     ASSERT_TRUE(edit.createdMap);
-    // HairGrower does not read the clump map yet: there, only the map changed.
-    EXPECT_TRUE(!session.groom().identical(before) || kind == hair::BrushKind::Clump);
+    EXPECT_FALSE(session.groom().identical(before));
     // What a fresh grow of the painted style gives.
     hair::Style painted = session.style();
     const hair::Groom fresh = follicle::makeGrower(session.surface(), painted)->grow(1);

@@ -273,8 +273,19 @@ TEST(MapBrushes, ANeutralMapGrowsTheStrandsOfTheStyleWithoutIt)
     createNeutral(f.style, map);
     const hair::Groom with = hair::HairGrower(f.mesh, f.style).grow(2);
     EXPECT_TRUE(sameNodes(with, without));
-    if (map == hair::MapKind::Curl || map == hair::MapKind::Clump ||
-      map == hair::MapKind::Stiffness)
+    if (map == hair::MapKind::Clump)
+    {
+      // The same nodes and colours; each strand now carries its clump key: 0, none.
+      for (std::size_t t = 0; t < with.tiles().size(); ++t)
+      {
+        EXPECT_TRUE(with.tiles()[t].colours == without.tiles()[t].colours);
+        EXPECT_EQ(with.tiles()[t].clumps.size(), with.tiles()[t].strandCount());
+        EXPECT_TRUE(std::all_of(with.tiles()[t].clumps.begin(),
+          with.tiles()[t].clumps.end(),
+          [](std::uint64_t key) { return key == 0; }));
+      }
+    }
+    if (map == hair::MapKind::Curl || map == hair::MapKind::Stiffness)
     {
       EXPECT_TRUE(with.identical(without)); // bit for bit, colours and all
     }
@@ -404,8 +415,7 @@ TEST(MapBrushes, IncrementalRegrowAfterAStampEqualsAFullRegrow)
       ASSERT_FALSE(rects.empty());
       grower.regrowTiles(groom, hair::tilesForMapRects(grower, f.style, map, rects), 2);
     }
-    // The strands changed (HairGrower does not read the clump map yet: there, only the map)...
-    EXPECT_TRUE(!groom.identical(original) || kind == hair::BrushKind::Clump);
+    EXPECT_FALSE(groom.identical(original));      // the strands changed...
     EXPECT_TRUE(groom.identical(grower.grow(1))); // ...as a full regrow changes them
   }
 }

@@ -150,8 +150,8 @@ struct NeutralMap
  *   (the nodes do not change).
  * - ageing: the colour map (strands keep their colour at every growth time, within one rounding
  *   of the blend at times strictly between 0 and ageing_time).
- * - clump: 0 (strength 0: free strands). A zero growth.max_clump_radius becomes 0.1 ×
- *   growth.max_length.
+ * - clump: 0 (strength 0: free strands, the same nodes; each now carries clump key 0). A zero
+ *   growth.max_clump_radius becomes 0.1 × growth.max_length.
  */
 NeutralMap neutralMap(const Style& style, MapKind kind, float rootWidth);
 
