@@ -210,8 +210,7 @@ void writeCollection(const std::string& path, const std::vector<std::string>& fi
           file += c;
       }
     }
-    xml << "    <DataSet timestep=\"" << i << "\" group=\"\" part=\"0\" file=\"" << file
-        << "\"/>\n";
+    xml << R"(    <DataSet timestep=")" << i << R"(" group="" part="0" file=")" << file << "\"/>\n";
   }
   xml << "  </Collection>\n</VTKFile>\n";
   hair::writeFileAtomically(path, xml.str());

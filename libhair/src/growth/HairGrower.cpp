@@ -14,8 +14,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <mutex>
 #include <string>
@@ -390,7 +390,12 @@ void HairGrower::setPose(std::span<const glm::vec3> positions,
     positions.end(),
     restPositions_.begin(),
     [](const glm::vec3& a, const glm::vec3& b)
-    { return std::memcmp(&a, &b, sizeof(glm::vec3)) == 0; });
+    {
+      // Bit for bit, each coordinate (so -0 is not 0 and a NaN never matches).
+      return std::bit_cast<std::uint32_t>(a.x) == std::bit_cast<std::uint32_t>(b.x) &&
+        std::bit_cast<std::uint32_t>(a.y) == std::bit_cast<std::uint32_t>(b.y) &&
+        std::bit_cast<std::uint32_t>(a.z) == std::bit_cast<std::uint32_t>(b.z);
+    });
   for (std::size_t v = 0; v < mesh_.positions.size(); ++v)
   {
     if (sourceVertex_[v] >= positions.size())
