@@ -1,6 +1,8 @@
 // Statistics of the shape maps (issue 15): curl radius and pitch measured from the nodes
 // (analysis/HelixMeasure), clump counts and widths from the strands' clump keys; null where
 // nothing carries them, never 0 by construction.
+#include "CylinderHair.h"
+
 #include "hair/analysis/HelixMeasure.h"
 #include "hair/analysis/Statistics.h"
 #include "hair/growth/HairGrower.h"
@@ -55,40 +57,15 @@ TEST(HelixMeasure, AnExactHelixGivesItsRadiusAndPitchAndABendNone)
 
 hair::Style cylinderStyle()
 {
-  hair::Style style;
-  const int n = 32;
-  style.placement.image = hair::Image(n, n, 3, 0.0f);
-  for (int y = 0; y < n; ++y)
-  {
-    for (int x = 0; x < n; ++x)
-    {
-      style.placement.image.at(x, y, 0) = 1.0f;
-      style.placement.image.at(x, y, 1) = 1.0f;
-    }
-  }
-  style.colour.image = hair::Image(n, n, 3, 0.4f);
-  style.comb.image = hair::Image(n, n, 3, 0.0f, hair::PixelEncoding::Float);
+  hair::Style style = follicle::test::uniformCylinderStyle(32, 1.0f, 1.0f);
   style.growth.maxDensity = 2.0f;
-  style.growth.maxLength = 1.0f;
   style.growth.segments = 40;
-  style.growth.lengthJitter = 0.0f;
-  style.growth.directionJitter = 0.0f;
-  style.mapping.kind = hair::MappingKind::Cylindrical;
-  style.volume.kind = hair::VolumeKind::None;
-  style.collision.enabled = false;
   return style;
-}
-
-hair::TriangleMesh cylinderMesh()
-{
-  hair::TriangleMesh mesh = hair::CylinderSurface(5.0f, 10.0f).tessellate(73, 20);
-  mesh.uvs.clear();
-  return mesh;
 }
 
 TEST(ShapeStatistics, CurlRadiusAndPitchAreMeasuredFromTheNodes)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = cylinderStyle();
   style.growth.gravity = 0.0f;
   style.growth.maxCurlRadius = 0.1f;
@@ -128,7 +105,7 @@ TEST(ShapeStatistics, CurlRadiusAndPitchAreMeasuredFromTheNodes)
 
 TEST(ShapeStatistics, ClumpCountsAndWidthsComeFromTheClumpKeys)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = cylinderStyle();
   style.growth.segments = 15;
   style.growth.directionJitter = 0.3f;

@@ -4,6 +4,7 @@
 // thread count gives the same strands; no map changes nothing; clumped long fur with collision on
 // stays outside the surface by the exact inside test.
 #include "AtlasSupport.h"
+#include "CylinderHair.h"
 #include "PenetrationCount.h"
 
 #include "hair/analysis/InsideTest.h"
@@ -29,26 +30,11 @@ namespace
 /// Uniform hair on a cylinder about Y, gravity on, a little jitter, no collision.
 hair::Style clumpedStyle(float strength, float size)
 {
-  hair::Style style;
-  const int n = 64;
-  style.placement.image = hair::Image(n, n, 3, 0.0f);
-  for (int y = 0; y < n; ++y)
-  {
-    for (int x = 0; x < n; ++x)
-    {
-      style.placement.image.at(x, y, 0) = 1.0f;
-      style.placement.image.at(x, y, 1) = 1.0f;
-    }
-  }
-  style.colour.image = hair::Image(n, n, 3, 0.4f);
-  style.comb.image = hair::Image(n, n, 3, 0.0f, hair::PixelEncoding::Float);
+  hair::Style style = follicle::test::uniformCylinderStyle(64, 1.0f, 1.0f);
   style.growth.maxDensity = 3.0f;
   style.growth.maxLength = 3.0f;
   style.growth.directionJitter = 0.3f;
   style.growth.lengthJitter = 0.2f;
-  style.mapping.kind = hair::MappingKind::Cylindrical;
-  style.volume.kind = hair::VolumeKind::None;
-  style.collision.enabled = false;
   style.growth.maxClumpRadius = 1.0f;
   if (strength >= 0.0f)
   {
@@ -63,13 +49,6 @@ hair::Style clumpedStyle(float strength, float size)
     }
   }
   return style;
-}
-
-hair::TriangleMesh cylinderMesh()
-{
-  hair::TriangleMesh mesh = hair::CylinderSurface(5.0f, 10.0f).tessellate(73, 20);
-  mesh.uvs.clear();
-  return mesh;
 }
 
 /// Per clump key: its members' tips, and the tiles its members lie in.
@@ -155,7 +134,7 @@ double tipSpreadGroupedBy(const hair::Groom& groom, const hair::Groom& grouping)
 
 TEST(Clump, AtStrengthOneEveryTipMeetsItsClumpsCentreStrand)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   const hair::Style style = clumpedStyle(1.0f, 1.0f);
   const hair::Groom groom = hair::HairGrower(mesh, style).grow(2);
   ASSERT_GT(groom.strandCount(), 5000u);
@@ -190,7 +169,7 @@ TEST(Clump, AtStrengthOneEveryTipMeetsItsClumpsCentreStrand)
 
 TEST(Clump, WeakerClumpsGatherLessAndBiggerOnesAreFewer)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   const hair::Groom free = hair::HairGrower(mesh, clumpedStyle(-1.0f, 0.0f)).grow(2);
   const hair::Groom half = hair::HairGrower(mesh, clumpedStyle(0.5f, 1.0f)).grow(2);
   const hair::Groom full = hair::HairGrower(mesh, clumpedStyle(1.0f, 1.0f)).grow(2);
@@ -213,7 +192,7 @@ TEST(Clump, WeakerClumpsGatherLessAndBiggerOnesAreFewer)
 
 TEST(Clump, ClumpsSpanTilesAndRegrowingPaintedTexelsEqualsAFullRegrowOnAnyThreadCount)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = clumpedStyle(0.8f, 0.7f);
   style.volume.kind = hair::VolumeKind::Fitted;
   style.collision.enabled = true;
@@ -252,7 +231,7 @@ TEST(Clump, ClumpsSpanTilesAndRegrowingPaintedTexelsEqualsAFullRegrowOnAnyThread
 
 TEST(Clump, NoClumpMapOrZeroStrengthChangesNoStrandBitForBit)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style plain = clumpedStyle(-1.0f, 0.0f);
   plain.collision.enabled = true;
   const hair::Groom reference = hair::HairGrower(mesh, plain).grow(2);

@@ -3,6 +3,7 @@
 // curl texel regrown alone equals a full regrow on any thread count; long curly hair with
 // collision on stays outside the surface by the exact inside test.
 #include "AtlasSupport.h"
+#include "CylinderHair.h"
 #include "PenetrationCount.h"
 
 #include "hair/analysis/InsideTest.h"
@@ -30,36 +31,10 @@ constexpr double kPi = 3.14159265358979323846;
 /// no comb, no jitter, no collision.
 hair::Style straightStyle(int size, int segments)
 {
-  hair::Style style;
-  style.placement.image = hair::Image(size, size, 3, 0.0f);
-  for (int y = 0; y < size; ++y)
-  {
-    for (int x = 0; x < size; ++x)
-    {
-      style.placement.image.at(x, y, 0) = 0.5f;
-      style.placement.image.at(x, y, 1) = 1.0f;
-    }
-  }
-  style.colour.image = hair::Image(size, size, 3, 0.4f);
-  style.comb.image = hair::Image(size, size, 3, 0.0f, hair::PixelEncoding::Float);
-  style.growth.maxDensity = 1.0f;
-  style.growth.maxLength = 1.0f;
+  hair::Style style = follicle::test::uniformCylinderStyle(size, 0.5f, 1.0f);
   style.growth.segments = segments;
-  style.growth.directionJitter = 0.0f;
-  style.growth.lengthJitter = 0.0f;
-  style.growth.colourJitter = 0.0f;
   style.growth.gravity = 0.0f;
-  style.mapping.kind = hair::MappingKind::Cylindrical;
-  style.volume.kind = hair::VolumeKind::None;
-  style.collision.enabled = false;
   return style;
-}
-
-hair::TriangleMesh cylinderMesh()
-{
-  hair::TriangleMesh mesh = hair::CylinderSurface(5.0f, 10.0f).tessellate(73, 20);
-  mesh.uvs.clear();
-  return mesh;
 }
 
 /// Radius and turns per unit length of the helix through @p points, fitted from the points
@@ -183,7 +158,7 @@ HelixFit fitHelix(const std::vector<glm::dvec3>& points)
 
 TEST(Curl, UniformCurlMapGrowsHelicesOfTheRequestedRadiusAndTurns)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   const int segments = 80;
   hair::Style style = straightStyle(32, segments);
   style.growth.maxCurlRadius = 0.1f;
@@ -231,7 +206,7 @@ TEST(Curl, UniformCurlMapGrowsHelicesOfTheRequestedRadiusAndTurns)
 
 TEST(Curl, RootsStayAndTheRampStartsAtTheSkin)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style straight = straightStyle(16, 20);
   hair::Style curly = straight;
   curly.growth.maxCurlRadius = 0.2f;
@@ -266,7 +241,7 @@ TEST(Curl, RootsStayAndTheRampStartsAtTheSkin)
 
 TEST(Curl, NoCurlMapOrZeroCurlChangesNoStrandBitForBit)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style plain = straightStyle(32, 15);
   plain.growth.gravity = 1.0f;
   plain.growth.directionJitter = 0.2f;
@@ -339,7 +314,7 @@ TEST(Curl, NoCurlMapOrZeroCurlChangesNoStrandBitForBit)
 
 TEST(Curl, IncrementalRegrowOfPaintedCurlEqualsFullRegrowOnAnyThreadCount)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = straightStyle(64, 15);
   style.growth.gravity = 1.0f;
   style.growth.directionJitter = 0.1f;
@@ -376,7 +351,7 @@ TEST(Curl, CurledNodesKeepTheBoundingVolumesRule)
 {
   // A sphere that holds the roots near the cylinder's middle and not those near its ends: strands
   // rooted inside it and outside it.
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = straightStyle(32, 24);
   style.growth.gravity = 1.0f;
   style.growth.maxCurlRadius = 0.3f;

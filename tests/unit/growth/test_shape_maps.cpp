@@ -1,6 +1,8 @@
 // The optional shape maps of issue 15 that growth reads per strand: stiffness ("gel": the beam
 // law, per strand) and ageing (colour over growth time); regrowing a painted texel of either
 // equals a full regrow.
+#include "CylinderHair.h"
+
 #include "hair/analysis/Statistics.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Groom.h"
@@ -24,36 +26,9 @@ namespace
 /// gravity (-Y) bends each as a horizontal cantilever.
 hair::Style cylinderStyle(int size)
 {
-  hair::Style style;
-  style.placement.image = hair::Image(size, size, 3, 0.0f);
-  for (int y = 0; y < size; ++y)
-  {
-    for (int x = 0; x < size; ++x)
-    {
-      style.placement.image.at(x, y, 0) = 0.5f;
-      style.placement.image.at(x, y, 1) = 0.5f;
-    }
-  }
-  style.colour.image = hair::Image(size, size, 3, 0.4f);
-  style.comb.image = hair::Image(size, size, 3, 0.0f, hair::PixelEncoding::Float);
-  style.growth.maxDensity = 1.0f;
-  style.growth.maxLength = 1.0f;
-  style.growth.segments = 15;
-  style.growth.directionJitter = 0.0f;
-  style.growth.lengthJitter = 0.0f;
-  style.growth.colourJitter = 0.0f;
+  hair::Style style = follicle::test::uniformCylinderStyle(size, 0.5f, 0.5f);
   style.growth.gravity = 0.05f; // small load: the linear beam regime
-  style.mapping.kind = hair::MappingKind::Cylindrical;
-  style.volume.kind = hair::VolumeKind::None;
-  style.collision.enabled = false;
   return style;
-}
-
-hair::TriangleMesh cylinderMesh()
-{
-  hair::TriangleMesh mesh = hair::CylinderSurface(5.0f, 10.0f).tessellate(73, 20);
-  mesh.uvs.clear();
-  return mesh;
 }
 
 /// Mean drop of the tips below their roots (along -Y), over every strand.
@@ -75,7 +50,7 @@ double meanTipDrop(const hair::Groom& groom)
 
 TEST(ShapeMaps, UniformStiffnessMapEqualsTheSameStiffnessBitForBit)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style plain = cylinderStyle(32);
   plain.growth.stiffness = 3.0f;
   hair::Style mapped = cylinderStyle(32);
@@ -90,7 +65,7 @@ TEST(ShapeMaps, UniformStiffnessMapEqualsTheSameStiffnessBitForBit)
 
 TEST(ShapeMaps, TwiceTheStiffnessHalvesTheTipDeflection)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style soft = cylinderStyle(32);
   soft.growth.maxStiffness = 4.0f;
   soft.stiffnessMap.image = hair::Image(32, 32, 3, 0.25f); // EI 1
@@ -107,7 +82,7 @@ TEST(ShapeMaps, TwiceTheStiffnessHalvesTheTipDeflection)
 
 TEST(ShapeMaps, StiffnessMapPaintedLocallyActsOnlyThere)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = cylinderStyle(32);
   style.growth.stiffness = 1.0f;
   style.growth.maxStiffness = 1.0f;
@@ -140,7 +115,7 @@ TEST(ShapeMaps, StiffnessMapPaintedLocallyActsOnlyThere)
 
 TEST(ShapeMaps, ThicknessMapSetsEveryStrandsRootAndTipWidthInTheExports)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = cylinderStyle(32);
   style.growth.maxWidth = 0.02f;
   style.thicknessMap.image = hair::Image(8, 8, 3, 0.0f);
@@ -221,7 +196,7 @@ std::vector<glm::vec3> colours(const hair::Groom& groom)
 
 TEST(ShapeMaps, AgeingBlendsTheColourOverGrowthTime)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = cylinderStyle(32);
   style.colour.image = hair::Image(32, 32, 3, 0.0f);
   for (int y = 0; y < 32; ++y)
@@ -254,7 +229,7 @@ TEST(ShapeMaps, AgeingBlendsTheColourOverGrowthTime)
 
 TEST(ShapeMaps, IncrementalRegrowEqualsFullRegrowWithStiffnessAndAgeingPainted)
 {
-  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::TriangleMesh mesh = follicle::test::cylinderMesh();
   hair::Style style = cylinderStyle(64);
   style.growth.gravity = 1.0f;
   style.growth.time = 3.0f;
