@@ -11,7 +11,11 @@ set(shader_sources
   shaders/HairStrandGSDec.glsl
   shaders/HairStrandGSImpl.glsl
   shaders/HairStrandVSDec.glsl
-  shaders/HairStrandVSImpl.glsl)
+  shaders/HairStrandVSImpl.glsl
+  shaders/HairStrandWidthGSDec.glsl
+  shaders/HairStrandWidthGSImpl.glsl
+  shaders/HairStrandWidthVSDec.glsl
+  shaders/HairStrandWidthVSImpl.glsl)
 list(TRANSFORM shader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/FollicleShaders.h)
 add_custom_command(OUTPUT ${shader_header}

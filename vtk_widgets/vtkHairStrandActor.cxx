@@ -7,6 +7,9 @@
 #include <vtkDataObject.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -16,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
 
 vtkStandardNewMacro(vtkHairStrandActor);
 
@@ -50,6 +54,7 @@ void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WorldWidth: " << this->WorldWidth << "\n";
   os << indent << "MinimumLineWidth: " << this->MinimumLineWidth << "\n";
   os << indent << "RenderedLineWidth: " << this->RenderedLineWidth << "\n";
+  os << indent << "NodeWidths: " << (this->NodeWidths ? "on" : "off") << "\n";
 }
 
 void vtkHairStrandActor::CopyAppearance(vtkHairStrandActor* other)
@@ -71,6 +76,7 @@ void vtkHairStrandActor::CopyAppearance(vtkHairStrandActor* other)
   this->SetLineWidth(other->LineWidth);
   this->SetWorldWidth(other->WorldWidth);
   this->SetMinimumLineWidth(other->MinimumLineWidth);
+  this->SetNodeWidths(other->NodeWidths);
 }
 
 double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double depth)
@@ -116,7 +122,30 @@ void vtkHairStrandActor::UpdateLineWidth(vtkRenderer* renderer)
   // Eighths of a pixel: a property change rebuilds the shader, so do not change it needlessly.
   width = std::max(0.125, std::round(width * 8.0) / 8.0);
   this->RenderedLineWidth = width;
+  if (this->AppliedState == ShaderState::Widths)
+  {
+    // Per-node widths: wider than the driver draws, so that VTK 9.1 expands every segment into
+    // a quad in its geometry shader, which our shaders then scale node by node. Constant, so
+    // that it never rebuilds the shader; the widths themselves are uniforms and attributes.
+    auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+    const double hardware = window ? window->GetMaximumHardwareLineWidth() : 1.0;
+    this->ForcedLineWidth = std::floor(std::max(hardware, 1.0)) + 1.0;
+    this->GetProperty()->SetLineWidth(static_cast<float>(this->ForcedLineWidth));
+    return;
+  }
   this->GetProperty()->SetLineWidth(static_cast<float>(width));
+}
+
+bool vtkHairStrandActor::InputHasNodeWidths(vtkPolyDataMapper* mapper) const
+{
+  if (!this->NodeWidths || mapper->GetNumberOfInputConnections(0) == 0)
+  {
+    return false;
+  }
+  // The mapper has not updated its input yet at this point of the first render.
+  mapper->Update();
+  vtkPolyData* input = mapper->GetInput();
+  return input && input->GetPointData()->GetArray(follicle::strand_arrays::kWidth) != nullptr;
 }
 
 void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
@@ -127,8 +156,12 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
   mapper->SelectColorArray(follicle::strand_arrays::kColour);
   mapper->SetColorModeToDirectScalars();
 
-  const ShaderState wanted =
+  ShaderState wanted =
     this->ShadingMode == Flat && this->RootToTip <= 0.0 ? ShaderState::Plain : ShaderState::Custom;
+  if (this->InputHasNodeWidths(mapper))
+  {
+    wanted = ShaderState::Widths;
+  }
   if (wanted == this->AppliedState && mapper == this->AppliedMapper)
   {
     return;
@@ -136,7 +169,7 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
   vtkShaderProperty* shaders = this->GetShaderProperty();
   shaders->ClearAllShaderReplacements();
   mapper->RemoveAllVertexAttributeMappings();
-  if (wanted == ShaderState::Custom)
+  if (wanted != ShaderState::Plain)
   {
     mapper->MapDataArrayToVertexAttribute("hairTangentMC",
       follicle::strand_arrays::kTangent,
@@ -149,13 +182,25 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
     // replaceFirst: ours go in before VTK's own; each keeps the tag it replaces (except the
     // lighting block, which is ours alone) so that VTK still fills it in.
     namespace glsl = follicle::shaders;
-    shaders->AddVertexShaderReplacement(
-      "//VTK::PositionVC::Dec", true, glsl::HairStrandVSDec, false);
-    shaders->AddVertexShaderReplacement(
-      "//VTK::PositionVC::Impl", true, glsl::HairStrandVSImpl, false);
-    shaders->AddGeometryShaderReplacement("//VTK::Output::Dec", true, glsl::HairStrandGSDec, false);
-    shaders->AddGeometryShaderReplacement(
-      "//VTK::Picking::Impl", true, glsl::HairStrandGSImpl, false);
+    std::string vsDec = glsl::HairStrandVSDec;
+    std::string vsImpl = glsl::HairStrandVSImpl;
+    std::string gsDec = glsl::HairStrandGSDec;
+    std::string gsImpl = glsl::HairStrandGSImpl;
+    if (wanted == ShaderState::Widths)
+    {
+      mapper->MapDataArrayToVertexAttribute("hairWidthMC",
+        follicle::strand_arrays::kWidth,
+        vtkDataObject::FIELD_ASSOCIATION_POINTS,
+        -1);
+      vsDec += glsl::HairStrandWidthVSDec;
+      vsImpl += glsl::HairStrandWidthVSImpl;
+      gsDec += glsl::HairStrandWidthGSDec;
+      gsImpl += glsl::HairStrandWidthGSImpl;
+    }
+    shaders->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, vsDec, false);
+    shaders->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, vsImpl, false);
+    shaders->AddGeometryShaderReplacement("//VTK::Output::Dec", true, gsDec, false);
+    shaders->AddGeometryShaderReplacement("//VTK::Picking::Impl", true, gsImpl, false);
     shaders->AddFragmentShaderReplacement("//VTK::Light::Dec", true, glsl::HairStrandFSDec, false);
     shaders->AddFragmentShaderReplacement(
       "//VTK::Light::Impl", true, glsl::HairStrandFSLight, false);
@@ -167,7 +212,7 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
 
 void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
 {
-  if (this->AppliedState != ShaderState::Custom)
+  if (this->AppliedState == ShaderState::Plain || this->AppliedState == ShaderState::Unset)
   {
     return;
   }
@@ -178,7 +223,10 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
     std::sin(elevation),
     std::cos(azimuth) * std::cos(elevation) };
   const double parallel = renderer->GetActiveCamera()->GetParallelProjection() ? 1.0 : 0.0;
-  const double values[12] = { static_cast<double>(this->ShadingMode),
+  const bool widths = this->AppliedState == ShaderState::Widths;
+  // Pixels per world unit at unit clip w (the vertex shader divides by each node's w).
+  const double pixelsPerUnit = widths ? PixelsPerWorldUnit(renderer, 1.0) : 0.0;
+  const double values[16] = { static_cast<double>(this->ShadingMode),
     this->RootToTip,
     this->Ambient,
     this->Diffuse,
@@ -189,7 +237,11 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
     key[0],
     key[1],
     key[2],
-    parallel };
+    parallel,
+    pixelsPerUnit,
+    widths ? this->RenderedLineWidth : 0.0,
+    widths ? this->MinimumLineWidth : 0.0,
+    widths ? this->ForcedLineWidth : 0.0 };
   if (this->UniformsSet && std::equal(std::begin(values), std::end(values), this->AppliedUniforms))
   {
     return;
@@ -205,6 +257,13 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
   uniforms->SetUniformf("hairKeyIntensity", static_cast<float>(this->KeyLightIntensity));
   uniforms->SetUniform3f("hairKeyLight", key);
   uniforms->SetUniformi("hairParallel", static_cast<int>(parallel));
+  if (widths)
+  {
+    uniforms->SetUniformf("hairPixelsPerUnit", static_cast<float>(pixelsPerUnit));
+    uniforms->SetUniformf("hairFallbackWidth", static_cast<float>(this->RenderedLineWidth));
+    uniforms->SetUniformf("hairMinimumWidth", static_cast<float>(this->MinimumLineWidth));
+    uniforms->SetUniformf("hairForcedWidth", static_cast<float>(this->ForcedLineWidth));
+  }
   std::copy(std::begin(values), std::end(values), this->AppliedUniforms);
   this->UniformsSet = true;
 }

@@ -31,6 +31,16 @@
  * not modelled). The width is rounded to 1/8 pixel so that a slow dolly does not modify the
  * property (and rebuild the shader) at every frame.
  *
+ * Per-node widths (NodeWidths, on by default): when the input has vtkHairStrandSource's "Width"
+ * point array (a thickness map's widths, world units), each node is drawn as wide as it asks,
+ * converted to pixels at the node's own depth in the vertex shader, never below
+ * MinimumLineWidth: each segment becomes a camera-facing trapezoid, root width to tip width,
+ * in either shading mode. The actor then sets the property's line width above the driver's
+ * maximum so that VTK 9.1 always inserts its wide-line geometry shader, and scales that
+ * shader's quads node by node. Like the path tracer, the widths win over LineWidth and
+ * WorldWidth, which then apply only to nodes of width 0. Without the array nothing changes:
+ * the plain path is exactly as before.
+ *
  * When the width exceeds the driver's maximum line width VTK 9.1 draws quads from a geometry
  * shader; the actor's shaders pass their varyings through it (the .glsl files of
  * vtk_widgets/shaders, compiled into the library).
@@ -111,7 +121,18 @@ public:
   vtkGetMacro(MinimumLineWidth, double);
   ///@}
 
-  /// The width in pixels of the last render (LineWidth or WorldWidth converted).
+  ///@{
+  /// Draw each node as wide as the input's "Width" point array asks (world units, a thickness
+  /// map's: vtkHairStrandSource), where the input has one (on by default). Nodes of width 0
+  /// (strands without widths of their own) take LineWidth / WorldWidth, as does every node
+  /// when this is off or the input has no widths.
+  vtkSetMacro(NodeWidths, bool);
+  vtkGetMacro(NodeWidths, bool);
+  vtkBooleanMacro(NodeWidths, bool);
+  ///@}
+
+  /// The width in pixels of the last render (LineWidth or WorldWidth converted; with per-node
+  /// widths, that of the strands without widths of their own).
   double GetRenderedLineWidth() const { return this->RenderedLineWidth; }
 
   /// Pixels per world unit at view-space @p depth in front of @p renderer's active camera:
@@ -133,6 +154,7 @@ private:
   void operator=(const vtkHairStrandActor&) = delete;
 
   void UpdateLineWidth(vtkRenderer* renderer);
+  bool InputHasNodeWidths(vtkPolyDataMapper* mapper) const;
   void UpdateShaders(vtkPolyDataMapper* mapper);
   void UpdateUniforms(vtkRenderer* renderer);
 
@@ -150,6 +172,8 @@ private:
   double WorldWidth = 0.0;
   double MinimumLineWidth = 1.0;
   double RenderedLineWidth = 1.0;
+  bool NodeWidths = true;
+  double ForcedLineWidth = 2.0; ///< the property's line width while drawing per-node widths
 
   // What the shader property and the mapper were last set up for: they are only touched when
   // this changes, because every change makes VTK rebuild the shader (and remapping attributes
@@ -158,10 +182,11 @@ private:
   {
     Unset,
     Plain,
-    Custom
+    Custom,
+    Widths ///< Custom, with per-node widths
   };
   ShaderState AppliedState = ShaderState::Unset;
   vtkWeakPointer<vtkPolyDataMapper> AppliedMapper;
-  double AppliedUniforms[12] = {};
+  double AppliedUniforms[16] = {};
   bool UniformsSet = false;
 };

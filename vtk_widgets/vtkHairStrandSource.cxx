@@ -2,6 +2,7 @@
 
 #include "hair/core/Parallel.h"
 #include "hair/growth/Groom.h"
+#include "hair/io/StrandIO.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
@@ -206,6 +207,7 @@ struct vtkHairStrandSource::BufferCache
   vtkSmartPointer<vtkUnsignedCharArray> Colours;
   vtkSmartPointer<vtkFloatArray> Tangents;
   vtkSmartPointer<vtkFloatArray> Parameters;
+  vtkSmartPointer<vtkFloatArray> Widths;
   vtkSmartPointer<vtkIdTypeArray> StrandIds;
   vtkSmartPointer<vtkCellArray> Lines;
   vtkIdType NodesPerStrand = 0;
@@ -380,6 +382,14 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   // Per-strand colours, gathered so that the strand loop below need not know tiles; tiles are
   // copied in parallel, so that the fresh point buffer is also faulted in by every thread.
   std::vector<glm::vec3> linearColours(static_cast<std::size_t>(strandCount));
+  // Each strand's root width and tip share where its tile has them (a thickness map); the
+  // Width array exists only when some tile does. Strands without get (0, 0): no width of their
+  // own (vtkHairStrandActor draws them at its LineWidth / WorldWidth).
+  const bool anyWidths = std::any_of(tiles.begin(),
+    tiles.end(),
+    [](const hair::StrandTile* tile)
+    { return tile->strandCount() > 0 && tile->widths.size() == tile->strandCount(); });
+  std::vector<glm::vec2> strandWidths(anyWidths ? static_cast<std::size_t>(strandCount) : 0);
   {
     std::vector<vtkIdType> firstStrand(tiles.size() + 1, 0);
     for (std::size_t t = 0; t < tiles.size(); ++t)
@@ -394,6 +404,14 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
         if (tile.strandCount() == 0)
         {
           return;
+        }
+        if (anyWidths && tile.widths.size() == tile.strandCount())
+        {
+          vtkIdType out = firstStrand[t];
+          for (std::size_t s = 0; s < tile.strandCount(); s += stride, ++out)
+          {
+            strandWidths[static_cast<std::size_t>(out)] = tile.widths[s];
+          }
         }
         if (stride == 1)
         {
@@ -420,6 +438,11 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
     reuseOrNew(this->Buffers->Tangents, pointCount, 3, follicle::strand_arrays::kTangent);
   auto parameters =
     reuseOrNew(this->Buffers->Parameters, pointCount, 1, follicle::strand_arrays::kStrandParameter);
+  vtkSmartPointer<vtkFloatArray> widths;
+  if (anyWidths)
+  {
+    widths = reuseOrNew(this->Buffers->Widths, pointCount, 1, follicle::strand_arrays::kWidth);
+  }
   auto strandIds =
     reuseOrNew(this->Buffers->StrandIds, strandCount, 1, follicle::strand_arrays::kStrandId);
 
@@ -437,6 +460,7 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   auto* tangent = reinterpret_cast<glm::vec3*>(tangents->GetPointer(0));
   float* parameter = parameters->GetPointer(0);
   vtkIdType* ids = strandIds->GetPointer(0);
+  float* width = widths ? widths->GetPointer(0) : nullptr;
 
   // Strands are independent: each thread fills whole chunks of strands. (libhair's loop, not
   // vtkSMPTools: VTK 9.1's vtkSMPTools.h does not compile as C++20.)
@@ -459,6 +483,16 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
         }
         strandTangents(xyz + first, nodes, tangent + first);
         strandParameters(xyz + first, nodes, parameter + first);
+        if (width)
+        {
+          // The exports' and the path tracer's node widths (hair::strandNodeWidths).
+          const glm::vec2 w = strandWidths[static_cast<std::size_t>(s)];
+          for (vtkIdType j = 0; j < nodes; ++j)
+          {
+            width[first + j] = hair::taperedNodeWidth(
+              w.x, w.x * w.y, static_cast<std::size_t>(j), static_cast<std::size_t>(nodes));
+          }
+        }
         ids[s] = s;
       }
     });
@@ -482,6 +516,10 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   tangents->Modified();
   parameters->Modified();
   strandIds->Modified();
+  if (widths)
+  {
+    widths->Modified();
+  }
 
   output->SetPoints(points);
   output->SetLines(lines);
@@ -489,6 +527,10 @@ int vtkHairStrandSource::RequestData(vtkInformation*,
   output->GetPointData()->SetScalars(colours);
   output->GetPointData()->AddArray(tangents);
   output->GetPointData()->AddArray(parameters);
+  if (widths)
+  {
+    output->GetPointData()->AddArray(widths);
+  }
   output->GetCellData()->AddArray(strandIds);
   if (this->StrandAttributes)
   {

@@ -11,6 +11,11 @@
  * - point data "Tangent": float unit tangent (central differences, one-sided at the ends); a
  *   Kajiya-Kay shader reads it as a vertex attribute;
  * - point data "StrandParameter": float, normalised arc length, 0 at the root and 1 at the tip;
+ * - point data "Width", only when a converted tile carries widths (a thickness map,
+ *   hair::StrandTile::widths): float, the node's width in object units, the strand's root
+ *   width at the root to root width × tip share at the tip, linear along the nodes
+ *   (hair::taperedNodeWidth: what the exports and the path tracer give it); 0 for the strands of
+ *   tiles without widths (single strands);
  * - cell data "StrandId": vtkIdType, the strand's index in this output;
  * - with StrandAttributes on, also what a strand file keeps of each strand (vtkHairStrandWriter):
  *   cell data "Length" (float), "Texel" (unsigned int; 4294967295 for single strands),
@@ -56,7 +61,7 @@ inline constexpr const char* kLength = "Length";                   ///< cell dat
 inline constexpr const char* kTexel = "Texel";                     ///< cell data, uint
 inline constexpr const char* kStrandColour = "StrandColour";       ///< cell data, float RGB
 inline constexpr const char* kRootUv = "RootUV";                   ///< cell data, float uv
-inline constexpr const char* kWidth = "Width";   ///< point data, float (strand files only)
+inline constexpr const char* kWidth = "Width";   ///< point data, float (thickness map)
 inline constexpr const char* kUnits = "Units";   ///< field data, string (strand files only)
 inline constexpr const char* kUpAxis = "UpAxis"; ///< field data, string (strand files only)
 } // namespace follicle::strand_arrays

@@ -1,6 +1,7 @@
 // Rendering benchmarks (issue 3): building the strand polydata from a groom, frame times at
 // 800 × 800 for VTK's plain lines and for vtkHairStrandActor's Kajiya-Kay on the same polydata,
-// the first frame after loading, and frames per second at 100k and 1M strands.
+// the first frame after loading, and frames per second at 100k and 1M strands; and (issue 15)
+// frames of the same strands with a thickness map's per-node widths against without.
 //
 // It renders, so it needs an X display (Debian's VTK 9.1 has no EGL/OSMesa):
 //   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/tests/benchmarks/bench_render
@@ -31,6 +32,8 @@
 #include <cstdlib>
 #include <map>
 #include <numbers>
+#include <string>
+#include <utility>
 
 namespace
 {
@@ -84,15 +87,38 @@ const hair::Groom& groom(int strands)
   return cache.emplace(strands, std::move(g)).first->second;
 }
 
-/// The polydata of groom(@p strands), built once.
-vtkPolyData* strandData(int strands)
+/// groom(@p strands) with a thickness map's widths: roots 0.01 to 0.02 wide (2.5 to 5 pixels
+/// at 800 × 800 here), tips a quarter of that.
+const hair::Groom& widthGroom(int strands)
 {
-  static std::map<int, vtkSmartPointer<vtkHairStrandSource>> sources;
-  auto& source = sources[strands];
+  static std::map<int, hair::Groom> cache;
+  auto it = cache.find(strands);
+  if (it != cache.end())
+  {
+    return it->second;
+  }
+  hair::Groom g = groom(strands);
+  for (std::size_t t = 0; t < g.tileCount(); ++t)
+  {
+    hair::StrandTile& tile = g.tile(t);
+    tile.widths.resize(tile.strandCount());
+    for (std::size_t s = 0; s < tile.strandCount(); ++s)
+    {
+      tile.widths[s] = glm::vec2(0.01f + 0.01f * static_cast<float>(s % 7) / 6.0f, 0.25f);
+    }
+  }
+  return cache.emplace(strands, std::move(g)).first->second;
+}
+
+/// The polydata of groom(@p strands), or of widthGroom(@p strands), built once.
+vtkPolyData* strandData(int strands, bool widths = false)
+{
+  static std::map<std::pair<int, bool>, vtkSmartPointer<vtkHairStrandSource>> sources;
+  auto& source = sources[{ strands, widths }];
   if (!source)
   {
     source = vtkSmartPointer<vtkHairStrandSource>::New();
-    source->SetGroom(&groom(strands));
+    source->SetGroom(widths ? &widthGroom(strands) : &groom(strands));
     source->Update();
   }
   return source->GetOutput();
@@ -113,7 +139,8 @@ bool haveDisplay(benchmark::State& state)
 enum class Drawing
 {
   PlainLines, ///< VTK's own unlit lines in the strands' colours (the old renderer)
-  KajiyaKay   ///< vtkHairStrandActor, Kajiya-Kay
+  KajiyaKay,  ///< vtkHairStrandActor, Kajiya-Kay
+  Flat        ///< vtkHairStrandActor, flat
 };
 
 /// An 800 × 800 off-screen window showing @p data drawn as @p drawing, framed.
@@ -134,7 +161,8 @@ vtkSmartPointer<vtkRenderWindow> makeWindow(vtkPolyData* data, Drawing drawing)
   else
   {
     auto hairActor = vtkSmartPointer<vtkHairStrandActor>::New();
-    hairActor->SetShadingModeToKajiyaKay();
+    hairActor->SetShadingMode(
+      drawing == Drawing::Flat ? vtkHairStrandActor::Flat : vtkHairStrandActor::KajiyaKay);
     actor = hairActor;
   }
   actor->SetMapper(mapper);
@@ -232,6 +260,38 @@ BENCHMARK(BM_Frame)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(2);
+
+/// One frame at 800 × 800 of vtkHairStrandActor, flat (0) or Kajiya-Kay (1), of the 100k
+/// strands without (range 2 = 0: one width, 1 pixel) or with per-node widths (1: ribbons).
+void BM_FrameWidths(benchmark::State& state)
+{
+  if (!haveDisplay(state))
+  {
+    return;
+  }
+  const int strands = static_cast<int>(state.range(0));
+  const Drawing drawing = state.range(1) == 0 ? Drawing::Flat : Drawing::KajiyaKay;
+  const bool widths = state.range(2) != 0;
+  vtkSmartPointer<vtkRenderWindow> window = makeWindow(strandData(strands, widths), drawing);
+  renderAndWait(window);
+  for (auto _ : state)
+  {
+    renderAndWait(window);
+  }
+  state.counters["fps"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(drawing == Drawing::Flat ? "flat" : "Kajiya-Kay") +
+    (widths ? ", per-node widths" : ", one width"));
+}
+// Without and with widths, back to back in one run.
+BENCHMARK(BM_FrameWidths)
+  ->Args({ 100000, 0, 0 })
+  ->Args({ 100000, 0, 1 })
+  ->Args({ 100000, 1, 0 })
+  ->Args({ 100000, 1, 1 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MinTime(2.0);
 
 /// Groom loaded → first Kajiya-Kay frame on screen: polydata build, window, upload, compile.
 void BM_FirstFrame(benchmark::State& state)

@@ -144,11 +144,23 @@ add_test(NAME cli.tapered_hairs_cover_less
     -DSTYLE_DIR=${PROJECT_SOURCE_DIR}/data/styles/tapered-goatee -DDIR=${TMP}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTaperedWidths.cmake)
 set_tests_properties(cli.tapered_hairs_cover_less PROPERTIES LABELS cli)
+# The same in VTK's line renderer: each node drawn as wide as the thickness map asks.
+add_test(NAME cli.tapered_hairs_cover_less_vtk
+  COMMAND ${FOLLICLE_RUN_WITH_XVFB} ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE_DIR=${PROJECT_SOURCE_DIR}/data/styles/tapered-goatee -DDIR=${TMP} -DRENDERER=vtk
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTaperedWidths.cmake)
+set_tests_properties(cli.tapered_hairs_cover_less_vtk PROPERTIES LABELS cli)
 # A close-up of tapered hairs (issue 15's thickness map), path-traced: each node as wide as the
 # map asks (roots wider at the chin, tips a tenth of the root).
 follicle_add_image_test(NAME cli_tapered_goatee_path
   COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/tapered-goatee/style.json
     --render @OUTPUT@ --renderer path --spp 8 --view front --zoom 3 --size 200x200 --quiet
+  THRESHOLD 0.15 LABELS cli)
+# The same close-up in VTK's line renderer: camera-facing ribbons, each node as wide as its
+# strand's taper asks (world units), wide roots narrowing to fine tips.
+follicle_add_image_test(NAME cli_tapered_goatee_vtk
+  COMMAND follicle-cli grow --mesh ${HEAD} --style ${PROJECT_SOURCE_DIR}/data/styles/tapered-goatee/style.json
+    --render @OUTPUT@ --view front --zoom 8 --size 240x240 --quiet
   THRESHOLD 0.15 LABELS cli)
 
 # The path tracer through the command line (issue 18): `render --renderer path`, and grow's

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -330,4 +331,69 @@ TEST(VtkHairStrandSource, ArrayNamesAreThoseOfTheFileFormat)
   EXPECT_STREQ(names::kLength, "Length");
   EXPECT_STREQ(names::kTexel, "Texel");
   EXPECT_STREQ(names::kStrandColour, "StrandColour");
+}
+
+TEST(VtkHairStrandSource, NoWidthArrayWithoutAThicknessMap)
+{
+  const hair::Groom groom = makeHandcraftedGroom();
+  vtkNew<vtkHairStrandSource> source;
+  source->SetGroom(&groom);
+  EXPECT_EQ(run(source)->GetPointData()->GetArray(follicle::strand_arrays::kWidth), nullptr);
+}
+
+// A thickness map's widths (issue 15): each node as wide as its strand's taper asks, the root
+// width at the root, root × tip share at the tip, linear in between; strands of a tile without
+// widths (here the single strand) get 0. Also through a stride and a tile selection.
+TEST(VtkHairStrandSource, WidthArrayFollowsTheTilesWidths)
+{
+  hair::Groom groom = makeHandcraftedGroom();
+  const std::vector<glm::vec2> tile0 = { { 0.2f, 0.5f }, { 0.1f, 1.0f } };
+  const std::vector<glm::vec2> tile1 = { { 0.4f, 0.25f }, { 0.3f, 0.1f }, { 0.05f, 0.0f } };
+  groom.tile(0).widths = tile0;
+  groom.tile(1).widths = tile1;
+  std::vector<glm::vec2> expected = tile0;
+  expected.insert(expected.end(), tile1.begin(), tile1.end());
+  expected.emplace_back(0.0f, 0.0f); // the single strand: no width of its own
+
+  vtkNew<vtkHairStrandSource> source;
+  source->SetGroom(&groom);
+  vtkPolyData* output = run(source);
+  vtkDataArray* widths = output->GetPointData()->GetArray(follicle::strand_arrays::kWidth);
+  ASSERT_NE(widths, nullptr);
+  ASSERT_EQ(widths->GetNumberOfTuples(), output->GetNumberOfPoints());
+  ASSERT_EQ(widths->GetNumberOfComponents(), 1);
+  for (std::size_t s = 0; s < expected.size(); ++s)
+  {
+    const double root = expected[s].x;
+    const double tip = expected[s].x * expected[s].y;
+    for (int j = 0; j < kNodes; ++j)
+    {
+      const double t = static_cast<double>(j) / (kNodes - 1);
+      EXPECT_NEAR(
+        widths->GetTuple1(static_cast<vtkIdType>(s) * kNodes + j), root + (tip - root) * t, 1e-6)
+        << "strand " << s << " node " << j;
+    }
+    EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(static_cast<vtkIdType>(s) * kNodes)),
+      static_cast<float>(root));
+    EXPECT_FLOAT_EQ(
+      static_cast<float>(widths->GetTuple1(static_cast<vtkIdType>(s) * kNodes + kNodes - 1)),
+      static_cast<float>(tip));
+  }
+
+  // Tile 1 alone, every other strand: strands 0 and 2 of tile 1.
+  source->SetTiles({ 1 });
+  source->SetStrandStride(2);
+  output = run(source);
+  widths = output->GetPointData()->GetArray(follicle::strand_arrays::kWidth);
+  ASSERT_NE(widths, nullptr);
+  ASSERT_EQ(output->GetNumberOfPoints(), 2 * kNodes);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(0)), 0.4f);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(kNodes - 1)), 0.1f);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(kNodes)), 0.05f);
+  EXPECT_FLOAT_EQ(static_cast<float>(widths->GetTuple1(2 * kNodes - 1)), 0.0f);
+
+  // The single-strand tile alone carries no widths: no array.
+  source->SetTiles({ groom.singleStrandTileIndex() });
+  source->SetStrandStride(1);
+  EXPECT_EQ(run(source)->GetPointData()->GetArray(follicle::strand_arrays::kWidth), nullptr);
 }

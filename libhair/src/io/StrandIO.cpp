@@ -84,13 +84,6 @@ std::string number(float v)
   return { buffer, result.ptr };
 }
 
-/// Linear from @p root at node 0 to @p tip at node n - 1.
-float taperAt(float root, float tip, std::size_t i, std::size_t n)
-{
-  const float t = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
-  return root + (tip - root) * t;
-}
-
 std::string frameText(const StrandWriteOptions& options)
 {
   return std::string("units ") + lengthUnitName(options.units) + ", up " +
@@ -147,6 +140,12 @@ T alongPolyline(const T* values, const std::vector<double>& cumulative, double t
 }
 } // namespace
 
+float taperedNodeWidth(float root, float tip, std::size_t node, std::size_t nodes)
+{
+  const float t = nodes > 1 ? static_cast<float>(node) / static_cast<float>(nodes - 1) : 0.0f;
+  return root + (tip - root) * t;
+}
+
 std::vector<float> strandNodeWidths(const Groom& groom, const StrandWriteOptions& options)
 {
   const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
@@ -161,7 +160,7 @@ std::vector<float> strandNodeWidths(const Groom& groom, const StrandWriteOptions
       const float tip = own ? tile.widths[s].x * tile.widths[s].y : options.tipWidth;
       for (std::size_t i = 0; i < n; ++i)
       {
-        widths.push_back(taperAt(root, tip, i, n));
+        widths.push_back(taperedNodeWidth(root, tip, i, n));
       }
     }
   }

@@ -14,6 +14,7 @@
 #include "hair/growth/Groom.h"
 #include "hair/style/Style.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -49,6 +50,11 @@ StrandWriteOptions strandWriteOptions(const ExportParameters& parameters, float 
 const Groom& polylinesToWrite(const Groom& groom,
   const StrandWriteOptions& options,
   std::optional<Groom>& smoothed);
+
+/// The width of node @p node of @p nodes of a strand @p root wide at its root and @p tip at its
+/// tip: linear from root to tip along the nodes (the nodes of a grown strand are evenly spaced,
+/// so also along its arc length). What strandNodeWidths() and VTK's line renderer give a node.
+float taperedNodeWidth(float root, float tip, std::size_t node, std::size_t nodes);
 
 /**
  * Every node's width, strand by strand in groom order (#strands × nodes per strand): a strand's
