@@ -54,7 +54,8 @@ Rendered renderStrands(const hair::Groom& groom,
   double lineWidth,
   double worldWidth = 0.0,
   double distance = 4.0,
-  bool smallLineWidthDriver = false)
+  bool smallLineWidthDriver = false,
+  bool nodeWidths = true)
 {
   auto source = vtkSmartPointer<vtkHairStrandSource>::New();
   source->SetGroom(&groom);
@@ -65,6 +66,7 @@ Rendered renderStrands(const hair::Groom& groom,
   actor->SetShadingMode(mode);
   actor->SetLineWidth(lineWidth);
   actor->SetWorldWidth(worldWidth);
+  actor->SetNodeWidths(nodeWidths);
 
   Rendered result;
   auto onShader = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -211,6 +213,41 @@ TEST(VtkHairStrandActor, WorldWidthThinsWithDistance)
     static_cast<double>(stats(nearView.image).hairPixels);
   EXPECT_LT(ratio, 0.35);
   EXPECT_GT(ratio, 0.15);
+}
+
+// A thickness map's widths (issue 15): strands whose widths are all 0.04 cover about what one
+// world width of 0.04 does, in either shading mode and through the geometry shader; tapered to
+// a quarter at the tips they cover less; with NodeWidths off the widths are ignored, exactly.
+TEST(VtkHairStrandActor, NodeWidthsDrawEachNodeAsWideAsItAsks)
+{
+  const hair::Groom plain = brownSphereGroom();
+  hair::Groom uniform = plain;
+  hair::Groom tapered = plain;
+  for (std::size_t t = 0; t < plain.tileCount(); ++t)
+  {
+    uniform.tile(t).widths.assign(plain.tile(t).strandCount(), glm::vec2(0.04f, 1.0f));
+    tapered.tile(t).widths.assign(plain.tile(t).strandCount(), glm::vec2(0.04f, 0.25f));
+  }
+  for (const int mode : { vtkHairStrandActor::Flat, vtkHairStrandActor::KajiyaKay })
+  {
+    const Rendered world = renderStrands(plain, mode, 1.0, 0.04);
+    const Rendered own = renderStrands(uniform, mode, 1.0);
+    const Rendered taper = renderStrands(tapered, mode, 1.0);
+    EXPECT_TRUE(own.geometryShader);
+    const double worldPixels = stats(world.image).hairPixels;
+    const double ownPixels = stats(own.image).hairPixels;
+    const double taperPixels = stats(taper.image).hairPixels;
+    EXPECT_GT(worldPixels, 1000.0);
+    EXPECT_NEAR(ownPixels / worldPixels, 1.0, 0.15) << "mode " << mode;
+    // Root to a quarter, linear: about 5/8 of the area of untapered strands.
+    EXPECT_LT(taperPixels / ownPixels, 0.8) << "mode " << mode;
+    EXPECT_GT(taperPixels / ownPixels, 0.45) << "mode " << mode;
+    // Lit or flat, the ribbons keep the strands' colour (varyings pass the geometry shader).
+    EXPECT_GT(stats(own.image).meanSum, 0.5 * stats(world.image).meanSum) << "mode " << mode;
+    const Rendered off = renderStrands(uniform, mode, 1.0, 0.0, 4.0, false, false);
+    const Rendered line = renderStrands(plain, mode, 1.0);
+    EXPECT_EQ(differingPixels(off.image, line.image), 0) << "mode " << mode;
+  }
 }
 
 TEST(VtkHairStrandActor, RootToTipDarkensRootsInFlatMode)

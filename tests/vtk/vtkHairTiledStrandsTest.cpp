@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkDataArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
@@ -145,4 +147,66 @@ TEST(VtkHairTiledStrands, PreviewShowsEveryNthStrandAndDefersTheFullRebuild)
   EXPECT_EQ(released,
     strands->GetChunkSource(strands->ChunkOfTile(3), false)->GetOutput()->GetNumberOfPoints());
   EXPECT_EQ(strands->UpdateChunks(), 0);
+}
+
+// A thickness map's widths reach the app's chunked view (issue 15): every chunk's source, full
+// and preview, carries the Width array wherever it holds map strands, each map node a positive
+// width; single strands have none of their own (0, or no array in a chunk of them alone).
+TEST(VtkHairTiledStrands, ChunksCarryTheThicknessMapsWidths)
+{
+  hair::Groom groom = makeGroom();
+  std::size_t mapNodes = 0;
+  for (std::size_t t = 0; t < groom.tileCount(); ++t)
+  {
+    hair::StrandTile& tile = groom.tile(t);
+    if (t != groom.singleStrandTileIndex())
+    {
+      tile.widths.assign(
+        tile.strandCount(), glm::vec2(0.1f + 0.001f * static_cast<float>(t), 0.5f));
+      mapNodes += tile.nodes.size();
+    }
+  }
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkHairTiledStrands> strands;
+  strands->SetChunkCount(8);
+  strands->SetPreviewStride(2);
+  strands->SetGroom(&groom, renderer);
+  strands->UpdateChunks();
+  strands->SetPreview(true);
+  strands->UpdateChunks();
+  for (const bool preview : { false, true })
+  {
+    std::size_t widthNodes = 0;
+    std::size_t zeroNodes = 0;
+    for (int c = 0; c < strands->GetNumberOfChunks(); ++c)
+    {
+      vtkPolyData* data =
+        strands->GetChunkSource(static_cast<std::size_t>(c), preview)->GetOutput();
+      if (data->GetNumberOfPoints() == 0)
+      {
+        continue;
+      }
+      vtkDataArray* widths = data->GetPointData()->GetArray(follicle::strand_arrays::kWidth);
+      if (!widths) // a chunk of single strands alone carries no widths
+      {
+        zeroNodes += static_cast<std::size_t>(data->GetNumberOfPoints());
+        continue;
+      }
+      ASSERT_EQ(widths->GetNumberOfTuples(), data->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < widths->GetNumberOfTuples(); ++i)
+      {
+        (widths->GetTuple1(i) > 0.0 ? widthNodes : zeroNodes) += 1;
+      }
+    }
+    if (!preview)
+    {
+      EXPECT_EQ(widthNodes, mapNodes);
+      EXPECT_EQ(zeroNodes, 2u * kNodes); // the two single strands
+    }
+    else
+    {
+      EXPECT_GT(widthNodes, 0u);
+      EXPECT_LT(widthNodes, mapNodes);
+    }
+  }
 }
