@@ -6,7 +6,10 @@
 #include "hair/io/AtomicFile.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <regex>
 #include <sstream>
 #include <unordered_map>
@@ -79,8 +82,94 @@ PositionKey keyOf(const glm::vec3& p)
 }
 } // namespace
 
+namespace
+{
+/// An XML attribute's value with its five predefined entities read back.
+std::string unescaped(std::string value)
+{
+  for (const auto& [entity, c] : { std::pair{ "&quot;", '"' },
+         std::pair{ "&apos;", '\'' },
+         std::pair{ "&lt;", '<' },
+         std::pair{ "&gt;", '>' },
+         std::pair{ "&amp;", '&' } })
+  {
+    for (std::size_t at = value.find(entity); at != std::string::npos;
+         at = value.find(entity, at + 1))
+    {
+      value.replace(at, std::strlen(entity), 1, c);
+    }
+  }
+  return value;
+}
+
+/// The data sets of a .pvd collection, by time step (a stable sort: equal steps keep file order).
+std::vector<std::filesystem::path> collectionFrames(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw hair::Error(path + ": cannot open the collection");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  static const std::regex dataSet(R"re(<DataSet\b[^>]*>)re");
+  static const std::regex timestep(R"re(\btimestep\s*=\s*"([^"]*)")re");
+  static const std::regex file(R"re(\bfile\s*=\s*"([^"]*)")re");
+  std::vector<std::pair<double, std::filesystem::path>> frames;
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), dataSet);
+       it != std::sregex_iterator();
+       ++it)
+  {
+    const std::string element = it->str();
+    std::smatch name;
+    std::smatch step;
+    if (!std::regex_search(element, name, file))
+    {
+      throw hair::Error(path + ": a DataSet without a file: " + element);
+    }
+    auto time = static_cast<double>(frames.size());
+    if (std::regex_search(element, step, timestep))
+    {
+      char* end = nullptr;
+      time = std::strtod(step[1].str().c_str(), &end);
+      if (end == step[1].str().c_str() || !std::isfinite(time))
+      {
+        throw hair::Error(path + ": timestep \"" + step[1].str() + "\" is not a number");
+      }
+    }
+    const std::string relative = unescaped(name[1].str());
+    const std::filesystem::path frame = folder / relative;
+    if (!std::filesystem::is_regular_file(frame))
+    {
+      throw hair::Error(path + ": names " + relative + ", which does not exist");
+    }
+    frames.emplace_back(time, frame);
+  }
+  if (frames.empty())
+  {
+    throw hair::Error(path + ": the collection names no data set");
+  }
+  std::stable_sort(
+    frames.begin(), frames.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::filesystem::path> out;
+  out.reserve(frames.size());
+  for (const auto& [time, frame] : frames)
+  {
+    out.push_back(frame);
+  }
+  return out;
+}
+} // namespace
+
 std::vector<std::filesystem::path> listFrames(const std::string& pattern)
 {
+  if (pattern.size() > 4 && pattern.compare(pattern.size() - 4, 4, ".pvd") == 0 &&
+    pattern.find_first_of("*?") == std::string::npos)
+  {
+    return collectionFrames(pattern);
+  }
   const std::filesystem::path path(pattern);
   std::filesystem::path folder = path.parent_path();
   if (folder.empty())

@@ -17,7 +17,10 @@
 namespace follicle::cli
 {
 /// The files @p pattern names, sorted by name: `*` and `?` in its last component match any run
-/// of characters or one character. Throws hair::Error naming the pattern when none matches.
+/// of characters or one character. A ParaView collection (`.pvd`, a VTK time series) names its
+/// data sets instead, in the order of their time steps (relative paths from its folder). Throws
+/// hair::Error naming the pattern when none matches, or the collection and the file it names
+/// that does not exist.
 std::vector<std::filesystem::path> listFrames(const std::string& pattern);
 
 /**

@@ -285,7 +285,8 @@ Command addGrowCommand(CLI::App& cli)
   app->add_option("--frames",
     a->frames,
     "an animation of --mesh: frame files of its topology (a glob, \"frames/head_*.obj\", sorted "
-    "by name), each grown from the same pores; --out, --stats, --render then name numbered files "
+    "by name, or a .pvd time series), each grown from the same pores; --out, --stats, --render "
+    "then name numbered files "
     "(strands_%04d.vtp; .vtp frames get a .pvd index)");
   app->add_option("--out",
     a->out,
