@@ -68,6 +68,10 @@ int growFrames(const GrowArguments& a,
     }
   }
   const FrameBinding binding(follicle::readMeshFile(*a.surface.mesh), surface.mesh());
+  // Export widths from the rest pose's size: the same in every frame, as the strands' are.
+  hair::StrandWriteOptions options = resolveExportOptions(
+    a.exportArguments, style.exports, hair::pointsDiagonal(grower.displayMesh().positions));
+  options.curveSamples = a.renderArguments.curveSamples;
   std::vector<std::string> written;
   for (std::size_t i = 0; i < frames.size(); ++i)
   {
@@ -93,9 +97,6 @@ int growFrames(const GrowArguments& a,
     if (a.out)
     {
       const std::string out = name(*a.out, number, "--out");
-      hair::StrandWriteOptions options = resolveExportOptions(
-        a.exportArguments, style.exports, hair::pointsDiagonal(grower.displayMesh().positions));
-      options.curveSamples = a.renderArguments.curveSamples;
       writeStrandFile(groom, out, options);
       written.push_back(std::filesystem::path(out).filename().string());
     }

@@ -247,6 +247,27 @@ struct StrandFactory
       style.placement.growthRate(x, y) * g.maxGrowthRate * g.time;
   }
 
+  /// @p direction made unit (@p normal where it vanishes) and raised to the minimum root angle
+  /// above the tangent plane of unit normal @p tangentNormal: how a strand leaves the skin.
+  glm::vec3 rootDirection(const glm::vec3& direction,
+    const glm::vec3& normal,
+    const glm::vec3& tangentNormal) const
+  {
+    const float length = glm::length(direction);
+    return limitRootAngle(
+      length > 1e-6f ? direction / length : normal, tangentNormal, minRootSine, minRootCosine);
+  }
+
+  /// The stiffness map's EI at @p uv, or -1 (the style's stiffness) without a map. Map value 0
+  /// is as soft as a strand gets (it hangs along gravity), not unbendable.
+  float stiffnessAt(const glm::vec2& uv) const
+  {
+    return style.stiffnessMap.present()
+      ? std::max(style.stiffnessMap.sample(uv.x, uv.y, 0), kMinStiffnessShare) *
+        style.growth.maxStiffness
+      : -1.0f;
+  }
+
   /// @p normal: the interpolated normal hair grows along; @p tangentNormal: the unit normal of
   /// the surface's tangent plane at the root (the face's), which the root angle is measured from.
   void make(const glm::vec3& root,
@@ -266,12 +287,11 @@ struct StrandFactory
     const glm::vec3 comb = style.comb.sample(uv.x, uv.y);
     // Posed, the follicle's tilt and the comb turn with its face (rotated together: at rest the
     // sum is formed as it always was, bit for bit).
-    glm::vec3 direction = combRotation == nullptr
-      ? normal + g.directionJitter * jitter + g.combScale * comb
-      : normal + *combRotation * (g.directionJitter * jitter + g.combScale * comb);
-    const float dirLength = glm::length(direction);
-    direction = dirLength > 1e-6f ? direction / dirLength : normal;
-    direction = limitRootAngle(direction, tangentNormal, minRootSine, minRootCosine);
+    const glm::vec3 direction = rootDirection(combRotation == nullptr
+        ? normal + g.directionJitter * jitter + g.combScale * comb
+        : normal + *combRotation * (g.directionJitter * jitter + g.combScale * comb),
+      normal,
+      tangentNormal);
     const float strandLength = length * std::max(0.0f, 1.0f + g.lengthJitter * rng.symmetric());
     const float shade = 1.0f + g.colourJitter * rng.symmetric();
     const glm::vec3 tint{ rng.symmetric(), rng.symmetric(), rng.symmetric() };
@@ -290,11 +310,7 @@ struct StrandFactory
     {
       return;
     }
-    // Map value 0 is as soft as a strand gets (it hangs along gravity), not unbendable.
-    const float stiffness = style.stiffnessMap.present()
-      ? std::max(style.stiffnessMap.sample(uv.x, uv.y, 0), kMinStiffnessShare) * g.maxStiffness
-      : -1.0f;
-    out.seeds.push_back({ root, direction, strandLength, stiffness });
+    out.seeds.push_back({ root, direction, strandLength, stiffnessAt(uv) });
     out.colours.push_back(colour);
     out.texels.push_back(texel);
     out.rootUvs.push_back(uv);
@@ -506,6 +522,28 @@ void HairGrower::useAtlas(std::shared_ptr<const Atlas> candidate)
     atlasComputed_ = true;
   }
   mesh_ = atlasGrowthMesh(*atlas_, mesh_);
+}
+
+bool HairGrower::pointOnFace(const FaceRecord& r,
+  const glm::vec2& e1,
+  const glm::vec2& e2,
+  const glm::vec2& q,
+  glm::vec3& position,
+  glm::vec3& normal)
+{
+  const glm::vec2 e = q - r.uv[0];
+  const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
+  const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
+  const float b0 = 1.0f - b1 - b2;
+  if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+  {
+    return false;
+  }
+  position = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
+  normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
+  const float normalLength = glm::length(normal);
+  normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+  return true;
 }
 
 void HairGrower::prepareMesh()
@@ -1004,18 +1042,12 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
     {
       const glm::vec2 q =
         glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
-      const glm::vec2 e = q - r.uv[0];
-      const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
-      const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
-      const float b0 = 1.0f - b1 - b2;
-      if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+      glm::vec3 root;
+      glm::vec3 normal;
+      if (!pointOnFace(r, e1, e2, q, root, normal))
       {
         continue;
       }
-      const glm::vec3 root = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
-      glm::vec3 normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
-      const float normalLength = glm::length(normal);
-      normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
       // The strand's own draws continue the pore's stream after its two position draws.
       KeyedRandom rng(candidates[k].key, 2);
       factory.make(root,
@@ -1104,18 +1136,10 @@ std::optional<StrandSeed> HairGrower::clumpCentre(const glm::vec2& texel) const
       const glm::vec2 q(texel.x + static_cast<float>(fragment.x - tx), texel.y);
       const glm::vec2 e1 = r.uv[1] - r.uv[0];
       const glm::vec2 e2 = r.uv[2] - r.uv[0];
-      const glm::vec2 e = q - r.uv[0];
-      const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
-      const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
-      const float b0 = 1.0f - b1 - b2;
-      if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+      if (!pointOnFace(r, e1, e2, q, root, normal))
       {
         continue;
       }
-      root = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
-      normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
-      const float normalLength = glm::length(normal);
-      normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
       tangentNormal = r.faceNormal;
       combRotation = posed_ ? r.combRotation : glm::mat3(1.0f);
       found = true;
@@ -1127,20 +1151,15 @@ std::optional<StrandSeed> HairGrower::clumpCentre(const glm::vec2& texel) const
     return std::nullopt;
   }
   // The pore's rules without its random draws: normal + comb, limited above the skin.
-  const GrowthParameters& g = style_->growth;
   glm::vec3 comb = style_->comb.sample(uv.x, uv.y);
   if (posed_)
   {
     comb = combRotation * comb;
   }
-  glm::vec3 direction = normal + g.combScale * comb;
-  const float dirLength = glm::length(direction);
-  direction = dirLength > 1e-6f ? direction / dirLength : normal;
-  direction = limitRootAngle(direction, tangentNormal, factory.minRootSine, factory.minRootCosine);
-  const float stiffness = style_->stiffnessMap.present()
-    ? std::max(style_->stiffnessMap.sample(uv.x, uv.y, 0), kMinStiffnessShare) * g.maxStiffness
-    : -1.0f;
-  return StrandSeed{ root, direction, length, stiffness };
+  return StrandSeed{ root,
+    factory.rootDirection(normal + style_->growth.combScale * comb, normal, tangentNormal),
+    length,
+    factory.stiffnessAt(uv) };
 }
 
 void HairGrower::assignClumps() const

@@ -160,6 +160,17 @@ private:
     /// Posed: the rotation from the face's rest frame to its pose's (turns the comb).
     glm::mat3 combRotation{ 1.0f };
   };
+  /**
+   * Whether texel-space point @p q lies on face @p r (edges @p e1 = uv1 − uv0, @p e2 = uv2 − uv0,
+   * hoisted by the caller); if so, its @p position and unit interpolated @p normal (the face's
+   * where that vanishes): what places a pore, and a clump's centre.
+   */
+  static bool pointOnFace(const FaceRecord& r,
+    const glm::vec2& e1,
+    const glm::vec2& e2,
+    const glm::vec2& q,
+    glm::vec3& position,
+    glm::vec3& normal);
   void prepareMesh();
   void resolveVolume();
   /// With the atlas mapping: picks or makes the atlas and grows on its mesh from then on.
