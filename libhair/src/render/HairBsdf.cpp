@@ -141,13 +141,32 @@ glm::vec3 absorptionFromMelanin(float eumelanin, float pheomelanin)
   return std::max(0.0f, eumelanin) * eu + std::max(0.0f, pheomelanin) * pheo;
 }
 
-glm::vec3 absorptionFromColour(const glm::vec3& linearColour, float betaN)
+namespace
+{
+/// Chiang et al. 2016's fit: a fibre of absorption σa at roughness βn looks exp(−√σa × this).
+float colourFitDenominator(float betaN)
 {
   const float b = std::clamp(betaN, 0.0f, 1.0f);
   const float b2 = b * b;
   const float b3 = b2 * b;
-  const float denominator =
-    5.969f - 0.215f * b + 2.532f * b2 - 10.73f * b3 + 5.574f * b2 * b2 + 0.245f * b2 * b3;
+  return 5.969f - 0.215f * b + 2.532f * b2 - 10.73f * b3 + 5.574f * b2 * b2 + 0.245f * b2 * b3;
+}
+} // namespace
+
+glm::vec3 colourFromAbsorption(const glm::vec3& absorption, float betaN)
+{
+  const float denominator = colourFitDenominator(betaN);
+  glm::vec3 colour;
+  for (int c = 0; c < 3; ++c)
+  {
+    colour[c] = std::exp(-std::sqrt(std::max(absorption[c], 0.0f)) * denominator);
+  }
+  return colour;
+}
+
+glm::vec3 absorptionFromColour(const glm::vec3& linearColour, float betaN)
+{
+  const float denominator = colourFitDenominator(betaN);
   glm::vec3 sigma;
   for (int c = 0; c < 3; ++c)
   {

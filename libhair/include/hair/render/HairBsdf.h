@@ -53,6 +53,11 @@ glm::vec3 absorptionFromMelanin(float eumelanin, float pheomelanin);
  */
 glm::vec3 absorptionFromColour(const glm::vec3& linearColour, float betaN);
 
+/// The linear colour absorptionFromColour() takes to @p absorption at @p betaN (its inverse):
+/// what a fibre of that σa looks like, for shading that takes a colour (vtkHairStrandActor's
+/// Marschner lobes).
+glm::vec3 colourFromAbsorption(const glm::vec3& absorption, float betaN);
+
 /// A direction chosen by HairBsdf::sample().
 struct HairBsdfSample
 {
