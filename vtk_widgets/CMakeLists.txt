@@ -10,6 +10,7 @@ set(shader_sources
   shaders/HairStrandFSLight.glsl
   shaders/HairStrandGSDec.glsl
   shaders/HairStrandGSImpl.glsl
+  shaders/HairStrandMarschnerVSDec.glsl
   shaders/HairStrandVSDec.glsl
   shaders/HairStrandVSImpl.glsl
   shaders/HairStrandWidthGSDec.glsl
@@ -30,6 +31,7 @@ set(classes
   vtkHairBrushInteractorStyle
   vtkHairBrushPicker
   vtkHairMeshReader
+  vtkHairSelfShadow
   vtkHairStrandActor
   vtkHairStrandSource
   vtkHairStrandWriter
@@ -76,6 +78,8 @@ vtk_module_add_module(Follicle::vtkHairWidgets
 vtk_module_include(Follicle::vtkHairWidgets
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private ${CMAKE_CURRENT_BINARY_DIR}/generated)
 vtk_module_link(Follicle::vtkHairWidgets PUBLIC Follicle::hair)
+# The opacity shadow and the fibre colours (hair/render, which also holds the path tracer).
+vtk_module_link(Follicle::vtkHairWidgets PRIVATE Follicle::hair_render)
 # VTK's headers do not build cleanly with our warning set. The VTK:: targets are imported, so
 # their include directories reach this target and its consumers as SYSTEM (-isystem) and
 # -Werror judges only our code; NO_SYSTEM_FROM_IMPORTED OFF states that we rely on it.

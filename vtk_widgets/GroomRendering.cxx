@@ -11,6 +11,7 @@
 
 #include "hair/core/Error.h"
 #include "hair/growth/Groom.h"
+#include "hair/render/HairBsdf.h"
 #include "hair/style/Image.h"
 #include "hair/surface/TriangleMesh.h"
 
@@ -93,7 +94,33 @@ std::optional<StrandShading> parseStrandShading(const std::string& name)
   {
     return StrandShading::KajiyaKay;
   }
+  if (name == "marschner")
+  {
+    return StrandShading::Marschner;
+  }
   return std::nullopt;
+}
+
+void applyShading(vtkHairStrandActor* actor,
+  StrandShading shading,
+  const hair::AppearanceParameters& appearance)
+{
+  actor->SetShadingMode(shading == StrandShading::Marschner ? vtkHairStrandActor::Marschner
+      : shading == StrandShading::KajiyaKay                 ? vtkHairStrandActor::KajiyaKay
+                                                            : vtkHairStrandActor::Flat);
+  actor->SetLongitudinalRoughness(appearance.longitudinalRoughness);
+  actor->SetCuticleTilt(appearance.cuticleTilt);
+  actor->SetRefractiveIndex(appearance.refractiveIndex);
+  actor->SetShadows(appearance.shadows);
+  const bool melanin = appearance.colourSource == hair::FibreColourSource::Melanin;
+  actor->SetUseFibreColour(melanin);
+  if (melanin)
+  {
+    const glm::vec3 colour = hair::colourFromAbsorption(
+      hair::absorptionFromMelanin(appearance.eumelanin, appearance.pheomelanin),
+      appearance.azimuthalRoughness);
+    actor->SetFibreColour(colour.x, colour.y, colour.z);
+  }
 }
 
 vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
@@ -197,9 +224,7 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
     // The actor sets up the mapper: colours as direct scalars, shading attributes if needed.
     auto actor = vtkSmartPointer<vtkHairStrandActor>::New();
     actor->SetMapper(mapper);
-    actor->SetShadingMode(options.shading == StrandShading::KajiyaKay
-        ? vtkHairStrandActor::KajiyaKay
-        : vtkHairStrandActor::Flat);
+    applyShading(actor, options.shading, options.fibre);
     actor->SetRootToTip(options.rootToTip);
     actor->SetLineWidth(options.lineWidth);
     actor->SetWorldWidth(options.worldWidth);

@@ -9,6 +9,7 @@
  */
 #include "vtkHairWidgetsModule.h" // for export macro
 
+#include "hair/style/Style.h"
 #include "hair/surface/BoundingVolume.h"
 
 #include <vtkSmartPointer.h>
@@ -29,16 +30,19 @@ class Image;
 struct TriangleMesh;
 } // namespace hair
 
+class vtkHairStrandActor;
+
 namespace follicle
 {
 /// How strands are shaded.
 enum class StrandShading
 {
-  Flat,     ///< unlit, each strand in its colour (VTK's own lines)
-  KajiyaKay ///< Kajiya-Kay lit by a headlight and a key light (vtkHairStrandActor)
+  Flat,      ///< unlit, each strand in its colour (VTK's own lines)
+  KajiyaKay, ///< Kajiya-Kay lit by a headlight and a key light (vtkHairStrandActor)
+  Marschner  ///< Marschner's lobes, the key light through the hair's own shadow (the same)
 };
 
-/// "flat" or "kajiya-kay"; nothing for anything else.
+/// "flat", "kajiya-kay" or "marschner"; nothing for anything else.
 VTKHAIRWIDGETS_EXPORT std::optional<StrandShading> parseStrandShading(const std::string& name);
 
 /**
@@ -65,7 +69,16 @@ struct RenderOptions
   double lightElevation = 35.0; ///< key light, degrees above the camera (Kajiya-Kay)
   bool showVolume = false;      ///< draw RenderExtras::volume as a translucent wireframe
   bool textureSurface = false;  ///< draw RenderExtras::surfaceTexture on the surface
+  /// The fibre for Marschner shading: roughness, tilt, index, melanin or the colour map, and
+  /// whether the hair shadows itself.
+  hair::AppearanceParameters fibre;
 };
+
+/// The actor's shading for @p shading, and, for Marschner, the fibre of @p appearance
+/// (longitudinal roughness, cuticle tilt, index, shadows; a melanin fibre's colour).
+VTKHAIRWIDGETS_EXPORT void applyShading(vtkHairStrandActor* actor,
+  StrandShading shading,
+  const hair::AppearanceParameters& appearance);
 
 /**
  * @brief What a render may show besides the surface and the strands.

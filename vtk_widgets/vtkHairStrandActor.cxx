@@ -1,10 +1,14 @@
 #include "vtkHairStrandActor.h"
+#include "vtkHairSelfShadow.h"
 #include "vtkHairStrandSource.h" // for the array names
 
 #include "FollicleShaders.h" // generated from shaders/*.glsl
 
 #include <vtkCamera.h>
 #include <vtkDataObject.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPoints.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -23,6 +27,12 @@
 
 vtkStandardNewMacro(vtkHairStrandActor);
 
+namespace
+{
+/// The point array the actor gives its input in Marschner mode: the key light's transmittance.
+constexpr const char* kShadowArray = "ShadowTransmittance";
+} // namespace
+
 vtkHairStrandActor::vtkHairStrandActor()
 {
   // Strand colours are display colours: VTK's own lighting must never touch them. The shaders
@@ -39,8 +49,8 @@ vtkHairStrandActor::~vtkHairStrandActor() = default;
 void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ShadingMode: " << (this->ShadingMode == KajiyaKay ? "KajiyaKay" : "Flat")
-     << "\n";
+  const char* modes[] = { "Flat", "KajiyaKay", "Marschner" };
+  os << indent << "ShadingMode: " << modes[this->ShadingMode] << "\n";
   os << indent << "RootToTip: " << this->RootToTip << "\n";
   os << indent << "Ambient: " << this->Ambient << "\n";
   os << indent << "Diffuse: " << this->Diffuse << "\n";
@@ -55,6 +65,37 @@ void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumLineWidth: " << this->MinimumLineWidth << "\n";
   os << indent << "RenderedLineWidth: " << this->RenderedLineWidth << "\n";
   os << indent << "NodeWidths: " << (this->NodeWidths ? "on" : "off") << "\n";
+  os << indent << "LongitudinalRoughness: " << this->LongitudinalRoughness << "\n";
+  os << indent << "CuticleTilt: " << this->CuticleTilt << "\n";
+  os << indent << "RefractiveIndex: " << this->RefractiveIndex << "\n";
+  os << indent << "Exposure: " << this->Exposure << "\n";
+  os << indent << "FibreColour: " << this->FibreColour[0] << " " << this->FibreColour[1] << " "
+     << this->FibreColour[2] << (this->UseFibreColour ? " (used)" : " (unused)") << "\n";
+  os << indent << "Shadows: " << (this->Shadows ? "on" : "off") << "\n";
+  os << indent << "ShadowWidth: " << this->ShadowWidth << "\n";
+  os << indent << "SelfShadow: " << this->SelfShadow.Get() << "\n";
+  os << indent << "ShadowUpdates: " << this->ShadowUpdates << "\n";
+}
+
+void vtkHairStrandActor::SetFibreColour(double r, double g, double b)
+{
+  const double colour[3] = { std::clamp(r, 1e-4, 1.0),
+    std::clamp(g, 1e-4, 1.0),
+    std::clamp(b, 1e-4, 1.0) };
+  if (!std::equal(colour, colour + 3, this->FibreColour))
+  {
+    std::copy(colour, colour + 3, this->FibreColour);
+    this->Modified();
+  }
+}
+
+void vtkHairStrandActor::SetSelfShadow(vtkHairSelfShadow* shadow)
+{
+  if (this->SelfShadow != shadow)
+  {
+    this->SelfShadow = shadow;
+    this->Modified();
+  }
 }
 
 void vtkHairStrandActor::CopyAppearance(vtkHairStrandActor* other)
@@ -77,6 +118,14 @@ void vtkHairStrandActor::CopyAppearance(vtkHairStrandActor* other)
   this->SetWorldWidth(other->WorldWidth);
   this->SetMinimumLineWidth(other->MinimumLineWidth);
   this->SetNodeWidths(other->NodeWidths);
+  this->SetLongitudinalRoughness(other->LongitudinalRoughness);
+  this->SetCuticleTilt(other->CuticleTilt);
+  this->SetRefractiveIndex(other->RefractiveIndex);
+  this->SetExposure(other->Exposure);
+  this->SetFibreColour(other->FibreColour[0], other->FibreColour[1], other->FibreColour[2]);
+  this->SetUseFibreColour(other->UseFibreColour);
+  this->SetShadows(other->Shadows);
+  this->SetShadowWidth(other->ShadowWidth);
 }
 
 double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double depth)
@@ -92,30 +141,36 @@ double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double dept
   return height / (2.0 * std::max(depth, 1e-30) * std::tan(halfAngle));
 }
 
+double vtkHairStrandActor::CentreDepth(vtkRenderer* renderer)
+{
+  // The view-space depth of the strands' centre: what perspective divides by.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double bounds[6];
+  this->GetBounds(bounds);
+  double position[3];
+  double direction[3];
+  camera->GetPosition(position);
+  camera->GetDirectionOfProjection(direction);
+  const double centre[3] = {
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+  };
+  const double toCentre[3] = {
+    centre[0] - position[0], centre[1] - position[1], centre[2] - position[2]
+  };
+  double depth = vtkMath::Dot(toCentre, direction);
+  if (!(depth > 0.0) || !vtkMath::AreBoundsInitialized(bounds))
+  {
+    depth = camera->GetDistance();
+  }
+  return depth;
+}
+
 void vtkHairStrandActor::UpdateLineWidth(vtkRenderer* renderer)
 {
   double width = this->LineWidth;
   if (this->WorldWidth > 0.0)
   {
-    // The view-space depth of the strands' centre: what perspective divides by.
-    vtkCamera* camera = renderer->GetActiveCamera();
-    double bounds[6];
-    this->GetBounds(bounds);
-    double position[3];
-    double direction[3];
-    camera->GetPosition(position);
-    camera->GetDirectionOfProjection(direction);
-    const double centre[3] = {
-      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
-    };
-    const double toCentre[3] = {
-      centre[0] - position[0], centre[1] - position[1], centre[2] - position[2]
-    };
-    double depth = vtkMath::Dot(toCentre, direction);
-    if (!(depth > 0.0) || !vtkMath::AreBoundsInitialized(bounds))
-    {
-      depth = camera->GetDistance();
-    }
+    const double depth = this->CentreDepth(renderer);
     width = this->WorldWidth * PixelsPerWorldUnit(renderer, depth);
     width = std::max(width, this->MinimumLineWidth);
   }
@@ -162,7 +217,9 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
   {
     wanted = ShaderState::Widths;
   }
-  if (wanted == this->AppliedState && mapper == this->AppliedMapper)
+  const bool marschner = wanted != ShaderState::Plain && this->ShadingMode == Marschner;
+  if (wanted == this->AppliedState && marschner == this->AppliedMarschner &&
+    mapper == this->AppliedMapper)
   {
     return;
   }
@@ -186,6 +243,12 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
     std::string vsImpl = glsl::HairStrandVSImpl;
     std::string gsDec = glsl::HairStrandGSDec;
     std::string gsImpl = glsl::HairStrandGSImpl;
+    if (marschner)
+    {
+      mapper->MapDataArrayToVertexAttribute(
+        "hairShadowMC", kShadowArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+      vsDec = glsl::HairStrandMarschnerVSDec + vsDec;
+    }
     if (wanted == ShaderState::Widths)
     {
       mapper->MapDataArrayToVertexAttribute("hairWidthMC",
@@ -206,6 +269,7 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
       "//VTK::Light::Impl", true, glsl::HairStrandFSLight, false);
   }
   this->AppliedState = wanted;
+  this->AppliedMarschner = marschner;
   this->AppliedMapper = mapper;
   this->UniformsSet = false;
 }
@@ -226,7 +290,11 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
   const bool widths = this->AppliedState == ShaderState::Widths;
   // Pixels per world unit at unit clip w (the vertex shader divides by each node's w).
   const double pixelsPerUnit = widths ? PixelsPerWorldUnit(renderer, 1.0) : 0.0;
-  const double values[16] = { static_cast<double>(this->ShadingMode),
+  const double betaM = this->LongitudinalRoughness;
+  // Chiang et al. 2016's longitudinal width for βm (the standard deviation of the R lobe).
+  const double lobeWidth = 0.726 * betaM + 0.812 * betaM * betaM + 3.7 * std::pow(betaM, 20.0);
+  const bool shadowed = this->ShadingMode == Marschner && this->Shadows;
+  const double values[25] = { static_cast<double>(this->ShadingMode),
     this->RootToTip,
     this->Ambient,
     this->Diffuse,
@@ -241,7 +309,16 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
     pixelsPerUnit,
     widths ? this->RenderedLineWidth : 0.0,
     widths ? this->MinimumLineWidth : 0.0,
-    widths ? this->ForcedLineWidth : 0.0 };
+    widths ? this->ForcedLineWidth : 0.0,
+    lobeWidth,
+    vtkMath::RadiansFromDegrees(this->CuticleTilt),
+    this->RefractiveIndex,
+    this->Exposure,
+    this->UseFibreColour ? 1.0 : 0.0,
+    this->FibreColour[0],
+    this->FibreColour[1],
+    this->FibreColour[2],
+    shadowed ? 1.0 : 0.0 };
   if (this->UniformsSet && std::equal(std::begin(values), std::end(values), this->AppliedUniforms))
   {
     return;
@@ -257,6 +334,13 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
   uniforms->SetUniformf("hairKeyIntensity", static_cast<float>(this->KeyLightIntensity));
   uniforms->SetUniform3f("hairKeyLight", key);
   uniforms->SetUniformi("hairParallel", static_cast<int>(parallel));
+  uniforms->SetUniformf("hairLobeWidth", static_cast<float>(lobeWidth));
+  uniforms->SetUniformf("hairTilt", static_cast<float>(values[16]));
+  uniforms->SetUniformf("hairEta", static_cast<float>(this->RefractiveIndex));
+  uniforms->SetUniformf("hairExposure", static_cast<float>(this->Exposure));
+  uniforms->SetUniformi("hairUseFibreColour", this->UseFibreColour ? 1 : 0);
+  uniforms->SetUniform3f("hairFibreColour", this->FibreColour);
+  uniforms->SetUniformf("hairShadowStrength", shadowed ? 1.0f : 0.0f);
   if (widths)
   {
     uniforms->SetUniformf("hairPixelsPerUnit", static_cast<float>(pixelsPerUnit));
@@ -273,8 +357,97 @@ void vtkHairStrandActor::Render(vtkRenderer* renderer, vtkMapper* mapper)
   if (auto* polyDataMapper = vtkPolyDataMapper::SafeDownCast(mapper))
   {
     this->UpdateShaders(polyDataMapper);
+    this->UpdateLineWidth(renderer);
+    if (this->AppliedMarschner)
+    {
+      this->UpdateShadow(renderer, polyDataMapper);
+    }
   }
-  this->UpdateLineWidth(renderer);
+  else
+  {
+    this->UpdateLineWidth(renderer);
+  }
   this->UpdateUniforms(renderer);
   this->Superclass::Render(renderer, mapper);
+}
+
+void vtkHairStrandActor::UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* mapper)
+{
+  vtkPolyData* input = mapper->GetInput();
+  if (!input)
+  {
+    return;
+  }
+  vtkPointData* pointData = input->GetPointData();
+  const vtkIdType count = input->GetNumberOfPoints();
+  const bool present = pointData->GetArray(kShadowArray) == this->ShadowArray.Get() &&
+    this->ShadowArray && this->ShadowArray->GetNumberOfTuples() == count;
+  if (!this->ShadowArray)
+  {
+    this->ShadowArray = vtkSmartPointer<vtkFloatArray>::New();
+    this->ShadowArray->SetName(kShadowArray);
+  }
+  const vtkMTimeType pointsTime = input->GetPoints() ? input->GetPoints()->GetMTime() : 0;
+  if (!this->Shadows)
+  {
+    // The shader ignores the array then, but the attribute must exist.
+    if (!present || this->ShadowsRead)
+    {
+      this->ShadowArray->SetNumberOfComponents(1);
+      this->ShadowArray->SetNumberOfTuples(count);
+      this->ShadowArray->FillValue(1.0f);
+      pointData->AddArray(this->ShadowArray);
+      this->ShadowArray->Modified();
+      this->ShadowsRead = false;
+    }
+    return;
+  }
+  vtkHairSelfShadow* shadow = this->SelfShadow;
+  if (!shadow)
+  {
+    if (!this->OwnShadow)
+    {
+      this->OwnShadow = vtkSmartPointer<vtkHairSelfShadow>::New();
+    }
+    this->OwnShadow->RemoveAllCasters();
+    this->OwnShadow->AddCaster(mapper->GetInputAlgorithm());
+    shadow = this->OwnShadow;
+  }
+  // The key light in world coordinates: the view's rotation, transposed, applied to its view
+  // direction (the same as UpdateUniforms').
+  const double azimuth = vtkMath::RadiansFromDegrees(this->KeyLightAzimuth);
+  const double elevation = vtkMath::RadiansFromDegrees(this->KeyLightElevation);
+  const double key[3] = { std::sin(azimuth) * std::cos(elevation),
+    std::sin(elevation),
+    std::cos(azimuth) * std::cos(elevation) };
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  double world[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    world[i] = view->GetElement(0, i) * key[0] + view->GetElement(1, i) * key[1] +
+      view->GetElement(2, i) * key[2];
+  }
+  double width = this->ShadowWidth;
+  if (width <= 0.0)
+  {
+    width = this->WorldWidth > 0.0
+      ? this->WorldWidth
+      : this->RenderedLineWidth / PixelsPerWorldUnit(renderer, this->CentreDepth(renderer));
+  }
+  // A width in 1/16 octaves: a slow dolly does not rebuild the shadow at every frame.
+  width = std::exp2(std::round(std::log2(std::max(width, 1e-30)) * 16.0) / 16.0);
+  shadow->Update(world, width);
+  if (present && this->ShadowsRead && shadow == this->ShadowRead &&
+    shadow->GetBuilds() == this->ShadowBuildsRead && pointsTime == this->ShadowPointsTime)
+  {
+    return;
+  }
+  shadow->Transmittances(input, this->ShadowArray);
+  pointData->AddArray(this->ShadowArray);
+  this->ShadowArray->Modified();
+  this->ShadowRead = shadow;
+  this->ShadowBuildsRead = shadow->GetBuilds();
+  this->ShadowPointsTime = pointsTime;
+  this->ShadowsRead = true;
+  ++this->ShadowUpdates;
 }

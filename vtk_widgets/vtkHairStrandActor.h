@@ -21,6 +21,16 @@
  *   Shading is per vertex (Gouraud along the strand): a segment spans a few pixels and the
  *   tangent is per vertex anyway, and it keeps the cost within 1.3 × VTK's plain lines on
  *   llvmpipe, which shades far fewer vertices than line fragments.
+ * - Marschner: Marschner et al. 2003's lobes R, TT and TRT in the real-time form of Karis 2016
+ *   (longitudinal Gaussians shifted by the cuticle tilt, −2α / α / 4α, and widened by the
+ *   longitudinal roughness as Chiang et al. 2016; fitted azimuthal terms; Schlick's Fresnel for
+ *   RefractiveIndex; the fibre's colour as its absorption) plus Karis's soft multiple-scattering
+ *   term, for the headlight and the key light, in linear colour; the key light passes through
+ *   the hair's own shadow (Shadows, on by default: a vtkHairSelfShadow, the actor's own or one
+ *   shared by every actor of a groom, recomputed when the strands, the key light's direction in
+ *   the world or the fibre width change; its transmittance goes to the input as the point array
+ *   "ShadowTransmittance"). The fibre colour is the strand's, or FibreColour (linear RGB, e.g.
+ *   from melanin) when set.
  * RootToTip (0..1, either mode) darkens roots (× 1 − 0.6 f) and lightens tips (towards white
  * by 0.3 f) along the StrandParameter arc length.
  *
@@ -47,11 +57,14 @@
  *
  * Colours are display values and are shaded as they are (like VTK's own lighting).
  */
+#include "vtkHairSelfShadow.h"    // for the shadow
 #include "vtkHairWidgetsModule.h" // for export macro
 
 #include <vtkOpenGLActor.h>
-#include <vtkWeakPointer.h> // for AppliedMapper
+#include <vtkSmartPointer.h> // for the shadow
+#include <vtkWeakPointer.h>  // for AppliedMapper
 
+class vtkFloatArray;
 class vtkPolyDataMapper;
 
 class VTKHAIRWIDGETS_EXPORT vtkHairStrandActor : public vtkOpenGLActor
@@ -67,15 +80,54 @@ public:
   enum ShadingModes
   {
     Flat = 0,
-    KajiyaKay = 1
+    KajiyaKay = 1,
+    Marschner = 2
   };
 
   ///@{
-  /// Flat (default) or KajiyaKay.
-  vtkSetClampMacro(ShadingMode, int, Flat, KajiyaKay);
+  /// Flat (default), KajiyaKay or Marschner.
+  vtkSetClampMacro(ShadingMode, int, Flat, Marschner);
   vtkGetMacro(ShadingMode, int);
   void SetShadingModeToFlat() { this->SetShadingMode(Flat); }
   void SetShadingModeToKajiyaKay() { this->SetShadingMode(KajiyaKay); }
+  void SetShadingModeToMarschner() { this->SetShadingMode(Marschner); }
+  ///@}
+
+  ///@{
+  /// Marschner terms: βm (0.01..1, widens the lobes), the cuticle tilt α in degrees (shifts
+  /// them), the fibre's index η, and an exposure that scales both lights' lobes (default 2).
+  vtkSetClampMacro(LongitudinalRoughness, double, 0.01, 1.0);
+  vtkGetMacro(LongitudinalRoughness, double);
+  vtkSetClampMacro(CuticleTilt, double, 0.0, 10.0);
+  vtkGetMacro(CuticleTilt, double);
+  vtkSetClampMacro(RefractiveIndex, double, 1.0, 3.0);
+  vtkGetMacro(RefractiveIndex, double);
+  vtkSetClampMacro(Exposure, double, 0.0, 16.0);
+  vtkGetMacro(Exposure, double);
+  /// One fibre colour for every strand (linear RGB in (0, 1]), instead of the strands' own.
+  void SetFibreColour(double r, double g, double b);
+  const double* GetFibreColour() const { return this->FibreColour; }
+  vtkSetMacro(UseFibreColour, bool);
+  vtkGetMacro(UseFibreColour, bool);
+  vtkBooleanMacro(UseFibreColour, bool);
+  ///@}
+
+  ///@{
+  /// Self-shadowing from the key light in Marschner mode (on by default).
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+  /// The fibre width the shadow assumes, world units; 0 (default): as wide as the strands are
+  /// drawn at the centre of the actor (so hair that covers the screen covers the light). Nodes
+  /// with a "Width" of their own use it.
+  vtkSetClampMacro(ShadowWidth, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ShadowWidth, double);
+  /// The shadow to read (shared by the actors of one groom); none: the actor's own, cast by
+  /// its mapper's input alone.
+  void SetSelfShadow(vtkHairSelfShadow* shadow);
+  vtkHairSelfShadow* GetSelfShadow() const { return this->SelfShadow; }
+  /// How many times this actor rewrote its transmittances (tests, timing).
+  int GetShadowUpdates() const { return this->ShadowUpdates; }
   ///@}
 
   ///@{
@@ -157,6 +209,8 @@ private:
   bool InputHasNodeWidths(vtkPolyDataMapper* mapper) const;
   void UpdateShaders(vtkPolyDataMapper* mapper);
   void UpdateUniforms(vtkRenderer* renderer);
+  void UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* mapper);
+  double CentreDepth(vtkRenderer* renderer);
 
   int ShadingMode = Flat;
   double RootToTip = 0.0;
@@ -174,6 +228,22 @@ private:
   double RenderedLineWidth = 1.0;
   bool NodeWidths = true;
   double ForcedLineWidth = 2.0; ///< the property's line width while drawing per-node widths
+  double LongitudinalRoughness = 0.3;
+  double CuticleTilt = 2.0;
+  double RefractiveIndex = 1.55;
+  double Exposure = 2.0;
+  double FibreColour[3] = { 0.05, 0.03, 0.02 };
+  bool UseFibreColour = false;
+  bool Shadows = true;
+  double ShadowWidth = 0.0;
+  vtkSmartPointer<vtkHairSelfShadow> SelfShadow;
+  vtkSmartPointer<vtkHairSelfShadow> OwnShadow; ///< cast by AppliedMapper's input alone
+  vtkSmartPointer<vtkFloatArray> ShadowArray;
+  int ShadowUpdates = 0;
+  int ShadowBuildsRead = -1;
+  vtkMTimeType ShadowPointsTime = 0;
+  vtkHairSelfShadow* ShadowRead = nullptr;
+  bool ShadowsRead = false;
 
   // What the shader property and the mapper were last set up for: they are only touched when
   // this changes, because every change makes VTK rebuild the shader (and remapping attributes
@@ -186,7 +256,8 @@ private:
     Widths ///< Custom, with per-node widths
   };
   ShaderState AppliedState = ShaderState::Unset;
+  bool AppliedMarschner = false; ///< the shaders hold the Marschner lobes and the shadow input
   vtkWeakPointer<vtkPolyDataMapper> AppliedMapper;
-  double AppliedUniforms[16] = {};
+  double AppliedUniforms[25] = {};
   bool UniformsSet = false;
 };

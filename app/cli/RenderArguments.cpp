@@ -198,6 +198,9 @@ void addRenderOptions(CLI::App& app, RenderArguments& r)
                                         : "expects flat|kajiya-kay|marschner, got '" + name + "'";
       },
       ""));
+  app.add_option("--shadows",
+    r.shadows,
+    "on|off: Marschner shading's self-shadowing from the key light (default: the style's)");
   app
     .add_option("--root-to-tip",
       r.rootToTip,
@@ -268,8 +271,14 @@ RenderOptions renderOptionsFor(const RenderArguments& r,
   options.zoom = r.zoom;
   options.lineWidth = r.lineWidth;
   options.worldWidth = r.worldWidth.value_or(0.0);
-  options.shading =
-    appearance.shading == hair::ShadingModel::Flat ? StrandShading::Flat : StrandShading::KajiyaKay;
+  options.shading = appearance.shading == hair::ShadingModel::Marschner ? StrandShading::Marschner
+    : appearance.shading == hair::ShadingModel::KajiyaKay                ? StrandShading::KajiyaKay
+                                                                         : StrandShading::Flat;
+  options.fibre = appearance;
+  if (r.shadows)
+  {
+    options.fibre.shadows = *r.shadows;
+  }
   if (r.shading)
   {
     options.shading = *parseStrandShading(*r.shading);

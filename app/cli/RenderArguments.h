@@ -40,6 +40,7 @@ struct RenderArguments
   std::optional<double> worldWidth;
   std::optional<std::string> shading;
   std::optional<double> rootToTip;
+  std::optional<bool> shadows; ///< Marschner's self-shadowing; none: the style's
   double lightAzimuth = RenderOptions{}.lightAzimuth;
   double lightElevation = RenderOptions{}.lightElevation;
   std::optional<std::string> background;

@@ -6,6 +6,13 @@
     // The strand's own colour (direct scalars), then the root-to-tip variation: roots darker,
     // tips lighter, blended along the normalised arc length.
     vec3 hairBase = scalarColor.rgb;
+#ifdef HAIR_MARSCHNER
+    // A fibre colour of the actor's own (melanin), else the strand's.
+    if (hairMode == 2 && hairUseFibreColour == 1)
+    {
+      hairBase = pow(hairFibreColour, vec3(1.0 / 2.2));
+    }
+#endif
     float hairS = clamp(hairParameterMC, 0.0, 1.0);
     vec3 hairRoot = hairBase * (1.0 - 0.6 * hairRootToTip);
     vec3 hairTip = mix(hairBase, vec3(1.0), 0.3 * hairRootToTip);
@@ -27,4 +34,22 @@
       hairResult += hairKajiyaKay(T, V, hairKeyLight, hairColour, hairKeyIntensity, 1.0);
       hairColourVSOutput = clamp(hairResult, 0.0, 1.0);
     }
+#ifdef HAIR_MARSCHNER
+    // Marschner: the lobes of the headlight and of the key light, the key light through the
+    // hair's own shadow, in linear colour (display colours in and out). Every strand seen side
+    // on meets the headlight's R highlight, so it only greys: a quarter of it, as Kajiya-Kay's.
+    if (hairMode == 2)
+    {
+      vec3 T = mat3(MCVCMatrix) * hairTangentMC;
+      float tLength = length(T);
+      T = tLength > 0.0 ? T / tLength : vec3(1.0, 0.0, 0.0);
+      vec3 V = hairParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-(MCVCMatrix * vertexMC).xyz);
+      vec3 fibre = clamp(pow(hairColour, vec3(2.2)), vec3(1e-4), vec3(1.0));
+      float shadow = mix(1.0, clamp(hairShadowMC, 0.0, 1.0), hairShadowStrength);
+      vec3 lit = hairAmbient * fibre;
+      lit += hairHeadlight * hairExposure * hairMarschner(T, V, V, fibre, 1.0, 0.25);
+      lit += hairKeyIntensity * hairExposure * shadow * hairMarschner(T, V, hairKeyLight, fibre, shadow, 1.0);
+      hairColourVSOutput = clamp(pow(lit, vec3(1.0 / 2.2)), 0.0, 1.0);
+    }
+#endif
   }
