@@ -4,7 +4,6 @@ add_executable(follicle-cli
   cli/CommandLine.cpp
   cli/SurfaceSource.cpp
   cli/GrowCommand.cpp
-  cli/FrameSequence.cpp
   cli/RenderArguments.cpp
   cli/RenderCommand.cpp
   cli/IsoCommand.cpp
@@ -15,7 +14,7 @@ add_executable(follicle-cli
 target_include_directories(follicle-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 find_package(CLI11 2.1 REQUIRED)
 target_link_libraries(follicle-cli PRIVATE Follicle::vtkHairWidgets Follicle::hair
-  Follicle::hair_render VTK::IOPLY VTK::IOXML CLI11::CLI11 follicle_warnings)
+  Follicle::hair_render VTK::IOPLY VTK::IOXML CLI11::CLI11 follicle_core follicle_warnings)
 target_compile_definitions(follicle-cli PRIVATE FOLLICLE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS follicle-cli MODULES ${VTK_LIBRARIES})
 
@@ -28,7 +27,8 @@ add_library(follicle_core STATIC
   core/SessionScene.cpp core/SessionScene.h
   core/StrokeSampler.cpp core/StrokeSampler.h
   core/StyleParameters.cpp core/StyleParameters.h
-  core/FrameTiming.cpp core/FrameTiming.h)
+  core/FrameTiming.cpp core/FrameTiming.h
+  core/FrameSequence.cpp core/FrameSequence.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(follicle_core PUBLIC Follicle::vtkHairWidgets Follicle::hair Threads::Threads
   PRIVATE VTK::FiltersSources follicle_warnings)

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <regex>
 
 namespace follicle::cli
 {
@@ -70,5 +71,29 @@ CLI::Option* addViewOption(CLI::App& app, std::string& view)
       "camera view: front, back, left, right, top or oblique (35° above the front); default "
       "front, oblique for --surface torus and cylinder")
     ->check(CLI::IsMember({ "front", "back", "left", "right", "top", "oblique" }));
+}
+
+std::string numberedPath(const std::string& pattern, int frame, const std::string& option)
+{
+  static const std::regex number("%(0?[0-9]*)d");
+  std::smatch match;
+  if (!std::regex_search(pattern, match, number))
+  {
+    throw UsageError{ option + " " + pattern +
+      ": needs a frame number with --frames, such as strands_%04d.vtp" };
+  }
+  const std::string rest = match.suffix().str();
+  if (match.prefix().str().find('%') != std::string::npos || rest.find('%') != std::string::npos)
+  {
+    throw UsageError{ option + " " + pattern + ": one frame number (%d or %04d) and no other %" };
+  }
+  const std::string width = match[1].str();
+  std::string digits = std::to_string(frame);
+  const std::size_t minimum = width.empty() ? 0 : static_cast<std::size_t>(std::stoi(width));
+  if (digits.size() < minimum)
+  {
+    digits.insert(0, minimum - digits.size(), width.front() == '0' ? '0' : ' ');
+  }
+  return match.prefix().str() + digits + rest;
 }
 } // namespace follicle::cli

@@ -66,6 +66,12 @@ CLI::Option* addThreadsOption(CLI::App& app, int& threads);
 /// `--seed N`, overriding the style's seed.
 CLI::Option* addSeedOption(CLI::App& app, std::optional<std::uint64_t>& seed);
 
+/**
+ * @p pattern with its one printf number (`%d`, `%4d`, `%04d`) replaced by @p frame. Throws a
+ * UsageError naming @p option when it has none, or anything else after a `%`.
+ */
+std::string numberedPath(const std::string& pattern, int frame, const std::string& option);
+
 /// `--view front|back|left|right|top`.
 CLI::Option* addViewOption(CLI::App& app, std::string& view);
 } // namespace follicle::cli

@@ -1,7 +1,5 @@
 #include "FrameSequence.h"
 
-#include "CommandLine.h"
-
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
 
@@ -14,7 +12,7 @@
 #include <sstream>
 #include <unordered_map>
 
-namespace follicle::cli
+namespace follicle
 {
 namespace
 {
@@ -198,30 +196,6 @@ std::vector<std::filesystem::path> listFrames(const std::string& pattern)
   return frames;
 }
 
-std::string numberedPath(const std::string& pattern, int frame, const std::string& option)
-{
-  static const std::regex number("%(0?[0-9]*)d");
-  std::smatch match;
-  if (!std::regex_search(pattern, match, number))
-  {
-    throw UsageError{ option + " " + pattern +
-      ": needs a frame number with --frames, such as strands_%04d.vtp" };
-  }
-  const std::string rest = match.suffix().str();
-  if (match.prefix().str().find('%') != std::string::npos || rest.find('%') != std::string::npos)
-  {
-    throw UsageError{ option + " " + pattern + ": one frame number (%d or %04d) and no other %" };
-  }
-  const std::string width = match[1].str();
-  std::string digits = std::to_string(frame);
-  const std::size_t minimum = width.empty() ? 0 : static_cast<std::size_t>(std::stoi(width));
-  if (digits.size() < minimum)
-  {
-    digits.insert(0, minimum - digits.size(), width.front() == '0' ? '0' : ' ');
-  }
-  return match.prefix().str() + digits + rest;
-}
-
 FrameBinding::FrameBinding(const hair::PolygonSoup& rest, const hair::TriangleMesh& prepared)
   : vertices_(rest.positions.size())
   , polygons_(rest.polygons)
@@ -304,4 +278,4 @@ void writeCollection(const std::string& path, const std::vector<std::string>& fi
   xml << "  </Collection>\n</VTKFile>\n";
   hair::writeFileAtomically(path, xml.str());
 }
-} // namespace follicle::cli
+} // namespace follicle

@@ -1,8 +1,8 @@
 #pragma once
 /**
  * @file FrameSequence.h
- * @brief `grow --frames PATTERN` (issue 20): the frames of an animated surface, bound to the
- * prepared rest mesh, and the numbered files each frame writes.
+ * @brief An animated surface's frames (issue 20), bound to the prepared rest mesh: what
+ * `follicle-cli grow --frames` and the app's animations share.
  */
 #include "hair/surface/PolygonSoup.h"
 #include "hair/surface/TriangleMesh.h"
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace follicle::cli
+namespace follicle
 {
 /// The files @p pattern names, sorted by name: `*` and `?` in its last component match any run
 /// of characters or one character. A ParaView collection (`.pvd`, a VTK time series) names its
@@ -22,12 +22,6 @@ namespace follicle::cli
 /// hair::Error naming the pattern when none matches, or the collection and the file it names
 /// that does not exist.
 std::vector<std::filesystem::path> listFrames(const std::string& pattern);
-
-/**
- * @p pattern with its one printf number (`%d`, `%4d`, `%04d`) replaced by @p frame. Throws a
- * UsageError naming @p option when it has none, or anything else after a `%`.
- */
-std::string numberedPath(const std::string& pattern, int frame, const std::string& option);
 
 /**
  * @class FrameBinding
@@ -56,4 +50,4 @@ private:
 /// A ParaView collection (.pvd) of @p files (paths relative to the .pvd's folder), one time step
 /// each (0, 1, 2, …), written atomically to @p path.
 void writeCollection(const std::string& path, const std::vector<std::string>& files);
-} // namespace follicle::cli
+} // namespace follicle
