@@ -28,7 +28,8 @@ add_library(follicle_core STATIC
   core/StrokeSampler.cpp core/StrokeSampler.h
   core/StyleParameters.cpp core/StyleParameters.h
   core/FrameTiming.cpp core/FrameTiming.h
-  core/FrameSequence.cpp core/FrameSequence.h)
+  core/FrameSequence.cpp core/FrameSequence.h
+  core/Animation.cpp core/Animation.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(follicle_core PUBLIC Follicle::vtkHairWidgets Follicle::hair Threads::Threads
   PRIVATE VTK::FiltersSources follicle_warnings)

@@ -151,7 +151,25 @@ SessionScene::~SessionScene()
 
 void SessionScene::rebuild(const StylingSession& session)
 {
+  rebuildSurface(session);
+  // The preview (painting, camera drags, the wheel) draws about kPreviewStrands strands,
+  // whatever the groom's size.
+  const std::size_t count = session.groom().strandCount();
+  strands_->SetPreviewStride(
+    std::max(2, static_cast<int>((count + kPreviewStrands - 1) / kPreviewStrands)));
+  strands_->SetGroom(&session.groom(), renderer_);
+}
+
+void SessionScene::poseChanged(const StylingSession& session)
+{
+  rebuildSurface(session);
+  strands_->GroomChanged();
+}
+
+void SessionScene::rebuildSurface(const StylingSession& session)
+{
   const hair::HairGrower& grower = session.grower();
+  // The pose shown (an animation's frame, else the rest pose): what picking meets.
   surfaceData_ = toPolyData(grower.displayMesh());
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(surfaceData_);
@@ -167,13 +185,6 @@ void SessionScene::rebuild(const StylingSession& session)
     volume_->SetMapper(volumeMapper);
   }
   volume_->SetVisibility(hasVolume_ && showVolume_);
-
-  // The preview (painting, camera drags, the wheel) draws about kPreviewStrands strands,
-  // whatever the groom's size.
-  const std::size_t count = session.groom().strandCount();
-  strands_->SetPreviewStride(
-    std::max(2, static_cast<int>((count + kPreviewStrands - 1) / kPreviewStrands)));
-  strands_->SetGroom(&session.groom(), renderer_);
   updateTexture(session);
   updateHeatMap(session);
 }
@@ -210,8 +221,10 @@ void SessionScene::updateHeatMap(const StylingSession& session)
   {
     return;
   }
+  // The mapping's distortion is the rest pose's (the brush's mesh); it is shown on the pose.
   const hair::TriangleMesh& mesh = session.grower().displayMesh();
-  const hair::DistortionReport report = hair::computeDistortion(mesh, session.grower().mapping());
+  const hair::DistortionReport report =
+    hair::computeDistortion(session.brush().mesh(), session.grower().mapping());
   const HeatMapMetric metric = layer_ == SurfaceLayer::AreaDistortion
     ? HeatMapMetric::AreaLog2
     : (layer_ == SurfaceLayer::StretchDistortion ? HeatMapMetric::StretchL2 : HeatMapMetric::Angle);
@@ -240,8 +253,9 @@ void SessionScene::updateTexture(const StylingSession& session)
     surface_->GetProperty()->SetColor(kSkin[0], kSkin[1], kSkin[2]);
     return;
   }
+  // Texture space is the rest pose's (the brush's mesh: the display mesh's vertices at rest).
   const std::vector<glm::vec2> uvs =
-    surfaceTextureCoordinates(session.grower().displayMesh(), session.grower().mapping());
+    surfaceTextureCoordinates(session.brush().mesh(), session.grower().mapping());
   if (uvs.size() != static_cast<std::size_t>(surfaceData_->GetNumberOfPoints()))
   {
     surface_->SetTexture(nullptr);

@@ -51,6 +51,9 @@ public:
 
   /// The session's surface or grower changed: rebuild every actor (and the picker's locator).
   void rebuild(const StylingSession& session);
+  /// The grower was posed (an animation's frame, or the rest pose again) and the groom regrown:
+  /// the surface shows the pose (picking meets it), the strand chunks are relaid.
+  void poseChanged(const StylingSession& session);
   /// The groom changed everywhere (same tiles): relayout the strand chunks.
   void groomChanged();
   /// These tiles were regrown: only their chunks are rebuilt.
@@ -100,6 +103,8 @@ public:
   vtkActor* surfaceActor() const;
 
 private:
+  /// The surface, its picking, the volume, its texture and heat map, from the grower's pose.
+  void rebuildSurface(const StylingSession& session);
   void updateTexture(const StylingSession& session);
   void updateHeatMap(const StylingSession& session);
 

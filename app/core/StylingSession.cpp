@@ -118,6 +118,9 @@ void StylingSession::adopt(SessionSurface surface,
   groom_ = std::move(groom);
   recorder_ = hair::StrokeRecorder{};
   strokeMirror_.reset();
+  animation_.reset();
+  frameCollision_.clear();
+  frame_ = kRestFrame;
   measureSurface();
   modified_ = false;
   ++changeCount_;
@@ -127,9 +130,22 @@ void StylingSession::setStyle(hair::Style style)
 {
   auto newStyle = std::make_unique<hair::Style>(std::move(style));
   auto grower = makeGrower(surface_, *newStyle);
-  hair::Groom groom = grower->grow(threads_);
+  // On a frame of an animation the groom grows once, on that frame's pose, after adopt().
+  const bool posed = animation_ && frame_ != kRestFrame;
+  hair::Groom groom = posed ? hair::Groom() : grower->grow(threads_);
   SessionSurface surface = std::move(surface_);
+  std::shared_ptr<const Animation> animation = std::move(animation_);
+  auto frameCollision = std::move(frameCollision_);
+  const int frame = frame_;
   adopt(std::move(surface), std::move(newStyle), std::move(grower), std::move(groom));
+  animation_ = std::move(animation);
+  frameCollision_ = std::move(frameCollision);
+  frame_ = frame;
+  if (posed)
+  {
+    poseGrower();
+    groom_ = grower_->grow(threads_);
+  }
 }
 
 void StylingSession::rebuild()
@@ -140,10 +156,11 @@ void StylingSession::rebuild()
   {
     style_->atlas = grower->atlas();
   }
-  groom_ = grower->grow(threads_);
   grower_ = std::move(grower);
-  brush_ = std::move(brush);
+  brush_ = std::move(brush); // on the rest pose: strokes paint the rest pose's maps
   measureSurface();
+  poseGrower();
+  groom_ = grower_->grow(threads_);
   touch();
 }
 
@@ -229,15 +246,18 @@ StampResult StylingSession::stamps(const std::vector<StrokeStamp>& stamps)
     return result;
   }
   std::vector<hair::TexelRect> rects;
-  for (const StrokeStamp& s : stamps)
+  for (const StrokeStamp& shown : stamps)
   {
-    paint(s.hit, s.direction, s.speed, rects, result);
+    // Picked on the pose shown; painted on the rest pose, whose maps every frame grows from.
+    const SurfaceHit hit = restHit(shown.hit);
+    const glm::vec3 direction = restDirection(shown.hit.face, shown.direction);
+    paint(hit, direction, shown.speed, rects, result);
     if (strokeMirror_)
     {
       if (const std::optional<SurfaceHit> image =
-            mirrored(s.hit, *strokeMirror_, strokeSettings_.radius))
+            mirrored(hit, *strokeMirror_, strokeSettings_.radius))
       {
-        paint(*image, strokeMirror_->vector(s.direction), s.speed, rects, result);
+        paint(*image, strokeMirror_->vector(direction), shown.speed, rects, result);
       }
     }
   }
@@ -499,8 +519,9 @@ std::vector<std::size_t> StylingSession::regrowForRects(hair::MapKind map,
   return tiles;
 }
 
-SessionEdit StylingSession::addSingleStrand(const SurfaceHit& hit)
+SessionEdit StylingSession::addSingleStrand(const SurfaceHit& shown)
 {
+  const SurfaceHit hit = restHit(shown);
   SessionEdit edit;
   edit.label = "place strand";
   edit.strandsBefore = style_->singleStrands;
@@ -618,5 +639,138 @@ void StylingSession::setGrowthTime(float time)
   style_->growth.time = time;
   regrowAll();
   touch();
+}
+
+void StylingSession::setAnimation(std::shared_ptr<const Animation> animation)
+{
+  frameCollision_.clear();
+  animation_ = std::move(animation);
+  if (animation_)
+  {
+    frameCollision_.resize(animation_->frameCount());
+  }
+  setFrame(kRestFrame);
+}
+
+void StylingSession::setFrame(int frame)
+{
+  if (frame != kRestFrame &&
+    (!animation_ || frame < 0 || static_cast<std::size_t>(frame) >= animation_->frameCount()))
+  {
+    throw hair::Error("frame " + std::to_string(frame) + ": the animation has " +
+      std::to_string(animation_ ? animation_->frameCount() : 0) + " frames");
+  }
+  frame_ = frame;
+  if (!grower_)
+  {
+    return;
+  }
+  if (frame_ == kRestFrame && !grower_->posed())
+  {
+    return; // the groom is the rest pose's already
+  }
+  poseGrower();
+  regrowAll();
+}
+
+void StylingSession::poseGrower()
+{
+  if (frame_ == kRestFrame)
+  {
+    if (grower_->posed())
+    {
+      // The rest positions and the collision surface the grower was made with (makeGrower's):
+      // the static grower bit for bit.
+      grower_->setPose(surface_.mesh.positions, surface_.collision);
+    }
+    return;
+  }
+  // Each frame's collision surface is built once and kept (setPose builds one that does not
+  // serve the style's clearance anew).
+  std::shared_ptr<const hair::CollisionSurface>& cached =
+    frameCollision_.at(static_cast<std::size_t>(frame_));
+  grower_->setPose(animation_->pose(static_cast<std::size_t>(frame_)), cached);
+  if (grower_->collisionSurface())
+  {
+    cached = grower_->collisionSurface();
+  }
+}
+
+namespace
+{
+/// Barycentric coordinates of @p p's projection onto triangle (a, b, c).
+glm::vec3 barycentric(const glm::vec3& p,
+  const glm::vec3& a,
+  const glm::vec3& b,
+  const glm::vec3& c)
+{
+  const glm::vec3 e1 = b - a;
+  const glm::vec3 e2 = c - a;
+  const glm::vec3 d = p - a;
+  const float d11 = glm::dot(e1, e1);
+  const float d12 = glm::dot(e1, e2);
+  const float d22 = glm::dot(e2, e2);
+  const float denominator = d11 * d22 - d12 * d12;
+  if (!(std::abs(denominator) > 0.0f))
+  {
+    return { 1.0f, 0.0f, 0.0f };
+  }
+  const float v = (d22 * glm::dot(d, e1) - d12 * glm::dot(d, e2)) / denominator;
+  const float w = (d11 * glm::dot(d, e2) - d12 * glm::dot(d, e1)) / denominator;
+  return { 1.0f - v - w, v, w };
+}
+} // namespace
+
+SurfaceHit StylingSession::restHit(const SurfaceHit& hit) const
+{
+  if (!grower_ || !grower_->posed() || !brush_ || hit.face >= brush_->mesh().faces.size())
+  {
+    return hit;
+  }
+  const hair::TriangleMesh& posed = grower_->displayMesh();
+  const hair::TriangleMesh& rest = brush_->mesh(); // the same faces, on the rest pose
+  const auto& f = rest.faces[hit.face];
+  const glm::vec3 b =
+    barycentric(hit.position, posed.positions[f[0]], posed.positions[f[1]], posed.positions[f[2]]);
+  SurfaceHit out = hit;
+  out.position =
+    b.x * rest.positions[f[0]] + b.y * rest.positions[f[1]] + b.z * rest.positions[f[2]];
+  const glm::vec3 posedNormal = glm::cross(
+    posed.positions[f[1]] - posed.positions[f[0]], posed.positions[f[2]] - posed.positions[f[0]]);
+  const glm::vec3 restNormal = glm::cross(
+    rest.positions[f[1]] - rest.positions[f[0]], rest.positions[f[2]] - rest.positions[f[0]]);
+  const float length = glm::length(restNormal);
+  if (length > 0.0f)
+  {
+    // The rest face's normal, on the side the picked normal was of its posed face.
+    out.normal = (glm::dot(hit.normal, posedNormal) < 0.0f ? -1.0f : 1.0f) * restNormal / length;
+  }
+  return out;
+}
+
+glm::vec3 StylingSession::restDirection(std::size_t face, const glm::vec3& direction) const
+{
+  if (!grower_ || !grower_->posed() || !brush_ || face >= brush_->mesh().faces.size())
+  {
+    return direction;
+  }
+  const hair::TriangleMesh& posed = grower_->displayMesh();
+  const hair::TriangleMesh& rest = brush_->mesh();
+  const auto& f = rest.faces[face];
+  // direction ≈ s e1 + t e2 on the posed face (least squares), then s e1 + t e2 at rest.
+  const glm::vec3 e1 = posed.positions[f[1]] - posed.positions[f[0]];
+  const glm::vec3 e2 = posed.positions[f[2]] - posed.positions[f[0]];
+  const float d11 = glm::dot(e1, e1);
+  const float d12 = glm::dot(e1, e2);
+  const float d22 = glm::dot(e2, e2);
+  const float denominator = d11 * d22 - d12 * d12;
+  if (!(std::abs(denominator) > 0.0f))
+  {
+    return direction;
+  }
+  const float s = (d22 * glm::dot(direction, e1) - d12 * glm::dot(direction, e2)) / denominator;
+  const float t = (d11 * glm::dot(direction, e2) - d12 * glm::dot(direction, e1)) / denominator;
+  return s * (rest.positions[f[1]] - rest.positions[f[0]]) +
+    t * (rest.positions[f[2]] - rest.positions[f[0]]);
 }
 } // namespace follicle

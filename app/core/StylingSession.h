@@ -5,6 +5,7 @@
  * and the per-stroke edits that undo and redo — without Qt and without VTK, so that tests and
  * benchmarks drive exactly what the app runs.
  */
+#include "Animation.h"
 #include "StyleParameters.h"
 
 #include "hair/brush/BrushStroke.h"
@@ -236,7 +237,36 @@ public:
   /// Sets the growth time and regrows every tile.
   void setGrowthTime(float time);
 
+  /// The frame that stands for the rest pose (no frame of the animation).
+  static constexpr int kRestFrame = -1;
+  /**
+   * Takes an animation of this session's mesh (Animation::load; null: none) and shows the rest
+   * pose. A new surface (reset(), adopt()) drops it; a new style or grower keeps it and its frame.
+   */
+  void setAnimation(std::shared_ptr<const Animation> animation);
+  const std::shared_ptr<const Animation>& animation() const { return animation_; }
+  /**
+   * Grows frame @p frame of the animation (kRestFrame: the rest pose, the static groom bit for
+   * bit): the grower is posed (HairGrower::setPose, with collision as the style says) and every
+   * tile regrows. The maps stay the rest pose's: strokes made on any frame paint them through
+   * restHit(). Throws hair::Error for a frame out of range.
+   */
+  void setFrame(int frame);
+  /// The frame shown (kRestFrame without an animation).
+  int frame() const { return frame_; }
+  /**
+   * @p hit, a point of the shown pose (SessionScene picks the posed surface: the same faces), as
+   * the same point of the rest pose: its face, the same barycentric coordinates on the rest face,
+   * the rest face's normal. On the rest pose, @p hit itself.
+   */
+  SurfaceHit restHit(const SurfaceHit& hit) const;
+  /// @p direction, a vector of the shown pose on face @p face, carried to the rest face (the
+  /// face's affine map from its pose back to rest); on the rest pose, @p direction itself.
+  glm::vec3 restDirection(std::size_t face, const glm::vec3& direction) const;
+
 private:
+  /// Poses the grower for frame_ (nothing on the rest pose, which a new grower is in).
+  void poseGrower();
   std::vector<std::size_t> regrowForRects(hair::MapKind map,
     const std::vector<hair::TexelRect>& rects);
   void touch();
@@ -270,6 +300,10 @@ private:
   bool modified_ = false;
   std::uint64_t changeCount_ = 0;
   int threads_ = 0;
+  std::shared_ptr<const Animation> animation_;
+  int frame_ = kRestFrame;
+  /// Each frame's collision surface, built the first time the frame is shown.
+  std::vector<std::shared_ptr<const hair::CollisionSurface>> frameCollision_;
 };
 
 /**

@@ -1,0 +1,41 @@
+#include "Animation.h"
+
+#include "FrameSequence.h"
+#include "StylingSession.h"
+
+#include "hair/core/Error.h"
+
+#include "MeshFiles.h"
+
+namespace follicle
+{
+std::shared_ptr<const Animation> Animation::load(const std::string& pattern,
+  const SessionSurface& surface)
+{
+  if (surface.parametric)
+  {
+    throw hair::Error(pattern + ": an animation needs a mesh opened from a file, not the " +
+      "parametric surface " + surface.description);
+  }
+  // LoadRequest::surfaceKey(): a mesh's is its path, a volume's "volume:…", a surface's
+  // "surface:…"; a mesh opened without a request (loadMeshSurface) has its path as description.
+  const std::string& rest = surface.source.empty() ? surface.description : surface.source;
+  if (rest.rfind("volume:", 0) == 0 || rest.rfind("surface:", 0) == 0 ||
+    (surface.source.empty() && rest.find(" @ ") != std::string::npos))
+  {
+    throw hair::Error(
+      pattern + ": an animation needs a mesh opened from a file, not " + surface.description);
+  }
+  auto animation = std::make_shared<Animation>();
+  animation->pattern_ = pattern;
+  animation->restFile_ = rest;
+  animation->files_ = listFrames(pattern);
+  const FrameBinding binding(readMeshFile(rest), surface.mesh);
+  animation->poses_.reserve(animation->files_.size());
+  for (const std::filesystem::path& file : animation->files_)
+  {
+    animation->poses_.push_back(binding.pose(readMeshFile(file.string())));
+  }
+  return animation;
+}
+} // namespace follicle
