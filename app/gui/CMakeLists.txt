@@ -13,6 +13,7 @@ add_library(follicle_gui STATIC
   RecentFiles.cpp RecentFiles.h
   StatisticsPanel.cpp StatisticsPanel.h
   StylePanel.cpp StylePanel.h
+  Timeline.cpp Timeline.h
   ToolBox.cpp ToolBox.h)
 set_target_properties(follicle_gui PROPERTIES AUTOMOC ON)
 target_include_directories(follicle_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

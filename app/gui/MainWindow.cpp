@@ -6,6 +6,7 @@
 #include "RecentFiles.h"
 #include "StatisticsPanel.h"
 #include "StylePanel.h"
+#include "Timeline.h"
 #include "ToolBox.h"
 
 #include "hair/io/StyleIO.h"
@@ -16,6 +17,7 @@
 
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -26,6 +28,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QProgressDialog>
+#include <QRegularExpression>
 #include <QSaveFile>
 #include <QScrollArea>
 #include <QStatusBar>
@@ -107,6 +110,7 @@ MainWindow::MainWindow(WindowOptions options, QWidget* parent)
 
   buildMenus();
   buildStatusBar();
+  buildTimeline();
 
   connect(loader_, &BackgroundLoader::finished, this, &MainWindow::loadFinished);
   connect(autosave_,
@@ -410,7 +414,18 @@ void MainWindow::loadFinished()
       showError(tr("Cannot open"), QString::fromStdString(outcome.error));
       break;
     case LoadStatus::Loaded:
+    {
+      // A style opened on the animated mesh keeps the animation and its frame.
+      const std::shared_ptr<const Animation> animation = session_.animation();
+      const int frame = session_.frame();
+      timeline_->setPlaying(false);
       adoptLoaded(session_, std::move(outcome), request);
+      if (animation && session_.surface().source == animation->restFile())
+      {
+        session_.setAnimation(animation);
+        session_.setFrame(frame);
+      }
+      showAnimation();
       for (const std::string& path : { request.mesh, request.style })
       {
         if (!path.empty())
@@ -420,6 +435,7 @@ void MainWindow::loadFinished()
       }
       sessionLoaded();
       break;
+    }
   }
   if (done)
   {
@@ -766,5 +782,172 @@ void MainWindow::closeEvent(QCloseEvent* event)
   }
   autosave_->clear();
   event->accept();
+}
+
+// --- Animation (issue 20) ----------------------------------------------------------------
+
+bool MainWindow::loadAnimation(const QString& pattern)
+{
+  if (!session_.ready() || loader_->busy() || session_.inStroke())
+  {
+    showError(tr("Cannot load the animation"), tr("%1: no session to animate yet").arg(pattern));
+    return false;
+  }
+  timeline_->setPlaying(false);
+  QElapsedTimer timer;
+  timer.start();
+  try
+  {
+    session_.setAnimation(Animation::load(pattern.toStdString(), session_.surface()));
+  }
+  catch (const std::exception& e)
+  {
+    showError(tr("Cannot load the animation"), QString::fromStdString(e.what()));
+    return false;
+  }
+  showAnimation();
+  view_->poseChanged();
+  statusBar()->showMessage(tr("Animation of %1 frames loaded in %2 ms; painting edits the rest "
+                              "pose, every frame follows.")
+                             .arg(session_.animation()->frameCount())
+                             .arg(timer.elapsed()),
+    8000);
+  return true;
+}
+
+void MainWindow::loadAnimationDialog()
+{
+  const QString path = QFileDialog::getOpenFileName(this,
+    tr("Load animation: one frame file of the mesh's topology, or a .pvd"),
+    {},
+    tr("Frames and collections (*.obj *.ply *.stl *.vtp *.off *.pvd)"));
+  if (path.isEmpty())
+  {
+    return;
+  }
+  // One frame stands for its siblings: frame_0012.off → frame_*.off (its digits as a glob).
+  QString pattern = path;
+  if (!path.endsWith(".pvd", Qt::CaseInsensitive))
+  {
+    const QFileInfo info(path);
+    QString name = info.fileName();
+    name.replace(QRegularExpression("[0-9]+(?=[^0-9]*$)"), "*");
+    pattern = info.dir().filePath(name);
+  }
+  loadAnimation(pattern);
+}
+
+void MainWindow::showFrame(int frame)
+{
+  if (!session_.ready() || loader_->busy() || session_.inStroke() || !session_.animation())
+  {
+    return;
+  }
+  QElapsedTimer timer;
+  timer.start();
+  try
+  {
+    session_.setFrame(frame);
+  }
+  catch (const std::exception& e)
+  {
+    timeline_->setPlaying(false);
+    showError(tr("Cannot show the frame"), QString::fromStdString(e.what()));
+    return;
+  }
+  const double growMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  view_->poseChanged();
+  timeline_->showFrame(session_.frame());
+  timer.restart();
+  view_->renderNow();
+  const double drawMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  lastUpdateMs_ = growMs;
+  if (timeline_->playing())
+  {
+    ++play_.frames;
+    play_.growMs += growMs;
+    play_.drawMs += drawMs;
+    updateAnimationStatus();
+  }
+  updateStatus();
+}
+
+void MainWindow::showAnimation()
+{
+  QStringList names;
+  if (const auto& animation = session_.animation())
+  {
+    for (std::size_t i = 0; i < animation->frameCount(); ++i)
+    {
+      names << QString::fromStdString(animation->file(i).filename().string());
+    }
+  }
+  timeline_->setFrames(names);
+  timeline_->showFrame(session_.frame());
+  timelineDock_->setVisible(!names.isEmpty());
+  animationLabel_->setVisible(false);
+}
+
+void MainWindow::updateAnimationStatus()
+{
+  play_.seconds = static_cast<double>(playClock_.elapsed()) / 1000.0;
+  play_.dropped = timeline_->droppedFrames();
+  play_.shown = view_->framesShown() - shownAtPlay_;
+  const double frames = std::max(1, play_.frames);
+  const double growMs = play_.growMs / frames;
+  const double drawMs = play_.drawMs / frames;
+  const double onScreen =
+    play_.seconds > 0.0 ? static_cast<double>(play_.shown) / play_.seconds : 0.0;
+  animationLabel_->setVisible(showTimings_);
+  animationLabel_->setText(tr("growth %1 fps (%2 ms), drawing %3 fps (%4 ms), %5 on screen, "
+                              "%6 dropped")
+                             .arg(growMs > 0.0 ? 1000.0 / growMs : 0.0, 0, 'f', 1)
+                             .arg(growMs, 0, 'f', 0)
+                             .arg(drawMs > 0.0 ? 1000.0 / drawMs : 0.0, 0, 'f', 1)
+                             .arg(drawMs, 0, 'f', 0)
+                             .arg(onScreen, 0, 'f', 1)
+                             .arg(play_.dropped));
+}
+
+void MainWindow::buildTimeline()
+{
+  timeline_ = new Timeline(this);
+  timelineDock_ = new QDockWidget(tr("Timeline"), this);
+  timelineDock_->setObjectName("timeline");
+  timelineDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  timelineDock_->setWidget(timeline_);
+  addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
+  timelineDock_->hide(); // shown with an animation
+  animationLabel_ = new QLabel(this);
+  animationLabel_->setObjectName("animation-label");
+  animationLabel_->hide();
+  statusBar()->addPermanentWidget(animationLabel_);
+  connect(timeline_, &Timeline::frameRequested, this, &MainWindow::showFrame);
+  connect(timeline_,
+    &Timeline::playingChanged,
+    this,
+    [this](bool playing)
+    {
+      if (playing)
+      {
+        play_ = PlayReport{};
+        playClock_.start();
+        shownAtPlay_ = view_->framesShown();
+        return;
+      }
+      if (play_.frames == 0)
+      {
+        return;
+      }
+      updateAnimationStatus();
+      const double frames = play_.frames;
+      std::cerr << "follicle: played " << play_.frames << " frames of "
+                << session_.groom().strandCount() << " strands in " << play_.seconds
+                << " s: growth " << 1000.0 * frames / play_.growMs << " fps ("
+                << play_.growMs / frames << " ms a frame), drawing "
+                << 1000.0 * frames / play_.drawMs << " fps (" << play_.drawMs / frames << " ms), "
+                << static_cast<double>(play_.shown) / play_.seconds << " fps on screen, "
+                << play_.dropped << " frames dropped\n";
+    });
 }
 } // namespace follicle::gui

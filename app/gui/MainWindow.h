@@ -9,12 +9,15 @@
 #include "SessionLoader.h"
 #include "StylingSession.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QString>
 
+#include <cstdint>
 #include <functional>
 
 class QActionGroup;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressDialog;
@@ -28,6 +31,7 @@ class BackgroundLoader;
 class RecentFiles;
 class StatisticsPanel;
 class StylePanel;
+class Timeline;
 class ToolBox;
 
 /// Where the window starts and what it may do (from the command line).
@@ -74,6 +78,29 @@ public:
   /// @p path's extension (.vtp with every array, .hair, .obj, .usda). Returns false on
   /// failure (with a message).
   bool exportStrands(const QString& path);
+  /**
+   * Loads an animation of the session's mesh (issue 20: frame files of its topology, a glob or a
+   * `.pvd`; Animation::load) and shows the timeline, on the rest pose. On failure a message
+   * (and stderr) names the file and why; the session keeps what it had. Returns success.
+   */
+  bool loadAnimation(const QString& pattern);
+  /// Poses the session on @p frame (StylingSession::kRestFrame: the rest pose), regrows and
+  /// draws it; timed for the status bar while playing.
+  void showFrame(int frame);
+  Timeline* timeline() const { return timeline_; }
+  /// What playing measured (status bar and stderr): growth and drawing per frame, frames that
+  /// reached the screen per second.
+  struct PlayReport
+  {
+    int frames = 0;          ///< frames grown and drawn
+    double growMs = 0.0;     ///< their growth (pose, collision, regrow), summed
+    double drawMs = 0.0;     ///< their render calls, summed
+    double seconds = 0.0;    ///< from play to pause
+    int dropped = 0;         ///< frames skipped to keep the animation's clock
+    std::uint64_t shown = 0; ///< frames that reached the screen
+  };
+  const PlayReport& playReport() const { return play_; }
+
   /// The window's image, as it is on screen now (after a render).
   QImage screenshot();
   bool saveScreenshot(const QString& path);
@@ -103,6 +130,11 @@ private:
   void buildMappingMenu();
   void buildHelpMenu();
   void buildStatusBar();
+  void buildTimeline();
+  void loadAnimationDialog();
+  /// The timeline's and the status bar's view of the session's animation.
+  void showAnimation();
+  void updateAnimationStatus();
   void showShortcuts();
 
   void applyToolSettings();
@@ -159,6 +191,12 @@ private:
   QLabel* strandsLabel_ = nullptr;
   QLabel* updateLabel_ = nullptr;
   QLabel* fpsLabel_ = nullptr;
+  QLabel* animationLabel_ = nullptr; ///< growth and drawing per second while playing
+  Timeline* timeline_ = nullptr;
+  QDockWidget* timelineDock_ = nullptr;
+  PlayReport play_;
+  QElapsedTimer playClock_;
+  std::uint64_t shownAtPlay_ = 0;
   QActionGroup* mappingGroup_ = nullptr;
   bool quiet_ = false;
   bool showTimings_ = true;

@@ -99,6 +99,7 @@ void MainWindow::buildFileMenu()
   {
     parametric->addAction(QString(name), this, [this, name] { openParametric(QString(name)); });
   }
+  addEntry(file, tr("Load &Animation..."), QKeySequence(), this, &MainWindow::loadAnimationDialog);
   recent_ = new RecentFiles(file->addMenu(tr("&Recent Files")), this);
   connect(recent_, &RecentFiles::chosen, this, &MainWindow::openRecent);
   file->addSeparator();

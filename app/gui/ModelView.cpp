@@ -218,6 +218,20 @@ void ModelView::groomChanged()
   requestRender();
 }
 
+void ModelView::poseChanged()
+{
+  if (!session_ || !session_->ready())
+  {
+    return;
+  }
+  scene_->poseChanged(*session_);
+  if (selected_)
+  {
+    select(selected_);
+  }
+  followCursor();
+}
+
 void ModelView::tilesChanged(const std::vector<std::size_t>& tiles)
 {
   scene_->tilesChanged(tiles);

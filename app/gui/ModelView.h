@@ -76,6 +76,9 @@ public:
   void sessionRebuilt(bool resetCamera = true);
   /// The groom changed everywhere (growth time, undo of a big edit...).
   void groomChanged();
+  /// The session was posed on another frame (or the rest pose) and regrown: the surface shows
+  /// the pose, the strands are relaid, the brush follows the cursor onto the posed surface.
+  void poseChanged();
   void tilesChanged(const std::vector<std::size_t>& tiles);
   void mapsChanged();
 

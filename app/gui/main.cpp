@@ -1,5 +1,6 @@
 // follicle: the styling app. Paint placement, colour and comb maps on the model; hair follows.
 #include "MainWindow.h"
+#include "Timeline.h"
 
 #include "hair/core/Error.h"
 
@@ -80,6 +81,14 @@ int main(int argc, char** argv)
     "recovery-dir", "Folder of the autosave and crash recovery files.", "dir");
   const QCommandLineOption recoverOption("recover", "Recover an autosaved session without asking.");
   const QCommandLineOption threadsOption("threads", "Growth threads (0: all cores).", "n", "0");
+  const QCommandLineOption framesOption("frames",
+    "An animation of --mesh: frame files of its topology (a glob, \"talk/frame_*.off\", sorted "
+    "by name, or a .pvd time series), shown on a timeline; painting edits the rest pose.",
+    "pattern");
+  const QCommandLineOption frameOption("frame",
+    "With --frames: the frame shown at start (0 is the first; default the rest pose).",
+    "n");
+  const QCommandLineOption playOption("play", "With --frames: start playing.");
   const QCommandLineOption traceOption("frame-trace",
     "Write every frame shown (time, input-to-screen ms, preview, points) and camera, wheel and "
     "stroke event to this CSV file, for measuring.",
@@ -95,6 +104,9 @@ int main(int argc, char** argv)
     recoveryOption,
     recoverOption,
     threadsOption,
+    framesOption,
+    frameOption,
+    playOption,
     traceOption });
   parser.process(arguments);
 
@@ -147,9 +159,30 @@ int main(int argc, char** argv)
     request.style = parser.value(styleOption).toStdString();
   }
 
+  // The animation, once the mesh is open: its frame shown, playing if asked.
+  const auto animate = [&parser, &window, &framesOption, &frameOption, &playOption]
+  {
+    if (!parser.isSet(framesOption))
+    {
+      return true;
+    }
+    if (!window.loadAnimation(parser.value(framesOption)))
+    {
+      return false;
+    }
+    if (parser.isSet(frameOption))
+    {
+      window.showFrame(parser.value(frameOption).toInt());
+    }
+    if (parser.isSet(playOption))
+    {
+      window.timeline()->setPlaying(true);
+    }
+    return true;
+  };
   if (screenshot)
   {
-    if (!window.openAndWait(request))
+    if (!window.openAndWait(request) || !animate())
     {
       return 1; // the window has written why to stderr
     }
@@ -167,14 +200,15 @@ int main(int argc, char** argv)
   // has been answered (a cancelled load leaves the window open).
   QTimer::singleShot(0,
     &window,
-    [&window, request]
+    [&window, request, animate]
     {
       if (!window.offerRecovery())
       {
         window.open(request,
-          [](follicle::LoadStatus status)
+          [animate](follicle::LoadStatus status)
           {
-            if (status == follicle::LoadStatus::Failed)
+            if (status == follicle::LoadStatus::Failed ||
+              (status == follicle::LoadStatus::Loaded && !animate()))
             {
               QApplication::exit(1);
             }

@@ -16,7 +16,9 @@ set_target_properties(gui_tests PROPERTIES AUTOMOC ON
   CROSSCOMPILING_EMULATOR ${FOLLICLE_RUN_WITH_XVFB})
 target_link_libraries(gui_tests PRIVATE follicle_gui Qt5::Test VTK::IOXML follicle_warnings)
 target_compile_definitions(gui_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
-  FOLLICLE_CLI="$<TARGET_FILE:follicle-cli>")
+  FOLLICLE_CLI="$<TARGET_FILE:follicle-cli>"
+  FOLLICLE_MAKE_TALKING_HEAD="$<TARGET_FILE:follicle-make-talking-head>")
+add_dependencies(gui_tests follicle-make-talking-head)
 vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES} VTK::GUISupportQt)
 foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTheDrag
     fasterDragCombsMore colourBrushRecoloursOnlyStrandsUnderIt undoRestoresAndRedoReapplies
@@ -32,7 +34,8 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     cameraDragDrawsThePreviewThenTheGroom brushBallFollowsTheCameraUnderTheCursor
     smoothDragEvensOutTheComb puffDragRaisesTheBeardOffTheSkin cutDragShortensOnlyUnderTheBrush
     wheelBurstDrawsFewFrames curlBrushPaintedWithTheMouseCurlsTheBeardAndUndoes
-    mapBrushesHaveTheirToolsAndShowTheirMaps createdMapsAreAutosavedAndRecovered)
+    mapBrushesHaveTheirToolsAndShowTheirMaps createdMapsAreAutosavedAndRecovered
+    animationScrubsAndPlaysWithTheMouse)
   add_test(NAME gui.${name} COMMAND gui_tests ${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data")

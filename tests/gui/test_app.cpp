@@ -3,6 +3,7 @@
 #include "ModelView.h"
 #include "StatisticsPanel.h"
 #include "StylePanel.h"
+#include "Timeline.h"
 #include "ToolBox.h"
 #include "vtkHairTiledStrands.h"
 
@@ -37,6 +38,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -57,6 +59,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -1636,6 +1639,101 @@ private slots:
     const bool done =
       QTest::qWaitFor([&tool] { return tool.state() == QProcess::NotRunning; }, timeoutMs);
     return done && tool.exitStatus() == QProcess::NormalExit && tool.exitCode() == 0;
+  }
+
+  /// The lowest root of the groom (the chin's): what the jaw moves.
+  static float lowestRoot(const hair::Groom& groom)
+  {
+    float lowest = 1e30f;
+    const auto nodes = static_cast<std::size_t>(groom.nodesPerStrand());
+    for (const hair::StrandTile& tile : groom.tiles())
+    {
+      for (std::size_t s = 0; s < tile.strandCount(); ++s)
+      {
+        lowest = std::min(lowest, tile.nodes[s * nodes].y);
+      }
+    }
+    return lowest;
+  }
+
+  void animationScrubsAndPlaysWithTheMouse()
+  {
+    // Issue 20: the talking head's 8 frames (the jaw opens on frames 1 to 3 and 5 to 7) loaded
+    // on the beard; a person clicks the timeline's slider, then Play and Pause, then Rest Pose
+    // (xdotool: real X events), and the beard follows the jaw.
+    QTemporaryDir frames;
+    QVERIFY(frames.isValid());
+    QCOMPARE(QProcess::execute(QStringLiteral(FOLLICLE_MAKE_TALKING_HEAD),
+               { QStringLiteral(FOLLICLE_MESH_DIR "/head.off"), frames.path(), "8" }),
+      0);
+    open(kBeard);
+    const hair::Groom rest = window_->session().groom();
+    const float restChin = lowestRoot(rest);
+    QVERIFY(!window_->loadAnimation(frames.filePath("none_*.off")));
+    QVERIFY2(window_->lastError().contains("none_*.off"), qPrintable(window_->lastError()));
+    QVERIFY2(
+      window_->loadAnimation(frames.filePath("frame_*.off")), qPrintable(window_->lastError()));
+    follicle::gui::Timeline* timeline = window_->timeline();
+    QVERIFY(timeline->isVisible());
+    QCOMPARE(timeline->frameCount(), 8);
+    QCOMPARE(window_->session().frame(), follicle::StylingSession::kRestFrame);
+    QVERIFY(window_->session().groom().identical(rest));
+    const auto click = [](QWidget* widget, QPoint at)
+    {
+      const QPoint global = widget->mapToGlobal(at);
+      return xdotool(
+        { "mousemove", QString::number(global.x()), QString::number(global.y()), "click", "1" });
+    };
+
+    // A click two sevenths along the slider: frame 2 (or a neighbour), the jaw open.
+    QSlider* slider = timeline->slider();
+    QVERIFY(click(slider, QPoint(slider->width() * 2 / 7, slider->height() / 2)));
+    QVERIFY(QTest::qWaitFor([this] { return window_->session().frame() >= 0; }, 10000));
+    const int scrubbed = window_->session().frame();
+    QVERIFY2(scrubbed >= 1 && scrubbed <= 3, qPrintable(QString::number(scrubbed)));
+    QCOMPARE(slider->value(), scrubbed);
+    QVERIFY(timeline->label()->text().contains(QString("frame %1/8").arg(scrubbed + 1)));
+    QVERIFY(window_->session().grower().posed());
+    const float openChin = lowestRoot(window_->session().groom());
+    QVERIFY2(openChin < restChin - 0.3f, qPrintable(QString("%1 %2").arg(openChin).arg(restChin)));
+    // The surface shown is the pose: its lowest point went down with the jaw.
+    const double* shownBounds = window_->view()->scene()->surfaceActor()->GetBounds();
+    const hair::TriangleMesh& restMesh = window_->session().brush().mesh();
+    float restLowest = 1e30f;
+    for (const glm::vec3& p : restMesh.positions)
+    {
+      restLowest = std::min(restLowest, p.y);
+    }
+    QVERIFY2(shownBounds[2] < restLowest - 0.1,
+      qPrintable(QString("%1 %2").arg(shownBounds[2]).arg(restLowest)));
+
+    // Play: frames follow one another by the animation's clock; Pause stops on one.
+    QPushButton* play = timeline->playButton();
+    QVERIFY(click(play, play->rect().center()));
+    QVERIFY(QTest::qWaitFor([play] { return play->text() == QString("Pause"); }, 5000));
+    std::set<int> seen;
+    QVERIFY(QTest::qWaitFor(
+      [this, &seen]
+      {
+        seen.insert(window_->session().frame());
+        return seen.size() >= 3;
+      },
+      30000));
+    QVERIFY(click(play, play->rect().center()));
+    QVERIFY(QTest::qWaitFor([play] { return play->text() == QString("Play"); }, 10000));
+    QVERIFY(window_->playReport().frames >= 2);
+    const int paused = window_->session().frame();
+    QTest::qWait(500);
+    QCOMPARE(window_->session().frame(), paused);
+
+    // Rest Pose: the static groom, bit for bit.
+    QPushButton* restButton = timeline->restButton();
+    QVERIFY(click(restButton, restButton->rect().center()));
+    QVERIFY(QTest::qWaitFor([this]
+      { return window_->session().frame() == follicle::StylingSession::kRestFrame; },
+      10000));
+    QVERIFY(window_->session().groom().identical(rest));
+    QCOMPARE(slider->isEnabled(), true);
   }
 
   void curlBrushPaintedWithTheMouseCurlsTheBeardAndUndoes()
