@@ -120,6 +120,7 @@ void StylingSession::adopt(SessionSurface surface,
   strokeMirror_.reset();
   animation_.reset();
   frameCollision_.clear();
+  frameCollisionOrder_.clear();
   frame_ = kRestFrame;
   measureSurface();
   modified_ = false;
@@ -136,10 +137,12 @@ void StylingSession::setStyle(hair::Style style)
   SessionSurface surface = std::move(surface_);
   std::shared_ptr<const Animation> animation = std::move(animation_);
   auto frameCollision = std::move(frameCollision_);
+  auto frameCollisionOrder = std::move(frameCollisionOrder_);
   const int frame = frame_;
   adopt(std::move(surface), std::move(newStyle), std::move(grower), std::move(groom));
   animation_ = std::move(animation);
   frameCollision_ = std::move(frameCollision);
+  frameCollisionOrder_ = std::move(frameCollisionOrder);
   frame_ = frame;
   if (posed)
   {
@@ -644,6 +647,7 @@ void StylingSession::setGrowthTime(float time)
 void StylingSession::setAnimation(std::shared_ptr<const Animation> animation)
 {
   frameCollision_.clear();
+  frameCollisionOrder_.clear();
   animation_ = std::move(animation);
   if (animation_)
   {
@@ -690,10 +694,44 @@ void StylingSession::poseGrower()
   std::shared_ptr<const hair::CollisionSurface>& cached =
     frameCollision_.at(static_cast<std::size_t>(frame_));
   grower_->setPose(animation_->pose(static_cast<std::size_t>(frame_)), cached);
-  if (grower_->collisionSurface())
+  if (grower_->collisionSurface() && cached != grower_->collisionSurface())
   {
     cached = grower_->collisionSurface();
+    frameCollisionOrder_.push_back(frame_);
+    // Within kFrameCollisionBytes: the surfaces built first go (built again when shown again),
+    // never the one in use.
+    std::size_t bytes = frameCollisionBytes();
+    bool keptCurrent = false;
+    while (bytes > kFrameCollisionBytes && !frameCollisionOrder_.empty())
+    {
+      const int oldest = frameCollisionOrder_.front();
+      frameCollisionOrder_.pop_front();
+      auto& dropped = frameCollision_.at(static_cast<std::size_t>(oldest));
+      if (oldest == frame_)
+      {
+        keptCurrent = true;
+      }
+      else if (dropped)
+      {
+        bytes -= dropped->memoryBytes();
+        dropped.reset();
+      }
+    }
+    if (keptCurrent)
+    {
+      frameCollisionOrder_.push_back(frame_);
+    }
   }
+}
+
+std::size_t StylingSession::frameCollisionBytes() const
+{
+  std::size_t bytes = 0;
+  for (const auto& surface : frameCollision_)
+  {
+    bytes += surface ? surface->memoryBytes() : 0;
+  }
+  return bytes;
 }
 
 namespace

@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -239,6 +240,9 @@ public:
 
   /// The frame that stands for the rest pose (no frame of the animation).
   static constexpr int kRestFrame = -1;
+  /// What the frames' collision surfaces, kept so that a frame shown again need not build its
+  /// own, hold at most together (the head's take about 25 MB each: the talking head's 24 fit).
+  static constexpr std::size_t kFrameCollisionBytes = std::size_t(768) << 20;
   /**
    * Takes an animation of this session's mesh (Animation::load; null: none) and shows the rest
    * pose. A new surface (reset(), adopt()) drops it; a new style or grower keeps it and its frame.
@@ -254,6 +258,8 @@ public:
   void setFrame(int frame);
   /// The frame shown (kRestFrame without an animation).
   int frame() const { return frame_; }
+  /// What the frames' kept collision surfaces hold (at most kFrameCollisionBytes).
+  std::size_t frameCollisionBytes() const;
   /**
    * @p hit, a point of the shown pose (SessionScene picks the posed surface: the same faces), as
    * the same point of the rest pose: its face, the same barycentric coordinates on the rest face,
@@ -302,8 +308,9 @@ private:
   int threads_ = 0;
   std::shared_ptr<const Animation> animation_;
   int frame_ = kRestFrame;
-  /// Each frame's collision surface, built the first time the frame is shown.
+  /// Each frame's collision surface, built the first time the frame is shown, in the order built.
   std::vector<std::shared_ptr<const hair::CollisionSurface>> frameCollision_;
+  std::deque<int> frameCollisionOrder_;
 };
 
 /**

@@ -16,6 +16,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 namespace
@@ -105,6 +106,11 @@ TEST(Animation, EachFrameGrowsWhatSetPoseGrowsAndTheRestPoseTheStaticGroom)
     // The displayed surface is the pose.
     EXPECT_EQ(session->grower().displayMesh().positions, grower->displayMesh().positions);
   }
+  // Each frame's collision surface is kept (three frames here), within the budget.
+  const std::size_t kept = session->frameCollisionBytes();
+  EXPECT_GT(kept, 0u);
+  EXPECT_LE(kept, follicle::StylingSession::kFrameCollisionBytes);
+  std::cout << "three frames' collision surfaces: " << kept / 1e6 << " MB\n";
   // Frame 2 opens the jaw: the chin's roots are lower than at rest.
   session->setFrame(2);
   EXPECT_LT(lowestRoot(session->groom()), lowestRoot(rest) - 0.3f);
