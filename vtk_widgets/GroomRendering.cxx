@@ -101,6 +101,20 @@ std::optional<StrandShading> parseStrandShading(const std::string& name)
   return std::nullopt;
 }
 
+StrandShading shadingOf(const hair::AppearanceParameters& appearance)
+{
+  switch (appearance.shading)
+  {
+    case hair::ShadingModel::Marschner:
+      return StrandShading::Marschner;
+    case hair::ShadingModel::KajiyaKay:
+      return StrandShading::KajiyaKay;
+    case hair::ShadingModel::Flat:
+      break;
+  }
+  return StrandShading::Flat;
+}
+
 void applyShading(vtkHairStrandActor* actor,
   StrandShading shading,
   const hair::AppearanceParameters& appearance)

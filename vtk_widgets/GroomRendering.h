@@ -74,6 +74,9 @@ struct RenderOptions
   hair::AppearanceParameters fibre;
 };
 
+/// The shading a style's appearance asks for.
+VTKHAIRWIDGETS_EXPORT StrandShading shadingOf(const hair::AppearanceParameters& appearance);
+
 /// The actor's shading for @p shading, and, for Marschner, the fibre of @p appearance
 /// (longitudinal roughness, cuticle tilt, index, shadows; a melanin fibre's colour).
 VTKHAIRWIDGETS_EXPORT void applyShading(vtkHairStrandActor* actor,

@@ -4,6 +4,7 @@
 
 #include "FollicleShaders.h" // generated from shaders/*.glsl
 
+#include <vtkAlgorithm.h>
 #include <vtkCamera.h>
 #include <vtkDataObject.h>
 #include <vtkFloatArray.h>
@@ -79,9 +80,9 @@ void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
 
 void vtkHairStrandActor::SetFibreColour(double r, double g, double b)
 {
-  const double colour[3] = { std::clamp(r, 1e-4, 1.0),
-    std::clamp(g, 1e-4, 1.0),
-    std::clamp(b, 1e-4, 1.0) };
+  const double colour[3] = {
+    std::clamp(r, 1e-4, 1.0), std::clamp(g, 1e-4, 1.0), std::clamp(b, 1e-4, 1.0)
+  };
   if (!std::equal(colour, colour + 3, this->FibreColour))
   {
     std::copy(colour, colour + 3, this->FibreColour);
@@ -405,12 +406,13 @@ void vtkHairStrandActor::UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* 
   vtkHairSelfShadow* shadow = this->SelfShadow;
   if (!shadow)
   {
-    if (!this->OwnShadow)
+    vtkAlgorithm* producer = mapper->GetInputAlgorithm();
+    if (!this->OwnShadow || producer != this->OwnCaster)
     {
       this->OwnShadow = vtkSmartPointer<vtkHairSelfShadow>::New();
+      this->OwnShadow->AddCaster(producer);
+      this->OwnCaster = producer;
     }
-    this->OwnShadow->RemoveAllCasters();
-    this->OwnShadow->AddCaster(mapper->GetInputAlgorithm());
     shadow = this->OwnShadow;
   }
   // The key light in world coordinates: the view's rotation, transposed, applied to its view

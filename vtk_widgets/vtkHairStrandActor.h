@@ -64,6 +64,7 @@
 #include <vtkSmartPointer.h> // for the shadow
 #include <vtkWeakPointer.h>  // for AppliedMapper
 
+class vtkAlgorithm;
 class vtkFloatArray;
 class vtkPolyDataMapper;
 
@@ -238,6 +239,7 @@ private:
   double ShadowWidth = 0.0;
   vtkSmartPointer<vtkHairSelfShadow> SelfShadow;
   vtkSmartPointer<vtkHairSelfShadow> OwnShadow; ///< cast by AppliedMapper's input alone
+  vtkAlgorithm* OwnCaster = nullptr;            ///< OwnShadow's caster (compared, not used)
   vtkSmartPointer<vtkFloatArray> ShadowArray;
   int ShadowUpdates = 0;
   int ShadowBuildsRead = -1;

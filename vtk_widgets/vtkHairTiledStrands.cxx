@@ -17,6 +17,7 @@ vtkStandardNewMacro(vtkHairTiledStrands);
 
 vtkHairTiledStrands::vtkHairTiledStrands()
   : Appearance(vtkSmartPointer<vtkHairStrandActor>::New())
+  , Shadow(vtkSmartPointer<vtkHairSelfShadow>::New())
 {
 }
 
@@ -54,6 +55,11 @@ vtkHairTiledStrands::Part vtkHairTiledStrands::MakePart(int stride)
   part.Actor = vtkSmartPointer<vtkHairStrandActor>::New();
   part.Actor->SetMapper(part.Mapper);
   part.Actor->CopyAppearance(this->Appearance);
+  part.Actor->SetSelfShadow(this->Shadow);
+  if (stride == 1)
+  {
+    this->Shadow->AddCaster(part.Source); // the full chunks cast the shadow
+  }
   part.Actor->PickableOff();
   if (this->Renderer)
   {
@@ -141,6 +147,11 @@ void vtkHairTiledStrands::Layout()
     }
     this->Chunks.pop_back();
   }
+  this->Shadow->RemoveAllCasters();
+  for (const Chunk& chunk : this->Chunks)
+  {
+    this->Shadow->AddCaster(chunk.Full.Source);
+  }
   while (this->Chunks.size() < layout.size())
   {
     Chunk chunk;
@@ -194,6 +205,7 @@ void vtkHairTiledStrands::SetPreview(bool preview)
   if (this->Preview != preview)
   {
     this->Preview = preview;
+    this->Shadow->SetFrozen(preview);
     this->UpdateVisibility();
     this->Modified();
   }

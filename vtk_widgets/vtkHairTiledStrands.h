@@ -12,7 +12,9 @@
  * rebuilt once, when Preview goes off again.
  *
  * Every chunk actor takes the shading and width of GetAppearance() (call AppearanceChanged()
- * after changing it).
+ * after changing it). In Marschner shading they all read one vtkHairSelfShadow cast by the full
+ * chunks (GetSelfShadow()), so every strand shadows every other; while Preview is on it is
+ * frozen (the strands being painted keep the last still frame's shadow).
  */
 #include "vtkHairWidgetsModule.h" // for export macro
 
@@ -65,6 +67,8 @@ public:
 
   /// The actor whose shading and width settings every chunk copies.
   vtkHairStrandActor* GetAppearance() { return this->Appearance; }
+  /// The hair's shadow on itself that every chunk actor reads.
+  vtkHairSelfShadow* GetSelfShadow() { return this->Shadow; }
   void AppearanceChanged();
 
   /// How many strands the chunks are aimed to split into (default 64). Takes effect at the
@@ -115,6 +119,7 @@ private:
   std::vector<Chunk> Chunks;
   std::vector<std::size_t> TileChunk;
   vtkSmartPointer<vtkHairStrandActor> Appearance;
+  vtkSmartPointer<vtkHairSelfShadow> Shadow;
   bool Preview = false;
   bool Visible = true;
   int PreviewStride = 4;

@@ -271,9 +271,7 @@ RenderOptions renderOptionsFor(const RenderArguments& r,
   options.zoom = r.zoom;
   options.lineWidth = r.lineWidth;
   options.worldWidth = r.worldWidth.value_or(0.0);
-  options.shading = appearance.shading == hair::ShadingModel::Marschner ? StrandShading::Marschner
-    : appearance.shading == hair::ShadingModel::KajiyaKay                ? StrandShading::KajiyaKay
-                                                                         : StrandShading::Flat;
+  options.shading = shadingOf(appearance);
   options.fibre = appearance;
   if (r.shadows)
   {

@@ -406,12 +406,11 @@ void SessionScene::setHighlightedStrand(const StylingSession& session,
   highlighted_ = index;
 }
 
-void SessionScene::setShading(StrandShading shading, double rootToTip)
+void SessionScene::setShading(StrandShading shading, const hair::AppearanceParameters& appearance)
 {
   vtkHairStrandActor* look = strands_->GetAppearance();
-  look->SetShadingMode(
-    shading == StrandShading::KajiyaKay ? vtkHairStrandActor::KajiyaKay : vtkHairStrandActor::Flat);
-  look->SetRootToTip(rootToTip);
+  applyShading(look, shading, appearance);
+  look->SetRootToTip(appearance.rootToTip);
   strands_->AppearanceChanged();
 }
 

@@ -85,7 +85,8 @@ public:
   void setHighlightedStrand(const StylingSession& session, std::optional<std::size_t> index);
   std::optional<std::size_t> highlightedStrand() const { return highlighted_; }
 
-  void setShading(StrandShading shading, double rootToTip);
+  /// The strands' shading, with @p appearance's root-to-tip variation and Marschner fibre.
+  void setShading(StrandShading shading, const hair::AppearanceParameters& appearance);
   void setSurfaceLayer(SurfaceLayer layer, const StylingSession& session);
   SurfaceLayer surfaceLayer() const { return layer_; }
   void setShowVolume(bool show);

@@ -246,10 +246,7 @@ void MainWindow::afterEdit(const EditResult& result)
   if (result.scope != ParameterScope::Unchanged)
   {
     const hair::Style& style = session_.style();
-    view_->scene()->setShading(style.appearance.shading == hair::ShadingModel::Flat
-        ? StrandShading::Flat
-        : StrandShading::KajiyaKay,
-      style.appearance.rootToTip);
+    view_->scene()->setShading(shadingOf(style.appearance), style.appearance);
     showStyle();
   }
   if (!result.tiles.empty())
@@ -447,10 +444,7 @@ void MainWindow::sessionLoaded()
 {
   undo_->clear();
   const hair::Style& style = session_.style();
-  view_->scene()->setShading(style.appearance.shading == hair::ShadingModel::Flat
-      ? StrandShading::Flat
-      : StrandShading::KajiyaKay,
-    style.appearance.rootToTip);
+  view_->scene()->setShading(shadingOf(style.appearance), style.appearance);
   view_->sessionRebuilt();
   stylePanel_->setMessage({});
   showStyle();

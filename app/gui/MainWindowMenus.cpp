@@ -183,7 +183,8 @@ void MainWindow::buildViewMenu()
   auto* shading = new QActionGroup(this);
   QAction* flat = view->addAction(tr("&Flat Strands"));
   QAction* lit = view->addAction(tr("&Kajiya-Kay Strands"));
-  for (QAction* a : { flat, lit })
+  QAction* marschner = view->addAction(tr("&Marschner Strands, Self-Shadowed"));
+  for (QAction* a : { flat, lit, marschner })
   {
     a->setCheckable(true);
     shading->addAction(a);
@@ -192,10 +193,13 @@ void MainWindow::buildViewMenu()
   connect(shading,
     &QActionGroup::triggered,
     this,
-    [this, lit](QAction* a)
+    [this, lit, marschner](QAction* a)
     {
-      view_->scene()->setShading(a == lit ? StrandShading::KajiyaKay : StrandShading::Flat,
-        session_.ready() ? session_.style().appearance.rootToTip : 0.0);
+      const StrandShading chosen = a == marschner ? StrandShading::Marschner
+        : a == lit                                ? StrandShading::KajiyaKay
+                                                  : StrandShading::Flat;
+      view_->scene()->setShading(
+        chosen, session_.ready() ? session_.style().appearance : hair::AppearanceParameters{});
       view_->requestRender();
     });
   view->addSeparator();

@@ -607,8 +607,8 @@ void StylePanel::buildAppearance(QVBoxLayout* layout)
     form,
     tr("Shading"),
     "appearance.shading",
-    // Marschner is the path tracer's (follicle-cli --renderer path); the view shows it lit with
-    // Kajiya-Kay.
+    // Marschner: the view's lobes with the hair's shadow on itself, and the path tracer's fibre
+    // (follicle-cli --renderer path).
     { tr("flat"), tr("kajiya-kay"), tr("marschner") },
     [](const StyleParameters& p) { return static_cast<double>(p.appearance.shading); },
     [](StyleParameters& p, double v)
@@ -622,6 +622,76 @@ void StylePanel::buildAppearance(QVBoxLayout* layout)
     2,
     [](const StyleParameters& p) { return static_cast<double>(p.appearance.rootToTip); },
     [](StyleParameters& p, double v) { p.appearance.rootToTip = toFloat(v); });
+  // The fibre (Marschner shading and the path tracer).
+  addCheck(
+    form,
+    tr("Self-shadowing"),
+    "appearance.shadows",
+    [](const StyleParameters& p) { return p.appearance.shadows ? 1.0 : 0.0; },
+    [](StyleParameters& p, double v) { p.appearance.shadows = v != 0.0; });
+  addChoice(
+    form,
+    tr("Fibre colour"),
+    "appearance.colour_source",
+    { tr("colour map"), tr("melanin") },
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.colourSource); },
+    [](StyleParameters& p, double v)
+    { p.appearance.colourSource = static_cast<hair::FibreColourSource>(static_cast<int>(v)); });
+  addNumber(
+    form,
+    tr("Eumelanin"),
+    "appearance.eumelanin",
+    0.0,
+    50.0,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.eumelanin); },
+    [](StyleParameters& p, double v) { p.appearance.eumelanin = toFloat(v); });
+  addNumber(
+    form,
+    tr("Pheomelanin"),
+    "appearance.pheomelanin",
+    0.0,
+    50.0,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.pheomelanin); },
+    [](StyleParameters& p, double v) { p.appearance.pheomelanin = toFloat(v); });
+  addNumber(
+    form,
+    tr("Longitudinal roughness"),
+    "appearance.longitudinal_roughness",
+    0.01,
+    1.0,
+    2,
+    [](const StyleParameters& p)
+    { return static_cast<double>(p.appearance.longitudinalRoughness); },
+    [](StyleParameters& p, double v) { p.appearance.longitudinalRoughness = toFloat(v); });
+  addNumber(
+    form,
+    tr("Azimuthal roughness"),
+    "appearance.azimuthal_roughness",
+    0.01,
+    1.0,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.azimuthalRoughness); },
+    [](StyleParameters& p, double v) { p.appearance.azimuthalRoughness = toFloat(v); });
+  addNumber(
+    form,
+    tr("Cuticle tilt (°)"),
+    "appearance.cuticle_tilt",
+    0.0,
+    10.0,
+    1,
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.cuticleTilt); },
+    [](StyleParameters& p, double v) { p.appearance.cuticleTilt = toFloat(v); });
+  addNumber(
+    form,
+    tr("Refractive index"),
+    "appearance.refractive_index",
+    1.0,
+    3.0,
+    2,
+    [](const StyleParameters& p) { return static_cast<double>(p.appearance.refractiveIndex); },
+    [](StyleParameters& p, double v) { p.appearance.refractiveIndex = toFloat(v); });
   layout->addWidget(box);
 }
 

@@ -1,7 +1,8 @@
 // Rendering benchmarks (issue 3): building the strand polydata from a groom, frame times at
 // 800 × 800 for VTK's plain lines and for vtkHairStrandActor's Kajiya-Kay on the same polydata,
 // the first frame after loading, and frames per second at 100k and 1M strands; and (issue 15)
-// frames of the same strands with a thickness map's per-node widths against without.
+// frames of the same strands with a thickness map's per-node widths against without; (issue 18)
+// Marschner frames with and without self-shadowing, beside Kajiya-Kay.
 //
 // It renders, so it needs an X display (Debian's VTK 9.1 has no EGL/OSMesa):
 //   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" build/tests/benchmarks/bench_render
@@ -23,6 +24,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 
 #include <glm/geometric.hpp>
@@ -138,9 +140,11 @@ bool haveDisplay(benchmark::State& state)
 
 enum class Drawing
 {
-  PlainLines, ///< VTK's own unlit lines in the strands' colours (the old renderer)
-  KajiyaKay,  ///< vtkHairStrandActor, Kajiya-Kay
-  Flat        ///< vtkHairStrandActor, flat
+  PlainLines,       ///< VTK's own unlit lines in the strands' colours (the old renderer)
+  KajiyaKay,        ///< vtkHairStrandActor, Kajiya-Kay
+  Flat,             ///< vtkHairStrandActor, flat
+  Marschner,        ///< vtkHairStrandActor, Marschner without shadows
+  MarschnerShadowed ///< vtkHairStrandActor, Marschner with the key light's self-shadowing
 };
 
 /// An 800 × 800 off-screen window showing @p data drawn as @p drawing, framed.
@@ -161,8 +165,10 @@ vtkSmartPointer<vtkRenderWindow> makeWindow(vtkPolyData* data, Drawing drawing)
   else
   {
     auto hairActor = vtkSmartPointer<vtkHairStrandActor>::New();
-    hairActor->SetShadingMode(
-      drawing == Drawing::Flat ? vtkHairStrandActor::Flat : vtkHairStrandActor::KajiyaKay);
+    hairActor->SetShadingMode(drawing == Drawing::Flat ? vtkHairStrandActor::Flat
+        : drawing == Drawing::KajiyaKay                ? vtkHairStrandActor::KajiyaKay
+                                                       : vtkHairStrandActor::Marschner);
+    hairActor->SetShadows(drawing == Drawing::MarschnerShadowed);
     actor = hairActor;
   }
   actor->SetMapper(mapper);
@@ -227,7 +233,10 @@ void BM_PolyDataRebuild(benchmark::State& state)
 }
 BENCHMARK(BM_PolyDataRebuild)->Arg(100000)->Unit(benchmark::kMillisecond);
 
-/// One frame at 800 × 800 of the same polydata, plain lines (0) or Kajiya-Kay (1).
+/// One frame at 800 × 800 of the same polydata: plain lines (0), Kajiya-Kay (1), Marschner
+/// without shadows (2), Marschner with self-shadowing (3), and the same with the camera turning
+/// a degree every frame (4), so that the key light turns in the world and the shadow is rebuilt
+/// at every frame (what a rotation in the app costs).
 void BM_Frame(benchmark::State& state)
 {
   if (!haveDisplay(state))
@@ -235,22 +244,42 @@ void BM_Frame(benchmark::State& state)
     return;
   }
   const int strands = static_cast<int>(state.range(0));
-  const Drawing drawing = state.range(1) == 0 ? Drawing::PlainLines : Drawing::KajiyaKay;
+  const Drawing drawings[] = { Drawing::PlainLines,
+    Drawing::KajiyaKay,
+    Drawing::Marschner,
+    Drawing::MarschnerShadowed,
+    Drawing::MarschnerShadowed };
+  const Drawing drawing = drawings[state.range(1)];
+  const bool turning = state.range(1) == 4;
   vtkSmartPointer<vtkRenderWindow> window = makeWindow(strandData(strands), drawing);
+  vtkCamera* camera = window->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
   // Upload and shader compilation happen in the first frame (BM_FirstFrame), not here.
   renderAndWait(window);
   for (auto _ : state)
   {
+    if (turning)
+    {
+      camera->Azimuth(1.0);
+    }
     renderAndWait(window);
   }
   state.counters["fps"] =
     benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(drawing == Drawing::PlainLines ? "plain VTK lines" : "Kajiya-Kay");
+  const char* labels[] = { "plain VTK lines",
+    "Kajiya-Kay",
+    "Marschner",
+    "Marschner, self-shadowed",
+    "Marschner, self-shadowed, light turning" };
+  state.SetLabel(labels[state.range(1)]);
 }
-// Plain lines and Kajiya-Kay of the same 100k-strand polydata, back to back in one run.
+// Plain lines, Kajiya-Kay and Marschner of the same 100k-strand polydata, back to back in one
+// run (issue 18's floors: Marschner ≤ 1.3 × Kajiya-Kay, self-shadowed ≤ 2 ×).
 BENCHMARK(BM_Frame)
   ->Args({ 100000, 0 })
   ->Args({ 100000, 1 })
+  ->Args({ 100000, 2 })
+  ->Args({ 100000, 3 })
+  ->Args({ 100000, 4 })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime() // llvmpipe draws on its own threads: the main thread's CPU time is not it
   ->MinTime(2.0);

@@ -1,6 +1,7 @@
 # The figures of Baker & King, "Interactive Modelling of Hair with Texture Maps", as image tests.
 # Each grows a style from data/styles (made by follicle-make-styles, data/generator/) and renders
-# it at 400 × 400 against tests/baselines/<test>.png, each on an X server of its own. Run them
+# it at 400 × 400 against tests/baselines/<test>.png, each on an X server of its own, and again
+# with Marschner shading and self-shadowing against tests/baselines/<test>_marschner.png. Run them
 # with `ctest --preset release -L figures`.
 #
 #   figure                          test                      style (data/styles/...)    surface / view
@@ -38,6 +39,12 @@ function(figure_test name style)
   follicle_add_image_test(NAME ${name}
     COMMAND follicle-cli grow ${ARGN} --style ${STYLES}/${style}/style.json
       --render @OUTPUT@ --size 400x400 --quiet
+    THRESHOLD 0.15 LABELS figures)
+  # The same figure once more with Marschner shading and the hair's shadow on itself from the
+  # key light (issue 18): <name>_marschner, beside the Kajiya-Kay baseline it keeps.
+  follicle_add_image_test(NAME ${name}_marschner
+    COMMAND follicle-cli grow ${ARGN} --style ${STYLES}/${style}/style.json
+      --render @OUTPUT@ --size 400x400 --shading marschner --quiet
     THRESHOLD 0.15 LABELS figures)
 endfunction()
 
