@@ -8,6 +8,7 @@
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
+#include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -91,6 +92,32 @@ std::span<const glm::vec3> floatPoints(vtkPolyData* data, std::vector<glm::vec3>
   return copy;
 }
 } // namespace
+
+void vtkHairSelfShadow::GetCasterBounds(double bounds[6])
+{
+  vtkMath::UninitializeBounds(bounds);
+  bool any = false;
+  for (const auto& caster : this->Casters)
+  {
+    if (!this->Frozen)
+    {
+      caster->Update();
+    }
+    vtkPolyData* data = outputOf(caster);
+    if (!data || data->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    double own[6];
+    data->GetBounds(own);
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = any ? std::min(bounds[2 * a], own[2 * a]) : own[2 * a];
+      bounds[2 * a + 1] = any ? std::max(bounds[2 * a + 1], own[2 * a + 1]) : own[2 * a + 1];
+    }
+    any = true;
+  }
+}
 
 bool vtkHairSelfShadow::Update(const double towardsLight[3], double width)
 {

@@ -70,6 +70,10 @@ public:
    */
   bool Update(const double towardsLight[3], double width);
 
+  /// The bounds of every caster's strands (brought up to date first; uninitialised when none):
+  /// where actors sharing this shadow measure a width in pixels, so that they agree on it.
+  void GetCasterBounds(double bounds[6]);
+
   /// The key light's transmittance at every point of @p strands into @p out (resized to the
   /// point count; 1 everywhere before the first Update()).
   void Transmittances(vtkPolyData* strands, vtkFloatArray* out) const;

@@ -144,10 +144,15 @@ double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double dept
 
 double vtkHairStrandActor::CentreDepth(vtkRenderer* renderer)
 {
-  // The view-space depth of the strands' centre: what perspective divides by.
-  vtkCamera* camera = renderer->GetActiveCamera();
   double bounds[6];
   this->GetBounds(bounds);
+  return DepthOf(renderer, bounds);
+}
+
+double vtkHairStrandActor::DepthOf(vtkRenderer* renderer, const double bounds[6])
+{
+  // The view-space depth of the centre of @p bounds: what perspective divides by.
+  vtkCamera* camera = renderer->GetActiveCamera();
   double position[3];
   double direction[3];
   camera->GetPosition(position);
@@ -432,9 +437,13 @@ void vtkHairStrandActor::UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* 
   double width = this->ShadowWidth;
   if (width <= 0.0)
   {
+    // Measured at the centre of all the shadow's strands, so that the actors sharing it agree
+    // (one build for all of them, not one each).
+    double bounds[6];
+    shadow->GetCasterBounds(bounds);
     width = this->WorldWidth > 0.0
       ? this->WorldWidth
-      : this->RenderedLineWidth / PixelsPerWorldUnit(renderer, this->CentreDepth(renderer));
+      : this->LineWidth / PixelsPerWorldUnit(renderer, DepthOf(renderer, bounds));
   }
   // A width in 1/16 octaves: a slow dolly does not rebuild the shadow at every frame.
   width = std::exp2(std::round(std::log2(std::max(width, 1e-30)) * 16.0) / 16.0);

@@ -119,8 +119,8 @@ public:
   vtkGetMacro(Shadows, bool);
   vtkBooleanMacro(Shadows, bool);
   /// The fibre width the shadow assumes, world units; 0 (default): as wide as the strands are
-  /// drawn at the centre of the actor (so hair that covers the screen covers the light). Nodes
-  /// with a "Width" of their own use it.
+  /// drawn at the centre of the shadow's strands (so hair that covers the screen covers the
+  /// light). Nodes with a "Width" of their own use it.
   vtkSetClampMacro(ShadowWidth, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShadowWidth, double);
   /// The shadow to read (shared by the actors of one groom); none: the actor's own, cast by
@@ -212,6 +212,7 @@ private:
   void UpdateUniforms(vtkRenderer* renderer);
   void UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* mapper);
   double CentreDepth(vtkRenderer* renderer);
+  static double DepthOf(vtkRenderer* renderer, const double bounds[6]);
 
   int ShadingMode = Flat;
   double RootToTip = 0.0;

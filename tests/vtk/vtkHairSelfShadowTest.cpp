@@ -216,4 +216,12 @@ TEST(VtkHairSelfShadow, TiledChunksShareOneShadowCastByAllOfThem)
   tiled->SetPreview(false);
   window->Render();
   EXPECT_EQ(tiled->GetSelfShadow()->GetBuilds(), 2);
+  // The width measured from the drawn lines (the default): the chunks, each with bounds of its
+  // own, still agree on one width, so one build serves them all.
+  look->SetShadowWidth(0.0);
+  tiled->AppearanceChanged();
+  window->Render();
+  EXPECT_EQ(tiled->GetSelfShadow()->GetBuilds(), 3);
+  window->Render();
+  EXPECT_EQ(tiled->GetSelfShadow()->GetBuilds(), 3);
 }
