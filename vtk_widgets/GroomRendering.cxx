@@ -6,6 +6,7 @@
 #include "PngFile.h"
 #include "SurfaceTexture.h"
 #include "VolumeWireframe.h"
+#include "vtkHairSelfShadow.h"
 #include "vtkHairStrandActor.h"
 #include "vtkHairStrandSource.h"
 
@@ -16,6 +17,8 @@
 #include "hair/surface/TriangleMesh.h"
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkAlgorithm.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
@@ -26,6 +29,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTexture.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -137,6 +141,69 @@ void applyShading(vtkHairStrandActor* actor,
   }
 }
 
+namespace
+{
+/// The key light's share of the skin's light that the hair in front of it takes away: the skin
+/// is lit by VTK's headlight, so its key light is this share of its brightness.
+constexpr double kSkinKeyShare = 0.5;
+
+/**
+ * The hair's shadow on the skin: the strands' self-shadow (shared with @p strands' actor, built
+ * once for the frame) read at each skin vertex, and the skin's colour there darkened by the key
+ * light's share it loses, as vertex colours.
+ */
+void shadeSkinUnderHair(vtkRenderer* renderer,
+  vtkHairStrandActor* actor,
+  vtkAlgorithm* strands,
+  vtkPolyData* skin,
+  vtkPolyDataMapper* skinMapper)
+{
+  auto shadow = vtkSmartPointer<vtkHairSelfShadow>::New();
+  shadow->AddCaster(strands);
+  actor->SetSelfShadow(shadow);
+  double light[3];
+  actor->GetKeyLightDirection(renderer, light);
+  shadow->Update(light, actor->GetShadowFibreWidth(renderer, shadow));
+  auto transmittance = vtkSmartPointer<vtkFloatArray>::New();
+  shadow->Transmittances(skin, transmittance);
+  double skinColour[3];
+  const vtkIdType count = skin->GetNumberOfPoints();
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName("SkinUnderHair");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(count);
+  vtkActor* skinActor = nullptr;
+  vtkCollectionSimpleIterator it;
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal(it);
+  while (vtkActor* a = actors->GetNextActor(it))
+  {
+    if (a->GetMapper() == skinMapper)
+    {
+      skinActor = a;
+    }
+  }
+  if (!skinActor)
+  {
+    return;
+  }
+  skinActor->GetProperty()->GetColor(skinColour);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double lit = 1.0 - kSkinKeyShare * (1.0 - transmittance->GetValue(i));
+    for (int c = 0; c < 3; ++c)
+    {
+      colours->SetValue(3 * i + c,
+        static_cast<unsigned char>(std::lround(255.0 * std::clamp(skinColour[c] * lit, 0.0, 1.0))));
+    }
+  }
+  skin->GetPointData()->SetScalars(colours);
+  skinMapper->ScalarVisibilityOn();
+  skinMapper->SetScalarModeToUsePointData();
+  skinMapper->SetColorModeToDirectScalars();
+}
+} // namespace
+
 vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   const hair::Groom& groom,
   const RenderOptions& options,
@@ -157,9 +224,12 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   double bounds[6] = { 0, 0, 0, 0, 0, 0 };
   bool anyBounds = false;
 
+  vtkSmartPointer<vtkPolyData> skinData;
+  vtkSmartPointer<vtkPolyDataMapper> skinMapper;
   if (options.showSurface && !surface.positions.empty() && !surface.faces.empty())
   {
     vtkSmartPointer<vtkPolyData> surfaceData = toPolyData(surface);
+    skinData = surfaceData;
     if (texture)
     {
       auto uvs = vtkSmartPointer<vtkFloatArray>::New();
@@ -191,6 +261,7 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
       mapper->SetInputConnection(normals->GetOutputPort());
     }
     mapper->ScalarVisibilityOff();
+    skinMapper = mapper;
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(
@@ -231,12 +302,14 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   strands->SetGroom(&groom);
   strands->Update();
   vtkPolyData* strandData = strands->GetOutput();
+  vtkSmartPointer<vtkHairStrandActor> strandActor;
   if (strandData->GetNumberOfPoints() > 0)
   {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper->SetInputData(strandData);
     // The actor sets up the mapper: colours as direct scalars, shading attributes if needed.
     auto actor = vtkSmartPointer<vtkHairStrandActor>::New();
+    strandActor = actor;
     actor->SetMapper(mapper);
     applyShading(actor, options.shading, options.fibre);
     actor->SetRootToTip(options.rootToTip);
@@ -251,6 +324,11 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
   if (anyBounds)
   {
     frameBounds(renderer, bounds, viewDirection(options.view), options.zoom);
+  }
+  if (strandActor && skinData && options.shading == StrandShading::Marschner &&
+    options.fibre.shadows)
+  {
+    shadeSkinUnderHair(renderer, strandActor, strands, skinData, skinMapper);
   }
 
   vtkSmartPointer<vtkRenderWindow> window = makeOffscreenWindow(options.width, options.height);

@@ -110,10 +110,10 @@ void vtkHairSelfShadow::GetCasterBounds(double bounds[6])
     }
     double own[6];
     data->GetBounds(own);
-    for (int a = 0; a < 3; ++a)
+    for (std::size_t lo = 0; lo < 6; lo += 2)
     {
-      bounds[2 * a] = any ? std::min(bounds[2 * a], own[2 * a]) : own[2 * a];
-      bounds[2 * a + 1] = any ? std::max(bounds[2 * a + 1], own[2 * a + 1]) : own[2 * a + 1];
+      bounds[lo] = any ? std::min(bounds[lo], own[lo]) : own[lo];
+      bounds[lo + 1] = any ? std::max(bounds[lo + 1], own[lo + 1]) : own[lo + 1];
     }
     any = true;
   }

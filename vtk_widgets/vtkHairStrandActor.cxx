@@ -286,12 +286,9 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
   {
     return;
   }
-  const double azimuth = vtkMath::RadiansFromDegrees(this->KeyLightAzimuth);
-  const double elevation = vtkMath::RadiansFromDegrees(this->KeyLightElevation);
   // View coordinates: x right, y up, z towards the viewer; (0, 0, 1) is the headlight.
-  const double key[3] = { std::sin(azimuth) * std::cos(elevation),
-    std::sin(elevation),
-    std::cos(azimuth) * std::cos(elevation) };
+  double key[3];
+  this->KeyLightInView(key);
   const double parallel = renderer->GetActiveCamera()->GetParallelProjection() ? 1.0 : 0.0;
   const bool widths = this->AppliedState == ShaderState::Widths;
   // Pixels per world unit at unit clip w (the vertex shader divides by each node's w).
@@ -420,34 +417,9 @@ void vtkHairStrandActor::UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* 
     }
     shadow = this->OwnShadow;
   }
-  // The key light in world coordinates: the view's rotation, transposed, applied to its view
-  // direction (the same as UpdateUniforms').
-  const double azimuth = vtkMath::RadiansFromDegrees(this->KeyLightAzimuth);
-  const double elevation = vtkMath::RadiansFromDegrees(this->KeyLightElevation);
-  const double key[3] = { std::sin(azimuth) * std::cos(elevation),
-    std::sin(elevation),
-    std::cos(azimuth) * std::cos(elevation) };
-  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
   double world[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    world[i] = view->GetElement(0, i) * key[0] + view->GetElement(1, i) * key[1] +
-      view->GetElement(2, i) * key[2];
-  }
-  double width = this->ShadowWidth;
-  if (width <= 0.0)
-  {
-    // Measured at the centre of all the shadow's strands, so that the actors sharing it agree
-    // (one build for all of them, not one each).
-    double bounds[6];
-    shadow->GetCasterBounds(bounds);
-    width = this->WorldWidth > 0.0
-      ? this->WorldWidth
-      : this->LineWidth / PixelsPerWorldUnit(renderer, DepthOf(renderer, bounds));
-  }
-  // A width in 1/16 octaves: a slow dolly does not rebuild the shadow at every frame.
-  width = std::exp2(std::round(std::log2(std::max(width, 1e-30)) * 16.0) / 16.0);
-  shadow->Update(world, width);
+  this->GetKeyLightDirection(renderer, world);
+  shadow->Update(world, this->GetShadowFibreWidth(renderer, shadow));
   if (present && this->ShadowsRead && shadow == this->ShadowRead &&
     shadow->GetBuilds() == this->ShadowBuildsRead && pointsTime == this->ShadowPointsTime)
   {
@@ -461,4 +433,44 @@ void vtkHairStrandActor::UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* 
   this->ShadowPointsTime = pointsTime;
   this->ShadowsRead = true;
   ++this->ShadowUpdates;
+}
+
+void vtkHairStrandActor::KeyLightInView(double key[3]) const
+{
+  const double azimuth = vtkMath::RadiansFromDegrees(this->KeyLightAzimuth);
+  const double elevation = vtkMath::RadiansFromDegrees(this->KeyLightElevation);
+  key[0] = std::sin(azimuth) * std::cos(elevation);
+  key[1] = std::sin(elevation);
+  key[2] = std::cos(azimuth) * std::cos(elevation);
+}
+
+void vtkHairStrandActor::GetKeyLightDirection(vtkRenderer* renderer, double world[3]) const
+{
+  // The view's rotation, transposed, applied to the light's view direction.
+  double key[3];
+  this->KeyLightInView(key);
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  for (int i = 0; i < 3; ++i)
+  {
+    world[i] = view->GetElement(0, i) * key[0] + view->GetElement(1, i) * key[1] +
+      view->GetElement(2, i) * key[2];
+  }
+}
+
+double vtkHairStrandActor::GetShadowFibreWidth(vtkRenderer* renderer,
+  vtkHairSelfShadow* shadow) const
+{
+  double width = this->ShadowWidth;
+  if (width <= 0.0)
+  {
+    // Measured at the centre of all the shadow's strands, so that the actors sharing it agree
+    // (one build for all of them, not one each).
+    double bounds[6];
+    shadow->GetCasterBounds(bounds);
+    width = this->WorldWidth > 0.0
+      ? this->WorldWidth
+      : this->LineWidth / PixelsPerWorldUnit(renderer, DepthOf(renderer, bounds));
+  }
+  // A width in 1/16 octaves: a slow dolly does not rebuild the shadow at every frame.
+  return std::exp2(std::round(std::log2(std::max(width, 1e-30)) * 16.0) / 16.0);
 }

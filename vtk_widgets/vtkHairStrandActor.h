@@ -127,6 +127,12 @@ public:
   /// its mapper's input alone.
   void SetSelfShadow(vtkHairSelfShadow* shadow);
   vtkHairSelfShadow* GetSelfShadow() const { return this->SelfShadow; }
+  /// The key light's direction in @p renderer's world coordinates (towards the light), as its
+  /// camera now places it.
+  void GetKeyLightDirection(vtkRenderer* renderer, double world[3]) const;
+  /// The fibre width the self-shadow assumes for @p shadow in @p renderer (ShadowWidth, or the
+  /// drawn width at the centre of @p shadow's strands), in world units.
+  double GetShadowFibreWidth(vtkRenderer* renderer, vtkHairSelfShadow* shadow) const;
   /// How many times this actor rewrote its transmittances (tests, timing).
   int GetShadowUpdates() const { return this->ShadowUpdates; }
   ///@}
@@ -213,6 +219,8 @@ private:
   void UpdateShadow(vtkRenderer* renderer, vtkPolyDataMapper* mapper);
   double CentreDepth(vtkRenderer* renderer);
   static double DepthOf(vtkRenderer* renderer, const double bounds[6]);
+  /// The key light in view coordinates (x right, y up, z towards the viewer).
+  void KeyLightInView(double key[3]) const;
 
   int ShadingMode = Flat;
   double RootToTip = 0.0;

@@ -186,3 +186,57 @@ TEST(VtkHairRenderer, UnwritablePathThrows)
                  sphere, hair::Groom{}, options, outputPath("no_such_folder/out.png").string()),
     hair::Error);
 }
+
+TEST(VtkHairRenderer, MarschnerHairShadowsTheSkinOnTheKeyLightsSide)
+{
+  // A sheet of green strands beside the sphere on the key light's side (the light 90° to the
+  // camera's right, +Z here, the camera being on the −X side): the sphere's skin behind the
+  // sheet is darker with shadows than without, and as lit as before when they are off.
+  const hair::TriangleMesh sphere = follicle::test::makeSphere(1.0f, 24, 48);
+  hair::Groom groom(4, 1, 1, 16);
+  for (int i = 0; i <= 200; ++i)
+  {
+    follicle::test::addStraightStrand(groom.tile(0),
+      4,
+      { -1.0f + 0.01f * static_cast<float>(i), -1.2f, 1.4f },
+      { 0, 1, 0 },
+      2.4f,
+      { 0, 0.8f, 0 },
+      0);
+  }
+  follicle::RenderOptions options;
+  options.width = 200;
+  options.height = 200;
+  options.background = { 0.0, 0.0, 0.0 };
+  options.shading = follicle::StrandShading::Marschner;
+  options.lightAzimuth = 90.0;
+  options.lightElevation = 0.0;
+  const auto meanSkin = [](vtkImageData* image)
+  {
+    // Skin is reddish; the strands are green and the background black.
+    double sum = 0.0;
+    int count = 0;
+    for (int y = 0; y < 200; ++y)
+    {
+      for (int x = 0; x < 200; ++x)
+      {
+        const glm::ivec3 p = pixel(image, x, y);
+        if (p.x > p.y + 20 && p.x > 30)
+        {
+          sum += p.x;
+          ++count;
+        }
+      }
+    }
+    return count > 500 ? sum / count : -1.0;
+  };
+  options.fibre.shadows = false;
+  const double unshadowed = meanSkin(follicle::renderToImage(sphere, groom, options));
+  options.fibre.shadows = true;
+  const double shadowed = meanSkin(follicle::renderToImage(sphere, groom, options));
+  ASSERT_GT(unshadowed, 0.0);
+  EXPECT_LT(shadowed, 0.95 * unshadowed);
+  // Kajiya-Kay has no shadows: the skin as Marschner without them.
+  options.shading = follicle::StrandShading::KajiyaKay;
+  EXPECT_NEAR(meanSkin(follicle::renderToImage(sphere, groom, options)), unshadowed, 0.5);
+}
