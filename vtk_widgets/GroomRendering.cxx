@@ -313,6 +313,14 @@ vtkSmartPointer<vtkImageData> renderToImage(const hair::TriangleMesh& surface,
     actor->SetMapper(mapper);
     applyShading(actor, options.shading, options.fibre);
     actor->SetRootToTip(options.rootToTip);
+    actor->SetTipAlpha(options.tipAlpha);
+    if (options.tipAlpha < 1.0)
+    {
+      // Order-independent transparency for the fading tips (VTK 9.1's dual depth peeling).
+      renderer->SetUseDepthPeeling(1);
+      renderer->SetMaximumNumberOfPeels(8);
+      renderer->SetOcclusionRatio(0.0);
+    }
     actor->SetLineWidth(options.lineWidth);
     actor->SetWorldWidth(options.worldWidth);
     actor->SetKeyLightAzimuth(options.lightAzimuth);

@@ -72,6 +72,8 @@ struct RenderOptions
   /// The fibre for Marschner shading: roughness, tilt, index, melanin or the colour map, and
   /// whether the hair shadows itself.
   hair::AppearanceParameters fibre;
+  /// Below 1: strand tips fade to this opacity, blended in any order by dual depth peeling.
+  double tipAlpha = 1.0;
 };
 
 /// The shading a style's appearance asks for.

@@ -74,6 +74,7 @@ void vtkHairStrandActor::PrintSelf(ostream& os, vtkIndent indent)
      << this->FibreColour[2] << (this->UseFibreColour ? " (used)" : " (unused)") << "\n";
   os << indent << "Shadows: " << (this->Shadows ? "on" : "off") << "\n";
   os << indent << "ShadowWidth: " << this->ShadowWidth << "\n";
+  os << indent << "TipAlpha: " << this->TipAlpha << "\n";
   os << indent << "SelfShadow: " << this->SelfShadow.Get() << "\n";
   os << indent << "ShadowUpdates: " << this->ShadowUpdates << "\n";
 }
@@ -127,6 +128,17 @@ void vtkHairStrandActor::CopyAppearance(vtkHairStrandActor* other)
   this->SetUseFibreColour(other->UseFibreColour);
   this->SetShadows(other->Shadows);
   this->SetShadowWidth(other->ShadowWidth);
+  this->SetTipAlpha(other->TipAlpha);
+}
+
+vtkTypeBool vtkHairStrandActor::HasTranslucentPolygonalGeometry()
+{
+  return this->TipAlpha < 1.0 || this->Superclass::HasTranslucentPolygonalGeometry();
+}
+
+vtkTypeBool vtkHairStrandActor::HasOpaqueGeometry()
+{
+  return this->TipAlpha >= 1.0 && this->Superclass::HasOpaqueGeometry();
 }
 
 double vtkHairStrandActor::PixelsPerWorldUnit(vtkRenderer* renderer, double depth)
@@ -217,8 +229,9 @@ void vtkHairStrandActor::UpdateShaders(vtkPolyDataMapper* mapper)
   mapper->SelectColorArray(follicle::strand_arrays::kColour);
   mapper->SetColorModeToDirectScalars();
 
-  ShaderState wanted =
-    this->ShadingMode == Flat && this->RootToTip <= 0.0 ? ShaderState::Plain : ShaderState::Custom;
+  ShaderState wanted = this->ShadingMode == Flat && this->RootToTip <= 0.0 && this->TipAlpha >= 1.0
+    ? ShaderState::Plain
+    : ShaderState::Custom;
   if (this->InputHasNodeWidths(mapper))
   {
     wanted = ShaderState::Widths;
@@ -297,7 +310,7 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
   // Chiang et al. 2016's longitudinal width for βm (the standard deviation of the R lobe).
   const double lobeWidth = 0.726 * betaM + 0.812 * betaM * betaM + 3.7 * std::pow(betaM, 20.0);
   const bool shadowed = this->ShadingMode == Marschner && this->Shadows;
-  const double values[25] = { static_cast<double>(this->ShadingMode),
+  const double values[26] = { static_cast<double>(this->ShadingMode),
     this->RootToTip,
     this->Ambient,
     this->Diffuse,
@@ -321,7 +334,8 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
     this->FibreColour[0],
     this->FibreColour[1],
     this->FibreColour[2],
-    shadowed ? 1.0 : 0.0 };
+    shadowed ? 1.0 : 0.0,
+    this->TipAlpha };
   if (this->UniformsSet && std::equal(std::begin(values), std::end(values), this->AppliedUniforms))
   {
     return;
@@ -344,6 +358,7 @@ void vtkHairStrandActor::UpdateUniforms(vtkRenderer* renderer)
   uniforms->SetUniformi("hairUseFibreColour", this->UseFibreColour ? 1 : 0);
   uniforms->SetUniform3f("hairFibreColour", this->FibreColour);
   uniforms->SetUniformf("hairShadowStrength", shadowed ? 1.0f : 0.0f);
+  uniforms->SetUniformf("hairTipAlpha", static_cast<float>(this->TipAlpha));
   if (widths)
   {
     uniforms->SetUniformf("hairPixelsPerUnit", static_cast<float>(pixelsPerUnit));

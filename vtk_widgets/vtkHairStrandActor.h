@@ -114,6 +114,14 @@ public:
   ///@}
 
   ///@{
+  /// The opacity strands fade to at their tips, over the last 40 % of their length (1, the
+  /// default: opaque). Below 1 the actor is translucent: give its renderer depth peeling
+  /// (VTK's dual depth peeling) so that strands blend in any order.
+  vtkSetClampMacro(TipAlpha, double, 0.0, 1.0);
+  vtkGetMacro(TipAlpha, double);
+  ///@}
+
+  ///@{
   /// Self-shadowing from the key light in Marschner mode (on by default).
   vtkSetMacro(Shadows, bool);
   vtkGetMacro(Shadows, bool);
@@ -203,6 +211,9 @@ public:
   void CopyAppearance(vtkHairStrandActor* other);
 
   void Render(vtkRenderer* renderer, vtkMapper* mapper) override;
+  /// Translucent while TipAlpha is below 1 (drawn in VTK's translucent pass).
+  vtkTypeBool HasTranslucentPolygonalGeometry() override;
+  vtkTypeBool HasOpaqueGeometry() override;
 
 protected:
   vtkHairStrandActor();
@@ -242,6 +253,7 @@ private:
   double CuticleTilt = 2.0;
   double RefractiveIndex = 1.55;
   double Exposure = 2.0;
+  double TipAlpha = 1.0;
   double FibreColour[3] = { 0.05, 0.03, 0.02 };
   bool UseFibreColour = false;
   bool Shadows = true;
@@ -269,6 +281,6 @@ private:
   ShaderState AppliedState = ShaderState::Unset;
   bool AppliedMarschner = false; ///< the shaders hold the Marschner lobes and the shadow input
   vtkWeakPointer<vtkPolyDataMapper> AppliedMapper;
-  double AppliedUniforms[25] = {};
+  double AppliedUniforms[26] = {};
   bool UniformsSet = false;
 };

@@ -202,6 +202,12 @@ void addRenderOptions(CLI::App& app, RenderArguments& r)
     r.shadows,
     "on|off: Marschner shading's self-shadowing from the key light (default: the style's)");
   app
+    .add_option("--tip-alpha",
+      r.tipAlpha,
+      "0..1: strand tips fade to this opacity over their last 40 %, blended in any order by depth "
+      "peeling (default 1: opaque; VTK's renderer)")
+    ->check(CLI::Range(0.0, 1.0));
+  app
     .add_option("--root-to-tip",
       r.rootToTip,
       "0..1: darker roots, lighter tips (default: the style's, else 0)")
@@ -273,6 +279,7 @@ RenderOptions renderOptionsFor(const RenderArguments& r,
   options.worldWidth = r.worldWidth.value_or(0.0);
   options.shading = shadingOf(appearance);
   options.fibre = appearance;
+  options.tipAlpha = r.tipAlpha;
   if (r.shadows)
   {
     options.fibre.shadows = *r.shadows;

@@ -41,6 +41,7 @@ struct RenderArguments
   std::optional<std::string> shading;
   std::optional<double> rootToTip;
   std::optional<bool> shadows; ///< Marschner's self-shadowing; none: the style's
+  double tipAlpha = 1.0;       ///< below 1: tips fade to it (depth-peeled)
   double lightAzimuth = RenderOptions{}.lightAzimuth;
   double lightElevation = RenderOptions{}.lightElevation;
   std::optional<std::string> background;

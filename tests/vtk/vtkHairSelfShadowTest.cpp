@@ -225,3 +225,59 @@ TEST(VtkHairSelfShadow, TiledChunksShareOneShadowCastByAllOfThem)
   window->Render();
   EXPECT_EQ(tiled->GetSelfShadow()->GetBuilds(), 3);
 }
+
+TEST(VtkHairStrandActorTips, FineTipsFadeAndBlendWithWhatIsBehind)
+{
+  // One wide green strand along x on white, flat: with TipAlpha its root stays green and its tip
+  // shows the white behind it (dual depth peeling), and the actor says it is translucent.
+  hair::Groom groom(8, 1, 1, 16);
+  follicle::test::addStraightStrand(
+    groom.tile(0), 8, { -1.0f, 0.0f, 0.0f }, { 1, 0, 0 }, 2.0f, { 0, 1, 0 }, 0);
+  auto source = vtkSmartPointer<vtkHairStrandSource>::New();
+  source->SetGroom(&groom);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(source->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkHairStrandActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetLineWidth(6.0);
+  EXPECT_FALSE(actor->HasTranslucentPolygonalGeometry());
+  actor->SetTipAlpha(0.1);
+  EXPECT_TRUE(actor->HasTranslucentPolygonalGeometry());
+  EXPECT_FALSE(actor->HasOpaqueGeometry());
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  renderer->SetUseDepthPeeling(1);
+  renderer->AddActor(actor);
+  lookFrom(renderer, 4.0);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  follicle::setUpOffscreen(window, 200, 200);
+  window->AddRenderer(renderer);
+  const vtkSmartPointer<vtkImageData> image = follicle::captureImage(window);
+  // Along the middle row: the greenest pixel near the root (left), the tip end (right).
+  const auto red = [&](int x)
+  {
+    int least = 255;
+    for (int y = 95; y <= 105; ++y)
+    {
+      least = std::min(
+        least, static_cast<int>(*static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0))));
+    }
+    return least; // green has no red; white has all of it
+  };
+  int root = -1;
+  int tip = -1;
+  for (int x = 0; x < 200; ++x)
+  {
+    if (red(x) < 250)
+    {
+      root = root < 0 ? x : root;
+      tip = x;
+    }
+  }
+  ASSERT_GT(tip - root, 50);
+  EXPECT_LT(red(root + 5), 40); // opaque green at the root
+  EXPECT_GT(red(tip - 2), 150); // mostly white through the faded tip
+  actor->SetTipAlpha(1.0);
+  const vtkSmartPointer<vtkImageData> opaque = follicle::captureImage(window);
+  EXPECT_LT(*static_cast<unsigned char*>(opaque->GetScalarPointer(tip - 2, 100, 0)), 40);
+}

@@ -1,1 +1,1 @@
-  gl_FragData[0] = vec4(hairColourVSOutput, opacity);
+  gl_FragData[0] = vec4(hairColourVSOutput, opacity * hairAlphaVSOutput);

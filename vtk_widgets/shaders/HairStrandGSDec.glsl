@@ -3,3 +3,5 @@
 // ...VSOutput inputs to ...GSOutput; pass ours through or it arrives as zero (black).
 in vec3 hairColourVSOutput[];
 out vec3 hairColourGSOutput;
+in float hairAlphaVSOutput[];
+out float hairAlphaGSOutput;

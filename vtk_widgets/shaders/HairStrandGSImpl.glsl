@@ -1,2 +1,3 @@
 //VTK::Picking::Impl
     hairColourGSOutput = hairColourVSOutput[i];
+    hairAlphaGSOutput = hairAlphaVSOutput[i];

@@ -7,6 +7,8 @@ in vec3 hairTangentMC;
 in float hairParameterMC;
 uniform mat4 MCVCMatrix;
 out vec3 hairColourVSOutput;
+// Fine tips fade to hairTipAlpha over the last 40 % of the strand (1: opaque).
+out float hairAlphaVSOutput;
 
 // Kajiya-Kay for one directional light @p L (unit, towards the light, view coordinates).
 // A strand is a thin cylinder: its diffuse term is sin(T, L), and its specular term is

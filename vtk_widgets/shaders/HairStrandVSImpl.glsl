@@ -14,6 +14,7 @@
     }
 #endif
     float hairS = clamp(hairParameterMC, 0.0, 1.0);
+    hairAlphaVSOutput = mix(1.0, hairTipAlpha, smoothstep(0.6, 1.0, hairS));
     vec3 hairRoot = hairBase * (1.0 - 0.6 * hairRootToTip);
     vec3 hairTip = mix(hairBase, vec3(1.0), 0.3 * hairRootToTip);
     vec3 hairColour = mix(hairRoot, hairTip, hairS);
