@@ -143,10 +143,6 @@ void applyShading(vtkHairStrandActor* actor,
 
 namespace
 {
-/// The key light's share of the skin's light that the hair in front of it takes away: the skin
-/// is lit by VTK's headlight, so its key light is this share of its brightness.
-constexpr double kSkinKeyShare = 0.5;
-
 /**
  * The hair's shadow on the skin: the strands' self-shadow (shared with @p strands' actor, built
  * once for the frame) read at each skin vertex, and the skin's colour there darkened by the key
@@ -164,14 +160,6 @@ void shadeSkinUnderHair(vtkRenderer* renderer,
   double light[3];
   actor->GetKeyLightDirection(renderer, light);
   shadow->Update(light, actor->GetShadowFibreWidth(renderer, shadow));
-  auto transmittance = vtkSmartPointer<vtkFloatArray>::New();
-  shadow->Transmittances(skin, transmittance);
-  double skinColour[3];
-  const vtkIdType count = skin->GetNumberOfPoints();
-  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colours->SetName("SkinUnderHair");
-  colours->SetNumberOfComponents(3);
-  colours->SetNumberOfTuples(count);
   vtkActor* skinActor = nullptr;
   vtkCollectionSimpleIterator it;
   vtkActorCollection* actors = renderer->GetActors();
@@ -187,17 +175,9 @@ void shadeSkinUnderHair(vtkRenderer* renderer,
   {
     return;
   }
+  double skinColour[3];
   skinActor->GetProperty()->GetColor(skinColour);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    const double lit = 1.0 - kSkinKeyShare * (1.0 - transmittance->GetValue(i));
-    for (int c = 0; c < 3; ++c)
-    {
-      colours->SetValue(3 * i + c,
-        static_cast<unsigned char>(std::lround(255.0 * std::clamp(skinColour[c] * lit, 0.0, 1.0))));
-    }
-  }
-  skin->GetPointData()->SetScalars(colours);
+  shadow->ShadeSkin(skin, skinColour, vtkHairSelfShadow::SkinKeyShare);
   skinMapper->ScalarVisibilityOn();
   skinMapper->SetScalarModeToUsePointData();
   skinMapper->SetColorModeToDirectScalars();

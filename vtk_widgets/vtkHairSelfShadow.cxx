@@ -13,6 +13,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <glm/vec3.hpp>
 
@@ -196,6 +197,27 @@ bool vtkHairSelfShadow::Update(const double towardsLight[3], double width)
   this->BuiltSettings = this->GetMTime();
   ++this->Builds;
   return true;
+}
+
+void vtkHairSelfShadow::ShadeSkin(vtkPolyData* skin, const double colour[3], double keyShare) const
+{
+  auto transmittance = vtkSmartPointer<vtkFloatArray>::New();
+  this->Transmittances(skin, transmittance);
+  const vtkIdType count = skin->GetNumberOfPoints();
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetName("SkinUnderHair");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double lit = 1.0 - keyShare * (1.0 - transmittance->GetValue(i));
+    for (int c = 0; c < 3; ++c)
+    {
+      colours->SetValue(3 * i + c,
+        static_cast<unsigned char>(std::lround(255.0 * std::clamp(colour[c] * lit, 0.0, 1.0))));
+    }
+  }
+  skin->GetPointData()->SetScalars(colours);
 }
 
 void vtkHairSelfShadow::Transmittances(vtkPolyData* strands, vtkFloatArray* out) const

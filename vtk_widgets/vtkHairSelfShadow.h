@@ -78,6 +78,16 @@ public:
   /// point count; 1 everywhere before the first Update()).
   void Transmittances(vtkPolyData* strands, vtkFloatArray* out) const;
 
+  /**
+   * The hair's shadow on a surface under it: @p skin's points given vertex colours (the point
+   * scalars "SkinUnderHair") of @p colour darkened by the share @p keyShare of its light that the
+   * key light brings and the hair in front takes away, colour × (1 − keyShare (1 − T)).
+   */
+  void ShadeSkin(vtkPolyData* skin, const double colour[3], double keyShare) const;
+  /// The key light's share of the skin's light that renderers give ShadeSkin() (the skin is also
+  /// lit by VTK's headlight).
+  static constexpr double SkinKeyShare = 0.5;
+
   /// How many times the shadow was rebuilt: a caller's cue that transmittances changed.
   int GetBuilds() const { return this->Builds; }
 

@@ -5,12 +5,15 @@
 #include "SurfaceTexture.h"
 #include "VolumeWireframe.h"
 #include "vtkHairBrushPicker.h"
+#include "vtkHairSelfShadow.h"
 #include "vtkHairStrandActor.h"
 #include "vtkHairTiledStrands.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMath.h>
@@ -89,6 +92,11 @@ SessionScene::SessionScene(vtkRenderer* renderer)
   surface_->GetProperty()->SetColor(kSkin[0], kSkin[1], kSkin[2]);
   surface_->GetProperty()->SetSpecular(0.1);
   renderer_->AddActor(surface_);
+  beforeRender_ = vtkSmartPointer<vtkCallbackCommand>::New();
+  beforeRender_->SetClientData(this);
+  beforeRender_->SetCallback([](vtkObject*, unsigned long, void* scene, void*)
+    { static_cast<SessionScene*>(scene)->updateSkinShadow(); });
+  renderer_->AddObserver(vtkCommand::StartEvent, beforeRender_);
 
   texture_->InterpolateOn();
   texture_->SetColorModeToDirectScalars();
@@ -136,6 +144,7 @@ SessionScene::SessionScene(vtkRenderer* renderer)
 
 SessionScene::~SessionScene()
 {
+  renderer_->RemoveObserver(beforeRender_);
   if (heatMap_)
   {
     renderer_->RemoveActor(heatMap_);
@@ -187,6 +196,43 @@ void SessionScene::rebuildSurface(const StylingSession& session)
   volume_->SetVisibility(hasVolume_ && showVolume_);
   updateTexture(session);
   updateHeatMap(session);
+}
+
+void SessionScene::updateSkinShadow()
+{
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(surface_->GetMapper());
+  if (!mapper || !surfaceData_)
+  {
+    return;
+  }
+  vtkHairStrandActor* look = strands_->GetAppearance();
+  // The plain skin only: a painted map or a heat map shows its own colours.
+  const bool shadowed = look->GetShadingMode() == vtkHairStrandActor::Marschner &&
+    look->GetShadows() && strands_->GetVisibility() && surface_->GetVisibility() &&
+    surface_->GetTexture() == nullptr;
+  if (!shadowed)
+  {
+    mapper->ScalarVisibilityOff();
+    skinShadowBuild_ = -1;
+    return;
+  }
+  vtkHairSelfShadow* shadow = strands_->GetSelfShadow();
+  double light[3];
+  look->GetKeyLightDirection(renderer_, light);
+  shadow->Update(light, look->GetShadowFibreWidth(renderer_, shadow));
+  if (shadow->GetBuilds() == skinShadowBuild_ && surfaceData_.Get() == skinShadowData_ &&
+    mapper->GetScalarVisibility())
+  {
+    return;
+  }
+  double colour[3];
+  surface_->GetProperty()->GetColor(colour);
+  shadow->ShadeSkin(surfaceData_, colour, vtkHairSelfShadow::SkinKeyShare);
+  mapper->ScalarVisibilityOn();
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToDirectScalars();
+  skinShadowBuild_ = shadow->GetBuilds();
+  skinShadowData_ = surfaceData_.Get();
 }
 
 void SessionScene::groomChanged()

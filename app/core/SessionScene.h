@@ -14,6 +14,7 @@
 #include <vector>
 
 class vtkActor;
+class vtkCallbackCommand;
 class vtkHairBrushPicker;
 class vtkHairTiledStrands;
 class vtkPolyData;
@@ -108,6 +109,9 @@ private:
   void rebuildSurface(const StylingSession& session);
   void updateTexture(const StylingSession& session);
   void updateHeatMap(const StylingSession& session);
+  /// Marschner with shadows: the hair's shadow on the plain skin, as vertex colours, whenever
+  /// the strands' self-shadow was rebuilt (before every render); otherwise the plain skin.
+  void updateSkinShadow();
 
   vtkRenderer* renderer_;
   vtkSmartPointer<vtkHairTiledStrands> strands_;
@@ -125,6 +129,9 @@ private:
   vtkSmartPointer<vtkPolyData> highlightData_;
   std::optional<std::size_t> highlighted_;
   vtkSmartPointer<vtkHairBrushPicker> picker_;
+  vtkSmartPointer<vtkCallbackCommand> beforeRender_;
+  int skinShadowBuild_ = -1;              ///< the self-shadow build the skin's colours come from
+  vtkPolyData* skinShadowData_ = nullptr; ///< and the surface they were given to (compared only)
   SurfaceLayer layer_ = SurfaceLayer::Skin;
   bool showVolume_ = false;
   bool hasVolume_ = false;

@@ -25,7 +25,8 @@ foreach(name placementStrokeGrowsOnlyNearTheStroke combDragTurnsStrandsTowardsTh
     saveThenLoadGivesIdenticalStrands singleStrandIsPlacedAtTheHitPoint autosaveRecoversAfterACrash
     appKilledAfterAStrokeIsRecovered
     statisticsPanelFollowsStrokes styleChangeKeepsTheSurfaceAndItsDistanceField
-    heatMapViewShowsDistortion atlasMappingShowsItsChartsAndIsMadeOnce badStyleKeepsTheSession
+    heatMapViewShowsDistortion marschnerShadowsTheSkinUnderTheBeard
+    atlasMappingShowsItsChartsAndIsMadeOnce badStyleKeepsTheSession
     fileOpenOfABadFileLeavesAnAnsweringApp exportWritesWhatTheCliExports
     fastStrokePaintsAContinuousBand slowThenFastCombLaysTipsAlongTheStroke
     mirroredStrokePaintsAMirroredMap stylePanelMaxLengthRegrowsAndUndoes

@@ -42,6 +42,7 @@
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -820,6 +821,37 @@ private slots:
     QVERIFY(window_->view()->pickAt(window_->view()->widgetPositionOf({ -7.0f, 6.6f, 0.0f })));
     scene->setSurfaceLayer(follicle::SurfaceLayer::Skin, window_->session());
     QCOMPARE(window_->view()->renderer()->GetViewProps()->GetNumberOfItems(), propsBefore);
+  }
+
+  void marschnerShadowsTheSkinUnderTheBeard()
+  {
+    open(kBeard);
+    follicle::SessionScene* scene = window_->view()->scene();
+    vtkActor* skin = scene->surfaceActor();
+    hair::AppearanceParameters appearance = window_->session().style().appearance;
+    scene->setShading(follicle::StrandShading::Marschner, appearance);
+    window_->view()->renderNow();
+    // The skin's vertices carry the hair's shadow: the bare scalp lit, the chin under the beard
+    // darker than the skin's own colour.
+    QVERIFY(skin->GetMapper()->GetScalarVisibility());
+    vtkDataArray* colours = skin->GetMapper()->GetInput()->GetPointData()->GetScalars();
+    QVERIFY(colours != nullptr);
+    QCOMPARE(QString(colours->GetName()), QStringLiteral("SkinUnderHair"));
+    double range[2];
+    colours->GetRange(range, 0);
+    QVERIFY(range[1] - range[0] > 20.0);
+    // Without shadows (or in Kajiya-Kay) the skin is its plain colour again.
+    appearance.shadows = false;
+    scene->setShading(follicle::StrandShading::Marschner, appearance);
+    window_->view()->renderNow();
+    QVERIFY(!skin->GetMapper()->GetScalarVisibility());
+    appearance.shadows = true;
+    scene->setShading(follicle::StrandShading::Marschner, appearance);
+    window_->view()->renderNow();
+    QVERIFY(skin->GetMapper()->GetScalarVisibility());
+    scene->setShading(follicle::StrandShading::KajiyaKay, appearance);
+    window_->view()->renderNow();
+    QVERIFY(!skin->GetMapper()->GetScalarVisibility());
   }
 
   /// How many pixels of the named map preview are light (chart borders over an empty map).
