@@ -8,6 +8,7 @@
 #include "hair/core/Error.h"
 #include "hair/io/StyleIO.h"
 
+#include "../support/GroomQueries.h"
 #include "../support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
@@ -61,20 +62,6 @@ std::unique_ptr<follicle::StylingSession> headSession()
   return session;
 }
 
-/// The lowest root of the groom (the chin's): what the jaw moves.
-float lowestRoot(const hair::Groom& groom)
-{
-  float lowest = 1e30f;
-  const auto nodes = static_cast<std::size_t>(groom.nodesPerStrand());
-  for (const hair::StrandTile& tile : groom.tiles())
-  {
-    for (std::size_t s = 0; s < tile.strandCount(); ++s)
-    {
-      lowest = std::min(lowest, tile.nodes[s * nodes].y);
-    }
-  }
-  return lowest;
-}
 } // namespace
 
 TEST(Animation, EachFrameGrowsWhatSetPoseGrowsAndTheRestPoseTheStaticGroom)
@@ -113,7 +100,7 @@ TEST(Animation, EachFrameGrowsWhatSetPoseGrowsAndTheRestPoseTheStaticGroom)
   std::cout << "three frames' collision surfaces: " << kept / 1e6 << " MB\n";
   // Frame 2 opens the jaw: the chin's roots are lower than at rest.
   session->setFrame(2);
-  EXPECT_LT(lowestRoot(session->groom()), lowestRoot(rest) - 0.3f);
+  EXPECT_LT(follicle::test::lowestRoot(session->groom()), follicle::test::lowestRoot(rest) - 0.3f);
   session->setFrame(follicle::StylingSession::kRestFrame);
   EXPECT_FALSE(session->grower().posed());
   EXPECT_TRUE(session->groom().identical(rest));

@@ -12,6 +12,8 @@
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
+#include "../support/GroomQueries.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -1673,21 +1675,6 @@ private slots:
     return done && tool.exitStatus() == QProcess::NormalExit && tool.exitCode() == 0;
   }
 
-  /// The lowest root of the groom (the chin's): what the jaw moves.
-  static float lowestRoot(const hair::Groom& groom)
-  {
-    float lowest = 1e30f;
-    const auto nodes = static_cast<std::size_t>(groom.nodesPerStrand());
-    for (const hair::StrandTile& tile : groom.tiles())
-    {
-      for (std::size_t s = 0; s < tile.strandCount(); ++s)
-      {
-        lowest = std::min(lowest, tile.nodes[s * nodes].y);
-      }
-    }
-    return lowest;
-  }
-
   void animationScrubsAndPlaysWithTheMouse()
   {
     // Issue 20: the talking head's 8 frames (the jaw opens on frames 1 to 3 and 5 to 7) loaded
@@ -1700,7 +1687,7 @@ private slots:
       0);
     open(kBeard);
     const hair::Groom rest = window_->session().groom();
-    const float restChin = lowestRoot(rest);
+    const float restChin = follicle::test::lowestRoot(rest);
     QVERIFY(!window_->loadAnimation(frames.filePath("none_*.off")));
     QVERIFY2(window_->lastError().contains("none_*.off"), qPrintable(window_->lastError()));
     QVERIFY2(
@@ -1726,7 +1713,7 @@ private slots:
     QCOMPARE(slider->value(), scrubbed);
     QVERIFY(timeline->label()->text().contains(QString("frame %1/8").arg(scrubbed + 1)));
     QVERIFY(window_->session().grower().posed());
-    const float openChin = lowestRoot(window_->session().groom());
+    const float openChin = follicle::test::lowestRoot(window_->session().groom());
     QVERIFY2(openChin < restChin - 0.3f, qPrintable(QString("%1 %2").arg(openChin).arg(restChin)));
     // The surface shown is the pose: its lowest point went down with the jaw.
     const double* shownBounds = window_->view()->scene()->surfaceActor()->GetBounds();
