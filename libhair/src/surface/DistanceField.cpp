@@ -182,36 +182,43 @@ void DistanceField::buildFarBound()
   };
   std::vector<int> rings(blocks, unknown);
   std::vector<float> highest(blocks, -std::numeric_limits<float>::max());
-  for (int k = 0; k < dims_[2]; ++k)
-  {
-    const int z0 = std::max(0, (k - 1) / kFarBlock);
-    const int z1 = std::min(farDims_[2] - 1, k / kFarBlock);
-    for (int j = 0; j < dims_[1]; ++j)
+  // Block by block, planes of blocks in parallel: each block's largest value and whether the
+  // band reaches it, over its own grid points (a maximum and an "any": the same in any order).
+  parallelFor(static_cast<std::size_t>(farDims_[2]),
+    0,
+    [&](std::size_t planeIndex)
     {
-      const int y0 = std::max(0, (j - 1) / kFarBlock);
-      const int y1 = std::min(farDims_[1] - 1, j / kFarBlock);
-      for (int i = 0; i < dims_[0]; ++i)
+      const int z = static_cast<int>(planeIndex);
+      const int k0 = z * kFarBlock;
+      const int k1 = std::min(k0 + kFarBlock, dims_[2] - 1);
+      for (int y = 0; y < farDims_[1]; ++y)
       {
-        const float v = at(i, j, k);
-        const bool band = v < bandOutside_ && v > -bandInside_;
-        // The point is a corner of the blocks around it.
-        for (int z = z0; z <= z1; ++z)
+        const int j0 = y * kFarBlock;
+        const int j1 = std::min(j0 + kFarBlock, dims_[1] - 1);
+        for (int x = 0; x < farDims_[0]; ++x)
         {
-          for (int y = y0; y <= y1; ++y)
+          const int i0 = x * kFarBlock;
+          const int i1 = std::min(i0 + kFarBlock, dims_[0] - 1);
+          float top = -std::numeric_limits<float>::max();
+          bool band = false;
+          for (int k = k0; k <= k1; ++k)
           {
-            for (int x = std::max(0, (i - 1) / kFarBlock);
-                 x <= std::min(farDims_[0] - 1, i / kFarBlock);
-                 ++x)
+            for (int j = j0; j <= j1; ++j)
             {
-              const std::size_t b = blockIndex(x, y, z);
-              highest[b] = std::max(highest[b], v);
-              rings[b] = band ? 0 : rings[b];
+              for (int i = i0; i <= i1; ++i)
+              {
+                const float v = at(i, j, k);
+                top = std::max(top, v);
+                band = band || (v < bandOutside_ && v > -bandInside_);
+              }
             }
           }
+          const std::size_t b = blockIndex(x, y, z);
+          highest[b] = top;
+          rings[b] = band ? 0 : unknown;
         }
       }
-    }
-  }
+    });
   // The thin parts: blocks of the surface without a block two rings deep inside near them.
   std::vector<char> deep(blocks, 0);
   std::vector<int> depth(blocks, unknown);
