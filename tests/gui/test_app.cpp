@@ -377,6 +377,19 @@ public:
 
 private:
   std::unique_ptr<MainWindow> window_;
+
+  /// A new window on @p recoveryDir, as the app starts again after a crash (recovery offered
+  /// without asking), shown and quiet.
+  static std::unique_ptr<MainWindow> windowAfterCrash(const QString& recoveryDir)
+  {
+    follicle::gui::WindowOptions options;
+    options.recoveryDir = recoveryDir;
+    options.askToRecover = false;
+    auto window = std::make_unique<MainWindow>(options);
+    window->setQuiet(true);
+    window->show();
+    return window;
+  }
   QTemporaryDir recovery_;
   QString recoveryDir_; ///< overrides recovery_ when set
   unsigned long clock_ = 1000;
@@ -687,15 +700,10 @@ private slots:
     const hair::Image colour = window_->session().style().colour.image;
     // A crash: the window goes without its close event, which would remove the recovery file.
     window_.reset();
-    follicle::gui::WindowOptions options;
-    options.recoveryDir = recovery_.path();
-    options.askToRecover = false;
-    MainWindow second(options);
-    second.setQuiet(true);
-    second.show();
-    QVERIFY(second.offerRecovery());
-    QVERIFY(second.session().style().colour.image == colour);
-    QVERIFY(second.session().modified());
+    const std::unique_ptr<MainWindow> second = windowAfterCrash(recovery_.path());
+    QVERIFY(second->offerRecovery());
+    QVERIFY(second->session().style().colour.image == colour);
+    QVERIFY(second->session().modified());
   }
 
   void createdMapsAreAutosavedAndRecovered()
@@ -712,19 +720,14 @@ private slots:
     const hair::Groom groom = window_->session().groom();
     window_->autosave();
     window_.reset(); // a crash: no close event
-    follicle::gui::WindowOptions options;
-    options.recoveryDir = recovery_.path();
-    options.askToRecover = false;
-    MainWindow second(options);
-    second.setQuiet(true);
-    second.show();
-    QVERIFY(second.offerRecovery());
-    const hair::Style& recovered = second.session().style();
+    const std::unique_ptr<MainWindow> second = windowAfterCrash(recovery_.path());
+    QVERIFY(second->offerRecovery());
+    const hair::Style& recovered = second->session().style();
     QVERIFY(recovered.curlMap.image == painted.curlMap.image);
     QVERIFY(recovered.thicknessMap.image == painted.thicknessMap.image);
     QCOMPARE(recovered.growth.maxCurlRadius, painted.growth.maxCurlRadius);
     QCOMPARE(recovered.growth.maxWidth, painted.growth.maxWidth);
-    QVERIFY(second.session().groom().identical(groom));
+    QVERIFY(second->session().groom().identical(groom));
   }
 
   void appKilledAfterAStrokeIsRecovered()
@@ -759,15 +762,10 @@ private slots:
     QVERIFY(!(painted == unpainted));
     window_.reset();
 
-    follicle::gui::WindowOptions options;
-    options.recoveryDir = crashRecovery.path();
-    options.askToRecover = false;
-    MainWindow recovered(options);
-    recovered.setQuiet(true);
-    recovered.show();
-    QVERIFY(recovered.offerRecovery());
-    QVERIFY(recovered.session().style().colour.image == painted);
-    QVERIFY(recovered.session().modified());
+    const std::unique_ptr<MainWindow> recovered = windowAfterCrash(crashRecovery.path());
+    QVERIFY(recovered->offerRecovery());
+    QVERIFY(recovered->session().style().colour.image == painted);
+    QVERIFY(recovered->session().modified());
   }
 
   void statisticsPanelFollowsStrokes()

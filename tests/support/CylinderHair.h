@@ -11,11 +11,11 @@
 
 namespace follicle::test
 {
-/// A cylinder of radius 5 and height 10 about Y, without UVs (the cylindrical mapping places the
-/// hair).
-inline hair::TriangleMesh cylinderMesh()
+/// A cylinder of radius 5 and height 10 about Y, @p around × @p along quads, without UVs (the
+/// cylindrical mapping places the hair).
+inline hair::TriangleMesh cylinderMesh(int around = 73, int along = 20)
 {
-  hair::TriangleMesh mesh = hair::CylinderSurface(5.0f, 10.0f).tessellate(73, 20);
+  hair::TriangleMesh mesh = hair::CylinderSurface(5.0f, 10.0f).tessellate(around, along);
   mesh.uvs.clear();
   return mesh;
 }

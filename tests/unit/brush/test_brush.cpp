@@ -1,6 +1,7 @@
 // Brushes: footprints measured on the surface, stamps, stroke records, and regrowth after a
 // stamp equal to a full regrow.
 #include "AtlasSupport.h"
+#include "CylinderHair.h"
 
 #include "hair/brush/BrushStroke.h"
 #include "hair/brush/SurfaceBrush.h"
@@ -8,7 +9,6 @@
 #include "hair/io/StyleIO.h"
 #include "hair/mapping/Atlas.h"
 #include "hair/style/Style.h"
-#include "hair/surface/ParametricSurface.h"
 
 #include "TemporaryFolder.h"
 
@@ -31,12 +31,7 @@ namespace
 /// straddle the seam.
 struct Fixture
 {
-  hair::TriangleMesh mesh = []
-  {
-    hair::TriangleMesh m = hair::CylinderSurface(5.0f, 10.0f).tessellate(96, 24);
-    m.uvs.clear();
-    return m;
-  }();
+  hair::TriangleMesh mesh = follicle::test::cylinderMesh(96, 24);
   hair::Style style = []
   {
     hair::Style s = hair::makeEmptyStyle(128);

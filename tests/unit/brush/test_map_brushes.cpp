@@ -2,12 +2,13 @@
 // values by falloff, only in the footprint; the tiles they report; undo bit for bit; a map
 // created with its neutral fill growing what the style grew without it; incremental regrowth
 // equal to a full regrow; saved and loaded bit for bit.
+#include "CylinderHair.h"
+
 #include "hair/brush/BrushStroke.h"
 #include "hair/brush/SurfaceBrush.h"
 #include "hair/growth/HairGrower.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
-#include "hair/surface/ParametricSurface.h"
 
 #include "TemporaryFolder.h"
 
@@ -34,12 +35,7 @@ constexpr hair::BrushKind kMapBrushes[] = { hair::BrushKind::Curl,
 /// colour pattern (so that the ageing map's copy of it is not uniform).
 struct Fixture
 {
-  hair::TriangleMesh mesh = []
-  {
-    hair::TriangleMesh m = hair::CylinderSurface(5.0f, 10.0f).tessellate(96, 24);
-    m.uvs.clear();
-    return m;
-  }();
+  hair::TriangleMesh mesh = follicle::test::cylinderMesh(96, 24);
   hair::Style style = []
   {
     hair::Style s = hair::makeEmptyStyle(128);
