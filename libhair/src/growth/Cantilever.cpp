@@ -644,9 +644,17 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           clearOwed[h] = away[h] != 0 && mayCross[h];
         }
         bool anyRare = false;
-        for (int h = 0; h < kHalves; ++h)
+        static_assert(kHalves == 2, "a strand group is a pair of probe groups");
+        if (away[0] == 0 && away[1] == 0)
         {
-          anyRare = (away[h] == 0 && probeSurfaceLanes(field, probe[h])) || anyRare;
+          anyRare = probeSurfaceLanePair(field, probe[0], probe[1]);
+        }
+        else
+        {
+          for (int h = 0; h < kHalves; ++h)
+          {
+            anyRare = (away[h] == 0 && probeSurfaceLanes(field, probe[h])) || anyRare;
+          }
         }
         for (int l = 0; anyRare && l < used; ++l)
         {

@@ -1,5 +1,7 @@
 #include "hair/growth/SurfaceProbe.h"
 
+#include "SurfaceProbeAvx512.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -24,19 +26,36 @@ bool probeScalar(const DistanceFieldView& f, const SurfaceProbeLanes& in)
   bool anyRare = false;
   for (int l = 0; l < kSurfaceLanes; ++l)
   {
-    const float far = farBoundDistanceField(f, in.x[l], in.y[l], in.z[l]);
+    // The group's ring bounds the distance a few voxels out; the block bound beyond the last
+    // ring (or everywhere, for a field without rings).
+    const int code = f.rings != nullptr
+      ? f.rings[ringIndexDistanceField(f, in.x[l], in.y[l], in.z[l])]
+      : kBandGroupCode;
+    const int ring = ringOfCode(code);
+    float far =
+      offGridBoundDistanceField(f, ringBoundDistanceField(f, ring), in.x[l], in.y[l], in.z[l]);
+    if (f.rings == nullptr || ring == kRingCap)
+    {
+      far = maxOf(far, farBoundDistanceField(f, in.x[l], in.y[l], in.z[l]));
+    }
     float clear = far;
     if (in.mayCrossAny && f.thin != nullptr)
     {
       clear = maxOf(far, thinBoundDistanceField(f, in.x[l], in.y[l], in.z[l]));
     }
-    // Most nodes are well away from the skin: the block bound settles them, and the fine field
-    // (tens of MiB, a cache miss per read) is read only for the others.
-    const bool distant = far >= maxOf(in.target[l], in.fieldError) + in.fieldError;
+    // Most nodes are well away from the skin: the bounds settle them, and the fine field (tens of
+    // MiB, a cache miss per read) is read only for the others.
+    const float sure = maxOf(in.target[l], in.fieldError);
+    const bool distant = far >= sure + in.fieldError;
+    // A group of the band whose every grid point is beyond that samples beyond it too (where no
+    // segment may cross: the crossing test wants the sample's bound).
+    const float lowest = groupFloorDistanceField(f, code);
+    const bool floored =
+      !distant && !in.mayCrossAny && ring == 0 && lowest >= sure + kProbeFloorMargin * f.voxel;
     bool near = false;
     in.phi[l] = std::numeric_limits<float>::quiet_NaN();
-    in.lower[l] = far;
-    if (!distant)
+    in.lower[l] = floored ? maxOf(lowest - in.fieldError, far) : far;
+    if (!distant && !floored)
     {
       const float phi = sampleDistanceField(f, in.x[l], in.y[l], in.z[l]);
       in.phi[l] = phi;
@@ -71,6 +90,27 @@ struct Axis8
   __m256 origin, scale, top, hi;
 };
 
+/// offGridBoundDistanceField of 8 lanes (the same operations).
+__attribute__((target("avx2"))) inline __m256 offGrid8(const __m256 p[3],
+  const Axis8 axes[3],
+  __m256 bound)
+{
+  __m256 outside = _mm256_setzero_ps();
+  for (int a = 0; a < 3; ++a)
+  {
+    const __m256 below = _mm256_max_ps(_mm256_sub_ps(axes[a].origin, p[a]), _mm256_setzero_ps());
+    const __m256 above = _mm256_max_ps(_mm256_sub_ps(p[a], axes[a].hi), _mm256_setzero_ps());
+    const __m256 beyond = _mm256_add_ps(below, above);
+    outside = a == 0 ? _mm256_mul_ps(beyond, beyond)
+                     : _mm256_add_ps(outside, _mm256_mul_ps(beyond, beyond));
+  }
+  const __m256 grown =
+    _mm256_mul_ps(_mm256_sqrt_ps(_mm256_add_ps(outside, _mm256_mul_ps(bound, bound))),
+      _mm256_set1_ps(1.0f - 1e-6f));
+  const __m256 isOutside = _mm256_cmp_ps(outside, _mm256_setzero_ps(), _CMP_GT_OQ);
+  return _mm256_blendv_ps(bound, grown, isOutside);
+}
+
 /// blockBoundDistanceField of 8 lanes (the same operations).
 __attribute__((target("avx2"))) inline __m256 blockBound8(const DistanceFieldView& f,
   const float* table,
@@ -79,30 +119,19 @@ __attribute__((target("avx2"))) inline __m256 blockBound8(const DistanceFieldVie
   const int blocks[3])
 {
   __m256i cell[3];
-  __m256 outside = _mm256_setzero_ps();
   for (int a = 0; a < 3; ++a)
   {
     __m256 g = _mm256_mul_ps(_mm256_sub_ps(p[a], axes[a].origin), _mm256_set1_ps(f.inverseBlock));
     const __m256 top = _mm256_set1_ps(static_cast<float>(blocks[a] - 1));
     g = _mm256_min_ps(_mm256_max_ps(g, _mm256_setzero_ps()), top);
     cell[a] = _mm256_cvttps_epi32(g);
-    const __m256 below = _mm256_max_ps(_mm256_sub_ps(axes[a].origin, p[a]), _mm256_setzero_ps());
-    const __m256 above = _mm256_max_ps(_mm256_sub_ps(p[a], axes[a].hi), _mm256_setzero_ps());
-    const __m256 beyond = _mm256_add_ps(below, above);
-    outside = a == 0 ? _mm256_mul_ps(beyond, beyond)
-                     : _mm256_add_ps(outside, _mm256_mul_ps(beyond, beyond));
   }
   const __m256i index = _mm256_add_epi32(
     _mm256_mullo_epi32(
       _mm256_add_epi32(_mm256_mullo_epi32(cell[2], _mm256_set1_epi32(f.fy)), cell[1]),
       _mm256_set1_epi32(f.fx)),
     cell[0]);
-  const __m256 bound = _mm256_i32gather_ps(table, index, 4);
-  const __m256 grown =
-    _mm256_mul_ps(_mm256_sqrt_ps(_mm256_add_ps(outside, _mm256_mul_ps(bound, bound))),
-      _mm256_set1_ps(1.0f - 1e-6f));
-  const __m256 isOutside = _mm256_cmp_ps(outside, _mm256_setzero_ps(), _CMP_GT_OQ);
-  return _mm256_blendv_ps(bound, grown, isOutside);
+  return offGrid8(p, axes, _mm256_i32gather_ps(table, index, 4));
 }
 
 /// a + t (b - a), the trilinear step of sampleDistanceField.
@@ -349,24 +378,77 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
   makeAxes(f, axes);
   const __m256 error = _mm256_set1_ps(in.fieldError);
   const __m256 target = _mm256_loadu_ps(in.target);
-  // The cells' band bits and the block bound are read side by side (neither waits for the other;
-  // most of a probe's time is the latency of its gathers).
+  // Most of a probe's time is the latency of its gathers: one, the groups' codes, settles most
+  // lanes; the cells' band bits and the corners are read only for the others.
   const Cells8 cells = cells8(f, p, axes, dims);
-  const __m256 bandBits =
-    masked8(f, f.bandCells, cells, _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
-  const __m256 far = blockBound8(f, f.far, p, axes, blocks);
+  const __m256 all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  // One byte per group of cells: its ring bounds the distance a few voxels out, where the block
+  // bound is still 0 (the block bound is read only beyond the last ring); in the band, its floor.
+  __m256 bandGroup = all;
+  __m256 useBlock = all;
+  __m256 far = _mm256_setzero_ps();
+  __m256i code = _mm256_set1_epi32(kBandGroupCode);
+  if (f.rings != nullptr)
+  {
+    static_assert(kRingGroup == 2, "groups of 2³ cells: a shift by one");
+    const __m256i group = _mm256_add_epi32(
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(_mm256_srli_epi32(cells.k[2], 1),
+                                            _mm256_set1_epi32(f.ry)),
+                           _mm256_srli_epi32(cells.k[1], 1)),
+        _mm256_set1_epi32(f.rx)),
+      _mm256_srli_epi32(cells.k[0], 1));
+    code = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(f.rings), group, 1),
+      _mm256_set1_epi32(0xFF));
+    bandGroup =
+      _mm256_castsi256_ps(_mm256_cmpgt_epi32(code, _mm256_set1_epi32(kBandGroupCode - 1)));
+    const __m256i ring = _mm256_andnot_si256(_mm256_castps_si256(bandGroup), code);
+    useBlock = _mm256_castsi256_ps(_mm256_cmpeq_epi32(ring, _mm256_set1_epi32(kRingCap)));
+    const __m256 out = _mm256_mul_ps(
+      _mm256_add_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(ring, _mm256_set1_epi32(1))),
+                      _mm256_set1_ps(f.ringStep)),
+        _mm256_set1_ps(f.ringBase)),
+      _mm256_set1_ps(1.0f - 1e-6f));
+    far = _mm256_andnot_ps(bandGroup, out);
+  }
+  far = offGrid8(p, axes, far);
+  if (_mm256_movemask_ps(useBlock) != 0)
+  {
+    far =
+      _mm256_blendv_ps(far, _mm256_max_ps(far, blockBound8(f, f.far, p, axes, blocks)), useBlock);
+  }
   __m256 clear = far;
   if (in.mayCrossAny && f.thin != nullptr)
   {
     clear = _mm256_max_ps(far, blockBound8(f, f.thin, p, axes, blocks));
   }
-  const __m256 distant =
-    _mm256_cmp_ps(far, _mm256_add_ps(_mm256_max_ps(target, error), error), _CMP_GE_OQ);
-  const __m256 sampled = _mm256_xor_ps(distant, _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
+  const __m256 sure = _mm256_max_ps(target, error);
+  const __m256 distant = _mm256_cmp_ps(far, _mm256_add_ps(sure, error), _CMP_GE_OQ);
+  const __m256 lowest = _mm256_add_ps(
+    _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(code, _mm256_set1_epi32(kBandGroupCode))),
+      _mm256_set1_ps(f.groupStep)),
+    _mm256_set1_ps(f.groupFloor));
+  __m256 floored = _mm256_setzero_ps();
+  if (!in.mayCrossAny)
+  {
+    floored = _mm256_andnot_ps(distant,
+      _mm256_and_ps(bandGroup,
+        _mm256_cmp_ps(
+          lowest, _mm256_add_ps(sure, _mm256_set1_ps(kProbeFloorMargin * f.voxel)), _CMP_GE_OQ)));
+  }
+  const __m256 sampled = _mm256_xor_ps(_mm256_or_ps(distant, floored), all);
+  // Where the group's floor settles a lane, its lower bound is the floor's.
+  const __m256 settledLower =
+    _mm256_blendv_ps(far, _mm256_max_ps(_mm256_sub_ps(lowest, error), far), floored);
+  // The cells' own band bits, for the band's groups' sampled lanes.
+  __m256 bandBits = _mm256_and_ps(bandGroup, sampled);
+  if (_mm256_movemask_ps(bandBits) != 0)
+  {
+    bandBits = masked8(f, f.bandCells, cells, bandBits);
+  }
   __m256 near = _mm256_setzero_ps();
   const __m256 unknown = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN());
   _mm256_storeu_ps(in.phi, unknown);
-  _mm256_storeu_ps(in.lower, far);
+  _mm256_storeu_ps(in.lower, settledLower);
   if (_mm256_movemask_ps(sampled) != 0)
   {
     // Cells all of whose corners lie at the band's outer edge sample to exactly that value: the
@@ -398,8 +480,8 @@ __attribute__((target("avx2"))) bool probeAvx2(const DistanceFieldView& f,
       }
     }
     _mm256_storeu_ps(in.phi, _mm256_blendv_ps(unknown, phi, sampled));
-    _mm256_storeu_ps(
-      in.lower, _mm256_blendv_ps(far, _mm256_max_ps(_mm256_sub_ps(phi, error), far), sampled));
+    _mm256_storeu_ps(in.lower,
+      _mm256_blendv_ps(settledLower, _mm256_max_ps(_mm256_sub_ps(phi, error), far), sampled));
     clear = _mm256_blendv_ps(clear, _mm256_max_ps(_mm256_sub_ps(phi, error), clear), sampled);
     near = _mm256_andnot_ps(certified,
       _mm256_and_ps(sampled,
@@ -524,5 +606,30 @@ bool probeSurfaceLanes(const DistanceFieldView& f, const SurfaceProbeLanes& lane
 bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLanes& lanes)
 {
   return probeScalar(f, lanes);
+}
+
+bool probeSurfaceLanePair(const DistanceFieldView& f,
+  const SurfaceProbeLanes& first,
+  const SurfaceProbeLanes& second)
+{
+  static const bool wide = hasAvx512();
+  const auto follows = [](const float* a, const float* b) { return b == a + kSurfaceLanes; };
+  const bool contiguous = follows(first.x, second.x) && follows(first.y, second.y) &&
+    follows(first.z, second.z) && follows(first.target, second.target) &&
+    follows(first.step, second.step) && follows(first.clearBefore, second.clearBefore) &&
+    follows(first.clear, second.clear) && follows(first.rare, second.rare) &&
+    follows(first.cross, second.cross) && follows(first.near, second.near) &&
+    follows(first.lower, second.lower) && follows(first.phi, second.phi) &&
+    first.fieldError == second.fieldError && first.crossingMinimum == second.crossingMinimum;
+  if (wide && contiguous)
+  {
+    const unsigned half = (1u << kSurfaceLanes) - 1u;
+    return probeAvx512(f,
+      first,
+      (first.mayCrossAny ? half : 0u) | (second.mayCrossAny ? half << kSurfaceLanes : 0u));
+  }
+  const bool a = probeSurfaceLanes(f, first);
+  const bool b = probeSurfaceLanes(f, second);
+  return a || b;
 }
 } // namespace hair

@@ -353,6 +353,221 @@ void DistanceField::buildCellMasks(int threads)
     });
 }
 
+namespace
+{
+/// out[x] = the least of in[x - 1], in[x], in[x + 1] (those that exist), over a row of @p n.
+void rowMinimum3(const std::uint8_t* in, std::uint8_t* out, int n)
+{
+  if (n == 1)
+  {
+    out[0] = in[0];
+    return;
+  }
+  out[0] = std::min(in[0], in[1]);
+  for (int x = 1; x + 1 < n; ++x)
+  {
+    out[x] = std::min(std::min(in[x - 1], in[x]), in[x + 1]);
+  }
+  out[n - 1] = std::min(in[n - 2], in[n - 1]);
+}
+
+/**
+ * One raster pass of the chessboard chamfer over an nx × ny × nz byte grid @p rings: each value
+ * becomes at most one more than each of its 13 neighbours earlier in the pass (the 9 of the plane
+ * before, 3 of the row before, the point before), @p direction +1 forwards, -1 backwards. A
+ * forward and a backward pass give every point its chessboard distance to the zeros (Rosenfeld
+ * and Pfaltz's two-pass scan, exact for the 26-neighbour unit mask), capped where it starts.
+ */
+void chessboardPass(std::uint8_t* rings, int nx, int ny, int nz, int direction)
+{
+  const std::size_t slice = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  std::vector<std::uint8_t> rowMinimum(slice);
+  std::vector<std::uint8_t> planeMinimum(slice); // the plane before's 3 × 3 minima
+  std::vector<std::uint8_t> before(static_cast<std::size_t>(nx));
+  const auto nxs = static_cast<std::size_t>(nx);
+  for (int step = 0; step < nz; ++step)
+  {
+    const int z = direction > 0 ? step : nz - 1 - step;
+    std::uint8_t* plane = rings + static_cast<std::size_t>(z) * slice;
+    const bool hasPlane = step > 0;
+    if (hasPlane)
+    {
+      const std::uint8_t* previous = plane - direction * static_cast<std::ptrdiff_t>(slice);
+      for (int y = 0; y < ny; ++y)
+      {
+        rowMinimum3(previous + static_cast<std::size_t>(y) * nxs,
+          rowMinimum.data() + static_cast<std::size_t>(y) * nxs,
+          nx);
+      }
+      for (int y = 0; y < ny; ++y)
+      {
+        const std::uint8_t* mid = rowMinimum.data() + static_cast<std::size_t>(y) * nxs;
+        const std::uint8_t* lo = y > 0 ? mid - nxs : mid;
+        const std::uint8_t* hi = y + 1 < ny ? mid + nxs : mid;
+        std::uint8_t* out = planeMinimum.data() + static_cast<std::size_t>(y) * nxs;
+        for (std::size_t x = 0; x < nxs; ++x)
+        {
+          out[x] = std::min(std::min(lo[x], mid[x]), hi[x]);
+        }
+      }
+    }
+    for (int rowStep = 0; rowStep < ny; ++rowStep)
+    {
+      const int y = direction > 0 ? rowStep : ny - 1 - rowStep;
+      std::uint8_t* row = plane + static_cast<std::size_t>(y) * nxs;
+      // The neighbours before in other rows, at once (the values are at most kRingCap).
+      std::uint8_t* candidate = before.data();
+      if (rowStep > 0)
+      {
+        rowMinimum3(row - direction * static_cast<std::ptrdiff_t>(nxs), candidate, nx);
+      }
+      else
+      {
+        std::fill(before.begin(), before.end(), static_cast<std::uint8_t>(kRingCap));
+      }
+      if (hasPlane)
+      {
+        const std::uint8_t* fromPlane = planeMinimum.data() + static_cast<std::size_t>(y) * nxs;
+        for (std::size_t x = 0; x < nxs; ++x)
+        {
+          candidate[x] = std::min(candidate[x], fromPlane[x]);
+        }
+      }
+      for (std::size_t x = 0; x < nxs; ++x)
+      {
+        candidate[x] = static_cast<std::uint8_t>(candidate[x] + 1);
+      }
+      // Along the row: the point before, finished.
+      unsigned previous = static_cast<unsigned>(kRingCap);
+      for (int xStep = 0; xStep < nx; ++xStep)
+      {
+        const auto x = static_cast<std::size_t>(direction > 0 ? xStep : nx - 1 - xStep);
+        const unsigned value = std::min(
+          { static_cast<unsigned>(row[x]), static_cast<unsigned>(candidate[x]), previous + 1u });
+        row[x] = static_cast<std::uint8_t>(value);
+        previous = value;
+      }
+    }
+  }
+}
+} // namespace
+
+void DistanceField::buildRings(int threads)
+{
+  const int cellsAlong[3] = { dims_[0] - 1, dims_[1] - 1, dims_[2] - 1 };
+  for (int a = 0; a < 3; ++a)
+  {
+    ringDims_[static_cast<std::size_t>(a)] =
+      std::max(1, (cellsAlong[a] + kRingGroup - 1) / kRingGroup);
+  }
+  const int rx = ringDims_[0];
+  const int ry = ringDims_[1];
+  const int rz = ringDims_[2];
+  const std::size_t slice = static_cast<std::size_t>(rx) * static_cast<std::size_t>(ry);
+  const std::size_t total = slice * static_cast<std::size_t>(rz);
+  // Three bytes past the end: the probe reads each ring as the low byte of a 32-bit word.
+  rings_.assign(total + 3, static_cast<std::uint8_t>(kRingCap));
+  if (cellsAlong[0] < 1 || cellsAlong[1] < 1 || cellsAlong[2] < 1 || bandCells_.empty())
+  {
+    // No bound: every group as the band's, its floor the lowest value there is.
+    std::fill(rings_.begin(), rings_.end(), static_cast<std::uint8_t>(kBandGroupCode));
+    return;
+  }
+  std::uint8_t* rings = rings_.data();
+  // The groups with a cell of the band are the zeros (a block's 4³ cells are 2³ whole groups).
+  static_assert(kFarBlock % kRingGroup == 0, "a block holds whole groups");
+  parallelFor(static_cast<std::size_t>(farDims_[2]),
+    threads,
+    [&](std::size_t blockZ)
+    {
+      for (int by = 0; by < farDims_[1]; ++by)
+      {
+        for (int bx = 0; bx < farDims_[0]; ++bx)
+        {
+          std::uint64_t word =
+            bandCells_[blockIndex(static_cast<int>(blockZ), by, bx, farDims_[0], farDims_[1])];
+          while (word != 0)
+          {
+            const int bit = __builtin_ctzll(word);
+            word &= word - 1;
+            const int x = (bx * kFarBlock + (bit & 3)) / kRingGroup;
+            const int y = (by * kFarBlock + ((bit >> 2) & 3)) / kRingGroup;
+            const int z = (static_cast<int>(blockZ) * kFarBlock + (bit >> 4)) / kRingGroup;
+            rings[static_cast<std::size_t>(z) * slice +
+              static_cast<std::size_t>(y) * static_cast<std::size_t>(rx) +
+              static_cast<std::size_t>(x)] = 0;
+          }
+        }
+      }
+    });
+  chessboardPass(rings, rx, ry, rz, 1);
+  chessboardPass(rings, rx, ry, rz, -1);
+  // The band's groups: the floor of their lowest grid value, rounded down to a code. The minima
+  // over each group's 3 × 3 × 3 grid points, axis by axis, planes of groups in parallel.
+  const DistanceFieldView v = view();
+  const int nx = dims_[0];
+  const int ny = dims_[1];
+  const int nz = dims_[2];
+  const auto span = [](int group, int n)
+  { return std::min(group * kRingGroup + kRingGroup, n - 1); };
+  parallelFor(static_cast<std::size_t>(rz),
+    threads,
+    [&](std::size_t groupZ)
+    {
+      const int z = static_cast<int>(groupZ);
+      std::vector<float> alongX(static_cast<std::size_t>(ny) * static_cast<std::size_t>(rx));
+      std::vector<float> lowest(slice, std::numeric_limits<float>::max());
+      for (int k = z * kRingGroup; k <= span(z, nz); ++k)
+      {
+        for (int j = 0; j < ny; ++j)
+        {
+          const float* row = values_.data() +
+            (static_cast<std::size_t>(k) * static_cast<std::size_t>(ny) +
+              static_cast<std::size_t>(j)) *
+              static_cast<std::size_t>(nx);
+          float* out = alongX.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(rx);
+          for (int x = 0; x < rx; ++x)
+          {
+            float m = row[x * kRingGroup];
+            for (int i = x * kRingGroup + 1; i <= span(x, nx); ++i)
+            {
+              m = std::min(m, row[i]);
+            }
+            out[x] = m;
+          }
+        }
+        for (int y = 0; y < ry; ++y)
+        {
+          float* out = lowest.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(rx);
+          for (int j = y * kRingGroup; j <= span(y, ny); ++j)
+          {
+            const float* in =
+              alongX.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(rx);
+            for (int x = 0; x < rx; ++x)
+            {
+              out[x] = std::min(out[x], in[x]);
+            }
+          }
+        }
+      }
+      std::uint8_t* codes = rings + static_cast<std::size_t>(z) * slice;
+      for (std::size_t g = 0; g < slice; ++g)
+      {
+        if (codes[g] != 0)
+        {
+          continue;
+        }
+        int floor = static_cast<int>(std::clamp(
+          std::floor((lowest[g] - v.groupFloor) / v.groupStep), 0.0f, kBandGroupFloors - 1.0f));
+        while (floor > 0 && groupFloorDistanceField(v, kBandGroupCode + floor) > lowest[g])
+        {
+          --floor; // the code's arithmetic, not the division's, decides
+        }
+        codes[g] = static_cast<std::uint8_t>(kBandGroupCode + floor);
+      }
+    });
+}
+
 float DistanceField::thinBound(const glm::vec3& p) const
 {
   return thin_.empty() ? 0.0f : thinBoundDistanceField(view(), p.x, p.y, p.z);
@@ -383,6 +598,16 @@ DistanceFieldView DistanceField::view() const
   v.inverseBlock = 1.0f / (static_cast<float>(kFarBlock) * voxel_);
   v.bandCells = bandCells_.empty() ? nullptr : bandCells_.data();
   v.insideCells = insideCells_.empty() ? nullptr : insideCells_.data();
+  v.rings = rings_.empty() ? nullptr : rings_.data();
+  v.rx = ringDims_[0];
+  v.ry = ringDims_[1];
+  v.rz = ringDims_[2];
+  v.ringBase = bandOutside_ - fieldErrorBound(voxel_);
+  v.ringStep = static_cast<float>(kRingGroup) * voxel_;
+  // Floors from below -bandInside (every value's floor) to bandOutside, a little lower for
+  // rounding.
+  v.groupStep = (bandOutside_ + bandInside_) / static_cast<float>(kBandGroupFloors - 1);
+  v.groupFloor = -bandInside_ - 1e-6f * (bandOutside_ + bandInside_);
   return v;
 }
 
@@ -741,6 +966,7 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
     });
   field.buildFarBound();
   field.buildCellMasks(options.threads);
+  field.buildRings(options.threads);
   return field;
 }
 
@@ -783,6 +1009,7 @@ DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
     });
   field.buildFarBound();
   field.buildCellMasks(options.threads);
+  field.buildRings(options.threads);
   return field;
 }
 } // namespace hair

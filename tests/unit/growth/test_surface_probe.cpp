@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <random>
 
@@ -148,6 +149,81 @@ TEST_F(SurfaceProbeTest, FastPathEqualsReferenceBitForBit)
   EXPECT_LT(rareLanes, 2 * 4000 * hair::kSurfaceLanes - 1000);
 }
 
+TEST_F(SurfaceProbeTest, PairEqualsItsTwoGroupsBitForBit)
+{
+  // A strand group's two halves in one pass (AVX-512 where the CPU has it) against each half
+  // alone, with either half allowed to cross: the same outputs, bit for bit.
+  constexpr int kPair = 2 * hair::kSurfaceLanes;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(-4.0f, 12.0f);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int rare = 0;
+  for (int trial = 0; trial < 4000; ++trial)
+  {
+    std::array<float, kPair> x{}, y{}, z{}, target{}, step{}, clearBefore{};
+    for (int l = 0; l < kPair; ++l)
+    {
+      const float d = trial % 2 == 0 ? depth(rng) : (unit(rng) * 10.0f - 1.5f) * view_.voxel;
+      const glm::vec3 p = atDistance(d, angle(rng), angle(rng));
+      const auto i = static_cast<std::size_t>(l);
+      x[i] = p.x;
+      y[i] = p.y;
+      z[i] = p.z;
+      target[i] = unit(rng) * 2.0f * view_.voxel;
+      step[i] = unit(rng) * 6.0f * view_.voxel;
+      clearBefore[i] = unit(rng) * 3.0f * view_.voxel;
+    }
+    const int crossing = trial % 4; // bit h: half h may cross
+    std::array<std::array<float, kPair>, 6> pair{};
+    std::array<std::array<float, kPair>, 6> halves{};
+    const auto lanes = [&](std::array<std::array<float, kPair>, 6>& out, int h)
+    {
+      const auto o = static_cast<std::size_t>(h * hair::kSurfaceLanes);
+      hair::SurfaceProbeLanes in;
+      in.x = x.data() + o;
+      in.y = y.data() + o;
+      in.z = z.data() + o;
+      in.target = target.data() + o;
+      in.step = step.data() + o;
+      in.clearBefore = clearBefore.data() + o;
+      in.fieldError = hair::fieldErrorBound(view_.voxel);
+      in.crossingMinimum = 1.5f * view_.voxel;
+      in.mayCrossAny = (crossing >> h & 1) != 0;
+      in.clear = out[0].data() + o;
+      in.rare = out[1].data() + o;
+      in.cross = out[2].data() + o;
+      in.near = out[3].data() + o;
+      in.lower = out[4].data() + o;
+      in.phi = out[5].data() + o;
+      return in;
+    };
+    const bool both = hair::probeSurfaceLanePair(view_, lanes(pair, 0), lanes(pair, 1));
+    const bool first = hair::probeSurfaceLanesReference(view_, lanes(halves, 0));
+    const bool second = hair::probeSurfaceLanesReference(view_, lanes(halves, 1));
+    ASSERT_EQ(both, first || second) << "trial " << trial;
+    for (std::size_t k = 1; k < pair.size(); ++k)
+    {
+      ASSERT_EQ(0, std::memcmp(pair[k].data(), halves[k].data(), sizeof(pair[k])))
+        << "trial " << trial << " output " << k;
+    }
+    for (int h = 0; h < 2; ++h)
+    {
+      // clear is only meaningful (and only compared) where segments may cross.
+      const auto o = static_cast<std::size_t>(h * hair::kSurfaceLanes);
+      ASSERT_TRUE((crossing >> h & 1) == 0 ||
+        std::memcmp(
+          pair[0].data() + o, halves[0].data() + o, sizeof(float) * hair::kSurfaceLanes) == 0)
+        << "trial " << trial << " half " << h;
+    }
+    for (const float r : halves[1])
+    {
+      rare += r > 0.0f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(rare, 1000);
+}
+
 TEST_F(SurfaceProbeTest, CellMasksHoldEveryCellWhoseSampleTheySkip)
 {
   // Where a mask leaves a cell out, the sample there is what the fast paths assume without
@@ -188,6 +264,89 @@ TEST_F(SurfaceProbeTest, CellMasksHoldEveryCellWhoseSampleTheySkip)
   EXPECT_GT(seen[1], 1000); // in the band, outside
   EXPECT_GT(seen[3], 1000); // at or inside the skin
   EXPECT_EQ(seen[2], 0);    // a negative corner is in the band
+}
+
+TEST_F(SurfaceProbeTest, RingsBoundTheDistanceAndFloorsBoundTheSample)
+{
+  // The ring of a point's group bounds its exact distance to the torus from below, off the grid
+  // too; a few voxels out it already says more than the block bound, which is 0 there.
+  ASSERT_NE(view_.rings, nullptr);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(0.0f, 80.0f);
+  int tighter = 0;
+  int looser = 0;
+  int aboveInside = 0;
+  for (int trial = 0; trial < 200000; ++trial)
+  {
+    const float d = depth(rng) * view_.voxel;
+    const glm::vec3 p = atDistance(d, angle(rng), angle(rng));
+    const float exact =
+      std::hypot(std::hypot(p.x, p.z) - 8.0f, p.y) - 3.0f; // the torus's own distance
+    const int code = view_.rings[hair::ringIndexDistanceField(view_, p.x, p.y, p.z)];
+    const int ring = hair::ringOfCode(code);
+    const float bound = hair::offGridBoundDistanceField(
+      view_, hair::ringBoundDistanceField(view_, ring), p.x, p.y, p.z);
+    ASSERT_LE(bound, std::max(exact, 0.0f) + 1e-5f) << "trial " << trial << " ring " << ring;
+    const float far = hair::farBoundDistanceField(view_, p.x, p.y, p.z);
+    tighter += ring < hair::kRingCap && bound > far + view_.voxel ? 1 : 0;
+    looser += ring < hair::kRingCap && bound < far ? 1 : 0;
+    if (exact < hair::fieldErrorBound(view_.voxel))
+    {
+      ASSERT_EQ(ring, 0) << "trial " << trial; // at the skin: a group of the band
+    }
+    if (ring == 0)
+    {
+      // No sample in a group of the band goes below its floor, and floors say something.
+      const float floor = hair::groupFloorDistanceField(view_, code);
+      ASSERT_GE(hair::sampleDistanceField(view_, p.x, p.y, p.z), floor) << "trial " << trial;
+      aboveInside += floor > 0.0f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(tighter, 10000);
+  EXPECT_EQ(looser, 0);
+  EXPECT_GT(aboveInside, 1000);
+}
+
+TEST_F(SurfaceProbeTest, RingsAreTheChessboardDistanceToTheBandsGroups)
+{
+  // The two-pass chamfer against a brute-force search over every group of the band.
+  const int rx = view_.rx;
+  const int ry = view_.ry;
+  const int rz = view_.rz;
+  std::vector<std::array<int, 3>> band;
+  for (int z = 0; z < rz; ++z)
+  {
+    for (int y = 0; y < ry; ++y)
+    {
+      for (int x = 0; x < rx; ++x)
+      {
+        if (hair::ringOfCode(view_.rings[(z * ry + y) * rx + x]) == 0)
+        {
+          band.push_back({ x, y, z });
+        }
+      }
+    }
+  }
+  ASSERT_GT(band.size(), 100u);
+  std::mt19937 rng(9);
+  int seen = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const std::array<int, 3> g{ std::uniform_int_distribution<int>(0, rx - 1)(rng),
+      std::uniform_int_distribution<int>(0, ry - 1)(rng),
+      std::uniform_int_distribution<int>(0, rz - 1)(rng) };
+    int nearest = hair::kRingCap;
+    for (const auto& b : band)
+    {
+      nearest = std::min(
+        nearest, std::max({ std::abs(b[0] - g[0]), std::abs(b[1] - g[1]), std::abs(b[2] - g[2]) }));
+    }
+    ASSERT_EQ(hair::ringOfCode(view_.rings[(g[2] * ry + g[1]) * rx + g[0]]), nearest)
+      << "trial " << trial;
+    seen += nearest > 0 && nearest < hair::kRingCap ? 1 : 0;
+  }
+  EXPECT_GT(seen, 50);
 }
 
 TEST_F(SurfaceProbeTest, SegmentCrossingEqualsTheSampleBySampleWalk)

@@ -43,6 +43,15 @@ struct SurfaceProbeLanes
 /// Fills @p lanes' outputs from field @p f; returns whether any lane is rare.
 bool probeSurfaceLanes(const DistanceFieldView& f, const SurfaceProbeLanes& lanes);
 
+/**
+ * probeSurfaceLanes of two groups side by side (a strand group of 2 × kSurfaceLanes lanes), in one
+ * AVX-512 pass where the CPU has it and @p second's arrays follow @p first's; else one after the
+ * other. The same bits either way. Returns whether any lane of either is rare.
+ */
+bool probeSurfaceLanePair(const DistanceFieldView& f,
+  const SurfaceProbeLanes& first,
+  const SurfaceProbeLanes& second);
+
 /// probeSurfaceLanes lane by lane, without AVX2: the reference the fast path must equal.
 bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLanes& lanes);
 

@@ -56,6 +56,24 @@ struct DistanceFieldView
   /// A bit per cell, laid out alike: 1 where a corner's value is negative. Where it is 0 no
   /// sample is negative.
   const std::uint64_t* insideCells = nullptr;
+  /// A byte per group of kRingGroup³ cells (by its cells' lowest corners, x fastest over rx × ry
+  /// × rz groups, and 3 bytes of padding). A group without a cell in the band (bandCells) holds
+  /// its chessboard distance in groups to the nearest group with one, 1 to kRingCap: its points
+  /// lie at least ringBound(r) from the surface, the bound that settles most nodes a few voxels
+  /// out, where the block bound (far) is still 0. A group with a cell in the band holds
+  /// kBandGroupCode or more: a floor of the lowest value at its grid points (groupFloor), which no
+  /// sample in it goes below.
+  const std::uint8_t* rings = nullptr;
+  int rx = 0;
+  int ry = 0;
+  int rz = 0;
+  /// The floor of a band group's code c: (c - kBandGroupCode) × groupStep + groupFloor.
+  float groupStep = 0.0f;
+  float groupFloor = 0.0f;
+  /// bandOutside minus the field's error bound: how far a point of the first ring is, at least.
+  float ringBase = 0.0f;
+  /// The width of a ring: kRingGroup voxels.
+  float ringStep = 0.0f;
   bool valid() const { return values != nullptr; }
 };
 
@@ -72,6 +90,42 @@ inline constexpr int kFarBlock = 4;
 inline constexpr int kFarBlockCells = kFarBlock * kFarBlock * kFarBlock;
 
 static_assert(kFarBlockCells == 64, "a cell mask word holds one block's cells");
+
+/// Cells per side of the groups DistanceFieldView::rings counts rings of.
+inline constexpr int kRingGroup = 2;
+/// The farthest ring DistanceFieldView::rings counts; a group that far or farther holds it.
+inline constexpr int kRingCap = 32;
+/// The first code of a group with a cell in the band, in DistanceFieldView::rings.
+inline constexpr int kBandGroupCode = 64;
+/// Codes from kBandGroupCode up: the floors a band group's lowest value is rounded down to.
+inline constexpr int kBandGroupFloors = 256 - kBandGroupCode;
+
+/// The ring of @p code in DistanceFieldView::rings: 0 for a group with a cell in the band.
+inline int ringOfCode(int code)
+{
+  return code >= kBandGroupCode ? 0 : code;
+}
+
+/// The floor of band group code @p code: no grid point of the group holds less.
+inline float groupFloorDistanceField(const DistanceFieldView& v, int code)
+{
+  return static_cast<float>(code - kBandGroupCode) * v.groupStep + v.groupFloor;
+}
+
+/**
+ * The lower bound of the distance to the surface of any point in a group @p ring rings out (0 for
+ * a group with a cell in the band). Every corner of a cell outside the band is at least
+ * bandOutside from the surface, so every point outside the band's cells is at least ringBase from
+ * it (the field's error bound is the farthest a point lies from a corner); a group r rings out is
+ * at least kRingGroup (r - 1) voxels from the band's cells along some axis, so its points are at
+ * least (r - 1) × ringStep + ringBase from the surface, a little less for rounding. A point off
+ * the grid maps to the cell nearest it; offGridBoundDistanceField grows its bound.
+ */
+inline float ringBoundDistanceField(const DistanceFieldView& v, int ring)
+{
+  return ring == 0 ? 0.0f
+                   : (static_cast<float>(ring - 1) * v.ringStep + v.ringBase) * (1.0f - 1e-6f);
+}
 
 /// The word of cell (@p i, @p j, @p k) (its lowest corner) in DistanceFieldView's cell masks.
 inline std::size_t cellMaskWord(const DistanceFieldView& v, int i, int j, int k)
@@ -153,7 +207,7 @@ public:
   std::size_t memoryBytes() const
   {
     return (values_.capacity() + far_.capacity() + thin_.capacity()) * sizeof(float) +
-      (bandCells_.capacity() + insideCells_.capacity()) * sizeof(std::uint64_t);
+      (bandCells_.capacity() + insideCells_.capacity()) * sizeof(std::uint64_t) + rings_.capacity();
   }
 
 private:
@@ -166,12 +220,16 @@ private:
   void buildFarBound();
   /// Sets the cell masks (DistanceFieldView::bandCells, ::insideCells) from the values.
   void buildCellMasks(int threads);
+  /// Sets DistanceFieldView::rings from the band's cell mask.
+  void buildRings(int threads);
 
   std::vector<float> values_;
   std::vector<float> far_;
   std::vector<float> thin_;
   std::vector<std::uint64_t> bandCells_;
   std::vector<std::uint64_t> insideCells_;
+  std::vector<std::uint8_t> rings_;
+  std::array<int, 3> ringDims_{ 0, 0, 0 };
   std::size_t thinBlocks_ = 0;
   std::array<int, 3> farDims_{ 0, 0, 0 };
   std::array<int, 3> dims_{ 0, 0, 0 };
@@ -185,10 +243,33 @@ private:
 glm::vec3 distanceFieldGradient(const DistanceFieldView& v, const glm::vec3& p);
 
 /**
- * A block bound of @p table (DistanceFieldView::far or ::thin) at @p p. Outside the grid's box it
- * grows with the distance to the box: the surface lies inside the box, and for a point c of a
- * convex box nearest p and any s in it, |p - s|² ≥ |p - c|² + |c - s|².
+ * @p bound, a lower bound of the distance to the surface at the point of the grid's box nearest
+ * @p p, grown with p's distance to the box: the surface lies inside the box, and for a point c of
+ * a convex box nearest p and any s in it, |p - s|² ≥ |p - c|² + |c - s|².
  */
+inline float offGridBoundDistanceField(const DistanceFieldView& v,
+  float bound,
+  float px,
+  float py,
+  float pz)
+{
+  // Written as the vectorised probe computes it (growth/SurfaceProbe), so both agree bit for bit.
+  const auto beyond = [&v](float p, float o, int n)
+  {
+    const float hi = o + v.voxel * static_cast<float>(n - 1);
+    const float below = o - p > 0.0f ? o - p : 0.0f;
+    const float above = p - hi > 0.0f ? p - hi : 0.0f;
+    return below + above;
+  };
+  const float bx = beyond(px, v.origin.x, v.nx);
+  const float by = beyond(py, v.origin.y, v.ny);
+  const float bz = beyond(pz, v.origin.z, v.nz);
+  const float outside = bx * bx + by * by + bz * bz;
+  // A little below the exact value: the square root rounds.
+  return outside > 0.0f ? std::sqrt(outside + bound * bound) * (1.0f - 1e-6f) : bound;
+}
+
+/// A block bound of @p table (DistanceFieldView::far or ::thin) at @p p, off the grid too.
 inline float blockBoundDistanceField(const DistanceFieldView& v,
   const float* table,
   float px,
@@ -201,24 +282,10 @@ inline float blockBoundDistanceField(const DistanceFieldView& v,
     const auto top = static_cast<float>(n - 1);
     return static_cast<int>(g < 0.0f ? 0.0f : (g > top ? top : g));
   };
-  // Written as the vectorised probe computes it (growth/SurfaceProbe), so both agree bit for bit.
-  const auto beyond = [&v](float p, float o, int n)
-  {
-    const float hi = o + v.voxel * static_cast<float>(n - 1);
-    const float below = o - p > 0.0f ? o - p : 0.0f;
-    const float above = p - hi > 0.0f ? p - hi : 0.0f;
-    return below + above;
-  };
   const int x = cell(px, v.origin.x, v.fx);
   const int y = cell(py, v.origin.y, v.fy);
   const int z = cell(pz, v.origin.z, v.fz);
-  const float bound = table[(z * v.fy + y) * v.fx + x];
-  const float bx = beyond(px, v.origin.x, v.nx);
-  const float by = beyond(py, v.origin.y, v.ny);
-  const float bz = beyond(pz, v.origin.z, v.nz);
-  const float outside = bx * bx + by * by + bz * bz;
-  // A little below the exact value: the square root rounds.
-  return outside > 0.0f ? std::sqrt(outside + bound * bound) * (1.0f - 1e-6f) : bound;
+  return offGridBoundDistanceField(v, table[(z * v.fy + y) * v.fx + x], px, py, pz);
 }
 
 /// DistanceField::farBound of @p v at @p p, the same arithmetic as the growth kernel's.
@@ -231,6 +298,24 @@ inline float farBoundDistanceField(const DistanceFieldView& v, float px, float p
 inline float thinBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
 {
   return blockBoundDistanceField(v, v.thin, px, py, pz);
+}
+
+/// The index in @p v's rings of the group of the cell sampleDistanceField reads at @p p (off the
+/// grid: the cell nearest p), the same arithmetic.
+inline int ringIndexDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+{
+  const auto axis = [&v](float p, float o, int n)
+  {
+    float g = (p - o) * v.inverseVoxel;
+    const auto top = static_cast<float>(n - 1);
+    g = g < 0.0f ? 0.0f : (g > top ? top : g);
+    const int k = static_cast<int>(g);
+    return (k > n - 2 ? n - 2 : k) / kRingGroup;
+  };
+  const int ix = axis(px, v.origin.x, v.nx);
+  const int iy = axis(py, v.origin.y, v.ny);
+  const int iz = axis(pz, v.origin.z, v.nz);
+  return (iz * v.ry + iy) * v.rx + ix;
 }
 
 /// Trilinear sample of @p v at @p p, the same arithmetic as the growth kernel's.

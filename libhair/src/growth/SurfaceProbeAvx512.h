@@ -1,0 +1,23 @@
+#pragma once
+/**
+ * @file SurfaceProbeAvx512.h
+ * @brief Internal to the surface probe: its pass over a whole strand group in one AVX-512
+ * register, and what it shares with the AVX2 and lane-by-lane passes.
+ */
+#include "hair/growth/SurfaceProbe.h"
+
+namespace hair
+{
+/// Above a floor by this many voxels, a trilinear sample is above it too, whatever it rounds.
+inline constexpr float kProbeFloorMargin = 1e-4f;
+
+/// Whether the CPU runs probeAvx512.
+bool hasAvx512();
+
+/**
+ * probeSurfaceLanes over 2 × kSurfaceLanes lanes: @p in's arrays hold all of them, and bit l of
+ * @p mayCrossLanes is lane l's group's mayCrossAny. The same bits as the two groups probed one
+ * after the other.
+ */
+bool probeAvx512(const DistanceFieldView& f, const SurfaceProbeLanes& in, unsigned mayCrossLanes);
+} // namespace hair
