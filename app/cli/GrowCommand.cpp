@@ -9,6 +9,7 @@
 #include "hair/core/Error.h"
 #include "hair/growth/GrowthBudget.h"
 #include "hair/io/AtomicFile.h"
+#include "hair/io/StrandIO.h"
 #include "hair/io/StyleIO.h"
 #include "hair/style/Style.h"
 
@@ -58,7 +59,10 @@ int growFrames(const GrowArguments& a,
       ? pattern
       : numberedPath(pattern, frame, option);
   };
-  for (const auto& [option, value] : { std::pair{ "--out", a.out },
+  // --out name.usda without a frame number: one layer, its points time-sampled.
+  const bool oneLayer =
+    a.out && lowerExtension(*a.out) == ".usda" && a.out->find('%') == std::string::npos;
+  for (const auto& [option, value] : { std::pair{ "--out", oneLayer ? std::nullopt : a.out },
          std::pair{ "--stats", a.stats },
          std::pair{ "--render", a.render } })
   {
@@ -73,6 +77,11 @@ int growFrames(const GrowArguments& a,
     a.exportArguments, style.exports, hair::pointsDiagonal(grower.displayMesh().positions));
   options.curveSamples = a.renderArguments.curveSamples;
   std::vector<std::string> written;
+  std::optional<hair::UsdaAnimationWriter> layer;
+  if (oneLayer)
+  {
+    layer.emplace(*a.out, static_cast<int>(frames.size()), a.fps, options);
+  }
   for (std::size_t i = 0; i < frames.size(); ++i)
   {
     const auto frameStart = std::chrono::steady_clock::now();
@@ -94,7 +103,11 @@ int growFrames(const GrowArguments& a,
       hair::writeFileAtomically(
         name(*a.stats, number, "--stats"), hair::statisticsToJson(statistics));
     }
-    if (a.out)
+    if (layer)
+    {
+      layer->addFrame(groom);
+    }
+    else if (a.out)
     {
       const std::string out = name(*a.out, number, "--out");
       writeStrandFile(groom, out, options);
@@ -105,6 +118,12 @@ int growFrames(const GrowArguments& a,
       const std::string render = name(*a.render, number, "--render");
       renderGroom(grower, groom, a.renderArguments, a.threads, render, progress);
     }
+  }
+  if (layer)
+  {
+    layer->finish();
+    progress(
+      "wrote " + std::to_string(frames.size()) + " frames of strands, time-sampled, to " + *a.out);
   }
   if (a.out && lowerExtension(*a.out) == ".vtp" && a.out->find('%') != std::string::npos)
   {
@@ -288,7 +307,10 @@ Command addGrowCommand(CLI::App& cli)
     "an animation of --mesh: frame files of its topology (a glob, \"frames/head_*.obj\", sorted "
     "by name, or a .pvd time series), each grown from the same pores; --out, --stats, --render "
     "then name numbered files "
-    "(strands_%04d.vtp; .vtp frames get a .pvd index)");
+    "(strands_%04d.vtp; .vtp frames get a .pvd index), or --out anim.usda one USD layer with "
+    "the points time-sampled");
+  app->add_option("--fps", a->fps, "frames per second of --frames in a .usda layer (default 24)")
+    ->check(CLI::PositiveNumber);
   app->add_option("--out",
     a->out,
     "write the strands: .vtp (VTK polylines, every array), .hair (cyHair), .obj (polylines) or "

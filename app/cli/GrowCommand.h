@@ -31,6 +31,8 @@ struct GrowArguments
   /// An animation of the mesh (issue 20): frame files of its topology, grown one by one; --out,
   /// --stats and --render then name numbered files (%04d).
   std::optional<std::string> frames;
+  double fps = 24.0; ///< time codes per second of a time-sampled .usda
+
   std::optional<std::string> out;
   ExportArguments exportArguments; ///< how --out writes
   std::optional<std::string> stats;

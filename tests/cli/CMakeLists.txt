@@ -130,6 +130,12 @@ add_test(NAME cli.grow_talking_head_pvd
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/full-beard/style.json -DFRAMES=${TALKING_HEAD}
     -DOUT=${TMP}/talking_head_pvd -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPvdFrames.cmake)
 set_tests_properties(cli.grow_talking_head_pvd PROPERTIES LABELS cli FIXTURES_REQUIRED talking_head)
+add_test(NAME cli.grow_talking_head_usda_time_samples
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/eyebrows/style.json -DFRAMES=${TALKING_HEAD}
+    -DOUT=${TMP}/talking_head_usda -DCOUNT=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckUsdaFrames.cmake)
+set_tests_properties(cli.grow_talking_head_usda_time_samples PROPERTIES LABELS cli
+  FIXTURES_REQUIRED talking_head)
 # A frame of another topology is refused, naming it; so is a pattern that matches nothing.
 expect_exit(grow_frame_of_another_topology 1 "bunny00.off.*not the same topology"
   grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --frames ${FOLLICLE_MESH_DIR}/bunny00.off

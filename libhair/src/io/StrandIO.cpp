@@ -700,16 +700,35 @@ StrandData readObjPolylines(const std::filesystem::path& file)
   return importPolylines(name, counts, points, {}, {});
 }
 
-void writeUsda(const Groom& groom,
-  const std::filesystem::path& file,
-  const StrandWriteOptions& options)
+namespace
 {
-  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
-  bool hasUvs = groom.strandCount() > 0;
-  for (const StrandTile& tile : groom.tiles())
+std::string usdaTriple(const glm::vec3& v)
+{
+  return '(' + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ')';
+}
+
+/// The layer's metadata: default prim, units, up axis and @p extra lines.
+std::string usdaHeader(const StrandWriteOptions& options, const std::string& extra)
+{
+  std::string out = "#usda 1.0\n(\n    defaultPrim = \"Hair\"\n";
+  if (const std::optional<double> metres = metresPerUnit(options.units))
   {
-    hasUvs = hasUvs && tile.rootUvs.size() == tile.strandCount();
+    out += "    metersPerUnit = " + number(static_cast<float>(*metres)) + '\n';
   }
+  out += extra;
+  out += std::string("    upAxis = \"") + (options.up == UpAxis::Z ? "Z" : "Y") + "\"\n)\n\n";
+  return out;
+}
+
+/// The box around @p groom's curves with their widths (UsdGeomCurves::ComputeExtent), as a
+/// float3[2] value; empty for an empty groom.
+std::string usdaExtent(const Groom& groom, const StrandWriteOptions& options)
+{
+  if (groom.strandCount() == 0)
+  {
+    return {};
+  }
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
   glm::vec3 lo(std::numeric_limits<float>::max());
   glm::vec3 hi(std::numeric_limits<float>::lowest());
   forEachStrand(groom,
@@ -722,34 +741,47 @@ void writeUsda(const Groom& groom,
         hi = glm::max(hi, p);
       }
     });
-  // The extent bounds the curves with their widths (UsdGeomCurves::ComputeExtent).
   const std::vector<float> widths = strandNodeWidths(groom, options);
   const float pad =
     0.5f * (widths.empty() ? 0.0f : *std::max_element(widths.begin(), widths.end()));
-  lo -= glm::vec3(pad);
-  hi += glm::vec3(pad);
-  const auto triple = [](const glm::vec3& v)
-  { return '(' + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ')'; };
+  return '[' + usdaTriple(lo - glm::vec3(pad)) + ", " + usdaTriple(hi + glm::vec3(pad)) + ']';
+}
 
-  std::string out;
-  out.reserve(groom.strandCount() * n * 56 + 1024);
-  out += "#usda 1.0\n(\n    defaultPrim = \"Hair\"\n";
-  if (const std::optional<double> metres = metresPerUnit(options.units))
+/// @p groom's nodes as a point3f[] value.
+void appendUsdaPoints(const Groom& groom, const StrandWriteOptions& options, std::string& out)
+{
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  out += '[';
+  bool first = true;
+  forEachStrand(groom,
+    [&](const glm::vec3* nodes, const glm::vec3&, glm::vec2)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        out += (first ? "" : ", ") + usdaTriple(toExportFrame(nodes[i], options.up));
+        first = false;
+      }
+    });
+  out += ']';
+}
+
+/// What does not move: the curve type, counts, widths, colours and root coordinates.
+std::string usdaTopology(const Groom& groom, const StrandWriteOptions& options)
+{
+  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  bool hasUvs = groom.strandCount() > 0;
+  for (const StrandTile& tile : groom.tiles())
   {
-    out += "    metersPerUnit = " + number(static_cast<float>(*metres)) + '\n';
+    hasUvs = hasUvs && tile.rootUvs.size() == tile.strandCount();
   }
-  out += std::string("    upAxis = \"") + (options.up == UpAxis::Z ? "Z" : "Y") + "\"\n)\n\n";
+  const std::vector<float> widths = strandNodeWidths(groom, options);
+  std::string out;
   // Smooth: cubic Catmull-Rom curves through the nodes, pinned so that they start and end at
   // the strand's own ends (a renderer samples them; the points are the nodes).
   const bool cubic = options.curveSamples > 1;
-  out += "def BasisCurves \"Hair\"\n{\n";
   out += cubic ? "    uniform token basis = \"catmullRom\"\n    uniform token type = \"cubic\"\n"
                  "    uniform token wrap = \"pinned\"\n"
                : "    uniform token type = \"linear\"\n";
-  if (groom.strandCount() > 0)
-  {
-    out += "    float3[] extent = [" + triple(lo) + ", " + triple(hi) + "]\n";
-  }
   out += "    int[] curveVertexCounts = [";
   bool first = true;
   forEachStrand(groom,
@@ -757,17 +789,6 @@ void writeUsda(const Groom& groom,
     {
       out += (first ? "" : ", ") + std::to_string(n);
       first = false;
-    });
-  out += "]\n    point3f[] points = [";
-  first = true;
-  forEachStrand(groom,
-    [&](const glm::vec3* nodes, const glm::vec3&, glm::vec2)
-    {
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        out += (first ? "" : ", ") + triple(toExportFrame(nodes[i], options.up));
-        first = false;
-      }
     });
   out += "]\n    float[] widths = [";
   first = true;
@@ -782,7 +803,7 @@ void writeUsda(const Groom& groom,
   forEachStrand(groom,
     [&](const glm::vec3*, const glm::vec3& c, glm::vec2)
     {
-      out += (first ? "" : ", ") + triple(linearFromSrgb(c));
+      out += (first ? "" : ", ") + usdaTriple(linearFromSrgb(c));
       first = false;
     });
   out += "] (\n        interpolation = \"uniform\"\n    )\n";
@@ -798,8 +819,119 @@ void writeUsda(const Groom& groom,
       });
     out += "] (\n        interpolation = \"uniform\"\n    )\n";
   }
-  out += "}\n";
+  return out;
+}
+} // namespace
+
+void writeUsda(const Groom& groom,
+  const std::filesystem::path& file,
+  const StrandWriteOptions& options)
+{
+  std::string out;
+  out.reserve(groom.strandCount() * static_cast<std::size_t>(groom.nodesPerStrand()) * 56 + 1024);
+  out += usdaHeader(options, "");
+  out += "def BasisCurves \"Hair\"\n{\n";
+  out += usdaTopology(groom, options);
+  if (const std::string extent = usdaExtent(groom, options); !extent.empty())
+  {
+    out += "    float3[] extent = " + extent + '\n';
+  }
+  out += "    point3f[] points = ";
+  appendUsdaPoints(groom, options, out);
+  out += "\n}\n";
   writeFileAtomically(file, out);
+}
+
+UsdaAnimationWriter::UsdaAnimationWriter(std::filesystem::path file,
+  int frames,
+  double framesPerSecond,
+  StrandWriteOptions options)
+  : file_(std::move(file))
+  , temporary_(temporarySiblingPath(file_))
+  , frames_(frames)
+  , options_(options)
+{
+  if (frames < 1 || !(framesPerSecond > 0.0))
+  {
+    throw Error(file_.string() + ": an animation needs at least one frame and a positive rate");
+  }
+  stream_.open(temporary_, std::ios::binary);
+  if (!stream_)
+  {
+    throw Error(file_.string() + ": cannot write its temporary file " + temporary_.string());
+  }
+  stream_ << usdaHeader(options_,
+    "    startTimeCode = 0\n    endTimeCode = " + std::to_string(frames - 1) +
+      "\n    timeCodesPerSecond = " + number(static_cast<float>(framesPerSecond)) + '\n');
+}
+
+UsdaAnimationWriter::~UsdaAnimationWriter()
+{
+  if (stream_.is_open())
+  {
+    stream_.close();
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored); // unfinished: the target keeps what it held
+  }
+}
+
+void UsdaAnimationWriter::addFrame(const Groom& groom)
+{
+  if (written_ >= frames_)
+  {
+    throw Error(
+      file_.string() + ": more frames than the " + std::to_string(frames_) + " announced");
+  }
+  if (written_ == 0)
+  {
+    strands_ = groom.strandCount();
+    nodes_ = groom.nodesPerStrand();
+    stream_ << "def BasisCurves \"Hair\"\n{\n"
+            << usdaTopology(groom, options_) << "    point3f[] points.timeSamples = {\n";
+  }
+  else if (groom.strandCount() != strands_ || groom.nodesPerStrand() != nodes_)
+  {
+    throw Error(file_.string() + ": frame " + std::to_string(written_) + " has " +
+      std::to_string(groom.strandCount()) + " strands of " +
+      std::to_string(groom.nodesPerStrand()) + " nodes, frame 0 " + std::to_string(strands_) +
+      " of " + std::to_string(nodes_) + ": the frames of one file share their curves");
+  }
+  std::string line = "        " + std::to_string(written_) + ": ";
+  appendUsdaPoints(groom, options_, line);
+  line += ",\n";
+  stream_ << line;
+  extents_.push_back(usdaExtent(groom, options_));
+  ++written_;
+  if (!stream_)
+  {
+    throw Error(file_.string() + ": writing frame " + std::to_string(written_ - 1) + " failed");
+  }
+}
+
+void UsdaAnimationWriter::finish()
+{
+  if (written_ != frames_)
+  {
+    throw Error(file_.string() + ": " + std::to_string(written_) + " of the " +
+      std::to_string(frames_) + " frames announced were written");
+  }
+  stream_ << "    }\n";
+  if (strands_ > 0)
+  {
+    stream_ << "    float3[] extent.timeSamples = {\n";
+    for (std::size_t i = 0; i < extents_.size(); ++i)
+    {
+      stream_ << "        " << i << ": " << extents_[i] << ",\n";
+    }
+    stream_ << "    }\n";
+  }
+  stream_ << "}\n";
+  stream_.close();
+  if (!stream_)
+  {
+    throw Error(file_.string() + ": writing its temporary file " + temporary_.string() + " failed");
+  }
+  replaceWithTemporary(temporary_, file_);
 }
 
 namespace

@@ -443,6 +443,76 @@ TEST(StrandIO, UsdaBasisCurvesCarryUnitsUpExtentLinearColourAndRootUvs)
   }
 }
 
+TEST(StrandIO, UsdaAnimationTimeSamplesEachFramesPointsAndRefusesOtherCurves)
+{
+  // Three frames, each moved up by its number: sample k holds frame k's points, read back with
+  // the test's own array parser; the static attributes are the single-frame layer's.
+  const hair::Groom rest = sampleGroom();
+  const auto path = outputPath("animation.usda");
+  std::filesystem::remove(path);
+  {
+    hair::UsdaAnimationWriter writer(path, 3, 12.0);
+    for (int frame = 0; frame < 3; ++frame)
+    {
+      hair::Groom moved = rest;
+      for (std::size_t t = 0; t < moved.tileCount(); ++t)
+      {
+        for (glm::vec3& node : moved.tile(t).nodes)
+        {
+          node.y += static_cast<float>(frame);
+        }
+      }
+      writer.addFrame(moved);
+    }
+    writer.finish();
+  }
+  const std::string text = slurp(path);
+  EXPECT_NE(text.find("startTimeCode = 0"), std::string::npos);
+  EXPECT_NE(text.find("endTimeCode = 2"), std::string::npos);
+  EXPECT_NE(text.find("timeCodesPerSecond = 12"), std::string::npos);
+  EXPECT_EQ(usdArray(text, "int[] curveVertexCounts").size(), rest.strandCount());
+  const std::vector<glm::vec3> nodes = allNodes(rest);
+  for (int frame = 0; frame < 3; ++frame)
+  {
+    const std::size_t at = text.find("\n        " + std::to_string(frame) + ": [");
+    ASSERT_NE(at, std::string::npos) << "frame " << frame;
+    const std::size_t open = text.find('[', at);
+    const std::vector<float> points = usdArray("sample = " + text.substr(open), "sample");
+    ASSERT_EQ(points.size(), 3 * nodes.size()) << "frame " << frame;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      EXPECT_EQ(points[3 * i + 1], nodes[i].y + static_cast<float>(frame));
+    }
+  }
+  EXPECT_NE(text.find("float3[] extent.timeSamples"), std::string::npos);
+  // The project's reader takes the first sample: the rest pose.
+  EXPECT_EQ(allNodes(hair::readUsda(path).groom), nodes);
+
+  // Another strand count, or an unfinished layer: an error naming the file, the target kept.
+  const std::string before = slurp(path);
+  {
+    hair::UsdaAnimationWriter writer(path, 2, 24.0);
+    writer.addFrame(rest);
+    hair::Groom fewer(4, 2, 1, 16);
+    try
+    {
+      writer.addFrame(fewer);
+      ADD_FAILURE() << "a frame of other curves was accepted";
+    }
+    catch (const hair::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("animation.usda"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(writer.finish(), hair::Error);
+  }
+  EXPECT_EQ(slurp(path), before);
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path()))
+  {
+    EXPECT_EQ(entry.path().filename().string().find("animation.tmp"), std::string::npos)
+      << entry.path();
+  }
+}
+
 TEST(StrandIO, UsdaOfUnknownUnitsMakesNoClaimAndZUpTurnsThePoints)
 {
   const hair::Groom groom = sampleGroom();

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <span>
 #include <string>
@@ -153,6 +154,42 @@ StrandData readObjPolylines(const std::filesystem::path& file);
 void writeUsda(const Groom& groom,
   const std::filesystem::path& file,
   const StrandWriteOptions& options = {});
+
+/**
+ * @class UsdaAnimationWriter
+ * @brief One USD ASCII layer for an animation: writeUsda's prim, its points and extent
+ * time-sampled (frame k at time code k; startTimeCode, endTimeCode and timeCodesPerSecond in the
+ * layer's metadata), the counts, widths, colours and coordinates from the first frame (every
+ * frame must have its strands and nodes). Frames stream to a temporary sibling, renamed over the
+ * target by finish(): a failure or an unfinished animation leaves the target as it was.
+ */
+class UsdaAnimationWriter
+{
+public:
+  UsdaAnimationWriter(std::filesystem::path file,
+    int frames,
+    double framesPerSecond,
+    StrandWriteOptions options = {});
+  ~UsdaAnimationWriter();
+  UsdaAnimationWriter(const UsdaAnimationWriter&) = delete;
+  UsdaAnimationWriter& operator=(const UsdaAnimationWriter&) = delete;
+
+  /// Appends the next frame; throws hair::Error for one frame too many or other curves.
+  void addFrame(const Groom& groom);
+  /// Closes the layer and renames it over the target; throws unless every frame was added.
+  void finish();
+
+private:
+  std::filesystem::path file_;
+  std::filesystem::path temporary_;
+  std::ofstream stream_;
+  int frames_ = 0;
+  int written_ = 0;
+  std::size_t strands_ = 0;
+  int nodes_ = 0;
+  std::vector<std::string> extents_;
+  StrandWriteOptions options_;
+};
 
 /// Reads the first BasisCurves prim of a `.usda` layer written as writeUsda writes it
 /// (curveVertexCounts, points, widths, primvars:displayColor, primvars:st; upAxis,
