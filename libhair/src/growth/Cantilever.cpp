@@ -398,6 +398,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
   // its length (the distance is 1-Lipschitz); only segments longer than 1.5 voxels can hide a
   // part the field resolves between their ends.
   const float fieldError = fieldErrorBound(field.voxel);
+  const bool pairInOnePass = surfaceLanePairsInOnePass();
   const float crossingMinimum = 1.5f * field.voxel;
 
   // The moment integrals of each half segment are the same for every strand.
@@ -635,17 +636,21 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
           before[2][l] = p.z[l];
           before[3][l] = target[l];
         }
+        // Where a pair costs one pass, a half that could skip is probed with the other: its clear
+        // is then fresh (the one its own probe would give), and owes nothing.
+        static_assert(kHalves == 2, "a strand group is a pair of probe groups");
+        const bool pair =
+          (away[0] == 0 && away[1] == 0) || (pairInOnePass && away[0] + away[1] == 1);
         for (int h = 0; h < kHalves; ++h)
         {
           if (away[h] == 0 && clearOwed[h])
           {
             probeSurfaceLanes(field, again[h]); // the skipped node's clear, as its probe gave it
           }
-          clearOwed[h] = away[h] != 0 && mayCross[h];
+          clearOwed[h] = away[h] != 0 && mayCross[h] && !pair;
         }
         bool anyRare = false;
-        static_assert(kHalves == 2, "a strand group is a pair of probe groups");
-        if (away[0] == 0 && away[1] == 0)
+        if (pair)
         {
           anyRare = probeSurfaceLanePair(field, probe[0], probe[1]);
         }
@@ -722,7 +727,7 @@ __attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
         }
         for (int l = 0; l < kLanes; ++l)
         {
-          clearBefore[l] = away[halfOf(l)] == 0 ? clear[l] : clearBefore[l];
+          clearBefore[l] = away[halfOf(l)] == 0 || pair ? clear[l] : clearBefore[l];
         }
       }
       if (collider.volume)

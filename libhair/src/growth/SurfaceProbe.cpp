@@ -585,7 +585,9 @@ int firstInsideOnSegment(const DistanceFieldView& f,
   const glm::vec3& q,
   int pieces)
 {
-  static const FirstInsideFunction first = hasAvx2() ? firstInsideAvx2 : firstInsideScalar;
+  static const FirstInsideFunction first = hasAvx512() ? firstInsideAvx512
+    : hasAvx2()                                        ? firstInsideAvx2
+                                                       : firstInsideScalar;
   return first(f, previous, q, pieces);
 }
 
@@ -608,11 +610,17 @@ bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLa
   return probeScalar(f, lanes);
 }
 
+bool surfaceLanePairsInOnePass()
+{
+  static const bool wide = hasAvx512();
+  return wide;
+}
+
 bool probeSurfaceLanePair(const DistanceFieldView& f,
   const SurfaceProbeLanes& first,
   const SurfaceProbeLanes& second)
 {
-  static const bool wide = hasAvx512();
+  const bool wide = surfaceLanePairsInOnePass();
   const auto follows = [](const float* a, const float* b) { return b == a + kSurfaceLanes; };
   const bool contiguous = follows(first.x, second.x) && follows(first.y, second.y) &&
     follows(first.z, second.z) && follows(first.target, second.target) &&

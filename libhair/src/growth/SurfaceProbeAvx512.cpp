@@ -397,6 +397,38 @@ HAIR_AVX512 bool probeAvx512(const DistanceFieldView& f,
   _mm512_storeu_ps(in.rare, _mm512_mask_blend_ps(rare, zero, one));
   return rare != 0;
 }
+
+HAIR_AVX512 int firstInsideAvx512(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
+{
+  Axis16 axes[3];
+  makeAxes16(f, axes);
+  const glm::vec3 d = q - previous;
+  const float from[3] = { previous.x, previous.y, previous.z };
+  const float along[3] = { d.x, d.y, d.z };
+  // Samples 1 … pieces - 1, at most 15: one register.
+  const __m512i k = _mm512_add_epi32(
+    _mm512_set1_epi32(1), _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  const __mmask16 valid = _mm512_cmpgt_epi32_mask(_mm512_set1_epi32(pieces), k);
+  const __m512 t = _mm512_div_ps(_mm512_cvtepi32_ps(k), _mm512_set1_ps(static_cast<float>(pieces)));
+  __m512 x[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    x[a] = _mm512_add_ps(_mm512_set1_ps(from[a]), _mm512_mul_ps(t, _mm512_set1_ps(along[a])));
+  }
+  const Cells16 cells = cells16(f, x, axes);
+  const __mmask16 near = masked16(f, f.insideCells, cells, valid);
+  if (near == 0)
+  {
+    return -1;
+  }
+  const __m512 phi = interpolate16(corners16(f, cells, near), cells);
+  const auto inside =
+    static_cast<unsigned>(near & _mm512_cmp_ps_mask(phi, _mm512_setzero_ps(), _CMP_LT_OQ));
+  return inside != 0 ? 1 + __builtin_ctz(inside) : -1;
+}
 } // namespace hair
 
 #pragma GCC diagnostic pop

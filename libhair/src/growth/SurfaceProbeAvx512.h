@@ -6,6 +6,8 @@
  */
 #include "hair/growth/SurfaceProbe.h"
 
+#include <glm/vec3.hpp>
+
 namespace hair
 {
 /// Above a floor by this many voxels, a trilinear sample is above it too, whatever it rounds.
@@ -20,4 +22,10 @@ bool hasAvx512();
  * after the other.
  */
 bool probeAvx512(const DistanceFieldView& f, const SurfaceProbeLanes& in, unsigned mayCrossLanes);
+
+/// firstInsideOnSegment of up to 16 pieces in one pass: the same samples, the same answer.
+int firstInsideAvx512(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces);
 } // namespace hair

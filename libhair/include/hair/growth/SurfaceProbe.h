@@ -52,6 +52,9 @@ bool probeSurfaceLanePair(const DistanceFieldView& f,
   const SurfaceProbeLanes& first,
   const SurfaceProbeLanes& second);
 
+/// Whether probeSurfaceLanePair costs one pass here (AVX-512), not two.
+bool surfaceLanePairsInOnePass();
+
 /// probeSurfaceLanes lane by lane, without AVX2: the reference the fast path must equal.
 bool probeSurfaceLanesReference(const DistanceFieldView& f, const SurfaceProbeLanes& lanes);
 
