@@ -29,10 +29,12 @@ add_library(follicle_core STATIC
   core/StyleParameters.cpp core/StyleParameters.h
   core/FrameTiming.cpp core/FrameTiming.h
   core/FrameSequence.cpp core/FrameSequence.h
+  core/BlendShapes.cpp core/BlendShapes.h
   core/Animation.cpp core/Animation.h)
 target_include_directories(follicle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
+find_package(nlohmann_json 3.11 REQUIRED)
 target_link_libraries(follicle_core PUBLIC Follicle::vtkHairWidgets Follicle::hair Threads::Threads
-  PRIVATE VTK::FiltersSources follicle_warnings)
+  PRIVATE VTK::FiltersSources nlohmann_json::nlohmann_json follicle_warnings)
 
 if(FOLLICLE_BUILD_APP)
   add_subdirectory(gui)

@@ -50,7 +50,7 @@ int growFrames(const GrowArguments& a,
   {
     throw UsageError{ "--frames needs --mesh REST: the rest pose the frames share topology with" };
   }
-  const std::vector<std::filesystem::path> frames = listFrames(*a.frames);
+  const AnimationFrames frames(*a.frames);
   // One frame may write names without a number; several need one. Checked before the first
   // frame grows.
   const auto name = [&frames](const std::string& pattern, int frame, const std::string& option)
@@ -86,13 +86,13 @@ int growFrames(const GrowArguments& a,
   {
     const auto frameStart = std::chrono::steady_clock::now();
     const int number = static_cast<int>(i);
-    grower.setPose(binding.pose(follicle::readMeshFile(frames[i].string())));
+    grower.setPose(binding.pose(frames.surface(i)));
     const double poseMs = millisecondsSince(frameStart);
     const auto growStart = std::chrono::steady_clock::now();
     const hair::Groom groom = grower.grow(a.threads);
     const double growMs = millisecondsSince(growStart);
     std::ostringstream line;
-    line << "frame " << i + 1 << "/" << frames.size() << " (" << frames[i].filename().string()
+    line << "frame " << i + 1 << "/" << frames.size() << " (" << frames.name(i)
          << "): pose and collision surface in " << static_cast<int>(poseMs) << " ms, grew "
          << groom.strandCount() << " strands in " << growMs << " ms";
     progress(line.str());

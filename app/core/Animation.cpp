@@ -29,12 +29,13 @@ std::shared_ptr<const Animation> Animation::load(const std::string& pattern,
   auto animation = std::make_shared<Animation>();
   animation->pattern_ = pattern;
   animation->restFile_ = rest;
-  animation->files_ = listFrames(pattern);
+  const AnimationFrames frames(pattern);
   const FrameBinding binding(readMeshFile(rest), surface.mesh);
-  animation->poses_.reserve(animation->files_.size());
-  for (const std::filesystem::path& file : animation->files_)
+  animation->poses_.reserve(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i)
   {
-    animation->poses_.push_back(binding.pose(readMeshFile(file.string())));
+    animation->names_.push_back(frames.name(i));
+    animation->poses_.push_back(binding.pose(frames.surface(i)));
   }
   return animation;
 }

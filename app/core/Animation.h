@@ -25,10 +25,11 @@ class Animation
 {
 public:
   /**
-   * Reads every frame @p pattern names (a glob sorted by name, or a `.pvd` collection by its
-   * time steps: listFrames) and binds it to @p surface, a mesh opened from a file. Throws
-   * hair::Error for a parametric surface or an isosurface (no rest file to bind to), for a
-   * pattern that names no frame, and for a frame of another topology, naming its file.
+   * Reads every frame @p pattern names (a glob sorted by name, a `.pvd` collection by its
+   * time steps, or a blend-shape animation `.json`: AnimationFrames) and binds it to @p surface, a
+   * mesh opened from a file. Throws hair::Error for a parametric surface or an isosurface (no rest
+   * file to bind to), for a pattern that names no frame, and for a frame of another topology,
+   * naming its file.
    */
   static std::shared_ptr<const Animation> load(const std::string& pattern,
     const SessionSurface& surface);
@@ -36,7 +37,8 @@ public:
   std::size_t frameCount() const { return poses_.size(); }
   /// Frame @p frame's positions, one per vertex of the prepared mesh, in its order.
   const std::vector<glm::vec3>& pose(std::size_t frame) const { return poses_.at(frame); }
-  const std::filesystem::path& file(std::size_t frame) const { return files_.at(frame); }
+  /// A frame's name: its file's, or "talk.json frame 3" for a blend-shape animation's.
+  const std::string& frameName(std::size_t frame) const { return names_.at(frame); }
   /// What it was loaded from (the pattern or the collection).
   const std::string& pattern() const { return pattern_; }
   /// The rest mesh file the frames are bound to (the session surface's source).
@@ -45,7 +47,7 @@ public:
 private:
   std::string pattern_;
   std::string restFile_;
-  std::vector<std::filesystem::path> files_;
+  std::vector<std::string> names_;
   std::vector<std::vector<glm::vec3>> poses_;
 };
 } // namespace follicle

@@ -1,7 +1,11 @@
 #include "FrameSequence.h"
 
+#include "BlendShapes.h"
+
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
+
+#include "MeshFiles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -194,6 +198,37 @@ std::vector<std::filesystem::path> listFrames(const std::string& pattern)
   }
   std::sort(frames.begin(), frames.end());
   return frames;
+}
+
+AnimationFrames::AnimationFrames(const std::string& pattern)
+{
+  const std::filesystem::path path(pattern);
+  if (path.extension() == ".json" && pattern.find_first_of("*?") == std::string::npos)
+  {
+    blend_ = std::make_unique<const BlendShapeAnimation>(BlendShapeAnimation::read(path));
+  }
+  else
+  {
+    files_ = listFrames(pattern);
+  }
+}
+
+AnimationFrames::~AnimationFrames() = default;
+
+std::size_t AnimationFrames::size() const
+{
+  return blend_ ? blend_->frameCount() : files_.size();
+}
+
+std::string AnimationFrames::name(std::size_t frame) const
+{
+  return blend_ ? blend_->file().filename().string() + " frame " + std::to_string(frame)
+                : files_.at(frame).filename().string();
+}
+
+hair::PolygonSoup AnimationFrames::surface(std::size_t frame) const
+{
+  return blend_ ? blend_->frame(frame) : readMeshFile(files_.at(frame).string());
 }
 
 FrameBinding::FrameBinding(const hair::PolygonSoup& rest, const hair::TriangleMesh& prepared)

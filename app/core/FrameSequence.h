@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,31 @@ namespace follicle
 /// hair::Error naming the pattern when none matches, or the collection and the file it names
 /// that does not exist.
 std::vector<std::filesystem::path> listFrames(const std::string& pattern);
+
+class BlendShapeAnimation;
+
+/**
+ * @class AnimationFrames
+ * @brief An animation's frames, whatever they come from: frame files (listFrames: a glob or a
+ * `.pvd`) or a blend-shape animation (`.json`: BlendShapeAnimation). Each frame is read when
+ * asked for.
+ */
+class AnimationFrames
+{
+public:
+  /// Throws hair::Error as listFrames or BlendShapeAnimation::read do.
+  explicit AnimationFrames(const std::string& pattern);
+  ~AnimationFrames();
+  std::size_t size() const;
+  /// A frame's name for progress and lists: its file's name, or "talk.json frame 3".
+  std::string name(std::size_t frame) const;
+  /// A frame's surface (its file read, or its shapes blended).
+  hair::PolygonSoup surface(std::size_t frame) const;
+
+private:
+  std::vector<std::filesystem::path> files_;
+  std::unique_ptr<const BlendShapeAnimation> blend_;
+};
 
 /**
  * @class FrameBinding

@@ -873,7 +873,7 @@ void MainWindow::showAnimation()
   {
     for (std::size_t i = 0; i < animation->frameCount(); ++i)
     {
-      names << QString::fromStdString(animation->file(i).filename().string());
+      names << QString::fromStdString(animation->frameName(i));
     }
   }
   timeline_->setFrames(names);

@@ -130,6 +130,20 @@ add_test(NAME cli.grow_talking_head_pvd
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/full-beard/style.json -DFRAMES=${TALKING_HEAD}
     -DOUT=${TMP}/talking_head_pvd -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPvdFrames.cmake)
 set_tests_properties(cli.grow_talking_head_pvd PROPERTIES LABELS cli FIXTURES_REQUIRED talking_head)
+add_test(NAME cli.grow_blend_shapes
+  COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
+    -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/full-beard/style.json -DFRAMES=${TALKING_HEAD}
+    -DOUT=${TMP}/blend_shapes -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBlendShapes.cmake)
+set_tests_properties(cli.grow_blend_shapes PROPERTIES LABELS cli FIXTURES_REQUIRED talking_head)
+# A blend shape of another topology, or a frame naming no shape: refused, naming the file.
+file(WRITE ${TMP}/blend_other_topology.json "{ \"rest\": \"${HEAD}\",
+  \"shapes\": { \"bunny\": \"${FOLLICLE_MESH_DIR}/bunny00.off\" }, \"frames\": [ {} ] }")
+expect_exit(grow_blend_shape_of_another_topology 1 "bunny00.off .shape .bunny. of .*not the same topology"
+  grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --frames ${TMP}/blend_other_topology.json --quiet)
+file(WRITE ${TMP}/blend_unknown_shape.json "{ \"rest\": \"${HEAD}\", \"shapes\": {},
+  \"frames\": [ { \"smile\": 1 } ] }")
+expect_exit(grow_blend_unknown_shape 1 "blend_unknown_shape.json: frame 0: no shape .smile."
+  grow --mesh ${HEAD} --style ${DEFAULT_STYLE} --frames ${TMP}/blend_unknown_shape.json --quiet)
 add_test(NAME cli.grow_talking_head_usda_time_samples
   COMMAND ${CMAKE_COMMAND} -DCLI=${CLI} -DMESH=${HEAD}
     -DSTYLE=${PROJECT_SOURCE_DIR}/data/styles/eyebrows/style.json -DFRAMES=${TALKING_HEAD}

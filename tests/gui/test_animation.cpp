@@ -72,7 +72,7 @@ TEST(Animation, EachFrameGrowsWhatSetPoseGrowsAndTheRestPoseTheStaticGroom)
   const hair::Groom rest = session->groom();
   const auto animation = follicle::Animation::load(framePattern(), session->surface());
   ASSERT_EQ(animation->frameCount(), std::size_t(kFrames));
-  EXPECT_EQ(animation->file(2).filename(), "frame_0002.off");
+  EXPECT_EQ(animation->frameName(2), "frame_0002.off");
   session->setAnimation(animation);
   EXPECT_EQ(session->frame(), follicle::StylingSession::kRestFrame);
   EXPECT_TRUE(session->groom().identical(rest));

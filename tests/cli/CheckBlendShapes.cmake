@@ -1,0 +1,52 @@
+# Grows a style on a blend-shape animation of the head (issue 20): two of the talking head's
+# frames as shapes (the jaw open, the head turned), four frames of weights. Checks that each
+# frame wrote its strands and statistics, the same strand count in each, no node inside that
+# frame's surface (the exact inside test of `--stats`), the frame of zero weights equal to the
+# static grow bit for bit, and a weighted frame unlike it.
+#   cmake -DCLI=... -DMESH=... -DSTYLE=... -DFRAMES=dir -DOUT=dir -P CheckBlendShapes.cmake
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+file(WRITE "${OUT}/blend.json" "{ \"rest\": \"${MESH}\",
+  \"shapes\": { \"jaw\": \"${FRAMES}/frame_0001.off\", \"turn\": \"${FRAMES}/frame_0004.off\" },
+  \"frames\": [ {}, { \"jaw\": 1 }, { \"jaw\": 0.5, \"turn\": 0.5 }, { \"turn\": 1.0 } ] }\n")
+execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}"
+    --frames "${OUT}/blend.json" --out "${OUT}/strands_%04d.hair" --stats "${OUT}/stats_%04d.json"
+  RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "follicle-cli failed (${status}): ${err}")
+endif()
+string(REGEX MATCHALL "frame [0-9]/4 \\(blend.json frame [0-9]\\)" progress "${err}")
+list(LENGTH progress reported)
+if(NOT reported EQUAL 4)
+  message(FATAL_ERROR "expected progress for 4 blended frames on stderr, got: ${err}")
+endif()
+set(first "")
+foreach(i RANGE 0 3)
+  file(READ "${OUT}/stats_000${i}.json" json)
+  string(JSON strands GET "${json}" strands)
+  string(JSON inside GET "${json}" penetrating_nodes)
+  if(first STREQUAL "")
+    set(first ${strands})
+  elseif(NOT strands EQUAL first)
+    message(FATAL_ERROR "frame ${i} has ${strands} strands, frame 0 ${first}")
+  endif()
+  if(NOT inside EQUAL 0)
+    message(FATAL_ERROR "frame ${i}: ${inside} nodes inside the blended head or the volume")
+  endif()
+endforeach()
+execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}" --quiet
+    --out "${OUT}/static.hair" RESULT_VARIABLE s1)
+if(NOT s1 EQUAL 0)
+  message(FATAL_ERROR "the static grow failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT}/static.hair"
+  "${OUT}/strands_0000.hair" RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "the frame of zero weights differs from the static grow")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT}/static.hair"
+  "${OUT}/strands_0002.hair" RESULT_VARIABLE moved)
+if(moved EQUAL 0)
+  message(FATAL_ERROR "the blended frame is the rest pose: the shapes did nothing")
+endif()
+message(STATUS "4 blended frames of ${first} strands, none inside; zero weights give the static grow")
