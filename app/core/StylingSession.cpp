@@ -555,9 +555,10 @@ SessionEdit StylingSession::removeSingleStrand(std::size_t index)
   return edit;
 }
 
-std::optional<std::size_t> StylingSession::nearestSingleStrand(const glm::vec3& point,
+std::optional<std::size_t> StylingSession::nearestSingleStrand(const SurfaceHit& shown,
   float maxDistance) const
 {
+  const glm::vec3 point = restHit(shown).position;
   std::optional<std::size_t> best;
   float bestDistance = maxDistance;
   for (std::size_t i = 0; i < style_->singleStrands.size(); ++i)
@@ -759,31 +760,49 @@ glm::vec3 barycentric(const glm::vec3& p,
 }
 } // namespace
 
+namespace
+{
+/// @p hit on face @p face of mesh @p from, at the same barycentric point of the face on @p to,
+/// its normal @p to's face normal on the side @p hit's was of @p from's.
+SurfaceHit sameFacePoint(const SurfaceHit& hit,
+  const hair::TriangleMesh& from,
+  const hair::TriangleMesh& to)
+{
+  const auto& f = to.faces[hit.face];
+  const glm::vec3 b =
+    barycentric(hit.position, from.positions[f[0]], from.positions[f[1]], from.positions[f[2]]);
+  SurfaceHit out = hit;
+  out.position = b.x * to.positions[f[0]] + b.y * to.positions[f[1]] + b.z * to.positions[f[2]];
+  const glm::vec3 fromNormal = glm::cross(
+    from.positions[f[1]] - from.positions[f[0]], from.positions[f[2]] - from.positions[f[0]]);
+  const glm::vec3 toNormal =
+    glm::cross(to.positions[f[1]] - to.positions[f[0]], to.positions[f[2]] - to.positions[f[0]]);
+  const float length = glm::length(toNormal);
+  if (length > 0.0f)
+  {
+    out.normal = (glm::dot(hit.normal, fromNormal) < 0.0f ? -1.0f : 1.0f) * toNormal / length;
+  }
+  return out;
+}
+} // namespace
+
 SurfaceHit StylingSession::restHit(const SurfaceHit& hit) const
 {
   if (!grower_ || !grower_->posed() || !brush_ || hit.face >= brush_->mesh().faces.size())
   {
     return hit;
   }
-  const hair::TriangleMesh& posed = grower_->displayMesh();
-  const hair::TriangleMesh& rest = brush_->mesh(); // the same faces, on the rest pose
-  const auto& f = rest.faces[hit.face];
-  const glm::vec3 b =
-    barycentric(hit.position, posed.positions[f[0]], posed.positions[f[1]], posed.positions[f[2]]);
-  SurfaceHit out = hit;
-  out.position =
-    b.x * rest.positions[f[0]] + b.y * rest.positions[f[1]] + b.z * rest.positions[f[2]];
-  const glm::vec3 posedNormal = glm::cross(
-    posed.positions[f[1]] - posed.positions[f[0]], posed.positions[f[2]] - posed.positions[f[0]]);
-  const glm::vec3 restNormal = glm::cross(
-    rest.positions[f[1]] - rest.positions[f[0]], rest.positions[f[2]] - rest.positions[f[0]]);
-  const float length = glm::length(restNormal);
-  if (length > 0.0f)
+  // The brush's mesh has the same faces on the rest pose.
+  return sameFacePoint(hit, grower_->displayMesh(), brush_->mesh());
+}
+
+SurfaceHit StylingSession::shownHit(const SurfaceHit& rest) const
+{
+  if (!grower_ || !grower_->posed() || !brush_ || rest.face >= brush_->mesh().faces.size())
   {
-    // The rest face's normal, on the side the picked normal was of its posed face.
-    out.normal = (glm::dot(hit.normal, posedNormal) < 0.0f ? -1.0f : 1.0f) * restNormal / length;
+    return rest;
   }
-  return out;
+  return sameFacePoint(rest, brush_->mesh(), grower_->displayMesh());
 }
 
 glm::vec3 StylingSession::restDirection(std::size_t face, const glm::vec3& direction) const

@@ -229,8 +229,9 @@ public:
   SessionEdit addSingleStrand(const SurfaceHit& hit);
   /// Removes single strand @p index.
   SessionEdit removeSingleStrand(std::size_t index);
-  /// The single strand whose root is nearest @p point within @p maxDistance, if any.
-  std::optional<std::size_t> nearestSingleStrand(const glm::vec3& point, float maxDistance) const;
+  /// The single strand whose root is nearest @p shown, a point of the shown pose, within
+  /// @p maxDistance, if any (the roots are the rest pose's: compared at restHit(shown)).
+  std::optional<std::size_t> nearestSingleStrand(const SurfaceHit& shown, float maxDistance) const;
 
   /// Undoes (@p undo) or redoes @p edit; returns what was regrown.
   EditResult apply(const SessionEdit& edit, bool undo);
@@ -266,6 +267,9 @@ public:
    * the rest face's normal. On the rest pose, @p hit itself.
    */
   SurfaceHit restHit(const SurfaceHit& hit) const;
+  /// restHit() undone: @p rest, a point of the rest pose, where the shown pose has it (its face,
+  /// the same barycentric coordinates on the posed face, that face's normal).
+  SurfaceHit shownHit(const SurfaceHit& rest) const;
   /// @p direction, a vector of the shown pose on face @p face, carried to the rest face (the
   /// face's affine map from its pose back to rest); on the rest pose, @p direction itself.
   glm::vec3 restDirection(std::size_t face, const glm::vec3& direction) const;

@@ -464,7 +464,7 @@ void ModelView::onStrokeStart(int x, int y)
     }
     // Near an existing strand's root: select it; elsewhere: place a new one.
     const float reach = 0.5f * radiusAt(*hit);
-    if (auto near = session_->nearestSingleStrand(hit->position, reach))
+    if (auto near = session_->nearestSingleStrand(*hit, reach))
     {
       select(near);
       emit selectionChanged();
@@ -547,7 +547,13 @@ void ModelView::showBrushAt(const SurfaceHit& hit, float radius)
   std::optional<SurfaceHit> image;
   if (const std::optional<MirrorPlane> plane = session_->mirrorPlane(session_->mirror()))
   {
-    image = session_->mirrored(hit, *plane, radius);
+    // The mirror is the rest pose's (as the stamps' are): its image, shown where the frame
+    // has it.
+    image = session_->mirrored(session_->restHit(hit), *plane, radius);
+    if (image)
+    {
+      image = session_->shownHit(*image);
+    }
   }
   scene_->showBrush(hit, radius, image);
 }

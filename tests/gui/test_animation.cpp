@@ -235,3 +235,62 @@ TEST(Animation, AFrameOfAnotherTopologyOrAParametricSurfaceIsRefusedNamingIt)
     EXPECT_NE(std::string(e.what()).find("parametric"), std::string::npos) << e.what();
   }
 }
+
+TEST(Animation, OnAFrameSingleStrandsAndMirrorImagesAreWhereTheFrameShowsThem)
+{
+  // A strand placed on frame 2's chin is found again where frame 2 shows its root (the roots
+  // are the rest pose's), and the brush's mirror image is drawn on frame 2's surface, not at
+  // the rest pose's point.
+  auto session = headSession();
+  session->setAnimation(follicle::Animation::load(framePattern(), session->surface()));
+  session->setFrame(2);
+  const hair::TriangleMesh& rest = session->brush().mesh();
+  const hair::TriangleMesh& posed = session->grower().displayMesh();
+  std::size_t chin = 0;
+  float lowest = 1e30f;
+  for (std::size_t f = 0; f < rest.faces.size(); ++f)
+  {
+    const auto& t = rest.faces[f];
+    const glm::vec3 c = (rest.positions[t[0]] + rest.positions[t[1]] + rest.positions[t[2]]) / 3.0f;
+    if (c.x < -5.0f && c.y < lowest && std::abs(c.z) > 1.5f)
+    {
+      lowest = c.y;
+      chin = f;
+    }
+  }
+  const auto& t = posed.faces[chin];
+  follicle::SurfaceHit shown;
+  shown.face = chin;
+  shown.position =
+    0.2f * posed.positions[t[0]] + 0.3f * posed.positions[t[1]] + 0.5f * posed.positions[t[2]];
+  shown.normal = glm::normalize(glm::cross(
+    posed.positions[t[1]] - posed.positions[t[0]], posed.positions[t[2]] - posed.positions[t[0]]));
+  const follicle::SurfaceHit atRest = session->restHit(shown);
+  ASSERT_GT(glm::length(atRest.position - shown.position), 0.3f); // the jaw moved it
+  EXPECT_LT(glm::length(session->shownHit(atRest).position - shown.position), 1e-4f);
+
+  session->addSingleStrand(shown);
+  ASSERT_EQ(session->style().singleStrands.size(), 1u);
+  EXPECT_EQ(session->nearestSingleStrand(shown, 0.1f), std::optional<std::size_t>(0));
+  follicle::SurfaceHit elsewhere = shown;
+  elsewhere.position += glm::vec3(0.0f, 0.5f, 0.0f);
+  elsewhere.face = rest.faces.size(); // off the mesh: compared as given
+  EXPECT_FALSE(session->nearestSingleStrand(elsewhere, 0.1f).has_value());
+
+  const std::optional<follicle::MirrorPlane> plane = session->mirrorPlane(follicle::MirrorMode::Z);
+  ASSERT_TRUE(plane.has_value());
+  const std::optional<follicle::SurfaceHit> image = session->mirrored(atRest, *plane, 1.0f);
+  ASSERT_TRUE(image.has_value());
+  const follicle::SurfaceHit drawn = session->shownHit(*image);
+  const auto& m = posed.faces[drawn.face];
+  const glm::vec3 b = glm::vec3(glm::length(glm::cross(posed.positions[m[1]] - drawn.position,
+                                  posed.positions[m[2]] - drawn.position)),
+                        glm::length(glm::cross(posed.positions[m[2]] - drawn.position,
+                          posed.positions[m[0]] - drawn.position)),
+                        glm::length(glm::cross(posed.positions[m[0]] - drawn.position,
+                          posed.positions[m[1]] - drawn.position))) /
+    glm::length(glm::cross(posed.positions[m[1]] - posed.positions[m[0]],
+      posed.positions[m[2]] - posed.positions[m[0]]));
+  EXPECT_NEAR(b.x + b.y + b.z, 1.0f, 1e-3f); // inside its face of the posed surface
+  EXPECT_GT(glm::length(drawn.position - image->position), 0.3f); // not the rest pose's point
+}
