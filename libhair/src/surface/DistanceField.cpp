@@ -182,6 +182,7 @@ void DistanceField::buildFarBound()
   };
   std::vector<int> rings(blocks, unknown);
   std::vector<float> highest(blocks, -std::numeric_limits<float>::max());
+  blockKinds_.assign(blocks, kOutsideBlock);
   // Block by block, planes of blocks in parallel: each block's largest value and whether the
   // band reaches it, over its own grid points (a maximum and an "any": the same in any order).
   parallelFor(static_cast<std::size_t>(farDims_[2]),
@@ -205,9 +206,13 @@ void DistanceField::buildFarBound()
           {
             for (int j = j0; j <= j1; ++j)
             {
+              const float* row = values_.data() +
+                (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims_[1]) +
+                  static_cast<std::size_t>(j)) *
+                  static_cast<std::size_t>(dims_[0]);
               for (int i = i0; i <= i1; ++i)
               {
-                const float v = at(i, j, k);
+                const float v = row[i];
                 top = std::max(top, v);
                 band = band || (v < bandOutside_ && v > -bandInside_);
               }
@@ -216,6 +221,9 @@ void DistanceField::buildFarBound()
           const std::size_t b = blockIndex(x, y, z);
           highest[b] = top;
           rings[b] = band ? 0 : unknown;
+          // Without a value in the band a block is all outer band or all inner band (the
+          // distance would pass through the band between them): buildCellMasks needs no more.
+          blockKinds_[b] = band ? kBandBlock : (top <= -bandInside_ ? kInsideBlock : kOutsideBlock);
         }
       }
     });
@@ -310,47 +318,87 @@ void DistanceField::buildCellMasks(int threads)
   }
   const std::size_t slice = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   const float outside = bandOutside_;
-  // Planes of blocks in parallel: no two share a word.
+  // Planes of blocks in parallel: no two share a word. A block without a value in the band is
+  // uniform (buildFarBound): outside, no bit; inside, every cell of it both bits. Only the band's
+  // blocks are read, cell by cell.
   parallelFor(static_cast<std::size_t>(farDims_[2]),
     threads,
     [&](std::size_t blockPlane)
     {
-      std::vector<unsigned char> column(slice);
-      const int firstCell = static_cast<int>(blockPlane) * kFarBlock;
-      for (int z = firstCell; z < std::min(firstCell + kFarBlock, nz - 1); ++z)
+      const int bz = static_cast<int>(blockPlane);
+      // Per grid point of the block (5 × 5 of a plane of cells): whether it or its +z
+      // neighbour is not at the outer band (bit 0) / is negative (bit 1); then the same over +y
+      // and +x: the cell's.
+      std::array<unsigned char, (kFarBlock + 1) * (kFarBlock + 1)> column{};
+      for (int by = 0; by < farDims_[1]; ++by)
       {
-        // Per grid point of planes z and z + 1: whether it or its +z neighbour is not at the
-        // outer band (bit 0) / is negative (bit 1); then the same over +y and +x: the cell's.
-        const float* lower = values_.data() + static_cast<std::size_t>(z) * slice;
-        const float* upper = lower + slice;
-        for (std::size_t i = 0; i < slice; ++i)
+        for (int bx = 0; bx < farDims_[0]; ++bx)
         {
-          const float a = lower[i];
-          const float b = upper[i];
-          column[i] = static_cast<unsigned char>(
-            ((a != outside || b != outside) ? 1 : 0) | ((a < 0.0f || b < 0.0f) ? 2 : 0));
-        }
-        for (int y = 0; y + 1 < ny; ++y)
-        {
-          const unsigned char* row = column.data() + static_cast<std::size_t>(y * nx);
-          const unsigned char* next = row + nx;
-          for (int x = 0; x + 1 < nx; ++x)
+          const std::size_t word = blockIndex(bz, by, bx, farDims_[0], farDims_[1]);
+          const std::uint8_t kind = blockKinds_[word];
+          if (kind == kOutsideBlock)
           {
-            const unsigned cell = row[x] | row[x + 1] | next[x] | next[x + 1];
-            if (cell == 0)
+            continue;
+          }
+          const int x0 = bx * kFarBlock;
+          const int y0 = by * kFarBlock;
+          const int z0 = bz * kFarBlock;
+          const int cx = std::min(kFarBlock, nx - 1 - x0); // cells of the block along each axis
+          const int cy = std::min(kFarBlock, ny - 1 - y0);
+          const int cz = std::min(kFarBlock, nz - 1 - z0);
+          std::uint64_t band = 0;
+          std::uint64_t inside = 0;
+          for (int dz = 0; dz < cz; ++dz)
+          {
+            const float* lower = values_.data() + static_cast<std::size_t>(z0 + dz) * slice;
+            const float* upper = lower + slice;
+            if (kind == kInsideBlock)
             {
+              for (int dy = 0; dy < cy; ++dy)
+              {
+                for (int dx = 0; dx < cx; ++dx)
+                {
+                  const std::uint64_t bit = std::uint64_t{ 1 } << (dz * 16 + dy * 4 + dx);
+                  band |= bit;
+                  inside |= bit;
+                }
+              }
               continue;
             }
-            const std::size_t word =
-              blockIndex(z / kFarBlock, y / kFarBlock, x / kFarBlock, farDims_[0], farDims_[1]);
-            const std::uint64_t bit = std::uint64_t{ 1 }
-              << ((z % kFarBlock) * 16 + (y % kFarBlock) * 4 + x % kFarBlock);
-            bandCells_[word] |= (cell & 1u) != 0 ? bit : 0u;
-            insideCells_[word] |= (cell & 2u) != 0 ? bit : 0u;
+            for (int dy = 0; dy <= cy; ++dy)
+            {
+              const std::size_t row =
+                static_cast<std::size_t>(y0 + dy) * static_cast<std::size_t>(nx) +
+                static_cast<std::size_t>(x0);
+              for (int dx = 0; dx <= cx; ++dx)
+              {
+                const float a = lower[row + static_cast<std::size_t>(dx)];
+                const float b = upper[row + static_cast<std::size_t>(dx)];
+                column[static_cast<std::size_t>(dy * (kFarBlock + 1) + dx)] =
+                  static_cast<unsigned char>(
+                    ((a != outside || b != outside) ? 1 : 0) | ((a < 0.0f || b < 0.0f) ? 2 : 0));
+              }
+            }
+            for (int dy = 0; dy < cy; ++dy)
+            {
+              const unsigned char* r = column.data() + dy * (kFarBlock + 1);
+              const unsigned char* next = r + (kFarBlock + 1);
+              for (int dx = 0; dx < cx; ++dx)
+              {
+                const unsigned cell = r[dx] | r[dx + 1] | next[dx] | next[dx + 1];
+                const std::uint64_t bit = std::uint64_t{ 1 } << (dz * 16 + dy * 4 + dx);
+                band |= (cell & 1u) != 0 ? bit : 0u;
+                inside |= (cell & 2u) != 0 ? bit : 0u;
+              }
+            }
           }
+          bandCells_[word] = band;
+          insideCells_[word] = inside;
         }
       }
     });
+  blockKinds_.clear();
+  blockKinds_.shrink_to_fit();
 }
 
 namespace

@@ -308,6 +308,41 @@ TEST_F(SurfaceProbeTest, RingsBoundTheDistanceAndFloorsBoundTheSample)
   EXPECT_GT(aboveInside, 1000);
 }
 
+TEST_F(SurfaceProbeTest, CellMasksAreTheCellsCornersExactly)
+{
+  // Every cell of the grid against its eight corners: a band bit where a corner is not at the
+  // outer band, an inside bit where one is negative (the far outside and the deep inside, which
+  // the masks fill block by block, included).
+  int band = 0;
+  int inside = 0;
+  for (int k = 0; k + 1 < view_.nz; ++k)
+  {
+    for (int j = 0; j + 1 < view_.ny; ++j)
+    {
+      for (int i = 0; i + 1 < view_.nx; ++i)
+      {
+        bool anyBand = false;
+        bool anyInside = false;
+        for (int c = 0; c < 8; ++c)
+        {
+          const float v =
+            view_.values[((k + (c >> 2)) * view_.ny + j + ((c >> 1) & 1)) * view_.nx + i + (c & 1)];
+          anyBand = anyBand || v != view_.bandOutside;
+          anyInside = anyInside || v < 0.0f;
+        }
+        ASSERT_EQ(hair::cellMasked(view_, view_.bandCells, i, j, k), anyBand)
+          << i << " " << j << " " << k;
+        ASSERT_EQ(hair::cellMasked(view_, view_.insideCells, i, j, k), anyInside)
+          << i << " " << j << " " << k;
+        band += anyBand ? 1 : 0;
+        inside += anyInside ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(inside, 10000); // the deep inside too
+  EXPECT_GT(band, inside);
+}
+
 TEST_F(SurfaceProbeTest, RingsAreTheChessboardDistanceToTheBandsGroups)
 {
   // The two-pass chamfer against a brute-force search over every group of the band.

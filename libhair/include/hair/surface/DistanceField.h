@@ -229,6 +229,11 @@ private:
   std::vector<std::uint64_t> bandCells_;
   std::vector<std::uint64_t> insideCells_;
   std::vector<std::uint8_t> rings_;
+  /// Per block, from buildFarBound for buildCellMasks: whether it has a value in the band.
+  static constexpr std::uint8_t kOutsideBlock = 0;
+  static constexpr std::uint8_t kBandBlock = 1;
+  static constexpr std::uint8_t kInsideBlock = 2;
+  std::vector<std::uint8_t> blockKinds_;
   std::array<int, 3> ringDims_{ 0, 0, 0 };
   std::size_t thinBlocks_ = 0;
   std::array<int, 3> farDims_{ 0, 0, 0 };
