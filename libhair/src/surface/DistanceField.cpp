@@ -523,7 +523,7 @@ void DistanceField::buildRings(int threads)
   }
   std::uint8_t* rings = rings_.data();
   // The groups with a cell of the band are the zeros (a block's 4³ cells are 2³ whole groups).
-  static_assert(kFarBlock % kRingGroup == 0, "a block holds whole groups");
+  static_assert(kFarBlock == 4 && kRingGroup == 2, "a block holds 2³ whole groups");
   parallelFor(static_cast<std::size_t>(farDims_[2]),
     threads,
     [&](std::size_t blockZ)
@@ -532,18 +532,28 @@ void DistanceField::buildRings(int threads)
       {
         for (int bx = 0; bx < farDims_[0]; ++bx)
         {
-          std::uint64_t word =
+          const std::uint64_t word =
             bandCells_[blockIndex(static_cast<int>(blockZ), by, bx, farDims_[0], farDims_[1])];
-          while (word != 0)
+          if (word == 0)
           {
-            const int bit = __builtin_ctzll(word);
-            word &= word - 1;
-            const int x = (bx * kFarBlock + (bit & 3)) / kRingGroup;
-            const int y = (by * kFarBlock + ((bit >> 2) & 3)) / kRingGroup;
-            const int z = (static_cast<int>(blockZ) * kFarBlock + (bit >> 4)) / kRingGroup;
-            rings[static_cast<std::size_t>(z) * slice +
-              static_cast<std::size_t>(y) * static_cast<std::size_t>(rx) +
-              static_cast<std::size_t>(x)] = 0;
+            continue;
+          }
+          // The block's 2³ groups, each 2³ cells of the word (bit z·16 + y·4 + x).
+          for (int g = 0; g < 8; ++g)
+          {
+            const int gx = g & 1;
+            const int gy = (g >> 1) & 1;
+            const int gz = g >> 2;
+            const std::uint64_t cells = std::uint64_t{ 0x330033 } << (gz * 32 + gy * 8 + gx * 2);
+            const int x = bx * 2 + gx;
+            const int y = by * 2 + gy;
+            const int z = static_cast<int>(blockZ) * 2 + gz;
+            if ((word & cells) != 0 && x < rx && y < ry && z < rz)
+            {
+              rings[static_cast<std::size_t>(z) * slice +
+                static_cast<std::size_t>(y) * static_cast<std::size_t>(rx) +
+                static_cast<std::size_t>(x)] = 0;
+            }
           }
         }
       }

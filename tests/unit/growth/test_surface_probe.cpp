@@ -356,7 +356,19 @@ TEST_F(SurfaceProbeTest, RingsAreTheChessboardDistanceToTheBandsGroups)
     {
       for (int x = 0; x < rx; ++x)
       {
-        if (hair::ringOfCode(view_.rings[(z * ry + y) * rx + x]) == 0)
+        bool hasBandCell = false;
+        for (int c = 0; c < 8; ++c)
+        {
+          const int i = 2 * x + (c & 1);
+          const int j = 2 * y + ((c >> 1) & 1);
+          const int k = 2 * z + (c >> 2);
+          hasBandCell = hasBandCell ||
+            (i + 1 < view_.nx && j + 1 < view_.ny && k + 1 < view_.nz &&
+              hair::cellMasked(view_, view_.bandCells, i, j, k));
+        }
+        const bool seed = hair::ringOfCode(view_.rings[(z * ry + y) * rx + x]) == 0;
+        ASSERT_EQ(seed, hasBandCell) << x << " " << y << " " << z; // the band's groups
+        if (seed)
         {
           band.push_back({ x, y, z });
         }
