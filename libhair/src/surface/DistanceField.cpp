@@ -329,7 +329,8 @@ void DistanceField::buildCellMasks(int threads)
       // Per grid point of the block (5 × 5 of a plane of cells): whether it or its +z
       // neighbour is not at the outer band (bit 0) / is negative (bit 1); then the same over +y
       // and +x: the cell's.
-      std::array<unsigned char, (kFarBlock + 1) * (kFarBlock + 1)> column{};
+      constexpr std::size_t kSide = kFarBlock + 1;
+      std::array<unsigned char, kSide * kSide> column{};
       for (int by = 0; by < farDims_[1]; ++by)
       {
         for (int bx = 0; bx < farDims_[0]; ++bx)
@@ -374,15 +375,15 @@ void DistanceField::buildCellMasks(int threads)
               {
                 const float a = lower[row + static_cast<std::size_t>(dx)];
                 const float b = upper[row + static_cast<std::size_t>(dx)];
-                column[static_cast<std::size_t>(dy * (kFarBlock + 1) + dx)] =
+                column[static_cast<std::size_t>(dy) * kSide + static_cast<std::size_t>(dx)] =
                   static_cast<unsigned char>(
                     ((a != outside || b != outside) ? 1 : 0) | ((a < 0.0f || b < 0.0f) ? 2 : 0));
               }
             }
             for (int dy = 0; dy < cy; ++dy)
             {
-              const unsigned char* r = column.data() + dy * (kFarBlock + 1);
-              const unsigned char* next = r + (kFarBlock + 1);
+              const unsigned char* r = column.data() + static_cast<std::size_t>(dy) * kSide;
+              const unsigned char* next = r + kSide;
               for (int dx = 0; dx < cx; ++dx)
               {
                 const unsigned cell = r[dx] | r[dx + 1] | next[dx] | next[dx + 1];
@@ -486,7 +487,7 @@ void chessboardPass(std::uint8_t* rings, int nx, int ny, int nz, int direction)
         candidate[x] = static_cast<std::uint8_t>(candidate[x] + 1);
       }
       // Along the row: the point before, finished.
-      unsigned previous = static_cast<unsigned>(kRingCap);
+      auto previous = static_cast<unsigned>(kRingCap);
       for (int xStep = 0; xStep < nx; ++xStep)
       {
         const auto x = static_cast<std::size_t>(direction > 0 ? xStep : nx - 1 - xStep);
@@ -586,7 +587,7 @@ void DistanceField::buildRings(int threads)
           float* out = alongX.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(rx);
           for (int x = 0; x < rx; ++x)
           {
-            float m = row[x * kRingGroup];
+            float m = row[static_cast<std::ptrdiff_t>(x) * kRingGroup];
             for (int i = x * kRingGroup + 1; i <= span(x, nx); ++i)
             {
               m = std::min(m, row[i]);
