@@ -4,6 +4,7 @@
 # frame's surface (the exact inside test of `--stats`), the frame of zero weights equal to the
 # static grow bit for bit, and a weighted frame unlike it.
 #   cmake -DCLI=... -DMESH=... -DSTYLE=... -DFRAMES=dir -DOUT=dir -P CheckBlendShapes.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/FrameChecks.cmake)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 file(WRITE "${OUT}/blend.json" "{ \"rest\": \"${MESH}\",
@@ -22,17 +23,7 @@ if(NOT reported EQUAL 4)
 endif()
 set(first "")
 foreach(i RANGE 0 3)
-  file(READ "${OUT}/stats_000${i}.json" json)
-  string(JSON strands GET "${json}" strands)
-  string(JSON inside GET "${json}" penetrating_nodes)
-  if(first STREQUAL "")
-    set(first ${strands})
-  elseif(NOT strands EQUAL first)
-    message(FATAL_ERROR "frame ${i} has ${strands} strands, frame 0 ${first}")
-  endif()
-  if(NOT inside EQUAL 0)
-    message(FATAL_ERROR "frame ${i}: ${inside} nodes inside the blended head or the volume")
-  endif()
+  check_frame_statistics("${OUT}/stats_000${i}.json" ${i} first)
 endforeach()
 execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}" --quiet
     --out "${OUT}/static.hair" RESULT_VARIABLE s1)

@@ -3,6 +3,7 @@
 # inside that frame's head (the exact inside test of `--stats`), a .pvd index naming the .vtp
 # frames, and frame 0 (the rest pose) bit for bit the static grow of the same style.
 #   cmake -DCLI=... -DMESH=... -DSTYLE=... -DFRAMES=dir -DOUT=dir -DCOUNT=N -P CheckGrowFrames.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/FrameChecks.cmake)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}"
@@ -20,26 +21,14 @@ file(READ "${OUT}/strands.pvd" pvd)
 set(first "")
 math(EXPR last "${COUNT} - 1")
 foreach(i RANGE 0 ${last})
-  string(LENGTH "000${i}" length)
-  math(EXPR start "${length} - 4")
-  string(SUBSTRING "000${i}" ${start} 4 number)
+  frame_number(${i} number)
   if(NOT EXISTS "${OUT}/strands_${number}.vtp")
     message(FATAL_ERROR "frame ${i}: no strands_${number}.vtp")
   endif()
   if(NOT pvd MATCHES "timestep=\"${i}\"[^>]*file=\"strands_${number}.vtp\"")
     message(FATAL_ERROR "the .pvd does not index frame ${i}: ${pvd}")
   endif()
-  file(READ "${OUT}/stats_${number}.json" json)
-  string(JSON strands GET "${json}" strands)
-  string(JSON inside GET "${json}" penetrating_nodes)
-  if(first STREQUAL "")
-    set(first ${strands})
-  elseif(NOT strands EQUAL first)
-    message(FATAL_ERROR "frame ${i} has ${strands} strands, frame 0 ${first}")
-  endif()
-  if(NOT inside EQUAL 0)
-    message(FATAL_ERROR "frame ${i}: ${inside} nodes inside the head or the volume")
-  endif()
+  check_frame_statistics("${OUT}/stats_${number}.json" ${i} first)
 endforeach()
 # The rest frame is the static grow.
 execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}" --quiet

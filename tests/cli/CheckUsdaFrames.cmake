@@ -4,6 +4,7 @@
 # is frame k's points (frame 0 the rest pose's static grow). A frame count of one file per frame,
 # a rate of --fps, no temporary file left beside it.
 #   cmake -DCLI=... -DMESH=... -DSTYLE=... -DFRAMES=dir -DOUT=dir -DCOUNT=N -P CheckUsdaFrames.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/FrameChecks.cmake)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 execute_process(COMMAND "${CLI}" grow --mesh "${MESH}" --style "${STYLE}" --quiet --fps 30
@@ -41,9 +42,7 @@ foreach(i RANGE 0 ${last})
   if(NOT time EQUAL i)
     message(FATAL_ERROR "points sample ${i} is at time ${time}")
   endif()
-  string(LENGTH "000${i}" length)
-  math(EXPR start "${length} - 4")
-  string(SUBSTRING "000${i}" ${start} 4 number)
+  frame_number(${i} number)
   file(STRINGS "${OUT}/frame_${number}.usda" own REGEX "^    point3f\\[\\] points = ")
   string(REGEX REPLACE "^    point3f\\[\\] points = " "" own "${own}")
   if(NOT own STREQUAL points)
