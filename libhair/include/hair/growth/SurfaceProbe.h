@@ -3,11 +3,13 @@
  * @file SurfaceProbe.h
  * @brief The common path of surface collision for a group of strands side by side: which of
  * their new nodes are near the surface (or whose segment could cross a thin part of it), from the
- * distance field's block bounds and, only where those do not settle it, its trilinear sample.
+ * distance field's rings and floors (DistanceFieldView::rings), its block bounds beyond the last
+ * ring and, only where those do not settle it, its trilinear sample.
  *
  * Every node of every strand asks this, so it runs on kSurfaceLanes lanes at once: with AVX2
- * gathers where the CPU has them, else lane by lane. Both give the same bits (the same float
- * operations in the same order, no contraction to FMA).
+ * gathers where the CPU has them, else lane by lane; a pair of groups in one AVX-512 pass where
+ * the CPU has that. All give the same bits (the same float operations in the same order, no
+ * contraction to FMA).
  */
 #include "hair/surface/DistanceField.h"
 
