@@ -720,9 +720,15 @@ std::string usdaHeader(const StrandWriteOptions& options, const std::string& ext
   return out;
 }
 
-/// The box around @p groom's curves with their widths (UsdGeomCurves::ComputeExtent), as a
-/// float3[2] value; empty for an empty groom.
-std::string usdaExtent(const Groom& groom, const StrandWriteOptions& options)
+/// Half the widest of @p widths (strandNodeWidths): how far the curves reach past their nodes.
+float usdaPad(const std::vector<float>& widths)
+{
+  return 0.5f * (widths.empty() ? 0.0f : *std::max_element(widths.begin(), widths.end()));
+}
+
+/// The box around @p groom's curves, their nodes grown by @p pad (UsdGeomCurves::ComputeExtent),
+/// as a float3[2] value; empty for an empty groom.
+std::string usdaExtent(const Groom& groom, const StrandWriteOptions& options, float pad)
 {
   if (groom.strandCount() == 0)
   {
@@ -741,9 +747,6 @@ std::string usdaExtent(const Groom& groom, const StrandWriteOptions& options)
         hi = glm::max(hi, p);
       }
     });
-  const std::vector<float> widths = strandNodeWidths(groom, options);
-  const float pad =
-    0.5f * (widths.empty() ? 0.0f : *std::max_element(widths.begin(), widths.end()));
   return '[' + usdaTriple(lo - glm::vec3(pad)) + ", " + usdaTriple(hi + glm::vec3(pad)) + ']';
 }
 
@@ -765,39 +768,50 @@ void appendUsdaPoints(const Groom& groom, const StrandWriteOptions& options, std
   out += ']';
 }
 
-/// What does not move: the curve type, counts, widths, colours and root coordinates.
-std::string usdaTopology(const Groom& groom, const StrandWriteOptions& options)
+/// The curve type: linear, or cubic Catmull-Rom curves through the nodes, pinned so that they
+/// start and end at the strand's own ends (a renderer samples them; the points are the nodes).
+std::string usdaCurveType(const StrandWriteOptions& options)
 {
-  const auto n = static_cast<std::size_t>(groom.nodesPerStrand());
+  return options.curveSamples > 1
+    ? "    uniform token basis = \"catmullRom\"\n    uniform token type = \"cubic\"\n"
+      "    uniform token wrap = \"pinned\"\n"
+    : "    uniform token type = \"linear\"\n";
+}
+
+/// The curveVertexCounts attribute: every strand's node count.
+std::string usdaCounts(const Groom& groom)
+{
+  const std::string n = std::to_string(groom.nodesPerStrand());
+  std::string out = "    int[] curveVertexCounts = [";
+  bool first = true;
+  forEachStrand(groom,
+    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
+    {
+      out += (first ? "" : ", ") + n;
+      first = false;
+    });
+  return out + "]\n";
+}
+
+/// What else does not move: @p widths (strandNodeWidths), colours and root coordinates.
+std::string usdaPrimvars(const Groom& groom,
+  const StrandWriteOptions& options,
+  const std::vector<float>& widths)
+{
   bool hasUvs = groom.strandCount() > 0;
   for (const StrandTile& tile : groom.tiles())
   {
     hasUvs = hasUvs && tile.rootUvs.size() == tile.strandCount();
   }
-  const std::vector<float> widths = strandNodeWidths(groom, options);
-  std::string out;
-  // Smooth: cubic Catmull-Rom curves through the nodes, pinned so that they start and end at
-  // the strand's own ends (a renderer samples them; the points are the nodes).
-  const bool cubic = options.curveSamples > 1;
-  out += cubic ? "    uniform token basis = \"catmullRom\"\n    uniform token type = \"cubic\"\n"
-                 "    uniform token wrap = \"pinned\"\n"
-               : "    uniform token type = \"linear\"\n";
-  out += "    int[] curveVertexCounts = [";
+  std::string out = "    float[] widths = [";
   bool first = true;
-  forEachStrand(groom,
-    [&](const glm::vec3*, const glm::vec3&, glm::vec2)
-    {
-      out += (first ? "" : ", ") + std::to_string(n);
-      first = false;
-    });
-  out += "]\n    float[] widths = [";
-  first = true;
   for (const float width : widths)
   {
     out += (first ? "" : ", ") + number(width);
     first = false;
   }
-  out += std::string("] (\n        interpolation = \"") + (cubic ? "vertex" : "varying") +
+  out += std::string("] (\n        interpolation = \"") +
+    (options.curveSamples > 1 ? "vertex" : "varying") +
     "\"\n    )\n    color3f[] primvars:displayColor = [";
   first = true;
   forEachStrand(groom,
@@ -831,14 +845,18 @@ void writeUsda(const Groom& groom,
   out.reserve(groom.strandCount() * static_cast<std::size_t>(groom.nodesPerStrand()) * 56 + 1024);
   out += usdaHeader(options, "");
   out += "def BasisCurves \"Hair\"\n{\n";
-  out += usdaTopology(groom, options);
-  if (const std::string extent = usdaExtent(groom, options); !extent.empty())
+  const std::vector<float> widths = strandNodeWidths(groom, options);
+  out += usdaCurveType(options);
+  if (const std::string extent = usdaExtent(groom, options, usdaPad(widths)); !extent.empty())
   {
     out += "    float3[] extent = " + extent + '\n';
   }
+  out += usdaCounts(groom);
   out += "    point3f[] points = ";
   appendUsdaPoints(groom, options, out);
-  out += "\n}\n";
+  out += '\n';
+  out += usdaPrimvars(groom, options, widths);
+  out += "}\n";
   writeFileAtomically(file, out);
 }
 
@@ -886,8 +904,12 @@ void UsdaAnimationWriter::addFrame(const Groom& groom)
   {
     strands_ = groom.strandCount();
     nodes_ = groom.nodesPerStrand();
+    // The widths are the strands', the same in every frame: computed once.
+    const std::vector<float> widths = strandNodeWidths(groom, options_);
+    pad_ = usdaPad(widths);
     stream_ << "def BasisCurves \"Hair\"\n{\n"
-            << usdaTopology(groom, options_) << "    point3f[] points.timeSamples = {\n";
+            << usdaCurveType(options_) << usdaCounts(groom) << usdaPrimvars(groom, options_, widths)
+            << "    point3f[] points.timeSamples = {\n";
   }
   else if (groom.strandCount() != strands_ || groom.nodesPerStrand() != nodes_)
   {
@@ -900,7 +922,7 @@ void UsdaAnimationWriter::addFrame(const Groom& groom)
   appendUsdaPoints(groom, options_, line);
   line += ",\n";
   stream_ << line;
-  extents_.push_back(usdaExtent(groom, options_));
+  extents_.push_back(usdaExtent(groom, options_, pad_));
   ++written_;
   if (!stream_)
   {

@@ -159,7 +159,7 @@ void chessboardRings(const std::array<int, 3>& dims,
 }
 } // namespace
 
-void DistanceField::buildFarBound()
+std::vector<DistanceField::BlockKind> DistanceField::buildFarBound()
 {
   // Block (bx, by, bz) holds the grid points kFarBlock × (bx, by, bz) ... + kFarBlock (shared
   // corners included, so every cell of the grid lies in one block). A block the band reaches (a
@@ -182,7 +182,7 @@ void DistanceField::buildFarBound()
   };
   std::vector<int> rings(blocks, unknown);
   std::vector<float> highest(blocks, -std::numeric_limits<float>::max());
-  blockKinds_.assign(blocks, kOutsideBlock);
+  std::vector<BlockKind> kinds(blocks, BlockKind::Outside);
   // Block by block, planes of blocks in parallel: each block's largest value and whether the
   // band reaches it, over its own grid points (a maximum and an "any": the same in any order).
   parallelFor(static_cast<std::size_t>(farDims_[2]),
@@ -223,7 +223,8 @@ void DistanceField::buildFarBound()
           rings[b] = band ? 0 : unknown;
           // Without a value in the band a block is all outer band or all inner band (the
           // distance would pass through the band between them): buildCellMasks needs no more.
-          blockKinds_[b] = band ? kBandBlock : (top <= -bandInside_ ? kInsideBlock : kOutsideBlock);
+          kinds[b] =
+            band ? BlockKind::Band : (top <= -bandInside_ ? BlockKind::Inside : BlockKind::Outside);
         }
       }
     });
@@ -289,6 +290,7 @@ void DistanceField::buildFarBound()
     far_[b] = rings[b] != 0 && highest[b] <= -bandInside_ ? 0.0f : bound(rings[b]);
     thin_[b] = bound(thinRings[b]);
   }
+  return kinds;
 }
 
 namespace
@@ -303,7 +305,7 @@ std::size_t blockIndex(int z, int y, int x, int nx, int ny)
 }
 } // namespace
 
-void DistanceField::buildCellMasks(int threads)
+void DistanceField::buildCellMasks(const std::vector<BlockKind>& kinds, int threads)
 {
   const int nx = dims_[0];
   const int ny = dims_[1];
@@ -336,8 +338,8 @@ void DistanceField::buildCellMasks(int threads)
         for (int bx = 0; bx < farDims_[0]; ++bx)
         {
           const std::size_t word = blockIndex(bz, by, bx, farDims_[0], farDims_[1]);
-          const std::uint8_t kind = blockKinds_[word];
-          if (kind == kOutsideBlock)
+          const BlockKind kind = kinds[word];
+          if (kind == BlockKind::Outside)
           {
             continue;
           }
@@ -353,7 +355,7 @@ void DistanceField::buildCellMasks(int threads)
           {
             const float* lower = values_.data() + static_cast<std::size_t>(z0 + dz) * slice;
             const float* upper = lower + slice;
-            if (kind == kInsideBlock)
+            if (kind == BlockKind::Inside)
             {
               for (int dy = 0; dy < cy; ++dy)
               {
@@ -398,8 +400,6 @@ void DistanceField::buildCellMasks(int threads)
         }
       }
     });
-  blockKinds_.clear();
-  blockKinds_.shrink_to_fit();
 }
 
 namespace
@@ -1023,8 +1023,7 @@ DistanceField DistanceField::fromClosedMesh(const TriangleMesh& closed,
         }
       }
     });
-  field.buildFarBound();
-  field.buildCellMasks(options.threads);
+  field.buildCellMasks(field.buildFarBound(), options.threads);
   field.buildRings(options.threads);
   return field;
 }
@@ -1066,8 +1065,7 @@ DistanceField DistanceField::fromSurface(const ParametricSurface& surface,
         }
       }
     });
-  field.buildFarBound();
-  field.buildCellMasks(options.threads);
+  field.buildCellMasks(field.buildFarBound(), options.threads);
   field.buildRings(options.threads);
   return field;
 }

@@ -187,6 +187,7 @@ private:
   int written_ = 0;
   std::size_t strands_ = 0;
   int nodes_ = 0;
+  float pad_ = 0.0f; ///< half the widest strand: the extent past the nodes
   std::vector<std::string> extents_;
   StrandWriteOptions options_;
 };

@@ -216,10 +216,19 @@ private:
     const glm::vec3& hi,
     const DistanceFieldOptions& options,
     float fill);
-  /// Marks the blocks the band reaches and counts, block by block, how far the others are.
-  void buildFarBound();
-  /// Sets the cell masks (DistanceFieldView::bandCells, ::insideCells) from the values.
-  void buildCellMasks(int threads);
+  /// What a block of the far bound holds: a value in the band, or only outer or inner band values.
+  enum class BlockKind : std::uint8_t
+  {
+    Outside,
+    Band,
+    Inside
+  };
+  /// Marks the blocks the band reaches and counts, block by block, how far the others are;
+  /// returns each block's kind.
+  std::vector<BlockKind> buildFarBound();
+  /// Sets the cell masks (DistanceFieldView::bandCells, ::insideCells) from the values, reading
+  /// only the blocks of @p kinds (buildFarBound's) that hold a value in the band.
+  void buildCellMasks(const std::vector<BlockKind>& kinds, int threads);
   /// Sets DistanceFieldView::rings from the band's cell mask.
   void buildRings(int threads);
 
@@ -229,11 +238,6 @@ private:
   std::vector<std::uint64_t> bandCells_;
   std::vector<std::uint64_t> insideCells_;
   std::vector<std::uint8_t> rings_;
-  /// Per block, from buildFarBound for buildCellMasks: whether it has a value in the band.
-  static constexpr std::uint8_t kOutsideBlock = 0;
-  static constexpr std::uint8_t kBandBlock = 1;
-  static constexpr std::uint8_t kInsideBlock = 2;
-  std::vector<std::uint8_t> blockKinds_;
   std::array<int, 3> ringDims_{ 0, 0, 0 };
   std::size_t thinBlocks_ = 0;
   std::array<int, 3> farDims_{ 0, 0, 0 };
