@@ -25,11 +25,11 @@ foreach(name surface/MeshPreparation surface/BoundingVolume mapping/AutoUv analy
   list(APPEND HAIR_CGAL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}.cpp)
 endforeach()
 list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})
-# The AVX-512 probe's target includes FMA, and GCC 12 would fuse its multiplies and adds: its bits
-# must be the AVX2 and scalar paths' (no contraction anywhere else either: the default targets
-# have no FMA).
+# The AVX-512 probe's and the shape pass's x86-64-v4 clone's targets include FMA, and GCC 12
+# would fuse their multiplies and adds: their bits must be the AVX2 and scalar paths' (no
+# contraction anywhere else either: the default targets have no FMA).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/growth/SurfaceProbeAvx512.cpp
-  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/StrandShape.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 add_library(hair_cgal OBJECT ${HAIR_CGAL_SOURCES})
 target_include_directories(hair_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -43,6 +43,21 @@ ClumpCell nearestClump(const ClumpGrid& grid, const glm::vec2& texel, int width)
   return ClumpFinder(grid, width).find(texel);
 }
 
+const ClumpFinder::CellCentre& ClumpFinder::cellCentre(int x, int y)
+{
+  const std::int64_t cell = static_cast<std::int64_t>(y) * grid_.cellsX + x;
+  CellCentre& slot = cells_[static_cast<std::size_t>(cell) % kCachedCells];
+  if (slot.cell != cell)
+  {
+    slot.cell = cell;
+    slot.key = hashKey(grid_.key, static_cast<std::uint64_t>(cell));
+    KeyedRandom rng(slot.key);
+    slot.jitterX = rng.uniform();
+    slot.jitterY = rng.uniform();
+  }
+  return slot;
+}
+
 ClumpCell ClumpFinder::find(const glm::vec2& texel)
 {
   const ClumpGrid& grid = grid_;
@@ -71,12 +86,10 @@ ClumpCell ClumpFinder::find(const glm::vec2& texel)
         }
         const int wrapped = ((x % grid.cellsX) + grid.cellsX) % grid.cellsX;
         Candidate& c = candidates_[static_cast<std::size_t>(count_++)];
-        c.key = hashKey(grid.key,
-          static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(grid.cellsX) +
-            static_cast<std::uint64_t>(wrapped));
-        KeyedRandom rng(c.key);
-        const float jx = rng.uniform();
-        const float jy = rng.uniform();
+        const CellCentre& centre = cellCentre(wrapped, y);
+        c.key = centre.key;
+        const float jx = centre.jitterX;
+        const float jy = centre.jitterY;
         c.unwrapped = glm::vec2((static_cast<float>(x) + jx) * grid.cellWidth,
           (static_cast<float>(y) + jy) * grid.cellHeight);
         c.wrappedX = static_cast<float>(wrapped) * grid.cellWidth + jx * grid.cellWidth;

@@ -1173,6 +1173,12 @@ void HairGrower::assignClumps() const
   float gridCell = -1.0f;
   std::uint64_t lastKey = 0;
   std::uint32_t lastCentre = kNoCentre;
+  struct RecentClump
+  {
+    std::uint64_t key = 0;
+    std::uint32_t centre = kNoCentre;
+  };
+  std::array<RecentClump, 32> recentClumps{};
   for (std::size_t i = 0; i < scratch.seeds.size(); ++i)
   {
     const glm::vec2 uv = scratch.rootUvs[i];
@@ -1198,16 +1204,27 @@ void HairGrower::assignClumps() const
     std::uint32_t centre = lastCentre;
     if (member.key != lastKey || lastCentre == kNoCentre)
     {
-      const auto [it, added] = scratch.centreIndex.try_emplace(member.key, kNoCentre);
-      if (added)
+      // The clumps met lately first: a tile's strands come face by face, back and forth
+      // between a few clumps.
+      RecentClump& recent = recentClumps[member.key % recentClumps.size()];
+      if (recent.centre != kNoCentre && recent.key == member.key)
       {
-        if (const std::optional<StrandSeed> seed = clumpCentre(member.centre))
-        {
-          it->second = static_cast<std::uint32_t>(scratch.centreSeeds.size());
-          scratch.centreSeeds.push_back(*seed);
-        }
+        centre = recent.centre;
       }
-      centre = it->second;
+      else
+      {
+        const auto [it, added] = scratch.centreIndex.try_emplace(member.key, kNoCentre);
+        if (added)
+        {
+          if (const std::optional<StrandSeed> seed = clumpCentre(member.centre))
+          {
+            it->second = static_cast<std::uint32_t>(scratch.centreSeeds.size());
+            scratch.centreSeeds.push_back(*seed);
+          }
+        }
+        centre = it->second;
+        recent = { member.key, centre };
+      }
       lastKey = member.key;
       lastCentre = centre;
     }

@@ -87,59 +87,90 @@ namespace
 {
 /// Strands curled side by side: the frame's transport is a chain along each strand, so kLanes
 /// strands in structure-of-arrays form let the compiler vectorise across them and the CPU
-/// overlap their chains. Every lane runs the same arithmetic, so a strand's nodes do not depend
-/// on its lane or on the strands beside it.
-constexpr int kLanes = 8;
+/// overlap their chains, and the surface probe takes them as a pair of its groups (one AVX-512
+/// pass where the CPU has it). Every lane runs the same arithmetic, so a strand's nodes do not
+/// depend on its lane or on the strands beside it.
+constexpr int kLanes = 2 * kSurfaceLanes;
+constexpr int kHalves = kLanes / kSurfaceLanes;
+
+constexpr int halfOf(int lane)
+{
+  return lane / kSurfaceLanes;
+}
 
 /// The state of kLanes strands being curled, one array per quantity (structure of arrays).
 struct CurlLanes
 {
-  alignas(32) float previousX[kLanes];
-  alignas(32) float previousY[kLanes];
-  alignas(32) float previousZ[kLanes];
-  alignas(32) float tangentX[kLanes];
-  alignas(32) float tangentY[kLanes];
-  alignas(32) float tangentZ[kLanes];
-  alignas(32) float uX[kLanes];
-  alignas(32) float uY[kLanes];
-  alignas(32) float uZ[kLanes];
-  alignas(32) float centreX[kLanes];
-  alignas(32) float centreY[kLanes];
-  alignas(32) float centreZ[kLanes];
-  alignas(32) float aheadX[kLanes];
-  alignas(32) float aheadY[kLanes];
-  alignas(32) float aheadZ[kLanes];
-  alignas(32) float curledX[kLanes];
-  alignas(32) float curledY[kLanes];
-  alignas(32) float curledZ[kLanes];
-  alignas(32) float radius[kLanes];
-  alignas(32) float frizz[kLanes];
-  alignas(32) float step[kLanes];
-  alignas(32) float inverseRamp[kLanes];
-  alignas(32) float cosTurn[kLanes];
-  alignas(32) float sinTurn[kLanes];
-  alignas(32) float cosTheta[kLanes];
-  alignas(32) float sinTheta[kLanes];
-  alignas(32) float a[kLanes];
-  alignas(32) float b[kLanes];
-  alignas(32) float floor[kLanes]; ///< the volume's level no node may go below
+  alignas(64) float previousX[kLanes];
+  alignas(64) float previousY[kLanes];
+  alignas(64) float previousZ[kLanes];
+  alignas(64) float tangentX[kLanes];
+  alignas(64) float tangentY[kLanes];
+  alignas(64) float tangentZ[kLanes];
+  alignas(64) float uX[kLanes];
+  alignas(64) float uY[kLanes];
+  alignas(64) float uZ[kLanes];
+  alignas(64) float curledX[kLanes];
+  alignas(64) float curledY[kLanes];
+  alignas(64) float curledZ[kLanes];
+  alignas(64) float radius[kLanes];
+  alignas(64) float frizz[kLanes];
+  alignas(64) float step[kLanes];
+  alignas(64) float inverseRamp[kLanes];
+  alignas(64) float cosTurn[kLanes];
+  alignas(64) float sinTurn[kLanes];
+  alignas(64) float cosTheta[kLanes];
+  alignas(64) float sinTheta[kLanes];
+  alignas(64) float floor[kLanes]; ///< the volume's level no node may go below
   // Surface collision: each node's clearance, whether it is near, the field's sample there.
-  alignas(32) float target[kLanes];
-  alignas(32) float rare[kLanes];
-  alignas(32) float phi[kLanes];
+  alignas(64) float target[kLanes];
+  alignas(64) float rare[kLanes];
+  alignas(64) float phi[kLanes];
   // A lower bound of each lane's last node's distance (the probe's, carried by 1-Lipschitz
   // steps), and that node.
-  alignas(32) float lower[kLanes];
-  alignas(32) float lastX[kLanes];
-  alignas(32) float lastY[kLanes];
-  alignas(32) float lastZ[kLanes];
+  alignas(64) float lower[kLanes];
+  alignas(64) float lastX[kLanes];
+  alignas(64) float lastY[kLanes];
+  alignas(64) float lastZ[kLanes];
+  // Each lane's random stream (KeyedRandom's key and counter, side by side).
+  alignas(64) std::uint64_t key[kLanes];
+  alignas(64) std::uint64_t counter[kLanes];
 };
 
-/// Node k (@p kf) of every lane: the frame carried from the node before by double reflection
-/// (Wang et al. 2008: first in the plane ⟂ the segment, then in the plane ⟂ the new tangent
-/// minus the reflected old one), θ turned on, the curled node in `curled`. Branch-free, so that
-/// it vectorises.
-void advanceLanes(CurlLanes& s, float kf)
+/// The frizz draws (a, b) of node k of every lane: KeyedRandom::symmetric twice per lane, in
+/// the streams' order, computed side by side.
+inline __attribute__((always_inline)) void drawFrizz(CurlLanes& s, float* a, float* b)
+{
+  constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ull;
+  for (int l = 0; l < kLanes; ++l)
+  {
+    const std::uint64_t first = s.counter[l];
+    const std::uint64_t bitsA = mix64(s.key[l] + first * kGolden);
+    const std::uint64_t bitsB = mix64(s.key[l] + (first + 1) * kGolden);
+    s.counter[l] = first + 2;
+    // The top 24 bits, exactly a float whichever way they are converted.
+    const auto topA = static_cast<float>(static_cast<std::int32_t>(bitsA >> 40));
+    const auto topB = static_cast<float>(static_cast<std::int32_t>(bitsB >> 40));
+    a[l] = 2.0f * (topA * 0x1.0p-24f) - 1.0f;
+    b[l] = 2.0f * (topB * 0x1.0p-24f) - 1.0f;
+  }
+}
+
+/// Node k (@p kf) of every lane, on centre line node @p centre (x, y, z arrays of kLanes) with
+/// @p ahead the next one: the frame carried from the node before by double reflection (Wang et
+/// al. 2008: first in the plane ⟂ the segment, then in the plane ⟂ the new tangent minus the
+/// reflected old one), θ turned on, the curled node in `curled`, frizz (@p a, @p b) added.
+/// Branch-free, so that it vectorises.
+inline __attribute__((always_inline)) void advanceLanes(CurlLanes& s,
+  float kf,
+  const float* centreX,
+  const float* centreY,
+  const float* centreZ,
+  const float* aheadX,
+  const float* aheadY,
+  const float* aheadZ,
+  const float* a,
+  const float* b)
 {
   for (int l = 0; l < kLanes; ++l)
   {
@@ -147,12 +178,12 @@ void advanceLanes(CurlLanes& s, float kf)
     const float px = s.previousX[l];
     const float py = s.previousY[l];
     const float pz = s.previousZ[l];
-    const float cx = s.centreX[l];
-    const float cy = s.centreY[l];
-    const float cz = s.centreZ[l];
-    const float dx = s.aheadX[l] - px;
-    const float dy = s.aheadY[l] - py;
-    const float dz = s.aheadZ[l] - pz;
+    const float cx = centreX[l];
+    const float cy = centreY[l];
+    const float cz = centreZ[l];
+    const float dx = aheadX[l] - px;
+    const float dy = aheadY[l] - py;
+    const float dz = aheadZ[l] - pz;
     const float dd = dx * dx + dy * dy + dz * dz;
     const float inverse = 1.0f / std::sqrt(dd > 1e-24f ? dd : 1e-24f); // no branch
     const bool keep = !(dd > 1e-24f);
@@ -197,8 +228,8 @@ void advanceLanes(CurlLanes& s, float kf)
     s.sinTheta[l] = sn;
     const float ramp = kf * s.step[l] * s.inverseRamp[l];
     const float w = ramp < 1.0f ? ramp : 1.0f;
-    const float cu = w * (s.radius[l] * c + s.frizz[l] * s.a[l]);
-    const float cv = w * (s.radius[l] * sn + s.frizz[l] * s.b[l]);
+    const float cu = w * (s.radius[l] * c + s.frizz[l] * a[l]);
+    const float cv = w * (s.radius[l] * sn + s.frizz[l] * b[l]);
     s.curledX[l] = cx + cu * nx + cv * wx;
     s.curledY[l] = cy + cu * ny + cv * wy;
     s.curledZ[l] = cz + cu * nz + cv * wz;
@@ -206,39 +237,6 @@ void advanceLanes(CurlLanes& s, float kf)
     s.previousY[l] = cy;
     s.previousZ[l] = cz;
   }
-}
-
-/**
- * Which lanes' curled nodes are near the surface of field @p f: nearer than their target, or
- * than the field's error bound @p fieldError where grid points along the gradient cannot show
- * them clear. The kernel's own surface probe (growth/SurfaceProbe: block bound, cell masks, AVX2
- * gathers) decides; no segment is tested for crossing (a curled node sits within its radius of
- * the centre line, which was). The sample is kept in `phi` (NaN where not read). Returns whether
- * any lane is near.
- */
-bool probeLanes(const DistanceFieldView& f, float fieldError, CurlLanes& s)
-{
-  static_assert(kLanes == kSurfaceLanes, "one probe a group of curled lanes");
-  alignas(32) float clearBefore[kLanes] = {};
-  alignas(32) float clear[kLanes];
-  alignas(32) float cross[kLanes];
-  alignas(32) float near[kLanes];
-  SurfaceProbeLanes probe;
-  probe.x = s.curledX;
-  probe.y = s.curledY;
-  probe.z = s.curledZ;
-  probe.target = s.target;
-  probe.step = s.step;
-  probe.clearBefore = clearBefore;
-  probe.fieldError = fieldError;
-  probe.mayCrossAny = false;
-  probe.clear = clear;
-  probe.rare = s.rare;
-  probe.cross = cross;
-  probe.near = near;
-  probe.lower = s.lower;
-  probe.phi = s.phi;
-  return probeSurfaceLanes(f, probe);
 }
 
 /// A volume's level in float, for the quick test of nodes well outside it.
@@ -305,7 +303,11 @@ bool outsideVolume(const BoundingVolume& volume, const FastLevel& fast, const gl
 }
 } // namespace
 
-void shapeStrands(std::span<const StrandSeed> seeds,
+// One clone per instruction set, picked at load time: a strand group fills one AVX-512 register
+// (with its 64-bit multiplies for the frizz streams) or two AVX ones. None contracts to FMA (this
+// file is built with -ffp-contract=off: x86-64-v4 has FMA), so all give the same bits.
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void shapeStrands(
+  std::span<const StrandSeed> seeds,
   std::span<const CurlSeed> curls,
   const CurlParameters& parameters,
   glm::vec3* nodes,
@@ -321,6 +323,7 @@ void shapeStrands(std::span<const StrandSeed> seeds,
     return;
   }
   const float fieldError = surface != nullptr ? fieldErrorBound(surface->field.voxel) : 0.0f;
+  const bool pairInOnePass = surfaceLanePairsInOnePass();
   std::optional<FastLevel> fast;
   if (parameters.volume != nullptr)
   {
@@ -334,15 +337,19 @@ void shapeStrands(std::span<const StrandSeed> seeds,
   const auto curlOf = [&](std::size_t i) -> const CurlSeed&
   { return curled ? curls[i] : straight; };
   const auto strengthOf = [&](std::size_t i) { return clumped ? clumps.clumps[i].strength : 0.0f; };
-  // The group's centre lines and shaped nodes in structure of arrays, (n × kLanes) each.
+  // The group's cantilever nodes, centre lines and shaped nodes in structure of arrays,
+  // (n × kLanes) each.
   thread_local std::vector<float> buffer;
-  buffer.resize(6 * n * kLanes);
+  buffer.resize(9 * n * kLanes);
   float* lineX = buffer.data();
   float* lineY = lineX + n * kLanes;
   float* lineZ = lineY + n * kLanes;
   float* shapedX = lineZ + n * kLanes;
   float* shapedY = shapedX + n * kLanes;
   float* shapedZ = shapedY + n * kLanes;
+  float* grownX = shapedZ + n * kLanes;
+  float* grownY = grownX + n * kLanes;
+  float* grownZ = grownY + n * kLanes;
   while (next < count)
   {
     // The next kLanes strands that curl; unused lanes repeat the last one and are not stored.
@@ -382,18 +389,13 @@ void shapeStrands(std::span<const StrandSeed> seeds,
         lineX[k * kLanes + static_cast<std::size_t>(l)] = p.x;
         lineY[k * kLanes + static_cast<std::size_t>(l)] = p.y;
         lineZ[k * kLanes + static_cast<std::size_t>(l)] = p.z;
+        grownX[k * kLanes + static_cast<std::size_t>(l)] = x[k].x;
+        grownY[k * kLanes + static_cast<std::size_t>(l)] = x[k].y;
+        grownZ[k * kLanes + static_cast<std::size_t>(l)] = x[k].z;
       }
     }
 
     CurlLanes lanes{};
-    std::array<KeyedRandom, kLanes> rng{ KeyedRandom(0),
-      KeyedRandom(0),
-      KeyedRandom(0),
-      KeyedRandom(0),
-      KeyedRandom(0),
-      KeyedRandom(0),
-      KeyedRandom(0),
-      KeyedRandom(0) };
     for (int l = 0; l < kLanes; ++l)
     {
       const std::size_t i = strand[static_cast<std::size_t>(l)];
@@ -404,8 +406,10 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       lanes.frizz[l] = curl.frizz * kInverseSqrt2;
       lanes.step[l] = length / segments;
       lanes.inverseRamp[l] = 1.0f / std::min(length, std::max(curl.radius, 2.0f * lanes.step[l]));
-      rng[static_cast<std::size_t>(l)] = KeyedRandom(curl.key);
-      const float phase = kTwoPi * rng[static_cast<std::size_t>(l)].uniform();
+      KeyedRandom rng(curl.key);
+      const float phase = kTwoPi * rng.uniform();
+      lanes.key[l] = curl.key;
+      lanes.counter[l] = 1; // the phase took the stream's first value; the frizz draws follow
       // θ advances by the same angle every segment: a rotation, not a sine per node.
       const float turn = kTwoPi * curl.frequency * lanes.step[l];
       lanes.cosTurn[l] = std::cos(turn);
@@ -434,30 +438,67 @@ void shapeStrands(std::span<const StrandSeed> seeds,
       lanes.lastY[l] = x[0].y;
       lanes.lastZ[l] = x[0].z;
     }
-    const std::size_t bytes = sizeof(float) * kLanes;
+    // Lanes whose strand may still be inside the volume (rooted in it, not yet left it).
+    bool anyBelowFloor = false;
+    for (int l = 0; l < kLanes; ++l)
+    {
+      anyBelowFloor = anyBelowFloor || lanes.floor[l] < 1.0f;
+    }
+    // The probe's groups: a pair of halves of the lanes. No segment is tested for crossing (a
+    // curled node sits within its radius of the centre line, which was).
+    alignas(64) float clearBefore[kLanes] = {};
+    alignas(64) float clear[kLanes];
+    alignas(64) float cross[kLanes];
+    alignas(64) float near[kLanes];
+    SurfaceProbeLanes probe[kHalves];
+    for (int h = 0; h < kHalves; ++h)
+    {
+      const int o = h * kSurfaceLanes;
+      SurfaceProbeLanes& half = probe[h];
+      half.x = lanes.curledX + o;
+      half.y = lanes.curledY + o;
+      half.z = lanes.curledZ + o;
+      half.target = lanes.target + o;
+      half.step = lanes.step + o;
+      half.clearBefore = clearBefore + o;
+      half.fieldError = fieldError;
+      half.mayCrossAny = false;
+      half.clear = clear + o;
+      half.rare = lanes.rare + o;
+      half.cross = cross + o;
+      half.near = near + o;
+      half.lower = lanes.lower + o;
+      half.phi = lanes.phi + o;
+    }
     for (std::size_t k = 1; k < n; ++k)
     {
+      const std::size_t at = k * kLanes;
       const std::size_t ahead = (k + 1 < n ? k + 1 : k) * kLanes;
-      std::memcpy(lanes.centreX, lineX + k * kLanes, bytes);
-      std::memcpy(lanes.centreY, lineY + k * kLanes, bytes);
-      std::memcpy(lanes.centreZ, lineZ + k * kLanes, bytes);
-      std::memcpy(lanes.aheadX, lineX + ahead, bytes);
-      std::memcpy(lanes.aheadY, lineY + ahead, bytes);
-      std::memcpy(lanes.aheadZ, lineZ + ahead, bytes);
-      for (int l = 0; l < kLanes; ++l)
-      {
-        KeyedRandom& r = rng[static_cast<std::size_t>(l)];
-        lanes.a[l] = r.symmetric(); // two statements: the draws have a fixed order
-        lanes.b[l] = r.symmetric();
-      }
+      alignas(64) float a[kLanes];
+      alignas(64) float b[kLanes];
+      drawFrizz(lanes, a, b);
       const auto kf = static_cast<float>(k);
-      advanceLanes(lanes, kf);
+      advanceLanes(lanes,
+        kf,
+        lineX + at,
+        lineY + at,
+        lineZ + at,
+        lineX + ahead,
+        lineY + ahead,
+        lineZ + ahead,
+        a,
+        b);
       if (parameters.volume != nullptr)
       {
         // Every lane's level at once; only a lane near its floor is looked at one by one.
-        alignas(32) float level[kLanes];
+        alignas(64) float level[kLanes];
         fast->levels(lanes.curledX, lanes.curledY, lanes.curledZ, level);
+        int anyLow = 0;
         for (int l = 0; l < kLanes; ++l)
+        {
+          anyLow |= level[l] >= lanes.floor[l] + 1e-3f ? 0 : 1;
+        }
+        for (int l = 0; anyLow != 0 && l < kLanes; ++l)
         {
           if (level[l] >= lanes.floor[l] + 1e-3f)
           {
@@ -473,7 +514,9 @@ void shapeStrands(std::span<const StrandSeed> seeds,
           }
         }
       }
-      bool anyNear = false;
+      // Which halves were probed (their lanes may need settling) and whether any lane is near.
+      int probed[kHalves] = {};
+      bool anyRare = false;
       if (surface != nullptr)
       {
         for (int l = 0; l < kLanes; ++l)
@@ -481,77 +524,131 @@ void shapeStrands(std::span<const StrandSeed> seeds,
           lanes.target[l] = std::min(surface->offset, kf * lanes.step[l] * surface->rampSlope);
         }
         // The distance is 1-Lipschitz: the bound at the node before, less how far the curled
-        // node moved from it (a little more for rounding), settles every lane or the probe runs
+        // node moved from it (a little more for rounding), settles a half or the probe runs
         // (the cantilever's own skip).
-        int away = 1;
-        alignas(32) float moved[kLanes];
+        alignas(64) float carried[kLanes];
+        alignas(64) std::int32_t clearOfIt[kLanes];
         for (int l = 0; l < kLanes; ++l)
         {
           const float dx = lanes.curledX[l] - lanes.lastX[l];
           const float dy = lanes.curledY[l] - lanes.lastY[l];
           const float dz = lanes.curledZ[l] - lanes.lastZ[l];
-          moved[l] = std::sqrt(dx * dx + dy * dy + dz * dz) * (1.0f + 1e-5f);
-          const float carried = lanes.lower[l] - moved[l];
-          away &= carried >= std::max(lanes.target[l], fieldError) + fieldError ? 1 : 0;
+          const float moved = std::sqrt(dx * dx + dy * dy + dz * dz) * (1.0f + 1e-5f);
+          carried[l] = lanes.lower[l] - moved;
+          clearOfIt[l] = carried[l] >= std::max(lanes.target[l], fieldError) + fieldError ? 1 : 0;
         }
-        if (away != 0)
+        // Reduced after the vector pass: a running flag in memory would serialise it.
+        int away[kHalves];
+        for (int h = 0; h < kHalves; ++h)
         {
-          for (int l = 0; l < kLanes; ++l)
+          int all = 1;
+          for (int l = h * kSurfaceLanes; l < (h + 1) * kSurfaceLanes; ++l)
           {
-            lanes.lower[l] -= moved[l];
+            all &= clearOfIt[l];
           }
+          away[h] = all;
         }
-        else
+        for (int l = 0; l < kLanes; ++l)
         {
-          // Every lane at once, with the cantilever's probe; only a node nearer the surface
-          // than its target, or than the field can tell, is settled one by one.
-          anyNear = probeLanes(surface->field, fieldError, lanes);
+          lanes.lower[l] = away[halfOf(l)] != 0 ? carried[l] : lanes.lower[l];
         }
+        // Where a pair costs one pass, a half that could skip is probed with the other (its
+        // bound is then the probe's, and it is not settled: it was shown clear).
+        static_assert(kHalves == 2, "a strand group is a pair of probe groups");
+        if ((away[0] == 0 && away[1] == 0) || (pairInOnePass && away[0] + away[1] == 1))
+        {
+          anyRare = probeSurfaceLanePair(surface->field, probe[0], probe[1]);
+        }
+        else if (away[0] + away[1] == 1)
+        {
+          anyRare = probeSurfaceLanes(surface->field, probe[away[0] == 0 ? 0 : 1]);
+        }
+        probed[0] = 1 - away[0];
+        probed[1] = 1 - away[1];
       }
-      for (int l = 0; l < used; ++l)
+      for (int l = 0; anyRare && l < used; ++l)
       {
-        const std::size_t i = strand[static_cast<std::size_t>(l)];
+        if (probed[halfOf(l)] == 0 || lanes.rare[l] == 0.0f)
+        {
+          continue;
+        }
         glm::vec3 q(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l]);
         // The cantilever's node, which collision settled: what an unsettled offset falls back to.
-        const glm::vec3 settled = nodes[i * n + k];
-        if (anyNear && lanes.rare[l] != 0.0f)
+        const std::size_t to = at + static_cast<std::size_t>(l);
+        const glm::vec3 settled(grownX[to], grownY[to], grownZ[to]);
+        q = settleOutside(*surface, q, settled, lanes.target[l], lanes.phi[l]);
+        lanes.lower[l] = 0.0f; // moved: the next node is probed
+        if (parameters.volume != nullptr)
         {
-          q = settleOutside(*surface, q, settled, lanes.target[l], lanes.phi[l]);
-          lanes.lower[l] = 0.0f; // moved: the next node is probed
-          if (parameters.volume != nullptr)
+          // Settled back towards the centre line, it may have sunk below the volume's floor
+          // again: out along the volume's normal, where that keeps it clear of the surface.
+          const glm::vec3 out = keepOutOfVolume(*parameters.volume, *fast, q, lanes.floor[l]);
+          if (out != q &&
+            sampleDistanceField(surface->field, out.x, out.y, out.z) >=
+              std::max(lanes.target[l], fieldError))
           {
-            // Settled back towards the centre line, it may have sunk below the volume's floor
-            // again: out along the volume's normal, where that keeps it clear of the surface.
-            const glm::vec3 out = keepOutOfVolume(*parameters.volume, *fast, q, lanes.floor[l]);
-            if (out != q &&
-              sampleDistanceField(surface->field, out.x, out.y, out.z) >=
-                std::max(lanes.target[l], fieldError))
-            {
-              q = out;
-            }
+            q = out;
           }
         }
-        // Once the strand (or its centre line) has left the volume, no node enters it.
-        if (parameters.volume != nullptr && lanes.floor[l] < 1.0f &&
-          (outsideVolume(*parameters.volume, *fast, q) ||
-            outsideVolume(*parameters.volume, *fast, settled)))
-        {
-          lanes.floor[l] = 1.0f;
-        }
-        lanes.lastX[l] = q.x;
-        lanes.lastY[l] = q.y;
-        lanes.lastZ[l] = q.z;
-        shapedX[k * kLanes + static_cast<std::size_t>(l)] = q.x;
-        shapedY[k * kLanes + static_cast<std::size_t>(l)] = q.y;
-        shapedZ[k * kLanes + static_cast<std::size_t>(l)] = q.z;
+        lanes.curledX[l] = q.x;
+        lanes.curledY[l] = q.y;
+        lanes.curledZ[l] = q.z;
       }
       for (int l = used; l < kLanes; ++l)
       {
         // A padding lane repeats the last strand: it follows the same nodes and bound.
+        lanes.curledX[l] = lanes.curledX[used - 1];
+        lanes.curledY[l] = lanes.curledY[used - 1];
+        lanes.curledZ[l] = lanes.curledZ[used - 1];
         lanes.lower[l] = lanes.lower[used - 1];
-        lanes.lastX[l] = lanes.lastX[used - 1];
-        lanes.lastY[l] = lanes.lastY[used - 1];
-        lanes.lastZ[l] = lanes.lastZ[used - 1];
+        lanes.floor[l] = lanes.floor[used - 1];
+      }
+      if (anyBelowFloor)
+      {
+        // Once the strand (or its centre line) has left the volume, no node enters it: every
+        // lane's two levels at once, the exact level only where float rounding could decide.
+        alignas(64) float levelShaped[kLanes];
+        alignas(64) float levelGrown[kLanes];
+        alignas(64) std::int32_t decided[kLanes];
+        fast->levels(lanes.curledX, lanes.curledY, lanes.curledZ, levelShaped);
+        fast->levels(grownX + at, grownY + at, grownZ + at, levelGrown);
+        int anyUndecided = 0;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          const bool open = lanes.floor[l] < 1.0f;
+          const bool out = levelShaped[l] >= 1.001f || levelGrown[l] >= 1.001f;
+          const bool in = levelShaped[l] < 0.999f && levelGrown[l] < 0.999f;
+          lanes.floor[l] = open && out ? 1.0f : lanes.floor[l];
+          decided[l] = !open || out || in ? 1 : 0;
+          anyUndecided |= 1 - decided[l];
+        }
+        for (int l = 0; anyUndecided != 0 && l < kLanes; ++l)
+        {
+          const std::size_t to = at + static_cast<std::size_t>(l);
+          if (decided[l] == 0 &&
+            (outsideVolume(*parameters.volume,
+               *fast,
+               glm::vec3(lanes.curledX[l], lanes.curledY[l], lanes.curledZ[l])) ||
+              outsideVolume(
+                *parameters.volume, *fast, glm::vec3(grownX[to], grownY[to], grownZ[to]))))
+          {
+            lanes.floor[l] = 1.0f;
+          }
+        }
+        anyBelowFloor = false;
+        for (int l = 0; l < kLanes; ++l)
+        {
+          anyBelowFloor = anyBelowFloor || lanes.floor[l] < 1.0f;
+        }
+      }
+      for (int l = 0; l < kLanes; ++l)
+      {
+        lanes.lastX[l] = lanes.curledX[l];
+        lanes.lastY[l] = lanes.curledY[l];
+        lanes.lastZ[l] = lanes.curledZ[l];
+        shapedX[at + static_cast<std::size_t>(l)] = lanes.curledX[l];
+        shapedY[at + static_cast<std::size_t>(l)] = lanes.curledY[l];
+        shapedZ[at + static_cast<std::size_t>(l)] = lanes.curledZ[l];
       }
     }
     for (int l = 0; l < used; ++l)

@@ -300,6 +300,32 @@ TEST(Clump, CellsAreKeyedByPositionAndSeedAndWrapRoundTheSeam)
   }
 }
 
+TEST(Clump, OneFinderOverManyPointsInAnyOrderAnswersAsAFreshOne)
+{
+  // More cells than the finder keeps, visited back and forth (as a tile's faces do), on a
+  // wrapping and an open grid: a kept cell must never answer for another.
+  for (const bool wraps : { true, false })
+  {
+    const hair::ClumpGrid grid = hair::makeClumpGrid(3.0f, 96, 64, wraps, 11);
+    ASSERT_GT(grid.cellsX * grid.cellsY, 256);
+    hair::ClumpFinder finder(grid, 96);
+    hair::KeyedRandom rng(5);
+    std::size_t changes = 0;
+    std::uint64_t last = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+      const glm::vec2 texel(96.0f * rng.uniform(), 64.0f * rng.uniform());
+      const hair::ClumpCell fresh = hair::nearestClump(grid, texel, 96);
+      const hair::ClumpCell kept = finder.find(texel);
+      ASSERT_EQ(kept.key, fresh.key) << "point " << i;
+      ASSERT_EQ(kept.centre, fresh.centre) << "point " << i;
+      changes += kept.key != last ? 1 : 0;
+      last = kept.key;
+    }
+    EXPECT_GT(changes, 15000u); // the walk does jump between cells
+  }
+}
+
 TEST(Clump, ClumpedLongFurWithCollisionStaysOutsideTheHeadAndBunny)
 {
   int meshes = 0;

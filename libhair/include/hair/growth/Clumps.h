@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -60,7 +61,9 @@ ClumpCell nearestClump(const ClumpGrid& grid, const glm::vec2& texel, int width)
 /**
  * @class ClumpFinder
  * @brief nearestClump for many points in a row, with the last cell's nine candidate centres
- * kept: consecutive strands of a tile mostly share a cell. The same answers as nearestClump.
+ * kept (consecutive strands of a tile often share a cell) and the centres of the cells met
+ * lately (a tile's strands come face by face, so they go back and forth between a few cells).
+ * The same answers as nearestClump.
  */
 class ClumpFinder
 {
@@ -79,11 +82,22 @@ private:
     glm::vec2 unwrapped{ 0.0f }; ///< the centre where distances are measured (across the seam)
     float wrappedX = 0.0f;
   };
+  /// One cell's key and its centre's place in it (its stream's first two values).
+  struct CellCentre
+  {
+    std::int64_t cell = -1; ///< y × cellsX + x (x wrapped), or -1: the slot is empty
+    std::uint64_t key = 0;
+    float jitterX = 0.0f;
+    float jitterY = 0.0f;
+  };
+  static constexpr std::size_t kCachedCells = 64;
+  const CellCentre& cellCentre(int x, int y);
   ClumpGrid grid_;
   int width_ = 0;
   int cellX_ = -1;
   int cellY_ = -1;
   int count_ = 0;
   std::array<Candidate, 9> candidates_{};
+  std::array<CellCentre, kCachedCells> cells_{};
 };
 } // namespace hair
