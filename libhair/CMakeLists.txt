@@ -29,7 +29,8 @@ list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})
 # would fuse their multiplies and adds: their bits must be the AVX2 and scalar paths' (no
 # contraction anywhere else either: the default targets have no FMA).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/growth/SurfaceProbeAvx512.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/StrandShape.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/StrandShape.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/Cantilever.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 add_library(hair_cgal OBJECT ${HAIR_CGAL_SOURCES})
 target_include_directories(hair_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -364,7 +364,7 @@ void growCantileverStrands(std::span<const StrandSeed> seeds,
 
 // One clone per instruction set, picked at load time: 8 lanes fill one AVX register. Neither
 // clone contracts to FMA (ISO C++ mode), so both give the same bits.
-__attribute__((target_clones("avx2", "default"))) void growCantileverStrands(
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCantileverStrands(
   std::span<const StrandSeed> seeds,
   const CantileverParameters& parameters,
   glm::vec3* nodes,
