@@ -524,6 +524,34 @@ void HairGrower::useAtlas(std::shared_ptr<const Atlas> candidate)
   mesh_ = atlasGrowthMesh(*atlas_, mesh_);
 }
 
+inline bool HairGrower::onFace(const FaceRecord& r,
+  const glm::vec2& e1,
+  const glm::vec2& e2,
+  const glm::vec2& q,
+  glm::vec2& b)
+{
+  const glm::vec2 e = q - r.uv[0];
+  const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
+  const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
+  const float b0 = 1.0f - b1 - b2;
+  b = glm::vec2(b1, b2);
+  return !(b0 < 0.0f) & !(b1 < 0.0f) & !(b2 < 0.0f); // no branch
+}
+
+inline void HairGrower::placeOnFace(const FaceRecord& r,
+  const glm::vec2& b,
+  glm::vec3& position,
+  glm::vec3& normal)
+{
+  const float b1 = b.x;
+  const float b2 = b.y;
+  const float b0 = 1.0f - b1 - b2;
+  position = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
+  normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
+  const float normalLength = glm::length(normal);
+  normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+}
+
 bool HairGrower::pointOnFace(const FaceRecord& r,
   const glm::vec2& e1,
   const glm::vec2& e2,
@@ -531,18 +559,12 @@ bool HairGrower::pointOnFace(const FaceRecord& r,
   glm::vec3& position,
   glm::vec3& normal)
 {
-  const glm::vec2 e = q - r.uv[0];
-  const float b1 = (e.x * e2.y - e2.x * e.y) * r.inverseDenominator;
-  const float b2 = (e1.x * e.y - e.x * e1.y) * r.inverseDenominator;
-  const float b0 = 1.0f - b1 - b2;
-  if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f)
+  glm::vec2 b;
+  if (!onFace(r, e1, e2, q, b))
   {
     return false;
   }
-  position = b0 * r.position[0] + b1 * r.position[1] + b2 * r.position[2];
-  normal = b0 * r.normal[0] + b1 * r.normal[1] + b2 * r.normal[2];
-  const float normalLength = glm::length(normal);
-  normal = normalLength > 1e-6f ? normal / normalLength : r.faceNormal;
+  placeOnFace(r, b, position, normal);
   return true;
 }
 
@@ -1038,27 +1060,39 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
       candidates = scratch.candidates.data() + scratch.candidateStart[local];
       length = scratch.candidateLength[local];
     }
-    for (std::uint32_t k = 0; k < count; ++k)
+    const glm::vec2 corner(static_cast<float>(x), static_cast<float>(y));
+    for (std::uint32_t chunk = 0; chunk < count; chunk += 64)
     {
-      const glm::vec2 q =
-        glm::vec2(static_cast<float>(x), static_cast<float>(y)) + candidates[k].offset;
-      glm::vec3 root;
-      glm::vec3 normal;
-      if (!pointOnFace(r, e1, e2, q, root, normal))
+      // Which of the texel's pores lie on the face, all tested before any is placed: on a fine
+      // mesh most are on another face, and a branch per pore would mostly mispredict.
+      const std::uint32_t end = std::min(count, chunk + 64);
+      std::uint64_t on = 0;
+      std::array<glm::vec2, 64> barycentric;
+      for (std::uint32_t k = chunk; k < end; ++k)
       {
-        continue;
+        on |= static_cast<std::uint64_t>(
+                onFace(r, e1, e2, corner + candidates[k].offset, barycentric[k - chunk]))
+          << (k - chunk);
       }
-      // The strand's own draws continue the pore's stream after its two position draws.
-      KeyedRandom rng(candidates[k].key, 2);
-      factory.make(root,
-        normal,
-        r.faceNormal,
-        q * inverseSize,
-        length,
-        texel,
-        rng,
-        scratch,
-        posed_ ? &r.combRotation : nullptr);
+      for (; on != 0; on &= on - 1)
+      {
+        const auto bit = static_cast<std::uint32_t>(std::countr_zero(on));
+        const std::uint32_t k = chunk + bit;
+        glm::vec3 root;
+        glm::vec3 normal;
+        placeOnFace(r, barycentric[bit], root, normal);
+        // The strand's own draws continue the pore's stream after its two position draws.
+        KeyedRandom rng(candidates[k].key, 2);
+        factory.make(root,
+          normal,
+          r.faceNormal,
+          (corner + candidates[k].offset) * inverseSize,
+          length,
+          texel,
+          rng,
+          scratch,
+          posed_ ? &r.combRotation : nullptr);
+      }
     }
   }
 }

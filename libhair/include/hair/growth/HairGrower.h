@@ -160,6 +160,19 @@ private:
     /// Posed: the rotation from the face's rest frame to its pose's (turns the comb).
     glm::mat3 combRotation{ 1.0f };
   };
+  /// pointOnFace's test alone, without a branch: whether @p q lies on face @p r, and its
+  /// barycentric coordinates @p b (of corners 1 and 2) whether or not.
+  static bool onFace(const FaceRecord& r,
+    const glm::vec2& e1,
+    const glm::vec2& e2,
+    const glm::vec2& q,
+    glm::vec2& b);
+  /// The point of face @p r at barycentric coordinates @p b (onFace's) and its unit interpolated
+  /// normal (the face's where that vanishes).
+  static void placeOnFace(const FaceRecord& r,
+    const glm::vec2& b,
+    glm::vec3& position,
+    glm::vec3& normal);
   /**
    * Whether texel-space point @p q lies on face @p r (edges @p e1 = uv1 − uv0, @p e2 = uv2 − uv0,
    * hoisted by the caller); if so, its @p position and unit interpolated @p normal (the face's
