@@ -9,7 +9,10 @@
 
 #include "hair/surface/PolygonSoup.h"
 
+#include <glm/vec3.hpp>
+
 #include <string>
+#include <vector>
 
 namespace follicle
 {
@@ -22,4 +25,15 @@ namespace follicle
  * index or an empty result.
  */
 VTKHAIRWIDGETS_EXPORT hair::PolygonSoup readMeshFile(const std::string& path);
+
+/**
+ * The point-data array @p array of the VTK XML poly data file @p path (a .vtp, as readMeshFile
+ * reads it: the same points in the same order), one 3-vector a point: a blend shape's
+ * per-vertex displacement, for instance.
+ * @throws hair::Error naming @p path for a file that is not a readable .vtp, no array of that
+ * name (the file's point arrays are listed), an array of other than 3 components, or a value
+ * that is not finite (naming its point).
+ */
+VTKHAIRWIDGETS_EXPORT std::vector<glm::vec3> readPointVectors(const std::string& path,
+  const std::string& array);
 } // namespace follicle

@@ -65,9 +65,36 @@ BlendShapeAnimation BlendShapeAnimation::read(const std::filesystem::path& file)
   const nlohmann::json& shapes = member(document, "shapes", nlohmann::json::value_t::object, where);
   for (const auto& [name, target] : shapes.items())
   {
+    if (target.is_object())
+    {
+      // A displacement array of the rest mesh's file (or of another .vtp of its points).
+      const std::string shapeWhere = where + ": shape \"" + name + "\"";
+      const std::string array =
+        member(target, "displacement", nlohmann::json::value_t::string, shapeWhere)
+          .get<std::string>();
+      std::filesystem::path arrayFile = animation.restFile_;
+      if (target.contains("file"))
+      {
+        arrayFile =
+          folder / member(target, "file", nlohmann::json::value_t::string, shapeWhere)
+                     .get<std::string>();
+      }
+      std::vector<glm::vec3> displacement = readPointVectors(arrayFile.string(), array);
+      if (displacement.size() != animation.rest_.positions.size())
+      {
+        throw hair::Error(arrayFile.string() + " (shape \"" + name + "\" of " + where +
+          "): displacement array \"" + array + "\" has " + std::to_string(displacement.size()) +
+          " vectors, not one for each of the rest mesh's " +
+          std::to_string(animation.rest_.positions.size()) + " vertices");
+      }
+      animation.names_.push_back(name);
+      animation.displacements_.push_back(std::move(displacement));
+      continue;
+    }
     if (!target.is_string())
     {
-      throw hair::Error(where + ": shape \"" + name + "\" must name a mesh file");
+      throw hair::Error(where + ": shape \"" + name +
+        "\" must name a mesh file or be {\"displacement\": ARRAY[, \"file\": VTP]}");
     }
     const std::filesystem::path targetFile = folder / target.get<std::string>();
     const hair::PolygonSoup soup = readMeshFile(targetFile.string());

@@ -2,8 +2,10 @@
 # (FOLLICLE_RUN_WITH_XVFB, tests/CMakeLists.txt), and a screenshot of the window against its
 # baseline. Also the app's session layer without Qt (app/core's SessionLoader), which the app
 # drives.
-add_executable(app_core_tests test_session_loader.cpp test_session_core.cpp test_animation.cpp)
-target_link_libraries(app_core_tests PRIVATE follicle_core GTest::gtest_main follicle_warnings)
+add_executable(app_core_tests test_session_loader.cpp test_session_core.cpp test_animation.cpp
+  test_blend_shapes.cpp)
+target_link_libraries(app_core_tests PRIVATE follicle_core VTK::IOXML GTest::gtest_main
+  follicle_warnings)
 target_compile_definitions(app_core_tests PRIVATE ${FOLLICLE_TEST_DEFINITIONS}
   FOLLICLE_MAKE_TALKING_HEAD="$<TARGET_FILE:follicle-make-talking-head>")
 add_dependencies(app_core_tests follicle-make-talking-head)
