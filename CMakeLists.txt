@@ -90,6 +90,11 @@ if(FOLLICLE_BUILD_VTK)
     TEST_DIRECTORY_NAME NONE
     # Our warnings (and -Werror with FOLLICLE_WARNINGS_AS_ERRORS) for the module's own code.
     UTILITY_TARGET follicle_warnings)
+  # With VTK, the talking head's generator (data/) also writes its frames as blend shapes, a .vtp
+  # of displacement arrays.
+  target_link_libraries(follicle-make-talking-head PRIVATE VTK::IOXML VTK::CommonDataModel)
+  target_compile_definitions(follicle-make-talking-head PRIVATE FOLLICLE_WRITE_SHAPES_VTP)
+  vtk_module_autoinit(TARGETS follicle-make-talking-head MODULES VTK::IOXML VTK::CommonDataModel)
   add_subdirectory(app)
 endif()
 if(FOLLICLE_BUILD_TESTS)

@@ -1,6 +1,8 @@
 // The talking head of issue 20, made from libcgal-demo's head.off: frames of the same topology in
 // which the jaw opens and closes twice and the head turns left and right once, written as OFF
-// files frame_0000.off, frame_0001.off, … for `follicle-cli grow --frames`.
+// files frame_0000.off, frame_0001.off, … for `follicle-cli grow --frames`, and the same frames as
+// blend shapes (where built with VTK): shapes.vtp, the rest head with a point array frame_NNNN (3 floats a vertex) of
+// each later frame's displacement from the rest.
 // Usage: follicle-make-talking-head HEAD.off OUTPUT_DIR [FRAMES]   (FRAMES defaults to 24)
 // Head frame (libcgal-demo's head.off): Y up, the face towards -X, chin at y ≈ 6, mouth at
 // y ≈ 9.5. Frame 0 is the rest pose, its positions bit for bit the file's. Deterministic.
@@ -10,6 +12,16 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#ifdef FOLLICLE_WRITE_SHAPES_VTP
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +79,32 @@ std::string offText(const hair::PolygonSoup& soup, const std::vector<glm::vec3>&
   }
   return out.str();
 }
+
+#ifdef FOLLICLE_WRITE_SHAPES_VTP
+/// The rest head (@p soup) as poly data with no arrays yet.
+vtkNew<vtkPolyData> restPolyData(const hair::PolygonSoup& soup)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  for (const glm::vec3& p : soup.positions)
+  {
+    points->InsertNextPoint(p.x, p.y, p.z);
+  }
+  vtkNew<vtkCellArray> faces;
+  for (const auto& polygon : soup.polygons)
+  {
+    faces->InsertNextCell(static_cast<vtkIdType>(polygon.size()));
+    for (const std::uint32_t v : polygon)
+    {
+      faces->InsertCellPoint(v);
+    }
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(faces);
+  return mesh;
+}
+#endif
 } // namespace
 
 int main(int argc, char** argv)
@@ -86,6 +124,9 @@ int main(int argc, char** argv)
     }
     const std::filesystem::path folder(argv[2]);
     std::filesystem::create_directories(folder);
+#ifdef FOLLICLE_WRITE_SHAPES_VTP
+    vtkNew<vtkPolyData> shapes = restPolyData(head);
+#endif
     for (int f = 0; f < frames; ++f)
     {
       const double t = static_cast<double>(f) / static_cast<double>(frames);
@@ -102,7 +143,38 @@ int main(int argc, char** argv)
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%04d.off", f);
       hair::writeFileAtomically((folder / name).string(), offText(head, positions));
+#ifdef FOLLICLE_WRITE_SHAPES_VTP
+      if (f > 0)
+      {
+        // The displacement in float, as a blend shape of the frame's OFF (whose 9 digits give
+        // these floats back) computes it: the same frames either way, bit for bit.
+        vtkNew<vtkFloatArray> displacement;
+        std::snprintf(name, sizeof(name), "frame_%04d", f);
+        displacement->SetName(name);
+        displacement->SetNumberOfComponents(3);
+        displacement->SetNumberOfTuples(static_cast<vtkIdType>(positions.size()));
+        for (std::size_t v = 0; v < positions.size(); ++v)
+        {
+          const glm::vec3 d = positions[v] - head.positions[v];
+          displacement->SetTypedTuple(static_cast<vtkIdType>(v), &d.x);
+        }
+        shapes->GetPointData()->AddArray(displacement);
+      }
+#endif
     }
+#ifdef FOLLICLE_WRITE_SHAPES_VTP
+    // Written beside, then renamed: a reader never sees half a file.
+    const std::filesystem::path shapesFile = folder / "shapes.vtp";
+    const std::filesystem::path partial = folder / "shapes.vtp.partial";
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(partial.string().c_str());
+    writer->SetInputData(shapes);
+    if (writer->Write() != 1)
+    {
+      throw hair::Error(partial.string() + ": could not write the blend shapes");
+    }
+    std::filesystem::rename(partial, shapesFile);
+#endif
     std::cout << "wrote " << frames << " frames to " << folder.string() << '\n';
     return 0;
   }
