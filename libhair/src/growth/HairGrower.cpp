@@ -1,6 +1,7 @@
 #include "hair/growth/HairGrower.h"
 
 #include "hair/core/Error.h"
+#include "hair/core/HugePages.h"
 #include "hair/core/Parallel.h"
 #include "hair/core/Rng.h"
 #include "hair/growth/Cantilever.h"
@@ -934,7 +935,16 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
   cantilever.surface = collision_ ? &collider_ : nullptr;
 
   const std::size_t nodesPerStrand = static_cast<std::size_t>(g.segments) + 1;
-  out.nodes.resize(scratch.seeds.size() * nodesPerStrand);
+  const std::size_t nodeCount = scratch.seeds.size() * nodesPerStrand;
+  if (nodeCount > out.nodes.capacity())
+  {
+    // Fresh memory, not a copy of the old nodes; on huge pages where it is big (a dense groom's
+    // tile: first touches were most of its grow).
+    std::vector<glm::vec3>().swap(out.nodes);
+    out.nodes.reserve(nodeCount);
+    adviseHugePages(out.nodes.data(), out.nodes.capacity() * sizeof(glm::vec3));
+  }
+  out.nodes.resize(nodeCount);
   if (out.nodes.capacity() > out.nodes.size() + out.nodes.size() / 4 + 64)
   {
     out.nodes.shrink_to_fit();
