@@ -1,10 +1,13 @@
 // Growth benchmarks: full regrow at 100k and 1M strands, regrow of a 16×16-texel block, each with
 // surface collision on (the default) and off in the same run; the collision surface's build and
 // memory; a full regrow with the curl map (curl and frizz), and with curl, frizz and the clump
-// map together, against the same groom without them.
+// map together, against the same groom without them; the workloads of issue 21 (pores per texel
+// 1 to 100, short and long strands, on a coarse and a fine mesh) beside the store limit, what
+// writing their nodes alone costs.
 // Run: build/release/tests/benchmarks/bench_growth --benchmark_repetitions=10
 //      --benchmark_report_aggregates_only=true   (quote the medians; the CPU column is the
 //      whole process's, all threads, which a loaded machine distorts less than the wall time)
+#include "hair/core/Parallel.h"
 #include "hair/growth/HairGrower.h"
 #include "hair/io/MeshIO.h"
 #include "hair/style/Style.h"
@@ -14,6 +17,7 @@
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -202,6 +206,79 @@ void buildCollisionSurface(benchmark::State& state, const std::string& meshName)
   state.counters["MiB"] = static_cast<double>(bytes) / (1024.0 * 1024.0);
 }
 
+/**
+ * Issue 21's workloads: uniform fur of about 100,000 strands × 16 nodes with @p poresPerTexel
+ * pores a texel (the map's size set to give that count) and strands @p length long (the
+ * benchmark style's are 2: long), surface and fitted-volume collision on; a full regrow.
+ */
+void workloadRegrow(benchmark::State& state,
+  const std::string& meshName,
+  float poresPerTexel,
+  float length)
+{
+  const hair::TriangleMesh& m = mesh(meshName);
+  hair::Style style;
+  const auto styleOfSize = [&](int size)
+  {
+    style.placement.image = hair::Image(size, size, 3, 1.0f);
+    style.colour.image = hair::Image(size, size, 3, 0.3f);
+    style.comb.image = hair::Image(size, size, 3, 0.0f, hair::PixelEncoding::Float);
+    style.growth.segments = 15;
+    style.growth.maxLength = length;
+    style.growth.gravity = 1.0f;
+    style.growth.stiffness = 4.0f;
+    style.growth.maxDensity = poresPerTexel;
+    style.volume.kind = hair::VolumeKind::Fitted;
+    style.volume.fitScale = 0.85f;
+  };
+  // Texels covered (at one pore each) scale with the map's area: a first guess, then the size
+  // that gives about 100,000 strands.
+  styleOfSize(256);
+  const double atFirst = hair::HairGrower(m, style).expectedStrandCount();
+  const int size = std::max(4,
+    static_cast<int>(std::lround(256.0 * std::sqrt(100000.0 / std::max(atFirst, 1.0)))));
+  styleOfSize(size);
+  const hair::HairGrower grower(m, style);
+  const int threads = static_cast<int>(state.range(0));
+  hair::Groom groom = grower.grow(threads);
+  for (auto _ : state)
+  {
+    grower.regrowAll(groom, threads);
+    benchmark::DoNotOptimize(groom);
+  }
+  const auto strands = static_cast<double>(groom.strandCount());
+  state.counters["strands"] = strands;
+  state.counters["map"] = static_cast<double>(size);
+  state.counters["ns_per_strand"] = benchmark::Counter(strands * 1e-9,
+    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+/**
+ * The store limit the roofline measures growth against: writing range(1) strands × 16 nodes
+ * (19.2 MB of float3 a 100,000) into memory already touched, on range(0) threads, in 256
+ * tile-sized pieces: 100,000 stay in this machine's last-level cache, as a regrow's nodes do;
+ * 1,000,000 go to memory.
+ */
+void storeLimit(benchmark::State& state)
+{
+  const auto kStrands = static_cast<std::size_t>(state.range(1));
+  constexpr std::size_t kPieces = 256;
+  const int threads = static_cast<int>(state.range(0));
+  std::vector<std::vector<glm::vec3>> pieces(kPieces, std::vector<glm::vec3>(kStrands * 16 / kPieces));
+  float value = 0.0f;
+  for (auto _ : state)
+  {
+    value += 1.0f;
+    hair::parallelFor(kPieces,
+      threads,
+      [&](std::size_t i) { std::fill(pieces[i].begin(), pieces[i].end(), glm::vec3(value)); });
+    benchmark::DoNotOptimize(pieces.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["GB_per_s"] = benchmark::Counter(static_cast<double>(kStrands * 16 * 12),
+    benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void regrowBlock(benchmark::State& state, const std::string& meshName)
 {
   const hair::TriangleMesh& m = mesh(meshName);
@@ -293,6 +370,29 @@ void registerAll()
       ->Unit(benchmark::kMicrosecond)
       ->UseRealTime();
   }
+  for (const std::string name : { "bunny00.off", "head.off" })
+  {
+    for (const float pores : { 1.0f, 10.0f, 100.0f })
+    {
+      for (const float length : { 0.25f, 2.0f })
+      {
+        const std::string id = name + "/pores_" + std::to_string(static_cast<int>(pores)) +
+          "/length_" + (length < 1.0f ? "short" : "long");
+        benchmark::RegisterBenchmark(("Workload100k/" + id).c_str(),
+          [name, pores, length](benchmark::State& s) { workloadRegrow(s, name, pores, length); })
+          ->Arg(2)
+          ->Unit(benchmark::kMillisecond)
+          ->MeasureProcessCPUTime()
+          ->UseRealTime();
+      }
+    }
+  }
+  benchmark::RegisterBenchmark("StoreLimit", storeLimit)
+    ->Args({ 1, 100000 })
+    ->Args({ 2, 100000 })
+    ->Args({ 2, 1000000 })
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
   for (const double strands : { 250000.0, 500000.0, 1000000.0 })
   {
     benchmark::RegisterBenchmark(
