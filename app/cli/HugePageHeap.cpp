@@ -1,11 +1,11 @@
 #include "HugePageHeap.h"
 
-#include <cstdint>
+#include "hair/core/HugePages.h"
+
 #include <cstdlib>
 
 #if defined(__GLIBC__) && defined(__linux__)
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 #endif
 
@@ -14,7 +14,6 @@ namespace follicle::cli
 void reserveHugePageHeap(std::size_t bytes)
 {
 #if defined(__GLIBC__) && defined(__linux__)
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{ 2 } << 20;
   constexpr int kMaxHeapBlock = 64 << 20;
   constexpr int kDefaultTopPad = 128 << 10; // glibc's DEFAULT_TOP_PAD
   if (bytes == 0 || bytes > (std::size_t{ 1 } << 30))
@@ -40,16 +39,12 @@ void reserveHugePageHeap(std::size_t bytes)
   {
     return;
   }
-  // The huge pages wholly inside [probe, the heap's end): pointer arithmetic on the heap.
+  // The huge pages wholly inside [probe, the heap's end).
   auto* const start = static_cast<char*>(probe);
   auto* const heapEnd = static_cast<char*>(sbrk(0));
-  const std::uintptr_t skip =
-    (kHugePage - reinterpret_cast<std::uintptr_t>(start) % kHugePage) % kHugePage;
-  if (heapEnd > start + skip)
+  if (heapEnd > start)
   {
-    const auto length = static_cast<std::uintptr_t>(heapEnd - (start + skip));
-    // Advice only: if the kernel refuses (no THP), the pages are ordinary ones.
-    (void)madvise(start + skip, length - length % kHugePage, MADV_HUGEPAGE);
+    hair::adviseHugePages(start, static_cast<std::size_t>(heapEnd - start));
   }
   std::free(probe);
 #else
