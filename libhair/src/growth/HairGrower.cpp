@@ -153,13 +153,6 @@ struct Candidate
   std::uint64_t key;
 };
 
-/// A candidate that lies on a face, and where.
-struct PoreOnFace
-{
-  std::uint32_t index;
-  glm::vec2 barycentric; ///< of corners 1 and 2 (HairGrower::onFace's)
-};
-
 /// Per-tile scratch, reused across tiles of one thread.
 struct TileScratch
 {
@@ -182,13 +175,6 @@ struct TileScratch
   std::vector<std::int32_t> candidateStart; // per texel of the tile; -1 = not drawn yet
   std::vector<std::uint32_t> candidateCount;
   std::vector<float> candidateLength;
-  // A crowded texel's candidates by where they lie in it (kPoreBuckets² cells): per texel, the
-  // start in `buckets` of its kPoreBuckets² + 1 offsets, then its candidate indices, cell by
-  // cell in index order (-1: not bucketed).
-  std::vector<std::int32_t> bucketStart;
-  std::vector<std::uint32_t> buckets;
-  std::vector<std::uint32_t> nearFace; ///< the candidates a fragment tests, in index order
-  std::vector<PoreOnFace> onFace;       ///< those on its face
   void clear()
   {
     seeds.clear();
@@ -207,54 +193,9 @@ struct TileScratch
       static_cast<std::size_t>(HairGrower::kTileSize) * HairGrower::kTileSize, -1);
     candidateCount.assign(candidateStart.size(), 0);
     candidateLength.assign(candidateStart.size(), 0.0f);
-    bucketStart.assign(candidateStart.size(), -1);
-    buckets.clear();
   }
 };
 thread_local TileScratch tScratch;
-
-/// A texel with more pores than this sorts them into cells, so that each of the many small
-/// faces over it (the bunny's 75k under a coarse map) tests only those near it.
-constexpr std::uint32_t kBucketedPores = 16;
-constexpr int kPoreBuckets = 8;
-
-int poreBucket(float offset)
-{
-  return std::clamp(static_cast<int>(offset * static_cast<float>(kPoreBuckets)), 0, kPoreBuckets - 1);
-}
-
-/// Sorts @p count candidates (offsets in [0, 1)²) into kPoreBuckets² cells, appended to
-/// @p buckets: the cells' kPoreBuckets² + 1 offsets (relative to the indices' start), then the
-/// indices, cell by cell, each cell's in increasing order.
-void bucketCandidates(const Candidate* candidates,
-  std::uint32_t count,
-  std::vector<std::uint32_t>& buckets)
-{
-  constexpr std::size_t kCells = static_cast<std::size_t>(kPoreBuckets) * kPoreBuckets;
-  const std::size_t base = buckets.size();
-  buckets.resize(base + kCells + 1 + count, 0);
-  std::uint32_t* offsets = buckets.data() + base;
-  std::uint32_t* indices = offsets + kCells + 1;
-  const auto cellOf = [&](std::uint32_t k)
-  {
-    return static_cast<std::size_t>(poreBucket(candidates[k].offset.y)) * kPoreBuckets +
-      static_cast<std::size_t>(poreBucket(candidates[k].offset.x));
-  };
-  for (std::uint32_t k = 0; k < count; ++k)
-  {
-    ++offsets[cellOf(k) + 1];
-  }
-  for (std::size_t c = 0; c < kCells; ++c)
-  {
-    offsets[c + 1] += offsets[c];
-  }
-  std::array<std::uint32_t, kCells> fill{};
-  std::copy(offsets, offsets + kCells, fill.begin());
-  for (std::uint32_t k = 0; k < count; ++k)
-  {
-    indices[fill[cellOf(k)]++] = k;
-  }
-}
 
 template<typename T>
 void assignExact(std::vector<T>& target, const std::vector<T>& source)
@@ -1069,7 +1010,6 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
     const int wx = wrapIndex(x, width_);
     const auto texel = static_cast<std::uint32_t>(y * width_ + wx);
     const Candidate* candidates = nullptr;
-    std::int32_t bucketed = -1; // where the texel's candidates are sorted into cells, if they are
     std::uint32_t count = 0;
     float length = 0.0f;
     if (perArea)
@@ -1121,12 +1061,6 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
         }
         scratch.candidateCount[local] = n;
         scratch.candidateLength[local] = texelLength;
-        if (n > kBucketedPores)
-        {
-          scratch.bucketStart[local] = static_cast<std::int32_t>(scratch.buckets.size());
-          bucketCandidates(
-            scratch.candidates.data() + scratch.candidateStart[local], n, scratch.buckets);
-        }
       }
       count = scratch.candidateCount[local];
       if (count == 0)
@@ -1135,81 +1069,40 @@ void HairGrower::growMeshTile(int tileX, int tileY) const
       }
       candidates = scratch.candidates.data() + scratch.candidateStart[local];
       length = scratch.candidateLength[local];
-      bucketed = scratch.bucketStart[local];
     }
-    // The pores on this face, with their barycentric coordinates, in index order.
     const glm::vec2 corner(static_cast<float>(x), static_cast<float>(y));
-    std::vector<PoreOnFace>& onThisFace = scratch.onFace;
-    onThisFace.clear();
-    if (bucketed >= 0)
+    for (std::uint32_t chunk = 0; chunk < count; chunk += 64)
     {
-      // A crowded texel: only the cells the face's box (grown by the test's rounding) reaches
-      // hold candidates on it; tested in index order, they give what testing all would.
-      const float slack = 1e-3f + 4e-6f * static_cast<float>(std::abs(x) + std::abs(y));
-      const float u0 = std::min({ r.uv[0].x, r.uv[1].x, r.uv[2].x }) - corner.x - slack;
-      const float u1 = std::max({ r.uv[0].x, r.uv[1].x, r.uv[2].x }) - corner.x + slack;
-      const float v0 = std::min({ r.uv[0].y, r.uv[1].y, r.uv[2].y }) - corner.y - slack;
-      const float v1 = std::max({ r.uv[0].y, r.uv[1].y, r.uv[2].y }) - corner.y + slack;
-      const auto cx0 = static_cast<std::size_t>(poreBucket(u0));
-      const auto cx1 = static_cast<std::size_t>(poreBucket(u1));
-      const std::uint32_t* offsets = scratch.buckets.data() + static_cast<std::size_t>(bucketed);
-      const std::uint32_t* indices =
-        offsets + static_cast<std::size_t>(kPoreBuckets) * kPoreBuckets + 1;
-      std::vector<std::uint32_t>& near = scratch.nearFace;
-      near.clear();
-      for (int cy = poreBucket(v0); cy <= poreBucket(v1); ++cy)
+      // Which of the texel's pores lie on the face, all tested before any is placed: on a fine
+      // mesh most are on another face, and a branch per pore would mostly mispredict.
+      const std::uint32_t end = std::min(count, chunk + 64);
+      std::uint64_t on = 0;
+      std::array<glm::vec2, 64> barycentric;
+      for (std::uint32_t k = chunk; k < end; ++k)
       {
-        const std::size_t row = static_cast<std::size_t>(cy) * kPoreBuckets;
-        near.insert(near.end(), indices + offsets[row + cx0], indices + offsets[row + cx1 + 1]);
+        on |= static_cast<std::uint64_t>(
+                onFace(r, e1, e2, corner + candidates[k].offset, barycentric[k - chunk]))
+          << (k - chunk);
       }
-      std::sort(near.begin(), near.end());
-      for (const std::uint32_t k : near)
+      for (; on != 0; on &= on - 1)
       {
-        glm::vec2 b;
-        if (onFace(r, e1, e2, corner + candidates[k].offset, b))
-        {
-          onThisFace.push_back({ k, b });
-        }
+        const auto bit = static_cast<std::uint32_t>(std::countr_zero(on));
+        const std::uint32_t k = chunk + bit;
+        glm::vec3 root;
+        glm::vec3 normal;
+        placeOnFace(r, barycentric[bit], root, normal);
+        // The strand's own draws continue the pore's stream after its two position draws.
+        KeyedRandom rng(candidates[k].key, 2);
+        factory.make(root,
+          normal,
+          r.faceNormal,
+          (corner + candidates[k].offset) * inverseSize,
+          length,
+          texel,
+          rng,
+          scratch,
+          posed_ ? &r.combRotation : nullptr);
       }
-    }
-    else
-    {
-      for (std::uint32_t chunk = 0; chunk < count; chunk += 64)
-      {
-        // All the texel's pores tested before any is placed: on a fine mesh most are on
-        // another face, and a branch per pore would mostly mispredict.
-        const std::uint32_t end = std::min(count, chunk + 64);
-        std::uint64_t on = 0;
-        std::array<glm::vec2, 64> barycentric;
-        for (std::uint32_t k = chunk; k < end; ++k)
-        {
-          on |= static_cast<std::uint64_t>(
-                  onFace(r, e1, e2, corner + candidates[k].offset, barycentric[k - chunk]))
-            << (k - chunk);
-        }
-        for (; on != 0; on &= on - 1)
-        {
-          const auto bit = static_cast<std::uint32_t>(std::countr_zero(on));
-          onThisFace.push_back({ chunk + bit, barycentric[bit] });
-        }
-      }
-    }
-    for (const PoreOnFace& pore : onThisFace)
-    {
-      glm::vec3 root;
-      glm::vec3 normal;
-      placeOnFace(r, pore.barycentric, root, normal);
-      // The strand's own draws continue the pore's stream after its two position draws.
-      KeyedRandom rng(candidates[pore.index].key, 2);
-      factory.make(root,
-        normal,
-        r.faceNormal,
-        (corner + candidates[pore.index].offset) * inverseSize,
-        length,
-        texel,
-        rng,
-        scratch,
-        posed_ ? &r.combRotation : nullptr);
     }
   }
 }
