@@ -52,16 +52,8 @@ std::vector<glm::vec3> readPointVectors(const std::string& path, const std::stri
   {
     throw hair::Error(path + ": not a readable VTK XML poly data file");
   }
-  VtkErrorCollector errors;
-  errors.observe(reader);
-  errors.observe(reader->GetExecutive());
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  if (errors.failed())
-  {
-    throw hair::Error(path + ": " + errors.message());
-  }
-  vtkPointData* points = reader->GetOutput()->GetPointData();
+  const vtkSmartPointer<vtkPolyData> mesh = runPolyDataReader(reader.GetPointer(), path);
+  vtkPointData* points = mesh->GetPointData();
   vtkDataArray* data = points->GetArray(array.c_str());
   if (data == nullptr)
   {
@@ -71,8 +63,8 @@ std::vector<glm::vec3> readPointVectors(const std::string& path, const std::stri
       const char* name = points->GetArrayName(i);
       names += (i > 0 ? ", " : "") + std::string(name != nullptr ? name : "(unnamed)");
     }
-    throw hair::Error(path + ": no point array \"" + array + "\" (its point arrays: " +
-      (names.empty() ? std::string("none") : names) + ")");
+    throw hair::Error(path + ": no point array \"" + array +
+      "\" (its point arrays: " + (names.empty() ? std::string("none") : names) + ")");
   }
   if (data->GetNumberOfComponents() != 3)
   {
@@ -86,8 +78,8 @@ std::vector<glm::vec3> readPointVectors(const std::string& path, const std::stri
     data->GetTuple(i, v);
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
     {
-      throw hair::Error(path + ": point array \"" + array + "\" is not finite at point " +
-        std::to_string(i));
+      throw hair::Error(
+        path + ": point array \"" + array + "\" is not finite at point " + std::to_string(i));
     }
     vectors[static_cast<std::size_t>(i)] = glm::vec3(v[0], v[1], v[2]);
   }

@@ -8,7 +8,6 @@
 #include "hair/core/Error.h"
 #include "hair/io/MeshIO.h"
 
-#include <vtkExecutive.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -30,31 +29,6 @@ vtkStandardNewMacro(vtkHairMeshReader);
 
 namespace
 {
-using follicle::VtkErrorCollector;
-
-template<typename Reader>
-vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
-{
-  VtkErrorCollector errors;
-  errors.observe(reader);
-  // The executive reports "Algorithm ... returned failure" on itself, not on the reader.
-  errors.observe(reader->GetExecutive());
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  if (errors.failed())
-  {
-    throw hair::Error(path + ": " + errors.message());
-  }
-  vtkPolyData* output = reader->GetOutput();
-  if (!output)
-  {
-    throw hair::Error(path + ": reader produced no output");
-  }
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(output);
-  return copy;
-}
-
 /// The mesh in @p path as a checked soup (see the class description).
 /// @throws hair::Error "<path>: <problem>".
 hair::PolygonSoup readSoup(const std::string& path)
@@ -81,22 +55,25 @@ hair::PolygonSoup readSoup(const std::string& path)
     if (extension == ".obj")
     {
       follicle::checkObj(path);
-      polyData = runReader(vtkSmartPointer<vtkOBJReader>::New().GetPointer(), path);
+      polyData =
+        follicle::runPolyDataReader(vtkSmartPointer<vtkOBJReader>::New().GetPointer(), path);
     }
     else if (extension == ".ply")
     {
       follicle::checkPly(path);
-      polyData = runReader(vtkSmartPointer<vtkPLYReader>::New().GetPointer(), path);
+      polyData =
+        follicle::runPolyDataReader(vtkSmartPointer<vtkPLYReader>::New().GetPointer(), path);
     }
     else if (extension == ".stl")
     {
       auto reader = vtkSmartPointer<vtkSTLReader>::New();
       reader->MergingOn();
-      polyData = runReader(reader.GetPointer(), path);
+      polyData = follicle::runPolyDataReader(reader.GetPointer(), path);
     }
     else if (extension == ".vtp")
     {
-      polyData = runReader(vtkSmartPointer<vtkXMLPolyDataReader>::New().GetPointer(), path);
+      polyData = follicle::runPolyDataReader(
+        vtkSmartPointer<vtkXMLPolyDataReader>::New().GetPointer(), path);
     }
     else
     {

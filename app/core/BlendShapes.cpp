@@ -75,9 +75,8 @@ BlendShapeAnimation BlendShapeAnimation::read(const std::filesystem::path& file)
       std::filesystem::path arrayFile = animation.restFile_;
       if (target.contains("file"))
       {
-        arrayFile =
-          folder / member(target, "file", nlohmann::json::value_t::string, shapeWhere)
-                     .get<std::string>();
+        arrayFile = folder /
+          member(target, "file", nlohmann::json::value_t::string, shapeWhere).get<std::string>();
       }
       std::vector<glm::vec3> displacement = readPointVectors(arrayFile.string(), array);
       if (displacement.size() != animation.rest_.positions.size())
@@ -94,7 +93,7 @@ BlendShapeAnimation BlendShapeAnimation::read(const std::filesystem::path& file)
     if (!target.is_string())
     {
       throw hair::Error(where + ": shape \"" + name +
-        "\" must name a mesh file or be {\"displacement\": ARRAY[, \"file\": VTP]}");
+        R"(" must name a mesh file or be {"displacement": ARRAY[, "file": VTP]})");
     }
     const std::filesystem::path targetFile = folder / target.get<std::string>();
     const hair::PolygonSoup soup = readMeshFile(targetFile.string());

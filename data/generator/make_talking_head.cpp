@@ -1,11 +1,11 @@
 // The talking head of issue 20, made from libcgal-demo's head.off: frames of the same topology in
 // which the jaw opens and closes twice and the head turns left and right once, written as OFF
 // files frame_0000.off, frame_0001.off, … for `follicle-cli grow --frames`, and the same frames as
-// blend shapes (where built with VTK): shapes.vtp, the rest head with a point array frame_NNNN (3 floats a vertex) of
-// each later frame's displacement from the rest.
-// Usage: follicle-make-talking-head HEAD.off OUTPUT_DIR [FRAMES]   (FRAMES defaults to 24)
-// Head frame (libcgal-demo's head.off): Y up, the face towards -X, chin at y ≈ 6, mouth at
-// y ≈ 9.5. Frame 0 is the rest pose, its positions bit for bit the file's. Deterministic.
+// blend shapes (where built with VTK): shapes.vtp, the rest head with a point array frame_NNNN (3
+// floats a vertex) of each later frame's displacement from the rest. Usage:
+// follicle-make-talking-head HEAD.off OUTPUT_DIR [FRAMES]   (FRAMES defaults to 24) Head frame
+// (libcgal-demo's head.off): Y up, the face towards -X, chin at y ≈ 6, mouth at y ≈ 9.5. Frame 0 is
+// the rest pose, its positions bit for bit the file's. Deterministic.
 #include "hair/core/Error.h"
 #include "hair/io/AtomicFile.h"
 #include "hair/io/MeshIO.h"
@@ -93,7 +93,7 @@ vtkNew<vtkPolyData> restPolyData(const hair::PolygonSoup& soup)
   vtkNew<vtkCellArray> faces;
   for (const auto& polygon : soup.polygons)
   {
-    faces->InsertNextCell(static_cast<vtkIdType>(polygon.size()));
+    faces->InsertNextCell(static_cast<int>(polygon.size()));
     for (const std::uint32_t v : polygon)
     {
       faces->InsertCellPoint(v);

@@ -235,8 +235,8 @@ void workloadRegrow(benchmark::State& state,
   // that gives about 100,000 strands.
   styleOfSize(256);
   const double atFirst = hair::HairGrower(m, style).expectedStrandCount();
-  const int size = std::max(4,
-    static_cast<int>(std::lround(256.0 * std::sqrt(100000.0 / std::max(atFirst, 1.0)))));
+  const int size = std::max(
+    4, static_cast<int>(std::lround(256.0 * std::sqrt(100000.0 / std::max(atFirst, 1.0)))));
   styleOfSize(size);
   const hair::HairGrower grower(m, style);
   const int threads = static_cast<int>(state.range(0));
@@ -249,8 +249,8 @@ void workloadRegrow(benchmark::State& state,
   const auto strands = static_cast<double>(groom.strandCount());
   state.counters["strands"] = strands;
   state.counters["map"] = static_cast<double>(size);
-  state.counters["ns_per_strand"] = benchmark::Counter(strands * 1e-9,
-    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_strand"] = benchmark::Counter(
+    strands * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 /**
@@ -264,7 +264,8 @@ void storeLimit(benchmark::State& state)
   const auto kStrands = static_cast<std::size_t>(state.range(1));
   constexpr std::size_t kPieces = 256;
   const int threads = static_cast<int>(state.range(0));
-  std::vector<std::vector<glm::vec3>> pieces(kPieces, std::vector<glm::vec3>(kStrands * 16 / kPieces));
+  std::vector<std::vector<glm::vec3>> pieces(
+    kPieces, std::vector<glm::vec3>(kStrands * 16 / kPieces));
   float value = 0.0f;
   for (auto _ : state)
   {
@@ -275,8 +276,8 @@ void storeLimit(benchmark::State& state)
     benchmark::DoNotOptimize(pieces.data());
     benchmark::ClobberMemory();
   }
-  state.counters["GB_per_s"] = benchmark::Counter(static_cast<double>(kStrands * 16 * 12),
-    benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GB_per_s"] = benchmark::Counter(
+    static_cast<double>(kStrands * 16 * 12), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void regrowBlock(benchmark::State& state, const std::string& meshName)

@@ -27,8 +27,12 @@
 namespace
 {
 /// An octahedron's six corners.
-const std::vector<glm::vec3> kCorners = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 },
-  { 0, 0, 1 }, { 0, 0, -1 } };
+const std::vector<glm::vec3> kCorners = { { 1, 0, 0 },
+  { -1, 0, 0 },
+  { 0, 1, 0 },
+  { 0, -1, 0 },
+  { 0, 0, 1 },
+  { 0, 0, -1 } };
 
 /// Writes the octahedron with @p corners (any count: fewer make a mesh of another size) and the
 /// point arrays @p arrays (name → vectors, of @p components each) to @p file.
@@ -43,8 +47,14 @@ void writeOctahedron(const std::filesystem::path& file,
     points->InsertNextPoint(c.x, c.y, c.z);
   }
   vtkNew<vtkCellArray> faces;
-  const int triangles[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 },
-    { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  const int triangles[8][3] = { { 0, 2, 4 },
+    { 2, 1, 4 },
+    { 1, 3, 4 },
+    { 3, 0, 4 },
+    { 2, 0, 5 },
+    { 1, 2, 5 },
+    { 3, 1, 5 },
+    { 0, 3, 5 } };
   for (const auto& t : triangles)
   {
     if (t[0] < static_cast<int>(corners.size()) && t[1] < static_cast<int>(corners.size()) &&
@@ -151,9 +161,12 @@ TEST(BlendShapes, BadDisplacementArraysAreRefusedNamingTheFileAndTheArray)
   const std::vector<float> flat(3 * kCorners.size(), 0.1f);
   std::vector<float> notFinite = flat;
   notFinite[7] = std::numeric_limits<float>::quiet_NaN();
-  writeOctahedron(folder.path() / "rest.vtp", kCorners, { { "smile", flat }, { "nan", notFinite } });
-  writeOctahedron(folder.path() / "pairs.vtp", kCorners,
-    { { "flat", std::vector<float>(2 * kCorners.size(), 0.0f) } }, 2);
+  writeOctahedron(
+    folder.path() / "rest.vtp", kCorners, { { "smile", flat }, { "nan", notFinite } });
+  writeOctahedron(folder.path() / "pairs.vtp",
+    kCorners,
+    { { "flat", std::vector<float>(2 * kCorners.size(), 0.0f) } },
+    2);
   const std::vector<glm::vec3> fewer(kCorners.begin(), kCorners.begin() + 5);
   writeOctahedron(folder.path() / "fewer.vtp", fewer, { { "smile", flatten(fewer) } });
   {
@@ -161,8 +174,8 @@ TEST(BlendShapes, BadDisplacementArraysAreRefusedNamingTheFileAndTheArray)
     off << "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
         << "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
   }
-  const auto animation = [&](const std::string& name, const std::string& rest,
-                           const std::string& shape)
+  const auto animation =
+    [&](const std::string& name, const std::string& rest, const std::string& shape)
   {
     const std::filesystem::path file = folder.path() / name;
     writeText(file,
@@ -171,13 +184,16 @@ TEST(BlendShapes, BadDisplacementArraysAreRefusedNamingTheFileAndTheArray)
     return refusal(file);
   };
   EXPECT_EQ(animation("good.json", "rest.vtp", R"({ "displacement": "smile" })"), "");
-  const std::string missing = animation("missing.json", "rest.vtp", R"({ "displacement": "frown" })");
-  EXPECT_NE(missing.find("rest.vtp: no point array \"frown\" (its point arrays: "), std::string::npos)
+  const std::string missing =
+    animation("missing.json", "rest.vtp", R"({ "displacement": "frown" })");
+  EXPECT_NE(
+    missing.find("rest.vtp: no point array \"frown\" (its point arrays: "), std::string::npos)
     << missing;
   EXPECT_NE(missing.find("smile"), std::string::npos) << missing;
   const std::string pairs =
     animation("pairs.json", "rest.vtp", R"({ "displacement": "flat", "file": "pairs.vtp" })");
-  EXPECT_NE(pairs.find("pairs.vtp: point array \"flat\" has 2 components, not 3"), std::string::npos)
+  EXPECT_NE(
+    pairs.find("pairs.vtp: point array \"flat\" has 2 components, not 3"), std::string::npos)
     << pairs;
   const std::string nan = animation("nan.json", "rest.vtp", R"({ "displacement": "nan" })");
   EXPECT_NE(nan.find("rest.vtp: point array \"nan\" is not finite at point 2"), std::string::npos)
@@ -185,16 +201,16 @@ TEST(BlendShapes, BadDisplacementArraysAreRefusedNamingTheFileAndTheArray)
   const std::string short_ =
     animation("fewer.json", "rest.vtp", R"({ "displacement": "smile", "file": "fewer.vtp" })");
   EXPECT_NE(short_.find("fewer.vtp (shape \"s\" of "), std::string::npos) << short_;
-  EXPECT_NE(short_.find("has 5 vectors, not one for each of the rest mesh's 6 vertices"),
-    std::string::npos)
+  EXPECT_NE(
+    short_.find("has 5 vectors, not one for each of the rest mesh's 6 vertices"), std::string::npos)
     << short_;
   const std::string off = animation("off.json", "rest.off", R"({ "displacement": "smile" })");
-  EXPECT_NE(off.find("rest.off: point arrays (\"smile\") are read from .vtp files only"),
-    std::string::npos)
+  EXPECT_NE(
+    off.find("rest.off: point arrays (\"smile\") are read from .vtp files only"), std::string::npos)
     << off;
   const std::string untyped = animation("untyped.json", "rest.vtp", "3");
-  EXPECT_NE(untyped.find("shape \"s\" must name a mesh file or be {\"displacement\""),
-    std::string::npos)
+  EXPECT_NE(
+    untyped.find("shape \"s\" must name a mesh file or be {\"displacement\""), std::string::npos)
     << untyped;
   const std::string unnamed = animation("unnamed.json", "rest.vtp", R"({ "file": "rest.vtp" })");
   EXPECT_NE(unnamed.find("shape \"s\": no \"displacement\""), std::string::npos) << unnamed;

@@ -2,11 +2,16 @@
 /**
  * @file VtkErrorCollector.h
  * @brief Turns the error events of VTK objects into one line for a hair::Error. Private to
- * vtkHairWidgets: its readers and writers observe the VTK objects they run with it.
+ * vtkHairWidgets: its readers and writers observe the VTK objects they run with it
+ * (runPolyDataReader: a poly data reader run so).
  */
+#include "hair/core/Error.h"
+
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 #include <vtkObject.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
@@ -55,4 +60,31 @@ private:
   bool failed_ = false;
   std::string message_;
 };
+
+/**
+ * Runs @p reader (a VTK poly data reader) on @p path and returns a shallow copy of its output.
+ * @throws hair::Error "<path>: <the reader's or its executive's first error>", or for no output.
+ */
+template<typename Reader>
+vtkSmartPointer<vtkPolyData> runPolyDataReader(Reader* reader, const std::string& path)
+{
+  VtkErrorCollector errors;
+  errors.observe(reader);
+  // The executive reports "Algorithm ... returned failure" on itself, not on the reader.
+  errors.observe(reader->GetExecutive());
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (errors.failed())
+  {
+    throw hair::Error(path + ": " + errors.message());
+  }
+  vtkPolyData* output = reader->GetOutput();
+  if (!output)
+  {
+    throw hair::Error(path + ": reader produced no output");
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(output);
+  return copy;
+}
 } // namespace follicle

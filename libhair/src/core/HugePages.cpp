@@ -20,7 +20,8 @@ void adviseHugePages(void* data, std::size_t bytes)
     return;
   }
   // A hint: where the kernel declines (THP off, no memory to spare), the pages stay small.
-  static_cast<void>(madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE));
+  static_cast<void>(
+    madvise(static_cast<char*>(data) + (first - begin), last - first, MADV_HUGEPAGE));
 #else
   static_cast<void>(data);
   static_cast<void>(bytes);

@@ -440,9 +440,9 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void shapeSt
     }
     // Lanes whose strand may still be inside the volume (rooted in it, not yet left it).
     bool anyBelowFloor = false;
-    for (int l = 0; l < kLanes; ++l)
+    for (const float laneFloor : lanes.floor)
     {
-      anyBelowFloor = anyBelowFloor || lanes.floor[l] < 1.0f;
+      anyBelowFloor = anyBelowFloor || laneFloor < 1.0f;
     }
     // The probe's groups: a pair of halves of the lanes. No segment is tested for crossing (a
     // curled node sits within its radius of the centre line, which was).
@@ -636,9 +636,9 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void shapeSt
           }
         }
         anyBelowFloor = false;
-        for (int l = 0; l < kLanes; ++l)
+        for (const float laneFloor : lanes.floor)
         {
-          anyBelowFloor = anyBelowFloor || lanes.floor[l] < 1.0f;
+          anyBelowFloor = anyBelowFloor || laneFloor < 1.0f;
         }
       }
       for (int l = 0; l < kLanes; ++l)
