@@ -138,6 +138,19 @@ void fullGrow(benchmark::State& state, const std::string& meshName, double stran
     benchmark::Counter(static_cast<double>(grown), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+/// Times full regrows of @p grower's groom (memory reused) on range(0) threads; returns the groom.
+hair::Groom timeFullRegrows(benchmark::State& state, const hair::HairGrower& grower)
+{
+  const int threads = static_cast<int>(state.range(0));
+  hair::Groom groom = grower.grow(threads);
+  for (auto _ : state)
+  {
+    grower.regrowAll(groom, threads);
+    benchmark::DoNotOptimize(groom);
+  }
+  return groom;
+}
+
 /// A full regrow of an existing groom (memory reused), as after a global change in a session.
 void fullRegrow(benchmark::State& state,
   const std::string& meshName,
@@ -149,13 +162,7 @@ void fullRegrow(benchmark::State& state,
   const hair::TriangleMesh& m = mesh(meshName);
   const hair::Style style = benchmarkStyle(m, strands, collision, curl, clump);
   const hair::HairGrower grower(m, style);
-  const int threads = static_cast<int>(state.range(0));
-  hair::Groom groom = grower.grow(threads);
-  for (auto _ : state)
-  {
-    grower.regrowAll(groom, threads);
-    benchmark::DoNotOptimize(groom);
-  }
+  const hair::Groom groom = timeFullRegrows(state, grower);
   state.counters["strands"] = static_cast<double>(groom.strandCount());
   state.counters["strands_per_s"] = benchmark::Counter(
     static_cast<double>(groom.strandCount()), benchmark::Counter::kIsIterationInvariantRate);
@@ -239,13 +246,7 @@ void workloadRegrow(benchmark::State& state,
     4, static_cast<int>(std::lround(256.0 * std::sqrt(100000.0 / std::max(atFirst, 1.0)))));
   styleOfSize(size);
   const hair::HairGrower grower(m, style);
-  const int threads = static_cast<int>(state.range(0));
-  hair::Groom groom = grower.grow(threads);
-  for (auto _ : state)
-  {
-    grower.regrowAll(groom, threads);
-    benchmark::DoNotOptimize(groom);
-  }
+  const hair::Groom groom = timeFullRegrows(state, grower);
   const auto strands = static_cast<double>(groom.strandCount());
   state.counters["strands"] = strands;
   state.counters["map"] = static_cast<double>(size);

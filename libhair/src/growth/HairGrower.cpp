@@ -1215,8 +1215,6 @@ void HairGrower::assignClumps() const
   scratch.clumpKeys.assign(scratch.seeds.size(), 0);
   std::optional<ClumpFinder> finder;
   float gridCell = -1.0f;
-  std::uint64_t lastKey = 0;
-  std::uint32_t lastCentre = kNoCentre;
   struct RecentClump
   {
     std::uint64_t key = 0;
@@ -1245,32 +1243,23 @@ void HairGrower::assignClumps() const
     }
     const glm::vec2 texel(uv.x * static_cast<float>(width_), uv.y * static_cast<float>(height_));
     const ClumpCell member = finder->find(texel);
-    std::uint32_t centre = lastCentre;
-    if (member.key != lastKey || lastCentre == kNoCentre)
+    // The clumps met lately first: a tile's strands come face by face, back and forth between
+    // a few clumps.
+    RecentClump& recent = recentClumps[member.key % recentClumps.size()];
+    std::uint32_t centre = recent.centre;
+    if (recent.centre == kNoCentre || recent.key != member.key)
     {
-      // The clumps met lately first: a tile's strands come face by face, back and forth
-      // between a few clumps.
-      RecentClump& recent = recentClumps[member.key % recentClumps.size()];
-      if (recent.centre != kNoCentre && recent.key == member.key)
+      const auto [it, added] = scratch.centreIndex.try_emplace(member.key, kNoCentre);
+      if (added)
       {
-        centre = recent.centre;
-      }
-      else
-      {
-        const auto [it, added] = scratch.centreIndex.try_emplace(member.key, kNoCentre);
-        if (added)
+        if (const std::optional<StrandSeed> seed = clumpCentre(member.centre))
         {
-          if (const std::optional<StrandSeed> seed = clumpCentre(member.centre))
-          {
-            it->second = static_cast<std::uint32_t>(scratch.centreSeeds.size());
-            scratch.centreSeeds.push_back(*seed);
-          }
+          it->second = static_cast<std::uint32_t>(scratch.centreSeeds.size());
+          scratch.centreSeeds.push_back(*seed);
         }
-        centre = it->second;
-        recent = { member.key, centre };
       }
-      lastKey = member.key;
-      lastCentre = centre;
+      centre = it->second;
+      recent = { member.key, centre };
     }
     // Across an atlas's chart border the centre may be far away on the surface: not its clump.
     if (centre == kNoCentre ||

@@ -438,11 +438,12 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void shapeSt
       lanes.lastY[l] = x[0].y;
       lanes.lastZ[l] = x[0].z;
     }
-    // Lanes whose strand may still be inside the volume (rooted in it, not yet left it).
+    // Lanes whose strand may still be inside the volume (rooted in it, not yet left it); none
+    // without a volume.
     bool anyBelowFloor = false;
     for (const float laneFloor : lanes.floor)
     {
-      anyBelowFloor = anyBelowFloor || laneFloor < 1.0f;
+      anyBelowFloor = anyBelowFloor || (parameters.volume != nullptr && laneFloor < 1.0f);
     }
     // The probe's groups: a pair of halves of the lanes. No segment is tested for crossing (a
     // curled node sits within its radius of the centre line, which was).
