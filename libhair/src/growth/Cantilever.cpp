@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -85,6 +86,9 @@ std::size_t nodesInsideVolume(const BoundingVolume& volume,
 
 namespace
 {
+/// What settleOnSurface is told where the caller has not walked the segment.
+constexpr int kEntryUnknown = -2;
+
 /// The pieces a segment of length @p step is tested in for crossing a thin part.
 int crossingPieces(float step, float voxel)
 {
@@ -104,7 +108,8 @@ glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback)
  * (the first nodes of a strand that leaves the skin at a low angle). Turns a segment that would
  * cross a thin part along it first. @p valueAtQ is the field's value at q where the caller read
  * it, +∞ where the caller knows q is at least max(target, certain) away without reading it, NaN
- * where it knows neither. Returns whether q moved.
+ * where it knows neither. @p entryAtQ is firstInsideOnSegment of the segment to q where the caller
+ * walked it, kEntryUnknown where it did not. Returns whether q moved.
  */
 bool settleOnSurface(const SurfaceCollider& c,
   const glm::vec3& previous,
@@ -113,6 +118,7 @@ bool settleOnSurface(const SurfaceCollider& c,
   float certain,
   bool checkCrossing,
   float valueAtQ,
+  int entryAtQ,
   glm::vec3& q,
   CollisionCounts& counts)
 {
@@ -139,7 +145,7 @@ bool settleOnSurface(const SurfaceCollider& c,
   if (checkCrossing)
   {
     const int pieces = crossingPieces(step, f.voxel);
-    int entry = firstInsideOnSegment(f, previous, q, pieces);
+    int entry = entryAtQ != kEntryUnknown ? entryAtQ : firstInsideOnSegment(f, previous, q, pieces);
     for (int round = 0; entry > 0 && round < 4; ++round)
     {
       // Turned into the tangent plane where it would enter the part, then further away from
@@ -479,6 +485,9 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
     alignas(32) float before[4][kLanes];
     alignas(32) float scratch[6][kLanes] = {};
     bool clearOwed[kHalves] = {};
+    SegmentWalk walk[kLanes];
+    int entries[kLanes];
+    int entryOfLane[kLanes];
     SurfaceProbeLanes probe[kHalves];
     SurfaceProbeLanes again[kHalves];
     for (int h = 0; h < kHalves; ++h)
@@ -559,20 +568,21 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
       if (collider.volume)
       {
         // Levels of all lanes in one vectorisable pass; the push-out below is the rare path.
-        alignas(32) float inside[kLanes];
+        // An integer "any" (a float sum would be a chain the compiler may not reorder).
+        alignas(32) int inside[kLanes];
         for (int l = 0; l < kLanes; ++l)
         {
           const float level = collider.levelOf(p.x[l], p.y[l], p.z[l]);
-          inside[l] = armed[l] > 0.0f && level < 1.0f ? 1.0f : 0.0f;
+          inside[l] = armed[l] > 0.0f && level < 1.0f ? 1 : 0;
         }
-        float anyInside = 0.0f;
-        for (const float laneInside : inside)
+        int anyInside = 0;
+        for (const int laneInside : inside)
         {
-          anyInside += laneInside;
+          anyInside |= laneInside;
         }
-        for (int l = 0; anyInside > 0.0f && l < used; ++l)
+        for (int l = 0; anyInside != 0 && l < used; ++l)
         {
-          if (inside[l] == 0.0f)
+          if (inside[l] == 0)
           {
             continue;
           }
@@ -607,21 +617,23 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
         // Every lane at once (AVX2 gathers); a lane nearer the surface than its target, or whose
         // segment could cross it, takes the rare path.
         const auto k = static_cast<float>(i + 1);
-        for (int l = 0; l < kLanes; ++l)
-        {
-          target[l] = minf(surface->offset, k * step[l] * surface->rampSlope);
-        }
+        const float offset = surface->offset;
+        const float rampSlope = surface->rampSlope;
         // The distance is 1-Lipschitz and the node moved one segment (a little more for
-        // rounding): the bound carried over settles every lane or the probe runs.
+        // rounding): the bound carried over settles every lane or the probe runs. Half by half,
+        // so that each "all" is one vectorised reduction, the targets used where they are made.
         int away[kHalves];
         for (int h = 0; h < kHalves; ++h)
         {
-          away[h] = volumeMoved[h] ? 0 : 1;
-        }
-        for (int l = 0; l < kLanes; ++l)
-        {
-          const float carried = lower[l] - step[l] * (1.0f + 1e-5f);
-          away[halfOf(l)] &= carried >= maxf(target[l], fieldError) + fieldError ? 1 : 0;
+          int all = volumeMoved[h] ? 0 : 1;
+          for (int l = h * kSurfaceLanes; l < (h + 1) * kSurfaceLanes; ++l)
+          {
+            const float laneTarget = minf(offset, k * step[l] * rampSlope);
+            target[l] = laneTarget;
+            const float carried = lower[l] - step[l] * (1.0f + 1e-5f);
+            all &= carried >= maxf(laneTarget, fieldError) + fieldError ? 1 : 0;
+          }
+          away[h] = all;
         }
         for (int l = 0; l < kLanes; ++l)
         {
@@ -661,23 +673,52 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
             anyRare = (away[h] == 0 && probeSurfaceLanes(field, probe[h])) || anyRare;
           }
         }
+        // The rare lanes as bits: those whose segment may cross are walked together (their
+        // reads overlap), then only the lanes near the surface or found crossing are settled.
+        unsigned rareLanes = 0;
+        unsigned crossLanes = 0;
+        unsigned nearLanes = 0;
         for (int l = 0; anyRare && l < used; ++l)
         {
-          if (away[halfOf(l)] != 0 || rare[l] == 0.0f)
-          {
-            continue;
-          }
+          const unsigned bit = (away[halfOf(l)] == 0 && rare[l] != 0.0f ? 1u : 0u) << l;
+          rareLanes |= bit;
+          crossLanes |= cross[l] > 0.0f ? bit : 0u;
+          nearLanes |= near[l] != 0.0f ? bit : 0u;
+        }
+        int walks = 0;
+        for (unsigned bits = crossLanes; bits != 0; bits &= bits - 1)
+        {
+          const int l = std::countr_zero(bits);
+          walk[walks++] = {
+            nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode],
+            glm::vec3(p.x[l], p.y[l], p.z[l]),
+            crossingPieces(step[l], field.voxel)
+          };
+        }
+        if (walks > 0)
+        {
+          firstInsideOnSegments(field,
+            std::span<const SegmentWalk>(walk, static_cast<std::size_t>(walks)),
+            std::span<int>(entries, static_cast<std::size_t>(walks)));
+        }
+        unsigned settleLanes = rareLanes & nearLanes;
+        int nextWalk = 0;
+        for (unsigned bits = crossLanes; bits != 0; bits &= bits - 1)
+        {
+          const int l = std::countr_zero(bits);
+          entryOfLane[l] = entries[nextWalk++];
+          // Most lanes here are only near a thin part and clear of their target: when their
+          // segment crosses nothing, the rare path would leave them as they are.
+          settleLanes |= entryOfLane[l] > 0 ? 1u << l : 0u;
+        }
+        for (unsigned bits = settleLanes; bits != 0; bits &= bits - 1)
+        {
+          const int l = std::countr_zero(bits);
           const glm::vec3 previous =
             nodes[(first + static_cast<std::size_t>(l)) * nodesPerStrand + previousNode];
           glm::vec3 q(p.x[l], p.y[l], p.z[l]);
-          const bool segmentMayCross = cross[l] > 0.0f;
-          // Most lanes here are only near a thin part and clear of their target: when their
-          // segment crosses nothing, the rare path would leave them as they are.
-          if (near[l] == 0.0f &&
-            firstInsideOnSegment(field, previous, q, crossingPieces(step[l], field.voxel)) <= 0)
-          {
-            continue;
-          }
+          const bool segmentMayCross = (crossLanes >> l & 1u) != 0;
+          const int entry = segmentMayCross ? entryOfLane[l] : kEntryUnknown;
           // Not near: the probe knows the node is clear of its target, sampled or not.
           const float valueAtQ =
             near[l] == 0.0f && std::isnan(phi[l]) ? std::numeric_limits<float>::infinity() : phi[l];
@@ -688,6 +729,7 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
             fieldError,
             segmentMayCross,
             valueAtQ,
+            entry,
             q,
             counts);
           // The surface pushed it into the volume: out of that, and off the surface again,
@@ -707,6 +749,7 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
               fieldError,
               true,
               std::numeric_limits<float>::quiet_NaN(),
+              kEntryUnknown,
               q,
               counts);
           }

@@ -1,6 +1,7 @@
 #include "hair/growth/SurfaceProbe.h"
 
 #include "SurfaceProbeAvx512.h"
+#include "hair/core/Error.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -589,6 +590,26 @@ int firstInsideOnSegment(const DistanceFieldView& f,
     : hasAvx2()                                        ? firstInsideAvx2
                                                        : firstInsideScalar;
   return first(f, previous, q, pieces);
+}
+
+void firstInsideOnSegments(const DistanceFieldView& f,
+  std::span<const SegmentWalk> walks,
+  std::span<int> entries)
+{
+  if (entries.size() < walks.size())
+  {
+    throw Error("firstInsideOnSegments: fewer entries than walks");
+  }
+  static const bool wide = hasAvx512();
+  if (wide)
+  {
+    firstInsideManyAvx512(f, walks.data(), static_cast<int>(walks.size()), entries.data());
+    return;
+  }
+  for (std::size_t w = 0; w < walks.size(); ++w)
+  {
+    entries[w] = firstInsideOnSegment(f, walks[w].previous, walks[w].q, walks[w].pieces);
+  }
 }
 
 int firstInsideOnSegmentReference(const DistanceFieldView& f,

@@ -7,6 +7,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
 
+#include <algorithm>
 #include <limits>
 
 // The AVX2 probe (SurfaceProbe.cpp) over a whole strand group, 2 × kSurfaceLanes lanes in one
@@ -398,13 +399,17 @@ HAIR_AVX512 bool probeAvx512(const DistanceFieldView& f,
   return rare != 0;
 }
 
-HAIR_AVX512 int firstInsideAvx512(const DistanceFieldView& f,
+namespace
+{
+/// The cells of samples k = 1 … pieces - 1 of the segment from @p previous to @p q, and which of
+/// the 16 sample slots are samples.
+HAIR_AVX512 inline __mmask16 segmentCells16(const DistanceFieldView& f,
+  const Axis16 axes[3],
   const glm::vec3& previous,
   const glm::vec3& q,
-  int pieces)
+  int pieces,
+  Cells16& cells)
 {
-  Axis16 axes[3];
-  makeAxes16(f, axes);
   const glm::vec3 d = q - previous;
   const float from[3] = { previous.x, previous.y, previous.z };
   const float along[3] = { d.x, d.y, d.z };
@@ -418,16 +423,69 @@ HAIR_AVX512 int firstInsideAvx512(const DistanceFieldView& f,
   {
     x[a] = _mm512_add_ps(_mm512_set1_ps(from[a]), _mm512_mul_ps(t, _mm512_set1_ps(along[a])));
   }
-  const Cells16 cells = cells16(f, x, axes);
-  const __mmask16 near = masked16(f, f.insideCells, cells, valid);
-  if (near == 0)
-  {
-    return -1;
-  }
+  cells = cells16(f, x, axes);
+  return valid;
+}
+
+/// The first sample of @p near (cells whose mask holds a negative corner) inside, or -1.
+HAIR_AVX512 inline int firstInsideOfCells16(const DistanceFieldView& f,
+  const Cells16& cells,
+  __mmask16 near)
+{
   const __m512 phi = interpolate16(corners16(f, cells, near), cells);
   const auto inside =
     static_cast<unsigned>(near & _mm512_cmp_ps_mask(phi, _mm512_setzero_ps(), _CMP_LT_OQ));
   return inside != 0 ? 1 + __builtin_ctz(inside) : -1;
+}
+} // namespace
+
+HAIR_AVX512 int firstInsideAvx512(const DistanceFieldView& f,
+  const glm::vec3& previous,
+  const glm::vec3& q,
+  int pieces)
+{
+  Axis16 axes[3];
+  makeAxes16(f, axes);
+  Cells16 cells;
+  const __mmask16 valid = segmentCells16(f, axes, previous, q, pieces, cells);
+  const __mmask16 near = masked16(f, f.insideCells, cells, valid);
+  return near == 0 ? -1 : firstInsideOfCells16(f, cells, near);
+}
+
+HAIR_AVX512 void firstInsideManyAvx512(const DistanceFieldView& f,
+  const SegmentWalk* walks,
+  int count,
+  int* entries)
+{
+  Axis16 axes[3];
+  makeAxes16(f, axes);
+  constexpr int kBatch = 16;
+  for (int first = 0; first < count; first += kBatch)
+  {
+    const int last = std::min(count, first + kBatch);
+    // No branch on a mask read until all of the batch's are issued.
+    __mmask16 near[kBatch];
+    for (int w = first; w < last; ++w)
+    {
+      Cells16 cells;
+      const SegmentWalk& walk = walks[w];
+      const __mmask16 valid = segmentCells16(f, axes, walk.previous, walk.q, walk.pieces, cells);
+      near[w - first] = masked16(f, f.insideCells, cells, valid);
+    }
+    for (int w = first; w < last; ++w)
+    {
+      const __mmask16 laneNear = near[w - first];
+      if (laneNear == 0)
+      {
+        entries[w] = -1;
+        continue;
+      }
+      Cells16 cells;
+      const SegmentWalk& walk = walks[w];
+      segmentCells16(f, axes, walk.previous, walk.q, walk.pieces, cells);
+      entries[w] = firstInsideOfCells16(f, cells, laneNear);
+    }
+  }
 }
 } // namespace hair
 

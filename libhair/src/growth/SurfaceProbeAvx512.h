@@ -28,4 +28,9 @@ int firstInsideAvx512(const DistanceFieldView& f,
   const glm::vec3& previous,
   const glm::vec3& q,
   int pieces);
+/// firstInsideOnSegments in AVX-512 passes: all walks' cell masks first, then the fine reads.
+void firstInsideManyAvx512(const DistanceFieldView& f,
+  const SegmentWalk* walks,
+  int count,
+  int* entries);
 } // namespace hair

@@ -1,6 +1,7 @@
 // The vectorised surface probe (growth/SurfaceProbe): the AVX2 path gives the same bits as the
 // lane-by-lane reference on nodes everywhere around a torus (inside, on the skin, beyond the band,
 // outside the field's box), and its decisions are right where the answer is known.
+#include "hair/core/Error.h"
 #include "hair/growth/SurfaceProbe.h"
 #include "hair/surface/DistanceField.h"
 #include "hair/surface/ParametricSurface.h"
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <vector>
 
 namespace
 {
@@ -420,6 +422,43 @@ TEST_F(SurfaceProbeTest, SegmentCrossingEqualsTheSampleBySampleWalk)
   }
   EXPECT_GT(hits, 1000);
   EXPECT_GT(misses, 1000);
+}
+
+TEST_F(SurfaceProbeTest, SegmentsWalkedTogetherEqualEachWalkedAlone)
+{
+  // Batches of every size from 0 to 40 (more than one pass of the batched walk), the segments as
+  // in the test above: each entry equals the reference walk of its own segment.
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(-2.0f, 8.0f);
+  std::uniform_int_distribution<int> pieces(2, 16);
+  int hits = 0;
+  int misses = 0;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    std::vector<hair::SegmentWalk> walks(static_cast<std::size_t>(trial % 41));
+    for (hair::SegmentWalk& walk : walks)
+    {
+      walk.previous = atDistance(depth(rng), angle(rng), angle(rng));
+      walk.q = walk.previous + glm::vec3(angle(rng) - 3.1f, angle(rng) - 3.1f, angle(rng) - 3.1f);
+      walk.pieces = pieces(rng);
+    }
+    std::vector<int> entries(walks.size(), -7);
+    hair::firstInsideOnSegments(view_, walks, entries);
+    for (std::size_t w = 0; w < walks.size(); ++w)
+    {
+      const int reference =
+        hair::firstInsideOnSegmentReference(view_, walks[w].previous, walks[w].q, walks[w].pieces);
+      ASSERT_EQ(entries[w], reference) << "trial " << trial << ", walk " << w;
+      (reference > 0 ? hits : misses) += 1;
+    }
+  }
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(misses, 500);
+  // Fewer entries than walks is refused, not written past.
+  std::vector<hair::SegmentWalk> two(2);
+  std::vector<int> one(1);
+  EXPECT_THROW(hair::firstInsideOnSegments(view_, two, one), hair::Error);
 }
 
 TEST_F(SurfaceProbeTest, NodesInsideAreRareAndDistantOnesAreNot)

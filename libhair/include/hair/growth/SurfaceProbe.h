@@ -15,6 +15,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <span>
+
 namespace hair
 {
 /// Strands the growth kernel grows side by side (one AVX register of floats).
@@ -69,6 +71,23 @@ int firstInsideOnSegment(const DistanceFieldView& f,
   const glm::vec3& previous,
   const glm::vec3& q,
   int pieces);
+
+/// A segment for firstInsideOnSegments: from @p previous to @p q, sampled in @p pieces pieces.
+struct SegmentWalk
+{
+  glm::vec3 previous{ 0.0f };
+  glm::vec3 q{ 0.0f };
+  int pieces = 0;
+};
+
+/**
+ * firstInsideOnSegment of each of @p walks into @p entries (one per walk), the same answers. The
+ * walks read their cells' masks together, so that those reads (often from beyond the core's
+ * cache) overlap instead of each walk waiting for its own.
+ */
+void firstInsideOnSegments(const DistanceFieldView& f,
+  std::span<const SegmentWalk> walks,
+  std::span<int> entries);
 
 /// firstInsideOnSegment sample by sample, without AVX2: the reference.
 int firstInsideOnSegmentReference(const DistanceFieldView& f,
