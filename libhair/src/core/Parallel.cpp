@@ -31,6 +31,22 @@ tbb::task_arena& arenaOf(int threads)
   }
   return *arena;
 }
+
+/// How many parallelFor bodies the calling thread is inside (RAII: one more while it lives).
+class BodyDepth
+{
+public:
+  BodyDepth() { ++depth_; }
+  ~BodyDepth() { --depth_; }
+  BodyDepth(const BodyDepth&) = delete;
+  BodyDepth& operator=(const BodyDepth&) = delete;
+  static int current() { return depth_; }
+
+private:
+  static thread_local int depth_;
+};
+
+thread_local int BodyDepth::depth_ = 0;
 } // namespace
 
 int defaultThreadCount()
@@ -60,20 +76,34 @@ void parallelFor(std::size_t count, int threads, const std::function<void(std::s
   // One task per item (grain 1, simple partitioner): the split never depends on timing, and a
   // body computes the same whichever thread runs it. A body's exception cancels the items not
   // yet started and is rethrown here once the running ones have finished.
+  const auto run = [&]
+  {
+    tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, count, 1),
+      [&](const tbb::blocked_range<std::size_t>& range)
+      {
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+        {
+          const BodyDepth inBody;
+          body(i);
+        }
+      },
+      tbb::simple_partitioner());
+  };
   arenaOf(static_cast<int>(workers))
     .execute(
       [&]
       {
-        tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, count, 1),
-          [&](const tbb::blocked_range<std::size_t>& range)
-          {
-            for (std::size_t i = range.begin(); i != range.end(); ++i)
-            {
-              body(i);
-            }
-          },
-          tbb::simple_partitioner());
+        if (BodyDepth::current() > 0)
+        {
+          // Called from a body: while it waits, this thread runs only this call's items, never
+          // another item of the outer call (which would reuse the thread's scratch under it).
+          tbb::this_task_arena::isolate(run);
+        }
+        else
+        {
+          run();
+        }
       });
 }
 } // namespace hair

@@ -6,6 +6,7 @@
 #include "hair/core/Rng.h"
 #include "hair/growth/Cantilever.h"
 #include "hair/growth/StrandShape.h"
+#include "hair/growth/SurfaceProbe.h"
 #include "hair/mapping/Atlas.h"
 #include "hair/surface/FaceGrid.h"
 
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <span>
 #include <string>
 #include <unordered_map>
 
@@ -804,8 +806,14 @@ void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles
     groom = grow(threads); // segments or resolution changed: nothing of the old groom fits
     return;
   }
-  parallelFor(
-    tiles.size(), threads, [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i])); });
+  // A few tiles (a brush stamp's) cannot keep every thread busy: their strands are bent in
+  // chunks the threads share as well.
+  const int workers = threads > 0 ? threads : defaultThreadCount();
+  const int strandThreads =
+    tiles.size() < 4 * static_cast<std::size_t>(std::max(1, workers)) ? workers : 1;
+  parallelFor(tiles.size(),
+    threads,
+    [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i]), nullptr, strandThreads); });
 }
 
 void HairGrower::regrowAll(Groom& groom, int threads) const
@@ -918,7 +926,10 @@ std::vector<glm::vec3> HairGrower::rootNormals(std::size_t tile) const
   return tScratch.rootNormals;
 }
 
-void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* counts) const
+void HairGrower::growTile(std::size_t tile,
+  StrandTile& out,
+  CollisionCounts* counts,
+  int strandThreads) const
 {
   placeTile(tile);
   TileScratch& scratch = tScratch;
@@ -949,7 +960,29 @@ void HairGrower::growTile(std::size_t tile, StrandTile& out, CollisionCounts* co
   {
     out.nodes.shrink_to_fit();
   }
-  growCantileverStrands(scratch.seeds, cantilever, out.nodes.data(), counts);
+  // Chunks of whole strand groups (the kernel's 16 lanes) give the same groups, so the same
+  // strands, as one call.
+  constexpr std::size_t kChunk = 128;
+  static_assert(kChunk % (2 * static_cast<std::size_t>(kSurfaceLanes)) == 0,
+    "a chunk holds whole strand groups");
+  const std::size_t chunks = (scratch.seeds.size() + kChunk - 1) / kChunk;
+  if (strandThreads > 1 && counts == nullptr && chunks > 1)
+  {
+    const std::span<const StrandSeed> seeds(scratch.seeds);
+    parallelFor(chunks,
+      strandThreads,
+      [&](std::size_t c)
+      {
+        const std::size_t from = c * kChunk;
+        growCantileverStrands(seeds.subspan(from, std::min(kChunk, seeds.size() - from)),
+          cantilever,
+          out.nodes.data() + from * nodesPerStrand);
+      });
+  }
+  else
+  {
+    growCantileverStrands(scratch.seeds, cantilever, out.nodes.data(), counts);
+  }
   ClumpInput clumps;
   if (style_->clumpMap.present())
   {

@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -178,6 +180,36 @@ TEST(Growth, IncrementalRegrowEqualsFullRegrow)
     EXPECT_FALSE(tiles.empty());
   }
   EXPECT_TRUE(incremental.identical(grower.grow(2)));
+}
+
+TEST(Growth, AFewDenseTilesRegrownOnSeveralThreadsEqualAFullGrow)
+{
+  // Tiles of 2,048 strands: a regrow of one to four of them bends their strands in chunks the
+  // threads share. Whatever the split, the strands are those of a full grow on one thread.
+  hair::Style style = uniformStyle(64, 1.0f, 0.5f, 8.0f);
+  const hair::TriangleMesh mesh = cylinderMesh();
+  const hair::HairGrower grower(mesh, style);
+  hair::Groom groom = grower.grow(1);
+  ASSERT_GT(groom.tile(5).strandCount(), 1000u);
+  const std::array<hair::TexelRect, 3> rects = { hair::TexelRect{ 16, 16, 32, 32 },
+    hair::TexelRect{ 24, 8, 40, 24 },
+    hair::TexelRect{ 0, 40, 64, 48 } };
+  for (int threads = 2; threads <= 3; ++threads)
+  {
+    for (const hair::TexelRect& rect : rects)
+    {
+      for (int y = rect.y0; y < rect.y1; ++y)
+      {
+        for (int x = rect.x0; x < rect.x1; ++x)
+        {
+          style.placement.image.at(x, y, 1) = 0.2f + 0.1f * static_cast<float>((x + y) % 5);
+        }
+      }
+      const auto tiles = grower.regrow(groom, rect, threads);
+      EXPECT_FALSE(tiles.empty());
+      ASSERT_TRUE(groom.identical(grower.grow(1))) << threads << " threads";
+    }
+  }
 }
 
 TEST(Growth, RegrowTouchesOnlyTheTilesOfTheRect)

@@ -193,7 +193,12 @@ private:
   void placeTile(std::size_t tile) const;
   /// The normal of the face of the display mesh nearest @p p (single strands without collision).
   glm::vec3 nearestFaceNormal(const glm::vec3& p) const;
-  void growTile(std::size_t tile, StrandTile& out, CollisionCounts* counts = nullptr) const;
+  /// Grows tile @p tile into @p out; with @p strandThreads > 1 its strands are bent in chunks
+  /// that many threads share (for a regrow of a few tiles).
+  void growTile(std::size_t tile,
+    StrandTile& out,
+    CollisionCounts* counts = nullptr,
+    int strandThreads = 1) const;
   void growMeshTile(int tileX, int tileY) const;
   void growParametricTile(int tileX, int tileY) const;
   /// The clump of each strand placed in this thread's tile scratch, and the clumps' centre seeds.
