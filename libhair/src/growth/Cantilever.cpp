@@ -675,13 +675,11 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
         }
         // The rare lanes as bits: those whose segment may cross are walked together (their
         // reads overlap), then only the lanes near the surface or found crossing are settled.
-        unsigned rareLanes = 0;
         unsigned crossLanes = 0;
         unsigned nearLanes = 0;
         for (int l = 0; anyRare && l < used; ++l)
         {
           const unsigned bit = (away[halfOf(l)] == 0 && rare[l] != 0.0f ? 1u : 0u) << l;
-          rareLanes |= bit;
           crossLanes |= cross[l] > 0.0f ? bit : 0u;
           nearLanes |= near[l] != 0.0f ? bit : 0u;
         }
@@ -701,7 +699,7 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
             std::span<const SegmentWalk>(walk, static_cast<std::size_t>(walks)),
             std::span<int>(entries, static_cast<std::size_t>(walks)));
         }
-        unsigned settleLanes = rareLanes & nearLanes;
+        unsigned settleLanes = nearLanes;
         int nextWalk = 0;
         for (unsigned bits = crossLanes; bits != 0; bits &= bits - 1)
         {

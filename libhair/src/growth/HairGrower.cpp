@@ -809,8 +809,7 @@ void HairGrower::regrowTiles(Groom& groom, const std::vector<std::size_t>& tiles
   // A few tiles (a brush stamp's) cannot keep every thread busy: their strands are bent in
   // chunks the threads share as well.
   const int workers = threads > 0 ? threads : defaultThreadCount();
-  const int strandThreads =
-    tiles.size() < 4 * static_cast<std::size_t>(std::max(1, workers)) ? workers : 1;
+  const int strandThreads = tiles.size() < 4 * static_cast<std::size_t>(workers) ? workers : 1;
   parallelFor(tiles.size(),
     threads,
     [&](std::size_t i) { growTile(tiles[i], groom.tile(tiles[i]), nullptr, strandThreads); });
