@@ -89,6 +89,10 @@ namespace
 /// What settleOnSurface is told where the caller has not walked the segment.
 constexpr int kEntryUnknown = -2;
 
+/// A first segment whose end is nearer the skin than this fraction of its length is walked for
+/// crossing wherever it is (DistanceField::rootThinBound).
+constexpr float kLowFirstSegment = 0.2f;
+
 /// The pieces a segment of length @p step is tested in for crossing a thin part.
 int crossingPieces(float step, float voxel)
 {
@@ -457,9 +461,10 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
       step[l] = seed.length / static_cast<float>(segments);
       armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
       // Roots lie on the surface, but maybe far from any thin part it has (an ear): only those
-      // can be crossed with both ends of a segment outside.
-      clearBefore[l] = surface && field.thin != nullptr
-        ? thinBoundDistanceField(field, seed.root.x, seed.root.y, seed.root.z)
+      // can be crossed with both ends of a segment outside. Thin for a root (rootThinBound): its
+      // own skin is not a thin part, and a first segment low over it is walked below.
+      clearBefore[l] = surface && field.rootThin != nullptr
+        ? rootThinBoundDistanceField(field, seed.root.x, seed.root.y, seed.root.z)
         : 0.0f;
     }
     // Only segments longer than crossingMinimum can hide a thin part: without one in the group,
@@ -682,6 +687,14 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
           const unsigned bit = (away[halfOf(l)] == 0 && rare[l] != 0.0f ? 1u : 0u) << l;
           crossLanes |= cross[l] > 0.0f ? bit : 0u;
           nearLanes |= near[l] != 0.0f ? bit : 0u;
+        }
+        // A first segment that ends low over the skin may pass under it near the root (a crease,
+        // the field's error there), thin part or not: it is walked.
+        for (int l = 0; i == 0 && l < used; ++l)
+        {
+          const bool low = mayCross[halfOf(l)] && away[halfOf(l)] == 0 &&
+            step[l] > crossingMinimum && clear[l] < kLowFirstSegment * step[l];
+          crossLanes |= low ? 1u << l : 0u;
         }
         int walks = 0;
         for (unsigned bits = crossLanes; bits != 0; bits &= bits - 1)

@@ -237,44 +237,57 @@ std::vector<DistanceField::BlockKind> DistanceField::buildFarBound()
     depth[b] = rings[b] == 0 ? 0 : unknown;
   }
   chessboardRings(farDims_, depth, &deep);
+  // Thin parts: blocks of the band with no block two deep within two blocks (thinBound); for a
+  // root's first segment, with no block wholly inside within two blocks (rootThinBound).
   std::vector<int> thinRings(blocks, unknown);
+  std::vector<int> rootThinRings(blocks, unknown);
   thinBlocks_ = 0;
+  rootThinBlocks_ = 0;
   for (int z = 0; z < farDims_[2]; ++z)
   {
     for (int y = 0; y < farDims_[1]; ++y)
     {
       for (int x = 0; x < farDims_[0]; ++x)
       {
-        if (rings[blockIndex(x, y, z)] != 0)
+        const std::size_t b = blockIndex(x, y, z);
+        if (rings[b] != 0)
         {
           continue;
         }
-        bool thick = false;
-        for (int dz = -2; dz <= 2 && !thick; ++dz)
+        int deepest = 0; // the deepest block within two blocks, up to 2
+        for (int dz = -2; dz <= 2 && deepest < 2; ++dz)
         {
-          for (int dy = -2; dy <= 2 && !thick; ++dy)
+          for (int dy = -2; dy <= 2 && deepest < 2; ++dy)
           {
-            for (int dx = -2; dx <= 2 && !thick; ++dx)
+            for (int dx = -2; dx <= 2 && deepest < 2; ++dx)
             {
               const int nx = x + dx;
               const int ny = y + dy;
               const int nz = z + dz;
-              thick = nx >= 0 && ny >= 0 && nz >= 0 && nx < farDims_[0] && ny < farDims_[1] &&
-                nz < farDims_[2] && depth[blockIndex(nx, ny, nz)] != unknown &&
-                depth[blockIndex(nx, ny, nz)] >= 2;
+              if (nx >= 0 && ny >= 0 && nz >= 0 && nx < farDims_[0] && ny < farDims_[1] &&
+                nz < farDims_[2] && depth[blockIndex(nx, ny, nz)] != unknown)
+              {
+                deepest = std::max(deepest, std::min(2, depth[blockIndex(nx, ny, nz)]));
+              }
             }
           }
         }
-        if (!thick)
+        if (deepest < 2)
         {
-          thinRings[blockIndex(x, y, z)] = 0;
+          thinRings[b] = 0;
           ++thinBlocks_;
+        }
+        if (deepest < 1)
+        {
+          rootThinRings[b] = 0;
+          ++rootThinBlocks_;
         }
       }
     }
   }
   chessboardRings(farDims_, rings, nullptr);
   chessboardRings(farDims_, thinRings, nullptr);
+  chessboardRings(farDims_, rootThinRings, nullptr);
   const float block = static_cast<float>(kFarBlock) * voxel_;
   const auto bound = [&](int ring)
   {
@@ -284,11 +297,13 @@ std::vector<DistanceField::BlockKind> DistanceField::buildFarBound()
   };
   far_.assign(blocks, 0.0f);
   thin_.assign(blocks, 0.0f);
+  rootThin_.assign(blocks, 0.0f);
   for (std::size_t b = 0; b < blocks; ++b)
   {
     // Inside the body the bound is 0: a node there is never taken for one far outside.
     far_[b] = rings[b] != 0 && highest[b] <= -bandInside_ ? 0.0f : bound(rings[b]);
     thin_[b] = bound(thinRings[b]);
+    rootThin_[b] = bound(rootThinRings[b]);
   }
   return kinds;
 }
@@ -632,6 +647,11 @@ float DistanceField::thinBound(const glm::vec3& p) const
   return thin_.empty() ? 0.0f : thinBoundDistanceField(view(), p.x, p.y, p.z);
 }
 
+float DistanceField::rootThinBound(const glm::vec3& p) const
+{
+  return rootThin_.empty() ? 0.0f : rootThinBoundDistanceField(view(), p.x, p.y, p.z);
+}
+
 float DistanceField::farBound(const glm::vec3& p) const
 {
   return far_.empty() ? 0.0f : farBoundDistanceField(view(), p.x, p.y, p.z);
@@ -651,6 +671,7 @@ DistanceFieldView DistanceField::view() const
   v.bandInside = bandInside_;
   v.far = far_.empty() ? nullptr : far_.data();
   v.thin = thin_.empty() ? nullptr : thin_.data();
+  v.rootThin = rootThin_.empty() ? nullptr : rootThin_.data();
   v.fx = farDims_[0];
   v.fy = farDims_[1];
   v.fz = farDims_[2];

@@ -45,6 +45,9 @@ struct DistanceFieldView
   /// Per block, a lower bound of the distance of its points to any thin part of the body (one
   /// a long segment could pass through with both ends outside).
   const float* thin = nullptr;
+  /// Per block, the same for a root's first segment (DistanceField::rootThinBound): at least
+  /// thin's value.
+  const float* rootThin = nullptr;
   int fx = 0;
   int fy = 0;
   int fz = 0;
@@ -201,12 +204,24 @@ public:
    * inside, and collision sees that.
    */
   float thinBound(const glm::vec3& p) const;
+  /**
+   * thinBound for a root's first segment, which leaves the skin at the root: the thin parts are
+   * the blocks of the surface with no block wholly inside within two blocks of them (parts
+   * thinner than about (2 × kFarBlock + 3) voxels). Where the skin crosses two blocks of the
+   * band, the outer one is three blocks from any block two deep, so thinBound is 0 beside almost
+   * every root of a smooth body; this one is not. Growth walks a first segment that leaves the
+   * skin at a low angle whatever this says (Cantilever's kLowFirstSegment).
+   */
+  float rootThinBound(const glm::vec3& p) const;
   /// Blocks flagged thin (for tests and the report).
   std::size_t thinBlocks() const { return thinBlocks_; }
+  /// Blocks flagged thin for roots (a subset of the thin ones).
+  std::size_t rootThinBlocks() const { return rootThinBlocks_; }
 
   std::size_t memoryBytes() const
   {
-    return (values_.capacity() + far_.capacity() + thin_.capacity()) * sizeof(float) +
+    return (values_.capacity() + far_.capacity() + thin_.capacity() + rootThin_.capacity()) *
+      sizeof(float) +
       (bandCells_.capacity() + insideCells_.capacity()) * sizeof(std::uint64_t) + rings_.capacity();
   }
 
@@ -235,11 +250,13 @@ private:
   std::vector<float> values_;
   std::vector<float> far_;
   std::vector<float> thin_;
+  std::vector<float> rootThin_;
   std::vector<std::uint64_t> bandCells_;
   std::vector<std::uint64_t> insideCells_;
   std::vector<std::uint8_t> rings_;
   std::array<int, 3> ringDims_{ 0, 0, 0 };
   std::size_t thinBlocks_ = 0;
+  std::size_t rootThinBlocks_ = 0;
   std::array<int, 3> farDims_{ 0, 0, 0 };
   std::array<int, 3> dims_{ 0, 0, 0 };
   glm::vec3 origin_{ 0.0f };
@@ -307,6 +324,12 @@ inline float farBoundDistanceField(const DistanceFieldView& v, float px, float p
 inline float thinBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
 {
   return blockBoundDistanceField(v, v.thin, px, py, pz);
+}
+
+/// DistanceField::rootThinBound of @p v at @p p.
+inline float rootThinBoundDistanceField(const DistanceFieldView& v, float px, float py, float pz)
+{
+  return blockBoundDistanceField(v, v.rootThin, px, py, pz);
 }
 
 /// The index in @p v's rings of the group of the cell sampleDistanceField reads at @p p (off the
