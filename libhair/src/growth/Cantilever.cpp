@@ -688,12 +688,13 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
           crossLanes |= cross[l] > 0.0f ? bit : 0u;
           nearLanes |= near[l] != 0.0f ? bit : 0u;
         }
-        // A first segment that ends low over the skin may pass under it near the root (a crease,
-        // the field's error there), thin part or not: it is walked.
+        // A first segment that ends low over the skin (by its end's lower bound of the distance,
+        // whatever the thin parts) may pass under it near the root, in a crease or within the
+        // field's error: it is walked.
         for (int l = 0; i == 0 && l < used; ++l)
         {
           const bool low = mayCross[halfOf(l)] && away[halfOf(l)] == 0 &&
-            step[l] > crossingMinimum && clear[l] < kLowFirstSegment * step[l];
+            step[l] > crossingMinimum && lower[l] < kLowFirstSegment * step[l];
           crossLanes |= low ? 1u << l : 0u;
         }
         int walks = 0;
