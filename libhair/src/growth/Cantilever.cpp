@@ -460,13 +460,20 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
       bendCube[l] = scale * seed.length * seed.length * seed.length;
       step[l] = seed.length / static_cast<float>(segments);
       armed[l] = collider.volume && collider.level(seed.root) >= kRootOnVolume ? 1.0f : 0.0f;
-      // Roots lie on the surface, but maybe far from any thin part it has (an ear): only those
-      // can be crossed with both ends of a segment outside. Thin for a root (rootThinBound): its
-      // own skin is not a thin part, and a first segment low over it is walked below.
-      clearBefore[l] = surface && field.rootThin != nullptr
-        ? rootThinBoundDistanceField(field, seed.root.x, seed.root.y, seed.root.z)
-        : 0.0f;
     }
+    // Roots lie on the surface, but maybe far from any thin part it has (an ear): only those
+    // can be crossed with both ends of a segment outside. Thin for a root (rootThinBound): its
+    // own skin is not a thin part, and a first segment low over it is walked below.
+    static_assert(kBlockBoundLanes == kLanes, "a strand group's roots in one pass");
+    if (surface && field.rootThin != nullptr)
+    {
+      blockBounds(field, field.rootThin, p.x, p.y, p.z, clearBefore);
+    }
+    else
+    {
+      std::fill(clearBefore, clearBefore + kLanes, 0.0f);
+    }
+    const unsigned usedLanes = used == kLanes ? ~0u : (1u << used) - 1u;
     // Only segments longer than crossingMinimum can hide a thin part: without one in the group,
     // the probe skips the thin-part bound.
     bool mayCross[kHalves] = {};
@@ -680,22 +687,33 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
         }
         // The rare lanes as bits: those whose segment may cross are walked together (their
         // reads overlap), then only the lanes near the surface or found crossing are settled.
+        // Over all lanes, a count the compiler turns into compares, then only the used ones.
         unsigned crossLanes = 0;
         unsigned nearLanes = 0;
-        for (int l = 0; anyRare && l < used; ++l)
+        if (anyRare)
         {
-          const unsigned bit = (away[halfOf(l)] == 0 && rare[l] != 0.0f ? 1u : 0u) << l;
-          crossLanes |= cross[l] > 0.0f ? bit : 0u;
-          nearLanes |= near[l] != 0.0f ? bit : 0u;
+          for (int l = 0; l < kLanes; ++l)
+          {
+            const unsigned bit = (away[halfOf(l)] == 0 && rare[l] != 0.0f ? 1u : 0u) << l;
+            crossLanes |= cross[l] > 0.0f ? bit : 0u;
+            nearLanes |= near[l] != 0.0f ? bit : 0u;
+          }
+          crossLanes &= usedLanes;
+          nearLanes &= usedLanes;
         }
         // A first segment that ends low over the skin (by its end's lower bound of the distance,
         // whatever the thin parts) may pass under it near the root, in a crease or within the
         // field's error: it is walked.
-        for (int l = 0; i == 0 && l < used; ++l)
+        if (i == 0)
         {
-          const bool low = mayCross[halfOf(l)] && away[halfOf(l)] == 0 &&
-            step[l] > crossingMinimum && lower[l] < kLowFirstSegment * step[l];
-          crossLanes |= low ? 1u << l : 0u;
+          unsigned lowLanes = 0;
+          for (int l = 0; l < kLanes; ++l)
+          {
+            const bool low = mayCross[halfOf(l)] && away[halfOf(l)] == 0 &&
+              step[l] > crossingMinimum && lower[l] < kLowFirstSegment * step[l];
+            lowLanes |= low ? 1u << l : 0u;
+          }
+          crossLanes |= lowLanes & usedLanes;
         }
         int walks = 0;
         for (unsigned bits = crossLanes; bits != 0; bits &= bits - 1)

@@ -612,6 +612,25 @@ void firstInsideOnSegments(const DistanceFieldView& f,
   }
 }
 
+void blockBounds(const DistanceFieldView& f,
+  const float* table,
+  const float* x,
+  const float* y,
+  const float* z,
+  float* bounds)
+{
+  static const bool wide = hasAvx512();
+  if (wide)
+  {
+    blockBoundsAvx512(f, table, x, y, z, bounds);
+    return;
+  }
+  for (int l = 0; l < kBlockBoundLanes; ++l)
+  {
+    bounds[l] = blockBoundDistanceField(f, table, x[l], y[l], z[l]);
+  }
+}
+
 int firstInsideOnSegmentReference(const DistanceFieldView& f,
   const glm::vec3& previous,
   const glm::vec3& q,

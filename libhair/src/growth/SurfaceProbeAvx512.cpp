@@ -452,6 +452,19 @@ HAIR_AVX512 int firstInsideAvx512(const DistanceFieldView& f,
   return near == 0 ? -1 : firstInsideOfCells16(f, cells, near);
 }
 
+HAIR_AVX512 void blockBoundsAvx512(const DistanceFieldView& f,
+  const float* table,
+  const float* x,
+  const float* y,
+  const float* z,
+  float* bounds)
+{
+  Axis16 axes[3];
+  makeAxes16(f, axes);
+  const __m512 p[3] = { _mm512_loadu_ps(x), _mm512_loadu_ps(y), _mm512_loadu_ps(z) };
+  _mm512_storeu_ps(bounds, blockBound16(f, table, p, axes));
+}
+
 HAIR_AVX512 void firstInsideManyAvx512(const DistanceFieldView& f,
   const SegmentWalk* walks,
   int count,

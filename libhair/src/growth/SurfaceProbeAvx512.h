@@ -33,4 +33,11 @@ void firstInsideManyAvx512(const DistanceFieldView& f,
   const SegmentWalk* walks,
   int count,
   int* entries);
+/// blockBoundDistanceField of @p table at 16 points (@p x, @p y, @p z) into @p bounds.
+void blockBoundsAvx512(const DistanceFieldView& f,
+  const float* table,
+  const float* x,
+  const float* y,
+  const float* z,
+  float* bounds);
 } // namespace hair

@@ -492,3 +492,36 @@ TEST_F(SurfaceProbeTest, NodesInsideAreRareAndDistantOnesAreNot)
   }
 }
 } // namespace
+
+TEST_F(SurfaceProbeTest, BlockBoundsOfAGroupEqualEachPointsBound)
+{
+  // Points around the tube, in the hole and beyond the field's box: every table, bit for bit.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f);
+  std::uniform_real_distribution<float> depth(-2.0f, 12.0f);
+  const float* tables[3] = { view_.far, view_.thin, view_.rootThin };
+  int positive = 0;
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    std::array<float, hair::kBlockBoundLanes> x{}, y{}, z{}, bounds{};
+    for (int l = 0; l < hair::kBlockBoundLanes; ++l)
+    {
+      const glm::vec3 q = atDistance(depth(rng), angle(rng), angle(rng));
+      x[l] = q.x;
+      y[l] = q.y;
+      z[l] = q.z;
+    }
+    for (const float* table : tables)
+    {
+      ASSERT_NE(table, nullptr);
+      hair::blockBounds(view_, table, x.data(), y.data(), z.data(), bounds.data());
+      for (int l = 0; l < hair::kBlockBoundLanes; ++l)
+      {
+        const float reference = hair::blockBoundDistanceField(view_, table, x[l], y[l], z[l]);
+        ASSERT_EQ(0, std::memcmp(&bounds[l], &reference, sizeof(float))) << trial << " " << l;
+        positive += reference > 0.0f && reference < 1e30f ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(positive, 1000); // far from the skin and beyond the box, not only zeros
+}

@@ -89,6 +89,20 @@ void firstInsideOnSegments(const DistanceFieldView& f,
   std::span<const SegmentWalk> walks,
   std::span<int> entries);
 
+/// Points side by side for blockBounds: a strand group's lanes.
+inline constexpr int kBlockBoundLanes = 2 * kSurfaceLanes;
+
+/**
+ * blockBoundDistanceField of @p table (one of @p f's block tables) at kBlockBoundLanes points
+ * @p x, @p y, @p z into @p bounds: in one AVX-512 pass where the CPU has it, the same bits.
+ */
+void blockBounds(const DistanceFieldView& f,
+  const float* table,
+  const float* x,
+  const float* y,
+  const float* z,
+  float* bounds);
+
 /// firstInsideOnSegment sample by sample, without AVX2: the reference.
 int firstInsideOnSegmentReference(const DistanceFieldView& f,
   const glm::vec3& previous,
