@@ -500,6 +500,10 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
     SegmentWalk walk[kLanes];
     int entries[kLanes];
     int entryOfLane[kLanes];
+    // The one-pass pair probe's cross and near as bits, where it ran.
+    unsigned pairCross = 0;
+    unsigned pairNear = 0;
+    bool pairBits = false;
     SurfaceProbeLanes probe[kHalves];
     SurfaceProbeLanes again[kHalves];
     for (int h = 0; h < kHalves; ++h)
@@ -521,6 +525,12 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
       half.near = near + o;
       half.lower = lower + o;
       half.phi = phi + o;
+      if (h == 0)
+      {
+        half.crossBits = &pairCross;
+        half.nearBits = &pairNear;
+        half.bitsWritten = &pairBits;
+      }
       SurfaceProbeLanes& owed = again[h];
       owed = half;
       owed.x = before[0] + o;
@@ -534,6 +544,9 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
       owed.lower = scratch[3] + o;
       owed.phi = scratch[4] + o;
       owed.clearBefore = scratch[5] + o;
+      owed.crossBits = nullptr;
+      owed.nearBits = nullptr;
+      owed.bitsWritten = nullptr;
     }
     for (int l = 0; l < used; ++l)
     {
@@ -674,6 +687,7 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
           clearOwed[h] = away[h] != 0 && mayCross[h] && !pair;
         }
         bool anyRare = false;
+        pairBits = false;
         if (pair)
         {
           anyRare = probeSurfaceLanePair(field, probe[0], probe[1]);
@@ -690,7 +704,17 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void growCan
         // Over all lanes, a count the compiler turns into compares, then only the used ones.
         unsigned crossLanes = 0;
         unsigned nearLanes = 0;
-        if (anyRare)
+        if (anyRare && pairBits)
+        {
+          unsigned awayLanes = 0;
+          for (int h = 0; h < kHalves; ++h)
+          {
+            awayLanes |= away[h] != 0 ? ((1u << kSurfaceLanes) - 1u) << (h * kSurfaceLanes) : 0u;
+          }
+          crossLanes = pairCross & ~awayLanes & usedLanes;
+          nearLanes = pairNear & ~awayLanes & usedLanes;
+        }
+        else if (anyRare)
         {
           for (int l = 0; l < kLanes; ++l)
           {

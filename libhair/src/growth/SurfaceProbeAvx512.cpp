@@ -396,6 +396,12 @@ HAIR_AVX512 bool probeAvx512(const DistanceFieldView& f,
   _mm512_storeu_ps(in.cross, _mm512_mask_blend_ps(cross, zero, one));
   _mm512_storeu_ps(in.near, _mm512_mask_blend_ps(near, zero, one));
   _mm512_storeu_ps(in.rare, _mm512_mask_blend_ps(rare, zero, one));
+  if (in.bitsWritten != nullptr)
+  {
+    *in.crossBits = cross;
+    *in.nearBits = near;
+    *in.bitsWritten = true;
+  }
   return rare != 0;
 }
 

@@ -42,6 +42,11 @@ struct SurfaceProbeLanes
   float* near = nullptr;  ///< 1: the node is nearer than its target (else at least that away)
   float* lower = nullptr; ///< a lower bound of the node's distance outside the surface (0 inside)
   float* phi = nullptr;   ///< the field's sample where it was read, else NaN
+  /// Where set, probeSurfaceLanePair's one-pass probe also writes cross and near as bits (lane l
+  /// of the pair: bit l) and returns with *bitsWritten true; else it leaves them.
+  unsigned* crossBits = nullptr;
+  unsigned* nearBits = nullptr;
+  bool* bitsWritten = nullptr;
 };
 
 /// Fills @p lanes' outputs from field @p f; returns whether any lane is rare.
