@@ -30,7 +30,7 @@ list(REMOVE_ITEM HAIR_SOURCES ${HAIR_CGAL_SOURCES})
 # contraction anywhere else either: the default targets have no FMA).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/growth/SurfaceProbeAvx512.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/StrandShape.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/Cantilever.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-g")
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/growth/Cantilever.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 add_library(hair_cgal OBJECT ${HAIR_CGAL_SOURCES})
 target_include_directories(hair_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/src)
