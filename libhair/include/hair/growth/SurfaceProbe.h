@@ -42,8 +42,9 @@ struct SurfaceProbeLanes
   float* near = nullptr;  ///< 1: the node is nearer than its target (else at least that away)
   float* lower = nullptr; ///< a lower bound of the node's distance outside the surface (0 inside)
   float* phi = nullptr;   ///< the field's sample where it was read, else NaN
-  /// Where set, probeSurfaceLanePair's one-pass probe also writes cross and near as bits (lane l
-  /// of the pair: bit l) and returns with *bitsWritten true; else it leaves them.
+  /// Where all three are set (on the pair's first group), probeSurfaceLanePair's one-pass probe
+  /// also writes cross and near as bits (lane l of the pair: bit l) and sets *bitsWritten; the
+  /// other paths leave all three as they are.
   unsigned* crossBits = nullptr;
   unsigned* nearBits = nullptr;
   bool* bitsWritten = nullptr;
